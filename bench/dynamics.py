@@ -8,7 +8,7 @@ driver, speed held) of the seed-000 appendix car.
 1. suspkit single run, scipy ``solve_ivp`` (LSODA with the compiled Jacobian, rtol 1e-6,
    events): the ``simulate`` path, defaults unchanged;
 2. suspkit single run, compiled fixed step (exponential RK4, ``--dt-ms``), and its
-   difference from a 0.25 ms reference in roll, lateral acceleration and tyre loads;
+   difference from a 0.25 ms reference in roll, lateral acceleration and tire loads;
 3. suspkit batch of N parameter variants (front wheel rate +-30 %), same step, both
    cores; aggregate = N x 10 s / wall time, and per CPU-second (what the cores did
    when the machine is shared);

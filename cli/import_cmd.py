@@ -37,11 +37,11 @@ def import_points(
                               help="CSV: the frame of the rows."),
     units: str = typer.Option("mm", "--units", metavar="mm|m|in", help="CSV: length units."),
     radius: str | None = typer.Option(None, "--radius", metavar="MM",
-                                      help="CSV: wheel (tyre rolling) radius in mm."),
+                                      help="CSV: wheel (tire rolling) radius in mm."),
     kind: str | None = typer.Option(None, "--type", metavar="TYPE",
                                     help="CSV: suspension type (default: from the points)."),
     x_offset: str | None = typer.Option(None, "--x-offset", metavar="MM",
-                                        help="Lotus input: ISO x of the wheel centre in mm "
+                                        help="Lotus input: ISO x of the wheel center in mm "
                                              "(default 0 front, -wheelbase rear)."),
     fixed_toe: bool = typer.Option(False, "--fixed-toe",
                                    help="CSV: the tie rod is a fixed toe link (steered = false)."),

@@ -52,13 +52,13 @@ def simulate_command(
     road_class: str = typer.Option(None, help="rough-road: ISO 8608 class A..H."),
     hold_speed: bool = typer.Option(None, "--hold-speed/--free-speed",
                                     help="Hold the speed with the wheel torques, or coast."),
-    mu: float = typer.Option(1.0, help="Road friction scale on every tyre."),
+    mu: float = typer.Option(1.0, help="Road friction scale on every tire."),
     variant: str = typer.Option("1", help=f"Model variant: {VARIANT_HELP}."),
     gyroscopic: bool = typer.Option(False, help="Add the gyroscopic terms to eqs 28-30."),
-    relaxation: bool = typer.Option(False, help="Tyre relaxation (relaxation_length_mm)."),
+    relaxation: bool = typer.Option(False, help="Tire relaxation (relaxation_length_mm)."),
     kinematics_table: bool = typer.Option(False, help="Camber, toe and RC height from "
                                           "the corners' bump sweeps."),
-    tyre_camber: bool = typer.Option(False, help="Inclination to the road enters the MF."),
+    tire_camber: bool = typer.Option(False, help="Inclination to the road enters the MF."),
     vary: str = typer.Option(None, help="Batch: FIELD=START:STOP:N "
                              "(fixed-step exponential RK4, 5 ms)."),
     out: Path = typer.Option(Path("simulate_out"), help="Output directory."),
@@ -73,7 +73,7 @@ def simulate_command(
     vehicle = load_vehicle(vehicle_file)
     params = params_from_vehicle(vehicle)
     options = ModelOptions(variant=variant, gyroscopic=gyroscopic, relaxation=relaxation,
-                           kinematics_table=kinematics_table, tyre_camber=tyre_camber)
+                           kinematics_table=kinematics_table, tire_camber=tire_camber)
     kin = kinematics_tables(vehicle) if kinematics_table else None
     given = {"speed_kmh": speed_kmh, "steer_deg": steer_deg, "hand_wheel_deg": hand_wheel_deg,
              "rate_deg_s": rate_deg_s, "duration_s": duration_s, "radius_m": radius_m,
@@ -92,7 +92,7 @@ def simulate_command(
     result.table.write_csv(out / "timeseries.csv")
     summary = result.summary()
     summary["notes"] = params.meta["notes"]
-    summary["tyre_source"] = params.meta["tyre_source"]
+    summary["tire_source"] = params.meta["tire_source"]
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
     from suspkit.dynamics.plots import write_plots
     write_plots(result, out)

@@ -143,7 +143,7 @@ def _range_text(table: SweepTable, quantity: report.Quantity, digits: int = 3) -
 
 
 def summary_lines(tables: list[SweepTable]) -> list[str]:
-    """Per sweep, one line: states, input range, camber / toe / roll-centre height
+    """Per sweep, one line: states, input range, camber / toe / roll-center height
     ranges (both wheels where two-sided) and the worst closure residual."""
     lines = []
     for table in tables:

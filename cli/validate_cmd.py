@@ -25,7 +25,7 @@ DESIGN_ROWS = {
     "scrub_radius_mm": ("scrub radius (+ = axis inboard at ground)", "mm", 2),
     "mechanical_trail_mm": ("mechanical trail (+ = axis ahead at ground)", "mm", 2),
     "track_mm": ("track", "mm", 1),
-    "roll_center_height_mm": ("roll-centre height (kinematic)", "mm", 2),
+    "roll_center_height_mm": ("roll-center height (kinematic)", "mm", 2),
     "fvsa_mm": ("front-view swing arm (+ = IC inboard)", "mm", 1),
     "camber_gain_deg_per_mm": ("camber gain", "deg/mm", 4),
     "bump_steer_deg_per_m": ("bump steer (+ = toe-in in bump)", "deg/m", 3),
@@ -75,7 +75,7 @@ def corner_table(corner: Corner, units: str) -> Table:
         ("file", corner.source), ("type", corner.type), ("side", f"{corner.side} (file)"),
         ("steered", "yes (rack)" if corner.steered else "no (fixed toe link)"),
         ("file units", f"{units} (shown in mm)"),
-        ("wheel centre [mm]", _xyz(corner.wheel_center_mm)),
+        ("wheel center [mm]", _xyz(corner.wheel_center_mm)),
         ("wheel radius / width [mm]",
          f"{corner.wheel_radius_mm:.2f} / {corner.wheel_width_mm:.1f}"),
         ("static camber / toe [deg]", f"{corner.static_camber_deg:+.3f} / "
@@ -113,7 +113,7 @@ def design_table(design: dict) -> Table:
 
 def vehicle_tables(vehicle) -> tuple[Table, Table]:
     """The vehicle's wheelbase, mass and CG; then per axle its corner, rates,
-    tyre and kinematics (file overrides or the solved corner)."""
+    tire and kinematics (file overrides or the solved corner)."""
     mass = vehicle.mass
     whole = Table(title=f"{vehicle.name} (vehicle)", show_header=False)
     whole.add_column("key", style="bold")
@@ -139,10 +139,10 @@ def vehicle_tables(vehicle) -> tuple[Table, Table]:
                                     f"{mass.unsprung_rear_kg:.1f}"], "kg")
     row("spring rate (at spring)", [_opt(a.spring_rate_N_per_m, 0) for a in axles], "N/m")
     row("wheel rate (given)", [_opt(a.wheel_rate_N_per_m, 0) for a in axles], "N/m")
-    row("tyre radius", [f"{a.tire.radius_m * 1e3:.1f}" for a in axles], "mm")
+    row("tire radius", [f"{a.tire.radius_m * 1e3:.1f}" for a in axles], "mm")
     kinematics = [a.kinematics for a in axles]
     row("track", [f"{k.track_m * 1e3:.1f}" for k in kinematics], "mm")
-    row("roll-centre height", [f"{k.roll_center_height_m * 1e3:.2f}" for k in kinematics], "mm")
+    row("roll-center height", [f"{k.roll_center_height_m * 1e3:.2f}" for k in kinematics], "mm")
     row("spring motion ratio", [f"{k.motion_ratio:.4f}" for k in kinematics], "-")
     row("roll camber", [f"{k.roll_camber_deg_per_deg:.4f}" for k in kinematics], "deg/deg")
     row("ARB", ["yes" if a.arb else "no" for a in axles], "")

@@ -3,11 +3,11 @@ the side-view geometry of its corners (Milliken, Race Car Vehicle Dynamics,
 ch. 17).
 
 The side-view "anti" angle of a wheel is that of the line from the point where
-the longitudinal force is reacted to the side-view instant centre; with the
+the longitudinal force is reacted to the side-view instant center; with the
 kinematic IC of the spec, tan(theta) is the side-view slope of that point's
 path: dx/dz per unit bump. Outboard brakes and hub drive react at the contact
 point (``side_view_slope_contact``); inboard (chassis-mounted) brakes or
-drive through half-shafts react at the wheel centre
+drive through half-shafts react at the wheel center
 (``side_view_slope_wheel_center``). 100 % means the longitudinal load transfer
 is carried entirely by the links, with no pitch of the springs.
 """

@@ -18,7 +18,7 @@ class SuspkitInputError(Exception):
 
 class LinkageLockupError(SuspkitInputError):
     """The linkage cannot reach a requested state (does not converge, singular
-    Jacobian, a link fully stretched or a rocker past centre). ``travel_mm`` /
+    Jacobian, a link fully stretched or a rocker past center). ``travel_mm`` /
     ``rack_mm`` name where it happened."""
 
     def __init__(self, message: str, *, source: str | None = None,

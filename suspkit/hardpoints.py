@@ -1,7 +1,7 @@
 """Hardpoint files: TOML schema, units, validation and left/right mirroring.
 
 Frame ISO 8855 (x forward, y left, z up), origin on the ground under the axle
-centreline at design ride height. A file describes the LEFT corner (y > 0);
+centerline at design ride height. A file describes the LEFT corner (y > 0);
 :meth:`Corner.mirrored` gives the right one (y -> -y). Every length held by a
 :class:`Corner` is in mm whatever the file's ``units``.
 """

@@ -4,7 +4,7 @@ Two sources:
 
 * **Lotus SHARK report** (Lotus Suspension Analysis): the point table, lines
   ``X Y Z POINT ( n ) = name`` (v4) or ``X Y Z POINT:n name`` (v5), in the Lotus
-  frame: x rearward, y outboard, z up, origin at the wheel-centre height (v4;
+  frame: x rearward, y outboard, z up, origin at the wheel-center height (v4;
   v5 reports may use a vehicle-global origin), plus ``TYRE ROLLING RADIUS``,
   ``WHEELBASE`` and the ``FRONT/REAR SUSPENSION`` and ``TYPE`` lines.
 * **CSV**: ``name,x,y,z`` rows, names either suspkit names (spec section 2) or
@@ -12,10 +12,10 @@ Two sources:
 
 The result is the left corner in the ISO 8855 vehicle frame (x forward, y
 left, z up, ground at z = 0, x = 0 at the front axle), in mm. The Lotus -> ISO
-conversion, with the wheel centre W and rolling radius R read from the report:
+conversion, with the wheel center W and rolling radius R read from the report:
 
     x = -(x_L - W_x) + x_axle     (x_axle = 0 front, -wheelbase rear)
-    y = sign(W_y) * y_L           (the wheel centre lands at +y: left corner)
+    y = sign(W_y) * y_L           (the wheel center lands at +y: left corner)
     z =  z_L - W_z + R            (ground plane at z = 0)
 
 which for a v4 report (W_x = W_z = 0) is x = -x_L, y = y_L, z = z_L + R. Each
@@ -131,7 +131,7 @@ def import_shark(text: str, *, source: str = "<shark>", axle: str | None = None,
     """Convert a SHARK report's point table to the ISO left corner (see module doc).
 
     ``axle`` picks "front" or "rear" when the report holds both suspensions.
-    ``x_offset_mm`` is the ISO x of the wheel centre (default 0 for a front
+    ``x_offset_mm`` is the ISO x of the wheel center (default 0 for a front
     suspension, -WHEELBASE for a rear one).
     """
 
@@ -154,12 +154,12 @@ def import_shark(text: str, *, source: str = "<shark>", axle: str | None = None,
     if x_offset_mm is None:
         wheelbase = scalars.get("wheelbase_mm")
         if rear and wheelbase is None:
-            notes.append("Rear suspension without WHEELBASE in the report: wheel centre put "
+            notes.append("Rear suspension without WHEELBASE in the report: wheel center put "
                          "at x = 0; set the axle position with --x-offset.")
         x_offset_mm = -wheelbase if rear and wheelbase is not None else 0.0
 
-    centre = named["wheel_center"]
-    transform, conversion = _lotus_to_iso(centre, radius_mm, x_offset_mm, fail)
+    center = named["wheel_center"]
+    transform, conversion = _lotus_to_iso(center, radius_mm, x_offset_mm, fail)
     points = {k: transform(v) for k, v in named.items()}
     kind, attach, inferred = _infer_type_and_attach(points, section.type_text)
     notes += inferred
@@ -247,11 +247,11 @@ def _map_shark_points(section: _SharkSection, fail):
     return named, notes, unknown
 
 
-def _lotus_to_iso(centre_lotus: np.ndarray, radius_mm: float, x_axle_mm: float, fail):
-    """The Lotus -> ISO point map for this wheel centre, and the sentence stating it."""
-    wx, wy, wz = (float(v) for v in centre_lotus)
+def _lotus_to_iso(center_lotus: np.ndarray, radius_mm: float, x_axle_mm: float, fail):
+    """The Lotus -> ISO point map for this wheel center, and the sentence stating it."""
+    wx, wy, wz = (float(v) for v in center_lotus)
     if wy == 0.0:
-        fail("on the centreline (y = 0): cannot tell the side", "Wheel centre point")
+        fail("on the centerline (y = 0): cannot tell the side", "Wheel centre point")
     y_sign = 1.0 if wy > 0 else -1.0
 
     def transform(p: np.ndarray) -> np.ndarray:
@@ -265,9 +265,9 @@ def _lotus_to_iso(centre_lotus: np.ndarray, radius_mm: float, x_axle_mm: float, 
         x_part += f" {'+' if x_axle_mm > 0 else '-'} {abs(x_axle_mm):g}"
     z_part = f"z = z_L{term(wz)} + {radius_mm:g}"
     y_part = "y = y_L" if y_sign > 0 else "y = -y_L"
-    sentence = (f"Lotus frame (x rearward, y outboard, z up from the wheel-centre height) -> "
+    sentence = (f"Lotus frame (x rearward, y outboard, z up from the wheel-center height) -> "
                 f"ISO 8855 left corner (x forward, y left, z up from the ground) in mm: "
-                f"{x_part}, {y_part}, {z_part} (tyre rolling radius {radius_mm:g} mm).")
+                f"{x_part}, {y_part}, {z_part} (tire rolling radius {radius_mm:g} mm).")
     return transform, sentence
 
 
@@ -281,9 +281,9 @@ def import_csv(text: str, *, source: str = "<csv>", frame: str = "iso", units: s
     ``wheel_center`` and optionally ``wheel_spindle``) to the ISO left corner.
 
     ``frame`` "iso": rows are already ISO (a corner given at y < 0 is mirrored
-    to the left); ``radius_mm`` defaults to the wheel centre's z (ground at
+    to the left); ``radius_mm`` defaults to the wheel center's z (ground at
     z = 0). ``frame`` "lotus": rows are in the Lotus frame and ``radius_mm``
-    (the tyre rolling radius) is required. ``units``: mm, m or in.
+    (the tire rolling radius) is required. ``units``: mm, m or in.
     """
 
     def fail(message: str, key: str | None = None):
@@ -298,12 +298,12 @@ def import_csv(text: str, *, source: str = "<csv>", frame: str = "iso", units: s
              "--type")
     named = _read_csv_points(text, UNIT_TO_MM[units], fail)
     if "wheel_center" not in named:
-        fail("no wheel_center row (the wheel centre fixes the wheel and the frame)",
+        fail("no wheel_center row (the wheel center fixes the wheel and the frame)",
              "wheel_center")
     notes: list[str] = []
     if frame == "lotus":
         if radius_mm is None:
-            fail("a Lotus-frame CSV needs the tyre rolling radius (--radius MM)", "--radius")
+            fail("a Lotus-frame CSV needs the tire rolling radius (--radius MM)", "--radius")
         transform, conversion = _lotus_to_iso(named["wheel_center"], radius_mm, x_offset_mm,
                                               fail)
         points = {k: transform(v) for k, v in named.items()}
@@ -320,7 +320,7 @@ def import_csv(text: str, *, source: str = "<csv>", frame: str = "iso", units: s
                          if flip else "no axis change."))
         if radius_mm is None:
             radius_mm = float(points["wheel_center"][2])
-            notes.append(f"Wheel radius taken as the wheel centre's height, {radius_mm:g} mm "
+            notes.append(f"Wheel radius taken as the wheel center's height, {radius_mm:g} mm "
                          "(ground at z = 0).")
     kind_found, attach, inferred = _infer_type_and_attach(points, "", kind)
     notes += inferred
@@ -432,10 +432,10 @@ def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
 def _corner_table(points: dict[str, np.ndarray], *, kind: str, attach: dict[str, str],
                   radius_mm: float, steered: bool, name: str, notes: list[str]) -> dict:
     """The hardpoint TOML table (spec section 2, mm) from ISO points."""
-    centre = points["wheel_center"]
+    center = points["wheel_center"]
     camber_deg = toe_deg = 0.0
     if "wheel_spindle" in points:
-        axis = centre - points["wheel_spindle"]
+        axis = center - points["wheel_spindle"]
         axis = axis / np.linalg.norm(axis)
         camber_deg = -math.degrees(math.asin(float(np.clip(axis[2], -1.0, 1.0))))
         toe_deg = math.degrees(math.atan2(axis[0], axis[1]))
@@ -457,7 +457,7 @@ def _corner_table(points: dict[str, np.ndarray], *, kind: str, attach: dict[str,
         "units": "mm",
         "steered": steered,
         "wheel": {
-            "center": _rounded(centre),
+            "center": _rounded(center),
             "radius": round(float(radius_mm), 6),
             "static_camber_deg": round(camber_deg, 6) + 0.0,
             "static_toe_deg": round(toe_deg, 6) + 0.0,

@@ -5,13 +5,13 @@ left, z up), lengths in mm; ``y_sign`` is +1 for a left corner and -1 for a
 right one, so that "inboard" and "outboard" read the same on both sides.
 Signs follow the interface contract (spec section 1):
 
-- camber: - = top of the wheel toward the centreline;
-- toe: + = toe-in (front of the wheel toward the centreline);
+- camber: - = top of the wheel toward the centerline;
+- toe: + = toe-in (front of the wheel toward the centerline);
 - road-wheel steer: + = steer left (positive yaw);
 - caster: + = top of the steering axis rearward; KPI: + = top inboard;
 - scrub radius: + = steering-axis ground point inboard of the contact point;
 - mechanical trail: + = ground point ahead of the contact point;
-- kingpin offset at the wheel: + = axis inboard of the wheel centre;
+- kingpin offset at the wheel: + = axis inboard of the wheel center;
 - half-track change: + = contact point outboard;
 - FVSA: + = front-view IC inboard of the contact point; SVSA: + = side-view IC
   behind the contact point; NaN (null) when the IC is at infinity;
@@ -76,9 +76,9 @@ def steering_axis_metrics(bottom: np.ndarray, top: np.ndarray, contact: np.ndarr
     }
 
 
-def instant_centres_mm(contact: np.ndarray, v_contact: np.ndarray,
+def instant_centers_mm(contact: np.ndarray, v_contact: np.ndarray,
                        omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Kinematic front- and side-view instant centres (N, 3) from the velocity
+    """Kinematic front- and side-view instant centers (N, 3) from the velocity
     of the upright point at the contact (v) and the upright's angular velocity
     (w), both per unit travel: front-view IC = contact + (0, -v_z, v_y)/w_x,
     side-view IC = contact + (v_z, 0, -v_x)/w_y (spec section 3). Rows farther
@@ -96,10 +96,10 @@ def instant_centres_mm(contact: np.ndarray, v_contact: np.ndarray,
 
 def swing_arms_mm(contact: np.ndarray, v_contact: np.ndarray, omega: np.ndarray,
                   y_sign: float) -> tuple[np.ndarray, np.ndarray]:
-    """Kinematic swing-arm lengths (mm) of :func:`instant_centres_mm`: FVSA the
+    """Kinematic swing-arm lengths (mm) of :func:`instant_centers_mm`: FVSA the
     IC's lateral offset from the contact point (+ = inboard), SVSA its
     longitudinal offset (+ = behind); NaN at infinity."""
-    front, side = instant_centres_mm(contact, v_contact, omega)
+    front, side = instant_centers_mm(contact, v_contact, omega)
     fvsa = _inboard_y(y_sign) * (front[:, 1] - contact[:, 1])
     svsa = -(side[:, 0] - contact[:, 0])
     return fvsa, svsa
@@ -107,7 +107,7 @@ def swing_arms_mm(contact: np.ndarray, v_contact: np.ndarray, omega: np.ndarray,
 
 def plane_construction_ic_mm(planes: list[tuple[np.ndarray, np.ndarray]],
                              x_mm: np.ndarray) -> np.ndarray:
-    """Front-view instant centre by the textbook drawing: where the two link
+    """Front-view instant center by the textbook drawing: where the two link
     planes, each given as (unit normal (N, 3), point on it (N, 3)), cut the
     transverse plane x = ``x_mm``; returns (N, 2) (y, z), NaN when the two
     traces are parallel. (The spec's kinematic IC is the reference; this is
@@ -133,10 +133,10 @@ def front_view_line(contact: np.ndarray, v_contact: np.ndarray) -> np.ndarray:
     return np.stack([-v_contact[:, 2], v_contact[:, 1]], axis=1)
 
 
-def roll_centre_mm(contact_left: np.ndarray, dir_left: np.ndarray,
+def roll_center_mm(contact_left: np.ndarray, dir_left: np.ndarray,
                    contact_right: np.ndarray, dir_right: np.ndarray
                    ) -> tuple[np.ndarray, np.ndarray]:
-    """Roll centre where the lines contact -> IC of the two sides cross.
+    """Roll center where the lines contact -> IC of the two sides cross.
 
     Returns (height above the ground line through both contact points, lateral
     position along that line from their midpoint, + = left), mm. Parallel lines
@@ -159,7 +159,7 @@ def roll_centre_mm(contact_left: np.ndarray, dir_left: np.ndarray,
     scale = np.linalg.norm(d1, axis=1)
     parallel = ~(np.abs(denom) > 1e-12 * scale * np.linalg.norm(d2, axis=1))
     # parallel lines through both contact points are the ground line itself: the
-    # roll centre lies on the ground (height 0) at no particular lateral position
+    # roll center lies on the ground (height 0) at no particular lateral position
     on_ground = parallel & (np.abs(diff[:, 0] * d1[:, 1] - diff[:, 1] * d1[:, 0])
                             <= 1e-9 * scale * np.linalg.norm(diff, axis=1))
     height[parallel] = np.where(on_ground[parallel], 0.0, np.nan)

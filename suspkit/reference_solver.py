@@ -3,13 +3,13 @@
 Written separately from :mod:`suspkit.linkage`: the arms and the rocker are
 parametrised by their rotation angles about their pivot axes, the upright by a
 rotation vector about its lower ball joint, and the remaining loop closures
-(upper ball joint or strut line, tie rod, wheel-centre height) are solved with
+(upper ball joint or strut line, tie rod, wheel-center height) are solved with
 ``scipy.optimize.root``. The push/pull-rod rocker and the anti-roll-bar lever
 are then placed in closed form (intersection of a sphere about the rod's outer
 end with the circle a rocker point sweeps about its axis).
 
 Frame ISO 8855 (x forward, y left, z up), lengths in mm, the corner as given
-(left, or ``Corner.mirrored()``). Inputs: ``travel_mm`` = wheel-centre z minus
+(left, or ``Corner.mirrored()``). Inputs: ``travel_mm`` = wheel-center z minus
 its design z along body z (+ = bump); ``rack_mm`` = displacement of the rack
 end (``tie_rod_inner``) along +y, steered corners only.
 """
@@ -39,17 +39,17 @@ AT_INFINITY_RAD_PER_MM = 1e-9  # |w| below this: IC beyond ~1e9 mm, reported as 
 
 @dataclass(frozen=True)
 class _Circle:
-    """A point rotating about a fixed axis: centre, in-plane basis u, v (u = radius vector)."""
+    """A point rotating about a fixed axis: center, in-plane basis u, v (u = radius vector)."""
 
-    centre: np.ndarray
+    center: np.ndarray
     u: np.ndarray
     v: np.ndarray
 
     @classmethod
     def about(cls, point: np.ndarray, axis_point: np.ndarray, axis_unit: np.ndarray) -> _Circle:
-        centre = axis_point + np.dot(point - axis_point, axis_unit) * axis_unit
-        u = point - centre
-        return cls(centre, u, np.cross(axis_unit, u))
+        center = axis_point + np.dot(point - axis_point, axis_unit) * axis_unit
+        u = point - center
+        return cls(center, u, np.cross(axis_unit, u))
 
     def angle_at_distance(self, target: np.ndarray, length_mm: float,
                           near_rad: float) -> float | None:
@@ -58,7 +58,7 @@ class _Circle:
         Solves A cos t + B sin t = C; None when the sphere misses the circle
         (the link would have to stretch: lock-up).
         """
-        w = self.centre - target
+        w = self.center - target
         a = 2.0 * np.dot(self.u, w)
         b = 2.0 * np.dot(self.v, w)
         c = length_mm**2 - np.dot(w, w) - np.dot(self.u, self.u)
@@ -176,7 +176,7 @@ class ReferenceCorner:
 
     # -- one state -------------------------------------------------------------------
     def state(self, x: np.ndarray, angles: dict[str, float], rack_mm: float) -> dict:
-        """Positions of every hardpoint, wheel centre, contact point and spin axis."""
+        """Positions of every hardpoint, wheel center, contact point and spin axis."""
         p = self.design
         rot = self._upright_rotation(x)
         lbj = self._lbj(x)
@@ -242,7 +242,7 @@ class ReferenceCorner:
 
 
 def contact_point(wheel_center: np.ndarray, spin_axis: np.ndarray, radius_mm: float) -> np.ndarray:
-    """Lowest point of the rim circle (radius ``radius_mm`` about the wheel centre, in the
+    """Lowest point of the rim circle (radius ``radius_mm`` about the wheel center, in the
     wheel plane, i.e. perpendicular to the spin axis)."""
     down = np.array([0.0, 0.0, -1.0])
     in_plane = down - np.dot(down, spin_axis) * spin_axis
@@ -349,7 +349,7 @@ def closure_residual_mm(corner: Corner, points: dict, travel_mm: float, rack_mm:
     pivots, upright, rocker, bar lever) against design; tie rod, push/pull rod and
     ARB link lengths; the ARB lever turning about y; strut_top on the upright's
     strut axis (McPherson); spin axis carried by the upright (as a point 100 mm
-    out); wheel-centre height equal to design + travel.
+    out); wheel-center height equal to design + travel.
     """
     design = dict(corner.points)
     design["wheel_center"] = corner.wheel_center_mm
@@ -482,8 +482,8 @@ def upright_motion_fd(corner: Corner, travel_mm, rack_mm=0.0, step_mm: float = 1
     return {"v": v, "w": w, "contact": contact[:, 1]}
 
 
-def instant_centres(corner: Corner, motion: dict) -> dict[str, np.ndarray]:
-    """Kinematic front- and side-view instant centres (interface.md section 3)
+def instant_centers(corner: Corner, motion: dict) -> dict[str, np.ndarray]:
+    """Kinematic front- and side-view instant centers (interface.md section 3)
     from :func:`upright_motion_fd`: ``ic_front`` / ``ic_side`` (N, 3) mm,
     ``fvsa_mm`` (+ = IC inboard of the contact) and ``svsa_mm`` (+ = IC behind)."""
     v, w, contact = motion["v"], motion["w"], motion["contact"]
@@ -495,7 +495,7 @@ def instant_centres(corner: Corner, motion: dict) -> dict[str, np.ndarray]:
             "svsa_mm": contact[:, 0] - ic_side[:, 0]}
 
 
-def roll_centre(contact_left, ic_left, contact_right, ic_right) -> tuple[np.ndarray, np.ndarray]:
+def roll_center(contact_left, ic_left, contact_right, ic_right) -> tuple[np.ndarray, np.ndarray]:
     """Crossing of the lines contact -> front-view IC of both sides, (N,) arrays:
     height above the ground line through both contact points and lateral
     position along it from their midpoint (+ = left), mm."""

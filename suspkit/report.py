@@ -62,8 +62,8 @@ KINGPIN_OFFSET = _q("kingpin_offset_wheel_mm", "kingpin offset at wheel", "mm",
                     "+ = axis inboard")
 HALF_TRACK = _q("half_track_change_mm", "half-track change", "mm", "+ = contact pt outboard")
 WHEELBASE = _q("wheelbase_change_mm", "wheelbase change", "mm", "+ = contact pt forward")
-RC_HEIGHT = _q("roll_center_height_mm", "roll-centre height", "mm", "+ = above ground line")
-RC_LATERAL = _q("roll_center_lateral_mm", "roll-centre lateral", "mm", "+ = left of mid-track")
+RC_HEIGHT = _q("roll_center_height_mm", "roll-center height", "mm", "+ = above ground line")
+RC_LATERAL = _q("roll_center_lateral_mm", "roll-center lateral", "mm", "+ = left of mid-track")
 FVSA = _q("fvsa_mm", "FVSA", "mm", "+ = IC inboard; gap = at infinity")
 SVSA = _q("svsa_mm", "SVSA", "mm", "+ = IC behind contact; gap = at infinity")
 SPRING_MR = _q("spring_motion_ratio", "spring MR", "", "-dL/ds, + = compresses in bump")
@@ -86,7 +86,7 @@ PANEL_GROUPS: tuple[tuple[str, tuple[Quantity, ...]], ...] = (
     ("Alignment angles", (CAMBER, CAMBER_GROUND, TOE, CASTER, KPI)),
     ("Scrub, trail and offsets", (SCRUB, TRAIL, KINGPIN_OFFSET)),
     ("Travel, track and wheelbase change", (TRAVEL, HALF_TRACK, WHEELBASE)),
-    ("Roll centre and swing arms", (RC_HEIGHT, RC_LATERAL, FVSA, SVSA)),
+    ("Roll center and swing arms", (RC_HEIGHT, RC_LATERAL, FVSA, SVSA)),
     ("Spring, damper and ARB", (SPRING_MR, SPRING_MR_LBJ, DAMPER_MR, ARB_MR, ARB_RATE,
                                 SPRING_LENGTH, DAMPER_LENGTH, ROCKER)),
     ("Steering", (ROAD_WHEEL, ACKERMANN, ACKERMANN_MEAN)),
@@ -160,7 +160,7 @@ def sweep_figure(table: SweepTable) -> Figure:
     the table, one axes per quantity. Two-sided sweeps (roll, steer) draw the
     left and right wheels; a grid draws the left wheel, one curve per rack
     value (at most MAX_GRID_CURVES). One legend for the figure. A quantity with
-    no finite value (an instant centre at infinity throughout) keeps its panel
+    no finite value (an instant center at infinity throughout) keeps its panel
     with a note."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -226,7 +226,7 @@ def _draw_quantity(ax, table, x, quantity, columns, curves) -> dict[str, object]
     if not _has_values(table, names):
         ax.set_xlim(float(np.min(xs)), float(np.max(xs)))
         ax.set_yticks([])
-        ax.text(0.5, 0.5, "no finite value\n(instant centre at infinity)", ha="center",
+        ax.text(0.5, 0.5, "no finite value\n(instant center at infinity)", ha="center",
                 va="center", transform=ax.transAxes, fontsize=8, color="0.4")
         return {}
     by_side = dict(columns)
@@ -256,7 +256,7 @@ def _draw_quantity(ax, table, x, quantity, columns, curves) -> dict[str, object]
 
 def _robust_limits(values: np.ndarray) -> tuple[float, float] | None:
     """Y limits that keep the bulk of the curve readable when a few values run
-    off toward infinity (a swing arm as its instant centre passes through
+    off toward infinity (a swing arm as its instant center passes through
     infinity); None when the full range is fine."""
     finite = values[np.isfinite(values)]
     low, high = np.percentile(finite, [10.0, 90.0])
@@ -301,18 +301,18 @@ STATIC_QUANTITIES = (CAMBER, TOE, CASTER, KPI, SCRUB, TRAIL, KINGPIN_OFFSET, FVS
 # design_point() key -> (words, unit, convention)
 DESIGN_POINT_ROWS = {
     "track_mm": ("track", "mm", "between contact points"),
-    "half_track_mm": ("half-track", "mm", "centreline to contact point"),
-    "wheel_center_x_mm": ("wheel-centre x", "mm", "ISO x, + = forward"),
-    "roll_center_height_mm": ("roll-centre height", "mm", "kinematic ICs, above ground"),
+    "half_track_mm": ("half-track", "mm", "centerline to contact point"),
+    "wheel_center_x_mm": ("wheel-center x", "mm", "ISO x, + = forward"),
+    "roll_center_height_mm": ("roll-center height", "mm", "kinematic ICs, above ground"),
     "camber_gain_deg_per_mm": ("camber gain", "deg/mm", "d camber / d travel, bump"),
     "bump_steer_deg_per_m": ("bump steer", "deg/m", "d toe / d travel, + = toe-in in bump"),
     "roll_camber_deg_per_deg": ("roll camber", "deg/deg", "camber to ground per body roll"),
     "roll_steer_deg_per_deg": ("roll steer", "deg/deg",
                                "road-wheel steer (+ = left) per body roll"),
-    "spring_motion_ratio": ("spring motion ratio", "-", "per wheel-centre travel"),
+    "spring_motion_ratio": ("spring motion ratio", "-", "per wheel-center travel"),
     "spring_motion_ratio_lbj": ("spring motion ratio (LBJ)", "-",
                                 "per lower-ball-joint travel"),
-    "damper_motion_ratio": ("damper motion ratio", "-", "per wheel-centre travel"),
+    "damper_motion_ratio": ("damper motion ratio", "-", "per wheel-center travel"),
     "arb_motion_ratio": ("ARB motion ratio", "-", "lever-tip motion per wheel travel"),
 }
 
@@ -336,7 +336,7 @@ def _value_at(table: SweepTable, column: str, x_column: str, x0: float) -> float
 def design_summary(design: dict | None, tables: Sequence[SweepTable]) -> list[SummaryRow]:
     """Rows for the HTML summary: static values (from ``design_point()``, else
     read at zero travel from the bump sweep), the design-point gains and ratios
-    (``design_point()``), and the range each sweep covers of roll-centre height
+    (``design_point()``), and the range each sweep covers of roll-center height
     and lateral position (camber and toe too for bump and roll sweeps); a
     quantity that does not move over a sweep gets no range row."""
     rows: list[SummaryRow] = []

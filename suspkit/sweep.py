@@ -5,7 +5,7 @@ summary the design calculations consume.
 Per-wheel columns of two-sided sweeps (roll, steer, grid) carry ``_left`` /
 ``_right`` appended to the single-corner name (``camber_deg_left``); the steer
 angles use the spec's own names ``road_wheel_left_deg`` / ``road_wheel_right_deg``.
-The body is fixed in every sweep; travel is wheel-centre z relative to design.
+The body is fixed in every sweep; travel is wheel-center z relative to design.
 """
 
 from __future__ import annotations
@@ -97,8 +97,8 @@ def _meta(corner: Corner, sweep: str, **inputs) -> dict:
     return {
         "sweep": sweep, "file": corner.source, "name": corner.name, "type": corner.type,
         "frame": "ISO 8855 vehicle frame (x forward, y left, z up), body fixed",
-        "units": "mm, deg", "travel": "wheel-centre z relative to design, + = bump",
-        "instant_centres": "kinematic (upright instantaneous motion, spec section 3)",
+        "units": "mm, deg", "travel": "wheel-center z relative to design, + = bump",
+        "instant_centers": "kinematic (upright instantaneous motion, spec section 3)",
         "solver": f"Pinocchio {pin.__version__} closed loop, Newton to "
                   f"{TOLERANCE_MM:g} mm, exact tangents",
         **inputs,
@@ -127,12 +127,12 @@ def bump_sweep(corner: Corner, travel_mm, rack_mm: float = 0.0) -> SweepTable:
     if rack_mm == 0.0:
         contact = motion.points_mm["contact"]
         line = metrics.front_view_line(contact, motion.velocity_per_travel["contact"])
-        height, lateral = metrics.roll_centre_mm(contact, line, _mirror_rows(contact),
+        height, lateral = metrics.roll_center_mm(contact, line, _mirror_rows(contact),
                                                  line * np.array([-1.0, 1.0]))
-        lateral = np.where(np.isfinite(lateral), 0.0, lateral)  # on the centreline by symmetry
+        lateral = np.where(np.isfinite(lateral), 0.0, lateral)  # on the centerline by symmetry
     else:
         right = solve_motion(Linkage(left.mirrored()), travel, rack_mm)
-        height, lateral = roll_centre_of_motions(motion, right)
+        height, lateral = roll_center_of_motions(motion, right)
     cols["roll_center_height_mm"] = height
     cols["roll_center_lateral_mm"] = lateral
     if rack_mm == 0.0:
@@ -141,7 +141,7 @@ def bump_sweep(corner: Corner, travel_mm, rack_mm: float = 0.0) -> SweepTable:
 
 
 def _plane_construction_rc_height(corner: Corner, motion: CornerMotion) -> np.ndarray:
-    """Roll-centre height of a symmetric bump state by the textbook drawing: the
+    """Roll-center height of a symmetric bump state by the textbook drawing: the
     front-view IC where the arm planes (pivot axis + ball joint) cut the
     contact point's transverse plane; for a strut, the plane through the top
     mount normal to the strut axis replaces the upper arm. Named as such in the
@@ -163,7 +163,7 @@ def _plane_construction_rc_height(corner: Corner, motion: CornerMotion) -> np.nd
     # traces parallel: the IC is at infinity along them, the line runs their way
     trace = np.stack([-lower[0][:, 2], lower[0][:, 1]], axis=1)
     line = np.where(np.isfinite(ic), ic - contact[:, 1:], trace)
-    height, _ = metrics.roll_centre_mm(contact, line, _mirror_rows(contact),
+    height, _ = metrics.roll_center_mm(contact, line, _mirror_rows(contact),
                                        line * np.array([-1.0, 1.0]))
     return height
 
@@ -190,14 +190,14 @@ def _sided(cols: dict, suffix: str) -> dict:
     return {f"{k}_{suffix}": v for k, v in cols.items()}
 
 
-def roll_centre_of_motions(left: CornerMotion, right: CornerMotion
+def roll_center_of_motions(left: CornerMotion, right: CornerMotion
                            ) -> tuple[np.ndarray, np.ndarray]:
-    """Roll-centre height and lateral position (mm, :func:`metrics.roll_centre_mm`)
+    """Roll-center height and lateral position (mm, :func:`metrics.roll_center_mm`)
     of the left and right corners' states, one per row."""
     lines = [(m.points_mm["contact"],
               metrics.front_view_line(m.points_mm["contact"], m.velocity_per_travel["contact"]))
              for m in (left, right)]
-    return metrics.roll_centre_mm(*lines[0], *lines[1])
+    return metrics.roll_center_mm(*lines[0], *lines[1])
 
 
 def contact_line_roll_deg(contact_left: np.ndarray, contact_right: np.ndarray) -> np.ndarray:
@@ -221,7 +221,7 @@ def roll_sweep(corner: Corner, roll_deg) -> SweepTable:
         states_r.append(state_r)
     m_l, m_r = concatenate_motions(states_l), concatenate_motions(states_r)
     c_l, c_r = m_l.points_mm["contact"], m_r.points_mm["contact"]
-    height, lateral = roll_centre_of_motions(m_l, m_r)
+    height, lateral = roll_center_of_motions(m_l, m_r)
     cols = {"roll_deg": contact_line_roll_deg(c_l, c_r), "travel_mm_left": travels,
             "travel_mm_right": -travels, "roll_center_height_mm": height,
             "roll_center_lateral_mm": lateral}
@@ -317,7 +317,7 @@ def _steer_table(corner: Corner, travel: np.ndarray, rack: np.ndarray,
         angles = (cols["road_wheel_left_deg"], cols["road_wheel_right_deg"], track, wheelbase_mm)
         cols["ackermann_pct"] = metrics.ackermann_pct(*angles)
         cols["ackermann_mean_radius_pct"] = metrics.ackermann_mean_radius_pct(*angles)
-    height, lateral = roll_centre_of_motions(m_l, m_r)
+    height, lateral = roll_center_of_motions(m_l, m_r)
     cols["roll_center_height_mm"] = height
     cols["roll_center_lateral_mm"] = lateral
     for motion, side_corner, suffix in ((m_l, left, "left"), (m_r, right, "right")):
@@ -342,11 +342,11 @@ def _solve_chunked(linkage: Linkage, travel, rack, progress: Progress | None,
 
 def design_point(corner: Corner) -> dict:
     """Static (design-position) values the design calculations need, from the
-    solved kinematics: track, roll-centre height, motion ratios (per wheel-centre
+    solved kinematics: track, roll-center height, motion ratios (per wheel-center
     travel, and the spring's against lower-ball-joint travel), roll camber and
     roll steer (per degree of body roll, camber relative to the ground), camber
     gain and bump steer at design (exact), and the side-view slopes dx/dz of the contact
-    point and the wheel centre that set anti-dive / anti-squat. Lengths mm,
+    point and the wheel center that set anti-dive / anti-squat. Lengths mm,
     angles deg."""
     left = corner if corner.side == "left" else corner.mirrored()
     bump = bump_sweep(left, [-0.5, 0.0, 0.5])

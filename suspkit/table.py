@@ -1,6 +1,6 @@
 """Sweep and simulation tables: named, unit-suffixed columns of equal length.
 
-A NaN in a column means "no value" (e.g. an instant centre at infinity); it is
+A NaN in a column means "no value" (e.g. an instant center at infinity); it is
 written as null in JSON and as an empty field in CSV.
 """
 

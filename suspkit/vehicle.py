@@ -6,7 +6,7 @@ holds is SI (m, kg, N, s, rad) unless its name says otherwise (``_deg``,
 ``_hz``, ``_g``). Axles are ``front`` and ``rear``; per-wheel quantities are for
 one wheel of the axle, per-axle ones say so.
 
-Kinematic values (track, roll-centre height, motion ratios, roll camber, roll
+Kinematic values (track, roll-center height, motion ratios, roll camber, roll
 steer) come from the corner files through :func:`suspkit.sweep.design_point`
 unless the file overrides them. :attr:`Axle.kinematics` resolves them once, on
 first use, and records where each one came from (``"file"`` or
@@ -63,7 +63,7 @@ class Kinematics:
 
     ``track_m``: between the contact points. ``roll_center_height_m``: above
     the ground. ``motion_ratio`` / ``damper_motion_ratio``: spring / damper
-    length change per wheel-centre travel, MR = -dL/ds (+ when the unit
+    length change per wheel-center travel, MR = -dL/ds (+ when the unit
     shortens in bump, spec section 1).
     ``roll_camber_deg_per_deg``: the left wheel's camber relative to the ground
     per degree of body roll (ISO roll, + = left side up; -1 for a wheel that
@@ -86,7 +86,7 @@ class Kinematics:
 
 @dataclass(frozen=True)
 class Tire:
-    """One tyre. ``radius_m``: loaded radius; rates per tyre; cornering and
+    """One tire. ``radius_m``: loaded radius; rates per tire; cornering and
     camber stiffness in N/rad (the file gives N/deg); ``magic_formula``: the
     ``[axle.tire.magic_formula]`` table as read, for the dynamics model."""
 
@@ -120,7 +120,7 @@ class AntiRollBar:
 
 @dataclass(frozen=True)
 class Axle:
-    """One axle's springs, dampers, bar, tyre and split shares. Spring and
+    """One axle's springs, dampers, bar, tire and split shares. Spring and
     damper values are per wheel; exactly one of ``spring_rate_N_per_m`` (at the
     spring) and ``wheel_rate_N_per_m`` is set, likewise for damping."""
 
@@ -199,7 +199,7 @@ class MassProperties:
     """Masses (kg), CG positions (m) and inertias (kg m^2, sprung mass about
     its CG; None when the file omits them). CG heights are above the ground,
     CG distances are behind the front axle. Unsprung masses are per wheel, with
-    their CG at the wheel centre (height = tyre radius). ``file_keys``: the
+    their CG at the wheel center (height = tire radius). ``file_keys``: the
     ``[mass]`` keys the file gave (the rest are derived)."""
 
     total_kg: float
@@ -418,7 +418,7 @@ def _mass(table: dict, wheelbase_m: float, tires: dict[str, Tire],
     if sprung <= 0.0:
         reader.fail("mass.total_kg", f"{total:g} kg leaves no sprung mass after the "
                     f"{unsprung_axles_kg:g} kg of unsprung mass")
-    # Unsprung CGs: heights at the wheel centres, x at the axles (x behind the front axle).
+    # Unsprung CGs: heights at the wheel centers, x at the axles (x behind the front axle).
     unsprung_moment_z = 2.0 * sum(unsprung[a] * tires[a].radius_m for a in AXLES)
     unsprung_moment_x = 2.0 * unsprung["rear"] * wheelbase_m
 

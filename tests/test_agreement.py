@@ -3,7 +3,7 @@
 Over full bump, roll, steer and bump x steer sweeps of all four suspension
 types, both sides: angles within 1e-6 deg, lengths within 1e-6 mm, the
 Pinocchio closure residual below 1e-9 mm; motion ratios against central
-differences of the reference's spring length; instant centres and roll centre
+differences of the reference's spring length; instant centers and roll center
 against central differences of the reference's upright motion.
 """
 
@@ -15,9 +15,9 @@ from suspkit.hardpoints import load_corner
 from suspkit.linkage import build_linkage
 from suspkit.reference_solver import (
     closure_residual_mm,
-    instant_centres,
+    instant_centers,
     reference_metrics,
-    roll_centre,
+    roll_center,
     solve_reference,
     solve_reference_grid,
     upright_motion_fd,
@@ -94,15 +94,15 @@ def test_bump_sweep_agrees(path, travel_max, rack_max, roll_max):
 
 
 @pytest.mark.parametrize(("path", "travel_max", "rack_max", "roll_max"), CASES, ids=IDS)
-def test_instant_centres_and_roll_centre_agree(path, travel_max, rack_max, roll_max):
+def test_instant_centers_and_roll_center_agree(path, travel_max, rack_max, roll_max):
     travel = np.linspace(-travel_max, travel_max, 5)
     left, right = corners(path)
     table = bump_sweep(left, travel_mm=travel).columns
     motion_left, motion_right = upright_motion_fd(left, travel), upright_motion_fd(right, travel)
-    ic_left, ic_right = instant_centres(left, motion_left), instant_centres(right, motion_right)
+    ic_left, ic_right = instant_centers(left, motion_left), instant_centers(right, motion_right)
     np.testing.assert_allclose(table["fvsa_mm"], ic_left["fvsa_mm"], rtol=1e-6)
     np.testing.assert_allclose(table["svsa_mm"], ic_left["svsa_mm"], rtol=1e-6)
-    height, lateral = roll_centre(motion_left["contact"], ic_left["ic_front"],
+    height, lateral = roll_center(motion_left["contact"], ic_left["ic_front"],
                                   motion_right["contact"], ic_right["ic_front"])
     np.testing.assert_allclose(table["roll_center_height_mm"], height, rtol=0, atol=1e-4)
     np.testing.assert_allclose(table["roll_center_lateral_mm"], lateral, rtol=0, atol=1e-4)
@@ -139,10 +139,10 @@ def test_roll_sweep_agrees(path, travel_max, rack_max, roll_max):
     np.testing.assert_allclose(table["roll_deg"], body_roll_deg, rtol=0, atol=ANGLE_TOL_DEG)
     motion_left = upright_motion_fd(left, travel_left)
     motion_right = upright_motion_fd(right, travel_right)
-    height, lateral = roll_centre(motion_left["contact"],
-                                  instant_centres(left, motion_left)["ic_front"],
+    height, lateral = roll_center(motion_left["contact"],
+                                  instant_centers(left, motion_left)["ic_front"],
                                   motion_right["contact"],
-                                  instant_centres(right, motion_right)["ic_front"])
+                                  instant_centers(right, motion_right)["ic_front"])
     np.testing.assert_allclose(table["roll_center_height_mm"], height, rtol=0, atol=1e-4)
     np.testing.assert_allclose(table["roll_center_lateral_mm"], lateral, rtol=1e-6, atol=1e-4)
 
@@ -190,7 +190,7 @@ def test_grid_sweep_agrees(path, travel_max, rack_max, roll_max):
 
 @pytest.mark.parametrize(("path", "beyond_mm"), [
     ("tests/data/lockup_short_tie_rod.toml", -40.0),   # tie rod fully stretched in droop
-    ("tests/data/lockup_rocker_toggle.toml", 40.0),    # rocker past centre in bump
+    ("tests/data/lockup_rocker_toggle.toml", 40.0),    # rocker past center in bump
     ("hardpoints/pushrod_fsae.toml", -60.0),           # ARB drop link stretched in droop
 ])
 def test_lockup_found_at_the_same_travel(path, beyond_mm):

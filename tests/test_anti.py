@@ -12,7 +12,7 @@ from suspkit.sweep import design_point
 
 def tilted_four_bar(theta_deg: float):
     """The planar four-bar fixture with every point rotated about the y axis
-    through the wheel centre by theta: the upright then moves in a plane whose
+    through the wheel center by theta: the upright then moves in a plane whose
     normal is the pivot direction (cos theta, 0, sin theta)."""
     corner = load_corner("tests/data/planar_four_bar.toml")
     c, s = math.cos(math.radians(theta_deg)), math.sin(math.radians(theta_deg))

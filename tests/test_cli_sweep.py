@@ -47,7 +47,7 @@ def test_default_sweep_writes_csv_json_png_and_html(capsys, tmp_path):
     design = design_point(load_corner(FRONT))
     gain = f"{design['camber_gain_deg_per_mm']:.4f}"
     assert f'<td>camber gain</td><td class="num">{gain}</td>' in page
-    assert "data:image/png;base64," in page and "roll-centre height over bump sweep" in page
+    assert "data:image/png;base64," in page and "roll-center height over bump sweep" in page
 
 
 def test_bump_roll_and_steer_in_one_run(capsys, tmp_path):

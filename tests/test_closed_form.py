@@ -173,7 +173,7 @@ def test_motion_ratio_is_the_derivative_of_spring_length(path):
                                atol=1e-6)
 
 
-def test_parallel_equal_arms_put_the_roll_centre_on_the_ground():
+def test_parallel_equal_arms_put_the_roll_center_on_the_ground():
     # horizontal, parallel, equal arms: both front-view ICs at infinity along the ground,
     # so the contact -> IC lines are the ground line itself (textbook: RC at ground level)
     from suspkit.sweep import bump_sweep

@@ -15,7 +15,7 @@ from suspkit.vehicle import load_vehicle
 HARDPOINTS = Path(__file__).resolve().parents[1] / "hardpoints"
 # Seed 002's own kinematic values (section 3.4, 4.3): the 0.771 m track of
 # Table 2 (section 4.3 prints 0.711 m but computes with 0.771 m), ADAMS roll
-# centres, installation ratios.
+# centers, installation ratios.
 PUBLISHED = {
     "front": {"track_mm": 771.0, "roll_center_height_mm": 80.9, "motion_ratio": 0.52},
     "rear": {"track_mm": 771.0, "roll_center_height_mm": 75.0, "motion_ratio": 0.49},
@@ -68,9 +68,9 @@ def test_published_inputs_roll_stiffness(published):
 def test_published_inputs_rollover(published):
     v = published.vehicle
     assert rel(v["static_stability_factor"].value, 0.622, 1e-3)          # Table 5
-    # eq 4.18 with both axles' springs and bars (23077 Nm/rad, tyres
-    # excluded) and both outside tyres: above the paper's 0.5138 g, which
-    # used 19315 Nm/rad (tyres already in series) and one tyre's rate.
+    # eq 4.18 with both axles' springs and bars (23077 Nm/rad, tires
+    # excluded) and both outside tires: above the paper's 0.5138 g, which
+    # used 19315 Nm/rad (tires already in series) and one tire's rate.
     assert 0.5138 < v["rollover_threshold_g"].value < v["static_stability_factor"].value
 
 
@@ -79,7 +79,7 @@ def test_published_inputs_load_transfer(published):
     assert rel(v["lateral_acceleration_g"].value, 0.3284, 1e-3)          # eq 4.22
     assert rel(v["road_normal_weight_N"].value, 5366.0, 2e-4)            # eq 4.23
     # Without the overturning term, Milliken's split (sprung mass, each axle's
-    # own roll centre, unsprung term) is close to the paper's eq 4.29-4.30,
+    # own roll center, unsprung term) is close to the paper's eq 4.29-4.30,
     # which used the total weight as sprung, the mean roll-axis height and no
     # unsprung term: 699.11 / 621.26 N.
     assert rel(f["lateral_load_transfer_no_overturning_N"].value, 699.11, 0.015)
@@ -99,8 +99,8 @@ def test_published_inputs_load_transfer(published):
 
 def test_published_inputs_understeer(published):
     v = published.vehicle
-    # Both tyres per axle: 0.311 deg/g, half the paper's 0.6223 (which divides
-    # axle loads by one tyre's stiffness).
+    # Both tires per axle: 0.311 deg/g, half the paper's 0.6223 (which divides
+    # axle loads by one tire's stiffness).
     assert rel(v["understeer_tire_deg_per_g"].value, 0.6223 / 2, 2e-3)
     # The solved front roll steer (+0.021 deg/deg: steer into the turn) takes
     # understeer away.
@@ -133,7 +133,7 @@ def test_kinematics_fed_chain_runs_and_labels_sources(solved, published):
     assert published.front["track_mm"].source == "file"
     assert f["track_mm"].value == pytest.approx(771.1, abs=0.05)
     assert f["roll_center_height_mm"].value == pytest.approx(80.9, abs=0.5)   # ADAMS
-    # The solved installation ratios (per wheel-centre travel) are 0.507 /
+    # The solved installation ratios (per wheel-center travel) are 0.507 /
     # 0.489 against the paper's 0.52 / 0.49, so the front wheel rate is lower.
     assert f["motion_ratio"].value == pytest.approx(0.507, abs=0.005)
     assert r["motion_ratio"].value == pytest.approx(0.49, abs=0.005)
@@ -159,7 +159,7 @@ def test_ghike_shim_appendix_values():
     assert f["static_axle_load_N"].value + r["static_axle_load_N"].value == pytest.approx(
         17265.6)
     # Whole-vehicle CG 0.6615 m with the unsprung masses at the loaded wheel
-    # centres, so the rigid SSF is 0.75 / 0.6615 = 1.134.
+    # centers, so the rigid SSF is 0.75 / 0.6615 = 1.134.
     assert v["cg_height_mm"].value == pytest.approx(661.5, abs=0.05)
     assert v["static_stability_factor"].value == pytest.approx(1.134, abs=5e-4)
     assert v["understeer_gradient_deg_per_g"].value is None   # no cornering stiffness
@@ -224,8 +224,8 @@ def _bar(roll_stiffness):
     ({"ride_frequency_front_hz": None}, "give ride_frequency_front_hz"),
     ({"ride_rate_front_N_per_m": 25000.0}, "not both"),
     ({"ride_frequency_front_hz": None, "ride_rate_front_N_per_m": 300000.0},
-     "not below the tyre"),
-    ({"roll_gradient_deg_per_g": 0.5}, "is not below the tyres' own"),
+     "not below the tire"),
+    ({"roll_gradient_deg_per_g": 0.5}, "is not below the tires' own"),
     ({"roll_gradient_method": "magic"}, "unknown method 'magic'"),
     ({"jounce_travel_mm": 20.0}, "outside wheel moves .* more than the 20 mm allowed"),
 ])

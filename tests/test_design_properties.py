@@ -99,17 +99,17 @@ def test_ride_frequency_of_a_known_mass_spring():
 
 
 def test_arb_required_is_zero_when_springs_meet_the_target():
-    tyres = arb.tire_roll_stiffness_Nm_per_rad(2e5, 1.5)
+    tires = arb.tire_roll_stiffness_Nm_per_rad(2e5, 1.5)
     springs = 30000.0
-    target = rates.series_rate(springs, tyres)
-    assert arb.required_arb_roll_stiffness_Nm_per_rad(target, springs, tyres) == \
+    target = rates.series_rate(springs, tires)
+    assert arb.required_arb_roll_stiffness_Nm_per_rad(target, springs, tires) == \
         pytest.approx(0.0, abs=1e-8)
     with pytest.raises(SuspkitInputError, match="springs alone"):
-        arb.required_arb_roll_stiffness_Nm_per_rad(target * 0.9, springs, tyres)
+        arb.required_arb_roll_stiffness_Nm_per_rad(target * 0.9, springs, tires)
 
 
 def test_quarter_car_limits():
-    # A near-rigid tyre and a feather-light wheel: the body mode is the
+    # A near-rigid tire and a feather-light wheel: the body mode is the
     # single mass on the wheel rate, and the static gain is 1.
     car = ride.QuarterCar(300.0, 1e-3, 30000.0, 0.0, 1e12)
     body, _ = ride.modes(car)

@@ -63,18 +63,18 @@ def test_tilt_table_ratio_with_compliance():
 
 def test_suspended_threshold_at_final_roll_stiffness():
     # "The rollover threshold at this stiffness is 0.5138g": eq 4.18 with
-    # K_phi = 19315 Nm/rad, one tyre's 200000 N/m as the side's tyre rate, and
+    # K_phi = 19315 Nm/rad, one tire's 200000 N/m as the side's tire rate, and
     # m = 500 kg (mg = 4905 N, not the 5000 N of section 4.3).
     threshold = ro.suspended_threshold_g(TRACK_M, CG_HEIGHT_M, ROLL_ARM_M, 500 * 9.81,
                                          19315.0, TIRE_RATE_N_PER_M)
     assert close(threshold, 0.5138, rel=2e-4)
-    # Both outside tyres carry the weight at lift-off: with 2 x 200000 N/m the
+    # Both outside tires carry the weight at lift-off: with 2 x 200000 N/m the
     # threshold is higher.
     assert ro.suspended_threshold_g(TRACK_M, CG_HEIGHT_M, ROLL_ARM_M, 4905.0, 19315.0,
                                     2 * TIRE_RATE_N_PER_M) > threshold
 
 
-def test_suspended_threshold_tends_to_ssf_minus_tyre_term():
+def test_suspended_threshold_tends_to_ssf_minus_tire_term():
     stiff = ro.suspended_threshold_g(TRACK_M, CG_HEIGHT_M, ROLL_ARM_M, 4905.0, 1e12, 2e5)
     ssf = ro.static_stability_factor(TRACK_M, CG_HEIGHT_M)
     assert stiff == pytest.approx(ssf - ro.tire_compliance_g(4905.0, TRACK_M, 2e5), rel=1e-6)
@@ -112,7 +112,7 @@ def test_banked_turn_eq_4_19_to_4_25():
 def _paper_transfer(share_of_weight, roll_share):
     turn = lt.banked_turn(15.0, 45.0, 10.0)
     # eq 4.29-4.30: total weight as the rolling weight, the mean roll-axis
-    # height z_r at both axles (Milliken uses each axle's own roll centre),
+    # height z_r at both axles (Milliken uses each axle's own roll center),
     # no unsprung term.
     return lt.lateral_load_transfer(turn.lateral_g, TRACK_M, WEIGHT_N, share_of_weight,
                                     roll_share, ROLL_ARM_M, ROLL_AXIS_HEIGHT_M)
@@ -164,11 +164,11 @@ def test_wheel_rates_eq_4_39_4_40():
 
 
 def test_arb_roll_stiffness_eq_4_41_4_42():
-    tyres = arb.tire_roll_stiffness_Nm_per_rad(TIRE_RATE_N_PER_M, TRACK_M)
+    tires = arb.tire_roll_stiffness_Nm_per_rad(TIRE_RATE_N_PER_M, TRACK_M)
     front = arb.required_arb_roll_stiffness_Nm_per_rad(
-        FRONT_ROLL_NM_PER_RAD, rates.axle_roll_stiffness_Nm_per_rad(22218.0, TRACK_M), tyres)
+        FRONT_ROLL_NM_PER_RAD, rates.axle_roll_stiffness_Nm_per_rad(22218.0, TRACK_M), tires)
     rear = arb.required_arb_roll_stiffness_Nm_per_rad(
-        REAR_ROLL_NM_PER_RAD, rates.axle_roll_stiffness_Nm_per_rad(26145.0, TRACK_M), tyres)
+        REAR_ROLL_NM_PER_RAD, rates.axle_roll_stiffness_Nm_per_rad(26145.0, TRACK_M), tires)
     assert close(front, 5665.3, rel=1e-4)
     assert close(rear, 3036.8, rel=2e-4)
 
@@ -188,8 +188,8 @@ def test_bar_twist_rates_eq_4_45_4_46():
 
 
 def test_understeer_gradient_eq_5_10_and_characteristic_speed():
-    # The paper divides the AXLE loads (2750 / 2250 N) by ONE tyre's 803.5
-    # N/deg, i.e. treats 803.5 as the axle's stiffness. With two tyres per
+    # The paper divides the AXLE loads (2750 / 2250 N) by ONE tire's 803.5
+    # N/deg, i.e. treats 803.5 as the axle's stiffness. With two tires per
     # axle (1607 N/deg) the gradient is half: 0.311 deg/g.
     assert close(us.tire_understeer_deg_per_g(2750.0, 2250.0, 803.5, 803.5), 0.6223, rel=1e-4)
     assert close(us.tire_understeer_deg_per_g(2750.0, 2250.0, 1607.0, 1607.0), 0.3111,
@@ -223,7 +223,7 @@ def test_understeer_terms_table_9():
     # times the roll gradient), roll camber 6.2 deg/g front and rear. In ISO
     # signs the front roll steer is +0.156 / 8.05 deg/deg (steer into the
     # turn), which takes 0.156 deg/g of understeer away, as eq 5.21 gives.
-    # Equal roll camber on equal tyres front and rear cancels (eq 5.22). The
+    # Equal roll camber on equal tires front and rear cancels (eq 5.22). The
     # paper prints no total for eq 5.24 (no camber stiffness or aligning data).
     terms = us.understeer_terms(
         2750.0, 2250.0, A_M, B_M, 803.5, 803.5, roll_gradient_deg_per_g=8.05,

@@ -25,7 +25,7 @@ def test_simulate_writes_timeseries_summary_and_plots(tmp_path):
     header = (tmp_path / "timeseries.csv").read_text().splitlines()[0].split(",")
     assert {"time_s", "roll_deg", "ay_g", "fz_fl_N", "slip_angle_rr_deg", "hand_wheel_deg"} \
         <= set(header)
-    for png in ("roll.png", "lateral_accel.png", "yaw_rate.png", "tyre_loads.png"):
+    for png in ("roll.png", "lateral_accel.png", "yaw_rate.png", "tire_loads.png"):
         assert (tmp_path / png).stat().st_size > 1000
 
 
@@ -40,9 +40,9 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, args, match):
     assert match in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
 
 
-def test_vehicle_without_tyre_data_is_exit_2(tmp_path):
+def test_vehicle_without_tire_data_is_exit_2(tmp_path):
     text = open(GHIKE).read().split("[front.tire]")[0]
-    bad = tmp_path / "no_tyre.toml"
+    bad = tmp_path / "no_tire.toml"
     bad.write_text(text + "\n[rear.tire]\nradius_mm = 285.0\nvertical_rate_N_per_m = 2e5\n")
     proc = _run(str(bad), "--maneuver", "step-steer", "--out", str(tmp_path))
     assert proc.returncode == 2 and "tire" in proc.stderr

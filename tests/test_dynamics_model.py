@@ -71,13 +71,13 @@ def test_braking_pitches_nose_down_and_left_braking_yaws_left():
 
 
 def _roll_frequency_prediction_hz():
-    """Spec 7.5: K_s in series with the tyres, less m g h_eff, on J_x + m h_eff^2."""
+    """Spec 7.5: K_s in series with the tires, less m g h_eff, on J_x + m h_eff^2."""
     a, b, h, m = CAR.cg_to_front_axle_m, CAR.cg_to_rear_axle_m, CAR.sprung_cg_height_m, \
         CAR.sprung_mass_kg
     f, r = CAR.front, CAR.rear
     h_eff = (b * (h - f.roll_center_height_m) + a * (h - r.roll_center_height_m)) / (a + b)
     k_s = (f.wheel_rate_N_per_m * f.track_m ** 2 + r.wheel_rate_N_per_m * r.track_m ** 2) / 2
-    k_t = (f.tyre_rate_N_per_m * f.track_m ** 2 + r.tyre_rate_N_per_m * r.track_m ** 2) / 2
+    k_t = (f.tire_rate_N_per_m * f.track_m ** 2 + r.tire_rate_N_per_m * r.track_m ** 2) / 2
     k = 1 / (1 / k_s + 1 / k_t) - m * G * h_eff
     j = CAR.roll_inertia_kgm2 + m * h_eff ** 2
     c = (f.wheel_damping_N_s_per_m * f.track_m ** 2
@@ -133,8 +133,8 @@ def test_small_step_steer_matches_linear_bicycle_with_the_same_cornering_stiffne
     assert np.max(np.abs(res["yaw_rate_deg_s"] - r_ref)) < 0.08 * r_ref[-1]
 
 
-def test_steady_roll_gradient_with_tyre_compliance():
-    """Spec 7.2: 9.88 deg/g absolute body roll for Model 1 (tyres in series)."""
+def test_steady_roll_gradient_with_tire_compliance():
+    """Spec 7.2: 9.88 deg/g absolute body roll for Model 1 (tires in series)."""
     res = simulate(CAR, build_maneuver("step_steer", 16.0, steer_deg=2.0, duration_s=4.0))
     gradient = res.steady("roll_deg") / res.steady("ay_g")
     assert gradient == pytest.approx(9.88, rel=0.02)
@@ -151,8 +151,8 @@ def test_variants_reproduce_the_papers_statements():
     assert out["1a"][1] == pytest.approx(out["1"][1], rel=0.01)       # 1a = 1
     assert out["1b"][0] > out["1"][0]                                 # 1b higher peak
     assert out["1c-i"][1] < out["1b"][1]                              # less roll
-    assert out["1c-ii"][2] < 17265.6 - 200                            # lower tyre loads
-    assert out["1c-iii"][2] > 17265.6 + 200                           # higher tyre loads
+    assert out["1c-ii"][2] < 17265.6 - 200                            # lower tire loads
+    assert out["1c-iii"][2] > 17265.6 + 200                           # higher tire loads
     assert out["1c-iv"][1] == pytest.approx(out["1b"][1], rel=0.01)   # same steady state
     assert abs(out["1c-iv"][3] - out["1b"][3]) > 0.05                 # different transient
 
@@ -231,10 +231,10 @@ def test_option_vector_follows_the_option_constants():
     constants = {"small_angle": mdl.SMALL_ANGLE, "unsprung_inertia": mdl.UNSPRUNG_INERTIA,
                  "direct_contact_force": mdl.DIRECT_CONTACT_FORCE,
                  "unsprung_no_angles": mdl.UNSPRUNG_NO_ANGLES,
-                 "plain_tyre_deflection": mdl.PLAIN_TYRE_DEFLECTION,
+                 "plain_tire_deflection": mdl.PLAIN_TIRE_DEFLECTION,
                  "contact_at_corner": mdl.CONTACT_AT_CORNER, "gyroscopic": mdl.GYRO,
                  "unsprung_yaw_accel": mdl.UNSPRUNG_YAW_ACCEL, "relaxation": mdl.RELAXATION,
-                 "kinematics_table": mdl.KIN_TABLE, "tyre_camber": mdl.TYRE_CAMBER}
+                 "kinematics_table": mdl.KIN_TABLE, "tire_camber": mdl.TIRE_CAMBER}
     assert len(constants) == mdl.N_OPT
     for name, index in constants.items():
         default = ModelOptions().vector()[index]
@@ -244,8 +244,8 @@ def test_option_vector_follows_the_option_constants():
 
 
 def test_lift_off_names_the_wheel_over_a_drop_in_the_road():
-    # the right track drops 80 mm 5 m ahead: the front right tyre leaves the road first;
-    # the single run once named the wheel from the tyre states without the road (rr)
+    # the right track drops 80 mm 5 m ahead: the front right tire leaves the road first;
+    # the single run once named the wheel from the tire states without the road (rr)
     car = ghike_shim_appendix()
     man = build_maneuver("straight", car.steering_ratio, speed_kmh=30.0, duration_s=1.0)
     s = np.linspace(-10.0, 60.0, 1401)

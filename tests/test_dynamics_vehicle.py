@@ -63,7 +63,7 @@ def test_roll_gradient_matches_the_design_chain_within_5_percent(vehicle):
     assert roll_gradient == pytest.approx(expected, rel=0.05)
 
 
-def test_understeer_matches_the_design_chain_tyre_term_within_10_percent():
+def test_understeer_matches_the_design_chain_tire_term_within_10_percent():
     understeer, _ = _slow_ramp(ECOPRT)
     expected = design(ECOPRT).value("vehicle", "understeer_tire_deg_per_g")
     assert understeer == pytest.approx(expected, rel=0.10)
@@ -99,7 +99,7 @@ def test_rough_road_ride_metrics_grow_with_the_road_class():
         rms[road] = res.summary()["ride"]
     ratio = rms["D"]["rms_body_vertical_accel_m_s2"] / rms["B"]["rms_body_vertical_accel_m_s2"]
     assert ratio == pytest.approx(4.0, rel=0.1)          # two classes: x4 in amplitude
-    assert rms["D"]["rms_dynamic_tyre_load_N"]["fl"] > 4 * rms["B"]["rms_dynamic_tyre_load_N"][
+    assert rms["D"]["rms_dynamic_tire_load_N"]["fl"] > 4 * rms["B"]["rms_dynamic_tire_load_N"][
         "fl"] * 0.9
 
 

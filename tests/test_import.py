@@ -2,7 +2,7 @@
 
 The SHARK reports here are written by the test in the two layouts Lotus
 Suspension Analysis prints (v4: ``X Y Z POINT ( n ) = name`` with the origin at
-the wheel-centre height; v5: ``X Y Z POINT:n name`` in a vehicle-global frame),
+the wheel-center height; v5: ``X Y Z POINT:n name`` in a vehicle-global frame),
 with the SHARK template point names, from the shipped corners converted into
 the Lotus frame (x rearward, y outboard, z up). Importing must give the
 shipped corner back, and its solved kinematics.
@@ -50,7 +50,7 @@ PUSH_ROD = {
 
 def lotus_points(corner: Corner, *, wheel_lotus=(0.0, None, 0.0), y_sign=1.0,
                  x_axle=0.0) -> dict[str, np.ndarray]:
-    """The corner's points and wheel in a Lotus frame whose wheel centre is at
+    """The corner's points and wheel in a Lotus frame whose wheel center is at
     ``wheel_lotus`` (y None: the ISO y times ``y_sign``)."""
     wx, _, wz = wheel_lotus
     radius = corner.wheel_radius_mm
@@ -107,7 +107,7 @@ def test_shark_v4_report_gives_the_shipped_corner_and_its_kinematics():
     text = shark_report(original, DOUBLE_WISHBONE)
     imported = import_shark(text, source="report.txt")
     assert imported.conversion.endswith(
-        "x = -x_L, y = y_L, z = z_L + 207.01 (tyre rolling radius 207.01 mm).")
+        "x = -x_L, y = y_L, z = z_L + 207.01 (tire rolling radius 207.01 mm).")
     assert "front suspension (TYPE 1 Double Wishbone, damper to lower wishbone)" in \
         imported.conversion
     assert "Skipped (no suspkit equivalent): 30 'Part 1 C of G'." in imported.notes
@@ -186,7 +186,7 @@ def test_iso_csv_with_suspkit_names_and_a_mirrored_right_corner():
     points = {**original.points, "wheel_center": original.wheel_center_mm}
     imported = import_csv(_csv(points), source="front.csv")
     assert imported.conversion == "CSV in the ISO 8855 frame (mm -> mm): no axis change."
-    assert "Wheel radius taken as the wheel centre's height, 207.01 mm (ground at z = 0)." in \
+    assert "Wheel radius taken as the wheel center's height, 207.01 mm (ground at z = 0)." in \
         imported.notes
     assert_same_corner(imported.data, original)
     right = {k: v * np.array([1.0, -1.0, 1.0]) for k, v in points.items()}
@@ -226,7 +226,7 @@ def test_lotus_to_iso_inverts_any_lotus_placement(wx, wz, x_axle, y_sign):
     ("wheel_center,0,385,207\nlca_front,1,x,3\n", {}, "lca_front: line 2: coordinates must be"),
     ("wheel_center,0,385,207\nlca_front,1,nan,3\n", {}, "line 2: coordinates must be finite"),
     ("wheel_center,0,385,207\nwheel_center,0,385,207\n", {}, "line 2: point given twice"),
-    ("wheel_center,0,385,0\n", {"frame": "lotus"}, "needs the tyre rolling radius"),
+    ("wheel_center,0,385,0\n", {"frame": "lotus"}, "needs the tire rolling radius"),
     ("wheel_center,0,385,207\n", {"frame": "sae"}, "--frame: unknown frame 'sae'"),
     ("wheel_center,0,385,207\n", {"x_offset_mm": 5.0}, "--x-offset: applies to Lotus-frame"),
     ("wheel_center,0,385,207\nlca_front,1,2,3\n", {},

@@ -1,6 +1,6 @@
 """Seed 002 (EcoPRT gen 2.5, Table 3 hardpoints) against its published ADAMS results.
 
-Published (seed 002 section 3.4): front static roll-centre height 80.9 mm, rear 75 mm;
+Published (seed 002 section 3.4): front static roll-center height 80.9 mm, rear 75 mm;
 installation ratio 0.52 front / 0.49 rear; KPI 5 deg; camber about -2.5 deg front
 at +2 in (50.8 mm) bump; positive camber in droop under 0.7 deg; toe change
 "within 0.7 to -0.27 deg"; half-track change (scrub) 22 mm or less overall.
@@ -39,12 +39,12 @@ def at(table, column, travel_mm):
     return float(np.interp(travel_mm, table["travel_mm"], table[column]))
 
 
-def test_front_static_roll_centre_matches_adams(front_bump):
+def test_front_static_roll_center_matches_adams(front_bump):
     # Kinematic (instantaneous-motion) IC definition of the spec: 81.0 mm vs ADAMS 80.9 mm.
     assert at(front_bump, "roll_center_height_mm", 0.0) == pytest.approx(80.9, abs=0.5)
 
 
-def test_rear_static_roll_centre(rear_bump):
+def test_rear_static_roll_center(rear_bump):
     # The paper prints 75 mm; the same definition gives 78.0 mm on the Table 3 rear points.
     # The rear differs from the front only by a 63 mm narrower inner pivot spacing and the
     # fixed toe link, so a 3 mm difference is a plausible rounding of the published figure.
@@ -56,7 +56,7 @@ def test_installation_ratio_front_and_rear(front, rear):
     # The paper's IR matches the ratio against lower-ball-joint travel ...
     assert f["spring_motion_ratio_lbj"] == pytest.approx(0.52, abs=0.005)
     assert r["spring_motion_ratio_lbj"] == pytest.approx(0.52, abs=0.005)
-    # ... per wheel-centre travel (the spec's definition) it is 0.5065 / 0.4886.
+    # ... per wheel-center travel (the spec's definition) it is 0.5065 / 0.4886.
     assert f["spring_motion_ratio"] == pytest.approx(0.5065, abs=5e-4)
     assert r["spring_motion_ratio"] == pytest.approx(0.49, abs=0.005)
 
@@ -80,7 +80,7 @@ def test_scrub_and_toe_within_published_envelope(front_bump, rear_bump):
     assert np.max(np.abs(rear_bump["toe_deg"])) < 1e-9
 
 
-def test_roll_centre_stays_above_ground_in_bump_and_migrates_in_roll(front):
+def test_roll_center_stays_above_ground_in_bump_and_migrates_in_roll(front):
     bump = bump_sweep(front, TRAVEL_MM)
     assert np.all(bump["roll_center_height_mm"] > 0.0)
     roll = roll_sweep(front, np.linspace(-8.5, 8.5, 9))
@@ -122,7 +122,7 @@ def test_caster_follows_table_3_not_the_summary_table(front_bump):
         np.degrees(np.arctan2(25.0, 150.0)), abs=1e-9)
 
 
-def test_plane_construction_roll_centre_is_reported_beside_the_kinematic_one(front_bump,
+def test_plane_construction_roll_center_is_reported_beside_the_kinematic_one(front_bump,
                                                                             rear_bump):
     # interface.md section 3: the textbook arm-plane drawing gives 80.6 mm on the front,
     # the kinematic IC 81.0 mm (ADAMS: 80.9). The difference is the tie rod's effect on the

@@ -80,7 +80,7 @@ def test_one_panel_per_metric_group_and_no_column_dropped():
     fig = report.sweep_figure(table)
     titles = [sub._suptitle.get_text() for sub in fig.subfigs]
     assert titles == ["Alignment angles", "Scrub, trail and offsets",
-                      "Travel, track and wheelbase change", "Roll centre and swing arms",
+                      "Travel, track and wheelbase change", "Roll center and swing arms",
                       "Spring, damper and ARB"]
     plotted = {q.column for _, qs in report.PANEL_GROUPS for q in qs
                if q.column in table and q.column != "travel_mm"}
@@ -95,7 +95,7 @@ def test_quantity_with_no_finite_value_keeps_a_labelled_panel():
     fig = report.sweep_figure(bump_table())
     svsa = _axis(fig, "SVSA")
     assert not svsa.get_lines()
-    assert "instant centre at infinity" in " ".join(t.get_text() for t in svsa.texts)
+    assert "instant center at infinity" in " ".join(t.get_text() for t in svsa.texts)
 
 
 def test_two_sided_sweep_draws_both_wheels_and_one_legend():
@@ -106,7 +106,7 @@ def test_two_sided_sweep_draws_both_wheels_and_one_legend():
     (legend,) = fig.legends
     assert [t.get_text() for t in legend.get_texts()] == ["left wheel", "right wheel"]
     assert _axis(fig, "wheel travel").get_xlabel().startswith("body roll [deg]")
-    assert len(_axis(fig, "roll-centre height").get_lines()) == 1
+    assert len(_axis(fig, "roll-center height").get_lines()) == 1
 
 
 def test_grid_draws_at_most_seven_rack_curves_of_the_left_wheel():
@@ -166,10 +166,10 @@ def test_design_summary_rows():
     assert rows["static caster"].value == "9.4620"         # design value wins over the table
     assert rows["static camber"].value == "0.0000"         # bump table at zero travel
     assert rows["static scrub radius"].value == "20.0000"
-    rc = rows["roll-centre height over bump sweep"]
+    rc = rows["roll-center height over bump sweep"]
     assert rc.value == "35.000 .. 125.000 (range 90.000)"
     assert rc.note == "wheel travel -50 to +50 mm"
-    lateral = rows["roll-centre lateral over roll sweep"]
+    lateral = rows["roll-center lateral over roll sweep"]
     assert lateral.value == "-60.000 .. 60.000 (range 120.000)"
     assert "camber (left) over roll sweep" in rows and "camber (right) over roll sweep" in rows
     assert rows["camber over bump sweep"].value == "-1.250 .. 0.750 (range 2.000)"
@@ -177,8 +177,8 @@ def test_design_summary_rows():
     still.columns["roll_center_lateral_mm"] = np.zeros(len(still))
     grid = grid_table()
     names = {r.quantity for r in report.design_summary(None, [still, grid])}
-    assert "roll-centre lateral over roll sweep" not in names       # it does not move
-    assert "roll-centre height over grid sweep" in names
+    assert "roll-center lateral over roll sweep" not in names       # it does not move
+    assert "roll-center height over grid sweep" in names
     assert not any(n.startswith("camber") and "grid" in n for n in names)
 
 

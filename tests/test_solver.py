@@ -79,7 +79,7 @@ def test_rod_in_line_with_the_rocker_arm_is_singular_at_design():
     axis /= np.linalg.norm(axis)
     radial = p["rod_inner"] - p["rocker_pivot"]
     radial -= (radial @ axis) * axis
-    # the rod along the rocker's radius: rocker on dead centre, its angle undetermined
+    # the rod along the rocker's radius: rocker on dead center, its angle undetermined
     bad = corner.with_points(rod_outer=p["rod_inner"] + 1.5 * radial)
     with pytest.raises(SuspkitInputError, match="cannot assemble at design"):
         build_linkage(bad)

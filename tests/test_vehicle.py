@@ -25,7 +25,7 @@ def test_ecoprt_masses_and_axle_loads():
     assert m.total_kg * 9.81 * (1 - m.cg_to_front_axle_m / v.wheelbase_m) == pytest.approx(
         2750.0, rel=2e-4)
     assert m.sprung_kg == pytest.approx(509.684 - 70.0)
-    # Moments about the ground balance: sprung + unsprung at the wheel centres.
+    # Moments about the ground balance: sprung + unsprung at the wheel centers.
     unsprung_moment = 2 * (10.0 + 25.0) * 0.20701
     assert m.sprung_kg * m.sprung_cg_height_m + unsprung_moment == pytest.approx(
         m.total_kg * 0.62)
@@ -33,7 +33,7 @@ def test_ecoprt_masses_and_axle_loads():
         m.total_kg * 0.8)
 
 
-def test_ecoprt_axles_tyres_bars():
+def test_ecoprt_axles_tires_bars():
     v = load_vehicle(ECOPRT)
     assert v.front.spring_rate_N_per_m == 82171.0 and v.front.wheel_rate_N_per_m is None
     assert v.front.tire.cornering_stiffness_N_per_rad == pytest.approx(math.degrees(803.5))

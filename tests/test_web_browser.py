@@ -36,7 +36,7 @@ def wait_for(predicate, timeout_s: float, what: str, poll_s: float = 0.05):
 
 
 def picture_stats(image: np.ndarray) -> dict:
-    """Colour count, share of non-background pixels and of dark (tyre, joint) pixels."""
+    """Colour count, share of non-background pixels and of dark (tire, joint) pixels."""
     rgb = image[..., :3].reshape(-1, 3).astype(int)
     values, counts = np.unique(rgb // 4, axis=0, return_counts=True)
     background = values[np.argmax(counts)] * 4
@@ -49,7 +49,7 @@ def assert_shows_linkage(image: np.ndarray) -> None:
     stats = picture_stats(image)
     assert stats["colours"] > 50, stats
     assert stats["non_background"] > 0.01, stats
-    assert stats["dark"] > 0.002, stats   # tyres and chassis joints are drawn
+    assert stats["dark"] > 0.002, stats   # tires and chassis joints are drawn
 
 
 @pytest.fixture(scope="module")

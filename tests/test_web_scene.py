@@ -102,7 +102,7 @@ def test_mirrored_corner_gives_the_mirror_image():
             np.testing.assert_allclose(scene.joints.center_mm[j], center * flip, atol=1e-9)
     np.testing.assert_allclose(scene.wheels.spin_axis[1], scene.wheels.spin_axis[0] * flip,
                                atol=1e-12)
-    # symmetric bump: the roll centre is on the centreline
+    # symmetric bump: the roll center is on the centerline
     assert state.rc_mm[1] == pytest.approx(0.0, abs=1e-9)
 
 
@@ -177,7 +177,7 @@ def test_markers_equal_the_metrics_and_steering_axis_meets_the_ground(model):
 
 
 def test_design_readouts_match_seed_002(model):
-    """Seed 002 (ADAMS): roll-centre height 80.9 mm; the kinematic IC gives 81.0."""
+    """Seed 002 (ADAMS): roll-center height 80.9 mm; the kinematic IC gives 81.0."""
     readouts = model.solve(0.0).readouts
     assert readouts["roll_center_height_mm"] == pytest.approx(81.0, abs=0.2)
     assert readouts["camber_deg_left"] == pytest.approx(0.0, abs=1e-9)

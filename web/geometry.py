@@ -4,12 +4,12 @@ Meshes are built once in a local frame and placed per state by a transform
 (position, wxyz quaternion, per-axis scale), so a slider event only sends
 poses, never new meshes. Local frames:
 
-- unit tube: a cylinder of radius 1 and length 1 along local z, centred on the
+- unit tube: a cylinder of radius 1 and length 1 along local z, centerd on the
   origin (ends at z = -0.5 and z = +0.5);
 - unit sphere: radius 1 at the origin;
 - unit coil: a helix of radius 1 along local z from z = -0.5 to +0.5;
-- wheel: tyre and rim of the given radius and width (mm), spin axis local y,
-  centred on the wheel centre.
+- wheel: tire and rim of the given radius and width (mm), spin axis local y,
+  centerd on the wheel center.
 
 Quaternions are (w, x, y, z), the convention viser uses.
 """
@@ -85,7 +85,7 @@ def axis_transform(axis: np.ndarray) -> np.ndarray:
 
 
 def unit_tube(sections: int = 16) -> trimesh.Trimesh:
-    """Cylinder of radius 1, length 1 along z, centred on the origin."""
+    """Cylinder of radius 1, length 1 along z, centerd on the origin."""
     return trimesh.creation.cylinder(radius=1.0, height=1.0, sections=sections)
 
 
@@ -103,7 +103,7 @@ def unit_coil(turns: float = 6.0, wire_ratio: float = 0.12, samples_per_turn: in
     """
     t = np.linspace(0.0, 1.0, int(turns * samples_per_turn) + 1)
     angle = 2.0 * np.pi * turns * t
-    centre = np.column_stack([np.cos(angle), np.sin(angle), t - 0.5])
+    center = np.column_stack([np.cos(angle), np.sin(angle), t - 0.5])
     tangent = np.column_stack([-np.sin(angle) * 2.0 * np.pi * turns,
                                np.cos(angle) * 2.0 * np.pi * turns, np.ones_like(t)])
     tangent /= np.linalg.norm(tangent, axis=1, keepdims=True)
@@ -112,7 +112,7 @@ def unit_coil(turns: float = 6.0, wire_ratio: float = 0.12, samples_per_turn: in
     ring = np.linspace(0.0, 2.0 * np.pi, sections, endpoint=False)
     offsets = (np.cos(ring)[None, :, None] * normal[:, None, :]
                + np.sin(ring)[None, :, None] * binormal[:, None, :])
-    vertices = (centre[:, None, :] + wire_ratio * offsets).reshape(-1, 3)
+    vertices = (center[:, None, :] + wire_ratio * offsets).reshape(-1, 3)
     i = np.arange(len(t) - 1)[:, None] * sections
     j = np.arange(sections)[None, :]
     a, b = i + j, i + (j + 1) % sections
@@ -123,19 +123,19 @@ def unit_coil(turns: float = 6.0, wire_ratio: float = 0.12, samples_per_turn: in
 
 
 def wheel_mesh(radius_mm: float, width_mm: float, sections: int = 48) -> trimesh.Trimesh:
-    """Tyre (dark) and rim (grey) in mm, spin axis local y, centred on the wheel centre.
+    """Tire (dark) and rim (grey) in mm, spin axis local y, centerd on the wheel center.
 
-    The tyre section spans 62-100 % of ``radius_mm``; the rim disc is slightly
-    narrower than the tyre. Colours are vertex colours (they survive the HTML
+    The tire section spans 62-100 % of ``radius_mm``; the rim disc is slightly
+    narrower than the tire. Colours are vertex colours (they survive the HTML
     export, face colours do not).
     """
-    tyre = trimesh.creation.annulus(r_min=0.62 * radius_mm, r_max=radius_mm,
+    tire = trimesh.creation.annulus(r_min=0.62 * radius_mm, r_max=radius_mm,
                                     height=width_mm, sections=sections)
     rim = trimesh.creation.cylinder(radius=0.62 * radius_mm, height=0.8 * width_mm,
                                     sections=sections)
     hub = trimesh.creation.cylinder(radius=0.15 * radius_mm, height=1.05 * width_mm,
                                     sections=sections // 2)
-    parts = [(tyre, (40, 40, 44)), (rim, (175, 178, 186)), (hub, (110, 112, 120))]
+    parts = [(tire, (40, 40, 44)), (rim, (175, 178, 186)), (hub, (110, 112, 120))]
     for mesh, rgb in parts:
         mesh.visual.vertex_colors = np.tile([*rgb, 255], (len(mesh.vertices), 1))
     wheel = trimesh.util.concatenate([m for m, _ in parts])

@@ -29,7 +29,7 @@ from suspkit.linkage import CornerMotion, State, build_linkage
 from suspkit.linkage.motion import state_at
 from suspkit.sweep import (
     camber_to_ground_deg,
-    roll_centre_of_motions,
+    roll_center_of_motions,
     solve_motion,
     solve_roll_travel,
     wheel_columns,
@@ -51,7 +51,7 @@ def corner_readouts(corner: Corner, motion: CornerMotion,
 
 @dataclass(frozen=True)
 class AxleState:
-    """Both corners at one viewer state, their front-view ICs, the roll centre
+    """Both corners at one viewer state, their front-view ICs, the roll center
     (as a point in the vehicle frame and as height/lateral position relative to
     the ground line through both contacts) and the readouts."""
 
@@ -72,20 +72,20 @@ class AxleState:
 
 
 def front_view_ic_mm(motion: CornerMotion) -> np.ndarray:
-    """Front-view instant centre (3,) mm of a one-state motion, NaN at infinity
+    """Front-view instant center (3,) mm of a one-state motion, NaN at infinity
     (spec section 3)."""
-    ic, _ = metrics.instant_centres_mm(motion.points_mm["contact"],
+    ic, _ = metrics.instant_centers_mm(motion.points_mm["contact"],
                                        motion.velocity_per_travel["contact"],
                                        motion.omega_per_travel["upright"])
     return ic[0]
 
 
-def roll_centre_point(left: CornerMotion, right: CornerMotion) -> tuple[np.ndarray,
+def roll_center_point(left: CornerMotion, right: CornerMotion) -> tuple[np.ndarray,
                                                                         float, float]:
-    """Roll centre of one-state left and right motions as a vehicle-frame point
+    """Roll center of one-state left and right motions as a vehicle-frame point
     (mm; NaN where undefined), with its height above and lateral position
-    along the contact line (:func:`suspkit.sweep.roll_centre_of_motions`)."""
-    height, lateral = roll_centre_of_motions(left, right)
+    along the contact line (:func:`suspkit.sweep.roll_center_of_motions`)."""
+    height, lateral = roll_center_of_motions(left, right)
     contact_left, contact_right = left.points_mm["contact"][0], right.points_mm["contact"][0]
     a, b = contact_left[1:], contact_right[1:]
     u = (a - b) / np.linalg.norm(a - b)
@@ -123,7 +123,7 @@ class AxleModel:
         readouts = {f"{k}_left": v for k, v in cols_l.items()}
         readouts.update({f"{k}_right": v for k, v in cols_r.items()})
         ic_l, ic_r = front_view_ic_mm(m_l), front_view_ic_mm(m_r)
-        rc, height, lateral = roll_centre_point(m_l, m_r)
+        rc, height, lateral = roll_center_point(m_l, m_r)
         readouts["roll_center_height_mm"] = height
         readouts["roll_center_lateral_mm"] = lateral
         readouts["closure_residual_mm"] = max(left.closure_residual_mm,

@@ -25,7 +25,7 @@ def segment_poses(seg: Segments):
 
 
 def sphere_poses(sph: Spheres):
-    """(positions_m, scales_m) of unit spheres; a NaN centre gives scale 0 at the origin."""
+    """(positions_m, scales_m) of unit spheres; a NaN center gives scale 0 at the origin."""
     hidden = ~np.all(np.isfinite(sph.center_mm), axis=1)
     pos = np.where(hidden[:, None], 0.0, sph.center_mm) * M_PER_MM
     scale = np.where(hidden, 0.0, sph.radius_mm) * M_PER_MM

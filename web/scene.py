@@ -10,11 +10,11 @@ Primitives:
 - ``tubes``: arms, links, upright, push/pull rod, rocker, damper, brackets;
 - ``coils``: springs (length follows the travel);
 - ``joints``: spheres on the hardpoints (chassis points dark, moving points light);
-- ``wheels``: wheel centre + unit outboard spin axis (true camber and toe);
+- ``wheels``: wheel center + unit outboard spin axis (true camber and toe);
 - ``lines``: construction lines (steering axis to the ground, scrub/trail
   offset in the ground plane, pivot axes, spin axis, contact -> front-view IC
-  -> roll centre);
-- ``markers``: contact point, steering-axis ground point, IC, roll centre
+  -> roll center);
+- ``markers``: contact point, steering-axis ground point, IC, roll center
   (the contact patch is a flat tube, top face at the contact point).
 A NaN position means "not drawn in this state" (an IC at infinity).
 """
@@ -100,7 +100,7 @@ class Segments:
 
 @dataclass(frozen=True)
 class Spheres:
-    """N spheres: names, centre (N, 3) mm (NaN = hidden), radius (N,) mm, colour (N, 3)."""
+    """N spheres: names, center (N, 3) mm (NaN = hidden), radius (N,) mm, colour (N, 3)."""
 
     names: tuple[str, ...]
     center_mm: np.ndarray
@@ -110,7 +110,7 @@ class Spheres:
 
 @dataclass(frozen=True)
 class Wheels:
-    """N wheels: centre (N, 3) mm, unit outboard spin axis (N, 3), radius and width (N,) mm."""
+    """N wheels: center (N, 3) mm, unit outboard spin axis (N, 3), radius and width (N,) mm."""
 
     names: tuple[str, ...]
     center_mm: np.ndarray
@@ -208,7 +208,7 @@ def corner_scene(corner, state, prefix: str, ic_mm: np.ndarray | None = None,
 
     ``corner`` gives the topology and design sizes (the left corner or its
     mirror), ``state`` the positions (``points_mm``, ``spin_axis``). ``ic_mm``
-    is the front-view instant centre and ``rc_mm`` the axle's roll centre,
+    is the front-view instant center and ``rc_mm`` the axle's roll center,
     both in the vehicle frame (mm); None (or NaN) when not drawn. Names are
     ``prefix + "/" + primitive``.
     """
@@ -322,7 +322,7 @@ def concat(scenes: list[Scene], extra_markers: Spheres | None = None) -> Scene:
 
 def axle_scene(left_corner, left_state, right_corner, right_state, prefix: str = "axle",
                ic_left_mm=None, ic_right_mm=None, rc_mm=None) -> Scene:
-    """Both corners of an axle plus its roll-centre marker (``rc_mm``, NaN/None = hidden).
+    """Both corners of an axle plus its roll-center marker (``rc_mm``, NaN/None = hidden).
 
     ``right_corner`` is ``left_corner.mirrored()`` (or its edited copy);
     each state comes from the linkage of its own corner.

@@ -13,8 +13,8 @@ VIEWS = ("front", "side", "top", "iso")
 
 
 def extent_m(states: list[AxleState]) -> tuple[np.ndarray, float]:
-    """(centre, span) in metres of the wheel centres of ``states``; the centre
-    sits at half the wheel-centre height, the span adds a margin of 0.6 m."""
+    """(center, span) in metres of the wheel centers of ``states``; the center
+    sits at half the wheel-center height, the span adds a margin of 0.6 m."""
     centers = np.concatenate([[s.left.points_mm["wheel_center"],
                                s.right.points_mm["wheel_center"]] for s in states])
     lo, hi = centers.min(0), centers.max(0)

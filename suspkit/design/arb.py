@@ -27,7 +27,7 @@ STEEL_SHEAR_MODULUS_PA = 79.3e9
 
 
 def tire_roll_stiffness_Nm_per_rad(tire_rate_N_per_m: float, track_m: float) -> float:
-    """Roll stiffness of an axle's two tyres (vertical rate per tyre): k_t t^2 / 2,
+    """Roll stiffness of an axle's two tires (vertical rate per tire): k_t t^2 / 2,
     the springs' formula :func:`~suspkit.design.rates.axle_roll_stiffness_Nm_per_rad`."""
     check_positive(tire_rate_N_per_m=tire_rate_N_per_m, track_m=track_m)
     return axle_roll_stiffness_Nm_per_rad(tire_rate_N_per_m, track_m)
@@ -37,9 +37,9 @@ def required_arb_roll_stiffness_Nm_per_rad(target_axle_roll_stiffness_Nm_per_rad
                                            spring_roll_stiffness_Nm_per_rad: float,
                                            tire_roll_stiffness_Nm_per_rad: float) -> float:
     """Roll stiffness the bar must add at the wheels so that springs + bar, in
-    series with the tyres, give the axle's target (seed 002 eq 4.41-4.42).
+    series with the tires, give the axle's target (seed 002 eq 4.41-4.42).
 
-    Raises :class:`SuspkitInputError` when the tyres alone are softer than the
+    Raises :class:`SuspkitInputError` when the tires alone are softer than the
     target, or when the springs alone already exceed it (the bar would have to
     be negative).
     """
@@ -50,13 +50,13 @@ def required_arb_roll_stiffness_Nm_per_rad(target_axle_roll_stiffness_Nm_per_rad
     except SuspkitInputError:
         raise SuspkitInputError(
             f"target roll stiffness {target_axle_roll_stiffness_Nm_per_rad:.6g} Nm/rad is "
-            f"not below the tyres' own {tire_roll_stiffness_Nm_per_rad:.6g} Nm/rad",
+            f"not below the tires' own {tire_roll_stiffness_Nm_per_rad:.6g} Nm/rad",
             key="roll_stiffness") from None
     bar = suspension - spring_roll_stiffness_Nm_per_rad
     if bar < 0.0:
         raise SuspkitInputError(
             f"the springs alone give {spring_roll_stiffness_Nm_per_rad:.6g} Nm/rad, more than "
-            f"the {suspension:.6g} Nm/rad the target needs before the tyres: soften the "
+            f"the {suspension:.6g} Nm/rad the target needs before the tires: soften the "
             "springs or raise the roll-stiffness target", key="roll_stiffness")
     return bar
 

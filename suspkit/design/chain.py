@@ -28,11 +28,11 @@ DEFAULT_LATERAL_G = 1.0
 # name -> (description, rolling weight, overturning term)
 ROLL_GRADIENT_METHODS = {
     "sprung_overturning": ("sprung weight about the roll axis, with its overturning "
-                           "moment (Milliken eq 18.4), tyres in series", "sprung", True),
-    "sprung": ("sprung weight about the roll axis, no overturning term, tyres in series",
+                           "moment (Milliken eq 18.4), tires in series", "sprung", True),
+    "sprung": ("sprung weight about the roll axis, no overturning term, tires in series",
                "sprung", False),
     "total_weight": ("total weight, whole-vehicle CG above the roll axis, no overturning "
-                     "term, tyres in series (seed 002 eq 4.27)", "total", False),
+                     "term, tires in series (seed 002 eq 4.27)", "total", False),
 }
 DEFAULT_ROLL_GRADIENT_METHOD = "sprung_overturning"
 
@@ -200,11 +200,11 @@ class _Chain:
         track = si["track_m"]
         springs = rates.axle_roll_stiffness_Nm_per_rad(wheel_rate, track)
         bar, bar_source, twist = self._arb(name, axle, track)
-        tyres = arb.tire_roll_stiffness_Nm_per_rad(si["tire_rate"], track)
+        tires = arb.tire_roll_stiffness_Nm_per_rad(si["tire_rate"], track)
         suspension = springs + bar
-        total = rates.series_rate(suspension, tyres)
+        total = rates.series_rate(suspension, tires)
         si.update(roll_springs=springs, roll_arb=bar, roll_suspension=suspension,
-                  roll_tyres=tyres, roll_total=total)
+                  roll_tires=tires, roll_total=total)
         out["roll_stiffness_springs_Nm_per_rad"] = Quantity(springs)
         out["roll_stiffness_arb_Nm_per_rad"] = Quantity(bar, bar_source)
         out["arb_twist_rate_Nm_per_rad"] = Quantity(
@@ -217,7 +217,7 @@ class _Chain:
                 axle.arb.lever_arm_m * 1e3,
                 KINEMATICS if axle.arb.lever_arm_from_corner else FILE)
         out["arb_share"] = Quantity(bar / suspension)
-        out["roll_stiffness_tires_Nm_per_rad"] = Quantity(tyres)
+        out["roll_stiffness_tires_Nm_per_rad"] = Quantity(tires)
         out["roll_stiffness_Nm_per_rad"] = Quantity(total)
 
     def _arb(self, name: str, axle: Axle, track: float) -> tuple[float, str, float | None]:
@@ -319,7 +319,7 @@ class _Chain:
 
     def transfer(self, name: str, lateral_g: float, roll_share: float,
                  total_roll_stiffness_Nm_per_rad: float | None) -> lt.LoadTransfer:
-        """Per-axle transfer with this vehicle's masses and roll centres; with
+        """Per-axle transfer with this vehicle's masses and roll centers; with
         the total roll stiffness, the body's roll includes its overturning term
         (seed 001 eq 6.20) as the default roll gradient does."""
         si = self.si[name]
@@ -335,8 +335,8 @@ class _Chain:
             lateral, FILE if self.v.cornering.lateral_acceleration_g is not None else COMPUTED)
         out["road_normal_weight_N"] = Quantity(self.weight_N * factor)
         out["lateral_load_transfer_method"] = Quantity(
-            "sprung mass about each axle's roll centre, elastic part with the body's "
-            "overturning term (seed 001 eq 6.20), unsprung mass at the wheel centres")
+            "sprung mass about each axle's roll center, elastic part with the body's "
+            "overturning term (seed 001 eq 6.20), unsprung mass at the wheel centers")
         if self.v.cornering.speed_m_per_s is None and self.v.cornering.lateral_acceleration_g \
                 is None:
             self.r.notes.append(f"no [cornering] in the file: load transfer at "
@@ -364,12 +364,12 @@ class _Chain:
         m = self.v.mass
         track = 0.5 * (self.si["front"]["track_m"] + self.si["rear"]["track_m"])
         suspension = self.si["front"]["roll_suspension"] + self.si["rear"]["roll_suspension"]
-        side_tyres = self.si["front"]["tire_rate"] + self.si["rear"]["tire_rate"]
+        side_tires = self.si["front"]["tire_rate"] + self.si["rear"]["tire_rate"]
         ssf = rollover.static_stability_factor(track, m.cg_height_m)
         out["static_stability_factor"] = Quantity(ssf)
         out["minimum_roll_stiffness_Nm_per_rad"] = Quantity(
             rollover.minimum_roll_stiffness_Nm_per_rad(self.weight_N, self.arm_total_m))
-        args = (track, m.cg_height_m, self.arm_total_m, self.weight_N, suspension, side_tyres)
+        args = (track, m.cg_height_m, self.arm_total_m, self.weight_N, suspension, side_tires)
         try:
             threshold = rollover.suspended_threshold_g(*args)
         except SuspkitInputError as err:
@@ -377,13 +377,13 @@ class _Chain:
                 from None
         if threshold <= 0.0:
             raise SuspkitInputError(
-                f"the CG is too high for the {track * 1e3:.0f} mm track: with the tyres and "
+                f"the CG is too high for the {track * 1e3:.0f} mm track: with the tires and "
                 f"springs deflecting, the vehicle tips at {threshold:.3f} g (SSF {ssf:.3f})",
                 source=self.v.source, key=self._cg_key())
         out["rollover_threshold_g"] = Quantity(threshold)
         out["rollover_threshold_method"] = Quantity(
             "suspended vehicle, seed 002 eq 4.18: springs and bars of both axles, "
-            "the outside tyres of both axles")
+            "the outside tires of both axles")
         out["side_pull_ratio"] = Quantity(threshold)
         ttr = rollover.tilt_table_ratio(*args)
         out["tilt_table_ratio"] = Quantity(ttr)
@@ -391,9 +391,9 @@ class _Chain:
 
     def understeer(self) -> None:
         out = self.r.vehicle
-        tyres = {a: self.v.axle(a).tire for a in AXLES}
-        if any(t.cornering_stiffness_N_per_rad is None for t in tyres.values()):
-            self.r.notes.append("no cornering_stiffness_N_per_deg for both tyres: no "
+        tires = {a: self.v.axle(a).tire for a in AXLES}
+        if any(t.cornering_stiffness_N_per_rad is None for t in tires.values()):
+            self.r.notes.append("no cornering_stiffness_N_per_deg for both tires: no "
                                 "understeer gradient")
             for key in ("understeer_gradient_deg_per_g", "characteristic_speed_m_per_s",
                         "critical_speed_m_per_s"):
@@ -401,9 +401,9 @@ class _Chain:
             return
         per_deg = {a: {k: 2.0 * math.radians(getattr(t, f"{k}_N_per_rad") or 0.0)
                        for k in ("cornering_stiffness", "camber_stiffness")}
-                   for a, t in tyres.items()}
+                   for a, t in tires.items()}
         aligning = {a: 2.0 * math.radians(t.aligning_stiffness_Nm_per_rad or 0.0)
-                    for a, t in tyres.items()}
+                    for a, t in tires.items()}
         kin = {a: self.v.axle(a).kinematics for a in AXLES}
         steering = self.v.steering_stiffness_Nm_per_rad
         trail = self._front_trail_m(per_deg["front"]["cornering_stiffness"], aligning["front"])
@@ -433,7 +433,7 @@ class _Chain:
             understeer.characteristic_speed_m_per_s(gradient, self.v.wheelbase_m))
         out["critical_speed_m_per_s"] = Quantity(
             understeer.critical_speed_m_per_s(gradient, self.v.wheelbase_m))
-        left_out = ["lateral-force compliance steer", "tyre load sensitivity"]
+        left_out = ["lateral-force compliance steer", "tire load sensitivity"]
         if steering is None:
             left_out.append("steering compliance (no [steering] stiffness_Nm_per_deg)")
         self.r.notes.append("understeer gradient leaves out: " + ", ".join(left_out))

@@ -1,6 +1,6 @@
 """Steady cornering on a flat or banked road: lateral acceleration in the
 vehicle frame, effective weight, per-axle lateral load transfer split into
-unsprung, geometric (roll-centre) and elastic parts, and the four wheel loads.
+unsprung, geometric (roll-center) and elastic parts, and the four wheel loads.
 
 SI: forces N, lengths m; accelerations in g. Lateral acceleration follows ISO
 (+ = left turn); a positive transfer moves load onto the outside wheels. Bank
@@ -19,7 +19,7 @@ from suspkit.design.rates import G, check_positive
 @dataclass(frozen=True)
 class BankedTurn:
     """A steady turn on a banked road. ``centripetal_g``: V^2 / (g R);
-    ``lateral_g``: in the road plane, what the tyres must supply per unit
+    ``lateral_g``: in the road plane, what the tires must supply per unit
     weight; ``weight_factor``: road-normal load per unit weight (W'/W)."""
 
     centripetal_g: float
@@ -66,7 +66,7 @@ def lateral_load_transfer(lateral_g: float, track_m: float, sprung_weight_N: flo
       stiffness K, the moment of the CG's sideways shift as the body rolls is
       added: x K / (K - W_s H) (seed 001 eq 6.20); without it, seed 002's form;
     - geometric: the axle's part of the sprung weight (``axle_sprung_share``,
-      b/l at the front) times A_y, acting at the axle's roll centre;
+      b/l at the front) times A_y, acting at the axle's roll center;
     - unsprung: the axle's unsprung weight times A_y at its CG height.
 
     Each divided by the track. ``roll_arm_m`` H: sprung CG above the roll axis.

@@ -4,8 +4,8 @@ SI throughout: rates in N/m, roll stiffness in N m/rad, masses in kg, track in
 m. Rates are per wheel unless the name says axle. Definitions (spec section 5,
 seed 002 sections 4.3.3-4.3.4, Milliken ch. 16): the wheel rate is the spring
 rate times the motion ratio squared; the ride rate is the wheel rate and the
-tyre rate in series; the spring roll stiffness of an axle is wheel rate x
-track^2 / 2 (both wheels, tyres excluded).
+tire rate in series; the spring roll stiffness of an axle is wheel rate x
+track^2 / 2 (both wheels, tires excluded).
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ def series_partner_rate(combined_rate: float, known_rate: float) -> float:
 
 
 def wheel_rate_N_per_m(spring_rate_N_per_m: float, motion_ratio: float) -> float:
-    """Wheel-centre rate of a spring with motion ratio MR = -dL/ds: k_s MR^2."""
+    """Wheel-center rate of a spring with motion ratio MR = -dL/ds: k_s MR^2."""
     check_positive(spring_rate_N_per_m=spring_rate_N_per_m, motion_ratio=motion_ratio)
     return spring_rate_N_per_m * motion_ratio**2
 
@@ -57,12 +57,12 @@ def spring_rate_N_per_m(wheel_rate_N_per_m: float, motion_ratio: float) -> float
 
 
 def ride_rate_N_per_m(wheel_rate_N_per_m: float, tire_rate_N_per_m: float) -> float:
-    """Ride rate: wheel rate and tyre vertical rate in series."""
+    """Ride rate: wheel rate and tire vertical rate in series."""
     return series_rate(wheel_rate_N_per_m, tire_rate_N_per_m)
 
 
 def wheel_rate_for_ride_rate_N_per_m(ride_rate_N_per_m: float, tire_rate_N_per_m: float) -> float:
-    """Wheel rate that gives a ride rate with the tyre in series (seed 002 eq 4.39)."""
+    """Wheel rate that gives a ride rate with the tire in series (seed 002 eq 4.39)."""
     return series_partner_rate(ride_rate_N_per_m, tire_rate_N_per_m)
 
 

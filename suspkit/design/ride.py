@@ -1,7 +1,7 @@
 """Quarter-car ride model (seed 002 section 4.4, eq 4.47-4.53): natural
 frequencies, damping ratios and body / wheel-hop transmissibility.
 
-Two masses on the wheel-centre rate and damping, the tyre a spring to the
+Two masses on the wheel-center rate and damping, the tire a spring to the
 road. SI: kg, N/m, N s/m; frequencies in Hz. Transmissibility is the
 amplitude of the body (or wheel) over the road input amplitude at steady state.
 """
@@ -21,7 +21,7 @@ from suspkit.errors import SuspkitInputError
 @dataclass(frozen=True)
 class QuarterCar:
     """One corner: sprung and unsprung mass, wheel rate and wheel damping
-    (at the wheel centre), tyre vertical rate."""
+    (at the wheel center), tire vertical rate."""
 
     sprung_mass_kg: float
     unsprung_mass_kg: float

@@ -37,7 +37,7 @@ def tilt_table_angle_deg(rollover_ratio: float) -> float:
 
 def tilt_table_ratio(track_m: float, cg_height_m: float, roll_arm_m: float, weight_N: float,
                      roll_stiffness_Nm_per_rad: float, side_tire_rate_N_per_m: float) -> float:
-    """TTR = tan(alpha) at lift-off on a tilt table (eq 4.6), with the tyre and
+    """TTR = tan(alpha) at lift-off on a tilt table (eq 4.6), with the tire and
     suspension compliance of eq 4.18: the table's normal load is only
     W cos(alpha), so tan(alpha) = SSF - compliance(W cos(alpha)); solved for
     alpha. Equals the SSF for a rigid vehicle. (The side-pull ratio, pulled at
@@ -56,8 +56,8 @@ def tilt_table_ratio(track_m: float, cg_height_m: float, roll_arm_m: float, weig
 
 
 def tire_compliance_g(weight_N: float, track_m: float, side_tire_rate_N_per_m: float) -> float:
-    """Loss of threshold from tyre deflection (eq 4.10): phi_1 = mg / (t K_t),
-    with K_t the vertical rate of all the tyres on one side (the outside ones
+    """Loss of threshold from tire deflection (eq 4.10): phi_1 = mg / (t K_t),
+    with K_t the vertical rate of all the tires on one side (the outside ones
     take the whole weight at lift-off)."""
     check_positive(weight_N=weight_N, track_m=track_m,
                     side_tire_rate_N_per_m=side_tire_rate_N_per_m)
@@ -86,8 +86,8 @@ def suspended_threshold_g(track_m: float, cg_height_m: float, roll_arm_m: float,
                           weight_N: float, roll_stiffness_Nm_per_rad: float,
                           side_tire_rate_N_per_m: float) -> float:
     """Rollover threshold of the suspended vehicle (eq 4.18): SSF minus the
-    suspension and tyre compliance terms. ``roll_stiffness_Nm_per_rad`` is the
-    suspension's (springs and bars at the wheels, both axles, tyres excluded)."""
+    suspension and tire compliance terms. ``roll_stiffness_Nm_per_rad`` is the
+    suspension's (springs and bars at the wheels, both axles, tires excluded)."""
     return (static_stability_factor(track_m, cg_height_m)
             - suspension_compliance_g(weight_N, track_m, cg_height_m, roll_arm_m,
                                       roll_stiffness_Nm_per_rad)

@@ -4,7 +4,7 @@ section 4.3, Milliken ch. 16).
 The steps: the total roll stiffness a roll-gradient target needs, split by the
 front share; each axle's ride rate (given, from a ride frequency, or from the
 load change the outside wheel takes in a turn over the jounce travel allowed);
-the wheel rate with the tyre in series; the springs' roll stiffness; what the
+the wheel rate with the tire in series; the springs' roll stiffness; what the
 bar must add (eq 4.41); the spring rate at the spring; the bar's twist rate
 and diameter. A target that cannot be met raises
 :class:`~suspkit.errors.SuspkitInputError` saying which and why.
@@ -23,7 +23,7 @@ from suspkit.errors import SuspkitInputError
 @dataclass(frozen=True)
 class AxleSizingInput:
     """What sizing needs to know of one axle (per wheel where it applies).
-    ``motion_ratio``: the spring's, MR = -dL/ds per wheel-centre travel;
+    ``motion_ratio``: the spring's, MR = -dL/ds per wheel-center travel;
     ``arb_motion_ratio``: the bar's drop-link travel per wheel travel (> 0).
     ``ride_rate_N_per_m`` or ``ride_frequency_hz`` is the axle's ride target;
     the bar fields may be None (no twist rate / diameter reported)."""
@@ -69,18 +69,18 @@ def ride_rate_target_N_per_m(axle: AxleSizingInput, name: str) -> float:
 
 def size_axle(axle: AxleSizingInput, roll_stiffness_target_Nm_per_rad: float, name: str,
               max_arb_share: float = 0.5) -> AxleSizing:
-    """Springs and bar for one axle's roll-stiffness target (tyres included)."""
+    """Springs and bar for one axle's roll-stiffness target (tires included)."""
     ride = ride_rate_target_N_per_m(axle, name)
     if ride >= axle.tire_rate_N_per_m:
         raise SuspkitInputError(
-            f"ride rate {ride:.6g} N/m is not below the tyre's {axle.tire_rate_N_per_m:.6g} N/m",
+            f"ride rate {ride:.6g} N/m is not below the tire's {axle.tire_rate_N_per_m:.6g} N/m",
             key=f"targets.ride_rate_{name}_N_per_m")
     wheel = rates.wheel_rate_for_ride_rate_N_per_m(ride, axle.tire_rate_N_per_m)
     springs = rates.axle_roll_stiffness_Nm_per_rad(wheel, axle.track_m)
-    tyres = arb.tire_roll_stiffness_Nm_per_rad(axle.tire_rate_N_per_m, axle.track_m)
+    tires = arb.tire_roll_stiffness_Nm_per_rad(axle.tire_rate_N_per_m, axle.track_m)
     try:
         bar = arb.required_arb_roll_stiffness_Nm_per_rad(roll_stiffness_target_Nm_per_rad,
-                                                         springs, tyres)
+                                                         springs, tires)
     except SuspkitInputError as err:
         raise SuspkitInputError(f"{name} axle: {err}", key="targets.roll_gradient_deg_per_g") \
             from None
@@ -111,7 +111,7 @@ def size_axle(axle: AxleSizingInput, roll_stiffness_target_Nm_per_rad: float, na
 def total_roll_stiffness_target_Nm_per_rad(rolling_weight_N: float, roll_arm_m: float,
                                            roll_gradient_rad_per_g: float,
                                            overturning: bool = True) -> float:
-    """Total roll stiffness (tyres included) for a roll-gradient target; the
+    """Total roll stiffness (tires included) for a roll-gradient target; the
     CG must be above the roll axis."""
     if roll_arm_m <= 0.0:
         raise SuspkitInputError(
@@ -129,7 +129,7 @@ def size_suspension(front: AxleSizingInput, rear: AxleSizingInput, *, rolling_we
 
     ``rolling_weight_N`` and ``roll_arm_m`` define the roll moment as in
     :func:`suspkit.design.rates.roll_gradient_rad_per_g` (with or without the
-    ``overturning`` term); the total roll stiffness includes the tyres.
+    ``overturning`` term); the total roll stiffness includes the tires.
     """
     check_positive(front_roll_stiffness_share=front_roll_stiffness_share)
     if not 0.0 < front_roll_stiffness_share < 1.0:

@@ -2,11 +2,11 @@
 parts, characteristic / critical speed, lateral-acceleration and yaw-rate gains.
 
 Units as engineers quote them: loads N, cornering stiffness N/deg and camber
-stiffness N/deg **per axle** (both tyres), aligning stiffness N m/deg per axle,
+stiffness N/deg **per axle** (both tires), aligning stiffness N m/deg per axle,
 gradients deg/g (+ = understeer), speeds m/s, lengths m. Roll quantities
 follow ISO: body roll + = left side up (a left turn rolls the body +), roll
 steer + = road wheels steer left per degree of roll. ``roll_camber`` is the
-wheels' lean away from the turn centre relative to the road per degree of body
+wheels' lean away from the turn center relative to the road per degree of body
 roll (1 when a wheel stays parallel to the body; seed 002 eq 3.3).
 Sources: Gillespie ch. 6, seed 002 eq 5.10-5.24.
 """
@@ -94,8 +94,8 @@ def understeer_terms(front_axle_load_N: float, rear_axle_load_N: float, a_m: flo
     ahead of the rear axle (m).
 
     - tire: W_f/C_f - W_r/C_r;
-    - aligning torque: the extra slip the tyres' aligning moments need
-      (:func:`slip_angle_difference_deg_per_g` minus the tyre term);
+    - aligning torque: the extra slip the tires' aligning moments need
+      (:func:`slip_angle_difference_deg_per_g` minus the tire term);
     - roll steer: (eps_r - eps_f) phi' (ISO roll steer, front steer into the
       turn oversteers, rear steer into the turn understeers);
     - camber thrust: (C_gf G_f / C_f - C_gr G_r / C_r) phi';
@@ -104,7 +104,7 @@ def understeer_terms(front_axle_load_N: float, rear_axle_load_N: float, a_m: flo
     - steering compliance: W_f (mechanical + pneumatic trail) / K_ss, K_ss the
       steering system's stiffness at the road wheels;
     - lateral load transfer: W_f 2 c_f dF_f^2 / C_f^2 - (rear), with the axle's
-      tyre cornering stiffness C(Fz) = c1 Fz - c Fz^2 per tyre and dF the
+      tire cornering stiffness C(Fz) = c1 Fz - c Fz^2 per tire and dF the
       transfer at 1 g (Gillespie eq 6-24, evaluated at 1 g).
     """
     tire = tire_understeer_deg_per_g(front_axle_load_N, rear_axle_load_N,

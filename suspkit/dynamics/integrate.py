@@ -95,7 +95,7 @@ def signals_at(times, states, p, opt, sched_t, sched, ctrl, path, road, kin):
 
 @njit(**JIT)
 def _margins(x, zroad, ctrl):
-    """(lowest tyre compression m, its wheel, rollover margin, speed margin m/s); each
+    """(lowest tire compression m, its wheel, rollover margin, speed margin m/s); each
     event fires when its margin crosses zero from above."""
     lowest = 1e9
     wheel = 0
@@ -262,7 +262,7 @@ def _etdrk4_batch(x0, p, opt, grid, table, ctrl, path, road, kin, dt, n_steps, r
     ETDRK4 (J. Comput. Phys. 176, 2002) with the linear part L = the wheel spins'
     diagonal Jacobian (the model's ``want_spin_jac``), refreshed every step. L is zero for
     every other state, where the scheme is classical RK4; the stiff spin mode of a
-    loaded tyre, rate r^2 dFx/dkappa / (Jw u), is integrated exactly in its linear part,
+    loaded tire, rate r^2 dFx/dkappa / (Jw u), is integrated exactly in its linear part,
     so the step is no longer bound by it. Equilibria are kept exactly (N(x*) = -L x*).
     ``out`` (N, n_rec, N_SIG) gets the signals every ``record_every`` steps (NaN after
     a stop); ``events`` (N, 4): first lift-off time, its wheel, rollover time, stop

@@ -229,9 +229,9 @@ def _path_stations(x0_m: float, x1_m: float) -> np.ndarray:
 
 
 def iso3888_path(offset_m: float = 3.5) -> np.ndarray:
-    """Centre line of the ISO 3888-1 double lane change: sections of 15, 30, 25, 25, 15
+    """Center line of the ISO 3888-1 double lane change: sections of 15, 30, 25, 25, 15
     and 30 m (entry lane, offset, side lane, return, exit lane, run-out), cosine
-    transitions between the lane centres, lateral offset ``offset_m`` (left)."""
+    transitions between the lane centers, lateral offset ``offset_m`` (left)."""
     x = _path_stations(-50.0, 260.0)
     y = np.zeros_like(x)
     def blend(x0, x1, y0, y1):
@@ -312,7 +312,7 @@ def braking_in_turn(steering: Steering, params_row: np.ndarray, *, speed_kmh=80.
 def split_mu_braking(steering: Steering, params_row: np.ndarray, *, speed_kmh=100.0,
                      decel_g=0.5, mu_left=0.9, mu_right=0.5, t_brake_s=0.5, brake_rise_s=0.2,
                      duration_s=4.0) -> Maneuver:
-    """Straight-line braking with the left tyres on ``mu_left`` and the right on
+    """Straight-line braking with the left tires on ``mu_left`` and the right on
     ``mu_right`` (seed 004: 0.9 / 0.5), steering fixed straight, speed free."""
     for name, mu in (("mu_left", mu_left), ("mu_right", mu_right)):
         if not math.isfinite(mu) or not 0.05 <= mu <= 2.0:
@@ -428,7 +428,7 @@ def build_maneuver(name: str, steering_ratio: float | None, params_row: np.ndarr
 
 
 def with_friction(maneuver: Maneuver, mu_scale: float) -> Maneuver:
-    """The same manoeuvre on a road whose friction scales every tyre's by ``mu_scale``."""
+    """The same manoeuvre on a road whose friction scales every tire's by ``mu_scale``."""
     if not math.isfinite(mu_scale) or not 0.05 <= mu_scale <= 2.0:
         raise SuspkitInputError(f"friction scale {mu_scale} is outside 0.05..2", key="mu")
     sched = maneuver.schedule.copy()

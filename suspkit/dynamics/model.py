@@ -8,7 +8,7 @@ fl, fr, rl, rr (left = +y). SI throughout.
 
 State (NX = 35 per vehicle): u, v, w, wx, wy, wz (body), phi, theta, psi, X, Y;
 then per corner: unsprung vertical velocity w_u (along body z), suspension travel
-z = x_s - x_si (+ = bump, wheel towards the body), total tyre compression x_t
+z = x_s - x_si (+ = bump, wheel towards the body), total tire compression x_t
 (without the road), wheel spin rate omega, and the lagged slip ratio and slip
 angle used when a relaxation length is set.
 
@@ -39,7 +39,7 @@ from suspkit.dynamics.rigid_body import (
     inertial_terms,
     solve_in_place,
 )
-from suspkit.dynamics.tire import JIT, tyre_forces
+from suspkit.dynamics.tire import JIT, tire_forces
 from suspkit.errors import SuspkitInputError
 
 # ---- state layout ----------------------------------------------------------------------
@@ -51,8 +51,8 @@ V_LOW_M_S = 1.0            # m/s, low-speed floor of the slip denominators
 OMEGA_BRAKE_RAD_S = 1.0    # rad/s, brake torque fades in below this wheel speed (tanh)
 
 # ---- options ----------------------------------------------------------------------------
-(SMALL_ANGLE, UNSPRUNG_INERTIA, DIRECT_CONTACT_FORCE, UNSPRUNG_NO_ANGLES, PLAIN_TYRE_DEFLECTION,
- CONTACT_AT_CORNER, GYRO, UNSPRUNG_YAW_ACCEL, RELAXATION, KIN_TABLE, TYRE_CAMBER) = range(11)
+(SMALL_ANGLE, UNSPRUNG_INERTIA, DIRECT_CONTACT_FORCE, UNSPRUNG_NO_ANGLES, PLAIN_TIRE_DEFLECTION,
+ CONTACT_AT_CORNER, GYRO, UNSPRUNG_YAW_ACCEL, RELAXATION, KIN_TABLE, TIRE_CAMBER) = range(11)
 N_OPT = 11
 
 VARIANTS = {
@@ -61,7 +61,7 @@ VARIANTS = {
     "1b": {"small_angle": True, "unsprung_inertia": False},
     "1c-i": {"small_angle": True, "unsprung_inertia": False, "direct_contact_force": True},
     "1c-ii": {"small_angle": True, "unsprung_inertia": False, "unsprung_no_angles": True},
-    "1c-iii": {"small_angle": True, "unsprung_inertia": False, "plain_tyre_deflection": True},
+    "1c-iii": {"small_angle": True, "unsprung_inertia": False, "plain_tire_deflection": True},
     "1c-iv": {"small_angle": True, "unsprung_inertia": False, "contact_at_corner": True},
 }
 
@@ -76,13 +76,13 @@ class ModelOptions:
     unsprung_inertia: bool = True        # 1b drops it: (17b), (18b), (11b)
     direct_contact_force: bool = False   # 1c-i
     unsprung_no_angles: bool = False     # 1c-ii: (11c-ii)
-    plain_tyre_deflection: bool = False  # 1c-iii: (14c-iii) and plain angle rates
+    plain_tire_deflection: bool = False  # 1c-iii: (14c-iii) and plain angle rates
     contact_at_corner: bool = False      # 1c-iv: (7c-iv), (8c-iv)
     gyroscopic: bool = False             # not in the paper's (28)-(30)
     unsprung_yaw_accel: bool = True      # the -y dwz term of d(u_u)/dt missing from (34)
-    relaxation: bool = False             # first-order tyre lag, per-axle relaxation length
+    relaxation: bool = False             # first-order tire lag, per-axle relaxation length
     kinematics_table: bool = False       # camber / toe / RC height from the bump sweep
-    tyre_camber: bool = False            # inclination to the road enters the MF (PDY3)
+    tire_camber: bool = False            # inclination to the road enters the MF (PDY3)
 
     def __post_init__(self):
         if self.variant not in VARIANTS:
@@ -91,7 +91,7 @@ class ModelOptions:
 
     def vector(self) -> np.ndarray:
         """The switches as the compiled model's option vector (N_OPT,) of 0/1, indexed by
-        SMALL_ANGLE .. TYRE_CAMBER; the variant's switches override the fields."""
+        SMALL_ANGLE .. TIRE_CAMBER; the variant's switches override the fields."""
         values = {**self.__dict__, **VARIANTS[self.variant]}
         return np.array([int(bool(values[n])) for n in _SWITCHES], dtype=np.int64)
 
@@ -108,7 +108,7 @@ BODY_SIGNALS = (
 )
 CORNER_SIGNALS = (("travel", "_mm"), ("fz", "_N"), ("fx", "_N"), ("fy", "_N"),
                   ("slip_angle", "_deg"), ("slip_ratio", ""), ("wheel_speed", "_rad_s"),
-                  ("torque", "_Nm"), ("tyre_deflection", "_mm"), ("jacking", "_N"),
+                  ("torque", "_Nm"), ("tire_deflection", "_mm"), ("jacking", "_N"),
                   ("camber", "_deg"))
 SIGNAL_NAMES = BODY_SIGNALS + tuple(f"{stem}_{c}{unit}" for stem, unit in CORNER_SIGNALS
                                     for c in CORNERS)
@@ -188,7 +188,7 @@ def evaluate_inputs(t, x, p, sched_t, sched, ctrl, path, road, inp, zroad):
     _interp_row(t, sched_t, sched, inp)
     if ctrl[DRIVER_ON] > 0.0:
         lookahead = max(ctrl[PREVIEW_S] * x[U], ctrl[LOOKAHEAD_MIN])
-        if ctrl[DRIVER_ON] == DRIVER_CIRCLE:      # circle through the origin, centre (0, R)
+        if ctrl[DRIVER_ON] == DRIVER_CIRCLE:      # circle through the origin, center (0, R)
             radius = ctrl[RADIUS]
             angle = math.atan2(x[XPOS], radius - x[YPOS]) + lookahead / radius
             target_x = radius * math.sin(angle)
@@ -250,7 +250,7 @@ def vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, want_sig, want_spin_jac, wo
     """State derivative ``dx`` (NX) of one vehicle; with ``want_sig`` also the
     output signals ``sig`` (N_SIG); with ``want_spin_jac`` also the wheel spins' diagonal
     Jacobian d(domega_i/dt)/domega_i (1/s) in ``work[SPIN_JAC_ROW]``, the brake's tanh and,
-    without relaxation, the slip ratio's pull on the tyre's Fx (a forward difference of
+    without relaxation, the slip ratio's pull on the tire's Fx (a forward difference of
     the Magic Formula in kappa); the fixed-step integrator's stiff part.
     ``work`` (N_WORK_ROWS, 4), ``mass6`` (6, 6) and ``rhs6`` (6,) are
     scratch space (no allocation in the hot loop). Equation numbers are the paper's."""
@@ -281,7 +281,7 @@ def vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, want_sig, want_spin_jac, wo
         z = x[ZS + i]
         work[R_LS, i] = p[base + P.LSI] - z
         work[R_DRC, i] = h - work[R_RC, axle]
-        # (1) strut-top velocity, (9)-(10) wheel-centre velocity
+        # (1) strut-top velocity, (9)-(10) wheel-center velocity
         us = u - work[R_YS, i] * wz
         vs = v + work[R_XS, i] * wz
         ws = w + work[R_YS, i] * wx - work[R_XS, i] * wy
@@ -289,7 +289,7 @@ def vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, want_sig, want_spin_jac, wo
         work[R_VU, i] = vs + work[R_LS, i] * wx
         wu = x[WU + i]
         work[R_ZDOT, i] = -ws + wu                                     # (12)
-        # (13), (15), (16): tyre load, radius, lift-off
+        # (13), (15), (16): tire load, radius, lift-off
         work[R_XTE, i] = x[XT + i] + zroad[i]
         if work[R_XTE, i] > 0.0:
             work[R_FZG, i] = p[base + P.KT] * work[R_XTE, i]
@@ -314,7 +314,7 @@ def vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, want_sig, want_spin_jac, wo
             camber, toe, _ = _kin_lookup(kin, axle, z)
             delta -= side * toe
             work[R_GAM, i] = phi - side * camber
-        if opt[TYRE_CAMBER] == 0:
+        if opt[TIRE_CAMBER] == 0:
             work[R_GAM, i] = 0.0
         cd, sd = math.cos(delta), math.sin(delta)
         vxw = ug * cd + vg * sd
@@ -333,13 +333,13 @@ def vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, want_sig, want_spin_jac, wo
             dx[KAPPA + i] = 0.0
             dx[ALPHA + i] = 0.0
         kappa, alpha, gamma, fz = work[R_KAP, i], work[R_ALP, i], work[R_GAM, i], work[R_FZG, i]
-        fx, fy = tyre_forces(kappa, alpha, gamma, fz, inp[MU_COL + i], p, base + P.MF)
+        fx, fy = tire_forces(kappa, alpha, gamma, fz, inp[MU_COL + i], p, base + P.MF)
         work[R_FXT, i], work[R_FYT, i] = fx, fy
         if want_spin_jac:
             brake = inp[BRAKE_COL + i] * (1.0 - math.tanh(x[OMEGA + i] / OMEGA_BRAKE_RAD_S) ** 2)
             work[SPIN_JAC_ROW, i] = -brake / OMEGA_BRAKE_RAD_S
             if not relaxed:
-                fx_step = tyre_forces(kappa + KAPPA_FD, alpha, gamma, fz, inp[MU_COL + i], p,
+                fx_step = tire_forces(kappa + KAPPA_FD, alpha, gamma, fz, inp[MU_COL + i], p,
                                       base + P.MF)[0]
                 work[SPIN_JAC_ROW, i] -= work[R_RR, i] ** 2 * (fx_step - fx) / KAPPA_FD / denom
             work[SPIN_JAC_ROW, i] /= p[base + P.JW]
@@ -399,7 +399,7 @@ def vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, want_sig, want_spin_jac, wo
     du, dv, dw, dwx, dwy, dwz = rhs[0], rhs[1], rhs[2], rhs[3], rhs[4], rhs[5]
     dx[U], dx[V], dx[W], dx[WX], dx[WY], dx[WZ] = du, dv, dw, dwx, dwy, dwz
     angle_mode = ANGLES_SMALL if small else ANGLES_EXACT
-    if opt[PLAIN_TYRE_DEFLECTION] == 1:
+    if opt[PLAIN_TIRE_DEFLECTION] == 1:
         angle_mode = ANGLES_PLAIN
     dx[PHI], dx[THETA], dx[PSI] = cardan_rates(phi, theta, wx, wy, wz, angle_mode)
     # position: frame 1 -> frame 2 -> inertial
@@ -438,7 +438,7 @@ def vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, want_sig, want_spin_jac, wo
         dx[WU + i] = f_up / mu
         dx[ZS + i] = work[R_ZDOT, i]
         wu = x[WU + i]
-        if opt[PLAIN_TYRE_DEFLECTION] == 1:
+        if opt[PLAIN_TIRE_DEFLECTION] == 1:
             dx[XT + i] = -wu                                         # (14c-iii)
         else:
             dx[XT + i] = -(c02 * work[R_UU, i] + c12 * work[R_VU, i] + c22 * wu)     # (14), (14a)
@@ -471,7 +471,7 @@ def vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, want_sig, want_spin_jac, wo
 def static_state(params_row: np.ndarray, speed_m_s: float,
                  roll_rate_rad_s: float = 0.0) -> np.ndarray:
     """The equilibrium state of one packed vehicle in straight running at
-    ``speed_m_s`` on a flat road (seed spec 7.1): springs and tyres at their
+    ``speed_m_s`` on a flat road (seed spec 7.1): springs and tires at their
     static compressions, wheels rolling at u / r; optionally a roll rate."""
     x = np.zeros(NX)
     x[U] = speed_m_s

@@ -22,19 +22,19 @@ GRAVITY_M_S2 = 9.81
 class AxleParams:
     """One axle (values per wheel unless named roll stiffness).
 
-    ``tyre_free_radius_m`` is the unloaded radius r_o (the static loaded radius
-    follows from the tyre rate); ``roll_center_height_m`` is above the ground at
+    ``tire_free_radius_m`` is the unloaded radius r_o (the static loaded radius
+    follows from the tire rate); ``roll_center_height_m`` is above the ground at
     design and moves with the body (seed 000); ``wheel_rate_N_per_m`` acts along
     body z at the wheel (spring rate x MR^2); ``arb_roll_stiffness_Nm_per_rad`` is
     the bar's roll stiffness at the wheels; ``relaxation_length_m`` 0 means
-    instantaneous tyre forces (the paper)."""
+    instantaneous tire forces (the paper)."""
 
     track_m: float
     wheel_rate_N_per_m: float
     wheel_damping_N_s_per_m: float
     unsprung_mass_kg: float
-    tyre_rate_N_per_m: float
-    tyre_free_radius_m: float
+    tire_rate_N_per_m: float
+    tire_free_radius_m: float
     roll_center_height_m: float
     wheel_inertia_kgm2: float = 1.0
     arb_roll_stiffness_Nm_per_rad: float = 0.0
@@ -96,8 +96,8 @@ N_PARAMS = REAR + AXLE_SIZE
 
 _AXLE_FIELDS = {
     TRACK: "track_m", KS: "wheel_rate_N_per_m", BS: "wheel_damping_N_s_per_m",
-    KARB: "arb_roll_stiffness_Nm_per_rad", MU: "unsprung_mass_kg", KT: "tyre_rate_N_per_m",
-    R0: "tyre_free_radius_m", HRC: "roll_center_height_m", JW: "wheel_inertia_kgm2",
+    KARB: "arb_roll_stiffness_Nm_per_rad", MU: "unsprung_mass_kg", KT: "tire_rate_N_per_m",
+    R0: "tire_free_radius_m", HRC: "roll_center_height_m", JW: "wheel_inertia_kgm2",
     RELAX: "relaxation_length_m", DRIVE: "drive_share", BRAKE: "brake_share",
 }
 _BODY_FIELDS = {
@@ -107,8 +107,8 @@ _BODY_FIELDS = {
 }
 _POSITIVE = ("sprung_mass_kg", "roll_inertia_kgm2", "pitch_inertia_kgm2", "yaw_inertia_kgm2",
              "cg_to_front_axle_m", "cg_to_rear_axle_m", "sprung_cg_height_m", "steering_ratio",
-             "track_m", "wheel_rate_N_per_m", "unsprung_mass_kg", "tyre_rate_N_per_m",
-             "tyre_free_radius_m", "wheel_inertia_kgm2")
+             "track_m", "wheel_rate_N_per_m", "unsprung_mass_kg", "tire_rate_N_per_m",
+             "tire_free_radius_m", "wheel_inertia_kgm2")
 
 
 def batch_size(params: VehicleParams) -> int:
@@ -124,7 +124,7 @@ def batch_size(params: VehicleParams) -> int:
 
 def pack(params: VehicleParams) -> np.ndarray:
     """The (N, N_PARAMS) matrix the compiled model reads, with the static preloads
-    (spring force, tyre compression, strut length at rest) filled in."""
+    (spring force, tire compression, strut length at rest) filled in."""
     n = batch_size(params)
     p = np.zeros((n, N_PARAMS))
     for index, name in _BODY_FIELDS.items():
@@ -160,8 +160,8 @@ def ghike_shim_appendix() -> VehicleParams:
     car from ``hardpoints/ghike_shim.toml`` through :func:`suspkit.dynamics.params_from_vehicle`."""
     def axle(k_s, b_s, h_rc):
         return AxleParams(track_m=1.5, wheel_rate_N_per_m=k_s, wheel_damping_N_s_per_m=b_s,
-                          unsprung_mass_kg=80.0, tyre_rate_N_per_m=200000.0,
-                          tyre_free_radius_m=0.285, roll_center_height_m=h_rc,
+                          unsprung_mass_kg=80.0, tire_rate_N_per_m=200000.0,
+                          tire_free_radius_m=0.285, roll_center_height_m=h_rc,
                           wheel_inertia_kgm2=1.0)
     return VehicleParams(name="Ghike & Shim appendix vehicle", sprung_mass_kg=1440.0,
                          roll_inertia_kgm2=900.0, pitch_inertia_kgm2=2000.0,

@@ -1,4 +1,4 @@
-"""PNG plots of a simulation: roll, lateral acceleration, yaw rate, tyre loads."""
+"""PNG plots of a simulation: roll, lateral acceleration, yaw rate, tire loads."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ PLOTS = {
     "roll.png": (("roll_deg",), "roll angle (deg, + = left side up)"),
     "lateral_accel.png": (("ay_g",), "lateral acceleration (g)"),
     "yaw_rate.png": (("yaw_rate_deg_s",), "yaw rate (deg/s)"),
-    "tyre_loads.png": (tuple(f"fz_{c}_N" for c in CORNERS), "vertical tyre load (N)"),
+    "tire_loads.png": (tuple(f"fz_{c}_N" for c in CORNERS), "vertical tire load (N)"),
 }
 
 

@@ -3,7 +3,7 @@
 Signals (``suspkit.dynamics.model.SIGNAL_NAMES``) plus ``time_s``: body states
 in frame 1 (``u_m_s`` ...), rates in deg/s, cardan angles in deg (ISO: roll > 0
 = left side up), CG accelerations in g in the yawed road frame (gravity
-excluded), per-wheel (``fl fr rl rr``) travel (+ bump), tyre forces in tyre
+excluded), per-wheel (``fl fr rl rr``) travel (+ bump), tire forces in tire
 axes, slip angle (ISO) and ratio, wheel speed and torque, the link jacking
 force of eq. (22), the steer at the road wheel and the hand wheel.
 """
@@ -78,7 +78,7 @@ class SimulationResult:
 
     def ride_metrics(self, skip_s: float = 1.0) -> dict:
         """RMS vertical body acceleration (m/s^2), RMS suspension travel (mm) and RMS
-        dynamic tyre load (N, about the mean) per wheel, after ``skip_s``."""
+        dynamic tire load (N, about the mean) per wheel, after ``skip_s``."""
         t = self.table["time_s"]
         sel = t >= skip_s
         def rms(name):
@@ -87,7 +87,7 @@ class SimulationResult:
         return {
             "rms_body_vertical_accel_m_s2": rms("az_g") * GRAVITY_M_S2,
             "rms_travel_mm": {c: rms(f"travel_{c}_mm") for c in mdl.CORNERS},
-            "rms_dynamic_tyre_load_N": {c: rms(f"fz_{c}_N") for c in mdl.CORNERS},
+            "rms_dynamic_tire_load_N": {c: rms(f"fz_{c}_N") for c in mdl.CORNERS},
         }
 
 

@@ -1,4 +1,4 @@
-"""Magic Formula tyre forces (pure and combined slip), ISO sign convention.
+"""Magic Formula tire forces (pure and combined slip), ISO sign convention.
 
 Form: Pacejka's MF 5.2 without shifts, turn slip or aligning moment, the
 subset CommonRoad's multi-body model uses (Althoff & Wuersching, *CommonRoad:
@@ -15,7 +15,7 @@ sensitivity terms ``PDX2``, ``PDY2`` and ``PKY2``:
   ``Gxa = cos(RCX1 atan(Bxa a - REX1 (Bxa a - atan(Bxa a))))``,
   ``Bxa = RBX1 cos(atan(RBX2 k))`` and likewise ``Byk = RBY1 cos(atan(RBY2 (a - RBY3)))``.
 
-Here ``dfz = (Fz - FZ0) / FZ0``. Signs (ISO 8855 tyre axes): slip ratio ``k`` > 0
+Here ``dfz = (Fz - FZ0) / FZ0``. Signs (ISO 8855 tire axes): slip ratio ``k`` > 0
 when driving gives ``Fx`` > 0; slip angle ``a`` > 0 (contact velocity
 counter-clockwise of the wheel heading) gives ``Fy`` < 0, because ``PKY1`` < 0.
 
@@ -71,7 +71,7 @@ PCY1, PDY1, PDY2, PDY3, PEY1, PKY1, PKY2, PHY3, PVY3 = (_I[k] for k in MF_KEYS[6
 RBX1, RBX2, RCX1, REX1, RBY1, RBY2, RBY3, RCY1, REY1 = (_I[k] for k in MF_KEYS[15:])
 
 
-def magic_formula_vector(coefficients: dict | None, *, source: str = "<tyre>",
+def magic_formula_vector(coefficients: dict | None, *, source: str = "<tire>",
                          key: str = "magic_formula") -> np.ndarray:
     """Defaults overridden by ``coefficients`` (upper-case MF names), as a packed vector.
 
@@ -112,8 +112,8 @@ def _weight(b, c, e, x):
 
 
 @njit(**JIT)
-def tyre_forces(kappa, alpha, gamma, fz, mu_scale, c, at=0):
-    """Combined-slip (Fx, Fy) in N, tyre axes, for slip ratio ``kappa`` (-),
+def tire_forces(kappa, alpha, gamma, fz, mu_scale, c, at=0):
+    """Combined-slip (Fx, Fy) in N, tire axes, for slip ratio ``kappa`` (-),
     ISO slip angle ``alpha`` (rad), inclination ``gamma`` (rad), load ``fz`` (N),
     road friction scale ``mu_scale`` and packed coefficients ``c[at:at + N_MF]`` (an offset,
     not a slice: no array view in the hot loop). Zero load: zero force."""
@@ -141,11 +141,11 @@ def tyre_forces(kappa, alpha, gamma, fz, mu_scale, c, at=0):
     return fx0 * gxa, fy0 * gyk
 
 
-def tyre_forces_array(kappa, alpha, fz, coefficients: np.ndarray, gamma=0.0, mu_scale=1.0):
-    """Vectorised :func:`tyre_forces` over broadcast arrays (for plots and tests)."""
+def tire_forces_array(kappa, alpha, fz, coefficients: np.ndarray, gamma=0.0, mu_scale=1.0):
+    """Vectorised :func:`tire_forces` over broadcast arrays (for plots and tests)."""
     k, a, g, f, m = np.broadcast_arrays(*(np.asarray(v, dtype=float)
                                           for v in (kappa, alpha, gamma, fz, mu_scale)))
-    out = np.array([tyre_forces(*vals, coefficients)
+    out = np.array([tire_forces(*vals, coefficients)
                     for vals in zip(k.ravel(), a.ravel(), g.ravel(), f.ravel(), m.ravel(),
                                     strict=True)])
     return out[:, 0].reshape(k.shape), out[:, 1].reshape(k.shape)

@@ -1,12 +1,12 @@
 """Build the 14-DOF parameters from a vehicle file through the design chain.
 
 Nothing is typed in twice: wheel rates (spring rate x MR^2), wheel damping,
-anti-roll-bar roll stiffness, tracks and roll-centre heights are the design
+anti-roll-bar roll stiffness, tracks and roll-center heights are the design
 chain's values (:func:`suspkit.design.chain.design`, itself fed by the solved
 corner kinematics or the file's overrides); masses, CG and inertias are the
 loader's. Dynamics-only keys live in ``[axle.tire.magic_formula]``
 (docs/dynamics.md): upper-case MF 5.2 coefficients, plus
-``unloaded_radius_mm`` (default: the loaded radius plus the static tyre
+``unloaded_radius_mm`` (default: the loaded radius plus the static tire
 deflection) and ``relaxation_length_mm``. Without ``PKY1`` in the table and with
 ``cornering_stiffness_N_per_deg`` in ``[axle.tire]``, PKY1 is set so that the MF
 cornering stiffness at the static wheel load equals the file's.
@@ -58,7 +58,7 @@ def params_from_vehicle(vehicle) -> VehicleParams:
             free_radius = extra["unloaded_radius_mm"] * 1e-3
         else:
             free_radius = axle.tire.radius_m + wheel_load / k_t
-            notes.append(f"{name}: unloaded tyre radius = loaded radius + static deflection")
+            notes.append(f"{name}: unloaded tire radius = loaded radius + static deflection")
         source = DEFAULT_SOURCE if not table else f"vehicle file [{name}.tire.magic_formula]"
         cornering = axle.tire.cornering_stiffness_N_per_rad
         if "PKY1" not in table and cornering is not None:
@@ -73,8 +73,8 @@ def params_from_vehicle(vehicle) -> VehicleParams:
             wheel_rate_N_per_m=section["wheel_rate_N_per_m"].value,
             wheel_damping_N_s_per_m=section["wheel_damping_N_s_per_m"].value,
             unsprung_mass_kg=unsprung,
-            tyre_rate_N_per_m=k_t,
-            tyre_free_radius_m=free_radius,
+            tire_rate_N_per_m=k_t,
+            tire_free_radius_m=free_radius,
             roll_center_height_m=section["roll_center_height_mm"].value * 1e-3,
             wheel_inertia_kgm2=spin,
             arb_roll_stiffness_Nm_per_rad=section["roll_stiffness_arb_Nm_per_rad"].value or 0.0,
@@ -91,7 +91,7 @@ def params_from_vehicle(vehicle) -> VehicleParams:
         sprung_cg_height_m=mass.sprung_cg_height_m, front=front, rear=rear,
         steering_ratio=vehicle.steering_ratio,
         meta={"source": vehicle.source, "notes": notes,
-              "tyre_source": {"front": front.magic_formula_source,
+              "tire_source": {"front": front.magic_formula_source,
                               "rear": rear.magic_formula_source}})
 
 
@@ -115,6 +115,6 @@ def kinematics_tables(vehicle, travel_mm: np.ndarray = SWEEP_TRAVEL_MM) -> np.nd
         tables[k, 2] = np.radians(sweep["toe_deg"] - at_design["toe_deg"])
         tables[k, 3] = sweep["roll_center_height_mm"] * 1e-3
         if not np.all(np.isfinite(tables[k])):
-            raise SuspkitInputError("bump sweep has no roll centre over the travel range",
+            raise SuspkitInputError("bump sweep has no roll center over the travel range",
                                     source=vehicle.source, key=f"{name}.corner")
     return tables

@@ -113,8 +113,8 @@ def _point_velocity(twist_world: np.ndarray, point: np.ndarray) -> np.ndarray:
 
 def wheel_contact_point(center: np.ndarray, spin_axis: np.ndarray,
                         radius_mm: float) -> np.ndarray:
-    """Lowest point of the rim circle (radius about the wheel centre, in the
-    wheel plane): a rigid tyre's contact point, (N, 3) mm."""
+    """Lowest point of the rim circle (radius about the wheel center, in the
+    wheel plane): a rigid tire's contact point, (N, 3) mm."""
     down = np.array([0.0, 0.0, -1.0])
     in_plane = down - np.einsum("ni,i->n", spin_axis, down)[:, None] * spin_axis
     in_plane /= np.linalg.norm(in_plane, axis=1, keepdims=True)

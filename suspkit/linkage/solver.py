@@ -2,15 +2,15 @@
 residual with Pinocchio's constraint Jacobian, driven by wheel travel and rack
 displacement, continued (predictor-corrector) along a path.
 
-Inputs: ``travel_mm`` = wheel-centre z relative to its design value, along body
+Inputs: ``travel_mm`` = wheel-center z relative to its design value, along body
 z (+ = bump); ``rack_mm`` = rack displacement along +y (steered corners).
 
 The square system solved at each state stacks the 3-D loop residuals, the
 travel driver row and (steered) the rack driver row. At convergence its
 Jacobian gives the exact tangent dq/d(travel) and dq/d(rack), from which every
-first-order quantity (instant centres, motion ratios) follows without finite
+first-order quantity (instant centers, motion ratios) follows without finite
 differences. A state that does not converge, or whose Jacobian becomes singular
-or changes sign (a link fully stretched, a rocker past centre), raises
+or changes sign (a link fully stretched, a rocker past center), raises
 :class:`~suspkit.errors.LinkageLockupError` naming where.
 """
 
@@ -144,7 +144,7 @@ class Linkage:
         A = self._A
         A[:row] = pin.getConstraintsJacobian(model, data, self.pin.constraint_models,
                                              self.pin.constraint_datas)
-        # wheel-centre z velocity: row z of (v + w x p) over the upright's supporting joints
+        # wheel-center z velocity: row z of (v + w x p) over the upright's supporting joints
         coef = self._z_coef
         coef[3], coef[4] = wc[1], -wc[0]
         np.multiply(coef @ data.J, self._upright_cols, out=A[row])
@@ -250,7 +250,7 @@ class Linkage:
         why = ("no assembly beyond it: a link fully stretched or an arm out of reach"
                if diverged else
                "the linkage becomes singular there: a link fully stretched or a rocker "
-               "past centre")
+               "past center")
         raise LinkageLockupError(
             f"linkage locks up at {where(self._travel, self._rack)} (requested "
             f"{where(*requested)}): {why}",
