@@ -13,10 +13,12 @@ from rich.console import Console
 from rich.table import Table
 
 from suspkit.errors import SuspkitInputError
+from suspkit.fields import field
 from suspkit.vehicle import TARGET_KEYS, check_targets, load_vehicle
 
 if TYPE_CHECKING:
-    from suspkit.design.chain import DesignResult, Quantity
+    from suspkit.design.results import VehicleDesign
+    from suspkit.fields import Quantity, Section
 
 SOURCE_STYLE = {"file": "cyan", "kinematics": "green", "computed": "dim"}
 
@@ -82,32 +84,34 @@ def _cell(quantity: Quantity | None) -> tuple[str, str]:
     return _format(quantity.value), f"[{style}]{quantity.source}[/]"
 
 
-def _axle_table(title: str, front: dict[str, Quantity], rear: dict[str, Quantity]) -> Table:
+def _axle_table(title: str, front_section: Section, rear_section: Section) -> Table:
+    front, rear = front_section.quantities(), rear_section.quantities()
     table = Table(title=title)
-    for col in ("quantity", "front", "source", "rear", "source"):
+    for col in ("quantity", "unit", "front", "source", "rear", "source"):
         table.add_column(col, justify="right" if col in ("front", "rear") else "left")
     for key in dict.fromkeys([*front, *rear]):
-        table.add_row(key, *_cell(front.get(key)), *_cell(rear.get(key)))
+        table.add_row(key, field(key).unit, *_cell(front.get(key)), *_cell(rear.get(key)))
     return table
 
 
-def _vehicle_table(title: str, values: dict[str, Quantity]) -> Table:
+def _vehicle_table(title: str, section: Section) -> Table:
     table = Table(title=title)
-    for col in ("quantity", "value", "source"):
+    for col in ("quantity", "unit", "value", "source"):
         table.add_column(col, justify="right" if col == "value" else "left")
-    for key, quantity in values.items():
-        table.add_row(key, *_cell(quantity))
+    for key, quantity in section.quantities().items():
+        table.add_row(key, field(key).unit, *_cell(quantity))
     return table
 
 
-def print_result(result: DesignResult, console: Console) -> None:
-    """Rich tables: axles, vehicle, sizing (if any), then the notes."""
+def print_result(result: VehicleDesign, console: Console) -> None:
+    """Rich tables (views of the result's sections, units from the field
+    registry): axles, vehicle, sizing (if any), then the notes."""
     console.print(_axle_table(f"{result.name}: axles (per wheel; roll stiffness per axle)",
                               result.front, result.rear))
     console.print(_vehicle_table(f"{result.name}: vehicle", result.vehicle))
     if result.sizing is not None:
-        console.print(_axle_table("sizing for the targets", result.sizing["front"],
-                                  result.sizing["rear"]))
-        console.print(_vehicle_table("sizing targets", result.sizing["vehicle"]))
+        console.print(_axle_table("sizing for the targets", result.sizing.front,
+                                  result.sizing.rear))
+        console.print(_vehicle_table("sizing targets", result.sizing.vehicle))
     for note in result.notes:
         console.print(f"note: {note}")

@@ -10,7 +10,6 @@ an axle's, e.g. ``front.arb_roll_stiffness_Nm_per_rad=0:40000:21``).
 from __future__ import annotations
 
 import csv
-import json
 from pathlib import Path
 
 import numpy as np
@@ -19,7 +18,6 @@ from rich.console import Console
 from rich.progress import Progress
 
 from suspkit.errors import SuspkitInputError
-from suspkit.vehicle import load_vehicle
 
 # the model's variants (suspkit.dynamics.model.VARIANTS, which checks the name); the
 # dynamics modules load numba and are imported only when the command runs
@@ -64,39 +62,28 @@ def simulate_command(
     out: Path = typer.Option(Path("simulate_out"), help="Output directory."),
 ) -> None:
     """Simulate a manoeuvre with the 14-DOF model (seed 000) built from the design chain."""
-    from suspkit.dynamics.integrate import simulate
-    from suspkit.dynamics.maneuvers import build_maneuver, with_friction
-    from suspkit.dynamics.model import ModelOptions
-    from suspkit.dynamics.params import pack
-    from suspkit.dynamics.vehicle_params import kinematics_tables, params_from_vehicle
+    import suspkit as sk
 
-    vehicle = load_vehicle(vehicle_file)
-    params = params_from_vehicle(vehicle)
-    options = ModelOptions(variant=variant, gyroscopic=gyroscopic, relaxation=relaxation,
-                           kinematics_table=kinematics_table, tire_camber=tire_camber)
-    kin = kinematics_tables(vehicle) if kinematics_table else None
     given = {"speed_kmh": speed_kmh, "steer_deg": steer_deg, "hand_wheel_deg": hand_wheel_deg,
              "rate_deg_s": rate_deg_s, "duration_s": duration_s, "radius_m": radius_m,
              "decel_g": decel_g, "road_class": road_class, "hold_speed": hold_speed}
-    man = build_maneuver(maneuver, params.steering_ratio, pack(params)[0],
-                         **{k: v for k, v in given.items() if v is not None})
+    spec = sk.maneuvers.by_name(maneuver, **{k: v for k, v in given.items() if v is not None})
     if mu != 1.0:
-        man = with_friction(man, mu)
+        spec = spec.with_friction(mu)
+    sim = sk.Simulation(sk.load_vehicle(vehicle_file), spec, variant=variant,
+                        gyroscopic=gyroscopic, relaxation=relaxation,
+                        kinematics_table=kinematics_table, tire_camber=tire_camber)
     out.mkdir(parents=True, exist_ok=True)
     console = Console(stderr=True)
     if vary:
-        _batch(params, man, options, kin, vary, out, console)
+        _batch(sim, vary, out, console)
         return
-    with console.status(f"simulating {man.description}"):
-        result = simulate(params, man, options, kin=kin)
-    result.table.write_csv(out / "timeseries.csv")
-    summary = result.summary()
-    summary["notes"] = params.meta["notes"]
-    summary["tire_source"] = params.meta["tire_source"]
-    (out / "summary.json").write_text(json.dumps(summary, indent=1))
-    from suspkit.dynamics.plots import write_plots
-    write_plots(result, out)
-    _print_summary(console, summary, out)
+    with console.status(f"simulating {sim.maneuver.description}"):
+        result = sim.run()
+    result.to_csv(out / "timeseries.csv")
+    result.to_json(out / "summary.json")
+    result.plot(out)
+    _print_summary(console, result.summary(), out)
 
 
 def _print_summary(console: Console, summary: dict, out: Path) -> None:
@@ -107,39 +94,28 @@ def _print_summary(console: Console, summary: dict, out: Path) -> None:
     console.print(f"written to {out}/ (timeseries.csv, summary.json, *.png)")
 
 
-def _parse_vary(spec: str) -> tuple[str, str | None, str, np.ndarray]:
-    """(FIELD as given, its axle or None, the field name, the N values) of
-    ``FIELD=START:STOP:N``."""
+def _parse_vary(spec: str) -> tuple[str, np.ndarray]:
+    """(FIELD as given, the N values) of ``FIELD=START:STOP:N``."""
     try:
         field, rng = spec.split("=")
         start, stop, n = rng.split(":")
         values = np.linspace(float(start), float(stop), int(n))
     except ValueError:
         raise SuspkitInputError(f"{spec!r} is not FIELD=START:STOP:N", key="vary") from None
-    axle, _, name = field.rpartition(".")
-    if axle not in ("", "front", "rear") or values.size < 1:
-        raise SuspkitInputError(f"{field!r}: use FIELD or front.FIELD / rear.FIELD",
-                                key="vary")
-    return field, axle or None, name, values
+    if values.size < 1:
+        raise SuspkitInputError(f"{spec!r}: N must be at least 1", key="vary")
+    return field, values
 
 
-def _batch(params, man, options, kin, vary, out: Path, console: Console) -> None:
-    from suspkit.dynamics.integrate import simulate_batch
-
-    field, axle, name, values = _parse_vary(vary)
-    target = getattr(params, axle) if axle else params
-    if not hasattr(target, name) or name in ("name", "meta", "magic_formula"):
-        raise SuspkitInputError(f"no numeric field {name!r}", key="vary")
+def _batch(sim, vary: str, out: Path, console: Console) -> None:
+    field, values = _parse_vary(vary)
     rows = []
     with Progress(console=console) as progress:
         task = progress.add_task(f"batch of {values.size}", total=values.size)
         for start in range(0, values.size, BATCH_CHUNK):
             chunk = values[start:start + BATCH_CHUNK]
-            variant = (params.with_values(**{axle: {name: chunk}}) if axle
-                       else params.with_values(**{name: chunk}))
-            batch = simulate_batch(variant, man, options, kin=kin)
-            for k, value in enumerate(chunk):
-                summary = batch.run(k, params, man, options).summary()
+            for value, run in zip(chunk, sim.run_batch(field, chunk), strict=True):
+                summary = run.summary()
                 rows.append({field: value, **{key: summary[key] for key in SUMMARY_KEYS}})
             progress.advance(task, chunk.size)
     with (out / "batch_summary.csv").open("w", newline="") as fh:

@@ -12,30 +12,17 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
-from suspkit.anti import vehicle_anti_pct
+from suspkit.design_point import DesignPoint
+from suspkit.fields import field
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
 from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
 
-# design_point() key -> (label, unit, digits)
-DESIGN_ROWS = {
-    "camber_deg": ("camber (- = top in)", "deg", 3),
-    "toe_deg": ("toe (+ = toe-in)", "deg", 3),
-    "caster_deg": ("caster (+ = top rearward)", "deg", 3),
-    "kpi_deg": ("KPI (+ = top inboard)", "deg", 3),
-    "scrub_radius_mm": ("scrub radius (+ = axis inboard at ground)", "mm", 2),
-    "mechanical_trail_mm": ("mechanical trail (+ = axis ahead at ground)", "mm", 2),
-    "track_mm": ("track", "mm", 1),
-    "roll_center_height_mm": ("roll-center height (kinematic)", "mm", 2),
-    "fvsa_mm": ("front-view swing arm (+ = IC inboard)", "mm", 1),
-    "camber_gain_deg_per_mm": ("camber gain", "deg/mm", 4),
-    "bump_steer_deg_per_m": ("bump steer (+ = toe-in in bump)", "deg/m", 3),
-    "roll_camber_deg_per_deg": ("roll camber (to ground)", "deg/deg", 4),
-    "roll_steer_deg_per_deg": ("roll steer (+ = steer left)", "deg/deg", 4),
-    "spring_motion_ratio": ("spring motion ratio (per wheel travel)", "-", 4),
-    "spring_motion_ratio_lbj": ("spring motion ratio (per LBJ travel)", "-", 4),
-    "damper_motion_ratio": ("damper motion ratio", "-", 4),
-    "arb_motion_ratio": ("ARB motion ratio", "-", 4),
-}
+# DesignPoint fields shown, in order (labels, units and digits: suspkit.fields)
+DESIGN_ROWS = ("camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_radius_mm",
+               "mechanical_trail_mm", "track_mm", "roll_center_height_mm", "fvsa_mm",
+               "camber_gain_deg_per_mm", "bump_steer_deg_per_m", "roll_camber_deg_per_deg",
+               "roll_steer_deg_per_deg", "spring_motion_ratio", "spring_motion_ratio_lbj",
+               "damper_motion_ratio", "arb_motion_ratio")
 
 
 def register(app: typer.Typer) -> None:
@@ -98,16 +85,15 @@ def points_table(corner: Corner) -> Table:
     return table
 
 
-def design_table(design: dict) -> Table:
+def design_table(design: DesignPoint) -> Table:
     """The solved design-point values."""
     table = Table(title="design point (solved kinematics)")
     for column in ("quantity", "value", "unit"):
         table.add_column(column, justify="right" if column == "value" else "left")
-    for key, (label, unit, digits) in DESIGN_ROWS.items():
-        if key in design:
-            value = design[key]
-            text = "-" if value is None or not np.isfinite(value) else f"{value:.{digits}f}"
-            table.add_row(label, text, unit)
+    for key in DESIGN_ROWS:
+        value, spec = getattr(design, key), field(key)
+        text = "-" if value is None or not np.isfinite(value) else f"{value:.{spec.digits}f}"
+        table.add_row(escape(spec.caption), text, spec.unit or "-")
     return table
 
 
@@ -140,19 +126,22 @@ def vehicle_tables(vehicle) -> tuple[Table, Table]:
     row("spring rate (at spring)", [_opt(a.spring_rate_N_per_m, 0) for a in axles], "N/m")
     row("wheel rate (given)", [_opt(a.wheel_rate_N_per_m, 0) for a in axles], "N/m")
     row("tire radius", [f"{a.tire.radius_m * 1e3:.1f}" for a in axles], "mm")
-    kinematics = [a.kinematics for a in axles]
+    from suspkit.design.chain import anti_geometry  # the linkage solver, only when needed
+    from suspkit.design.kinematics import axle_kinematics
+
+    kinematics = [axle_kinematics(a) for a in axles]
     row("track", [f"{k.track_m * 1e3:.1f}" for k in kinematics], "mm")
     row("roll-center height", [f"{k.roll_center_height_m * 1e3:.2f}" for k in kinematics], "mm")
     row("spring motion ratio", [f"{k.motion_ratio:.4f}" for k in kinematics], "-")
     row("roll camber", [f"{k.roll_camber_deg_per_deg:.4f}" for k in kinematics], "deg/deg")
     row("ARB", ["yes" if a.arb else "no" for a in axles], "")
     row("brake / drive share", [f"{a.brake_share:.2f} / {a.drive_share:.2f}" for a in axles], "")
-    anti = vehicle_anti_pct(vehicle)
+    anti = anti_geometry(vehicle, dict(zip(("front", "rear"), kinematics, strict=True)))
     if anti is not None:
-        row("anti-dive / anti-lift (braking)", [f"{anti['anti_dive_front_pct']:.1f}",
-                                                f"{anti['anti_lift_rear_pct']:.1f}"], "%")
-        row("anti-lift / anti-squat (drive)", [f"{anti['anti_lift_front_pct']:.1f}",
-                                               f"{anti['anti_squat_rear_pct']:.1f}"], "%")
+        row("anti-dive / anti-lift (braking)", [f"{anti.anti_dive_front_pct.value:.1f}",
+                                                f"{anti.anti_lift_rear_pct.value:.1f}"], "%")
+        row("anti-lift / anti-squat (drive)", [f"{anti.anti_lift_front_pct.value:.1f}",
+                                               f"{anti.anti_squat_rear_pct.value:.1f}"], "%")
     return whole, table
 
 

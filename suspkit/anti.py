@@ -17,7 +17,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from suspkit.vehicle import Vehicle
+    from suspkit.design_point import DesignPoint
 
 
 def anti_dive_front_pct(slope_front: float, brake_share_front: float, cg_height_m: float,
@@ -46,33 +46,20 @@ def anti_lift_front_pct(slope_front: float, drive_share_front: float, cg_height_
     return 100.0 * slope_front * drive_share_front * wheelbase_m / cg_height_m
 
 
-def anti_geometry_pct(front_point: dict, rear_point: dict, *, cg_height_m: float,
+def anti_geometry_pct(front_point: DesignPoint, rear_point: DesignPoint, *, cg_height_m: float,
                       wheelbase_m: float, brake_share_front: float, drive_share_front: float,
                       brake_share_rear: float, drive_share_rear: float,
                       inboard_brakes: bool = False, inboard_drive: bool = False) -> dict:
-    """All four percentages from two :func:`suspkit.sweep.design_point` dicts."""
+    """All four percentages from the two axles' design points
+    (:func:`suspkit.sweep.design_point`)."""
     brake_key = "side_view_slope_wheel_center" if inboard_brakes else "side_view_slope_contact"
     drive_key = "side_view_slope_wheel_center" if inboard_drive else "side_view_slope_contact"
     geometry = {"cg_height_m": cg_height_m, "wheelbase_m": wheelbase_m}
+    brake_front, brake_rear = getattr(front_point, brake_key), getattr(rear_point, brake_key)
+    drive_front, drive_rear = getattr(front_point, drive_key), getattr(rear_point, drive_key)
     return {
-        "anti_dive_front_pct": anti_dive_front_pct(front_point[brake_key], brake_share_front,
-                                                   **geometry),
-        "anti_lift_rear_pct": anti_lift_rear_pct(rear_point[brake_key], brake_share_rear,
-                                                 **geometry),
-        "anti_squat_rear_pct": anti_squat_rear_pct(rear_point[drive_key], drive_share_rear,
-                                                   **geometry),
-        "anti_lift_front_pct": anti_lift_front_pct(front_point[drive_key], drive_share_front,
-                                                   **geometry),
+        "anti_dive_front_pct": anti_dive_front_pct(brake_front, brake_share_front, **geometry),
+        "anti_lift_rear_pct": anti_lift_rear_pct(brake_rear, brake_share_rear, **geometry),
+        "anti_squat_rear_pct": anti_squat_rear_pct(drive_rear, drive_share_rear, **geometry),
+        "anti_lift_front_pct": anti_lift_front_pct(drive_front, drive_share_front, **geometry),
     }
-
-
-def vehicle_anti_pct(vehicle: Vehicle) -> dict | None:
-    """The four percentages of a vehicle file whose axles both have corner
-    files (outboard brakes and drive assumed); None otherwise."""
-    if vehicle.front.corner is None or vehicle.rear.corner is None:
-        return None
-    return anti_geometry_pct(
-        vehicle.front.design_point, vehicle.rear.design_point,
-        cg_height_m=vehicle.mass.cg_height_m, wheelbase_m=vehicle.wheelbase_m,
-        brake_share_front=vehicle.front.brake_share, drive_share_front=vehicle.front.drive_share,
-        brake_share_rear=vehicle.rear.brake_share, drive_share_rear=vehicle.rear.drive_share)

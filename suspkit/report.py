@@ -16,11 +16,13 @@ import html
 import io
 import math
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from suspkit.design_point import DesignPoint
+from suspkit.fields import Field, field
 from suspkit.table import SweepTable
 
 if TYPE_CHECKING:
@@ -32,57 +34,21 @@ MAX_GRID_CURVES = 7
 CLIP_RATIO = 10.0   # full range / 10-90 % range above which an axis is clipped
 
 
-@dataclass(frozen=True)
-class Quantity:
-    """A plotted or tabulated quantity: its base column, words, unit and sign."""
+CAMBER, TOE, CASTER, KPI = (field(n) for n in ("camber_deg", "toe_deg", "caster_deg", "kpi_deg"))
+SCRUB, TRAIL = field("scrub_radius_mm"), field("mechanical_trail_mm")
+KINGPIN_OFFSET = field("kingpin_offset_wheel_mm")
+HALF_TRACK, WHEELBASE = field("half_track_change_mm"), field("wheelbase_change_mm")
+RC_HEIGHT, RC_LATERAL = field("roll_center_height_mm"), field("roll_center_lateral_mm")
+FVSA, SVSA = field("fvsa_mm"), field("svsa_mm")
+SPRING_MR, DAMPER_MR = field("spring_motion_ratio"), field("damper_motion_ratio")
+ARB_MR, ARB_RATE = field("arb_motion_ratio"), field("arb_rotation_deg_per_mm")
+SPRING_MR_LBJ, CAMBER_GROUND = field("spring_motion_ratio_lbj"), field("camber_ground_deg")
+TRAVEL = field("travel_mm")
+SPRING_LENGTH, DAMPER_LENGTH = field("spring_length_mm"), field("damper_length_mm")
+ROCKER, ROAD_WHEEL = field("rocker_deg"), field("road_wheel_deg")
+ACKERMANN, ACKERMANN_MEAN = field("ackermann_pct"), field("ackermann_mean_radius_pct")
 
-    column: str
-    label: str
-    unit: str
-    sign: str = ""
-
-    @property
-    def axis_label(self) -> str:
-        """E.g. ``camber [deg]`` over ``(- = top in)``."""
-        unit = f" [{self.unit}]" if self.unit else " [-]"
-        return f"{self.label}{unit}" + (f"\n({self.sign})" if self.sign else "")
-
-
-def _q(column: str, label: str, unit: str, sign: str = "") -> Quantity:
-    return Quantity(column, label, unit, sign)
-
-
-CAMBER = _q("camber_deg", "camber", "deg", "- = top in")
-TOE = _q("toe_deg", "toe", "deg", "+ = toe-in")
-CASTER = _q("caster_deg", "caster", "deg", "+ = top rearward")
-KPI = _q("kpi_deg", "KPI", "deg", "+ = top inboard")
-SCRUB = _q("scrub_radius_mm", "scrub radius", "mm", "+ = axis ground pt inboard")
-TRAIL = _q("mechanical_trail_mm", "mechanical trail", "mm", "+ = axis ground pt ahead")
-KINGPIN_OFFSET = _q("kingpin_offset_wheel_mm", "kingpin offset at wheel", "mm",
-                    "+ = axis inboard")
-HALF_TRACK = _q("half_track_change_mm", "half-track change", "mm", "+ = contact pt outboard")
-WHEELBASE = _q("wheelbase_change_mm", "wheelbase change", "mm", "+ = contact pt forward")
-RC_HEIGHT = _q("roll_center_height_mm", "roll-center height", "mm", "+ = above ground line")
-RC_LATERAL = _q("roll_center_lateral_mm", "roll-center lateral", "mm", "+ = left of mid-track")
-FVSA = _q("fvsa_mm", "FVSA", "mm", "+ = IC inboard; gap = at infinity")
-SVSA = _q("svsa_mm", "SVSA", "mm", "+ = IC behind contact; gap = at infinity")
-SPRING_MR = _q("spring_motion_ratio", "spring MR", "", "-dL/ds, + = compresses in bump")
-DAMPER_MR = _q("damper_motion_ratio", "damper MR", "", "-dL/ds, + = compresses in bump")
-ARB_MR = _q("arb_motion_ratio", "ARB MR", "", "lever-tip motion per wheel travel")
-ARB_RATE = _q("arb_rotation_deg_per_mm", "ARB bar rotation rate", "deg/mm", "per wheel travel")
-SPRING_MR_LBJ = _q("spring_motion_ratio_lbj", "spring MR vs LBJ travel", "",
-                   "-dL/dz of the lower ball joint")
-CAMBER_GROUND = _q("camber_ground_deg", "camber to ground", "deg", "- = top in")
-TRAVEL = _q("travel_mm", "wheel travel", "mm", "+ = bump")
-SPRING_LENGTH = _q("spring_length_mm", "spring length", "mm", "eye to eye")
-DAMPER_LENGTH = _q("damper_length_mm", "damper length", "mm", "eye to eye")
-ROCKER = _q("rocker_deg", "rocker angle", "deg", "from design")
-ROAD_WHEEL = _q("road_wheel_deg", "road-wheel angle", "deg", "+ = steer left")
-ACKERMANN = _q("ackermann_pct", "Ackermann", "%", "100 = true Ackermann, 0 = parallel")
-ACKERMANN_MEAN = _q("ackermann_mean_radius_pct", "Ackermann (mean radius)", "%",
-                    "seed 002 eq 3.5; 100 = true Ackermann")
-
-PANEL_GROUPS: tuple[tuple[str, tuple[Quantity, ...]], ...] = (
+PANEL_GROUPS: tuple[tuple[str, tuple[Field, ...]], ...] = (
     ("Alignment angles", (CAMBER, CAMBER_GROUND, TOE, CASTER, KPI)),
     ("Scrub, trail and offsets", (SCRUB, TRAIL, KINGPIN_OFFSET)),
     ("Travel, track and wheelbase change", (TRAVEL, HALF_TRACK, WHEELBASE)),
@@ -93,12 +59,12 @@ PANEL_GROUPS: tuple[tuple[str, tuple[Quantity, ...]], ...] = (
 )
 
 SWEEP_AXES = {
-    "bump": _q("travel_mm", "wheel travel", "mm", "+ = bump, both wheels"),
-    "roll": _q("roll_deg", "body roll", "deg", "ISO: + = left side up"),
-    "steer": _q("rack_mm", "rack displacement", "mm", "+ = toward +y (left)"),
-    "grid": _q("travel_mm", "wheel travel", "mm", "+ = bump"),
+    "bump": replace(TRAVEL, sign="+ = bump, both wheels"),
+    "roll": field("roll_deg"),
+    "steer": field("rack_mm"),
+    "grid": TRAVEL,
 }
-GRID_FAMILY = _q("rack_mm", "rack", "mm")
+GRID_FAMILY = replace(field("rack_mm"), label="rack", sign="")
 # The sweep's inputs: never plotted as a metric of that sweep.
 SWEEP_INPUTS = {"bump": {"travel_mm"}, "roll": {"roll_deg"}, "steer": {"travel_mm", "rack_mm"},
                 "grid": {"travel_mm", "rack_mm"}}
@@ -132,7 +98,7 @@ def _is_static(values: np.ndarray) -> bool:
     return finite.size > 0 and np.ptp(finite) <= 1e-9 * max(1.0, float(np.abs(finite).max()))
 
 
-def _x_axis(table: SweepTable) -> Quantity:
+def _x_axis(table: SweepTable) -> Field:
     axis = SWEEP_AXES.get(table.name)
     if axis is not None and axis.column in table:
         return axis
@@ -143,7 +109,7 @@ def _x_axis(table: SweepTable) -> Quantity:
                      f"{sorted({a.column for a in SWEEP_AXES.values()})}")
 
 
-def _panel_quantities(table: SweepTable, quantities: Sequence[Quantity], x: Quantity):
+def _panel_quantities(table: SweepTable, quantities: Sequence[Field], x: Field):
     out = []
     inputs = SWEEP_INPUTS.get(table.name, set()) | {x.column}
     for quantity in quantities:
@@ -298,23 +264,11 @@ class SummaryRow:
 STATIC_QUANTITIES = (CAMBER, TOE, CASTER, KPI, SCRUB, TRAIL, KINGPIN_OFFSET, FVSA, SVSA,
                      SPRING_LENGTH, DAMPER_LENGTH)
 
-# design_point() key -> (words, unit, convention)
-DESIGN_POINT_ROWS = {
-    "track_mm": ("track", "mm", "between contact points"),
-    "half_track_mm": ("half-track", "mm", "centerline to contact point"),
-    "wheel_center_x_mm": ("wheel-center x", "mm", "ISO x, + = forward"),
-    "roll_center_height_mm": ("roll-center height", "mm", "kinematic ICs, above ground"),
-    "camber_gain_deg_per_mm": ("camber gain", "deg/mm", "d camber / d travel, bump"),
-    "bump_steer_deg_per_m": ("bump steer", "deg/m", "d toe / d travel, + = toe-in in bump"),
-    "roll_camber_deg_per_deg": ("roll camber", "deg/deg", "camber to ground per body roll"),
-    "roll_steer_deg_per_deg": ("roll steer", "deg/deg",
-                               "road-wheel steer (+ = left) per body roll"),
-    "spring_motion_ratio": ("spring motion ratio", "-", "per wheel-center travel"),
-    "spring_motion_ratio_lbj": ("spring motion ratio (LBJ)", "-",
-                                "per lower-ball-joint travel"),
-    "damper_motion_ratio": ("damper motion ratio", "-", "per wheel-center travel"),
-    "arb_motion_ratio": ("ARB motion ratio", "-", "lever-tip motion per wheel travel"),
-}
+# DesignPoint fields in the summary after the static values (words: suspkit.fields)
+DESIGN_POINT_ROWS = ("track_mm", "half_track_mm", "wheel_center_x_mm", "roll_center_height_mm",
+                     "camber_gain_deg_per_mm", "bump_steer_deg_per_m", "roll_camber_deg_per_deg",
+                     "roll_steer_deg_per_deg", "spring_motion_ratio", "spring_motion_ratio_lbj",
+                     "damper_motion_ratio", "arb_motion_ratio")
 
 
 def _fmt(value: float | None, digits: int = 4) -> str:
@@ -333,7 +287,8 @@ def _value_at(table: SweepTable, column: str, x_column: str, x0: float) -> float
     return float(np.interp(x0, xs[ok][order], ys[ok][order]))
 
 
-def design_summary(design: dict | None, tables: Sequence[SweepTable]) -> list[SummaryRow]:
+def design_summary(design: DesignPoint | None, tables: Sequence[SweepTable]
+                   ) -> list[SummaryRow]:
     """Rows for the HTML summary: static values (from ``design_point()``, else
     read at zero travel from the bump sweep), the design-point gains and ratios
     (``design_point()``), and the range each sweep covers of roll-center height
@@ -342,19 +297,18 @@ def design_summary(design: dict | None, tables: Sequence[SweepTable]) -> list[Su
     rows: list[SummaryRow] = []
     bump = next((t for t in tables if t.name == "bump" and "travel_mm" in t), None)
     for quantity in STATIC_QUANTITIES:
-        if design and quantity.column in design:
-            value = design[quantity.column]
+        if design is not None and hasattr(design, quantity.column):
+            value = getattr(design, quantity.column)
         elif bump is not None and quantity.column in bump:
             value = _value_at(bump, quantity.column, "travel_mm", 0.0)
         else:
             continue
         rows.append(SummaryRow(f"static {quantity.label}", _fmt(value), quantity.unit or "-",
                                quantity.sign))
-    for key, (words, unit, note) in DESIGN_POINT_ROWS.items():
-        if design and key in design:
-            value = design[key]
-            rows.append(SummaryRow(words, _fmt(value), unit,
-                                   note if value is not None else "not present in this corner"))
+    for key in DESIGN_POINT_ROWS if design is not None else ():
+        value, spec = getattr(design, key), field(key)
+        rows.append(SummaryRow(spec.label, _fmt(value), spec.unit or "-",
+                               spec.sign if value is not None else "not present in this corner"))
     for table in tables:
         rows += _migration_rows(table)
     return rows

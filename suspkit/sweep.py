@@ -17,6 +17,7 @@ import numpy as np
 import pinocchio as pin
 
 from suspkit import metrics
+from suspkit.design_point import DesignPoint
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner
 from suspkit.linkage.motion import (
@@ -340,14 +341,14 @@ def _solve_chunked(linkage: Linkage, travel, rack, progress: Progress | None,
     return concatenate_motions(motions)
 
 
-def design_point(corner: Corner) -> dict:
+def design_point(corner: Corner) -> DesignPoint:
     """Static (design-position) values the design calculations need, from the
     solved kinematics: track, roll-center height, motion ratios (per wheel-center
     travel, and the spring's against lower-ball-joint travel), roll camber and
     roll steer (per degree of body roll, camber relative to the ground), camber
     gain and bump steer at design (exact), and the side-view slopes dx/dz of the contact
-    point and the wheel center that set anti-dive / anti-squat. Lengths mm,
-    angles deg."""
+    point and the wheel center that set anti-dive / anti-squat: a
+    :class:`~suspkit.design_point.DesignPoint`, lengths mm, angles deg."""
     left = corner if corner.side == "left" else corner.mirrored()
     bump = bump_sweep(left, [-0.5, 0.0, 0.5])
     roll = roll_sweep(left, [-0.5, 0.0, 0.5])
@@ -360,30 +361,30 @@ def design_point(corner: Corner) -> dict:
     road_slope = 0.5 * (slope(roll, "road_wheel_deg_left", "roll_deg")
                         + slope(roll, "road_wheel_deg_right", "roll_deg"))
     at_design = solve_motion(Linkage(left), 0.0).velocity_per_travel
-    return {
-        "track_mm": 2.0 * abs(contact[1]),
-        "half_track_mm": abs(contact[1]),
-        "wheel_center_x_mm": float(left.wheel_center_mm[0]),
-        "roll_center_height_mm": float(bump["roll_center_height_mm"][mid]),
-        "spring_motion_ratio": float(bump["spring_motion_ratio"][mid]),
-        "damper_motion_ratio": float(bump["damper_motion_ratio"][mid]),
-        "spring_motion_ratio_lbj": float(bump["spring_motion_ratio_lbj"][mid]),
-        "arb_motion_ratio": float(bump["arb_motion_ratio"][mid]) if left.has_arb else None,
-        "camber_gain_deg_per_mm": float(bump["camber_gain_deg_per_mm"][mid]),
-        "bump_steer_deg_per_m": float(bump["bump_steer_deg_per_m"][mid]),
-        "roll_camber_deg_per_deg": slope(roll, "camber_ground_deg_left", "roll_deg"),
-        "roll_steer_deg_per_deg": road_slope,
-        "camber_deg": float(bump["camber_deg"][mid]),
-        "toe_deg": float(bump["toe_deg"][mid]),
-        "caster_deg": float(bump["caster_deg"][mid]),
-        "kpi_deg": float(bump["kpi_deg"][mid]),
-        "scrub_radius_mm": float(bump["scrub_radius_mm"][mid]),
-        "mechanical_trail_mm": float(bump["mechanical_trail_mm"][mid]),
-        "fvsa_mm": float(bump["fvsa_mm"][mid]),
-        "svsa_mm": float(bump["svsa_mm"][mid]),
-        "side_view_slope_contact": _side_view_slope(at_design["contact"]),
-        "side_view_slope_wheel_center": _side_view_slope(at_design["wheel_center"]),
-    }
+    return DesignPoint(
+        track_mm=2.0 * abs(contact[1]),
+        half_track_mm=abs(contact[1]),
+        wheel_center_x_mm=float(left.wheel_center_mm[0]),
+        roll_center_height_mm=float(bump["roll_center_height_mm"][mid]),
+        spring_motion_ratio=float(bump["spring_motion_ratio"][mid]),
+        damper_motion_ratio=float(bump["damper_motion_ratio"][mid]),
+        spring_motion_ratio_lbj=float(bump["spring_motion_ratio_lbj"][mid]),
+        arb_motion_ratio=float(bump["arb_motion_ratio"][mid]) if left.has_arb else None,
+        camber_gain_deg_per_mm=float(bump["camber_gain_deg_per_mm"][mid]),
+        bump_steer_deg_per_m=float(bump["bump_steer_deg_per_m"][mid]),
+        roll_camber_deg_per_deg=slope(roll, "camber_ground_deg_left", "roll_deg"),
+        roll_steer_deg_per_deg=road_slope,
+        camber_deg=float(bump["camber_deg"][mid]),
+        toe_deg=float(bump["toe_deg"][mid]),
+        caster_deg=float(bump["caster_deg"][mid]),
+        kpi_deg=float(bump["kpi_deg"][mid]),
+        scrub_radius_mm=float(bump["scrub_radius_mm"][mid]),
+        mechanical_trail_mm=float(bump["mechanical_trail_mm"][mid]),
+        fvsa_mm=float(bump["fvsa_mm"][mid]),
+        svsa_mm=float(bump["svsa_mm"][mid]),
+        side_view_slope_contact=_side_view_slope(at_design["contact"]),
+        side_view_slope_wheel_center=_side_view_slope(at_design["wheel_center"]),
+    )
 
 
 def _side_view_slope(velocity_per_travel: np.ndarray) -> float:

@@ -8,24 +8,28 @@ one wheel of the axle, per-axle ones say so.
 
 Kinematic values (track, roll-center height, motion ratios, roll camber, roll
 steer) come from the corner files through :func:`suspkit.sweep.design_point`
-unless the file overrides them. :attr:`Axle.kinematics` resolves them once, on
-first use, and records where each one came from (``"file"`` or
-``"kinematics"``).
+unless the file overrides them: :func:`suspkit.design.kinematics.axle_kinematics`
+solves them (an explicit step, the first of the design chain) and records
+where each one came from (``"file"`` or ``"kinematics"``). A :class:`Vehicle`
+is the file's data only; reading it never runs the solver.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from functools import cached_property
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner, load_corner, read_toml
 
+if TYPE_CHECKING:
+    from suspkit.design_point import DesignPoint
+
 AXLES = ("front", "rear")
 
-# Vehicle-file key -> (Kinematics field, design_point key, factor to SI).
+# Vehicle-file key -> (Kinematics field, DesignPoint field, factor to SI).
 KINEMATIC_KEYS = {
     "track_mm": ("track_m", "track_mm", 1e-3),
     "roll_center_height_mm": ("roll_center_height_m", "roll_center_height_mm", 1e-3),
@@ -71,7 +75,8 @@ class Kinematics:
     ``roll_steer_deg_per_deg``: road-wheel steer (+ left) per degree of body
     roll, mean of both wheels (as :func:`suspkit.sweep.design_point`).
     ``arb_motion_ratio``: the bar's drop-link travel per wheel travel, None
-    without a bar link.
+    without a bar link. ``point``: the corner's solved design point behind
+    the ``"kinematics"`` values, None without a corner file.
     """
 
     track_m: float
@@ -82,6 +87,7 @@ class Kinematics:
     roll_steer_deg_per_deg: float
     arb_motion_ratio: float | None
     source: dict[str, str]
+    point: DesignPoint | None = None
 
 
 @dataclass(frozen=True)
@@ -137,52 +143,18 @@ class Axle:
     overrides: dict[str, float] = field(default_factory=dict)
     source: str = "<vehicle>"
 
-    @cached_property
-    def kinematics(self) -> Kinematics:
-        """Kinematic values: file overrides first, the rest from the corner's
-        solved design point (computed once)."""
-        values: dict[str, float | None] = {}
-        source: dict[str, str] = {}
-        overrides = self._overrides_with_defaults()
-        missing = [k for k in KINEMATIC_KEYS if k not in overrides]
-        point = self.design_point if missing or self._needs_arb_point() else {}
-        for key, (name, point_key, factor) in KINEMATIC_KEYS.items():
-            if key in overrides:
-                values[name], source[name] = overrides[key] * factor, "file"
-            else:
-                values[name], source[name] = float(point[point_key]) * factor, "kinematics"
-        arb_mr = self.arb.motion_ratio if self.arb else None
-        if arb_mr is not None:
-            source["arb_motion_ratio"] = "file"
-        elif self.arb is not None and point.get("arb_motion_ratio") is not None:
-            arb_mr, source["arb_motion_ratio"] = float(point["arb_motion_ratio"]), "kinematics"
-        return Kinematics(**values, arb_motion_ratio=arb_mr, source=source)
-
-    def _overrides_with_defaults(self) -> dict[str, float]:
-        """Without a corner file the damper acts where the spring does."""
+    def overrides_with_defaults(self) -> dict[str, float]:
+        """The file's kinematic overrides (file units); without a corner file
+        the damper acts where the spring does."""
         overrides = dict(self.overrides)
         if self.corner is None and "motion_ratio" in overrides:
             overrides.setdefault("damper_motion_ratio", overrides["motion_ratio"])
         return overrides
 
-    def _needs_arb_point(self) -> bool:
+    def needs_arb_point(self) -> bool:
+        """True when the bar's roll stiffness needs the corner's ARB motion ratio."""
         return (self.arb is not None and self.arb.motion_ratio is None
                 and self.arb.roll_stiffness_Nm_per_rad is None)
-
-    @cached_property
-    def design_point(self) -> dict:
-        """The corner's solved design point (:func:`suspkit.sweep.design_point`),
-        computed once; without a corner file an error naming the missing keys."""
-        if self.corner is None:
-            missing = [k for k in KINEMATIC_KEYS if k not in self._overrides_with_defaults()]
-            if self._needs_arb_point():
-                missing.append("arb.motion_ratio")
-            raise SuspkitInputError(
-                f"no corner file, so give {', '.join(missing)} here",
-                source=self.source, key=self.name)
-        from suspkit.sweep import design_point
-
-        return design_point(self.corner)
 
     def with_overrides(self, **overrides: float) -> Axle:
         """A copy with kinematic values given as file overrides (file units:

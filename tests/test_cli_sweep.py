@@ -45,7 +45,7 @@ def test_default_sweep_writes_csv_json_png_and_html(capsys, tmp_path):
     assert (tmp_path / "bump.png").read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
     page = (tmp_path / "report.html").read_text()
     design = design_point(load_corner(FRONT))
-    gain = f"{design['camber_gain_deg_per_mm']:.4f}"
+    gain = f"{design.camber_gain_deg_per_mm:.4f}"
     assert f'<td>camber gain</td><td class="num">{gain}</td>' in page
     assert "data:image/png;base64," in page and "roll-center height over bump sweep" in page
 

@@ -30,10 +30,10 @@ def test_corner_summary_shows_type_points_wheel_and_design_point(capsys):
                  "tie_rod_outer", "-142.80", "design point (solved kinematics)"):
         assert text in out, text
     design = design_point(load_corner(path))
-    rc_line = next(line for line in out.splitlines() if "roll-center height (kinematic)" in line)
-    assert f"{design['roll_center_height_mm']:.2f}" in rc_line
+    rc_line = next(line for line in out.splitlines() if "roll-center height" in line)
+    assert f"{design.roll_center_height_mm:.2f}" in rc_line
     gain_line = next(line for line in out.splitlines() if "camber gain" in line)
-    assert f"{design['camber_gain_deg_per_mm']:.4f}" in gain_line and "deg/mm" in gain_line
+    assert f"{design.camber_gain_deg_per_mm:.4f}" in gain_line and "deg/mm" in gain_line
 
 
 def test_vehicle_summary_shows_wheelbase_and_both_axles(capsys):

@@ -111,15 +111,15 @@ def test_published_inputs_understeer(published):
 
 def test_published_inputs_sizing_reproduces_springs_and_bars(published):
     s = published.sizing
-    assert rel(s["vehicle"]["roll_stiffness_Nm_per_rad"].value, 19315.0, 1e-3)
-    assert rel(s["front"]["spring_rate_N_per_m"].value, 82171.0, 2e-4)   # eq 4.43
-    assert rel(s["rear"]["spring_rate_N_per_m"].value, 108892.0, 2e-4)   # eq 4.44
-    assert rel(s["front"]["wheel_rate_N_per_m"].value, 22218.0, 1e-4)
-    assert rel(s["front"]["roll_stiffness_arb_Nm_per_rad"].value, 5665.3, 3e-3)   # eq 4.41
-    assert rel(s["rear"]["roll_stiffness_arb_Nm_per_rad"].value, 3036.8, 3e-3)    # eq 4.42
-    assert rel(s["front"]["arb_twist_rate_Nm_per_rad"].value, 1625.79, 3e-3)      # eq 4.45
-    assert rel(s["rear"]["arb_twist_rate_Nm_per_rad"].value, 871.48, 3e-3)        # eq 4.46
-    assert s["front"]["arb_share"].value < 0.5
+    assert rel(s.vehicle.roll_stiffness_Nm_per_rad.value, 19315.0, 1e-3)
+    assert rel(s.front.spring_rate_N_per_m.value, 82171.0, 2e-4)   # eq 4.43
+    assert rel(s.rear.spring_rate_N_per_m.value, 108892.0, 2e-4)   # eq 4.44
+    assert rel(s.front.wheel_rate_N_per_m.value, 22218.0, 1e-4)
+    assert rel(s.front.roll_stiffness_arb_Nm_per_rad.value, 5665.3, 3e-3)   # eq 4.41
+    assert rel(s.rear.roll_stiffness_arb_Nm_per_rad.value, 3036.8, 3e-3)    # eq 4.42
+    assert rel(s.front.arb_twist_rate_Nm_per_rad.value, 1625.79, 3e-3)      # eq 4.45
+    assert rel(s.rear.arb_twist_rate_Nm_per_rad.value, 871.48, 3e-3)        # eq 4.46
+    assert s.front.arb_share.value < 0.5
 
 
 def test_kinematics_fed_chain_runs_and_labels_sources(solved, published):
@@ -171,7 +171,7 @@ def test_total_transfer_balances_the_overturning_moment():
     # vehicle) plus the sprung CG's sideways shift W_s H phi as the body rolls.
     vehicle = load_vehicle(HARDPOINTS / "ghike_shim.toml")
     result = design(vehicle)
-    moment = sum(result.section(a)["lateral_load_transfer_N_per_g"].value for a in
+    moment = sum(result.axle(a)["lateral_load_transfer_N_per_g"].value for a in
                  ("front", "rear")) * 1.5
     m = vehicle.mass
     roll_rad_per_g = math.radians(result.vehicle["roll_gradient_deg_per_g"].value)
@@ -197,15 +197,15 @@ def test_sizing_meets_its_targets():
     vehicle = load_vehicle(HARDPOINTS / "ghike_shim.toml")
     result = design(vehicle, GHIKE_TARGETS)
     s = result.sizing
-    assert s["front"]["ride_frequency_hz"].value == pytest.approx(1.3)
+    assert s.front.ride_frequency_hz.value == pytest.approx(1.3)
     # Build the car with the sized springs and bars: it has the target roll
     # gradient and share.
     sized = replace(
         vehicle,
-        front=replace(vehicle.front, wheel_rate_N_per_m=s["front"]["wheel_rate_N_per_m"].value,
-                      arb=_bar(s["front"]["roll_stiffness_arb_Nm_per_rad"].value)),
-        rear=replace(vehicle.rear, wheel_rate_N_per_m=s["rear"]["wheel_rate_N_per_m"].value,
-                     arb=_bar(s["rear"]["roll_stiffness_arb_Nm_per_rad"].value)))
+        front=replace(vehicle.front, wheel_rate_N_per_m=s.front.wheel_rate_N_per_m.value,
+                      arb=_bar(s.front.roll_stiffness_arb_Nm_per_rad.value)),
+        rear=replace(vehicle.rear, wheel_rate_N_per_m=s.rear.wheel_rate_N_per_m.value,
+                     arb=_bar(s.rear.roll_stiffness_arb_Nm_per_rad.value)))
     check = design(sized).vehicle
     assert check["roll_gradient_deg_per_g"].value == pytest.approx(6.0, rel=1e-9)
     assert check["front_roll_stiffness_share"].value == pytest.approx(0.6, rel=1e-9)

@@ -28,13 +28,13 @@ def test_ecoprt_parameters_come_from_the_design_chain():
     params = params_from_vehicle(ECOPRT)
     result = design(ECOPRT)
     assert params.front.wheel_rate_N_per_m == pytest.approx(
-        result.value("front", "wheel_rate_N_per_m"))
+        result.front["wheel_rate_N_per_m"].value)
     assert params.front.arb_roll_stiffness_Nm_per_rad == pytest.approx(
-        result.value("front", "roll_stiffness_arb_Nm_per_rad"))
+        result.front["roll_stiffness_arb_Nm_per_rad"].value)
     assert params.rear.roll_center_height_m * 1e3 == pytest.approx(
-        result.value("rear", "roll_center_height_mm"))
+        result.rear["roll_center_height_mm"].value)
     # PKY1 from the file's 803.5 N/deg at the static wheel load
-    load = result.value("front", "static_axle_load_N") / 2
+    load = result.front["static_axle_load_N"].value / 2
     assert -params.front.magic_formula["PKY1"] * load == pytest.approx(math.degrees(803.5))
 
 
@@ -59,21 +59,21 @@ def _slow_ramp(vehicle, options=ModelOptions(), kin=None):
 @pytest.mark.parametrize("vehicle", [GHIKE, ECOPRT], ids=["ghike_shim", "ecoprt"])
 def test_roll_gradient_matches_the_design_chain_within_5_percent(vehicle):
     _, roll_gradient = _slow_ramp(vehicle)
-    expected = design(vehicle).value("vehicle", "roll_gradient_sprung_overturning_deg_per_g")
+    expected = design(vehicle).vehicle["roll_gradient_sprung_overturning_deg_per_g"].value
     assert roll_gradient == pytest.approx(expected, rel=0.05)
 
 
 def test_understeer_matches_the_design_chain_tire_term_within_10_percent():
     understeer, _ = _slow_ramp(ECOPRT)
-    expected = design(ECOPRT).value("vehicle", "understeer_tire_deg_per_g")
+    expected = design(ECOPRT).vehicle["understeer_tire_deg_per_g"].value
     assert understeer == pytest.approx(expected, rel=0.10)
 
 
 def test_kinematics_table_brings_in_roll_steer():
-    kin = kinematics_tables(ECOPRT)
+    kin = kinematics_tables(design(ECOPRT, size=False))
     plain, _ = _slow_ramp(ECOPRT)
     with_kin, _ = _slow_ramp(ECOPRT, ModelOptions(kinematics_table=True), kin)
-    roll_steer = design(ECOPRT).value("vehicle", "understeer_roll_steer_deg_per_g")
+    roll_steer = design(ECOPRT).vehicle["understeer_roll_steer_deg_per_g"].value
     assert roll_steer < 0 and with_kin < plain + 0.5 * roll_steer   # same sign, same order
 
 
@@ -83,7 +83,7 @@ def test_ecoprt_lifts_a_wheel_below_its_rollover_threshold_and_stops_at_rollover
                          duration_s=6.0)
     res = simulate(params, man)
     s = res.summary()
-    threshold = design(ECOPRT).value("vehicle", "rollover_threshold_g")
+    threshold = design(ECOPRT).vehicle["rollover_threshold_g"].value
     ay_lift = np.interp(s["first_lift_off_s"], res["time_s"], res["ay_g"])
     assert s["first_lift_off_wheel"] == "rl"
     assert 0.85 * threshold < ay_lift < threshold
@@ -152,7 +152,7 @@ def test_magic_formula_entry_that_is_no_number_is_a_user_error(table, match):
 def test_kinematics_lookup_is_np_interp_of_the_bump_tables():
     from suspkit.dynamics.model import _kin_lookup
 
-    kin = kinematics_tables(ECOPRT)
+    kin = kinematics_tables(design(ECOPRT, size=False))
     for axle in (0, 1):
         for z in np.concatenate([np.linspace(-0.12, 0.12, 481), kin[axle, 0]]):
             expected = [np.interp(z, kin[axle, 0], kin[axle, c]) for c in (1, 2, 3)]

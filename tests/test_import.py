@@ -114,7 +114,7 @@ def test_shark_v4_report_gives_the_shipped_corner_and_its_kinematics():
     corner = assert_same_corner(tomllib.loads(imported.to_toml()), original)
     ours, theirs = design_point(corner), design_point(original)
     for key in ("roll_center_height_mm", "kpi_deg", "caster_deg", "spring_motion_ratio"):
-        assert ours[key] == pytest.approx(theirs[key], abs=1e-9), key
+        assert getattr(ours, key) == pytest.approx(getattr(theirs, key), abs=1e-9), key
 
 
 def test_shark_v5_global_frame_rear_suspension_by_hand():

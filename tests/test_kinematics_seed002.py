@@ -54,11 +54,11 @@ def test_rear_static_roll_center(rear_bump):
 def test_installation_ratio_front_and_rear(front, rear):
     f, r = design_point(front), design_point(rear)
     # The paper's IR matches the ratio against lower-ball-joint travel ...
-    assert f["spring_motion_ratio_lbj"] == pytest.approx(0.52, abs=0.005)
-    assert r["spring_motion_ratio_lbj"] == pytest.approx(0.52, abs=0.005)
+    assert f.spring_motion_ratio_lbj == pytest.approx(0.52, abs=0.005)
+    assert r.spring_motion_ratio_lbj == pytest.approx(0.52, abs=0.005)
     # ... per wheel-center travel (the spec's definition) it is 0.5065 / 0.4886.
-    assert f["spring_motion_ratio"] == pytest.approx(0.5065, abs=5e-4)
-    assert r["spring_motion_ratio"] == pytest.approx(0.49, abs=0.005)
+    assert f.spring_motion_ratio == pytest.approx(0.5065, abs=5e-4)
+    assert r.spring_motion_ratio == pytest.approx(0.49, abs=0.005)
 
 
 def test_kpi_and_camber_curve(front_bump, rear_bump):
@@ -95,8 +95,8 @@ def test_roll_camber_gradient_close_to_published(front):
     # Seed 002 eq 3.3 with FVSA 1.868 m: 1 - 0.771 / (2 * 1.868) = 0.794 deg/deg; its ADAMS
     # mean gradient is 0.775. Camber relative to the ground of the inside (left, roll +) wheel.
     dp = design_point(front)
-    assert dp["fvsa_mm"] == pytest.approx(1868.0, rel=0.01)
-    assert abs(dp["roll_camber_deg_per_deg"]) == pytest.approx(0.775, abs=0.025)
+    assert dp.fvsa_mm == pytest.approx(1868.0, rel=0.01)
+    assert abs(dp.roll_camber_deg_per_deg) == pytest.approx(0.775, abs=0.025)
 
 
 def test_ackermann_at_neutral_matches_the_published_magnitude(front):

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import base64
+import dataclasses
 import io
+import math
 import re
 
 import numpy as np
@@ -13,6 +15,7 @@ from hypothesis import strategies as st
 from matplotlib.image import imread
 
 from suspkit import report
+from suspkit.design_point import DesignPoint
 from suspkit.table import SweepTable
 
 TRAVEL = np.linspace(-50.0, 50.0, 21)
@@ -154,18 +157,26 @@ def test_png_is_a_real_image_of_the_figure_size():
     assert image.shape[0] > 1500
 
 
+def _design_point(**values) -> DesignPoint:
+    """A DesignPoint with ``values`` and NaN (not known) elsewhere."""
+    return DesignPoint(**{**{f.name: math.nan for f in dataclasses.fields(DesignPoint)},
+                          **values})
+
+
 def test_design_summary_rows():
     tables = [bump_table(), roll_table()]
-    design = {"camber_gain_deg_per_mm": -0.0305, "bump_steer_deg_per_m": 3.117,
-              "spring_motion_ratio": 0.5065, "arb_motion_ratio": None, "caster_deg": 9.462}
+    design = _design_point(**{"camber_gain_deg_per_mm": -0.0305,
+                               "bump_steer_deg_per_m": 3.117, "spring_motion_ratio": 0.5065,
+                               "arb_motion_ratio": None, "caster_deg": 9.462})
     rows = {r.quantity: r for r in report.design_summary(design, tables)}
     assert rows["camber gain"].value == "-0.0305" and rows["camber gain"].unit == "deg/mm"
     assert rows["bump steer"].value == "3.1170"
-    assert rows["ARB motion ratio"].value == "-"
-    assert rows["ARB motion ratio"].note == "not present in this corner"
+    assert rows["ARB MR"].value == "-"
+    assert rows["ARB MR"].note == "not present in this corner"
     assert rows["static caster"].value == "9.4620"         # design value wins over the table
-    assert rows["static camber"].value == "0.0000"         # bump table at zero travel
-    assert rows["static scrub radius"].value == "20.0000"
+    from_tables = {r.quantity: r for r in report.design_summary(None, tables)}
+    assert from_tables["static camber"].value == "0.0000"   # bump table at zero travel
+    assert from_tables["static scrub radius"].value == "20.0000"
     rc = rows["roll-center height over bump sweep"]
     assert rc.value == "35.000 .. 125.000 (range 90.000)"
     assert rc.note == "wheel travel -50 to +50 mm"
@@ -185,7 +196,7 @@ def test_design_summary_rows():
 def test_report_html_is_self_contained_and_escaped():
     table = bump_table()
     png = report.sweep_png(table)
-    summary = report.design_summary({"camber_gain_deg_per_mm": -0.0305}, [table])
+    summary = report.design_summary(_design_point(camber_gain_deg_per_mm=-0.0305), [table])
     page = report.report_html(title="Synthetic <SLA> & co", meta={"file": "a<b>.toml"},
                               summary=summary, figures=[(table, png)], links=["bump.csv"])
     assert page.startswith("<!DOCTYPE html>") and page.rstrip().endswith("</html>")

@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 import tomli_w
 
+from suspkit.design.kinematics import axle_kinematics
 from suspkit.errors import SuspkitInputError
 from suspkit.vehicle import load_vehicle
 
@@ -48,7 +49,7 @@ def test_ecoprt_axles_tires_bars():
 
 def test_ecoprt_kinematics_come_from_the_corners():
     v = load_vehicle(ECOPRT)
-    kin = v.front.kinematics
+    kin = axle_kinematics(v.front)
     assert set(kin.source.values()) == {"kinematics", "file"}   # arb MR is in the file
     assert kin.source["track_m"] == "kinematics"
     assert kin.track_m == pytest.approx(0.7711, abs=1e-4)
@@ -58,7 +59,7 @@ def test_ecoprt_kinematics_come_from_the_corners():
 
 def test_overrides_replace_kinematics_and_say_so():
     v = load_vehicle(ECOPRT).with_overrides(front={"track_mm": 771.0, "motion_ratio": 0.52})
-    kin = v.front.kinematics
+    kin = axle_kinematics(v.front)
     assert kin.track_m == 0.771 and kin.source["track_m"] == "file"
     assert kin.motion_ratio == 0.52 and kin.source["motion_ratio"] == "file"
     assert kin.source["roll_center_height_m"] == "kinematics"
@@ -75,7 +76,7 @@ def test_ghike_shim_is_all_file_values():
     assert m.cg_to_front_axle_m == pytest.approx((1440 * 1.016 + 160 * 2.54) / 1760)
     assert m.roll_inertia_kgm2 == 900.0 and m.wheel_spin_inertia_kgm2 == 1.0
     for axle, rc in ((v.front, 0.10), (v.rear, 0.15)):
-        kin = axle.kinematics
+        kin = axle_kinematics(axle)
         assert set(kin.source.values()) == {"file"}
         assert kin.track_m == pytest.approx(1.5)
         assert kin.roll_center_height_m == pytest.approx(rc)
@@ -153,7 +154,7 @@ def test_missing_kinematic_value_without_corner(tmp_path):
     v = _load(tmp_path, _edit(_ghike_data(), "rear.roll_center_height_mm", None))
     with pytest.raises(SuspkitInputError, match="rear: no corner file, so give "
                        "roll_center_height_mm here"):
-        _ = v.rear.kinematics
+        _ = axle_kinematics(v.rear)
 
 
 def test_invalid_toml_and_missing_file(tmp_path):
@@ -190,8 +191,8 @@ def test_arb_lever_and_motion_ratio_come_from_the_corners_arb_points(tmp_path):
     # pushrod_fsae: arb_link_inner 60 mm ahead of arb_pivot on the bar's axis line
     assert bar.lever_arm_from_corner and bar.lever_arm_m == pytest.approx(0.060)
     front = design(vehicle).front
-    mr = vehicle.front.kinematics.arb_motion_ratio
-    track = vehicle.front.kinematics.track_m
+    mr = axle_kinematics(vehicle.front).arb_motion_ratio
+    track = axle_kinematics(vehicle.front).track_m
     # seed 002 eq 4.45: K_theta MR^2 t^2 / L^2
     expected = 400.0 * mr**2 * track**2 / 0.060**2
     assert front["roll_stiffness_arb_Nm_per_rad"].value == pytest.approx(expected, rel=1e-12)

@@ -10,3 +10,20 @@
 - :mod:`~suspkit.design.sizing`: springs and bars from ride and roll targets;
 - :mod:`~suspkit.design.chain`: ``design(vehicle)``, the whole chain of a vehicle file.
 """
+
+import sys
+import types
+
+
+class _DesignModule(types.ModuleType):
+    """``suspkit.design`` is this package and, called, the chain: the public
+    ``sk.design(vehicle)`` names the package once it is imported, so calling
+    the package runs :func:`suspkit.design.chain.design`."""
+
+    def __call__(self, vehicle, targets=None, *, size=True):
+        from suspkit.design.chain import design
+
+        return design(vehicle, targets, size=size)
+
+
+sys.modules[__name__].__class__ = _DesignModule

@@ -13,7 +13,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from suspkit.design.rates import G, check_positive
+from suspkit.design.rates import check_positive
+from suspkit.units import G_M_S2 as G
 
 
 @dataclass(frozen=True)

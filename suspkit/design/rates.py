@@ -14,8 +14,6 @@ import math
 
 from suspkit.errors import SuspkitInputError
 
-G = 9.81  # m/s^2, the value seeds 000-002 use
-
 
 def check_positive(**values: float) -> None:
     """Raise :class:`SuspkitInputError` (key = the argument's name) unless every

@@ -18,7 +18,8 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from suspkit.design.rates import G, check_positive
+from suspkit.design.rates import check_positive
+from suspkit.units import G_M_S2 as G
 
 DEG_PER_RAD = math.degrees(1.0)
 

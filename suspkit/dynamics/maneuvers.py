@@ -14,6 +14,7 @@ docs/dynamics.md.
 
 from __future__ import annotations
 
+import inspect
 import math
 from dataclasses import dataclass, field, replace
 
@@ -410,15 +411,65 @@ BUILDERS = {
 NEEDS_PARAMS = ("braking_in_turn", "split_mu")
 
 
-def build_maneuver(name: str, steering_ratio: float | None, params_row: np.ndarray | None = None,
-                   **options) -> Maneuver:
-    """The manoeuvre ``name`` (``-`` or ``_``) with keyword options; unknown names or
-    options raise :class:`SuspkitInputError`."""
+def _key(name: str) -> str:
+    """The builder key of a manoeuvre name (``-`` or ``_``); unknown names raise."""
     key = name.replace("-", "_").lower()
     if key not in BUILDERS:
         raise SuspkitInputError(f"unknown manoeuvre {name!r} (known: "
                                 f"{', '.join(k.replace('_', '-') for k in BUILDERS)})",
                                 key="maneuver")
+    return key
+
+
+def physical_options(name: str) -> list[inspect.Parameter]:
+    """The keyword options (physical inputs, with their defaults) of manoeuvre ``name``."""
+    return [p for p in inspect.signature(BUILDERS[_key(name)]).parameters.values()
+            if p.kind is inspect.Parameter.KEYWORD_ONLY]
+
+
+@dataclass(frozen=True)
+class ManeuverSpec:
+    """A manoeuvre in physical inputs only (speed in km/h, steer in deg at the road
+    or the hand wheel, deceleration in g, durations in s; the options of
+    :data:`BUILDERS`), independent of the vehicle; ``friction_scale`` scales every
+    tire's road friction. :meth:`build` makes the input schedule for one vehicle
+    (its steering ratio, and its masses and rolling radii for brake torques)."""
+
+    name: str
+    options: tuple[tuple[str, float | str | bool], ...] = ()
+    friction_scale: float = 1.0
+
+    @classmethod
+    def of(cls, name: str, **options) -> ManeuverSpec:
+        """The manoeuvre ``name`` (``-`` or ``_``) with keyword options; an unknown
+        name or option raises :class:`SuspkitInputError` here, a bad value at
+        :meth:`build`."""
+        key = _key(name)
+        known = {p.name for p in physical_options(key)}
+        for option in options:
+            if option not in known:
+                raise SuspkitInputError(f"option {option!r} not accepted by {key} (one of "
+                                        f"{', '.join(sorted(known))})", key="maneuver")
+        return cls(key, tuple(options.items()))
+
+    def with_friction(self, scale: float) -> ManeuverSpec:
+        """The same manoeuvre on a road whose friction is ``scale`` times the tires'."""
+        return replace(self, friction_scale=float(scale))
+
+    def build(self, params: P.VehicleParams) -> Maneuver:
+        """The input schedule of this manoeuvre for the vehicle ``params``."""
+        row = P.pack(params)[0] if self.name in NEEDS_PARAMS else None
+        man = build_maneuver(self.name, params.steering_ratio, row, **dict(self.options))
+        return man if self.friction_scale == 1.0 else with_friction(man, self.friction_scale)
+
+
+def build_maneuver(name: str, steering_ratio: float | None, params_row: np.ndarray | None = None,
+                   **options) -> Maneuver:
+    """The manoeuvre ``name`` (``-`` or ``_``) with keyword options for a vehicle of
+    ``steering_ratio`` (the braking manoeuvres need its packed ``params_row``; the
+    public road is :class:`ManeuverSpec`); unknown names or options raise
+    :class:`SuspkitInputError`."""
+    key = _key(name)
     builder = BUILDERS[key]
     args = (Steering(steering_ratio),) + ((params_row,) if key in NEEDS_PARAMS else ())
     try:

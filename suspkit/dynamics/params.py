@@ -14,8 +14,7 @@ import numpy as np
 
 from suspkit.dynamics.tire import DEFAULT_MAGIC_FORMULA, DEFAULT_SOURCE, N_MF, magic_formula_vector
 from suspkit.errors import SuspkitInputError
-
-GRAVITY_M_S2 = 9.81
+from suspkit.units import G_M_S2
 
 
 @dataclass(frozen=True)
@@ -63,7 +62,7 @@ class VehicleParams:
     front: AxleParams
     rear: AxleParams
     steering_ratio: float | None = 16.0
-    gravity_m_s2: float = GRAVITY_M_S2
+    gravity_m_s2: float = G_M_S2
     meta: dict = field(default_factory=dict)
 
     @property

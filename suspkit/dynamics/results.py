@@ -10,20 +10,25 @@ force of eq. (22), the steer at the road wheel and the hand wheel.
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
 from suspkit.dynamics import model as mdl
-from suspkit.dynamics.params import GRAVITY_M_S2
 from suspkit.table import SweepTable
+from suspkit.units import G_M_S2
 
 STEADY_WINDOW_S = 0.5
 
 
 @dataclass
 class SimulationResult:
-    """One run: ``table`` (SweepTable "simulate") and the events."""
+    """One run: ``table`` (SweepTable "simulate") and the events; ``meta`` the
+    run's vehicle, manoeuvre, model and solver, and (from
+    :class:`~suspkit.dynamics.simulation.Simulation`) the parameter ``notes`` and
+    ``tire_source``. Write it with :meth:`to_csv`, :meth:`to_json`, :meth:`plot`."""
 
     table: SweepTable
     first_lift_off_s: float | None
@@ -45,6 +50,28 @@ class SimulationResult:
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.table[name]
+
+    def to_csv(self, path: str | Path) -> Path:
+        """The signals, one row per output time (``timeseries.csv``)."""
+        self.table.write_csv(path)
+        return Path(path)
+
+    def to_json(self, path: str | Path) -> Path:
+        """:meth:`summary` with the parameter notes and tire sources (``summary.json``)."""
+        summary = self.summary()
+        for key in ("notes", "tire_source"):
+            if key in self.meta:
+                summary[key] = self.meta[key]
+        Path(path).write_text(json.dumps(summary, indent=1))
+        return Path(path)
+
+    def plot(self, out_dir: str | Path) -> list[Path]:
+        """The PNG plots (roll, lateral acceleration, yaw rate, tire loads) in ``out_dir``."""
+        from suspkit.dynamics.plots import write_plots  # matplotlib, only when plotting
+
+        out_dir = Path(out_dir)
+        out_dir.mkdir(parents=True, exist_ok=True)
+        return write_plots(self, out_dir)
 
     def steady(self, name: str) -> float:
         """Mean of a signal over the last 0.5 s of the run."""
@@ -85,7 +112,7 @@ class SimulationResult:
             x = self.table[name][sel]
             return float(np.sqrt(np.mean((x - np.mean(x)) ** 2)))
         return {
-            "rms_body_vertical_accel_m_s2": rms("az_g") * GRAVITY_M_S2,
+            "rms_body_vertical_accel_m_s2": rms("az_g") * G_M_S2,
             "rms_travel_mm": {c: rms(f"travel_{c}_mm") for c in mdl.CORNERS},
             "rms_dynamic_tire_load_N": {c: rms(f"fz_{c}_N") for c in mdl.CORNERS},
         }

@@ -1,34 +1,48 @@
-"""Build the 14-DOF parameters from a vehicle file through the design chain.
+"""Build the 14-DOF parameters from a vehicle's design (one road from the
+vehicle file to the model).
 
-Nothing is typed in twice: wheel rates (spring rate x MR^2), wheel damping,
-anti-roll-bar roll stiffness, tracks and roll-center heights are the design
-chain's values (:func:`suspkit.design.chain.design`, itself fed by the solved
-corner kinematics or the file's overrides); masses, CG and inertias are the
-loader's. Dynamics-only keys live in ``[axle.tire.magic_formula]``
-(docs/dynamics.md): upper-case MF 5.2 coefficients, plus
-``unloaded_radius_mm`` (default: the loaded radius plus the static tire
-deflection) and ``relaxation_length_mm``. Without ``PKY1`` in the table and with
-``cornering_stiffness_N_per_deg`` in ``[axle.tire]``, PKY1 is set so that the MF
-cornering stiffness at the static wheel load equals the file's.
+Nothing is typed in twice and nothing is read past the design: wheel rates
+(spring rate x MR^2), wheel damping, anti-roll-bar roll stiffness, tracks and
+roll-center heights are the :class:`~suspkit.design.results.VehicleDesign`'s
+values (:func:`suspkit.design.chain.design`, itself fed by the solved corner
+kinematics or the file's overrides); masses, CG, inertias and tires are its
+``inputs``. The kinematics tables (``--kinematics-table``) are the corners'
+bump sweeps with their roll-center curve passing through the design's
+roll-center height, so a file's ``roll_center_height_mm`` reaches them too.
+Dynamics-only keys live in ``[axle.tire.magic_formula]`` (docs/dynamics.md):
+upper-case MF 5.2 coefficients, plus ``unloaded_radius_mm`` (default: the
+loaded radius plus the static tire deflection) and ``relaxation_length_mm``.
+Without ``PKY1`` in the table and with ``cornering_stiffness_N_per_deg`` in
+``[axle.tire]``, PKY1 is set so that the MF cornering stiffness at the static
+wheel load equals the file's.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from suspkit.dynamics.params import GRAVITY_M_S2, AxleParams, VehicleParams
+from suspkit.design.results import VehicleDesign
+from suspkit.dynamics.params import AxleParams, VehicleParams
 from suspkit.dynamics.tire import DEFAULT_MAGIC_FORMULA, DEFAULT_SOURCE
 from suspkit.errors import SuspkitInputError
+from suspkit.fields import FILE
+from suspkit.units import G_M_S2, M_PER_MM
 
 DYNAMICS_TIRE_KEYS = {"unloaded_radius_mm", "relaxation_length_mm"}
 SWEEP_TRAVEL_MM = np.linspace(-80.0, 80.0, 33)
 
 
 def params_from_vehicle(vehicle) -> VehicleParams:
-    """:class:`VehicleParams` of a :class:`suspkit.vehicle.Vehicle` (see module doc)."""
+    """:class:`VehicleParams` of a :class:`suspkit.vehicle.Vehicle`: its design
+    as built (sizing targets do not apply), then :func:`params_from_design`."""
     from suspkit.design.chain import design
 
-    result = design(vehicle, size=False)   # the car as built; sizing targets do not apply
+    return params_from_design(design(vehicle, size=False))
+
+
+def params_from_design(result: VehicleDesign) -> VehicleParams:
+    """:class:`VehicleParams` of a vehicle's design (see module doc)."""
+    vehicle = result.inputs
     mass = vehicle.mass
     for key in ("roll_inertia_kgm2", "pitch_inertia_kgm2", "yaw_inertia_kgm2"):
         if getattr(mass, key) is None:
@@ -37,13 +51,13 @@ def params_from_vehicle(vehicle) -> VehicleParams:
     a = mass.sprung_cg_to_front_axle_m
     b = vehicle.wheelbase_m - a
     notes = []
-    sprung_weight = mass.sprung_kg * GRAVITY_M_S2
+    sprung_weight = mass.sprung_kg * G_M_S2
     corner_sprung_N = {"front": sprung_weight * b / vehicle.wheelbase_m / 2,
                        "rear": sprung_weight * a / vehicle.wheelbase_m / 2}
 
     def axle_params(name: str) -> AxleParams:
         axle = vehicle.axle(name)
-        section = result.section(name)
+        springs = result.axle(name).springs
         unsprung = mass.unsprung_front_kg if name == "front" else mass.unsprung_rear_kg
         table = dict(axle.tire.magic_formula or {})
         extra = {k: table.pop(k) for k in list(table) if k in DYNAMICS_TIRE_KEYS}
@@ -52,7 +66,7 @@ def params_from_vehicle(vehicle) -> VehicleParams:
                 raise SuspkitInputError(f"must be a number >= 0, got {value!r}",
                                         source=vehicle.source,
                                         key=f"{name}.tire.magic_formula.{key}")
-        wheel_load = corner_sprung_N[name] + unsprung * GRAVITY_M_S2
+        wheel_load = corner_sprung_N[name] + unsprung * G_M_S2
         k_t = axle.tire.vertical_rate_N_per_m
         if "unloaded_radius_mm" in extra:
             free_radius = extra["unloaded_radius_mm"] * 1e-3
@@ -69,16 +83,16 @@ def params_from_vehicle(vehicle) -> VehicleParams:
             spin = 0.5 * unsprung * free_radius ** 2
             notes.append(f"{name}: wheel spin inertia estimated as a disc of the unsprung mass")
         return AxleParams(
-            track_m=section["track_mm"].value * 1e-3,
-            wheel_rate_N_per_m=section["wheel_rate_N_per_m"].value,
-            wheel_damping_N_s_per_m=section["wheel_damping_N_s_per_m"].value,
+            track_m=springs.track_mm.value * M_PER_MM,
+            wheel_rate_N_per_m=springs.wheel_rate_N_per_m.value,
+            wheel_damping_N_s_per_m=springs.wheel_damping_N_s_per_m.value,
             unsprung_mass_kg=unsprung,
             tire_rate_N_per_m=k_t,
             tire_free_radius_m=free_radius,
-            roll_center_height_m=section["roll_center_height_mm"].value * 1e-3,
+            roll_center_height_m=springs.roll_center_height_mm.value * M_PER_MM,
             wheel_inertia_kgm2=spin,
-            arb_roll_stiffness_Nm_per_rad=section["roll_stiffness_arb_Nm_per_rad"].value or 0.0,
-            relaxation_length_m=extra.get("relaxation_length_mm", 0.0) * 1e-3,
+            arb_roll_stiffness_Nm_per_rad=springs.roll_stiffness_arb_Nm_per_rad.value or 0.0,
+            relaxation_length_m=extra.get("relaxation_length_mm", 0.0) * M_PER_MM,
             magic_formula={**DEFAULT_MAGIC_FORMULA, **table},
             magic_formula_source=source,
             drive_share=axle.drive_share, brake_share=axle.brake_share)
@@ -95,12 +109,16 @@ def params_from_vehicle(vehicle) -> VehicleParams:
                               "rear": rear.magic_formula_source}})
 
 
-def kinematics_tables(vehicle, travel_mm: np.ndarray = SWEEP_TRAVEL_MM) -> np.ndarray:
+def kinematics_tables(result: VehicleDesign, travel_mm: np.ndarray = SWEEP_TRAVEL_MM
+                      ) -> np.ndarray:
     """(2, 4, K) bump tables [axle][travel m, camber change rad, toe change rad,
     RC height m] from :func:`suspkit.sweep.bump_sweep` of each axle's corner (left
-    wheel, interface.md signs), for ``ModelOptions(kinematics_table=True)``."""
+    wheel, interface.md signs), for ``ModelOptions(kinematics_table=True)``. Where
+    the vehicle file sets the roll-center height, the swept curve is moved to
+    pass through it at design (its shape stays the corner's)."""
     from suspkit.sweep import bump_sweep
 
+    vehicle = result.inputs
     tables = np.empty((2, 4, travel_mm.size))
     for k, name in enumerate(("front", "rear")):
         corner = vehicle.axle(name).corner
@@ -109,11 +127,15 @@ def kinematics_tables(vehicle, travel_mm: np.ndarray = SWEEP_TRAVEL_MM) -> np.nd
                                     source=vehicle.source, key=f"{name}.corner")
         sweep = bump_sweep(corner, travel_mm=travel_mm)
         at_design = {c: float(np.interp(0.0, sweep["travel_mm"], sweep[c]))
-                     for c in ("camber_deg", "toe_deg")}
-        tables[k, 0] = sweep["travel_mm"] * 1e-3
+                     for c in ("camber_deg", "toe_deg", "roll_center_height_mm")}
+        tables[k, 0] = sweep["travel_mm"] * M_PER_MM
         tables[k, 1] = np.radians(sweep["camber_deg"] - at_design["camber_deg"])
         tables[k, 2] = np.radians(sweep["toe_deg"] - at_design["toe_deg"])
-        tables[k, 3] = sweep["roll_center_height_mm"] * 1e-3
+        tables[k, 3] = sweep["roll_center_height_mm"] * M_PER_MM
+        kin = result.axle(name).kinematics
+        if kin.source["roll_center_height_m"] == FILE:
+            tables[k, 3] += kin.roll_center_height_m \
+                - at_design["roll_center_height_mm"] * M_PER_MM
         if not np.all(np.isfinite(tables[k])):
             raise SuspkitInputError("bump sweep has no roll center over the travel range",
                                     source=vehicle.source, key=f"{name}.corner")
