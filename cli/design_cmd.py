@@ -14,7 +14,7 @@ from rich.table import Table
 
 from suspkit.errors import SuspkitInputError
 from suspkit.fields import field
-from suspkit.vehicle import TARGET_KEYS, check_targets, load_vehicle
+from suspkit.vehicle import TARGET_KEYS, check_targets
 
 if TYPE_CHECKING:
     from suspkit.design.results import VehicleDesign
@@ -36,9 +36,9 @@ def design_command(
              f"(keys: {', '.join(sorted(TARGET_KEYS))}). Repeatable."),
 ) -> None:
     """Ride, roll, load transfer, rollover and understeer of a vehicle file."""
-    from suspkit.design.chain import design  # scipy: loaded when the command runs
+    import suspkit as sk  # the chain (scipy, the solver) loads when the command runs
 
-    result = design(load_vehicle(vehicle), parse_targets(target or []))
+    result = sk.design(sk.load_vehicle(vehicle), parse_targets(target or []))
     if json_output:
         typer.echo(json.dumps(result.to_json(), indent=2))
     else:

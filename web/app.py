@@ -19,25 +19,22 @@ import numpy as np
 import viser
 
 from suspkit.errors import SuspkitInputError
+from suspkit.fields import field
 from suspkit.hardpoints import write_corner
 from suspkit.sweep import bump_sweep
+from suspkit.units import M_PER_MM
 from suspkit.web.model import AxleModel, AxleState, axles_scene
-from suspkit.web.render import M_PER_MM, SceneRenderer
+from suspkit.web.render import SceneRenderer
 from suspkit.web.stage import set_up_stage
 
 PLOT_COLUMNS = ("camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_radius_mm",
                 "mechanical_trail_mm", "half_track_change_mm", "roll_center_height_mm",
                 "fvsa_mm", "spring_motion_ratio", "spring_length_mm")
-READOUT_ROWS = (("camber_deg", "camber to body", "deg", 3),
-                ("camber_ground_deg", "camber to ground", "deg", 3),
-                ("toe_deg", "toe (+ in)", "deg", 3),
-                ("caster_deg", "caster", "deg", 2), ("kpi_deg", "KPI", "deg", 2),
-                ("scrub_radius_mm", "scrub radius", "mm", 1),
-                ("mechanical_trail_mm", "mech. trail", "mm", 1),
-                ("half_track_change_mm", "half-track change", "mm", 2),
-                ("spring_motion_ratio", "spring MR", "", 4),
-                ("damper_motion_ratio", "damper MR", "", 4),
-                ("arb_motion_ratio", "ARB MR", "", 4))
+# per-wheel readouts: (column, decimals shown live); words and units from suspkit.fields
+READOUT_ROWS = (("camber_deg", 3), ("camber_ground_deg", 3), ("toe_deg", 3), ("caster_deg", 2),
+                ("kpi_deg", 2), ("scrub_radius_mm", 1), ("mechanical_trail_mm", 1),
+                ("half_track_change_mm", 2), ("spring_motion_ratio", 4),
+                ("damper_motion_ratio", 4), ("arb_motion_ratio", 4))
 CURVE_COLORS = ("#1f77b4", "#d62728")
 PLAY_FRAME_S = 1.0 / 30.0
 
@@ -180,12 +177,14 @@ class Viewer:
         head = "| | " + " | ".join(f"{m.name} L | {m.name} R" for m in self.axles) + " |"
         rule = "|---|" + "---|---|" * len(self.axles)
         rows = [head, rule]
-        for key, label, unit, digits in READOUT_ROWS:
+        for key, digits in READOUT_ROWS:
             if any(f"{key}_left" not in s.readouts for s in self.states):
                 continue
             cells = " | ".join(f"{s.readouts[f'{key}_left']:.{digits}f} | "
                                f"{s.readouts[f'{key}_right']:.{digits}f}" for s in self.states)
-            rows.append(f"| {label} {('(' + unit + ')') if unit else ''} | {cells} |")
+            spec = field(key)
+            rows.append(f"| {spec.label} {('(' + spec.unit + ')') if spec.unit else ''} | "
+                        f"{cells} |")
         rc = "  \n".join(
             f"RC {m.name}: height {s.readouts['roll_center_height_mm']:.1f} mm, "
             f"lateral {s.readouts['roll_center_lateral_mm']:+.1f} mm"

@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from suspkit.units import M_PER_MM
 from suspkit.web import geometry
 from suspkit.web.scene import Scene, Segments, Spheres
 
-M_PER_MM = 1e-3
 LINE_THICKNESS_M = 0.004
 
 

@@ -23,8 +23,8 @@ import numpy as np
 from suspkit.dynamics import model as mdl
 from suspkit.dynamics import params as P
 from suspkit.errors import SuspkitInputError
+from suspkit.units import M_S_PER_KMH
 
-M_S_PER_KMH = 1.0 / 3.6
 ROAD_WHEEL_LIMIT_DEG = 45.0   # largest road-wheel steer amplitude accepted
 STEP_RISE_S = 0.2          # step steer: rise time of the ramp to the step (ISO 7401 range)
 # Driver paths are tables, linearly interpolated: each vertex is a kink in the steer the
