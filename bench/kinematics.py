@@ -61,7 +61,6 @@ def main() -> None:
     linkage = build_linkage(corner)
 
     def pin_solve(t, r):
-        linkage.reset()
         linkage.solve_path(t, r)
 
     rows = []

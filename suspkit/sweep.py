@@ -11,7 +11,6 @@ The body is fixed in every sweep; travel is wheel-center z relative to design.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 
 import numpy as np
 import pinocchio as pin
@@ -19,25 +18,13 @@ import pinocchio as pin
 from suspkit import metrics
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner
-from suspkit.linkage.motion import (
-    CornerMotion,
-    concatenate_motions,
-    corner_motion,
-    wheel_contact_point,
-)
-from suspkit.linkage.solver import TOLERANCE_MM, Linkage
+from suspkit.linkage.axle import Axle, AxleMotion, Progress
+from suspkit.linkage.motion import Motion, wheel_contact_point
+from suspkit.linkage.solver import TOLERANCE_MM
 from suspkit.table import SweepTable
 
-ROLL_TOLERANCE_DEG = 1e-10
-Progress = Callable[[int, int], None]
 
-
-def solve_motion(linkage: Linkage, travel_mm, rack_mm=0.0) -> CornerMotion:
-    """Solve a path on ``linkage`` and evaluate its motion."""
-    return corner_motion(linkage, linkage.solve_path(travel_mm, rack_mm))
-
-
-def wheel_columns(motion: CornerMotion, corner: Corner) -> dict[str, np.ndarray]:
+def wheel_columns(motion: Motion, corner: Corner) -> dict[str, np.ndarray]:
     """Single-corner geometry columns of each state (spec names, no side suffix)."""
     pts, vel = motion.points_mm, motion.velocity_per_travel
     y_sign = motion.y_sign
@@ -116,31 +103,29 @@ def _check_range(values, key: str, corner: Corner) -> np.ndarray:
 def bump_sweep(corner: Corner, travel_mm, rack_mm: float = 0.0) -> SweepTable:
     """Parallel wheel travel: both wheels at the same travel, body fixed.
 
-    Solves the left corner; the right one is its mirror (exact at rack 0). With
-    a rack offset the right corner is solved too.
+    At rack 0 the axle solves the left corner and mirrors it (exact); with a
+    rack offset the right corner is solved too.
     """
     travel = _check_range(travel_mm, "travel_mm", corner)
-    left = corner if corner.side == "left" else corner.mirrored()
-    motion = solve_motion(Linkage(left), travel, rack_mm)
+    axle = Axle(corner)
     cols = {"travel_mm": travel}
-    cols.update(wheel_columns(motion, left))
-    if rack_mm == 0.0:
-        contact = motion.points_mm["contact"]
-        line = metrics.front_view_line(contact, motion.velocity_per_travel["contact"])
-        height, lateral = metrics.roll_center_mm(contact, line, _mirror_rows(contact),
-                                                 line * np.array([-1.0, 1.0]))
-        lateral = np.where(np.isfinite(lateral), 0.0, lateral)  # on the centerline by symmetry
-    else:
-        right = solve_motion(Linkage(left.mirrored()), travel, rack_mm)
-        height, lateral = roll_center_of_motions(motion, right)
-    cols["roll_center_height_mm"] = height
-    cols["roll_center_lateral_mm"] = lateral
-    if rack_mm == 0.0:
-        cols["roll_center_height_planes_mm"] = _plane_construction_rc_height(left, motion)
+    cols.update(_bump_columns(axle, axle.solve(travel, rack_mm=rack_mm)))
     return SweepTable("bump", _ordered(cols), _meta(corner, "bump", rack_mm=rack_mm))
 
 
-def _plane_construction_rc_height(corner: Corner, motion: CornerMotion) -> np.ndarray:
+def _bump_columns(axle: Axle, motion: AxleMotion) -> dict[str, np.ndarray]:
+    """The left wheel's columns of a parallel-travel axle motion, with the roll
+    center (and the plane-construction one of a symmetric motion)."""
+    cols = wheel_columns(motion.left, axle.left_corner)
+    cols["roll_center_height_mm"] = motion.roll_center_height_mm
+    cols["roll_center_lateral_mm"] = motion.roll_center_lateral_mm
+    if motion.symmetric:
+        cols["roll_center_height_planes_mm"] = _plane_construction_rc_height(axle.left_corner,
+                                                                             motion.left)
+    return cols
+
+
+def _plane_construction_rc_height(corner: Corner, motion: Motion) -> np.ndarray:
     """Roll-center height of a symmetric bump state by the textbook drawing: the
     front-view IC where the arm planes (pivot axis + ball joint) cut the
     contact point's transverse plane; for a strut, the plane through the top
@@ -180,83 +165,35 @@ def _ordered(cols: dict) -> dict:
     return {**first, **{k: v for k, v in cols.items() if k not in first}}
 
 
-def _two_sided(corner: Corner) -> tuple[Corner, Corner, Linkage, Linkage]:
-    left = corner if corner.side == "left" else corner.mirrored()
-    right = left.mirrored()
-    return left, right, Linkage(left), Linkage(right)
-
-
 def _sided(cols: dict, suffix: str) -> dict:
     return {f"{k}_{suffix}": v for k, v in cols.items()}
-
-
-def roll_center_of_motions(left: CornerMotion, right: CornerMotion
-                           ) -> tuple[np.ndarray, np.ndarray]:
-    """Roll-center height and lateral position (mm, :func:`metrics.roll_center_mm`)
-    of the left and right corners' states, one per row."""
-    lines = [(m.points_mm["contact"],
-              metrics.front_view_line(m.points_mm["contact"], m.velocity_per_travel["contact"]))
-             for m in (left, right)]
-    return metrics.roll_center_mm(*lines[0], *lines[1])
-
-
-def contact_line_roll_deg(contact_left: np.ndarray, contact_right: np.ndarray) -> np.ndarray:
-    """Body roll (deg, ISO: + = left side up) relative to the ground line through
-    both contact points (N, 3 each), with the body fixed."""
-    d = contact_left - contact_right
-    return -np.degrees(np.arctan2(d[:, 2], d[:, 1]))
 
 
 def roll_sweep(corner: Corner, roll_deg) -> SweepTable:
     """Opposite wheel travel (left +s, right -s) at the requested body roll
     angles; s is found for each roll angle by Newton on the exact roll."""
     rolls = _check_range(roll_deg, "roll_deg", corner)
-    left, right, lk_l, lk_r = _two_sided(corner)
-    travels, states_l, states_r = np.empty(len(rolls)), [], []
-    s = 0.0
-    for i, target in enumerate(rolls):
-        s, state_l, state_r = solve_roll_travel(lk_l, lk_r, float(target), start_mm=s)
-        travels[i] = s
-        states_l.append(state_l)
-        states_r.append(state_r)
-    m_l, m_r = concatenate_motions(states_l), concatenate_motions(states_r)
-    c_l, c_r = m_l.points_mm["contact"], m_r.points_mm["contact"]
-    height, lateral = roll_center_of_motions(m_l, m_r)
-    cols = {"roll_deg": contact_line_roll_deg(c_l, c_r), "travel_mm_left": travels,
-            "travel_mm_right": -travels, "roll_center_height_mm": height,
-            "roll_center_lateral_mm": lateral}
-    for motion, side_corner, suffix in ((m_l, left, "left"), (m_r, right, "right")):
-        wheel = wheel_columns(motion, side_corner)
-        wheel["camber_ground_deg"] = camber_to_ground_deg(motion.spin_axis, cols["roll_deg"],
-                                                          motion.y_sign)
-        wheel["road_wheel_deg"] = metrics.road_wheel_angle_deg(motion.spin_axis, motion.y_sign)
+    axle = Axle(corner)
+    return SweepTable("roll", _roll_columns(axle, axle.solve_heave_roll(0.0, rolls)),
+                      _meta(corner, "roll"))
+
+
+def _roll_columns(axle: Axle, motion: AxleMotion) -> dict[str, np.ndarray]:
+    m_l, m_r = motion.left, motion.right
+    cols = {"roll_deg": motion.roll_deg, "travel_mm_left": m_l.travel_mm,
+            "travel_mm_right": m_r.travel_mm,
+            "roll_center_height_mm": motion.roll_center_height_mm,
+            "roll_center_lateral_mm": motion.roll_center_lateral_mm}
+    for side_motion, side_corner, suffix in ((m_l, axle.left_corner, "left"),
+                                             (m_r, axle.right_corner, "right")):
+        wheel = wheel_columns(side_motion, side_corner)
+        wheel["camber_ground_deg"] = camber_to_ground_deg(side_motion.spin_axis,
+                                                          cols["roll_deg"], side_motion.y_sign)
+        wheel["road_wheel_deg"] = metrics.road_wheel_angle_deg(side_motion.spin_axis,
+                                                               side_motion.y_sign)
         cols.update(_sided(wheel, suffix))
-    cols["closure_residual_mm"] = np.maximum(m_l.residual_mm, m_r.residual_mm)
-    return SweepTable("roll", cols, _meta(corner, "roll"))
-
-
-def solve_roll_travel(lk_l: Linkage, lk_r: Linkage, roll_deg: float, *, start_mm: float = 0.0,
-                      bump_mm: float = 0.0, rack_mm: float = 0.0
-                      ) -> tuple[float, CornerMotion, CornerMotion]:
-    """Opposite travel s (left at bump + s, right at bump - s, both at the rack
-    travel) that gives body roll ``roll_deg`` relative to the contact line, by
-    Newton on s with the exact slope from the contact points' motion. Returns s
-    (mm) and the solved left and right states."""
-    s = start_mm
-    for _ in range(30):
-        m_l = solve_motion(lk_l, bump_mm + s, rack_mm)
-        m_r = solve_motion(lk_r, bump_mm - s, rack_mm)
-        c_l, c_r = m_l.points_mm["contact"], m_r.points_mm["contact"]
-        err = float(contact_line_roll_deg(c_l, c_r)[0]) - roll_deg
-        if abs(err) < ROLL_TOLERANCE_DEG:
-            return s, m_l, m_r
-        d = (c_l - c_r)[0]
-        v_l, v_r = m_l.velocity_per_travel["contact"][0], m_r.velocity_per_travel["contact"][0]
-        dz, dy = v_l[2] + v_r[2], v_l[1] + v_r[1]
-        slope = -math.degrees((d[1] * dz - d[2] * dy) / (d[1] ** 2 + d[2] ** 2))
-        s -= err / slope
-    raise SuspkitInputError(f"cannot reach roll {roll_deg:+.3f} deg (roll iteration does "
-                            "not converge)", source=lk_l.corner.source, key="roll_deg")
+    cols["closure_residual_mm"] = motion.closure_residual_mm
+    return cols
 
 
 def camber_to_ground_deg(spin_axis: np.ndarray, roll_deg: np.ndarray, y_sign: float
@@ -306,38 +243,24 @@ def _steer_table(corner: Corner, travel: np.ndarray, rack: np.ndarray,
     if wheelbase_mm is not None and not (wheelbase_mm > 0 and math.isfinite(wheelbase_mm)):
         raise SuspkitInputError(f"must be a positive length, got {wheelbase_mm}",
                                 source=corner.source, key="wheelbase_mm")
-    left, right, lk_l, lk_r = _two_sided(corner)
-    m_l = _solve_chunked(lk_l, travel, rack, progress, chunk, 0, 2)
-    m_r = _solve_chunked(lk_r, travel, rack, progress, chunk, 1, 2)
+    axle = Axle(corner)
+    motion = axle.solve(travel, rack_mm=rack, progress=progress, chunk=chunk)
     cols = {"travel_mm": travel, "rack_mm": rack,
-            "road_wheel_left_deg": metrics.road_wheel_angle_deg(m_l.spin_axis, 1.0),
-            "road_wheel_right_deg": metrics.road_wheel_angle_deg(m_r.spin_axis, -1.0)}
+            "road_wheel_left_deg": motion.road_wheel_left_deg,
+            "road_wheel_right_deg": motion.road_wheel_right_deg}
     if wheelbase_mm is not None:
-        track = 2.0 * abs(_design_contact(left)[1])
+        track = 2.0 * abs(_design_contact(axle.left_corner)[1])
         angles = (cols["road_wheel_left_deg"], cols["road_wheel_right_deg"], track, wheelbase_mm)
         cols["ackermann_pct"] = metrics.ackermann_pct(*angles)
         cols["ackermann_mean_radius_pct"] = metrics.ackermann_mean_radius_pct(*angles)
-    height, lateral = roll_center_of_motions(m_l, m_r)
-    cols["roll_center_height_mm"] = height
-    cols["roll_center_lateral_mm"] = lateral
-    for motion, side_corner, suffix in ((m_l, left, "left"), (m_r, right, "right")):
-        cols.update(_sided(wheel_columns(motion, side_corner), suffix))
-    cols["closure_residual_mm"] = np.maximum(m_l.residual_mm, m_r.residual_mm)
+    cols["roll_center_height_mm"] = motion.roll_center_height_mm
+    cols["roll_center_lateral_mm"] = motion.roll_center_lateral_mm
+    for side_motion, side_corner, suffix in ((motion.left, axle.left_corner, "left"),
+                                             (motion.right, axle.right_corner, "right")):
+        cols.update(_sided(wheel_columns(side_motion, side_corner), suffix))
+    cols["closure_residual_mm"] = motion.closure_residual_mm
     meta = _meta(corner, name, wheelbase_mm=wheelbase_mm)
     return SweepTable(name, cols, meta)
-
-
-def _solve_chunked(linkage: Linkage, travel, rack, progress: Progress | None,
-                   chunk: int | None, part: int, parts: int) -> CornerMotion:
-    if progress is None or chunk is None:
-        return solve_motion(linkage, travel, rack)
-    motions: list[CornerMotion] = []
-    n = len(travel)
-    for start in range(0, n, chunk):
-        motions.append(solve_motion(linkage, travel[start:start + chunk],
-                                    rack[start:start + chunk]))
-        progress(part * n + min(start + chunk, n), parts * n)
-    return concatenate_motions(motions)
 
 
 def design_point(corner: Corner) -> dict:
@@ -348,18 +271,19 @@ def design_point(corner: Corner) -> dict:
     gain and bump steer at design (exact), and the side-view slopes dx/dz of the contact
     point and the wheel center that set anti-dive / anti-squat. Lengths mm,
     angles deg."""
-    left = corner if corner.side == "left" else corner.mirrored()
-    bump = bump_sweep(left, [-0.5, 0.0, 0.5])
-    roll = roll_sweep(left, [-0.5, 0.0, 0.5])
+    axle = Axle(corner)
+    left = axle.left_corner
+    bump = _bump_columns(axle, axle.solve([-0.5, 0.0, 0.5]))
+    roll = _roll_columns(axle, axle.solve_heave_roll(0.0, [-0.5, 0.0, 0.5]))
     mid = 1
     contact = _design_contact(left)
 
-    def slope(table: SweepTable, col: str, x: str) -> float:
+    def slope(table: dict, col: str, x: str) -> float:
         return float((table[col][2] - table[col][0]) / (table[x][2] - table[x][0]))
 
     road_slope = 0.5 * (slope(roll, "road_wheel_deg_left", "roll_deg")
                         + slope(roll, "road_wheel_deg_right", "roll_deg"))
-    at_design = solve_motion(Linkage(left), 0.0).velocity_per_travel
+    at_design = axle.left.solve_path(0.0).velocity_per_travel
     return {
         "track_mm": 2.0 * abs(contact[1]),
         "half_track_mm": abs(contact[1]),

@@ -67,7 +67,7 @@ def test_bump_points_agree_both_sides(path, travel_max, rack_max, roll_max):
     travel = np.linspace(-travel_max, travel_max, 21)
     for corner in corners(path):
         reference = solve_reference(corner, travel)
-        states = build_linkage(corner).states(travel, 0.0)
+        states = build_linkage(corner).solve_path(travel)
         for i, state in enumerate(states):
             assert state.closure_residual_mm < RESIDUAL_TOL_MM
             for name, point in state.points_mm.items():

@@ -76,7 +76,7 @@ def four_bar_upper_joint(corner, lower_joint_yz):
 def test_planar_four_bar_matches_circle_intersection():
     corner = load_corner("tests/data/planar_four_bar.toml")
     travel = np.linspace(-60.0, 60.0, 25)
-    states = build_linkage(corner).states(travel, 0.0)
+    states = build_linkage(corner).solve_path(travel)
     lower = np.array([s.points_mm["lca_outer"] for s in states])
     upper = np.array([s.points_mm["uca_outer"] for s in states])
     np.testing.assert_allclose(upper[:, 1:], four_bar_upper_joint(corner, lower[:, 1:]),
@@ -100,6 +100,7 @@ def test_mirror_symmetry(path):
     travel_max, rack_max = SHIPPED[path]
     left = load_corner(path)
     linkages = build_linkage(left), build_linkage(left.mirrored())
+    last = [None, None]   # each side continues from its previous example (warm start)
 
     @HYPOTHESIS
     @given(travel=st.floats(-travel_max, travel_max),
@@ -107,8 +108,9 @@ def test_mirror_symmetry(path):
     def check(travel, rack):
         # the rack moves toward +y on both sides: the right corner at +rack mirrors
         # the left corner at -rack
-        state_left = linkages[0].solve(travel_mm=travel, rack_mm=-rack)
-        state_right = linkages[1].solve(travel_mm=travel, rack_mm=rack)
+        last[0] = linkages[0].solve_path(travel, -rack, start=last[0])
+        last[1] = linkages[1].solve_path(travel, rack, start=last[1])
+        state_left, state_right = last[0][0], last[1][0]
         flip = np.array([1.0, -1.0, 1.0])
         for name, point in state_left.points_mm.items():
             np.testing.assert_allclose(state_right.points_mm[name], point * flip, atol=1e-8,
@@ -130,12 +132,14 @@ def test_closure_residual_is_tiny_anywhere_in_range(path, side):
     corner = load_corner(path)
     corner = corner if side == "left" else corner.mirrored()
     linkage = build_linkage(corner)
+    last = [None]   # continue from the previous example (warm start)
 
     @HYPOTHESIS
     @given(travel=st.floats(-travel_max, travel_max),
            rack=st.floats(-rack_max, rack_max) if rack_max else st.just(0.0))
     def check(travel, rack):
-        state = linkage.solve(travel_mm=travel, rack_mm=rack)
+        last[0] = linkage.solve_path(travel, rack, start=last[0])
+        state = last[0][0]
         assert state.closure_residual_mm < TOL_MM
         points = dict(state.points_mm, spin_axis=state.spin_axis)
         assert closure_residual_mm(corner, points, travel, rack) < TOL_MM
@@ -148,13 +152,13 @@ def test_travel_is_monotone_and_path_independent(path):
     travel_max, _ = SHIPPED[path]
     corner = load_corner(path)
     travel = np.linspace(-travel_max, travel_max, 31)
-    states = build_linkage(corner).states(travel, 0.0)
+    states = build_linkage(corner).solve_path(travel)
     wheel_z = np.array([s.points_mm["wheel_center"][2] for s in states])
     np.testing.assert_allclose(wheel_z - corner.wheel_center_mm[2], travel, atol=TOL_MM)
     spring = state_columns(corner, states)["spring_length_mm"]
     assert np.all(np.diff(spring) < 0.0), "spring must compress monotonically in bump"
     shuffled = np.random.default_rng(7).permutation(len(travel))
-    again = build_linkage(corner).states(travel[shuffled], 0.0)
+    again = build_linkage(corner).solve_path(travel[shuffled])
     for state, i in zip(again, shuffled, strict=True):
         for name, point in state.points_mm.items():
             np.testing.assert_allclose(point, states[i].points_mm[name], atol=1e-8)

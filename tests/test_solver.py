@@ -27,7 +27,7 @@ def test_shipped_corners_close_to_machine_precision(path):
 
 def test_state_api_points_follow_travel():
     linkage = build_linkage(load_corner(FRONT))
-    state = linkage.solve(travel_mm=20.0)
+    state = linkage.solve_path(20.0)[0]
     assert state.points_mm["wheel_center"][2] == pytest.approx(207.01 + 20.0, abs=1e-10)
     assert state.closure_residual_mm < 1e-9
     # chassis points do not move; ball joint lengths are kept
@@ -99,10 +99,12 @@ def test_random_jumps_and_repeats_give_the_same_states_as_a_fresh_solve():
     linkage = build_linkage(corner)
     rng = np.random.default_rng(7)
     choices = [0.0, 4.9, 14.7, -30.0, 30.0, 1e-3, 1e-3 + 1e-15]
+    motion = None
     for _ in range(60):
         travel = float(rng.choice(choices)) if rng.random() < 0.5 else rng.uniform(-30, 30)
-        state = linkage.solve(travel)
-        fresh = build_linkage(corner).solve(travel)
+        motion = linkage.solve_path(travel, start=motion)
+        state = motion[0]
+        fresh = build_linkage(corner).solve_path(travel)[0]
         np.testing.assert_allclose(state.points_mm["uca_outer"], fresh.points_mm["uca_outer"],
                                    atol=1e-9)
         assert state.closure_residual_mm < 1e-9

@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from suspkit.hardpoints import load_corner
-from suspkit.sweep import contact_line_roll_deg
+from suspkit.linkage.axle import contact_line_roll_deg
 from suspkit.web import geometry
 from suspkit.web.model import AxleModel
 from suspkit.web.render import segment_poses, sphere_poses

@@ -16,7 +16,6 @@ Frame ISO 8855, mm and degrees; metrics and signs are those of
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -25,20 +24,13 @@ import numpy as np
 from suspkit import metrics
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
-from suspkit.linkage import CornerMotion, State, build_linkage
-from suspkit.linkage.motion import state_at
-from suspkit.sweep import (
-    camber_to_ground_deg,
-    roll_center_of_motions,
-    solve_motion,
-    solve_roll_travel,
-    wheel_columns,
-)
+from suspkit.linkage import Axle, AxleMotion, Motion, State
+from suspkit.sweep import camber_to_ground_deg, wheel_columns
 from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
 from suspkit.web.scene import Scene, axle_scene, concat
 
 
-def corner_readouts(corner: Corner, motion: CornerMotion,
+def corner_readouts(corner: Corner, motion: Motion,
                     roll_deg: float) -> tuple[State, dict]:
     """One solved state of ``corner`` as a :class:`State` and its single-wheel sweep
     columns (spec names, floats), plus ``camber_ground_deg``: the camber
@@ -46,14 +38,15 @@ def corner_readouts(corner: Corner, motion: CornerMotion,
     columns = wheel_columns(motion, corner)
     columns["camber_ground_deg"] = camber_to_ground_deg(motion.spin_axis,
                                                         np.array([roll_deg]), motion.y_sign)
-    return state_at(motion, 0), {k: float(v[0]) for k, v in columns.items()}
+    return motion[0], {k: float(v[0]) for k, v in columns.items()}
 
 
 @dataclass(frozen=True)
 class AxleState:
     """Both corners at one viewer state, their front-view ICs, the roll center
     (as a point in the vehicle frame and as height/lateral position relative to
-    the ground line through both contacts) and the readouts."""
+    the ground line through both contacts) and the readouts. ``motion`` is the
+    solved one-state axle motion (the warm start of the next solve)."""
 
     travel_mm: float
     roll_deg: float
@@ -64,6 +57,7 @@ class AxleState:
     ic_right_mm: np.ndarray
     rc_mm: np.ndarray
     readouts: dict[str, float]
+    motion: AxleMotion
 
     @property
     def slider_values(self) -> tuple[float, float, float]:
@@ -71,7 +65,7 @@ class AxleState:
         return self.travel_mm, self.roll_deg, self.rack_mm
 
 
-def front_view_ic_mm(motion: CornerMotion) -> np.ndarray:
+def front_view_ic_mm(motion: Motion) -> np.ndarray:
     """Front-view instant center (3,) mm of a one-state motion, NaN at infinity
     (spec section 3)."""
     ic, _ = metrics.instant_centers_mm(motion.points_mm["contact"],
@@ -80,57 +74,39 @@ def front_view_ic_mm(motion: CornerMotion) -> np.ndarray:
     return ic[0]
 
 
-def roll_center_point(left: CornerMotion, right: CornerMotion) -> tuple[np.ndarray,
-                                                                        float, float]:
-    """Roll center of one-state left and right motions as a vehicle-frame point
-    (mm; NaN where undefined), with its height above and lateral position
-    along the contact line (:func:`suspkit.sweep.roll_center_of_motions`)."""
-    height, lateral = roll_center_of_motions(left, right)
-    contact_left, contact_right = left.points_mm["contact"][0], right.points_mm["contact"][0]
-    a, b = contact_left[1:], contact_right[1:]
-    u = (a - b) / np.linalg.norm(a - b)
-    yz = 0.5 * (a + b) + lateral[0] * u + height[0] * np.array([-u[1], u[0]])
-    x = 0.5 * (contact_left[0] + contact_right[0])
-    return np.array([x, yz[0], yz[1]]), float(height[0]), float(lateral[0])
-
-
 class AxleModel:
-    """Solves an axle for viewer states; holds one warm-started linkage per side."""
+    """Solves an axle for viewer states, each warm-started from the last one."""
 
     def __init__(self, left: Corner, name: str = "axle", right: Corner | None = None):
         self.name = name
-        self.left_corner = left
-        self.right_corner = left.mirrored() if right is None else right
-        self.left_linkage = build_linkage(self.left_corner)
-        self.right_linkage = build_linkage(self.right_corner)
-        self.half_track_mm = abs(float(left.wheel_center_mm[1]))
+        self.axle = Axle(left, right)
+        self.left_corner, self.right_corner = self.axle.left_corner, self.axle.right_corner
+        self.half_track_mm = self.axle.half_track_mm
+        self._last: AxleMotion | None = None
 
     def solve(self, travel_mm: float = 0.0, roll_deg: float = 0.0,
               rack_mm: float = 0.0) -> AxleState:
-        """Solve both sides (warm start from their last states); a roll is met
-        by opposite travel on top of the bump travel
-        (:func:`suspkit.sweep.solve_roll_travel`). Raises ``LinkageLockupError``."""
+        """Solve both sides from the last solved state; a roll is met by
+        opposite travel on top of the bump travel
+        (:meth:`suspkit.linkage.Axle.solve_heave_roll`). Raises ``LinkageLockupError``."""
         rack = rack_mm if self.left_corner.steered else 0.0
         if roll_deg == 0.0:
-            m_l = solve_motion(self.left_linkage, travel_mm, rack)
-            m_r = solve_motion(self.right_linkage, travel_mm, rack)
+            motion = self.axle.solve(travel_mm, rack_mm=rack, start=self._last)
         else:
-            start = -math.tan(math.radians(roll_deg)) * self.half_track_mm
-            _, m_l, m_r = solve_roll_travel(self.left_linkage, self.right_linkage, roll_deg,
-                                            start_mm=start, bump_mm=travel_mm, rack_mm=rack)
+            motion = self.axle.solve_heave_roll(travel_mm, roll_deg, rack, start=self._last)
+        self._last = motion
+        m_l, m_r = motion.left, motion.right
         left, cols_l = corner_readouts(self.left_corner, m_l, roll_deg)
         right, cols_r = corner_readouts(self.right_corner, m_r, roll_deg)
         readouts = {f"{k}_left": v for k, v in cols_l.items()}
         readouts.update({f"{k}_right": v for k, v in cols_r.items()})
-        ic_l, ic_r = front_view_ic_mm(m_l), front_view_ic_mm(m_r)
-        rc, height, lateral = roll_center_point(m_l, m_r)
-        readouts["roll_center_height_mm"] = height
-        readouts["roll_center_lateral_mm"] = lateral
-        readouts["closure_residual_mm"] = max(left.closure_residual_mm,
-                                              right.closure_residual_mm)
+        readouts["roll_center_height_mm"] = float(motion.roll_center_height_mm[0])
+        readouts["roll_center_lateral_mm"] = float(motion.roll_center_lateral_mm[0])
+        readouts["closure_residual_mm"] = float(motion.closure_residual_mm[0])
         return AxleState(travel_mm=travel_mm, roll_deg=roll_deg, rack_mm=rack, left=left,
-                         right=right, ic_left_mm=ic_l, ic_right_mm=ic_r, rc_mm=rc,
-                         readouts=readouts)
+                         right=right, ic_left_mm=front_view_ic_mm(m_l),
+                         ic_right_mm=front_view_ic_mm(m_r), rc_mm=motion.roll_center_mm[0],
+                         readouts=readouts, motion=motion)
 
     def scene(self, state: AxleState) -> Scene:
         """The drawable scene of ``state`` (names under ``self.name``)."""

@@ -1,9 +1,11 @@
 """Closed-loop suspension linkages on Pinocchio: topology per suspension type,
-model assembly, the Newton solver with continuation, and hardpoint motion."""
+model assembly, the Newton solver with continuation, the solved motion of a
+corner, and the axle of two mirrored corners."""
 
 from suspkit.hardpoints import Corner
-from suspkit.linkage.motion import CornerMotion, State, corner_motion
-from suspkit.linkage.solver import Linkage, PathSolution
+from suspkit.linkage.axle import Axle, AxleMotion
+from suspkit.linkage.motion import Motion, State
+from suspkit.linkage.solver import Linkage
 
 
 def build_linkage(corner: Corner) -> Linkage:
@@ -11,4 +13,4 @@ def build_linkage(corner: Corner) -> Linkage:
     return Linkage(corner)
 
 
-__all__ = ["CornerMotion", "Linkage", "PathSolution", "State", "build_linkage", "corner_motion"]
+__all__ = ["Axle", "AxleMotion", "Linkage", "Motion", "State", "build_linkage"]

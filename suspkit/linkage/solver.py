@@ -17,7 +17,6 @@ or changes sign (a link fully stretched, a rocker past center), raises
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
@@ -26,6 +25,7 @@ from scipy.linalg.lapack import dgesv
 from suspkit.errors import LinkageLockupError, SuspkitInputError
 from suspkit.hardpoints import Corner
 from suspkit.linkage.model import PinocchioLinkage, assemble
+from suspkit.linkage.motion import Continuation, Motion, State, evaluate_motion
 from suspkit.linkage.topology import Topology, build_topology
 
 TOLERANCE_MM = 1e-10          # max |residual| of a converged state (spec: < 1e-9 mm)
@@ -33,29 +33,6 @@ MAX_ITERATIONS = 12
 MAX_STEP_MM = 5.0             # continuation step (travel or rack)
 MIN_STEP_MM = 1e-3            # below this a failing step is a lock-up
 SINGULAR_RATIO = 1e-7         # det J / det J_design below this: singular (or sign flipped)
-
-
-@dataclass
-class PathSolution:
-    """Raw solved states along a path, arrays over N states.
-
-    ``placements``: (N, B, 4, 4) homogeneous world placements of the moving
-    bodies listed in ``bodies`` (mm). ``jacobian``: (N, 6, nv) Pinocchio world
-    joint Jacobian (linear rows first). ``dq_dtravel`` / ``dq_drack``: (N, nv)
-    exact tangents per mm. ``residual_mm``: (N,) closure residual, the 2-norm
-    of the loop and driver residuals (an upper bound on every loop's gap).
-    """
-
-    travel_mm: np.ndarray
-    rack_mm: np.ndarray
-    q: np.ndarray
-    placements: np.ndarray
-    jacobian: np.ndarray
-    dq_dtravel: np.ndarray
-    dq_drack: np.ndarray
-    residual_mm: np.ndarray
-    iterations: np.ndarray
-    bodies: list[str]
 
 
 def _collinear(a: np.ndarray, b: np.ndarray) -> bool:
@@ -66,8 +43,11 @@ def _collinear(a: np.ndarray, b: np.ndarray) -> bool:
 class Linkage:
     """One corner solved as a closed loop on Pinocchio.
 
-    ``solve`` and ``solve_path`` continue from the last solved state (warm
-    start), walking from it in steps of at most ``MAX_STEP_MM``.
+    :meth:`solve_path` is the one solve: a function of its inputs and of the
+    explicit warm start ``start`` (a previous :class:`Motion` or :class:`State`
+    of this linkage; None = the design pose). It walks from the start in steps
+    of at most ``MAX_STEP_MM``. The Pinocchio data and the Newton buffers held
+    here are scratch, overwritten by every solve.
     """
 
     def __init__(self, corner: Corner):
@@ -110,7 +90,9 @@ class Linkage:
             self._A[self.nv - 1, self._rack_v] = 1.0
             self._rhs[self.nv - 1, 1] = 1.0
         self._check_design_assembles()
-        self.reset()
+        self._evaluate(self.pin.q_design, 0.0, 0.0)
+        self._design = Continuation(self.pin.q_design.copy(), 0.0, 0.0,
+                                    np.linalg.solve(self._A, self._rhs))
 
     def _check_design_assembles(self) -> None:
         """The design pose closes and its Jacobian is regular; keeps det J_design."""
@@ -256,19 +238,33 @@ class Linkage:
             f"{where(*requested)}): {why}",
             source=self.corner.source, travel_mm=self._travel, rack_mm=self._rack)
 
-    def reset(self) -> None:
-        """Hold the design pose (and forget the continuation history)."""
-        self._q = self.pin.q_design.copy()
-        self._travel = self._rack = 0.0
-        self._history: list[tuple[np.ndarray, np.ndarray]] = []  # (q, step that reached it)
-        self._step_taken = np.zeros(2)  # the step that reached the held state
-        self._evaluate(self._q, 0.0, 0.0)
-        self._tangent = np.linalg.solve(self._A, self._rhs)
+    def _begin(self, start: Motion | State | None) -> None:
+        """Hold the state a solve starts from (the design pose when None)."""
+        if start is None:
+            cont = self._design
+        else:
+            cont = start.continuation
+            if cont is None:
+                raise ValueError("a mirrored motion carries no configuration to start from")
+            if cont.q.shape != self._design.q.shape:
+                raise ValueError("start is a motion of another linkage")
+        self._q, self._tangent = cont.q, cont.tangent
+        self._travel, self._rack = cont.travel_mm, cont.rack_mm
+        self._history = list(cont.history)  # (q, step that reached it), newest first
+        self._step_taken = cont.step_taken  # the step that reached the held state
+
+    def _held(self) -> Continuation:
+        return Continuation(self._q, self._travel, self._rack, self._tangent,
+                            tuple(self._history), self._step_taken)
 
     # -- public solve ---------------------------------------------------------
-    def solve_path(self, travel_mm, rack_mm=0.0) -> PathSolution:
-        """Solve the states (travel_mm[i], rack_mm[i]) in order, continuing from
-        the held state. Scalars broadcast. Returns raw arrays (see PathSolution)."""
+    def solve_path(self, travel_mm, rack_mm=0.0, *,
+                   start: Motion | State | None = None) -> Motion:
+        """Solve the states (travel_mm[i], rack_mm[i]) in order, walking from
+        ``start`` (a :class:`Motion` of this linkage continues from its last
+        state and predictor history, a :class:`State` from that state alone;
+        None from the design pose). Scalars broadcast. Returns the
+        :class:`Motion` of the N states."""
         travel, rack = np.broadcast_arrays(np.atleast_1d(np.asarray(travel_mm, float)),
                                            np.atleast_1d(np.asarray(rack_mm, float)))
         if not (np.all(np.isfinite(travel)) and np.all(np.isfinite(rack))):
@@ -277,6 +273,7 @@ class Linkage:
         if self._rack_v is None and np.any(rack != 0.0):
             raise SuspkitInputError("corner is not steered (steered = false): no rack travel",
                                     source=self.corner.source, key="steered")
+        self._begin(start)
         n = len(travel)
         model, data = self.pin.model, self.pin.data
         q_out = np.empty((n, model.nq))
@@ -293,25 +290,8 @@ class Linkage:
             jac[i] = data.J
             for k, jid in enumerate(self._joint_ids):
                 placements[i, k] = data.oMi[jid].homogeneous
-        return PathSolution(
-            travel_mm=travel.copy(), rack_mm=rack.copy(), q=q_out, placements=placements,
-            jacobian=jac, dq_dtravel=tangents[:, :, 0].copy(), dq_drack=tangents[:, :, 1].copy(),
-            residual_mm=residual, iterations=iterations, bodies=list(self.bodies))
-
-    def solve(self, travel_mm: float, rack_mm: float = 0.0):
-        """Solve one state, continuing from the held one; returns a
-        :class:`~suspkit.linkage.motion.State`."""
-        from suspkit.linkage.motion import corner_motion, state_at
-
-        return state_at(corner_motion(self, self.solve_path(travel_mm, rack_mm)), 0)
-
-    def states(self, travel_mm, rack_mm=0.0) -> list:
-        """Solve a path and return one :class:`~suspkit.linkage.motion.State` per state."""
-        from suspkit.linkage.motion import corner_motion, state_at
-
-        motion = corner_motion(self, self.solve_path(travel_mm, rack_mm))
-        return [state_at(motion, i) for i in range(len(motion))]
+        return evaluate_motion(self, travel.copy(), rack.copy(), q_out, placements, jac,
+                               tangents, residual, iterations, self._held())
 
     def point_body(self, name: str) -> str:
         return self.topology.point_body[name]
-
