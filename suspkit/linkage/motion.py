@@ -15,7 +15,7 @@ continues from its last state with the predictor history it ended with, and
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -39,7 +39,7 @@ class Continuation:
     rack_mm: float
     tangent: np.ndarray
     history: tuple = ()
-    step_taken: np.ndarray = field(default_factory=lambda: np.zeros(2))
+    step_taken: tuple[float, float] = (0.0, 0.0)
 
 
 @dataclass(frozen=True, eq=False)

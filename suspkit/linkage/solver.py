@@ -29,13 +29,14 @@ from suspkit.linkage.motion import Continuation, Motion, State, evaluate_motion
 from suspkit.linkage.topology import Topology, build_topology
 
 TOLERANCE_MM = 1e-10          # max |residual| of a converged state (spec: < 1e-9 mm)
+_TOLERANCE2 = TOLERANCE_MM ** 2
 MAX_ITERATIONS = 12
 MAX_STEP_MM = 5.0             # continuation step (travel or rack)
 MIN_STEP_MM = 1e-3            # below this a failing step is a lock-up
 SINGULAR_RATIO = 1e-7         # det J / det J_design below this: singular (or sign flipped)
 
 
-def _collinear(a: np.ndarray, b: np.ndarray) -> bool:
+def _collinear(a: tuple[float, float], b: tuple[float, float]) -> bool:
     """Two input steps point the same way (within about 2.5 deg)."""
     return a[0] * b[0] + a[1] * b[1] > 0.999 * math.hypot(a[0], a[1]) * math.hypot(b[0], b[1])
 
@@ -84,6 +85,12 @@ class Linkage:
         self._z_coef = np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
         self._A = np.zeros((self.nv, self.nv))
         self._r = np.zeros(self.nv)
+        self._A_loops = self._A[:self._n_loop_rows]      # views the Newton loop fills
+        self._A_travel = self._A[self._n_loop_rows]
+        self._cms, self._cds = self.pin.constraint_models, self.pin.constraint_datas
+        self._loop_rows = [(cm, cd, self._r[3 * k:3 * k + 3])
+                           for k, (cm, cd) in enumerate(self._constraint_pairs)]
+        self._step_buf = np.zeros(2)
         self._rhs = np.zeros((self.nv, 2))
         self._rhs[self._n_loop_rows, 0] = 1.0
         if self._rack_v is not None:
@@ -112,40 +119,41 @@ class Linkage:
                 f"(condition number {cond:.2e})", source=corner.source, key="points")
 
     # -- residual and Jacobian -------------------------------------------------
+    # The Newton loop below is the hot path (about two evaluations per solved
+    # state): it writes into buffers made once in __init__ (residual slices,
+    # Jacobian rows, the input-step vector) and keeps scalars as Python floats.
     def _evaluate(self, q: np.ndarray, travel_mm: float, rack_mm: float) -> float:
         """Fill ``self._r`` and ``self._A`` at q; return the squared residual norm (mm^2)."""
         model, data = self._model, self._data
         pin.computeJointJacobians(model, data, q)
-        r = self._r
-        for k, (cm, cd) in enumerate(self._constraint_pairs):
+        for cm, cd, out in self._loop_rows:
             cm.calc(model, data, cd)
-            r[3 * k:3 * k + 3] = cd.oMc1.translation - cd.oMc2.translation
-        row = self._n_loop_rows
-        wc = data.oMi[self._upright_jid].act(self._wc_local)
-        r[row] = wc[2] - self._wc_z0 - travel_mm
-        A = self._A
-        A[:row] = pin.getConstraintsJacobian(model, data, self.pin.constraint_models,
-                                             self.pin.constraint_datas)
+            np.subtract(cd.oMc1.translation, cd.oMc2.translation, out=out)
+        r = self._r
+        x, y, z = data.oMi[self._upright_jid].act(self._wc_local).tolist()
+        r[self._n_loop_rows] = z - self._wc_z0 - travel_mm
+        self._A_loops[...] = pin.getConstraintsJacobian(model, data, self._cms, self._cds)
         # wheel-center z velocity: row z of (v + w x p) over the upright's supporting joints
         coef = self._z_coef
-        coef[3], coef[4] = wc[1], -wc[0]
-        np.multiply(coef @ data.J, self._upright_cols, out=A[row])
-        if self._rack_v is not None:
-            r[row + 1] = q[self._rack_q] - rack_mm
-        self._res2 = float(r @ r)
-        return self._res2
+        coef[3], coef[4] = y, -x
+        self._J = J = data.J   # world joint Jacobian at q (a copy): the motion keeps it
+        np.multiply(coef @ J, self._upright_cols, out=self._A_travel)
+        if self._rack_q is not None:
+            r[self._n_loop_rows + 1] = q[self._rack_q] - rack_mm
+        self._res2 = res2 = float(r @ r)
+        return res2
 
     def _newton(self, q: np.ndarray, travel_mm: float, rack_mm: float):
         """Newton iterations from q; returns (q, iterations) or None when they
         fail. On success ``_A`` and ``_r`` hold the converged state's values."""
         res = self._evaluate(q, travel_mm, rack_mm)
         for iteration in range(MAX_ITERATIONS):
-            if res < TOLERANCE_MM ** 2:
+            if res < _TOLERANCE2:
                 return q, iteration
             _lu, _piv, dq, info = dgesv(self._A, self._r)
             if info != 0:
                 return None
-            q = pin.integrate(self._model, q, -dq)
+            q = pin.integrate(self._model, q, np.negative(dq, out=dq))
             new_res = self._evaluate(q, travel_mm, rack_mm)
             if not math.isfinite(new_res) or (iteration > 2 and new_res > 0.25 * res):
                 return None
@@ -180,12 +188,12 @@ class Linkage:
             f = fractions[0]
             target_travel = start_travel + f * (travel_mm - start_travel)
             target_rack = start_rack + f * (rack_mm - start_rack)
-            step = np.array([target_travel - self._travel, target_rack - self._rack])
+            step = (target_travel - self._travel, target_rack - self._rack)
             q_pred = pin.integrate(self._model, self._q, self._predict(step))
             result = self._newton(q_pred, target_travel, target_rack)
             new_tangent = None if result is None else self._tangent_if_regular()
             if new_tangent is None:
-                if np.max(np.abs(step)) < MIN_STEP_MM:
+                if max(abs(step[0]), abs(step[1])) < MIN_STEP_MM:
                     self._raise_lockup((travel_mm, rack_mm), result is None)
                 fractions.insert(0, 0.5 * (done + f))
                 continue
@@ -197,19 +205,21 @@ class Linkage:
             done = fractions.pop(0)
         return iterations
 
-    def _predict(self, step: np.ndarray) -> np.ndarray:
+    def _predict(self, step: tuple[float, float]) -> np.ndarray:
         """Predicted configuration change (tangent space at the held q) for an
         input step (travel, rack). Along a straight path through the last two
         solved states this is the cubic through them with the held state's
         exact tangent (error O(h^4)); otherwise the tangent alone."""
-        delta = self._tangent @ step
-        h = math.hypot(step[0], step[1])
+        buf = self._step_buf
+        buf[0], buf[1] = step
+        delta = self._tangent @ buf
+        h = math.hypot(*step)
         if len(self._history) < 2 or h == 0.0:
             return delta
         (q1, step1), (q2, _) = self._history
         last = self._step_taken
-        n1 = math.hypot(last[0], last[1])
-        n2 = math.hypot(step1[0], step1[1]) or math.inf
+        n1 = math.hypot(*last)
+        n2 = math.hypot(*step1) or math.inf
         # the cubic is only trusted across comparable spacings on one straight line
         comparable = n1 > MIN_STEP_MM and 0.25 < n1 / n2 < 4.0 and h < 4.0 * n1
         if not (comparable and _collinear(step, last) and _collinear(last, step1)):
@@ -282,14 +292,17 @@ class Linkage:
         tangents = np.empty((n, self.nv, 2))
         residual = np.empty(n)
         iterations = np.empty(n, dtype=int)
+        oMi, step, joints = data.oMi, self._step, list(enumerate(self._joint_ids))
         for i, (travel_i, rack_i) in enumerate(zip(travel.tolist(), rack.tolist(), strict=True)):
-            iterations[i] = self._step(travel_i, rack_i)
-            residual[i] = math.sqrt(self._res2)
+            iterations[i] = step(travel_i, rack_i)
+            residual[i] = self._res2
             q_out[i] = self._q
             tangents[i] = self._tangent
-            jac[i] = data.J
-            for k, jid in enumerate(self._joint_ids):
-                placements[i, k] = data.oMi[jid].homogeneous
+            jac[i] = self._J
+            placement = placements[i]
+            for k, jid in joints:
+                placement[k] = oMi[jid].homogeneous
+        np.sqrt(residual, out=residual)
         return evaluate_motion(self, travel.copy(), rack.copy(), q_out, placements, jac,
                                tangents, residual, iterations, self._held())
 
