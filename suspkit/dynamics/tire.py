@@ -35,15 +35,17 @@ import math
 import numpy as np
 from numba import njit
 
+from suspkit.dynamics import jit_cache
 from suspkit.errors import SuspkitInputError
 
 # LLVM fast-math flags for the compiled model: reassociation and fast approximations,
 # but NaN and infinity kept (NaN marks "speed free" and missing events).
 FAST_MATH = {"nsz", "arcp", "contract", "afn", "reassoc"}
-# Options of every compiled function of the model: cached on disk, fast-math as above, and
+# Options of every compiled function of the model: cached on disk in the user's cache
+# (suspkit.dynamics.jit_cache, no cache where none is writable), fast-math as above, and
 # numpy's error model (a float division by zero gives inf/NaN instead of a Python
 # exception: no zero test before every division, which lets LLVM vectorise the loops).
-JIT = {"cache": True, "fastmath": FAST_MATH, "error_model": "numpy"}
+JIT = {"cache": jit_cache.ENABLED, "fastmath": FAST_MATH, "error_model": "numpy"}
 
 # Coefficient order inside the packed parameter vector (one axle).
 MF_KEYS = (

@@ -1,0 +1,75 @@
+"""Where numba caches the compiled dynamics code; imported before any function is
+compiled (:data:`suspkit.dynamics.tire.JIT` reads :data:`ENABLED`).
+
+The cache lives in a per-user folder, never beside the sources (which a system
+or shared install cannot write): ``$NUMBA_CACHE_DIR`` when set, else
+``$XDG_CACHE_HOME/suspkit/numba``, else ``~/.cache/suspkit/numba``, in a
+subfolder named by a hash of every suspkit module that uses numba. numba itself
+invalidates a function's entry when its own source file changes (it stores a
+hash of the file); the subfolder also invalidates everything when any jitted
+module changes, since a function compiled with an inlined callee from another
+file would otherwise keep the old callee. Where no such folder can be created
+and written, the code is compiled on each run without a cache; it never fails.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import os
+import tempfile
+from pathlib import Path
+
+import numba
+
+PACKAGE_DIR = Path(__file__).resolve().parents[1]
+
+
+def sources_key(package_dir: Path = PACKAGE_DIR) -> str:
+    """A short hash of the path and content of every ``.py`` file under
+    ``package_dir`` that mentions numba (the jitted modules)."""
+    digest = hashlib.sha256(numba.__version__.encode())
+    for path in sorted(package_dir.rglob("*.py")):
+        with contextlib.suppress(OSError):
+            data = path.read_bytes()
+            if b"numba" in data:
+                digest.update(str(path.relative_to(package_dir)).encode() + b"\0" + data)
+    return digest.hexdigest()[:16]
+
+
+def base_dir(environ=os.environ) -> Path | None:
+    """The user cache folder for compiled code (see module doc), None without a home."""
+    if environ.get("NUMBA_CACHE_DIR"):
+        return Path(environ["NUMBA_CACHE_DIR"])
+    if environ.get("XDG_CACHE_HOME"):
+        return Path(environ["XDG_CACHE_HOME"]) / "suspkit" / "numba"
+    try:
+        return Path.home() / ".cache" / "suspkit" / "numba"
+    except (RuntimeError, KeyError):
+        return None
+
+
+def writable_dir(path: Path) -> bool:
+    """Create ``path`` if needed and check that a file can be written in it."""
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=path):
+            pass
+    except OSError:
+        return False
+    return True
+
+
+def cache_dir(environ=os.environ, package_dir: Path = PACKAGE_DIR) -> Path | None:
+    """The folder numba caches into, or None (no writable user cache: no cache)."""
+    base = base_dir(environ)
+    if base is None:
+        return None
+    folder = base / sources_key(package_dir)
+    return folder if writable_dir(folder) else None
+
+
+CACHE_DIR = cache_dir()
+ENABLED = CACHE_DIR is not None
+if ENABLED:
+    numba.config.CACHE_DIR = str(CACHE_DIR)
