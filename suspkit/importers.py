@@ -75,6 +75,9 @@ SHARK_IGNORED = re.compile(
     r"^(part \d+ c of g|.*c of g|inboard cv cent(er|re)|inner cv axis point|"
     r"outer axle joint|inner axle joint|roll bar.*|drop link.*)$")
 WHEEL_NAMES = ("wheel_center", "wheel_spindle")
+#: Largest coordinate magnitude a CSV row may give (100 m): beyond it no corner, and
+#: the linkage arithmetic would overflow.
+MAX_CSV_COORDINATE_MM = 1e5
 CSV_ALIASES = {"wheel_centre": "wheel_center", "spindle": "wheel_spindle",
                "wheel_spindle_point": "wheel_spindle"}
 
@@ -331,26 +334,41 @@ def import_csv(text: str, *, source: str = "<csv>", frame: str = "iso", units: s
     return ImportedCorner(data=data, source=source, conversion=conversion, notes=notes)
 
 
+#: A coordinate as the CSV format writes it: a plain decimal number, optionally with
+#: an exponent (no thousands separators, underscores, hex, nan or inf).
+_CSV_NUMBER = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?")
+
+
 def _read_csv_points(text: str, scale: float, fail) -> dict[str, np.ndarray]:
+    """``name,x,y,z`` rows -> points (mm). Every row that is not blank or a ``#``
+    comment has exactly four fields and three plain numbers; the first row may be
+    a header of four non-numeric fields."""
     known = set().union(*REQUIRED_POINTS.values(), OPTIONAL_POINTS, MACPHERSON_OPTIONAL,
                         WHEEL_NAMES)
     named: dict[str, np.ndarray] = {}
-    rows = csv.reader(io.StringIO(text))
+    try:
+        rows = list(csv.reader(io.StringIO(text)))
+    except csv.Error as err:
+        fail(f"not a name,x,y,z CSV ({err})")
     for line_no, row in enumerate(rows, start=1):
         cells = [c.strip() for c in row]
         if not cells or not any(cells) or cells[0].startswith("#"):
             continue
-        if len(cells) < 4:
-            fail(f"line {line_no}: expected name,x,y,z, got {len(cells)} field(s)")
-        label = cells[0]
-        try:
-            xyz = np.array([float(c) for c in cells[1:4]])
-        except ValueError:
-            if line_no == 1:
-                continue  # a header row such as "name,x,y,z"
-            fail(f"line {line_no}: coordinates must be numbers, got {cells[1:4]}", label)
-        if not np.isfinite(xyz).all():
-            fail(f"line {line_no}: coordinates must be finite, got {cells[1:4]}", label)
+        if len(cells) != 4:
+            hint = " (a thousands separator or an extra column?)" if len(cells) > 4 else ""
+            fail(f"line {line_no}: expected name,x,y,z, got {len(cells)} field(s){hint}")
+        label, numbers = cells[0], cells[1:]
+        if line_no == 1 and not any(_CSV_NUMBER.fullmatch(c) for c in numbers):
+            continue  # a header row such as "name,x,y,z"
+        bad = [c for c in numbers if not _CSV_NUMBER.fullmatch(c)]
+        if bad:
+            kind = "finite" if any(c.lower().lstrip("+-") in ("nan", "inf", "infinity")
+                                   for c in bad) else "plain decimal"
+            fail(f"line {line_no}: coordinates must be {kind} numbers, got {bad[0]!r}", label)
+        xyz = np.array([float(c) for c in numbers]) * scale
+        if not np.isfinite(xyz).all() or np.abs(xyz).max() > MAX_CSV_COORDINATE_MM:
+            fail(f"line {line_no}: coordinates must be finite and within "
+                 f"{MAX_CSV_COORDINATE_MM:g} mm, got {numbers}", label)
         key = label.lower().replace(" ", "_")
         key = CSV_ALIASES.get(key, key)
         key = SHARK_POINT_NAMES.get(" ".join(label.lower().split()), key)
@@ -359,7 +377,7 @@ def _read_csv_points(text: str, scale: float, fail) -> dict[str, np.ndarray]:
                  "or Lotus SHARK names)", label)
         if key in named:
             fail(f"line {line_no}: point given twice", label)
-        named[key] = xyz * scale
+        named[key] = xyz
     return named
 
 
