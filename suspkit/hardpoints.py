@@ -19,6 +19,7 @@ import numpy as np
 from suspkit.errors import SuspkitInputError
 from suspkit.files import read_text
 from suspkit.toml_writer import format_hardpoint_toml
+from suspkit.validation import Reader
 
 SUSPENSION_TYPES = ("double_wishbone", "macpherson", "pushrod", "pullrod")
 UNIT_TO_MM = {"mm": 1.0, "m": 1000.0, "in": 25.4}
@@ -78,6 +79,10 @@ OFF_AXIS = (
     ("tie_rod_outer", "lca_outer", "strut_top", "steering arm (steering is unconstrained)"),
 )
 MIN_LENGTH_MM = 0.01
+MAX_COORDINATE_MM = 1e5        # |coordinate| limit of the number check (100 m)
+MAX_WIDTH_MM = 2000.0
+TOP_KEYS = ("name", "type", "units", "steered", "wheel", "points", "attach", "notes")
+WHEEL_KEYS = ("center", "radius", "width", "static_camber_deg", "static_toe_deg")
 PLAUSIBLE_RADIUS_MM = (50.0, 1000.0)   # loaded radius of any road wheel, kart to truck
 
 
@@ -204,6 +209,12 @@ def read_toml(path: Path) -> dict:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
         raise SuspkitInputError(_toml_error_message(text, err), source=str(path)) from None
+    except RecursionError:
+        raise SuspkitInputError("not valid input: arrays or tables nested too deep",
+                                source=str(path)) from None
+    except ValueError as err:        # an integer beyond Python's 4300-digit conversion limit
+        raise SuspkitInputError(f"not valid input: {str(err).split(':')[0]}",
+                                source=str(path)) from None
 
 
 def _toml_error_message(text: str, err: tomllib.TOMLDecodeError) -> str:
@@ -223,108 +234,86 @@ def _toml_error_message(text: str, err: tomllib.TOMLDecodeError) -> str:
 
 def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
     """Validate a parsed hardpoint table and build a :class:`Corner` (mm, left side)."""
-
-    def fail(key: str, message: str):
-        raise SuspkitInputError(message, source=source, key=key)
-
-    allowed_top = {"name", "type", "units", "steered", "wheel", "points", "attach", "notes"}
-    for key in data:
-        if key not in allowed_top:
-            fail(key, f"unknown key (expected one of {', '.join(sorted(allowed_top))})")
-
-    kind = data.get("type")
-    if kind is None:
-        fail("type", f"missing (one of {', '.join(SUSPENSION_TYPES)})")
-    if kind not in SUSPENSION_TYPES:
-        fail("type", f"unknown suspension type {kind!r} (one of {', '.join(SUSPENSION_TYPES)})")
-    units = data.get("units", "mm")
-    if units not in UNIT_TO_MM:
-        fail("units", f"unknown units {units!r} (one of mm, m, in)")
+    read = Reader(source)
+    read.keys(data, TOP_KEYS)
+    kind = read.choice(data, "type", SUSPENSION_TYPES, what="suspension type")
+    units = read.choice(data, "units", UNIT_TO_MM, default="mm", what="units")
     scale = UNIT_TO_MM[units]
-    steered = data.get("steered", True)
-    if not isinstance(steered, bool):
-        fail("steered", "must be true or false")
+    steered = read.boolean(data, "steered", default=True)
 
-    wheel = data.get("wheel")
-    if not isinstance(wheel, dict):
-        fail("wheel", "missing [wheel] table")
-    for key in wheel:
-        if key not in ("center", "radius", "width", "static_camber_deg", "static_toe_deg"):
-            fail(f"wheel.{key}", "unknown key")
-    if "center" not in wheel:
-        fail("wheel.center", "missing")
-    center = _vector(wheel["center"], scale, fail, "wheel.center")
-    if center[1] <= 0.0:
-        fail("wheel.center", "y must be > 0: a corner file describes the LEFT corner (ISO y left)")
-    if "radius" not in wheel:
-        fail("wheel.radius", "missing")
-    radius = _positive(wheel["radius"], fail, "wheel.radius") * scale
+    wheel = read.table(data, "wheel")
+    read.keys(wheel, WHEEL_KEYS, "wheel", required=("center", "radius"))
+    radius = read.positive(wheel, "radius", "wheel") * scale
     if not PLAUSIBLE_RADIUS_MM[0] <= radius <= PLAUSIBLE_RADIUS_MM[1]:
         low, high = PLAUSIBLE_RADIUS_MM
-        fail("wheel.radius", f"{radius:g} mm is not a plausible wheel radius "
-             f"({low:g}..{high:g} mm): check units = {units!r}")
-    width = _positive(wheel.get("width", 150.0 / scale), fail, "wheel.width") * scale
-    camber = _number(wheel.get("static_camber_deg", 0.0), fail, "wheel.static_camber_deg")
-    toe = _number(wheel.get("static_toe_deg", 0.0), fail, "wheel.static_toe_deg")
-    for key, value in (("static_camber_deg", camber), ("static_toe_deg", toe)):
+        read.fail("wheel.radius", f"{radius:g} mm is not a plausible wheel radius "
+                  f"({low:g}..{high:g} mm): check units = {units!r}")
+    center = _point(read, wheel["center"], units, "wheel.center")
+    if center[1] <= 0.0:
+        read.fail("wheel.center",
+                  "y must be > 0: a corner file describes the LEFT corner (ISO y left)")
+    width = read.positive(wheel, "width", "wheel", required=False)
+    width = 150.0 if width is None else width * scale
+    if width > MAX_WIDTH_MM:
+        read.fail("wheel.width", f"{width:g} mm is wider than {MAX_WIDTH_MM:g} mm: "
+                  f"check units = {units!r}")
+    angles = {key: read.number(wheel, key, "wheel", required=False, default=0.0)
+              for key in ("static_camber_deg", "static_toe_deg")}
+    for key, value in angles.items():
         if abs(value) > 20.0:
-            fail(f"wheel.{key}", f"{value} deg is outside +-20 deg (degrees expected)")
+            read.fail(f"wheel.{key}", f"{value} deg is outside +-20 deg (degrees expected)")
 
-    raw_points = data.get("points")
-    if not isinstance(raw_points, dict):
-        fail("points", "missing [points] table")
+    raw_points = read.table(data, "points")
     required = REQUIRED_POINTS[kind]
     optional = OPTIONAL_POINTS + (MACPHERSON_OPTIONAL if kind == "macpherson" else ())
     for key in raw_points:
         if key not in required and key not in optional:
-            fail(f"points.{key}",
-                 f"unknown point for a {kind} corner "
-                 f"(expected {', '.join(required + optional)})")
+            read.fail(f"points.{key}", f"unknown point for a {kind} corner "
+                      f"(expected {', '.join(required + optional)})")
     for key in required:
         if key not in raw_points:
-            fail(f"points.{key}", f"missing point (required for a {kind} corner)")
-    points = {k: _vector(v, scale, fail, f"points.{k}") for k, v in raw_points.items()}
+            read.fail(f"points.{key}", f"missing point (required for a {kind} corner)")
+    points = {k: _point(read, v, units, f"points.{k}") for k, v in raw_points.items()}
     arb_given = [k for k in ARB_POINTS if k in points]
     if arb_given and len(arb_given) != len(ARB_POINTS):
         missing = [k for k in ARB_POINTS if k not in points]
-        fail(f"points.{missing[0]}", "missing point (an anti-roll-bar link needs "
-             "arb_link_outer, arb_link_inner and arb_pivot)")
+        read.fail(f"points.{missing[0]}", "missing point (an anti-roll-bar link needs "
+                  "arb_link_outer, arb_link_inner and arb_pivot)")
     if kind == "macpherson":
         points.setdefault("spring_inner", points["strut_top"].copy())
         points.setdefault("spring_outer", points["strut_lower"].copy())
     for end in ("inner", "outer"):
         points.setdefault(f"damper_{end}", points[f"spring_{end}"].copy())
 
-    raw_attach = data.get("attach", {})
-    if not isinstance(raw_attach, dict):
-        fail("attach", "must be a table")
+    raw_attach = read.table(data, "attach", required=False)
+    read.keys(raw_attach, ATTACH_KEYS, "attach")
     attach = dict(DEFAULT_ATTACH[kind])
-    bodies = BODIES[kind]
-    for key, body in raw_attach.items():
-        if key not in ATTACH_KEYS:
-            fail(f"attach.{key}", f"unknown key (one of {', '.join(ATTACH_KEYS)})")
-        if body not in bodies:
-            fail(f"attach.{key}", f"unknown body {body!r} for a {kind} corner "
-                 f"(one of {', '.join(bodies)})")
-        attach[key] = body
+    for key in raw_attach:
+        attach[key] = read.choice(raw_attach, key, BODIES[kind], "attach", what="body",
+                                  detail=f" for a {kind} corner")
     attach.setdefault("damper_outer", attach["spring_outer"])
     if kind not in ("pushrod", "pullrod"):
         attach.pop("rod_outer", None)
     if not arb_given:
         attach.pop("arb_link_outer", None)
     if attach.get("rod_outer") == "rocker":
-        fail("attach.rod_outer", "the rod's outer end must be on lca, uca or upright")
+        read.fail("attach.rod_outer", "the rod's outer end must be on lca, uca or upright")
 
-    name = data.get("name", Path(source).stem)
-    if not isinstance(name, str):
-        fail("name", "must be a string")
+    read.string(data, "notes")
     corner = Corner(
-        name=name, type=kind, source=source, steered=steered,
-        wheel_center_mm=center, wheel_radius_mm=radius, wheel_width_mm=width,
-        static_camber_deg=camber, static_toe_deg=toe, points=points, attach=attach,
+        name=read.string(data, "name", default=Path(source).stem), type=kind, source=source,
+        steered=steered, wheel_center_mm=center, wheel_radius_mm=radius, wheel_width_mm=width,
+        static_camber_deg=angles["static_camber_deg"], static_toe_deg=angles["static_toe_deg"],
+        points=points, attach=attach,
     )
     _check_geometry(corner)
     return corner
+
+
+def _point(read: Reader, value, units: str, key: str) -> np.ndarray:
+    """A checked [x, y, z] in mm, each coordinate within +-MAX_COORDINATE_MM."""
+    return np.array(read.vector(value, key, UNIT_TO_MM[units], unit=f" {units}",
+                                bounds=(-MAX_COORDINATE_MM, MAX_COORDINATE_MM)))
 
 
 def _check_geometry(corner: Corner) -> None:
@@ -349,24 +338,3 @@ def _check_geometry(corner: Corner) -> None:
             raise SuspkitInputError(
                 "lies on the bar's axis (parallel to y through arb_pivot): no lever arm",
                 source=corner.source, key="points.arb_link_inner")
-
-
-def _number(value, fail, key: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        fail(key, f"must be a number, got {value!r}")
-    if not math.isfinite(value):
-        fail(key, f"must be finite, got {value}")
-    return float(value)
-
-
-def _positive(value, fail, key: str) -> float:
-    number = _number(value, fail, key)
-    if number <= 0.0:
-        fail(key, f"must be > 0, got {number}")
-    return number
-
-
-def _vector(value, scale: float, fail, key: str) -> np.ndarray:
-    if not isinstance(value, list) or len(value) != 3:
-        fail(key, f"must be [x, y, z], got {value!r}")
-    return np.array([_number(v, fail, key) for v in value]) * scale

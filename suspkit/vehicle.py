@@ -20,8 +20,10 @@ from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
 
+from suspkit.dynamics.tire_coefficients import check_magic_formula
 from suspkit.errors import SuspkitInputError
-from suspkit.hardpoints import Corner, load_corner, read_toml
+from suspkit.hardpoints import PLAUSIBLE_RADIUS_MM, Corner, load_corner, read_toml
+from suspkit.validation import Reader
 
 AXLES = ("front", "rear")
 
@@ -51,6 +53,35 @@ _ARB_KEYS = {"roll_stiffness_Nm_per_rad", "lever_arm_mm", "motion_ratio",
              *_ARB_RATE_KEYS, *_ARB_GEOMETRY_KEYS}
 _STEERING_KEYS = {"ratio", "stiffness_Nm_per_deg"}
 _CORNERING_KEYS = {"lateral_acceleration_g", "speed_m_per_s", "radius_m", "bank_deg"}
+# The stated range of every vehicle-file number (file units, by key; the checks
+# of suspkit.validation): outside it is an error.
+RANGES = {
+    "wheelbase_mm": (100.0, 20000.0),
+    "total_kg": (1.0, 1e6), "sprung_kg": (1.0, 1e6),
+    "unsprung_front_kg": (0.1, 1e4), "unsprung_rear_kg": (0.1, 1e4),
+    "cg_height_mm": (1.0, 10000.0), "sprung_cg_height_mm": (1.0, 10000.0),
+    "cg_to_front_axle_mm": (0.0, 20000.0), "sprung_cg_to_front_axle_mm": (0.0, 20000.0),
+    "roll_inertia_kgm2": (1e-3, 1e8), "pitch_inertia_kgm2": (1e-3, 1e8),
+    "yaw_inertia_kgm2": (1e-3, 1e8), "wheel_spin_inertia_kgm2": (1e-5, 1e4),
+    "spring_rate_N_per_m": (1.0, 1e8), "wheel_rate_N_per_m": (1.0, 1e8),
+    "damping_N_s_per_m": (0.0, 1e7), "wheel_damping_N_s_per_m": (0.0, 1e7),
+    "track_mm": (100.0, 6000.0), "roll_center_height_mm": (-2000.0, 2000.0),
+    "motion_ratio": (0.0, 10.0), "damper_motion_ratio": (0.0, 10.0),
+    "roll_camber_deg_per_deg": (-10.0, 10.0), "roll_steer_deg_per_deg": (-10.0, 10.0),
+    "roll_stiffness_Nm_per_rad": (0.0, 1e8), "twist_rate_Nm_per_rad": (0.0, 1e8),
+    "lever_arm_mm": (1.0, 2000.0), "diameter_mm": (1.0, 500.0), "wall_mm": (0.1, 250.0),
+    "active_length_mm": (10.0, 5000.0), "shear_modulus_GPa": (1.0, 500.0),
+    "radius_mm": PLAUSIBLE_RADIUS_MM, "vertical_rate_N_per_m": (1e3, 1e9),
+    "cornering_stiffness_N_per_deg": (0.0, 1e6), "camber_stiffness_N_per_deg": (0.0, 1e6),
+    "aligning_stiffness_Nm_per_deg": (0.0, 1e6),
+    "ratio": (1.0, 100.0), "stiffness_Nm_per_deg": (0.0, 1e7),
+    "lateral_acceleration_g": (-3.0, 3.0), "speed_m_per_s": (0.0, 150.0),
+    "radius_m": (1.0, 1e5),
+    "roll_gradient_deg_per_g": (0.0, 30.0), "front_roll_stiffness_share": (0.0, 1.0),
+    "ride_frequency_front_hz": (0.0, 20.0), "ride_frequency_rear_hz": (0.0, 20.0),
+    "ride_rate_front_N_per_m": (0.0, 1e8), "ride_rate_rear_N_per_m": (0.0, 1e8),
+    "jounce_travel_mm": (0.0, 1000.0), "max_arb_share": (0.0, 1.0),
+}
 TARGET_KEYS = {"roll_gradient_method", "roll_gradient_deg_per_g", "front_roll_stiffness_share",
                "ride_frequency_front_hz", "ride_frequency_rear_hz", "ride_rate_front_N_per_m",
                "ride_rate_rear_N_per_m", "jounce_travel_mm", "max_arb_share"}
@@ -274,7 +305,7 @@ def load_vehicle(path: str | Path) -> Vehicle:
 def vehicle_from_dict(data: dict, *, source: str = "<dict>",
                       base_dir: Path | None = None) -> Vehicle:
     """Validate a parsed vehicle table and build a :class:`Vehicle`."""
-    reader = _Reader(source)
+    reader = Reader(source, RANGES)
     reader.keys(data, _TOP_KEYS, "")
     wheelbase_m = reader.positive(data, "wheelbase_mm", "") * 1e-3
     axle_tables = {axle: reader.table(data, axle, "") for axle in AXLES}
@@ -292,9 +323,8 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
     reader.keys(steering, _STEERING_KEYS, "steering")
     ratio = reader.positive(steering, "ratio", "steering", required=False)
     stiffness = reader.positive(steering, "stiffness_Nm_per_deg", "steering", required=False)
-    name = data.get("name", Path(source).stem)
-    if not isinstance(name, str):
-        reader.fail("name", "must be a string")
+    reader.string(data, "notes")
+    name = reader.string(data, "name", default=Path(source).stem)
     return Vehicle(
         name=name, source=source, wheelbase_m=wheelbase_m, mass=mass,
         front=axles["front"], rear=axles["rear"], steering_ratio=ratio,
@@ -304,75 +334,7 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
     )
 
 
-class _Reader:
-    """Typed, validated access to a parsed table; errors name file and key."""
-
-    def __init__(self, source: str):
-        self.source = source
-
-    def fail(self, key: str, message: str):
-        raise SuspkitInputError(message, source=self.source, key=key)
-
-    @staticmethod
-    def _key(prefix: str, key: str) -> str:
-        return f"{prefix}.{key}" if prefix else key
-
-    def keys(self, table: dict, allowed: set[str], prefix: str) -> None:
-        for key in table:
-            if key not in allowed:
-                self.fail(self._key(prefix, key),
-                          f"unknown key (expected one of {', '.join(sorted(allowed))})")
-
-    def table(self, data: dict, key: str, prefix: str, required: bool = True) -> dict:
-        value = data.get(key)
-        if value is None:
-            if required:
-                self.fail(self._key(prefix, key), f"missing [{self._key(prefix, key)}] table")
-            return {}
-        if not isinstance(value, dict):
-            self.fail(self._key(prefix, key), "must be a table")
-        return value
-
-    def number(self, table: dict, key: str, prefix: str, required: bool = True,
-               default: float | None = None) -> float | None:
-        full = self._key(prefix, key)
-        if key not in table:
-            if required:
-                self.fail(full, "missing")
-            return default
-        value = table[key]
-        if isinstance(value, bool) or not isinstance(value, int | float):
-            self.fail(full, f"must be a number, got {value!r}")
-        if not math.isfinite(value):
-            self.fail(full, f"must be finite, got {value}")
-        return float(value)
-
-    def positive(self, table: dict, key: str, prefix: str, required: bool = True) -> float | None:
-        value = self.number(table, key, prefix, required)
-        if value is not None and value <= 0.0:
-            self.fail(self._key(prefix, key), f"must be > 0, got {value:g}")
-        return value
-
-    def fraction(self, table: dict, key: str, prefix: str, default: float) -> float:
-        value = self.number(table, key, prefix, required=False, default=default)
-        if not 0.0 <= value <= 1.0:
-            self.fail(self._key(prefix, key), f"must be between 0 and 1, got {value:g}")
-        return value
-
-    def one_of(self, table: dict, keys: tuple[str, str], prefix: str,
-               required: bool = True) -> tuple[str | None, float | None]:
-        """(key, positive value) of the one of ``keys`` the table gives;
-        (None, None) when it gives neither and neither is ``required``."""
-        given = [k for k in keys if k in table]
-        if len(given) > 1 or (required and not given):
-            what = "give only one of" if given else "missing: give one of"
-            self.fail(self._key(prefix, keys[0]), f"{what} {' / '.join(keys)}")
-        if not given:
-            return None, None
-        return given[0], self.positive(table, given[0], prefix)
-
-
-def _corner(table: dict, axle: str, reader: _Reader, base_dir: Path | None) -> Corner | None:
+def _corner(table: dict, axle: str, reader: Reader, base_dir: Path | None) -> Corner | None:
     ref = table.get("corner")
     if ref is None:
         return None
@@ -386,7 +348,7 @@ def _corner(table: dict, axle: str, reader: _Reader, base_dir: Path | None) -> C
     return load_corner(path)
 
 
-def _tire(axle_table: dict, axle: str, reader: _Reader) -> Tire:
+def _tire(axle_table: dict, axle: str, reader: Reader) -> Tire:
     prefix = f"{axle}.tire"
     table = reader.table(axle_table, "tire", axle)
     reader.keys(table, _TIRE_KEYS, prefix)
@@ -394,11 +356,15 @@ def _tire(axle_table: dict, axle: str, reader: _Reader) -> Tire:
                for k in ("cornering_stiffness_N_per_deg", "camber_stiffness_N_per_deg",
                          "aligning_stiffness_Nm_per_deg")}
     rad = {k: None if v is None else math.degrees(v) for k, v in per_deg.items()}
-    magic = table.get("magic_formula")
-    if magic is not None and not isinstance(magic, dict):
-        reader.fail(f"{prefix}.magic_formula", "must be a table")
+    radius_mm = reader.positive(table, "radius_mm", prefix)
+    magic = reader.table(table, "magic_formula", prefix, required=False) or None
+    check_magic_formula(magic, reader, f"{prefix}.magic_formula")
+    if magic and magic.get("unloaded_radius_mm", radius_mm) < radius_mm:
+        reader.fail(f"{prefix}.magic_formula.unloaded_radius_mm",
+                    f"{magic['unloaded_radius_mm']:g} mm is less than the loaded radius "
+                    f"radius_mm = {radius_mm:g} mm")
     return Tire(
-        radius_m=reader.positive(table, "radius_mm", prefix) * 1e-3,
+        radius_m=radius_mm * 1e-3,
         vertical_rate_N_per_m=reader.positive(table, "vertical_rate_N_per_m", prefix),
         cornering_stiffness_N_per_rad=rad["cornering_stiffness_N_per_deg"],
         camber_stiffness_N_per_rad=rad["camber_stiffness_N_per_deg"],
@@ -408,7 +374,7 @@ def _tire(axle_table: dict, axle: str, reader: _Reader) -> Tire:
 
 
 def _mass(table: dict, wheelbase_m: float, tires: dict[str, Tire],
-          reader: _Reader) -> MassProperties:
+          reader: Reader) -> MassProperties:
     reader.keys(table, _MASS_KEYS, "mass")
     unsprung = {a: reader.positive(table, f"unsprung_{a}_kg", "mass") for a in AXLES}
     unsprung_axles_kg = 2.0 * (unsprung["front"] + unsprung["rear"])
@@ -453,19 +419,17 @@ def _mass(table: dict, wheelbase_m: float, tires: dict[str, Tire],
         file_keys=frozenset(table))
 
 
-def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: _Reader) -> Axle:
+def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Reader) -> Axle:
     reader.keys(table, _AXLE_KEYS, axle)
     rate_key, rate = reader.one_of(table, ("spring_rate_N_per_m", "wheel_rate_N_per_m"), axle)
     damping_key, damping = reader.one_of(
         table, ("damping_N_s_per_m", "wheel_damping_N_s_per_m"), axle, required=False)
     overrides = {}
     for key in KINEMATIC_KEYS:
-        value = reader.number(table, key, axle, required=False)
-        if value is None:
-            continue
-        if key in ("track_mm", "motion_ratio", "damper_motion_ratio") and value <= 0.0:
-            reader.fail(f"{axle}.{key}", f"must be > 0, got {value:g}")
-        overrides[key] = value
+        value = reader.number(table, key, axle, required=False,
+                              positive=key in ("track_mm", "motion_ratio", "damper_motion_ratio"))
+        if value is not None:
+            overrides[key] = value
     return Axle(
         name=axle, corner=corner, tire=tire, **{rate_key: rate},
         **({damping_key: damping} if damping_key else {}),
@@ -476,7 +440,7 @@ def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: _Re
     )
 
 
-def _arb(table: dict, axle: str, reader: _Reader, corner: Corner | None
+def _arb(table: dict, axle: str, reader: Reader, corner: Corner | None
          ) -> AntiRollBar | None:
     if not table:
         return None
@@ -523,7 +487,7 @@ def arb_lever_arm_mm(corner: Corner) -> float:
     return math.hypot(lever[0], lever[2])
 
 
-def _cornering(table: dict, reader: _Reader) -> Cornering:
+def _cornering(table: dict, reader: Reader) -> Cornering:
     reader.keys(table, _CORNERING_KEYS, "cornering")
     if not table:
         return Cornering()
@@ -546,10 +510,10 @@ def _cornering(table: dict, reader: _Reader) -> Cornering:
 def check_targets(table: dict, *, source: str) -> dict[str, float | str]:
     """Validate a targets table (``[targets]`` keys, file units): numbers > 0,
     shares below 1, the method a string. Errors name ``source`` and the key."""
-    return _targets(table, _Reader(source))
+    return _targets(table, Reader(source, RANGES))
 
 
-def _targets(table: dict, reader: _Reader) -> dict[str, float | str]:
+def _targets(table: dict, reader: Reader) -> dict[str, float | str]:
     reader.keys(table, TARGET_KEYS, "targets")
     targets: dict[str, float | str] = {}
     for key in table:

@@ -139,9 +139,9 @@ def test_bad_magic_formula_coefficient_is_a_user_error():
         pack(params)
 
 
-@pytest.mark.parametrize("table, match", [({"PDX1": True}, "PDX1 must be a finite number"),
-                                          ({"PCY1": "1.3"}, "PCY1 must be a finite number"),
-                                          ({"PXX9": 1.0}, "unknown Magic Formula")])
+@pytest.mark.parametrize("table, match", [({"PDX1": True}, "magic_formula.PDX1: must be a number"),
+                                          ({"PCY1": "1.3"}, "magic_formula.PCY1: must be a number"),
+                                          ({"PXX9": 1.0}, "magic_formula.PXX9: unknown key")])
 def test_magic_formula_entry_that_is_no_number_is_a_user_error(table, match):
     # a TOML boolean is no coefficient (it was once read as 1.0)
     params = ghike_shim_appendix().with_values(rear={"magic_formula": table})

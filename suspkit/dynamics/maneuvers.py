@@ -22,6 +22,7 @@ import numpy as np
 from suspkit.dynamics import model as mdl
 from suspkit.dynamics import params as P
 from suspkit.errors import SuspkitInputError
+from suspkit.validation import check_number
 
 M_S_PER_KMH = 1.0 / 3.6
 ROAD_WHEEL_LIMIT_DEG = 45.0   # largest road-wheel steer amplitude accepted
@@ -126,10 +127,8 @@ def _table(times, **columns) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _speed(speed_kmh: float) -> float:
-    if not math.isfinite(speed_kmh) or not 5.0 <= speed_kmh <= 250.0:
-        raise SuspkitInputError(f"speed {speed_kmh} km/h is outside 5..250 km/h",
-                                key="speed_kmh")
-    return speed_kmh * M_S_PER_KMH
+    return check_number(speed_kmh, key="speed_kmh", low=5.0, high=250.0,
+                        unit=" km/h") * M_S_PER_KMH
 
 
 def _held(speed: float, hold: bool) -> float:
@@ -137,9 +136,7 @@ def _held(speed: float, hold: bool) -> float:
 
 
 def _duration(value: float) -> float:
-    if not math.isfinite(value) or not 0.0 < value <= 600.0:
-        raise SuspkitInputError(f"duration {value} s is outside 0..600 s", key="duration_s")
-    return value
+    return check_number(value, key="duration_s", low=0.0, high=600.0, positive=True, unit=" s")
 
 
 def step_steer(steering: Steering, *, speed_kmh=50.0, steer_deg=None, hand_wheel_deg=None,
@@ -271,8 +268,7 @@ def constant_radius(steering: Steering, *, radius_m=40.0, speed_kmh=20.0, final_
                     duration_s=40.0) -> Maneuver:
     """ISO 4138 constant radius: the driver holds a circle of ``radius_m`` (left) while
     the speed rises slowly from ``speed_kmh`` to ``final_speed_kmh``."""
-    if not math.isfinite(radius_m) or radius_m < 5.0:
-        raise SuspkitInputError(f"radius {radius_m} m must be >= 5 m", key="radius_m")
+    check_number(radius_m, key="radius_m", low=5.0, high=1e5, unit=" m")
     v0, v1 = _speed(speed_kmh), _speed(final_speed_kmh)
     t, s = _table([0.0, 2.0, _duration(duration_s)], speed=[v0, v0, v1])
     return Maneuver("constant_radius", duration_s, v0, t, s, driver=mdl.DRIVER_CIRCLE,
@@ -315,8 +311,7 @@ def split_mu_braking(steering: Steering, params_row: np.ndarray, *, speed_kmh=10
     """Straight-line braking with the left tires on ``mu_left`` and the right on
     ``mu_right`` (seed 004: 0.9 / 0.5), steering fixed straight, speed free."""
     for name, mu in (("mu_left", mu_left), ("mu_right", mu_right)):
-        if not math.isfinite(mu) or not 0.05 <= mu <= 2.0:
-            raise SuspkitInputError(f"{name} {mu} is outside 0.05..2", key=name)
+        check_number(mu, key=name, low=0.05, high=2.0)
     v = _speed(speed_kmh)
     torque = _brake_torques(params_row, _decel(decel_g))
     t, s = _table([0.0, t_brake_s, t_brake_s + brake_rise_s, _duration(duration_s)],
@@ -327,9 +322,7 @@ def split_mu_braking(steering: Steering, params_row: np.ndarray, *, speed_kmh=10
 
 
 def _decel(decel_g: float) -> float:
-    if not math.isfinite(decel_g) or not 0.0 < decel_g <= 1.5:
-        raise SuspkitInputError(f"deceleration {decel_g} g is outside 0..1.5 g", key="decel_g")
-    return decel_g
+    return check_number(decel_g, key="decel_g", low=0.0, high=1.5, positive=True, unit=" g")
 
 
 def iso8608_profile(road_class: str, length_m: float, *, seed: int = 0,
@@ -429,8 +422,7 @@ def build_maneuver(name: str, steering_ratio: float | None, params_row: np.ndarr
 
 def with_friction(maneuver: Maneuver, mu_scale: float) -> Maneuver:
     """The same manoeuvre on a road whose friction scales every tire's by ``mu_scale``."""
-    if not math.isfinite(mu_scale) or not 0.05 <= mu_scale <= 2.0:
-        raise SuspkitInputError(f"friction scale {mu_scale} is outside 0.05..2", key="mu")
+    check_number(mu_scale, key="mu", low=0.05, high=2.0)
     sched = maneuver.schedule.copy()
     sched[:, mdl.MU_COL:mdl.MU_COL + 4] *= mu_scale
     return replace(maneuver, schedule=sched, settings={**maneuver.settings, "mu": mu_scale})

@@ -35,7 +35,10 @@ import math
 import numpy as np
 from numba import njit
 
-from suspkit.errors import SuspkitInputError
+from suspkit.dynamics.tire_coefficients import DEFAULT_MAGIC_FORMULA as DEFAULT_MAGIC_FORMULA
+from suspkit.dynamics.tire_coefficients import DEFAULT_SOURCE as DEFAULT_SOURCE
+from suspkit.dynamics.tire_coefficients import MF_KEYS
+from suspkit.dynamics.tire_coefficients import magic_formula_vector as magic_formula_vector
 
 # LLVM fast-math flags for the compiled model: reassociation and fast approximations,
 # but NaN and infinity kept (NaN marks "speed free" and missing events).
@@ -45,58 +48,11 @@ FAST_MATH = {"nsz", "arcp", "contract", "afn", "reassoc"}
 # exception: no zero test before every division, which lets LLVM vectorise the loops).
 JIT = {"cache": True, "fastmath": FAST_MATH, "error_model": "numpy"}
 
-# Coefficient order inside the packed parameter vector (one axle).
-MF_KEYS = (
-    "FZ0", "PCX1", "PDX1", "PDX2", "PEX1", "PKX1",
-    "PCY1", "PDY1", "PDY2", "PDY3", "PEY1", "PKY1", "PKY2", "PHY3", "PVY3",
-    "RBX1", "RBX2", "RCX1", "REX1", "RBY1", "RBY2", "RBY3", "RCY1", "REY1",
-)
-
-DEFAULT_MAGIC_FORMULA: dict[str, float] = {
-    "FZ0": 4000.0,
-    "PCX1": 1.6411, "PDX1": 1.1739, "PDX2": 0.0, "PEX1": 0.46403, "PKX1": 22.303,
-    "PCY1": 1.3507, "PDY1": 1.0489, "PDY2": 0.0, "PDY3": -2.8821, "PEY1": -0.0074722,
-    "PKY1": -21.92, "PKY2": 0.0, "PHY3": 0.031415, "PVY3": -0.32931,
-    "RBX1": 13.276, "RBX2": -13.778, "RCX1": 1.2568, "REX1": 0.65225,
-    "RBY1": 7.1433, "RBY2": 9.1916, "RBY3": -0.027856, "RCY1": 1.0719, "REY1": -0.27572,
-}
-DEFAULT_SOURCE = ("ADAMS handbook passenger-car set as shipped by CommonRoad "
-                  "(commonroad-vehicle-models 3.0.2, parameters_tire.yaml; Althoff & "
-                  "Wuersching 2020, Tab. 7), camber-free shifts dropped")
-
 N_MF = len(MF_KEYS)
 _I = {k: i for i, k in enumerate(MF_KEYS)}
 FZ0, PCX1, PDX1, PDX2, PEX1, PKX1 = (_I[k] for k in MF_KEYS[:6])
 PCY1, PDY1, PDY2, PDY3, PEY1, PKY1, PKY2, PHY3, PVY3 = (_I[k] for k in MF_KEYS[6:15])
 RBX1, RBX2, RCX1, REX1, RBY1, RBY2, RBY3, RCY1, REY1 = (_I[k] for k in MF_KEYS[15:])
-
-
-def magic_formula_vector(coefficients: dict | None, *, source: str = "<tire>",
-                         key: str = "magic_formula") -> np.ndarray:
-    """Defaults overridden by ``coefficients`` (upper-case MF names), as a packed vector.
-
-    Unknown names, non-finite values, a non-positive ``FZ0``/``PDX1``/``PDY1``/``PKX1``
-    or a ``PKY1`` >= 0 (force along the slip angle: unstable) raise
-    :class:`SuspkitInputError`.
-    """
-    merged = dict(DEFAULT_MAGIC_FORMULA)
-    for name, value in (coefficients or {}).items():
-        if name not in merged:
-            raise SuspkitInputError(f"unknown Magic Formula coefficient {name!r} "
-                                    f"(known: {', '.join(MF_KEYS)})", source=source, key=key)
-        if (isinstance(value, bool) or not isinstance(value, int | float)
-                or not math.isfinite(value)):
-            raise SuspkitInputError(f"{name} must be a finite number, got {value!r}",
-                                    source=source, key=key)
-        merged[name] = float(value)
-    for name in ("FZ0", "PDX1", "PDY1", "PKX1", "PCX1", "PCY1"):
-        if merged[name] <= 0.0:
-            raise SuspkitInputError(f"{name} must be > 0, got {merged[name]}",
-                                    source=source, key=key)
-    if merged["PKY1"] >= 0.0:
-        raise SuspkitInputError("PKY1 must be < 0 (ISO sign: lateral force opposes the "
-                                f"slip angle), got {merged['PKY1']}", source=source, key=key)
-    return np.array([merged[k] for k in MF_KEYS])
 
 
 @njit(**JIT)

@@ -17,10 +17,13 @@ from __future__ import annotations
 import numpy as np
 
 from suspkit.dynamics.params import GRAVITY_M_S2, AxleParams, VehicleParams
-from suspkit.dynamics.tire import DEFAULT_MAGIC_FORMULA, DEFAULT_SOURCE
+from suspkit.dynamics.tire_coefficients import (
+    DEFAULT_MAGIC_FORMULA,
+    DEFAULT_SOURCE,
+    DYNAMICS_TIRE_KEYS,
+)
 from suspkit.errors import SuspkitInputError
 
-DYNAMICS_TIRE_KEYS = {"unloaded_radius_mm", "relaxation_length_mm"}
 SWEEP_TRAVEL_MM = np.linspace(-80.0, 80.0, 33)
 
 
@@ -46,12 +49,8 @@ def params_from_vehicle(vehicle) -> VehicleParams:
         section = result.section(name)
         unsprung = mass.unsprung_front_kg if name == "front" else mass.unsprung_rear_kg
         table = dict(axle.tire.magic_formula or {})
+        # checked when the file was read (suspkit.dynamics.tire_coefficients)
         extra = {k: table.pop(k) for k in list(table) if k in DYNAMICS_TIRE_KEYS}
-        for key, value in extra.items():
-            if isinstance(value, bool) or not isinstance(value, int | float) or value < 0:
-                raise SuspkitInputError(f"must be a number >= 0, got {value!r}",
-                                        source=vehicle.source,
-                                        key=f"{name}.tire.magic_formula.{key}")
         wheel_load = corner_sprung_N[name] + unsprung * GRAVITY_M_S2
         k_t = axle.tire.vertical_rate_N_per_m
         if "unloaded_radius_mm" in extra:
