@@ -93,7 +93,7 @@ def test_maneuver_options_are_checked_when_given(tmp_path):
         sk.maneuvers.by_name("moose-test")
     with pytest.raises(sk.SuspkitInputError, match="speed"):
         sk.Simulation(GHIKE, sk.maneuvers.step_steer(speed_kmh=900.0))
-    with pytest.raises(sk.SuspkitInputError, match="friction"):
+    with pytest.raises(sk.SuspkitInputError, match="mu: must be between"):
         sk.Simulation(GHIKE, sk.maneuvers.straight().with_friction(7.0))
 
 
