@@ -12,9 +12,9 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
-from suspkit.design_point import DesignPoint
 from suspkit.fields import field
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
+from suspkit.point import DesignPoint
 from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
 
 # DesignPoint fields shown, in order (labels, units and digits: suspkit.fields)

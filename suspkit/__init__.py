@@ -23,7 +23,7 @@ _EXPORTS = {
     "load_vehicle": "suspkit.vehicle", "Vehicle": "suspkit.vehicle",
     "bump_sweep": "suspkit.sweep", "roll_sweep": "suspkit.sweep",
     "steer_sweep": "suspkit.sweep", "grid_sweep": "suspkit.sweep",
-    "design_point": "suspkit.sweep", "DesignPoint": "suspkit.design_point",
+    "design_point": "suspkit.sweep", "DesignPoint": "suspkit.point",
     "VehicleDesign": "suspkit.design.results",
     "Quantity": "suspkit.fields", "field": "suspkit.fields",
     "Simulation": "suspkit.dynamics.simulation",

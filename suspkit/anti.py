@@ -17,7 +17,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from suspkit.design_point import DesignPoint
+    from suspkit.point import DesignPoint
 
 
 def anti_dive_front_pct(slope_front: float, brake_share_front: float, cg_height_m: float,

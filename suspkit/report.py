@@ -21,8 +21,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from suspkit.design_point import DesignPoint
 from suspkit.fields import Field, field
+from suspkit.point import DesignPoint
 from suspkit.table import SweepTable
 
 if TYPE_CHECKING:

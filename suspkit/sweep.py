@@ -16,12 +16,12 @@ import numpy as np
 import pinocchio as pin
 
 from suspkit import metrics
-from suspkit.design_point import DesignPoint
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner
 from suspkit.linkage.axle import Axle, AxleMotion, Progress
 from suspkit.linkage.motion import Motion, wheel_contact_point
 from suspkit.linkage.solver import TOLERANCE_MM
+from suspkit.point import DesignPoint
 from suspkit.table import SweepTable
 
 
@@ -271,7 +271,7 @@ def design_point(corner: Corner) -> DesignPoint:
     roll steer (per degree of body roll, camber relative to the ground), camber
     gain and bump steer at design (exact), and the side-view slopes dx/dz of the contact
     point and the wheel center that set anti-dive / anti-squat: a
-    :class:`~suspkit.design_point.DesignPoint`, lengths mm, angles deg."""
+    :class:`~suspkit.point.DesignPoint`, lengths mm, angles deg."""
     axle = Axle(corner)
     left = axle.left_corner
     bump = _bump_columns(axle, axle.solve([-0.5, 0.0, 0.5]))

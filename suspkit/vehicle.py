@@ -27,7 +27,7 @@ from suspkit.hardpoints import PLAUSIBLE_RADIUS_MM, Corner, load_corner, read_to
 from suspkit.validation import Reader
 
 if TYPE_CHECKING:
-    from suspkit.design_point import DesignPoint
+    from suspkit.point import DesignPoint
 
 AXLES = ("front", "rear")
 

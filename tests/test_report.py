@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 from matplotlib.image import imread
 
 from suspkit import report
-from suspkit.design_point import DesignPoint
+from suspkit.point import DesignPoint
 from suspkit.table import SweepTable
 
 TRAVEL = np.linspace(-50.0, 50.0, 21)

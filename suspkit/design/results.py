@@ -13,7 +13,7 @@ of the views; a Quantity whose value is None is shown as null.
 
 from __future__ import annotations
 
-import suspkit.design_point  # noqa: F401  (registers the fields the axle sections reuse)
+import suspkit.point  # noqa: F401  (registers the fields the axle sections reuse)
 from suspkit.fields import Quantity, Section, hidden, registered, spec
 from suspkit.vehicle import Kinematics, Vehicle
 
