@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING
 from suspkit.dynamics.tire_coefficients import check_magic_formula
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import PLAUSIBLE_RADIUS_MM, Corner, load_corner, read_toml
+from suspkit.units import M_PER_MM, PA_PER_GPA
 from suspkit.validation import Reader
 
 if TYPE_CHECKING:
@@ -33,8 +34,8 @@ AXLES = ("front", "rear")
 
 # Vehicle-file key -> (Kinematics field, DesignPoint field, factor to SI).
 KINEMATIC_KEYS = {
-    "track_mm": ("track_m", "track_mm", 1e-3),
-    "roll_center_height_mm": ("roll_center_height_m", "roll_center_height_mm", 1e-3),
+    "track_mm": ("track_m", "track_mm", M_PER_MM),
+    "roll_center_height_mm": ("roll_center_height_m", "roll_center_height_mm", M_PER_MM),
     "motion_ratio": ("motion_ratio", "spring_motion_ratio", 1.0),
     "damper_motion_ratio": ("damper_motion_ratio", "damper_motion_ratio", 1.0),
     "roll_camber_deg_per_deg": ("roll_camber_deg_per_deg", "roll_camber_deg_per_deg", 1.0),
@@ -442,11 +443,11 @@ def _arb(table: dict, axle: str, reader: Reader, corner: Corner | None
     return AntiRollBar(
         roll_stiffness_Nm_per_rad=num["roll_stiffness_Nm_per_rad"],
         twist_rate_Nm_per_rad=num["twist_rate_Nm_per_rad"],
-        diameter_m=si("diameter_mm", 1e-3), wall_m=si("wall_mm", 1e-3),
-        active_length_m=si("active_length_mm", 1e-3),
-        shear_modulus_Pa=si("shear_modulus_GPa", 1e9),
-        lever_arm_m=(arb_lever_arm_mm(corner) * 1e-3 if lever_from_corner
-                     else si("lever_arm_mm", 1e-3)),
+        diameter_m=si("diameter_mm", M_PER_MM), wall_m=si("wall_mm", M_PER_MM),
+        active_length_m=si("active_length_mm", M_PER_MM),
+        shear_modulus_Pa=si("shear_modulus_GPa", PA_PER_GPA),
+        lever_arm_m=(arb_lever_arm_mm(corner) * M_PER_MM if lever_from_corner
+                     else si("lever_arm_mm", M_PER_MM)),
         motion_ratio=num["motion_ratio"],
         lever_arm_from_corner=lever_from_corner,
     )

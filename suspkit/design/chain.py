@@ -21,7 +21,7 @@ names carry the units people read (mm, deg, g, Hz) as they say.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 from suspkit.anti import anti_geometry_pct
 from suspkit.design import arb, rates, ride, sizing
@@ -577,15 +577,8 @@ def _check_travel(vehicle: Vehicle, targets: dict, springs: dict[str, AxleSpring
 
 
 def _sized(s: sizing.AxleSizing) -> SizedAxle:
-    return SizedAxle(
-        roll_stiffness_target_Nm_per_rad=Quantity(s.roll_stiffness_target_Nm_per_rad),
-        ride_rate_N_per_m=Quantity(s.ride_rate_N_per_m),
-        ride_frequency_hz=Quantity(s.ride_frequency_hz),
-        wheel_rate_N_per_m=Quantity(s.wheel_rate_N_per_m),
-        spring_rate_N_per_m=Quantity(s.spring_rate_N_per_m),
-        roll_stiffness_springs_Nm_per_rad=Quantity(s.roll_stiffness_springs_Nm_per_rad),
-        roll_stiffness_arb_Nm_per_rad=Quantity(s.roll_stiffness_arb_Nm_per_rad),
-        arb_share=Quantity(s.arb_share),
-        arb_twist_rate_Nm_per_rad=Quantity(s.arb_twist_rate_Nm_per_rad),
-        arb_diameter_mm=Quantity(None if s.arb_diameter_m is None
-                                 else s.arb_diameter_m * MM_PER_M))
+    """The sizing result as a section: the same names, the bar diameter in mm."""
+    same = {f.name: Quantity(getattr(s, f.name)) for f in fields(SizedAxle)
+            if f.name != "arb_diameter_mm"}
+    return SizedAxle(**same, arb_diameter_mm=Quantity(
+        None if s.arb_diameter_m is None else s.arb_diameter_m * MM_PER_M))
