@@ -5,6 +5,7 @@ manoeuvres take physical inputs, results write themselves."""
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -51,6 +52,27 @@ def test_file_roll_center_reaches_the_kinematics_tables():
                         kinematics_table=True)
     np.testing.assert_array_equal(sim.kinematics, after)
     assert sim.params.front.roll_center_height_m == pytest.approx(0.120, abs=1e-12)
+
+
+def test_vehicle_file_roll_center_changes_the_simulated_car(tmp_path):
+    """The same through a vehicle file and the run: the file's key moves the tables the
+    model reads, so the body's roll in a steady turn changes (a higher roll center,
+    a shorter roll arm, less roll)."""
+    text = Path("hardpoints/ecoprt.toml").read_text()
+    text = text.replace('corner = "ecoprt_front.toml"',
+                        f'corner = "{Path("hardpoints/ecoprt_front.toml").resolve()}"\n'
+                        "roll_center_height_mm = 200.0")
+    text = text.replace('corner = "ecoprt_rear.toml"',
+                        f'corner = "{Path("hardpoints/ecoprt_rear.toml").resolve()}"')
+    (tmp_path / "car.toml").write_text(text)
+    spec = sk.maneuvers.step_steer(speed_kmh=30.0, steer_deg=3.0, duration_s=2.0)
+    high = sk.Simulation(sk.load_vehicle(tmp_path / "car.toml"), spec, kinematics_table=True)
+    base = sk.Simulation(ECOPRT, spec, kinematics_table=True)
+    assert np.interp(0.0, high.kinematics[0, 0], high.kinematics[0, 3]) == pytest.approx(0.2)
+    np.testing.assert_array_equal(high.kinematics[1], base.kinematics[1])
+    roll_high = high.run().steady("roll_deg")
+    roll_base = base.run().steady("roll_deg")
+    assert 0.0 < roll_high < 0.95 * roll_base
 
 
 def test_corner_roll_center_tables_are_the_bump_sweep_unchanged():
