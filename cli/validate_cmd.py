@@ -15,7 +15,7 @@ from rich.table import Table
 from suspkit.fields import field
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
 from suspkit.point import DesignPoint
-from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
+from suspkit.vehicle import KINEMATIC_KEYS, is_vehicle_table, vehicle_from_dict
 
 # DesignPoint fields shown, in order (labels, units and digits: suspkit.fields)
 DESIGN_ROWS = ("camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_radius_mm",
@@ -130,10 +130,11 @@ def vehicle_tables(vehicle) -> tuple[Table, Table]:
     from suspkit.design.kinematics import axle_kinematics
 
     kinematics = [axle_kinematics(a) for a in axles]
-    row("track", [f"{k.track_m * 1e3:.1f}" for k in kinematics], "mm")
-    row("roll-center height", [f"{k.roll_center_height_m * 1e3:.2f}" for k in kinematics], "mm")
-    row("spring motion ratio", [f"{k.motion_ratio:.4f}" for k in kinematics], "-")
-    row("roll camber", [f"{k.roll_camber_deg_per_deg:.4f}" for k in kinematics], "deg/deg")
+    for key in ("track_mm", "roll_center_height_mm", "motion_ratio", "roll_camber_deg_per_deg"):
+        name, _, to_si = KINEMATIC_KEYS[key]          # shown in the file's units
+        spec = field(key)
+        row(spec.label, [f"{getattr(k, name) / to_si:.{spec.digits}f}" for k in kinematics],
+            spec.unit or "-")
     row("ARB", ["yes" if a.arb else "no" for a in axles], "")
     row("brake / drive share", [f"{a.brake_share:.2f} / {a.drive_share:.2f}" for a in axles], "")
     anti = anti_geometry(vehicle, dict(zip(("front", "rear"), kinematics, strict=True)))
