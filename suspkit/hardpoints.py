@@ -18,41 +18,25 @@ import numpy as np
 
 from suspkit.errors import SuspkitInputError
 from suspkit.files import read_text
+from suspkit.suspension_types import (
+    ARB_POINTS,
+    ATTACH_KEYS,
+    COMMON_OPTIONAL_POINTS,
+    SUSPENSION_TYPES,
+    SuspensionType,
+)
 from suspkit.toml_writer import format_hardpoint_toml
 
-SUSPENSION_TYPES = ("double_wishbone", "macpherson", "pushrod", "pullrod")
 UNIT_TO_MM = {"mm": 1.0, "m": 1000.0, "in": 25.4}
 
-_ARMS = ("lca_front", "lca_rear", "lca_outer")
-_UPPER = ("uca_front", "uca_rear", "uca_outer")
-_STEER = ("tie_rod_inner", "tie_rod_outer")
-_SPRING = ("spring_inner", "spring_outer")
-_ROCKER = ("rod_outer", "rod_inner", "rocker_pivot", "rocker_axis")
-_STRUT = ("strut_top", "strut_lower")
-
-REQUIRED_POINTS = {
-    "double_wishbone": _ARMS + _UPPER + _STEER + _SPRING,
-    "macpherson": _ARMS + _STEER + _STRUT,
-    "pushrod": _ARMS + _UPPER + _STEER + _SPRING + _ROCKER,
-    "pullrod": _ARMS + _UPPER + _STEER + _SPRING + _ROCKER,
-}
-OPTIONAL_POINTS = ("damper_inner", "damper_outer", "arb_link_outer", "arb_link_inner", "arb_pivot")
-MACPHERSON_OPTIONAL = ("spring_inner", "spring_outer")
-ARB_POINTS = ("arb_link_outer", "arb_link_inner", "arb_pivot")
-
-ATTACH_KEYS = ("spring_outer", "damper_outer", "rod_outer", "arb_link_outer")
-BODIES = {
-    "double_wishbone": ("lca", "uca", "upright"),
-    "macpherson": ("lca", "upright"),
-    "pushrod": ("lca", "uca", "upright", "rocker"),
-    "pullrod": ("lca", "uca", "upright", "rocker"),
-}
-DEFAULT_ATTACH = {
-    "double_wishbone": {"spring_outer": "lca", "arb_link_outer": "lca"},
-    "macpherson": {"spring_outer": "upright", "arb_link_outer": "lca"},
-    "pushrod": {"spring_outer": "rocker", "rod_outer": "lca", "arb_link_outer": "rocker"},
-    "pullrod": {"spring_outer": "rocker", "rod_outer": "uca", "arb_link_outer": "rocker"},
-}
+# The per-type schema, read from the one description of each type.
+REQUIRED_POINTS = {name: t.required_points for name, t in SUSPENSION_TYPES.items()}
+OPTIONAL_POINTS = COMMON_OPTIONAL_POINTS
+# the importer's name for the strut's own optional points (spring ends)
+MACPHERSON_OPTIONAL = tuple(p for p in SUSPENSION_TYPES["macpherson"].optional_points
+                            if p not in OPTIONAL_POINTS)
+BODIES = {name: t.attach_bodies for name, t in SUSPENSION_TYPES.items()}
+DEFAULT_ATTACH = {name: dict(t.default_attach) for name, t in SUSPENSION_TYPES.items()}
 
 # Pairs of points that must be distinct: (a, b, what they form).
 DISTINCT_PAIRS = (
@@ -109,12 +93,17 @@ class Corner:
         return "arb_link_outer" in self.points
 
     @property
+    def kind(self) -> SuspensionType:
+        """The description of this corner's suspension type."""
+        return SUSPENSION_TYPES[self.type]
+
+    @property
     def has_rocker(self) -> bool:
-        return self.type in ("pushrod", "pullrod")
+        return self.kind.rocker
 
     @property
     def has_upper_arm(self) -> bool:
-        return self.type != "macpherson"
+        return self.kind.has_upper_arm
 
     @property
     def y_sign(self) -> float:
@@ -274,7 +263,7 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
     if not isinstance(raw_points, dict):
         fail("points", "missing [points] table")
     required = REQUIRED_POINTS[kind]
-    optional = OPTIONAL_POINTS + (MACPHERSON_OPTIONAL if kind == "macpherson" else ())
+    optional = SUSPENSION_TYPES[kind].optional_points
     for key in raw_points:
         if key not in required and key not in optional:
             fail(f"points.{key}",
@@ -289,11 +278,8 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
         missing = [k for k in ARB_POINTS if k not in points]
         fail(f"points.{missing[0]}", "missing point (an anti-roll-bar link needs "
              "arb_link_outer, arb_link_inner and arb_pivot)")
-    if kind == "macpherson":
-        points.setdefault("spring_inner", points["strut_top"].copy())
-        points.setdefault("spring_outer", points["strut_lower"].copy())
-    for end in ("inner", "outer"):
-        points.setdefault(f"damper_{end}", points[f"spring_{end}"].copy())
+    for point, source_point in SUSPENSION_TYPES[kind].point_defaults:
+        points.setdefault(point, points[source_point].copy())
 
     raw_attach = data.get("attach", {})
     if not isinstance(raw_attach, dict):
@@ -308,7 +294,7 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
                  f"(one of {', '.join(bodies)})")
         attach[key] = body
     attach.setdefault("damper_outer", attach["spring_outer"])
-    if kind not in ("pushrod", "pullrod"):
+    if not SUSPENSION_TYPES[kind].rocker:
         attach.pop("rod_outer", None)
     if not arb_given:
         attach.pop("arb_link_outer", None)

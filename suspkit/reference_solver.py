@@ -1,6 +1,8 @@
 """Independent reference kinematics in plain numpy/scipy, to check the Pinocchio path.
 
-Written separately from :mod:`suspkit.linkage`: the arms and the rocker are
+Written separately from :mod:`suspkit.linkage`, sharing with it only the
+type descriptions (:mod:`suspkit.suspension_types`: which points sit on which
+body, the steering axis), never its solving path: the arms and the rocker are
 parametrised by their rotation angles about their pivot axes, the upright by a
 rotation vector about its lower ball joint, and the remaining loop closures
 (upper ball joint or strut line, tie rod, wheel-center height) are solved with
@@ -29,9 +31,6 @@ from suspkit.hardpoints import Corner
 MAX_STEP_MM = 5.0          # continuation sub-step of travel and rack
 MIN_STEP_MM = 0.01         # smallest sub-step tried before reporting a lock-up
 CONVERGED_MM = 1e-9        # largest closure residual accepted from the root finder
-CHASSIS_POINTS = ("lca_front", "lca_rear", "uca_front", "uca_rear", "spring_inner",
-                  "damper_inner", "strut_top", "rocker_pivot", "rocker_axis", "arb_pivot")
-UPRIGHT_OWN = ("lca_outer", "uca_outer", "tie_rod_outer", "strut_lower")
 LINK_ENDS = ("spring_outer", "damper_outer", "rod_outer", "arb_link_outer")
 Y_AXIS = np.array([0.0, 1.0, 0.0])
 AT_INFINITY_RAD_PER_MM = 1e-9  # |w| below this: IC beyond ~1e9 mm, reported as NaN
@@ -290,9 +289,10 @@ def solve_reference(corner: Corner, travel_mm, rack_mm=0.0) -> dict:
 
 def point_bodies(corner: Corner) -> dict[str, str]:
     """Which body carries each hardpoint: chassis, rack, lca, uca, upright, rocker, arb."""
-    body = {name: "chassis" for name in CHASSIS_POINTS}
+    kind = corner.kind
+    body = {name: "chassis" for name in kind.chassis_points}
     body["tie_rod_inner"] = "rack" if corner.steered else "chassis"
-    body.update({name: "upright" for name in UPRIGHT_OWN})
+    body.update({name: "upright" for name in kind.upright_points})
     body["rod_inner"] = "rocker"
     body["arb_link_inner"] = "arb"
     body.update({name: corner.attach.get(name, "upright") for name in LINK_ENDS})
@@ -359,7 +359,7 @@ def closure_residual_mm(corner: Corner, points: dict, travel_mm: float, rack_mm:
     errors = [abs(now["wheel_center"][2] - design["wheel_center"][2] - travel_mm)]
     rack = rack_mm if corner.steered else 0.0
     errors.append(np.max(np.abs(now["tie_rod_inner"] - design["tie_rod_inner"] - rack * Y_AXIS)))
-    for name in CHASSIS_POINTS:
+    for name in corner.kind.chassis_points:
         if name in design:
             errors.append(np.max(np.abs(now[name] - design[name])))
     bodies = rigid_bodies(corner)
@@ -404,8 +404,8 @@ def reference_metrics(corner: Corner, solution: dict) -> dict[str, np.ndarray]:
     spin = solution["spin_axis"]
     contact = solution["contact"]
     wheel = solution["wheel_center"]
-    lower = solution["lca_outer"]
-    upper = solution["uca_outer" if corner.has_upper_arm else "strut_top"]
+    bottom, top = corner.kind.steering_axis
+    lower, upper = solution[bottom], solution[top]
     k = upper - lower
 
     def axis_at_height(z):
@@ -463,7 +463,7 @@ def upright_motion_fd(corner: Corner, travel_mm, rack_mm=0.0, step_mm: float = 1
     path = solve_reference(corner, np.repeat(travel, 3) + np.tile([-step_mm, 0.0, step_mm],
                                                                    len(travel)),
                            np.repeat(rack, 3))
-    names = [n for n in UPRIGHT_OWN if n in corner.points] + ["wheel_center"]
+    names = [*corner.kind.upright_points, "wheel_center"]
     body = np.stack([path[n] for n in names], axis=1).reshape(len(travel), 3, len(names), 3)
     body = np.concatenate([body, (path["wheel_center"] + 100.0 * path["spin_axis"]).reshape(
         len(travel), 3, 1, 3)], axis=2)

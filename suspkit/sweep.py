@@ -29,7 +29,7 @@ def wheel_columns(motion: Motion, corner: Corner) -> dict[str, np.ndarray]:
     pts, vel = motion.points_mm, motion.velocity_per_travel
     y_sign = motion.y_sign
     camber, toe = metrics.camber_toe_deg(motion.spin_axis, y_sign)
-    bottom, top = _steering_axis_names(corner)
+    bottom, top = corner.kind.steering_axis
     camber_gain, toe_rate = metrics.camber_toe_rates_deg_per_mm(
         motion.spin_axis, motion.omega_per_travel["upright"], y_sign)
     cols = {"camber_deg": camber, "toe_deg": toe, "camber_gain_deg_per_mm": camber_gain,
@@ -62,12 +62,6 @@ def wheel_columns(motion: Motion, corner: Corner) -> dict[str, np.ndarray]:
         cols["arb_motion_ratio"] = rate * lever_mm
     cols["closure_residual_mm"] = motion.residual_mm
     return cols
-
-
-def _steering_axis_names(corner: Corner) -> tuple[str, str]:
-    """(bottom, top) points of the steering axis."""
-    top = "strut_top" if corner.type == "macpherson" else "uca_outer"
-    return "lca_outer", top
 
 
 def _design_contact(corner: Corner) -> np.ndarray:
@@ -138,11 +132,12 @@ def _plane_construction_rc_height(corner: Corner, motion: Motion) -> np.ndarray:
         return normal / np.linalg.norm(normal, axis=1, keepdims=True), pts[rear]
 
     lower = arm_plane("lca_front", "lca_rear", "lca_outer")
-    if corner.type == "macpherson":
-        axis = pts["strut_top"] - pts["strut_lower"]
-        upper = axis / np.linalg.norm(axis, axis=1, keepdims=True), pts["strut_top"]
+    if corner.kind.guide == "strut":
+        bottom, top = corner.kind.upper_plane
+        axis = pts[top] - pts[bottom]
+        upper = axis / np.linalg.norm(axis, axis=1, keepdims=True), pts[top]
     else:
-        upper = arm_plane("uca_front", "uca_rear", "uca_outer")
+        upper = arm_plane(*corner.kind.upper_plane)
     contact = pts["contact"]
     ic = metrics.plane_construction_ic_mm([lower, upper], contact[:, 0])
     # traces parallel: the IC is at infinity along them, the line runs their way

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from suspkit.suspension_types import RACK_POINTS
 from suspkit.web.geometry import line_at_height
 
 ARM = (66, 126, 204)
@@ -48,41 +49,9 @@ TUBE_RADIUS_MM = {"arm": 9.0, "link": 6.0, "upright": 12.0, "damper_body": 16.0,
 JOINT_RADIUS_MM = 13.0
 MARKER_RADIUS_MM = 16.0
 
-# Points fixed to the body (the rack end moves only with the rack).
-CHASSIS_POINTS = frozenset({
-    "lca_front", "lca_rear", "uca_front", "uca_rear", "tie_rod_inner", "spring_inner",
-    "damper_inner", "strut_top", "rocker_pivot", "rocker_axis", "arb_pivot"})
-
-# (name, start point, end point, tube kind, colour); drawn where both points exist.
-_TUBES = (
-    ("lca_front_arm", "lca_front", "lca_outer", "arm", ARM),
-    ("lca_rear_arm", "lca_rear", "lca_outer", "arm", ARM),
-    ("uca_front_arm", "uca_front", "uca_outer", "arm", ARM),
-    ("uca_rear_arm", "uca_rear", "uca_outer", "arm", ARM),
-    ("tie_rod", "tie_rod_inner", "tie_rod_outer", "link", STEER),
-    ("push_pull_rod", "rod_outer", "rod_inner", "link", ROD),
-    ("rocker_rod_arm", "rocker_pivot", "rod_inner", "arm", ROD),
-    ("rocker_spring_arm", "rocker_pivot", "spring_outer", "arm", ROD),
-    ("rocker_web", "rod_inner", "spring_outer", "arm", ROD),
-    ("arb_link", "arb_link_outer", "arb_link_inner", "link", ARB),
-    ("arb_lever", "arb_pivot", "arb_link_inner", "arm", ARB),
-)
-_UPRIGHT_TUBES = {
-    "macpherson": (("lca_outer", "strut_lower"), ("strut_lower", "tie_rod_outer"),
-                   ("lca_outer", "tie_rod_outer"), ("strut_lower", "wheel_center"),
-                   ("lca_outer", "wheel_center")),
-    "wishbone": (("lca_outer", "uca_outer"), ("lca_outer", "tie_rod_outer"),
-                 ("uca_outer", "tie_rod_outer"), ("uca_outer", "wheel_center"),
-                 ("lca_outer", "wheel_center")),
-}
-# Where a moving link end is carried by an arm or the upright: segments it hangs from.
-_BODY_SEGMENTS = {
-    "lca": (("lca_front", "lca_outer"), ("lca_rear", "lca_outer")),
-    "uca": (("uca_front", "uca_outer"), ("uca_rear", "uca_outer")),
-    "upright": (("lca_outer", "uca_outer"), ("lca_outer", "strut_lower")),
-    "rocker": (("rocker_pivot", "rod_inner"), ("rocker_pivot", "spring_outer"),
-               ("rod_inner", "spring_outer")),
-}
+# Tube kind and colour of each member role of the type descriptions.
+ROLE_STYLE = {"arm": ("arm", ARM), "steer": ("link", STEER), "rod": ("link", ROD),
+              "rocker": ("arm", ROD), "arb": ("link", ARB), "arb_lever": ("arm", ARB)}
 _ON_MEMBER_MM = 0.5   # a link end this close to its body's drawn members needs no bracket
 _DAMPER_BODY_FRACTION = 0.55  # damper body length / design eye-to-eye length
 
@@ -180,10 +149,10 @@ def _closest_on_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarr
     return a + t * ab
 
 
-def _bracket_end(pts: dict, point: str, body: str) -> np.ndarray | None:
+def _bracket_end(kind, pts: dict, point: str, body: str) -> np.ndarray | None:
     """Closest point, on the body's drawn members, to a link end carried by that body."""
     best = None
-    for a, b in _BODY_SEGMENTS.get(body, ()):
+    for a, b in kind.body_members.get(body, ()):
         if a in pts and b in pts:
             q = _closest_on_segment(pts[point], pts[a], pts[b])
             if best is None or np.linalg.norm(q - pts[point]) < np.linalg.norm(best - pts[point]):
@@ -196,10 +165,10 @@ def _nan3() -> np.ndarray:
 
 
 def steering_axis_points(corner, pts: dict) -> tuple[np.ndarray, np.ndarray]:
-    """(lower, upper) points of the steering axis: lower ball joint and upper ball joint
-    or strut top mount."""
-    upper = pts["strut_top"] if corner.type == "macpherson" else pts["uca_outer"]
-    return pts["lca_outer"], upper
+    """(lower, upper) points of the steering axis (the type's ``steering_axis``:
+    lower ball joint to upper ball joint or strut top mount)."""
+    lower, upper = corner.kind.steering_axis
+    return pts[lower], pts[upper]
 
 
 def corner_scene(corner, state, prefix: str, ic_mm: np.ndarray | None = None,
@@ -214,15 +183,17 @@ def corner_scene(corner, state, prefix: str, ic_mm: np.ndarray | None = None,
     """
     pts = state.points_mm
     design = corner.points
+    kind = corner.kind
     tubes = []
-    for name, a, b, kind, color in _TUBES:
-        if a in pts and b in pts:
-            tubes.append((name, pts[a], pts[b], TUBE_RADIUS_MM[kind], color))
-    upright_key = "macpherson" if corner.type == "macpherson" else "wishbone"
-    for a, b in _UPRIGHT_TUBES[upright_key]:
+    for member in kind.members:
+        if member.start in pts and member.end in pts:   # optional members where present
+            tube, color = ROLE_STYLE[member.role]
+            tubes.append((member.name, pts[member.start], pts[member.end],
+                          TUBE_RADIUS_MM[tube], color))
+    for a, b in kind.upright_outline:
         tubes.append((f"upright_{a}_{b}", pts[a], pts[b], TUBE_RADIUS_MM["upright"], UPRIGHT))
     for point, body in sorted(corner.attach.items()):
-        end = _bracket_end(pts, point, body) if point in pts else None
+        end = _bracket_end(kind, pts, point, body) if point in pts else None
         if end is not None and np.linalg.norm(end - pts[point]) > _ON_MEMBER_MM:
             tubes.append((f"bracket_{point}", pts[point], end, TUBE_RADIUS_MM["bracket"], ARM))
     if "arb_pivot" in pts:
@@ -231,10 +202,10 @@ def corner_scene(corner, state, prefix: str, ic_mm: np.ndarray | None = None,
                       TUBE_RADIUS_MM["arm"], ARB))
 
     # Damper: a body of fixed length and a shaft sliding in it. The body hangs
-    # from the chassis end, except on a McPherson strut, whose body is clamped
-    # to the upright (its shaft runs up to the top mount).
-    body_end, shaft_end = ("damper_outer", "damper_inner") if corner.type == "macpherson" \
-        else ("damper_inner", "damper_outer")
+    # from the type's damper_body_end (the chassis end, except on a strut,
+    # whose body is clamped to the upright and whose shaft runs up to the top mount).
+    body_end = kind.damper_body_end
+    shaft_end = "damper_outer" if body_end == "damper_inner" else "damper_inner"
     base, tip = pts[body_end], pts[shaft_end]
     body_len = _DAMPER_BODY_FRACTION * np.linalg.norm(design["damper_outer"]
                                                       - design["damper_inner"])
@@ -247,8 +218,9 @@ def corner_scene(corner, state, prefix: str, ic_mm: np.ndarray | None = None,
     coil_radius = float(np.clip(0.1 * spring_design_len, 22.0, 45.0))
     coils = [("spring", pts["spring_inner"], pts["spring_outer"], coil_radius, SPRING)]
 
+    body_fixed = set(kind.chassis_points + RACK_POINTS)  # the rack end moves only with the rack
     joints = [(name, pts[name], JOINT_RADIUS_MM,
-               CHASSIS_JOINT if name in CHASSIS_POINTS else MOVING_JOINT)
+               CHASSIS_JOINT if name in body_fixed else MOVING_JOINT)
               for name in corner.points]
 
     contact = pts["contact"]

@@ -49,7 +49,6 @@ class Topology:
     joints: list[JointSpec]
     loops: list[LoopSpec]
     point_body: dict[str, str]
-    steering_axis: tuple[str, str]          # (bottom point, top point)
     rack_body: str | None = None
     rocker_body: str | None = None
     arb_body: str | None = None
@@ -68,8 +67,37 @@ def _link_axes(inner: np.ndarray, outer: np.ndarray) -> tuple[np.ndarray, np.nda
     return a1, np.cross(d, a1)
 
 
+def _upper_arm_guide(p: dict, joints: list, loop) -> None:
+    """Upright on a ball joint at the lower arm's outer end, closed by the
+    upper arm's ball joint."""
+    joints.append(_revolute(p, "uca", "uca_rear", "uca_front"))
+    joints.append(JointSpec("upright", "lca", "spherical", p["lca_outer"]))
+    loop("uca_outer", "uca", "upright")
+
+
+def _strut_guide(p: dict, joints: list, loop) -> None:
+    """Upright sliding along the strut axis below a spherical top mount, closed
+    by the lower arm's ball joint."""
+    strut_axis = _unit(p["strut_top"] - p["strut_lower"])
+    joints.append(JointSpec("strut_mount", CHASSIS, "spherical", p["strut_top"]))
+    joints.append(JointSpec("upright", "strut_mount", "prismatic", p["strut_top"],
+                            (strut_axis,)))
+    loop("lca_outer", "lca", "upright")
+
+
+#: how the upright is guided at its top (SuspensionType.guide) -> its joints and loop
+GUIDES = {"upper_arm": _upper_arm_guide, "strut": _strut_guide}
+
+
+def _revolute(p: dict, body: str, origin: str, toward: str) -> JointSpec:
+    """A body hinged to the chassis about the line ``origin`` -> ``toward``."""
+    return JointSpec(body, CHASSIS, "revolute", p[origin], (_unit(p[toward] - p[origin]),))
+
+
 def build_topology(corner: Corner) -> Topology:
-    """Bodies, joints and loops of ``corner`` (any of the four types, either side)."""
+    """Bodies, joints and loops of ``corner`` (any suspension type, either
+    side), from its type's description (:mod:`suspkit.suspension_types`)."""
+    kind = corner.kind
     p = corner.points
     joints: list[JointSpec] = []
     loops: list[LoopSpec] = []
@@ -78,32 +106,15 @@ def build_topology(corner: Corner) -> Topology:
     def loop(point: str, body_a: str, body_b: str) -> None:
         loops.append(LoopSpec(point, body_a, body_b, p[point]))
 
-    def revolute(body: str, origin: str, toward: str) -> None:
-        """A body hinged to the chassis about the line ``origin`` -> ``toward``."""
-        joints.append(JointSpec(body, CHASSIS, "revolute", p[origin],
-                                (_unit(p[toward] - p[origin]),)))
-
     def two_force_link(body: str, parent: str, inner: str, outer: str) -> None:
         """A rod jointed at ``inner`` to ``parent`` and closed by a ball joint at ``outer``."""
         joints.append(JointSpec(body, parent, "universal", p[inner],
                                 _link_axes(p[inner], p[outer])))
 
-    revolute("lca", "lca_rear", "lca_front")
-    if corner.type == "macpherson":
-        strut_axis = _unit(p["strut_top"] - p["strut_lower"])
-        joints.append(JointSpec("strut_mount", CHASSIS, "spherical", p["strut_top"]))
-        joints.append(JointSpec("upright", "strut_mount", "prismatic", p["strut_top"],
-                                (strut_axis,)))
-        loop("lca_outer", "lca", "upright")
-        steering_axis = ("lca_outer", "strut_top")
-        bodies["strut_lower"] = "upright"
-    else:
-        revolute("uca", "uca_rear", "uca_front")
-        joints.append(JointSpec("upright", "lca", "spherical", p["lca_outer"]))
-        loop("uca_outer", "uca", "upright")
-        steering_axis = ("lca_outer", "uca_outer")
-        bodies["uca_outer"] = "upright"
-    bodies["lca_outer"] = "upright"
+    joints.append(_revolute(p, "lca", "lca_rear", "lca_front"))
+    GUIDES[kind.guide](p, joints, loop)
+    for name in kind.upright_points:
+        bodies[name] = "upright"
 
     rack_body = None
     if corner.steered:
@@ -112,12 +123,11 @@ def build_topology(corner: Corner) -> Topology:
         bodies["tie_rod_inner"] = "rack"
     two_force_link("tie_rod", rack_body or CHASSIS, "tie_rod_inner", "tie_rod_outer")
     loop("tie_rod_outer", "tie_rod", "upright")
-    bodies["tie_rod_outer"] = "upright"
 
     rocker_body = None
-    if corner.has_rocker:
+    if kind.rocker:
         rocker_body = "rocker"
-        revolute("rocker", "rocker_pivot", "rocker_axis")
+        joints.append(_revolute(p, "rocker", "rocker_pivot", "rocker_axis"))
         two_force_link("rod", corner.attach["rod_outer"], "rod_outer", "rod_inner")
         loop("rod_inner", "rod", "rocker")
         bodies["rod_outer"] = corner.attach["rod_outer"]
@@ -139,5 +149,5 @@ def build_topology(corner: Corner) -> Topology:
     for name in p:
         bodies.setdefault(name, CHASSIS)
     return Topology(joints=joints, loops=loops, point_body=bodies,
-                    steering_axis=steering_axis, rack_body=rack_body,
+                    rack_body=rack_body,
                     rocker_body=rocker_body, arb_body=arb_body)
