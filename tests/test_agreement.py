@@ -36,6 +36,7 @@ CASES = [
     ("hardpoints/macpherson_hatchback.toml", 80.0, 25.0, 4.0),
     ("hardpoints/pushrod_fsae.toml", 30.0, 25.0, 2.5),
     ("hardpoints/pullrod_fsae.toml", 30.0, 0.0, 2.5),
+    ("hardpoints/sla_upper_spring.toml", 60.0, 30.0, 3.0),
 ]
 IDS = [c[0].split("/")[-1].removesuffix(".toml") for c in CASES]
 

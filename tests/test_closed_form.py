@@ -27,6 +27,7 @@ SHIPPED = {
     "hardpoints/macpherson_hatchback.toml": (80.0, 25.0),
     "hardpoints/pushrod_fsae.toml": (30.0, 25.0),
     "hardpoints/pullrod_fsae.toml": (30.0, 0.0),
+    "hardpoints/sla_upper_spring.toml": (60.0, 30.0),
 }
 HYPOTHESIS = settings(max_examples=25, deadline=None,
                       suppress_health_check=[HealthCheck.function_scoped_fixture])

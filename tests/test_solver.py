@@ -11,7 +11,7 @@ from suspkit.sweep import bump_sweep, steer_sweep
 FRONT = "hardpoints/ecoprt_front.toml"
 SHIPPED = ["hardpoints/ecoprt_front.toml", "hardpoints/ecoprt_rear.toml",
            "hardpoints/macpherson_hatchback.toml", "hardpoints/pushrod_fsae.toml",
-           "hardpoints/pullrod_fsae.toml"]
+           "hardpoints/pullrod_fsae.toml", "hardpoints/sla_upper_spring.toml"]
 
 
 @pytest.mark.parametrize("path", SHIPPED)
@@ -119,3 +119,18 @@ def test_exact_camber_gain_and_bump_steer_match_finite_differences(path):
     toe_fd = 1000.0 * np.gradient(table["toe_deg"], travel)[inner]
     np.testing.assert_allclose(table["camber_gain_deg_per_mm"][inner], camber_fd, atol=1e-7)
     np.testing.assert_allclose(table["bump_steer_deg_per_m"][inner], toe_fd, atol=1e-4)
+
+
+def test_spring_on_the_upper_arm_rides_with_it():
+    # the example variant: a double wishbone whose spring acts on the upper arm
+    corner = load_corner("hardpoints/sla_upper_spring.toml")
+    linkage = build_linkage(corner)
+    assert linkage.point_body("spring_outer") == linkage.point_body("damper_outer") == "uca"
+    motion = linkage.solve_path(np.linspace(-60.0, 60.0, 13))
+    p, p0 = motion.points_mm, corner.points
+    for pivot in ("uca_front", "uca_rear", "uca_outer"):
+        np.testing.assert_allclose(np.linalg.norm(p["spring_outer"] - p[pivot], axis=1),
+                                   np.linalg.norm(p0["spring_outer"] - p0[pivot]), atol=1e-9)
+    table = bump_sweep(corner, np.linspace(-60.0, 60.0, 13))
+    assert np.all(np.diff(table["spring_length_mm"]) < 0.0)   # compresses in bump
+    assert np.all((table["spring_motion_ratio"] > 0.4) & (table["spring_motion_ratio"] < 0.7))
