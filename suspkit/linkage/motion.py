@@ -208,7 +208,17 @@ def evaluate_motion(linkage, travel: np.ndarray, rack: np.ndarray, q: np.ndarray
 def _point_velocity(twist_world: np.ndarray, point: np.ndarray) -> np.ndarray:
     """Velocity of a body-fixed point from the body's world-frame twist
     (linear part = velocity of the body point at the world origin)."""
-    return twist_world[:, :3] + np.cross(twist_world[:, 3:], point)
+    return twist_world[:, :3] + _cross(twist_world[:, 3:], point)
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise a x b of (N, 3) arrays: np.cross's products and differences
+    without its per-call axis handling (this runs once per point per path)."""
+    out = np.empty_like(b)
+    np.subtract(a[:, 1] * b[:, 2], a[:, 2] * b[:, 1], out=out[:, 0])
+    np.subtract(a[:, 2] * b[:, 0], a[:, 0] * b[:, 2], out=out[:, 1])
+    np.subtract(a[:, 0] * b[:, 1], a[:, 1] * b[:, 0], out=out[:, 2])
+    return out
 
 
 def wheel_contact_point(center: np.ndarray, spin_axis: np.ndarray,
