@@ -4,10 +4,14 @@ independent scipy reference solver, measured in the same process.
     python bench/kinematics.py [--corner hardpoints/ecoprt_front.toml] [--repeat 5]
 
 Cases: a 101-state bump sweep (-50..50 mm by default) and a 41 x 41 bump x
-steer grid (-50..50 mm travel, -30..30 mm rack, both wheels). "solve" is the closed-loop
-solve alone (Newton + exact tangent per state), "sweep" adds every metric
-column; the reference solver is timed on the same states (positions only) and
-its ratio to the Pinocchio solve is printed.
+steer grid (-50..50 mm travel, -30..30 mm rack, both wheels). "solve" is
+``Linkage.solve_path`` from the design pose (Newton + exact tangent per state,
+and the resulting Motion: every hardpoint's position and velocity), "sweep"
+adds every metric column (the bump sweep of a symmetric axle solves one corner
+and mirrors it; the grid solves both); the reference solver is timed on the
+same states (positions only) and its ratio to the Pinocchio solve is printed.
+The push-rod corner locks up inside the default grid: use
+``--travel-max 30 --rack-max 20`` for it.
 """
 
 from __future__ import annotations
