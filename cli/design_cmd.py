@@ -10,9 +10,11 @@ from typing import TYPE_CHECKING
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
 from suspkit.errors import SuspkitInputError
+from suspkit.files import FORCE_HELP, check_output_file, write_output_file
 from suspkit.vehicle import TARGET_KEYS, check_targets, load_vehicle
 
 if TYPE_CHECKING:
@@ -30,17 +32,27 @@ def design_command(
     json_output: bool = typer.Option(False, "--json", help="Print one JSON object."),
     target: list[str] = typer.Option(
         None, "--target", metavar="KEY=VALUE",
-        help="A sizing target over the file's [targets], e.g. roll_gradient_deg_per_g=6.5 "
+        help="A sizing target over the file's \\[targets], e.g. roll_gradient_deg_per_g=6.5 "
              f"(keys: {', '.join(sorted(TARGET_KEYS))}). Repeatable."),
+    out: Path | None = typer.Option(None, "--out", metavar="FILE",
+                                    help="Also write the JSON object to FILE."),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Ride, roll, load transfer, rollover and understeer of a vehicle file."""
     from suspkit.design.chain import design  # scipy: loaded when the command runs
 
+    if out is not None:
+        check_output_file(out, option="--out", force=force, inputs=(vehicle,))
     result = design(load_vehicle(vehicle), parse_targets(target or []))
+    text = json.dumps(result.to_json(), indent=2)
+    if out is not None:
+        write_output_file(out, text + "\n", option="--out", force=force, inputs=(vehicle,))
     if json_output:
-        typer.echo(json.dumps(result.to_json(), indent=2))
-    else:
-        print_result(result, Console())
+        typer.echo(text)
+        return
+    print_result(result, Console())
+    if out is not None:
+        print(f"wrote {out}")
 
 
 def parse_targets(items: list[str]) -> dict[str, float | str]:
@@ -79,24 +91,24 @@ def _cell(quantity: Quantity | None) -> tuple[str, str]:
     if quantity is None:
         return "", ""
     style = SOURCE_STYLE.get(quantity.source, "")
-    return _format(quantity.value), f"[{style}]{quantity.source}[/]"
+    return escape(_format(quantity.value)), f"[{style}]{escape(quantity.source)}[/]"
 
 
 def _axle_table(title: str, front: dict[str, Quantity], rear: dict[str, Quantity]) -> Table:
-    table = Table(title=title)
+    table = Table(title=escape(title))
     for col in ("quantity", "front", "source", "rear", "source"):
         table.add_column(col, justify="right" if col in ("front", "rear") else "left")
     for key in dict.fromkeys([*front, *rear]):
-        table.add_row(key, *_cell(front.get(key)), *_cell(rear.get(key)))
+        table.add_row(escape(key), *_cell(front.get(key)), *_cell(rear.get(key)))
     return table
 
 
 def _vehicle_table(title: str, values: dict[str, Quantity]) -> Table:
-    table = Table(title=title)
+    table = Table(title=escape(title))
     for col in ("quantity", "value", "source"):
         table.add_column(col, justify="right" if col == "value" else "left")
     for key, quantity in values.items():
-        table.add_row(key, *_cell(quantity))
+        table.add_row(escape(key), *_cell(quantity))
     return table
 
 
@@ -110,4 +122,4 @@ def print_result(result: DesignResult, console: Console) -> None:
                                   result.sizing["rear"]))
         console.print(_vehicle_table("sizing targets", result.sizing["vehicle"]))
     for note in result.notes:
-        console.print(f"note: {note}")
+        console.print(f"note: {note}", markup=False, highlight=False)

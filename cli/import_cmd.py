@@ -11,6 +11,7 @@ import typer
 
 from suspkit.cli.options import parse_number
 from suspkit.errors import SuspkitInputError
+from suspkit.files import FORCE_HELP, check_output_file, write_output_file
 from suspkit.importers import import_file
 
 
@@ -46,7 +47,7 @@ def import_points(
     fixed_toe: bool = typer.Option(False, "--fixed-toe",
                                    help="CSV: the tie rod is a fixed toe link (steered = false)."),
     name: str | None = typer.Option(None, "--name", help="Corner name in the TOML."),
-    force: bool = typer.Option(False, "--force", help="Overwrite an existing output file."),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Convert a SHARK point table or a CSV to a hardpoint TOML."""
     source_format = _choice(source_format, "--from", ("shark", "csv"))
@@ -56,19 +57,15 @@ def import_points(
     options.update(frame=frame, units=units, kind=kind, steered=not fixed_toe,
                    radius_mm=None if radius is None else parse_number(
                        radius, "--radius", "mm", positive=True))
+    target = None if out == "-" else Path(out) if out else file.with_suffix(".toml")
+    if target is not None:
+        check_output_file(target, option="--out", force=force, inputs=(file,))
     imported = import_file(file, source_format=source_format, **options)
     text = imported.to_toml()
-    if out == "-":
+    if target is None:
         sys.stdout.write(text)
         return
-    target = Path(out) if out else file.with_suffix(".toml")
-    if target.resolve() == file.resolve():
-        raise SuspkitInputError("would overwrite the input file: choose another --out",
-                                source=str(target))
-    if target.exists() and not force:
-        raise SuspkitInputError("exists: pass --force to overwrite, or choose another --out",
-                                source=str(target))
-    target.write_text(text, encoding="utf-8")
+    write_output_file(target, text, option="--out", force=force, inputs=(file,))
     print(f"frame conversion: {imported.conversion}")
     for note in imported.notes:
         print(f"note: {note}")

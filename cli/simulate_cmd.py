@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import csv
 import json
+import math
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +21,8 @@ from rich.console import Console
 from rich.progress import Progress
 
 from suspkit.errors import SuspkitInputError
+from suspkit.files import FORCE_HELP, OutputFolder
+from suspkit.limits import MAX_BATCH, MAX_HOP_HZ, check_stiffness, parse_cap
 from suspkit.vehicle import load_vehicle
 
 # the model's variants (suspkit.dynamics.model.VARIANTS, which checks the name); the
@@ -26,6 +30,7 @@ from suspkit.vehicle import load_vehicle
 VARIANT_HELP = "1, 1a, 1b, 1c-i, 1c-ii, 1c-iii, 1c-iv"
 
 BATCH_CHUNK = 100
+BATCH_MEMORY_BYTES = 256 * 2**20     # recorded signals of one batch chunk
 # summary entries printed after a single run and written per run by a batch
 SUMMARY_KEYS = ("max_roll_deg", "steady_roll_deg", "steady_lateral_accel_g",
                 "steady_yaw_rate_deg_s", "first_lift_off_s", "first_lift_off_wheel", "rollover")
@@ -62,88 +67,174 @@ def simulate_command(
     vary: str = typer.Option(None, help="Batch: FIELD=START:STOP:N "
                              "(fixed-step exponential RK4, 5 ms)."),
     out: Path = typer.Option(Path("simulate_out"), help="Output directory."),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
+    max_batch: str = typer.Option(None, "--max-batch", metavar="N",
+                                  help=f"Cap on the --vary batch size (default {MAX_BATCH})."),
+    max_hop_hz: str = typer.Option(None, "--max-hop-hz", metavar="HZ",
+                                   help="Cap on the wheel-hop mode frequency "
+                                        f"(default {MAX_HOP_HZ:g} Hz)."),
 ) -> None:
     """Simulate a manoeuvre with the 14-DOF model (seed 000) built from the design chain."""
     from suspkit.dynamics.integrate import simulate
-    from suspkit.dynamics.maneuvers import build_maneuver, with_friction
     from suspkit.dynamics.model import ModelOptions
-    from suspkit.dynamics.params import pack
     from suspkit.dynamics.vehicle_params import kinematics_tables, params_from_vehicle
 
     vehicle = load_vehicle(vehicle_file)
     params = params_from_vehicle(vehicle)
     options = ModelOptions(variant=variant, gyroscopic=gyroscopic, relaxation=relaxation,
                            kinematics_table=kinematics_table, tire_camber=tire_camber)
-    kin = kinematics_tables(vehicle) if kinematics_table else None
     given = {"speed_kmh": speed_kmh, "steer_deg": steer_deg, "hand_wheel_deg": hand_wheel_deg,
              "rate_deg_s": rate_deg_s, "duration_s": duration_s, "radius_m": radius_m,
              "decel_g": decel_g, "road_class": road_class, "hold_speed": hold_speed}
-    man = build_maneuver(maneuver, params.steering_ratio, pack(params)[0],
-                         **{k: v for k, v in given.items() if v is not None})
-    if mu != 1.0:
-        man = with_friction(man, mu)
-    out.mkdir(parents=True, exist_ok=True)
-    console = Console(stderr=True)
+    man = _maneuver(maneuver, params, given, mu)
+    hop_cap = parse_cap(max_hop_hz, MAX_HOP_HZ, "--max-hop-hz", integer=False)
     if vary:
-        _batch(params, man, options, kin, vary, out, console)
-        return
-    with console.status(f"simulating {man.description}"):
-        result = simulate(params, man, options, kin=kin)
-    result.table.write_csv(out / "timeseries.csv")
-    summary = result.summary()
-    summary["notes"] = params.meta["notes"]
-    summary["tire_source"] = params.meta["tire_source"]
-    (out / "summary.json").write_text(json.dumps(summary, indent=1))
-    from suspkit.dynamics.plots import write_plots
-    write_plots(result, out)
-    _print_summary(console, summary, out)
+        spec = _batch_spec(params, vary, parse_cap(max_batch, MAX_BATCH, "--max-batch"),
+                           vehicle_file)
+        check_stiffness(spec.variants, max_hop_hz=hop_cap, batch=True, option="--max-hop-hz")
+    else:
+        spec = None
+        check_stiffness(params, max_hop_hz=hop_cap, batch=False, option="--max-hop-hz")
+    kin = kinematics_tables(vehicle) if kinematics_table else None
+    console = Console(stderr=True)
+    with OutputFolder(out, run="simulate", force=force) as stage:
+        if spec is not None:
+            rows = _batch(params, spec, man, options, kin, console)
+            _write_batch(rows, stage / "batch_summary.csv")
+        else:
+            with console.status(f"simulating {man.description}"):
+                result = simulate(params, man, options, kin=kin)
+            result.table.write_csv(stage / "timeseries.csv")
+            summary = result.summary()
+            summary["notes"] = params.meta["notes"]
+            summary["tire_source"] = params.meta["tire_source"]
+            (stage / "summary.json").write_text(json.dumps(summary, indent=1))
+            from suspkit.dynamics.plots import write_plots
+            write_plots(result, stage)
+    if spec is not None:
+        console.print(f"{len(rows)} runs written to {out}/batch_summary.csv", markup=False)
+    else:
+        _print_summary(console, summary, out)
+
+
+#: Keys of the manoeuvre builders' errors -> the options that set them.
+OPTION_OF_KEY = {"speed_kmh": "--speed-kmh", "duration_s": "--duration-s",
+                 "rate": "--rate-deg-s", "radius_m": "--radius-m", "decel_g": "--decel-g",
+                 "road_class": "--road-class", "mu": "--mu", "maneuver": "--maneuver",
+                 "steer": "--steer-deg / --hand-wheel-deg",
+                 "steering.ratio": "--steer-deg (the vehicle file has no [steering] ratio)"}
+
+
+def _maneuver(name: str, params, given: dict, mu: float):
+    """The manoeuvre of the options; its errors name the option (``--speed-kmh``)."""
+    from suspkit.dynamics.maneuvers import build_maneuver, with_friction
+    from suspkit.dynamics.params import pack
+
+    try:
+        man = build_maneuver(name, params.steering_ratio, pack(params)[0],
+                             **{k: v for k, v in given.items() if v is not None})
+        return with_friction(man, mu) if mu != 1.0 else man
+    except SuspkitInputError as err:
+        if err.source is None and err.key in OPTION_OF_KEY:
+            raise SuspkitInputError(err.message, key=OPTION_OF_KEY[err.key]) from None
+        raise
 
 
 def _print_summary(console: Console, summary: dict, out: Path) -> None:
     for key in SUMMARY_KEYS:
         value = summary[key]
         text = f"{value:.4g}" if isinstance(value, float) else str(value)
-        console.print(f"{key:24s} {text}")
-    console.print(f"written to {out}/ (timeseries.csv, summary.json, *.png)")
+        console.print(f"{key:24s} {text}", markup=False)
+    console.print(f"written to {out}/ (timeseries.csv, summary.json, *.png)", markup=False)
 
 
-def _parse_vary(spec: str) -> tuple[str, str | None, str, np.ndarray]:
+@dataclass(frozen=True)
+class BatchSpec:
+    """A checked ``--vary``: the FIELD as given, its axle (None: a body field), the
+    field name, the N values and the vehicle with the field set to all of them."""
+
+    field: str
+    axle: str | None
+    name: str
+    values: np.ndarray
+    variants: object          # VehicleParams with (N,) arrays
+
+
+def _parse_vary(spec: str, max_batch: float) -> tuple[str, str | None, str, np.ndarray]:
     """(FIELD as given, its axle or None, the field name, the N values) of
-    ``FIELD=START:STOP:N``."""
+    ``FIELD=START:STOP:N``; N is a whole number 1..``max_batch``."""
+    field, sep, rng = spec.partition("=")
+    parts = rng.split(":")
+    if not sep or not field.strip() or len(parts) != 3:
+        raise SuspkitInputError(f"{spec!r} is not FIELD=START:STOP:N", key="--vary")
     try:
-        field, rng = spec.split("=")
-        start, stop, n = rng.split(":")
-        values = np.linspace(float(start), float(stop), int(n))
+        start, stop = float(parts[0]), float(parts[1])
     except ValueError:
-        raise SuspkitInputError(f"{spec!r} is not FIELD=START:STOP:N", key="vary") from None
-    axle, _, name = field.rpartition(".")
-    if axle not in ("", "front", "rear") or values.size < 1:
+        raise SuspkitInputError(f"{spec!r}: START and STOP must be numbers",
+                                key="--vary") from None
+    if not (math.isfinite(start) and math.isfinite(stop)):
+        raise SuspkitInputError(f"{spec!r}: START and STOP must be finite", key="--vary")
+    try:
+        n = int(parts[2])
+    except ValueError:
+        raise SuspkitInputError(f"{spec!r}: N must be a whole number, got {parts[2]!r}",
+                                key="--vary") from None
+    if n < 1:
+        raise SuspkitInputError(f"{spec!r}: N must be at least 1, got {n}", key="--vary")
+    if n > max_batch:
+        raise SuspkitInputError(f"{spec!r}: a batch of {n} variants exceeds the cap of "
+                                f"{max_batch:g} (raise it with --max-batch)", key="--vary")
+    axle, _, name = field.strip().rpartition(".")
+    if axle not in ("", "front", "rear"):
         raise SuspkitInputError(f"{field!r}: use FIELD or front.FIELD / rear.FIELD",
-                                key="vary")
-    return field, axle or None, name, values
+                                key="--vary")
+    return field.strip(), axle or None, name, np.linspace(start, stop, n)
 
 
-def _batch(params, man, options, kin, vary, out: Path, console: Console) -> None:
-    from suspkit.dynamics.integrate import simulate_batch
+def _batch_spec(params, vary: str, max_batch: float, source: Path) -> BatchSpec:
+    """The checked batch: every variant's parameters are valid (named by the vehicle
+    file and ``--vary``) before anything runs or prints."""
+    from suspkit.dynamics.params import pack
 
-    field, axle, name, values = _parse_vary(vary)
+    field, axle, name, values = _parse_vary(vary, max_batch)
     target = getattr(params, axle) if axle else params
-    if not hasattr(target, name) or name in ("name", "meta", "magic_formula"):
-        raise SuspkitInputError(f"no numeric field {name!r}", key="vary")
+    if (not hasattr(target, name) or name in ("name", "meta", "magic_formula",
+                                              "magic_formula_source")):
+        raise SuspkitInputError(f"no numeric field {name!r}", source=str(source),
+                                key="--vary")
+    variants = (params.with_values(**{axle: {name: values}}) if axle
+                else params.with_values(**{name: values}))
+    try:
+        pack(variants)
+    except SuspkitInputError as err:
+        raise SuspkitInputError(f"{field}: {err.message}", source=str(source),
+                                key="--vary") from None
+    return BatchSpec(field, axle, name, values, variants)
+
+
+def _batch(params, spec: BatchSpec, man, options, kin, console: Console) -> list[dict]:
+    from suspkit.dynamics.integrate import simulate_batch
+    from suspkit.dynamics.model import N_SIG
+
+    records = int(man.duration_s / 0.01) + 2
+    chunk_size = max(1, min(BATCH_CHUNK, BATCH_MEMORY_BYTES // (records * N_SIG * 8)))
     rows = []
-    with Progress(console=console) as progress:
-        task = progress.add_task(f"batch of {values.size}", total=values.size)
-        for start in range(0, values.size, BATCH_CHUNK):
-            chunk = values[start:start + BATCH_CHUNK]
-            variant = (params.with_values(**{axle: {name: chunk}}) if axle
-                       else params.with_values(**{name: chunk}))
+    with Progress(console=console, transient=True) as progress:
+        task = progress.add_task(f"batch of {spec.values.size}", total=spec.values.size)
+        for start in range(0, spec.values.size, chunk_size):
+            chunk = spec.values[start:start + chunk_size]
+            variant = (params.with_values(**{spec.axle: {spec.name: chunk}}) if spec.axle
+                       else params.with_values(**{spec.name: chunk}))
             batch = simulate_batch(variant, man, options, kin=kin)
             for k, value in enumerate(chunk):
                 summary = batch.run(k, params, man, options).summary()
-                rows.append({field: value, **{key: summary[key] for key in SUMMARY_KEYS}})
+                rows.append({spec.field: value, **{key: summary[key] for key in SUMMARY_KEYS}})
             progress.advance(task, chunk.size)
-    with (out / "batch_summary.csv").open("w", newline="") as fh:
+    return rows
+
+
+def _write_batch(rows: list[dict], path: Path) -> None:
+    with path.open("w", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
         writer.writeheader()
         writer.writerows(rows)
-    console.print(f"{len(rows)} runs written to {out}/batch_summary.csv")

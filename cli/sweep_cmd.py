@@ -19,6 +19,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from suspkit import report
 from suspkit.cli.options import DEFAULT_BUMP, DEFAULT_STEPS, parse_number, parse_range, parse_steps
 from suspkit.errors import SuspkitInputError
+from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
 from suspkit.table import SweepTable
 from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
@@ -163,12 +164,11 @@ def summary_lines(tables: list[SweepTable]) -> list[str]:
 
 def write_outputs(corner: Corner, tables: list[SweepTable], out: Path,
                   formats: list[str]) -> list[Path]:
-    """Write each table in the requested formats, and report.html; returns the files."""
+    """Write each table in the requested formats, and report.html, into the folder
+    ``out`` (a run's staging folder, :class:`suspkit.files.OutputFolder`); returns
+    the files."""
     from suspkit.sweep import design_point
 
-    if out.exists() and not out.is_dir():
-        raise SuspkitInputError("exists and is not a directory", key="--out", source=str(out))
-    out.mkdir(parents=True, exist_ok=True)
     written: list[Path] = []
     figures = []
     data_writers = {"csv": SweepTable.write_csv, "json": SweepTable.write_json}
@@ -219,18 +219,21 @@ def sweep(
     grid: bool = typer.Option(False, "--grid", help="Bump x steer grid over --bump and --steer."),
     axle: str = typer.Option("front", "--axle", metavar="front|rear",
                              help="Vehicle file: which axle's corner (its wheelbase is used)."),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Run kinematic sweeps of a corner and write tables, plots and report.html."""
     corner, wheelbase_mm = load_sweep_corner(file, axle)
     requests = plan_sweeps(bump=bump, roll=roll, steer=steer, steps=steps, travel=travel,
                            wheelbase=wheelbase, grid=grid, default_wheelbase_mm=wheelbase_mm)
     chosen = parse_formats(formats)
-    tables = [_run_with_progress(corner, request) for request in requests]
     stem = file.stem if wheelbase_mm is None else f"{file.stem}_{axle}"
-    written = write_outputs(corner, tables, out or Path("out") / stem, chosen)
+    folder = OutputFolder(out or Path("out") / stem, run="sweep", force=force)
+    with folder as stage:
+        tables = [_run_with_progress(corner, request) for request in requests]
+        written = write_outputs(corner, tables, stage, chosen)
     print(f"{corner.name} ({corner.type}, {file})")
     for line in summary_lines(tables):
         print(line)
     print("wrote:")
     for path in written:
-        print(f"  {path}")
+        print(f"  {folder.path / path.name}")

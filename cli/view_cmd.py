@@ -5,6 +5,7 @@ sweep as a self-contained HTML playback / of one pose as GLB."""
 from __future__ import annotations
 
 import ipaddress
+import socket
 import sys
 import time
 from pathlib import Path
@@ -20,6 +21,7 @@ from suspkit.cli.options import (
     parse_steps,
 )
 from suspkit.errors import SuspkitInputError
+from suspkit.files import FORCE_HELP
 
 
 def register(app: typer.Typer) -> None:
@@ -35,6 +37,35 @@ def parse_port(text: str) -> int:
     if not 1 <= port <= 65535:
         raise SuspkitInputError(f"must be between 1 and 65535, got {port}", key="--port")
     return port
+
+
+def check_host(host: str) -> str:
+    """``host`` if it is an address of this machine the viewer can listen on: an IP
+    address or a name that resolves, and that a socket can bind."""
+    if host.replace(".", "").isdigit() and not _is_ip(host):
+        raise SuspkitInputError(f"not a valid IPv4 address: {host!r}", key="--host")
+    try:
+        infos = socket.getaddrinfo(host, None, type=socket.SOCK_STREAM)
+    except (socket.gaierror, UnicodeError, ValueError) as err:
+        reason = getattr(err, "strerror", None) or str(err)
+        raise SuspkitInputError(f"not an address of this machine: {host!r} ({reason})",
+                                key="--host") from None
+    family, _, _, _, address = infos[0]
+    try:
+        with socket.socket(family, socket.SOCK_STREAM) as sock:
+            sock.bind((address[0], 0))
+    except OSError as err:
+        raise SuspkitInputError(f"cannot listen on {host!r} ({err.strerror})",
+                                key="--host") from None
+    return host
+
+
+def _is_ip(host: str) -> bool:
+    try:
+        ipaddress.ip_address(host)
+    except ValueError:
+        return False
+    return True
 
 
 def is_loopback(host: str) -> bool:
@@ -60,21 +91,27 @@ def view(
                                        help="Write NAME.html (sweep playback) or NAME.glb "
                                             "(one pose) instead of serving."),
     travel: str = typer.Option("0", "--travel", help="Pose of a .glb export: travel mm."),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Open the 3-D viewer in the browser, or export it."""
     from suspkit.web.app import Ranges, Viewer
-    from suspkit.web.export import write_export
+    from suspkit.web.export import check_export, write_export
     from suspkit.web.model import axles_from_file
 
     low, high = parse_range(bump, "--bump", "mm")
     ranges = Ranges(travel_mm=(low, high), steps=parse_steps(steps))
-    title, axles = axles_from_file(file)
     if export is not None:
         pose = (parse_number(travel, "--travel", "mm"), 0.0, 0.0)
-        path = write_export(export, axles, np.linspace(low, high, ranges.steps), pose)
+        check_export(export, force=force, inputs=(file,))
+    else:
+        port_number = parse_port(port)
+        host = check_host(host)
+    title, axles = axles_from_file(file)
+    if export is not None:
+        path = write_export(export, axles, np.linspace(low, high, ranges.steps), pose,
+                            force=force)
         print(f"wrote {path}")
         return
-    port_number = parse_port(port)
     if not is_loopback(host):
         print(f"warning: serving on {host}: anyone who can reach this address can use the "
               "viewer and write files through its 'save as'", file=sys.stderr)

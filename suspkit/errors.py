@@ -12,6 +12,7 @@ class SuspkitInputError(Exception):
     def __init__(self, message: str, *, source: str | None = None, key: str | None = None):
         self.source = source
         self.key = key
+        self.message = message
         parts = [p for p in (source, key) if p]
         super().__init__(": ".join([*parts, message]))
 

@@ -18,12 +18,13 @@ from suspkit.sweep import bump_sweep, design_point, steer_sweep
 ROOT = Path(__file__).resolve().parent.parent
 FRONT = ROOT / "hardpoints" / "ecoprt_front.toml"
 REAR = ROOT / "hardpoints" / "ecoprt_rear.toml"
+MANIFEST = ".suspkit-outputs.json"     # what suspkit wrote (suspkit.files)
 
 
 def test_default_sweep_writes_csv_json_png_and_html(capsys, tmp_path):
     result = run_cli(capsys, "sweep", FRONT, "--out", tmp_path)
     assert result.code == 0, result.output
-    names = sorted(p.name for p in tmp_path.iterdir())
+    names = sorted(p.name for p in tmp_path.iterdir() if p.name != MANIFEST)
     assert names == ["bump.csv", "bump.json", "bump.png", "report.html"]
     for name in names:
         assert str(tmp_path / name) in result.stdout
@@ -55,7 +56,7 @@ def test_bump_roll_and_steer_in_one_run(capsys, tmp_path):
                      "--steer=-20:20", "--steps=11", "--wheelbase=1778", "--travel=10",
                      "--format=json,csv")
     assert result.code == 0, result.output
-    assert sorted(p.name for p in tmp_path.iterdir()) == [
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name != MANIFEST) == [
         "bump.csv", "bump.json", "roll.csv", "roll.json", "steer.csv", "steer.json"]
     steer = json.loads((tmp_path / "steer.json").read_text())
     assert steer["meta"]["wheelbase_mm"] == 1778.0
@@ -118,7 +119,8 @@ def test_out_that_is_a_file_is_refused(capsys, tmp_path):
     target = tmp_path / "taken"
     target.write_text("x")
     result = run_cli(capsys, "sweep", FRONT, "--out", target, "--steps=3")
-    assert result.code == 2 and "--out: exists and is not a directory" in result.stderr
+    assert result.code == 2
+    assert result.stderr == f"error: {target}: exists and is not a folder: --out names a folder\n"
 
 
 def test_console_script_end_to_end(tmp_path):

@@ -251,10 +251,13 @@ def test_import_command_writes_a_valid_toml_and_states_the_conversion(capsys, tm
     assert_same_corner(tomllib.loads(text), load_corner(FRONT))
     assert run_cli(capsys, "validate", target).code == 0
 
+    assert run_cli(capsys, "import", report).code == 0     # its own output: replaced
+    target.write_text(text + "# edited by hand\n")
     again = run_cli(capsys, "import", report)
     assert again.code == 2
-    assert again.stderr.strip() == (f"error: {target}: exists: pass --force to overwrite, "
-                                    "or choose another --out")
+    assert again.stderr.strip() == (f"error: {target}: exists and suspkit did not write it "
+                                    "(or it changed since): pass --force to overwrite, or "
+                                    "choose another --out")
     assert run_cli(capsys, "import", report, "--force").code == 0
     shown = run_cli(capsys, "import", report, "--out", "-")
     assert shown.code == 0 and tomllib.loads(shown.stdout)["type"] == "double_wishbone"

@@ -18,35 +18,10 @@ import tempfile
 from pathlib import Path
 
 import pytest
+from unprivileged import unprivileged
 
 ROOT = Path(__file__).resolve().parents[1]
 VEHICLE = ROOT / "hardpoints" / "ghike_shim.toml"
-NOBODY = ["setpriv", "--reuid", "65534", "--regid", "65534", "--clear-groups"]
-NO_DAC = ["setpriv", "--bounding-set", "-dac_override,-dac_read_search,-fowner"]
-
-
-def _works(prefix: list[str], cwd: Path) -> bool:
-    try:
-        done = subprocess.run([*prefix, sys.executable, "-c", "import numba"], cwd=cwd,
-                              capture_output=True, timeout=120)
-    except (OSError, subprocess.TimeoutExpired):
-        return False
-    return done.returncode == 0
-
-
-def _unprivileged(cwd: Path) -> tuple[list[str], bool]:
-    """(command prefix, whether it runs as nobody) for a process that honours file
-    permissions; skips where none can be made."""
-    if os.geteuid() != 0:
-        return [], False
-    if shutil.which("setpriv"):
-        if _works(NOBODY, cwd):
-            return NOBODY, True
-        if _works(NO_DAC, cwd):
-            return NO_DAC, False
-    pytest.skip("cannot drop privileges (setpriv)")
-
-
 def _read_only_install(base: Path) -> Path:
     """suspkit/, suspkit/cli/, suspkit/web/ copied under ``base``/site, read-only."""
     site = base / "site"
@@ -80,7 +55,7 @@ def sandbox():
 
 
 def _simulate(sandbox: Path, *, home_writable: bool):
-    prefix, as_nobody = _unprivileged(sandbox)
+    prefix, as_nobody = unprivileged(sandbox)
     site = _read_only_install(sandbox)
     home = _world_dir(sandbox / "home", writable=home_writable, owner=as_nobody)
     work = _world_dir(sandbox / "work", writable=True, owner=as_nobody)

@@ -15,6 +15,7 @@ import trimesh
 import viser
 
 from suspkit.errors import SuspkitInputError
+from suspkit.files import check_output_file, write_output_file
 from suspkit.web import geometry
 from suspkit.web.model import AxleModel, axles_scene
 from suspkit.web.render import M_PER_MM, SceneRenderer, segment_poses, sphere_poses
@@ -99,20 +100,23 @@ def pose_glb(scene: Scene) -> bytes:
     return out.export(file_type="glb")
 
 
-def write_export(path: str | Path, axles: list[AxleModel], travel_grid_mm: np.ndarray,
-                 pose: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> Path:
-    """Write ``path`` by its suffix: ``.html`` (sweep playback) or ``.glb`` (the
-    pose (travel_mm, roll_deg, rack_mm))."""
-    path = Path(path)
-    suffix = path.suffix.lower()
-    if suffix == ".html":
-        data = sweep_html(axles, travel_grid_mm).encode()
-    elif suffix == ".glb":
-        data = pose_glb(axles_scene(axles, [m.solve(*pose) for m in axles]))
-    else:
+def check_export(path: Path, *, force: bool = False, inputs: tuple[Path, ...] = ()) -> None:
+    """Refuse an export path before any work: a suffix other than .html / .glb, or a
+    file the overwrite policy (:mod:`suspkit.files`) does not let it replace."""
+    if path.suffix.lower() not in (".html", ".glb"):
         raise SuspkitInputError("export file must end in .html or .glb", source=str(path))
-    try:
-        path.write_bytes(data)
-    except OSError as err:
-        raise SuspkitInputError(f"cannot write ({err.strerror})", source=str(path)) from None
-    return path
+    check_output_file(path, option="--export", force=force, inputs=inputs)
+
+
+def write_export(path: str | Path, axles: list[AxleModel], travel_grid_mm: np.ndarray,
+                 pose: tuple[float, float, float] = (0.0, 0.0, 0.0), *,
+                 force: bool = False) -> Path:
+    """Write ``path`` by its suffix: ``.html`` (sweep playback) or ``.glb`` (the
+    pose (travel_mm, roll_deg, rack_mm)), atomically, under the overwrite policy."""
+    path = Path(path)
+    check_export(path, force=force)
+    if path.suffix.lower() == ".html":
+        data = sweep_html(axles, travel_grid_mm).encode()
+    else:
+        data = pose_glb(axles_scene(axles, [m.solve(*pose) for m in axles]))
+    return write_output_file(path, data, option="--export", force=force)

@@ -118,7 +118,7 @@ def batch_size(params: VehicleParams) -> int:
     sizes.discard(1)
     if len(sizes) > 1:
         raise SuspkitInputError(f"batch fields have different lengths {sorted(sizes)}",
-                                key=params.name)
+                                source=_source(params))
     return sizes.pop() if sizes else 1
 
 
@@ -136,7 +136,7 @@ def pack(params: VehicleParams) -> np.ndarray:
         for index, name in _AXLE_FIELDS.items():
             p[:, base + index] = _checked(params, axle, name)
         p[:, base + MF:base + MF + N_MF] = magic_formula_vector(
-            axle.magic_formula, source=params.name, key="magic_formula")
+            axle.magic_formula, source=_source(params), key="magic_formula")
     length = p[:, A] + p[:, B]
     for base, arm in ((FRONT, p[:, B]), (REAR, p[:, A])):
         p[:, base + FPRE] = p[:, M] * p[:, G] * arm / (2.0 * length)
@@ -145,12 +145,19 @@ def pack(params: VehicleParams) -> np.ndarray:
     return p
 
 
+def _source(params: VehicleParams) -> str:
+    """What errors name: the vehicle file where the parameters came from one, else the
+    vehicle's name."""
+    return params.meta.get("source") or params.name
+
+
 def _checked(params: VehicleParams, obj, name: str) -> np.ndarray:
     value = np.asarray(getattr(obj, name), dtype=float)
     if not np.all(np.isfinite(value)):
-        raise SuspkitInputError(f"{name} must be finite", source=params.name, key=name)
+        raise SuspkitInputError(f"{name} must be finite", source=_source(params), key=name)
     if name in _POSITIVE and np.any(value <= 0.0):
-        raise SuspkitInputError(f"{name} must be > 0, got {value}", source=params.name, key=name)
+        raise SuspkitInputError(f"{name} must be > 0, got {value}", source=_source(params),
+                                key=name)
     return value
 
 
