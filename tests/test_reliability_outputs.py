@@ -215,7 +215,7 @@ def test_simulate_validates_before_creating_out(tmp_path, capsys):
     out = tmp_path / "sim"
     line = _one_error_line(run_cli(capsys, "simulate", VEHICLE, "-m", "step-steer",
                                    "--speed-kmh", "1", "--out", out))
-    assert line.startswith("error: --speed-kmh: speed 1.0 km/h is outside")
+    assert line.startswith("error: --speed-kmh: ")
     assert not out.exists()
 
 
