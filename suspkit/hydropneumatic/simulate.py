@@ -1,0 +1,143 @@
+"""Time integration of the hydro-pneumatic 14-DOF truck: scipy ``solve_ivp``
+(LSODA) over the compiled right-hand side, with the lift-off (recorded) and stop
+(terminal) events, into the same :class:`suspkit.dynamics.results.SimulationResult`
+the Ghike & Shim model returns (same signal names where the quantity is the same,
+ISO signs; plus strut forces, axle motions and circuit pressures)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+from scipy.integrate import solve_ivp
+
+from suspkit.dynamics.maneuvers import Maneuver
+from suspkit.dynamics.results import SimulationResult
+from suspkit.dynamics.tire import JIT
+from suspkit.errors import SuspkitInputError
+from suspkit.hydropneumatic import model as mdl
+from suspkit.hydropneumatic.circuit import CORNERS
+from suspkit.hydropneumatic.truck import MODEL_NAME, TruckParams
+from suspkit.table import SweepTable
+
+
+@dataclass(frozen=True)
+class HydroOptions:
+    """The spec's open choices (section 11): ``inertia_groups`` "as_printed" or
+    "body_euler" (the second-order groups of (1d)-(1f) dropped); the axle roll-centre
+    moment -(h - h_1) Y_axle in (1i)-(1j) (on: physical); the differential lateral
+    force sin(delta) terms of (1f) (on: exact statics); the roll-axis lateral velocity
+    v - h_1 p in the slips (off: as printed)."""
+
+    inertia_groups: str = "as_printed"
+    axle_roll_center_moment: bool = True
+    differential_lateral: bool = True
+    roll_axis_slip: bool = False
+
+    def __post_init__(self):
+        if self.inertia_groups not in mdl.INERTIA_CHOICES:
+            raise SuspkitInputError(f"unknown inertia_groups {self.inertia_groups!r} "
+                                    f"(known: {', '.join(mdl.INERTIA_CHOICES)})",
+                                    key="inertia_groups")
+
+    def vector(self) -> np.ndarray:
+        out = np.zeros(mdl.N_OPT, dtype=np.int64)
+        out[mdl.INERTIA_GROUPS] = self.inertia_groups == "as_printed"
+        out[mdl.AXLE_RC_MOMENT] = self.axle_roll_center_moment
+        out[mdl.DIFF_LATERAL] = self.differential_lateral
+        out[mdl.ROLL_AXIS_SLIP] = self.roll_axis_slip
+        return out
+
+
+@njit(**JIT)
+def _rhs(t, x, p, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws, sched_t, sched, road):
+    dx = np.empty(x.shape[0])
+    sig = np.empty(1)
+    mdl.rhs(t, x, p, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws, sched_t, sched, road,
+            dx, sig, False)
+    return dx
+
+
+@njit(**JIT)
+def _signals(times, states, n_sig, p, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws,
+             sched_t, sched, road):
+    out = np.empty((times.shape[0], n_sig))
+    dx = np.empty(states.shape[1])
+    sig = np.empty(n_sig)
+    for k in range(times.shape[0]):
+        mdl.rhs(times[k], states[k], p, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws,
+                sched_t, sched, road, dx, sig, True)
+        out[k] = sig
+    return out
+
+
+def _args(truck: TruckParams, maneuver: Maneuver, options: HydroOptions):
+    circuit = truck.build_circuit()
+    p = mdl.pack(truck)
+    args = (p, options.vector(), np.ascontiguousarray(circuit.incidence_m2),
+            circuit.gas_volume_m3, circuit.pressure_Pa, circuit.polytropic_index,
+            circuit.ambient_pressure_Pa, np.ascontiguousarray(circuit.valve_rows_m2),
+            np.ascontiguousarray(circuit.valve_laws), maneuver.schedule_t, maneuver.schedule,
+            np.ascontiguousarray(maneuver.road))
+    return circuit, p, args
+
+
+def derivative(truck: TruckParams, maneuver: Maneuver, x: np.ndarray, t: float = 0.0,
+               options: HydroOptions | None = None) -> np.ndarray:
+    """dx/dt of the model at (t, x) (for equilibrium checks)."""
+    _, _, args = _args(truck, maneuver, options or HydroOptions())
+    return _rhs(t, np.asarray(x, dtype=float), *args)
+
+
+def initial_state(truck: TruckParams, speed_m_s: float) -> np.ndarray:
+    """Straight running at ``speed_m_s`` at the static ride height."""
+    return mdl.static_state(mdl.pack(truck), truck.build_circuit(), speed_m_s)
+
+
+def simulate(truck: TruckParams, maneuver: Maneuver, options: HydroOptions | None = None, *,
+             output_dt_s: float = 0.01, rtol: float = 1e-6, atol: float = 1e-8
+             ) -> SimulationResult:
+    """One run of ``maneuver`` (a :class:`suspkit.dynamics.maneuvers.Maneuver`: steer ISO +
+    left, brake / drive torques, friction per tire, held speed or NaN, road) from
+    straight running at its speed; signals every ``output_dt_s``."""
+    options = options or HydroOptions()
+    circuit, p, args = _args(truck, maneuver, options)
+    x0 = mdl.static_state(p, circuit, maneuver.speed_m_s)
+    road = args[-1]
+    stop_speed = maneuver.stop_speed_m_s
+
+    def lift(t, x):
+        return mdl.margins(t, x, p, road, stop_speed)[0]
+
+    def stop(t, x):
+        return mdl.margins(t, x, p, road, stop_speed)[2]
+
+    lift.direction = -1.0
+    stop.direction = -1.0
+    stop.terminal = True
+    t_eval = np.arange(0.0, maneuver.duration_s + 0.5 * output_dt_s, output_dt_s)
+    sol = solve_ivp(lambda t, x: _rhs(t, x, *args), (0.0, maneuver.duration_s), x0,
+                    method="LSODA", t_eval=t_eval, events=(lift, stop), rtol=rtol, atol=atol,
+                    max_step=maneuver.max_step_s)
+    if sol.status < 0:
+        raise RuntimeError(f"integration failed: {sol.message}")
+    times, states = sol.t, sol.y.T
+    if sol.t_events[1].size:
+        times = np.append(times, sol.t_events[1][0])
+        states = np.vstack([states, sol.y_events[1][0]])
+    names = mdl.signal_names(circuit.n_circuits)
+    signals = _signals(times, np.ascontiguousarray(states), len(names), *args)
+    lift_t = float(sol.t_events[0][0]) if sol.t_events[0].size else None
+    lift_wheel = None
+    if lift_t is not None:
+        lift_wheel = CORNERS[mdl.margins(lift_t, sol.y_events[0][0], p, road, stop_speed)[1]]
+    columns = {"time_s": times, **{n: signals[:, k] for k, n in enumerate(names)}}
+    meta = {"vehicle": truck.name, "maneuver": maneuver.name,
+            "description": maneuver.description, "settings": maneuver.settings,
+            "model": {"model": MODEL_NAME, "configuration": circuit.name,
+                      **options.__dict__},
+            "solver": f"solve_ivp LSODA rtol={rtol} atol={atol}",
+            "frame": "ISO 8855 body frame at the sprung CG; angles deg; accelerations g"}
+    return SimulationResult(SweepTable("simulate", columns, meta), lift_t, lift_wheel, None,
+                            meta)

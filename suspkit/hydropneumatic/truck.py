@@ -1,0 +1,259 @@
+"""The two-axle solid-axle truck of seed 004 (Cao, Rakheja & Su, Part 2) as typed
+parameters, and its vehicle file (``hardpoints/hydropneumatic_truck.toml``).
+
+Geometry in the seed's terms (spec 1.3), SI: l_f, l_r from the sprung CG to the
+axles; strut half spacings l_sf, l_sr; half tracks l_tf, l_tr; h the sprung CG
+height above the ground and h_1 above the roll axis. Tire values per tire position
+(the rear position is a twin tire).
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+
+from suspkit.dynamics.tire import DEFAULT_MAGIC_FORMULA, magic_formula_vector
+from suspkit.errors import SuspkitInputError
+from suspkit.hydropneumatic.circuit import CONFIGURATIONS, Circuit, Strut, configuration
+from suspkit.hydropneumatic.modes import StrutLayout, circuit_mode_rates, u1bar_bars
+
+GRAVITY_M_S2 = 9.81
+MODEL_NAME = "hydropneumatic-14dof"
+# the fixture's tires (spec 6.3): C_s = 10 Fz, C_alpha = 6 Fz per rad, peak = mu Fz;
+# the MF shape factors of suspkit's default set, the friction scaled per tire by mu
+FIXTURE_MAGIC_FORMULA = {**DEFAULT_MAGIC_FORMULA, "PDX1": 1.0, "PDY1": 1.0, "PKX1": 10.0,
+                         "PKY1": -6.0, "PDY3": 0.0, "PVY3": 0.0, "PHY3": 0.0}
+
+
+@dataclass(frozen=True)
+class CircuitSettings:
+    """The circuit data a vehicle file gives besides the struts: ``configuration``
+    (U1, U1bar, C1, C2, C3, C1r, roll-plane, pitch-plane), gas volume per circuit
+    (m^3), polytropic index, ambient pressure (Pa; 0 takes gauge pressures as the gas
+    law's, as the spec's reference numbers do), orifice discharge coefficient, oil
+    density (kg/m^3) and the oil lines' laminar (Pa s/m^3) and turbulent (Pa s^2/m^6)
+    losses (0: none)."""
+
+    configuration: str = "C1"
+    gas_volume_m3: float = 7.772e-4
+    polytropic_index: float = 1.4
+    ambient_pressure_Pa: float = 0.0
+    discharge_coefficient: float = 0.7
+    oil_density_kg_m3: float = 860.0
+    line_laminar_Pa_s_per_m3: float = 0.0
+    line_turbulent_Pa_s2_per_m6: float = 0.0
+
+
+@dataclass(frozen=True)
+class TruckParams:
+    """Seed 004's 14-DOF truck (spec 6.2): masses kg, inertias kg m^2 (sprung about its
+    CG, axles in roll, wheels in spin), lengths m, tire rates N/m and dampings N s/m
+    per tire position, bars N m/rad (body against axle; None: U1bar sizes them, others
+    none), struts and circuit."""
+
+    name: str
+    sprung_mass_kg: float
+    front_axle_mass_kg: float
+    rear_axle_mass_kg: float
+    roll_inertia_kgm2: float
+    pitch_inertia_kgm2: float
+    yaw_inertia_kgm2: float
+    front_axle_roll_inertia_kgm2: float
+    rear_axle_roll_inertia_kgm2: float
+    cg_to_front_axle_m: float
+    cg_to_rear_axle_m: float
+    front_strut_half_spacing_m: float
+    rear_strut_half_spacing_m: float
+    front_half_track_m: float
+    rear_half_track_m: float
+    cg_height_m: float
+    cg_above_roll_axis_m: float
+    front_tire_rate_N_per_m: float
+    rear_tire_rate_N_per_m: float
+    front_tire_damping_N_s_per_m: float
+    rear_tire_damping_N_s_per_m: float
+    front_wheel_inertia_kgm2: float
+    rear_wheel_inertia_kgm2: float
+    rolling_radius_m: float
+    front_strut: Strut
+    rear_strut: Strut
+    circuit: CircuitSettings = CircuitSettings()
+    roll_yaw_product_kgm2: float = 0.0
+    front_arb_Nm_per_rad: float | None = None
+    rear_arb_Nm_per_rad: float | None = None
+    magic_formula: dict = field(default_factory=lambda: dict(FIXTURE_MAGIC_FORMULA))
+    gravity_m_s2: float = GRAVITY_M_S2
+
+    @property
+    def wheelbase_m(self) -> float:
+        return self.cg_to_front_axle_m + self.cg_to_rear_axle_m
+
+    @property
+    def total_mass_kg(self) -> float:
+        return self.sprung_mass_kg + self.front_axle_mass_kg + self.rear_axle_mass_kg
+
+    def static_strut_loads_N(self) -> np.ndarray:
+        """Static strut loads (fl, fr, rl, rr), N: the sprung weight split by the axle
+        distances (the struts carry the sprung mass only)."""
+        w = self.sprung_mass_kg * self.gravity_m_s2 / (2.0 * self.wheelbase_m)
+        return np.array([w * self.cg_to_rear_axle_m] * 2 + [w * self.cg_to_front_axle_m] * 2)
+
+    def layout(self) -> StrutLayout:
+        return StrutLayout(self.cg_to_front_axle_m, self.cg_to_rear_axle_m,
+                           self.front_strut_half_spacing_m, self.rear_strut_half_spacing_m)
+
+    def with_configuration(self, name: str) -> TruckParams:
+        """The same truck with circuit configuration ``name``."""
+        return replace(self, circuit=replace(self.circuit, configuration=name))
+
+    def build_circuit(self, name: str | None = None) -> Circuit:
+        """The :class:`Circuit` of configuration ``name`` (default: the file's)."""
+        s = self.circuit
+        return configuration(name or s.configuration, self.front_strut, self.rear_strut,
+                             self.static_strut_loads_N(), gas_volume_m3=s.gas_volume_m3,
+                             polytropic_index=s.polytropic_index,
+                             ambient_pressure_Pa=s.ambient_pressure_Pa,
+                             discharge_coefficient=s.discharge_coefficient,
+                             oil_density_kg_m3=s.oil_density_kg_m3,
+                             line_laminar_Pa_s_per_m3=s.line_laminar_Pa_s_per_m3,
+                             line_turbulent_Pa_s2_per_m6=s.line_turbulent_Pa_s2_per_m6,
+                             source=self.name)
+
+    def bars_Nm_per_rad(self) -> tuple[float, float]:
+        """(front, rear) anti-roll bar stiffness: the file's, or for U1bar without them
+        the seed's rule (roll stiffness of U1 + bars = C1's, split as C1's)."""
+        if self.front_arb_Nm_per_rad is not None or self.rear_arb_Nm_per_rad is not None:
+            return (self.front_arb_Nm_per_rad or 0.0, self.rear_arb_Nm_per_rad or 0.0)
+        if self.circuit.configuration != "U1bar":
+            return 0.0, 0.0
+        layout = self.layout()
+        return u1bar_bars(circuit_mode_rates(self.build_circuit("C1"), layout),
+                          circuit_mode_rates(self.build_circuit("U1"), layout))
+
+
+_POSITIVE = ("sprung_mass_kg", "front_axle_mass_kg", "rear_axle_mass_kg", "roll_inertia_kgm2",
+             "pitch_inertia_kgm2", "yaw_inertia_kgm2", "front_axle_roll_inertia_kgm2",
+             "rear_axle_roll_inertia_kgm2", "cg_to_front_axle_m", "cg_to_rear_axle_m",
+             "front_strut_half_spacing_m", "rear_strut_half_spacing_m", "front_half_track_m",
+             "rear_half_track_m", "cg_height_m", "front_tire_rate_N_per_m",
+             "rear_tire_rate_N_per_m", "front_wheel_inertia_kgm2", "rear_wheel_inertia_kgm2",
+             "rolling_radius_m")
+
+_SECTIONS = {
+    "mass": ("sprung_mass_kg", "front_axle_mass_kg", "rear_axle_mass_kg", "roll_inertia_kgm2",
+             "pitch_inertia_kgm2", "yaw_inertia_kgm2", "roll_yaw_product_kgm2",
+             "front_axle_roll_inertia_kgm2", "rear_axle_roll_inertia_kgm2"),
+    "geometry": ("cg_to_front_axle_m", "cg_to_rear_axle_m", "front_strut_half_spacing_m",
+                 "rear_strut_half_spacing_m", "front_half_track_m", "rear_half_track_m",
+                 "cg_height_m", "cg_above_roll_axis_m"),
+    "tires": ("front_tire_rate_N_per_m", "rear_tire_rate_N_per_m",
+              "front_tire_damping_N_s_per_m", "rear_tire_damping_N_s_per_m",
+              "front_wheel_inertia_kgm2", "rear_wheel_inertia_kgm2", "rolling_radius_m"),
+}
+_OPTIONAL = ("roll_yaw_product_kgm2",)
+_STRUT_KEYS = ("bore_m", "rod_m", "damping_N_s_per_m", "orifice_area_m2", "check_area_m2")
+
+
+def _number(data: dict, key: str, source: str, where: str) -> float:
+    value = data[key]
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        raise SuspkitInputError(f"must be a finite number, got {value!r}", source=source,
+                                key=f"{where}.{key}")
+    return float(value)
+
+
+def _table(data: dict, name: str, source: str) -> dict:
+    table = data.get(name)
+    if not isinstance(table, dict):
+        raise SuspkitInputError("missing table", source=source, key=f"[{name}]")
+    return table
+
+
+def truck_from_dict(data: dict, source: str = "<truck>") -> TruckParams:
+    """:class:`TruckParams` from a parsed vehicle file of ``model =
+    "hydropneumatic-14dof"`` (layout: ``hardpoints/hydropneumatic_truck.toml``)."""
+    values: dict = {}
+    for section, keys in _SECTIONS.items():
+        table = _table(data, section, source)
+        for key in keys:
+            if key not in table:
+                if key in _OPTIONAL:
+                    continue
+                raise SuspkitInputError("missing key", source=source, key=f"{section}.{key}")
+            values[key] = _number(table, key, source, section)
+        extra = set(table) - set(keys)
+        if extra:
+            raise SuspkitInputError(f"unknown key(s) {sorted(extra)}", source=source,
+                                    key=f"[{section}]")
+    for key in _POSITIVE:
+        if values[key] <= 0.0:
+            raise SuspkitInputError(f"must be > 0, got {values[key]}", source=source, key=key)
+    if not 0.0 <= values["cg_above_roll_axis_m"] < values["cg_height_m"]:
+        raise SuspkitInputError("must lie between 0 and cg_height_m", source=source,
+                                key="geometry.cg_above_roll_axis_m")
+    circuit_table = dict(_table(data, "circuit", source))
+    struts = {}
+    for axle in ("front", "rear"):
+        table = circuit_table.pop(f"{axle}_strut", None)
+        if not isinstance(table, dict):
+            raise SuspkitInputError("missing table", source=source,
+                                    key=f"[circuit.{axle}_strut]")
+        unknown = set(table) - set(_STRUT_KEYS)
+        if unknown:
+            raise SuspkitInputError(f"unknown key(s) {sorted(unknown)}", source=source,
+                                    key=f"[circuit.{axle}_strut]")
+        nums = {k: _number(table, k, source, f"circuit.{axle}_strut") for k in table}
+        for k in _STRUT_KEYS[:3]:
+            if k not in nums:
+                raise SuspkitInputError("missing key", source=source,
+                                        key=f"circuit.{axle}_strut.{k}")
+        if not nums["bore_m"] > nums["rod_m"] > 0.0:
+            raise SuspkitInputError("needs bore_m > rod_m > 0", source=source,
+                                    key=f"circuit.{axle}_strut")
+        struts[axle] = Strut.from_diameters(
+            nums.pop("bore_m"), nums.pop("rod_m"), nums.pop("damping_N_s_per_m"), **nums)
+    bars = {k: circuit_table.pop(k) for k in ("front_arb_Nm_per_rad", "rear_arb_Nm_per_rad")
+            if k in circuit_table}
+    settings_keys = {f for f in CircuitSettings.__dataclass_fields__}
+    unknown = set(circuit_table) - settings_keys
+    if unknown:
+        raise SuspkitInputError(f"unknown key(s) {sorted(unknown)}", source=source,
+                                key="[circuit]")
+    settings = {}
+    for key, value in circuit_table.items():
+        if key == "configuration":
+            if value not in CONFIGURATIONS:
+                raise SuspkitInputError(f"unknown configuration {value!r} (known: "
+                                        f"{', '.join(CONFIGURATIONS)})", source=source,
+                                        key="circuit.configuration")
+            settings[key] = value
+        else:
+            settings[key] = _number(circuit_table, key, source, "circuit")
+    tire = data.get("tire", {})
+    mf = dict(FIXTURE_MAGIC_FORMULA)
+    mf.update(tire.get("magic_formula", {}))
+    magic_formula_vector(mf, source=source, key="tire.magic_formula")     # checks the names
+    name = data.get("name", Path(source).stem)
+    truck = TruckParams(name=str(name), front_strut=struts["front"], rear_strut=struts["rear"],
+                        circuit=CircuitSettings(**settings), magic_formula=mf,
+                        **{k: _number(bars, k, source, "circuit") for k in bars}, **values)
+    truck.build_circuit()             # pressures positive, valves realisable: fail at load
+    return truck
+
+
+def load_truck(path: str | Path) -> TruckParams:
+    """Read a ``hydropneumatic-14dof`` vehicle file; bad input raises
+    :class:`SuspkitInputError` naming the file and key."""
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text())
+    except (OSError, tomllib.TOMLDecodeError) as err:
+        raise SuspkitInputError(f"cannot read: {err}", source=str(path)) from None
+    if data.get("model") != MODEL_NAME:
+        raise SuspkitInputError(f"model must be {MODEL_NAME!r}, got {data.get('model')!r}",
+                                source=str(path), key="model")
+    return truck_from_dict(data, source=str(path))
