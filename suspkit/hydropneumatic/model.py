@@ -102,10 +102,13 @@ def pack(truck: TruckParams) -> np.ndarray:
     return p
 
 
-def static_state(p: np.ndarray, circuit: Circuit, speed_m_s: float) -> np.ndarray:
-    """Straight running at ``speed_m_s`` at the static ride height (H1 of the spec)."""
+def static_state(p: np.ndarray, circuit: Circuit, speed_m_s: float,
+                 roll_rate_rad_s: float = 0.0) -> np.ndarray:
+    """Straight running at ``speed_m_s`` at the static ride height (H1 of the spec),
+    optionally released with a body roll rate (ISO sign, the seed's p: same sign)."""
     x = np.zeros(NX_BASE + circuit.n_circuits)
     x[U] = speed_m_s
+    x[P] = roll_rate_rad_s
     x[ZU], x[ZU + 1] = p[ZUSTF], p[ZUSTR]
     x[OM:OM + 4] = speed_m_s / p[RW]
     x[GAS:] = circuit.gas_volume_m3

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 from scipy.integrate import solve_ivp
 
 from suspkit.dynamics.maneuvers import Maneuver
@@ -103,7 +103,7 @@ def simulate(truck: TruckParams, maneuver: Maneuver, options: HydroOptions | Non
     straight running at its speed; signals every ``output_dt_s``."""
     options = options or HydroOptions()
     circuit, p, args = _args(truck, maneuver, options)
-    x0 = mdl.static_state(p, circuit, maneuver.speed_m_s)
+    x0 = mdl.static_state(p, circuit, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s)
     road = args[-1]
     stop_speed = maneuver.stop_speed_m_s
 
@@ -141,3 +141,94 @@ def simulate(truck: TruckParams, maneuver: Maneuver, options: HydroOptions | Non
             "frame": "ISO 8855 body frame at the sprung CG; angles deg; accelerations g"}
     return SimulationResult(SweepTable("simulate", columns, meta), lift_t, lift_wheel, None,
                             meta)
+
+
+@njit(parallel=True, **JIT)
+def _rk4_batch(x0, p, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws, grid, table, road,
+               dt, n_steps, record_every, n_sig, stop_speed, out):
+    """Classical RK4 at fixed step ``dt`` for every row of ``p`` / ``x0`` (parallel
+    over the rows); the signals every ``record_every`` steps into ``out`` (N, n_rec,
+    n_sig), NaN after a stop."""
+    for k in prange(p.shape[0]):
+        x = x0[k].copy()
+        pk = p[k].copy()
+        n = x.shape[0]
+        k1 = np.empty(n)
+        k2 = np.empty(n)
+        k3 = np.empty(n)
+        k4 = np.empty(n)
+        xs = np.empty(n)
+        sig = np.empty(n_sig)
+        rec = 0
+        t = 0.0
+        for step in range(n_steps + 1):
+            record = step % record_every == 0
+            mdl.rhs(t, x, pk, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws, grid, table,
+                    road, k1, sig, record)
+            if record:
+                out[k, rec, :] = sig
+                rec += 1
+            if step == n_steps or x[mdl.U] < stop_speed:
+                break
+            for j in range(n):
+                xs[j] = x[j] + 0.5 * dt * k1[j]
+            mdl.rhs(t + 0.5 * dt, xs, pk, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws,
+                    grid, table, road, k2, sig, False)
+            for j in range(n):
+                xs[j] = x[j] + 0.5 * dt * k2[j]
+            mdl.rhs(t + 0.5 * dt, xs, pk, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws,
+                    grid, table, road, k3, sig, False)
+            for j in range(n):
+                xs[j] = x[j] + dt * k3[j]
+            mdl.rhs(t + dt, xs, pk, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws,
+                    grid, table, road, k4, sig, False)
+            for j in range(n):
+                x[j] += dt / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j])
+            t = (step + 1) * dt
+        for r in range(rec, out.shape[1]):
+            out[k, r, :] = np.nan
+
+
+def simulate_fixed(trucks: TruckParams | list[TruckParams], maneuver: Maneuver,
+                   options: HydroOptions | None = None, *, dt_s: float = 0.001,
+                   output_dt_s: float = 0.01) -> list[SimulationResult]:
+    """Fixed-step RK4 runs of one or several trucks (the same circuit configuration and
+    routing, any parameter values; run in parallel) through ``maneuver``: the ride
+    and batch path (1 ms is stable for the fixture: its fastest mode, the rear wheel
+    spin at 30 km/h, is near 500 1/s)."""
+    options = options or HydroOptions()
+    trucks = [trucks] if isinstance(trucks, TruckParams) else list(trucks)
+    setups = [_args(t, maneuver, options) for t in trucks]
+    circuit, _, args = setups[0]
+    for c, _, _ in setups[1:]:       # the rows share the first truck's circuit arrays
+        if (c.incidence_m2.shape != circuit.incidence_m2.shape
+                or c.valve_laws.shape != circuit.valve_laws.shape
+                or not np.allclose(c.incidence_m2, circuit.incidence_m2)
+                or not np.allclose(c.pressure_Pa, circuit.pressure_Pa)
+                or not np.allclose(c.valve_laws, circuit.valve_laws)):
+            raise SuspkitInputError("a batch varies vehicle parameters, not the circuit",
+                                    key="circuit")
+    p = np.array([s[1] for s in setups])
+    x0 = np.array([mdl.static_state(s[1], s[0], maneuver.speed_m_s,
+                                   maneuver.initial_roll_rate_rad_s) for s in setups])
+    n_steps = int(round(maneuver.duration_s / dt_s))
+    every = max(1, int(round(output_dt_s / dt_s)))
+    n_rec = n_steps // every + 1
+    names = mdl.signal_names(circuit.n_circuits)
+    out = np.empty((len(trucks), n_rec, len(names)))
+    _rk4_batch(x0, p, args[1], *args[2:], dt_s, n_steps, every, len(names),
+               maneuver.stop_speed_m_s, out)
+    times = np.arange(n_rec) * every * dt_s
+    results = []
+    for k, truck in enumerate(trucks):
+        keep = ~np.isnan(out[k, :, 0])
+        columns = {"time_s": times[keep], **{n: out[k, keep, j] for j, n in enumerate(names)}}
+        meta = {"vehicle": truck.name, "maneuver": maneuver.name,
+                "description": maneuver.description, "settings": maneuver.settings,
+                "model": {"model": MODEL_NAME, "configuration": circuit.name,
+                          **options.__dict__},
+                "solver": f"RK4 fixed step {dt_s * 1e3:g} ms",
+                "frame": "ISO 8855 body frame at the sprung CG; angles deg; accelerations g"}
+        results.append(SimulationResult(SweepTable("simulate", columns, meta), None, None,
+                                        None, meta))
+    return results
