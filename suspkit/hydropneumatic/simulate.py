@@ -144,14 +144,20 @@ def simulate(truck: TruckParams, maneuver: Maneuver, options: HydroOptions | Non
 
 
 @njit(parallel=True, **JIT)
-def _rk4_batch(x0, p, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws, grid, table, road,
-               dt, n_steps, record_every, n_sig, stop_speed, out):
-    """Classical RK4 at fixed step ``dt`` for every row of ``p`` / ``x0`` (parallel
-    over the rows); the signals every ``record_every`` steps into ``out`` (N, n_rec,
-    n_sig), NaN after a stop."""
+def _rk4_batch(x0, p, opt, bmats, vg0s, pg0s, n_poly, p_amb, vrowss, vlawss, grid, table,
+               road, dt, n_steps, record_every, n_sig, stop_speed, out):
+    """Classical RK4 at fixed step ``dt`` for every row of ``p`` / ``x0`` and the
+    circuit arrays stacked along their first axis (parallel over the rows); the
+    signals every ``record_every`` steps into ``out`` (N, n_rec, n_sig), NaN after a
+    stop."""
     for k in prange(p.shape[0]):
         x = x0[k].copy()
         pk = p[k].copy()
+        bmat = bmats[k].copy()
+        vg0 = vg0s[k].copy()
+        pg0 = pg0s[k].copy()
+        vrows = vrowss[k].copy()
+        vlaws = vlawss[k].copy()
         n = x.shape[0]
         k1 = np.empty(n)
         k2 = np.empty(n)
@@ -200,14 +206,13 @@ def simulate_fixed(trucks: TruckParams | list[TruckParams], maneuver: Maneuver,
     trucks = [trucks] if isinstance(trucks, TruckParams) else list(trucks)
     setups = [_args(t, maneuver, options) for t in trucks]
     circuit, _, args = setups[0]
-    for c, _, _ in setups[1:]:       # the rows share the first truck's circuit arrays
+    for c, _, _ in setups[1:]:
         if (c.incidence_m2.shape != circuit.incidence_m2.shape
                 or c.valve_laws.shape != circuit.valve_laws.shape
-                or not np.allclose(c.incidence_m2, circuit.incidence_m2)
-                or not np.allclose(c.pressure_Pa, circuit.pressure_Pa)
-                or not np.allclose(c.valve_laws, circuit.valve_laws)):
-            raise SuspkitInputError("a batch varies vehicle parameters, not the circuit",
-                                    key="circuit")
+                or c.polytropic_index != circuit.polytropic_index
+                or c.ambient_pressure_Pa != circuit.ambient_pressure_Pa):
+            raise SuspkitInputError("a batch needs one circuit routing, valve layout and gas law",
+                                    key="circuit.configuration")
     p = np.array([s[1] for s in setups])
     x0 = np.array([mdl.static_state(s[1], s[0], maneuver.speed_m_s,
                                    maneuver.initial_roll_rate_rad_s) for s in setups])
@@ -216,8 +221,10 @@ def simulate_fixed(trucks: TruckParams | list[TruckParams], maneuver: Maneuver,
     n_rec = n_steps // every + 1
     names = mdl.signal_names(circuit.n_circuits)
     out = np.empty((len(trucks), n_rec, len(names)))
-    _rk4_batch(x0, p, args[1], *args[2:], dt_s, n_steps, every, len(names),
-               maneuver.stop_speed_m_s, out)
+    stacked = [np.ascontiguousarray(np.array([s[2][j] for s in setups])) for j in (2, 3, 4)]
+    rows = [np.ascontiguousarray(np.array([s[2][j] for s in setups])) for j in (7, 8)]
+    _rk4_batch(x0, p, args[1], *stacked, args[5], args[6], *rows, *args[9:], dt_s, n_steps,
+               every, len(names), maneuver.stop_speed_m_s, out)
     times = np.arange(n_rec) * every * dt_s
     results = []
     for k, truck in enumerate(trucks):
