@@ -9,7 +9,6 @@ height above the ground and h_1 above the roll axis. Tire values per tire positi
 
 from __future__ import annotations
 
-import math
 import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -20,6 +19,7 @@ from suspkit.dynamics.tire import DEFAULT_MAGIC_FORMULA, magic_formula_vector
 from suspkit.errors import SuspkitInputError
 from suspkit.hydropneumatic.circuit import CONFIGURATIONS, Circuit, Strut, configuration
 from suspkit.hydropneumatic.modes import StrutLayout, circuit_mode_rates, u1bar_bars
+from suspkit.validation import Reader
 
 GRAVITY_M_S2 = 9.81
 MODEL_NAME = "hydropneumatic-14dof"
@@ -135,113 +135,69 @@ class TruckParams:
                           circuit_mode_rates(self.build_circuit("U1"), layout))
 
 
-_POSITIVE = ("sprung_mass_kg", "front_axle_mass_kg", "rear_axle_mass_kg", "roll_inertia_kgm2",
-             "pitch_inertia_kgm2", "yaw_inertia_kgm2", "front_axle_roll_inertia_kgm2",
-             "rear_axle_roll_inertia_kgm2", "cg_to_front_axle_m", "cg_to_rear_axle_m",
-             "front_strut_half_spacing_m", "rear_strut_half_spacing_m", "front_half_track_m",
-             "rear_half_track_m", "cg_height_m", "front_tire_rate_N_per_m",
-             "rear_tire_rate_N_per_m", "front_wheel_inertia_kgm2", "rear_wheel_inertia_kgm2",
-             "rolling_radius_m")
-
 _SECTIONS = {
     "mass": ("sprung_mass_kg", "front_axle_mass_kg", "rear_axle_mass_kg", "roll_inertia_kgm2",
-             "pitch_inertia_kgm2", "yaw_inertia_kgm2", "roll_yaw_product_kgm2",
-             "front_axle_roll_inertia_kgm2", "rear_axle_roll_inertia_kgm2"),
+             "pitch_inertia_kgm2", "yaw_inertia_kgm2", "front_axle_roll_inertia_kgm2",
+             "rear_axle_roll_inertia_kgm2"),
     "geometry": ("cg_to_front_axle_m", "cg_to_rear_axle_m", "front_strut_half_spacing_m",
                  "rear_strut_half_spacing_m", "front_half_track_m", "rear_half_track_m",
-                 "cg_height_m", "cg_above_roll_axis_m"),
+                 "cg_height_m"),
     "tires": ("front_tire_rate_N_per_m", "rear_tire_rate_N_per_m",
-              "front_tire_damping_N_s_per_m", "rear_tire_damping_N_s_per_m",
               "front_wheel_inertia_kgm2", "rear_wheel_inertia_kgm2", "rolling_radius_m"),
 }
-_OPTIONAL = ("roll_yaw_product_kgm2",)
+# keys that may be zero (or absent, with the default)
+_NON_NEGATIVE = {"mass": ("roll_yaw_product_kgm2",), "geometry": ("cg_above_roll_axis_m",),
+                 "tires": ("front_tire_damping_N_s_per_m", "rear_tire_damping_N_s_per_m")}
 _STRUT_KEYS = ("bore_m", "rod_m", "damping_N_s_per_m", "orifice_area_m2", "check_area_m2")
-
-
-def _number(data: dict, key: str, source: str, where: str) -> float:
-    value = data[key]
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise SuspkitInputError(f"must be a finite number, got {value!r}", source=source,
-                                key=f"{where}.{key}")
-    return float(value)
-
-
-def _table(data: dict, name: str, source: str) -> dict:
-    table = data.get(name)
-    if not isinstance(table, dict):
-        raise SuspkitInputError("missing table", source=source, key=f"[{name}]")
-    return table
+_BARS = ("front_arb_Nm_per_rad", "rear_arb_Nm_per_rad")
+_SETTINGS = tuple(CircuitSettings.__dataclass_fields__)
 
 
 def truck_from_dict(data: dict, source: str = "<truck>") -> TruckParams:
     """:class:`TruckParams` from a parsed vehicle file of ``model =
-    "hydropneumatic-14dof"`` (layout: ``hardpoints/hydropneumatic_truck.toml``)."""
+    "hydropneumatic-14dof"`` (layout: ``hardpoints/hydropneumatic_truck.toml``); every
+    problem is one :class:`SuspkitInputError` naming the file and key."""
+    read = Reader(source)
+    read.keys(data, ("model", "name", *_SECTIONS, "tire", "circuit"), required=(*_SECTIONS,
+                                                                                "circuit"))
     values: dict = {}
     for section, keys in _SECTIONS.items():
-        table = _table(data, section, source)
+        table = read.table(data, section)
+        read.keys(table, keys + _NON_NEGATIVE[section], section)
         for key in keys:
-            if key not in table:
-                if key in _OPTIONAL:
-                    continue
-                raise SuspkitInputError("missing key", source=source, key=f"{section}.{key}")
-            values[key] = _number(table, key, source, section)
-        extra = set(table) - set(keys)
-        if extra:
-            raise SuspkitInputError(f"unknown key(s) {sorted(extra)}", source=source,
-                                    key=f"[{section}]")
-    for key in _POSITIVE:
-        if values[key] <= 0.0:
-            raise SuspkitInputError(f"must be > 0, got {values[key]}", source=source, key=key)
-    if not 0.0 <= values["cg_above_roll_axis_m"] < values["cg_height_m"]:
-        raise SuspkitInputError("must lie between 0 and cg_height_m", source=source,
-                                key="geometry.cg_above_roll_axis_m")
-    circuit_table = dict(_table(data, "circuit", source))
+            values[key] = read.positive(table, key, section)
+        for key in _NON_NEGATIVE[section]:
+            values[key] = read.number(table, key, section, required=False, default=0.0,
+                                      bounds=(0.0, 1e9))
+    if not values["cg_above_roll_axis_m"] < values["cg_height_m"]:
+        read.fail("geometry.cg_above_roll_axis_m", "must be below cg_height_m")
+    circuit = read.table(data, "circuit")
+    read.keys(circuit, (*_SETTINGS, *_BARS, "front_strut", "rear_strut"), "circuit")
     struts = {}
     for axle in ("front", "rear"):
-        table = circuit_table.pop(f"{axle}_strut", None)
-        if not isinstance(table, dict):
-            raise SuspkitInputError("missing table", source=source,
-                                    key=f"[circuit.{axle}_strut]")
-        unknown = set(table) - set(_STRUT_KEYS)
-        if unknown:
-            raise SuspkitInputError(f"unknown key(s) {sorted(unknown)}", source=source,
-                                    key=f"[circuit.{axle}_strut]")
-        nums = {k: _number(table, k, source, f"circuit.{axle}_strut") for k in table}
-        for k in _STRUT_KEYS[:3]:
-            if k not in nums:
-                raise SuspkitInputError("missing key", source=source,
-                                        key=f"circuit.{axle}_strut.{k}")
-        if not nums["bore_m"] > nums["rod_m"] > 0.0:
-            raise SuspkitInputError("needs bore_m > rod_m > 0", source=source,
-                                    key=f"circuit.{axle}_strut")
+        where = f"circuit.{axle}_strut"
+        table = read.table(circuit, f"{axle}_strut", "circuit")
+        read.keys(table, _STRUT_KEYS, where, required=_STRUT_KEYS[:3])
+        bore, rod = read.positive(table, "bore_m", where), read.positive(table, "rod_m", where)
+        if not rod < bore:
+            read.fail(where, "needs rod_m < bore_m")
+        valve = {k: read.number(table, k, where, bounds=(0.0, 1.0))
+                 for k in _STRUT_KEYS[3:] if k in table}
         struts[axle] = Strut.from_diameters(
-            nums.pop("bore_m"), nums.pop("rod_m"), nums.pop("damping_N_s_per_m"), **nums)
-    bars = {k: circuit_table.pop(k) for k in ("front_arb_Nm_per_rad", "rear_arb_Nm_per_rad")
-            if k in circuit_table}
-    settings_keys = {f for f in CircuitSettings.__dataclass_fields__}
-    unknown = set(circuit_table) - settings_keys
-    if unknown:
-        raise SuspkitInputError(f"unknown key(s) {sorted(unknown)}", source=source,
-                                key="[circuit]")
-    settings = {}
-    for key, value in circuit_table.items():
-        if key == "configuration":
-            if value not in CONFIGURATIONS:
-                raise SuspkitInputError(f"unknown configuration {value!r} (known: "
-                                        f"{', '.join(CONFIGURATIONS)})", source=source,
-                                        key="circuit.configuration")
-            settings[key] = value
-        else:
-            settings[key] = _number(circuit_table, key, source, "circuit")
-    tire = data.get("tire", {})
-    mf = dict(FIXTURE_MAGIC_FORMULA)
-    mf.update(tire.get("magic_formula", {}))
+            bore, rod, read.number(table, "damping_N_s_per_m", where, bounds=(0.0, 1e9)), **valve)
+    settings = {k: read.number(circuit, k, "circuit") for k in _SETTINGS[1:] if k in circuit}
+    settings["configuration"] = read.choice(circuit, "configuration", CONFIGURATIONS, "circuit",
+                                            default="C1", what="configuration")
+    bars = {k: read.number(circuit, k, "circuit", bounds=(0.0, 1e9)) for k in _BARS
+            if k in circuit}
+    tire = read.table(data, "tire", required=False)
+    read.keys(tire, ("magic_formula",), "tire")
+    mf = {**FIXTURE_MAGIC_FORMULA, **read.table(tire, "magic_formula", "tire", required=False)}
     magic_formula_vector(mf, source=source, key="tire.magic_formula")     # checks the names
-    name = data.get("name", Path(source).stem)
-    truck = TruckParams(name=str(name), front_strut=struts["front"], rear_strut=struts["rear"],
-                        circuit=CircuitSettings(**settings), magic_formula=mf,
-                        **{k: _number(bars, k, source, "circuit") for k in bars}, **values)
-    truck.build_circuit()             # pressures positive, valves realisable: fail at load
+    name = read.string(data, "name", default=Path(source).stem)
+    truck = TruckParams(name=name, front_strut=struts["front"], rear_strut=struts["rear"],
+                        circuit=CircuitSettings(**settings), magic_formula=mf, **bars, **values)
+    truck.build_circuit()       # pressures positive, valves realisable: fail at load time
     return truck
 
 
