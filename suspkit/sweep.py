@@ -109,18 +109,20 @@ def bump_sweep(corner: Corner, travel_mm, rack_mm: float = 0.0) -> SweepTable:
     travel = _check_range(travel_mm, "travel_mm", corner)
     axle = Axle(corner)
     cols = {"travel_mm": travel}
-    cols.update(_bump_columns(axle, axle.solve(travel, rack_mm=rack_mm)))
+    cols.update(bump_columns(axle.left_corner, axle.solve(travel, rack_mm=rack_mm)))
     return SweepTable("bump", _ordered(cols), _meta(corner, "bump", rack_mm=rack_mm))
 
 
-def _bump_columns(axle: Axle, motion: AxleMotion) -> dict[str, np.ndarray]:
+def bump_columns(left_corner: Corner, motion: AxleMotion) -> dict[str, np.ndarray]:
     """The left wheel's columns of a parallel-travel axle motion, with the roll
-    center (and the plane-construction one of a symmetric motion)."""
-    cols = wheel_columns(motion.left, axle.left_corner)
+    center (and the plane-construction one of a symmetric motion). Pure numpy
+    on the motion's arrays, so a motion of Jets (suspkit.study) gives each
+    column's derivative."""
+    cols = wheel_columns(motion.left, left_corner)
     cols["roll_center_height_mm"] = motion.roll_center_height_mm
     cols["roll_center_lateral_mm"] = motion.roll_center_lateral_mm
     if motion.symmetric:
-        cols["roll_center_height_planes_mm"] = _plane_construction_rc_height(axle.left_corner,
+        cols["roll_center_height_planes_mm"] = _plane_construction_rc_height(left_corner,
                                                                              motion.left)
     return cols
 
@@ -245,22 +247,30 @@ def _steer_table(corner: Corner, travel: np.ndarray, rack: np.ndarray,
                                 source=corner.source, key="wheelbase_mm")
     axle = Axle(corner)
     motion = axle.solve(travel, rack_mm=rack, progress=progress, chunk=chunk)
-    cols = {"travel_mm": travel, "rack_mm": rack,
+    cols = steer_columns(axle.left_corner, axle.right_corner, motion, wheelbase_mm)
+    meta = _meta(corner, name, wheelbase_mm=wheelbase_mm)
+    return SweepTable(name, cols, meta)
+
+
+def steer_columns(left_corner: Corner, right_corner: Corner, motion: AxleMotion,
+                  wheelbase_mm: float | None) -> dict[str, np.ndarray]:
+    """Both wheels' columns of a steered axle motion, road-wheel angles and (with
+    the wheelbase, mm) Ackermann %. Pure numpy on the motion's arrays."""
+    cols = {"travel_mm": motion.left.travel_mm, "rack_mm": motion.left.rack_mm,
             "road_wheel_left_deg": motion.road_wheel_left_deg,
             "road_wheel_right_deg": motion.road_wheel_right_deg}
     if wheelbase_mm is not None:
-        track = 2.0 * abs(_design_contact(axle.left_corner)[1])
+        track = 2.0 * abs(_design_contact(left_corner)[1])
         angles = (cols["road_wheel_left_deg"], cols["road_wheel_right_deg"], track, wheelbase_mm)
         cols["ackermann_pct"] = metrics.ackermann_pct(*angles)
         cols["ackermann_mean_radius_pct"] = metrics.ackermann_mean_radius_pct(*angles)
     cols["roll_center_height_mm"] = motion.roll_center_height_mm
     cols["roll_center_lateral_mm"] = motion.roll_center_lateral_mm
-    for side_motion, side_corner, suffix in ((motion.left, axle.left_corner, "left"),
-                                             (motion.right, axle.right_corner, "right")):
+    for side_motion, side_corner, suffix in ((motion.left, left_corner, "left"),
+                                             (motion.right, right_corner, "right")):
         cols.update(_sided(wheel_columns(side_motion, side_corner), suffix))
     cols["closure_residual_mm"] = motion.closure_residual_mm
-    meta = _meta(corner, name, wheelbase_mm=wheelbase_mm)
-    return SweepTable(name, cols, meta)
+    return cols
 
 
 def design_point(corner: Corner) -> dict:
@@ -273,7 +283,7 @@ def design_point(corner: Corner) -> dict:
     angles deg."""
     axle = Axle(corner)
     left = axle.left_corner
-    bump = _bump_columns(axle, axle.solve([-0.5, 0.0, 0.5]))
+    bump = bump_columns(left, axle.solve([-0.5, 0.0, 0.5]))
     roll = _roll_columns(axle, axle.solve_heave_roll(0.0, [-0.5, 0.0, 0.5]))
     mid = 1
     contact = _design_contact(left)

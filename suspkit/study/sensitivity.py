@@ -1,0 +1,127 @@
+"""Exact sensitivities of sweep columns to a corner's geometry.
+
+``d column / d parameter`` at every state of a bump sweep (and of a steer
+sweep, with Ackermann when the wheelbase is known), for every hardpoint
+coordinate and wheel parameter of the LEFT corner file (the right corner is
+its mirror, so a file coordinate moves both sides). The solve's dependence is
+the implicit function theorem on the loop-closure system
+(:mod:`suspkit.study.implicit`); each column's formula is differentiated in
+forward mode by running the sweep's own column code on Jets
+(:mod:`suspkit.study.jet`). Units: column unit per parameter unit (mm or deg).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from suspkit import sweep
+from suspkit.errors import SuspkitInputError
+from suspkit.hardpoints import Corner
+from suspkit.linkage.axle import Axle, AxleMotion
+from suspkit.study.implicit import Parameters, jet_corner, jet_motion
+from suspkit.study.jet import Jet
+
+#: columns that are inputs or diagnostics, not geometry outputs
+NOT_DIFFERENTIATED = ("travel_mm", "rack_mm", "closure_residual_mm")
+
+
+@dataclass(frozen=True)
+class Sensitivity:
+    """Columns of one sweep and their exact derivatives.
+
+    ``values`` (N, C): the sweep's columns (as :mod:`suspkit.sweep` computes
+    them); ``derivative`` (N, C, P): d column / d parameter, in column units
+    per mm (coordinates, wheel center, radius) or per deg (static camber,
+    toe); NaN where the column has no value (an instant center at infinity).
+    """
+
+    sweep: str
+    input_name: str               # "travel_mm" (bump) or "rack_mm" (steer)
+    inputs: np.ndarray            # (N,)
+    columns: tuple[str, ...]
+    values: np.ndarray
+    derivative: np.ndarray
+    parameters: Parameters
+
+    def column(self, name: str) -> np.ndarray:
+        """d ``name`` / d parameters, (N, P)."""
+        if name not in self.columns:
+            raise SuspkitInputError(f"unknown column {name!r} (one of {', '.join(self.columns)})",
+                                    key="--metric")
+        return self.derivative[:, self.columns.index(name)]
+
+    def point_influence(self, name: str) -> dict[str, float]:
+        """Per hardpoint (and the wheel), the largest |d column / d coordinate|
+        over the states and the three axes; largest first."""
+        d = np.abs(self.column(name))
+        influence: dict[str, float] = {}
+        for j, pname in enumerate(self.parameters.names):
+            point = _point_of(pname)
+            worst = float(np.nanmax(d[:, j])) if np.any(np.isfinite(d[:, j])) else 0.0
+            influence[point] = max(influence.get(point, 0.0), worst)
+        return dict(sorted(influence.items(), key=lambda kv: -kv[1]))
+
+    def ranked(self, name: str, at: float | None = None) -> list[tuple[str, float]]:
+        """Parameters ranked by |d column / d parameter| at the state nearest
+        input ``at`` (default: the design state, input 0; else the middle)."""
+        i = self.state_index(at)
+        d = self.column(name)[i]
+        order = np.argsort(-np.nan_to_num(np.abs(d), nan=-1.0))
+        return [(self.parameters.names[j], float(d[j])) for j in order]
+
+    def state_index(self, at: float | None = None) -> int:
+        target = 0.0 if at is None else at
+        return int(np.argmin(np.abs(self.inputs - target)))
+
+
+def _point_of(parameter: str) -> str:
+    """"points.lca_outer.x" -> "lca_outer"; wheel parameters -> "wheel"."""
+    parts = parameter.split(".")
+    return parts[1] if parts[0] == "points" else "wheel"
+
+
+def _collect(sweep_name: str, input_name: str, inputs: np.ndarray, cols: dict,
+             parameters: Parameters) -> Sensitivity:
+    names = tuple(k for k, v in cols.items() if isinstance(v, Jet) and k not in NOT_DIFFERENTIATED)
+    values = np.stack([cols[k].v for k in names], axis=1)
+    deriv = np.stack([cols[k].d for k in names], axis=1)
+    return Sensitivity(sweep_name, input_name, np.asarray(inputs, float), names, values, deriv,
+                       parameters)
+
+
+def bump_sensitivity(corner: Corner, travel_mm) -> Sensitivity:
+    """Exact derivatives of every bump-sweep column (both wheels in parallel
+    travel, body fixed, rack 0) at the travels ``travel_mm`` (mm)."""
+    travel = np.atleast_1d(np.asarray(travel_mm, dtype=float))
+    axle = Axle(corner)
+    motion = axle.solve(travel)
+    return bump_sensitivity_of(axle, motion)
+
+
+def bump_sensitivity_of(axle: Axle, motion: AxleMotion) -> Sensitivity:
+    """:func:`bump_sensitivity` of an already solved symmetric bump motion."""
+    left = axle.left_corner
+    jc = jet_corner(left)
+    jm = jet_motion(axle.left, motion.left, jc)
+    cols = sweep.bump_columns(jc, AxleMotion.of(jm, jm.mirrored(), symmetric=True))
+    return _collect("bump", "travel_mm", motion.left.travel_mm, cols, Parameters.of(left))
+
+
+def steer_sensitivity(corner: Corner, rack_mm, travel_mm: float = 0.0,
+                      wheelbase_mm: float | None = None) -> Sensitivity:
+    """Exact derivatives of every steer-sweep column (both wheels solved;
+    Ackermann % with the wheelbase, mm) at the racks ``rack_mm`` (mm)."""
+    if not corner.steered:
+        raise SuspkitInputError("corner is not steered (steered = false): no steer sweep",
+                                source=corner.source, key="steered")
+    rack = np.atleast_1d(np.asarray(rack_mm, dtype=float))
+    axle = Axle(corner)
+    motion = axle.solve(np.full(len(rack), float(travel_mm)), rack_mm=rack)
+    jc = jet_corner(axle.left_corner)
+    jr = jc.mirrored()
+    jm = AxleMotion.of(jet_motion(axle.left, motion.left, jc),
+                       jet_motion(axle.right, motion.right, jr))
+    cols = sweep.steer_columns(jc, jr, jm, wheelbase_mm)
+    return _collect("steer", "rack_mm", rack, cols, Parameters.of(axle.left_corner))
