@@ -81,7 +81,7 @@ def test_skewed_corner_with_static_camber_and_toe():
     sens = check_bump(skewed_corner())
     # static camber moves camber one for one, static toe moves toe one for one
     camber = sens.column("camber_deg")[:, sens.parameters.names.index("wheel.static_camber_deg")]
-    np.testing.assert_allclose(camber[sens.state_index()], 1.0, rtol=1e-9)
+    np.testing.assert_allclose(camber[sens.state_index(0.0)], 1.0, rtol=1e-9)
 
 
 def test_steer_sensitivity_with_ackermann_equals_finite_differences():
@@ -116,3 +116,52 @@ def test_random_hardpoint_perturbations(moves):
                                  zip(("lca_outer", "uca_front", "tie_rod_inner"), shift,
                                      strict=True)})
     check_bump(corner, travel=np.array([-30.0, 0.0, 25.0]))
+
+
+def test_anti_dive_with_a_vehicle_file():
+    from suspkit.anti import vehicle_anti_pct
+    from suspkit.hardpoints import read_toml
+    from suspkit.study.sensitivity import AntiGeometry
+    from suspkit.vehicle import vehicle_from_dict
+
+    path = HP / "ecoprt.toml"
+    vehicle = vehicle_from_dict(read_toml(path), source=str(path), base_dir=HP)
+    anti = AntiGeometry.of(vehicle, "front")
+    corner = vehicle.front.corner
+    sens = bump_sensitivity(corner, TRAVEL, anti)
+    design = sens.values[sens.state_index(0.0), sens.columns.index("anti_dive_pct")]
+    assert design == pytest.approx(vehicle_anti_pct(vehicle)["anti_dive_front_pct"], rel=1e-9)
+    columns = ("anti_dive_pct",)
+    fd = fd_derivative(corner, columns, lambda c: anti.columns(Axle(c).solve(TRAVEL).left))
+    k = sens.columns.index("anti_dive_pct")
+    assert worst_relative(sens.derivative[:, k:k + 1], fd)[0] < 1e-6
+
+
+def test_sensitivity_cli_writes_tables_and_figures(capsys, tmp_path):
+    from cli_run import run_cli
+
+    result = run_cli(capsys, "sensitivity", HP / "ecoprt_front.toml", "--bump=-30:30",
+                     "--steps", "5", "--out", tmp_path)
+    assert result.code == 0, result.output
+    assert "camber gain is moved most by points." in result.stdout
+    assert "deg/m per mm" in result.stdout
+    names = sorted(p.name for p in (tmp_path / "bump").iterdir())
+    assert names == ["heatmap.png", "ranked.csv", "sensitivities.csv",
+                     "tornado_camber_gain_deg_per_mm.png"]
+    lines = (tmp_path / "bump" / "sensitivities.csv").read_text().splitlines()
+    sens = bump_sensitivity(load_corner(HP / "ecoprt_front.toml"), np.linspace(-30, 30, 5))
+    assert len(lines) == 1 + sens.derivative.size
+
+
+@pytest.mark.parametrize("options, message", [
+    (("--metric", "nonsense"), "--metric: unknown column 'nonsense'"),
+    (("--bump=5:1",), "--bump: MIN must be less than MAX"),
+    (("--steps", "1"), "--steps: must be between"),
+])
+def test_sensitivity_cli_bad_options(options, message, capsys, tmp_path):
+    from cli_run import run_cli
+
+    result = run_cli(capsys, "sensitivity", HP / "ecoprt_front.toml", *options,
+                     "--out", tmp_path)
+    assert result.code == 2
+    assert message in result.stderr and len(result.stderr.strip().splitlines()) == 1

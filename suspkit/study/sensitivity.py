@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from suspkit import sweep
+from suspkit import anti, sweep
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner
 from suspkit.linkage.axle import Axle, AxleMotion
@@ -63,17 +63,22 @@ class Sensitivity:
             influence[point] = max(influence.get(point, 0.0), worst)
         return dict(sorted(influence.items(), key=lambda kv: -kv[1]))
 
-    def ranked(self, name: str, at: float | None = None) -> list[tuple[str, float]]:
-        """Parameters ranked by |d column / d parameter| at the state nearest
-        input ``at`` (default: the design state, input 0; else the middle)."""
-        i = self.state_index(at)
-        d = self.column(name)[i]
-        order = np.argsort(-np.nan_to_num(np.abs(d), nan=-1.0))
-        return [(self.parameters.names[j], float(d[j])) for j in order]
+    def ranked(self, name: str, at: float | None = None) -> list[tuple[str, float, float]]:
+        """Parameters ranked by |d column / d parameter|: at the state nearest
+        input ``at``, or (None) at each parameter's strongest state over the
+        sweep. Returns (parameter, derivative, input of that state)."""
+        d = self.column(name)
+        magnitude = np.nan_to_num(np.abs(d), nan=-1.0)
+        rows = (np.full(d.shape[1], self.state_index(at)) if at is not None
+                else np.argmax(magnitude, axis=0))
+        cols = np.arange(d.shape[1])
+        order = np.argsort(-magnitude[rows, cols], kind="stable")
+        return [(self.parameters.names[j], float(d[rows[j], j]), float(self.inputs[rows[j]]))
+                for j in order]
 
-    def state_index(self, at: float | None = None) -> int:
-        target = 0.0 if at is None else at
-        return int(np.argmin(np.abs(self.inputs - target)))
+    def state_index(self, at: float) -> int:
+        """The state whose input is nearest ``at``."""
+        return int(np.argmin(np.abs(self.inputs - at)))
 
 
 def _point_of(parameter: str) -> str:
@@ -91,22 +96,59 @@ def _collect(sweep_name: str, input_name: str, inputs: np.ndarray, cols: dict,
                        parameters)
 
 
-def bump_sensitivity(corner: Corner, travel_mm) -> Sensitivity:
+def bump_sensitivity(corner: Corner, travel_mm, anti_geometry: AntiGeometry | None = None
+                     ) -> Sensitivity:
     """Exact derivatives of every bump-sweep column (both wheels in parallel
-    travel, body fixed, rack 0) at the travels ``travel_mm`` (mm)."""
+    travel, body fixed, rack 0) at the travels ``travel_mm`` (mm); with
+    ``anti_geometry`` (a vehicle's axle) the anti percentages too."""
     travel = np.atleast_1d(np.asarray(travel_mm, dtype=float))
     axle = Axle(corner)
     motion = axle.solve(travel)
-    return bump_sensitivity_of(axle, motion)
+    return bump_sensitivity_of(axle, motion, anti_geometry)
 
 
-def bump_sensitivity_of(axle: Axle, motion: AxleMotion) -> Sensitivity:
+def bump_sensitivity_of(axle: Axle, motion: AxleMotion,
+                        anti_geometry: AntiGeometry | None = None
+                        ) -> Sensitivity:
     """:func:`bump_sensitivity` of an already solved symmetric bump motion."""
     left = axle.left_corner
     jc = jet_corner(left)
     jm = jet_motion(axle.left, motion.left, jc)
     cols = sweep.bump_columns(jc, AxleMotion.of(jm, jm.mirrored(), symmetric=True))
+    if anti_geometry is not None:
+        cols.update(anti_geometry.columns(jm))
     return _collect("bump", "travel_mm", motion.left.travel_mm, cols, Parameters.of(left))
+
+
+@dataclass(frozen=True)
+class AntiGeometry:
+    """What the side-view anti percentages of one axle need (suspkit.anti):
+    ``axle`` "front" or "rear", CG height and wheelbase (m), brake and drive
+    shares of this axle, outboard brakes and drive (reaction at the contact)."""
+
+    axle: str
+    cg_height_m: float
+    wheelbase_m: float
+    brake_share: float
+    drive_share: float
+
+    @classmethod
+    def of(cls, vehicle, axle: str) -> AntiGeometry:
+        side = getattr(vehicle, axle)
+        return cls(axle, vehicle.mass.cg_height_m, vehicle.wheelbase_m, side.brake_share,
+                   side.drive_share)
+
+    def columns(self, motion) -> dict:
+        """Anti-dive / anti-lift (front) or anti-lift / anti-squat (rear), %, at
+        every state of a motion, from the contact point's side-view slope dx/dz."""
+        v = motion.velocity_per_travel["contact"]
+        slope = v[:, 0] / v[:, 2]
+        geometry = {"cg_height_m": self.cg_height_m, "wheelbase_m": self.wheelbase_m}
+        if self.axle == "front":
+            return {"anti_dive_pct": anti.anti_dive_front_pct(slope, self.brake_share, **geometry),
+                    "anti_lift_pct": anti.anti_lift_front_pct(slope, self.drive_share, **geometry)}
+        return {"anti_lift_pct": anti.anti_lift_rear_pct(slope, self.brake_share, **geometry),
+                "anti_squat_pct": anti.anti_squat_rear_pct(slope, self.drive_share, **geometry)}
 
 
 def steer_sensitivity(corner: Corner, rack_mm, travel_mm: float = 0.0,
