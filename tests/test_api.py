@@ -109,7 +109,8 @@ def test_braking_maneuver_takes_g_not_a_parameter_row():
 
 
 def test_maneuver_options_are_checked_when_given(tmp_path):
-    with pytest.raises(sk.SuspkitInputError, match="option 'speed_mph' not accepted"):
+    with pytest.raises(sk.SuspkitInputError,
+                       match="option not accepted by step_steer: 'speed_mph'"):
         sk.maneuvers.step_steer(speed_mph=50.0)
     with pytest.raises(sk.SuspkitInputError, match="unknown manoeuvre"):
         sk.maneuvers.by_name("moose-test")

@@ -141,7 +141,7 @@ class _Arrays:
 def _arrays(maneuver: Maneuver, options: ModelOptions, kin: np.ndarray | None) -> _Arrays:
     opt = options.vector()
     if opt[mdl.KIN_TABLE] and kin is None:
-        raise ValueError("kinematics_table needs the bump tables (params_from_vehicle)")
+        raise ValueError("kinematics_table needs the bump tables (kinematics_tables)")
     kin = np.zeros((2, 4, 2)) if kin is None else np.ascontiguousarray(kin, dtype=float)
     return _Arrays(opt, maneuver.schedule_t, maneuver.schedule, maneuver.controller(),
                    maneuver.path, maneuver.road, kin)

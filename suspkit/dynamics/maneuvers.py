@@ -441,8 +441,9 @@ class ManeuverSpec:
         known = {p.name for p in physical_options(key)}
         for option in options:
             if option not in known:
-                raise SuspkitInputError(f"option {option!r} not accepted by {key} (one of "
-                                        f"{', '.join(sorted(known))})", key="maneuver")
+                raise SuspkitInputError(f"option not accepted by {key}: {option!r} (its "
+                                        f"options: {', '.join(sorted(known))})",
+                                        key="maneuver")
         return cls(key, tuple(options.items()))
 
     def with_friction(self, scale: float) -> ManeuverSpec:
