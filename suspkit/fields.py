@@ -51,12 +51,17 @@ class Field:
     def axis_label(self) -> str:
         """E.g. ``camber [deg]`` over ``(- = top in)``."""
         unit = f" [{self.unit}]" if self.unit else " [-]"
-        return f"{self.label}{unit}" + (f"\n({self.sign})" if self.sign else "")
+        return f"{self.label}{unit}" + (f"\n({self.note})" if self.note else "")
+
+    @property
+    def note(self) -> str:
+        """The sign convention, else the description."""
+        return self.sign or self.description
 
     @property
     def caption(self) -> str:
-        """E.g. ``camber (- = top in)``."""
-        return f"{self.label} ({self.sign})" if self.sign else self.label
+        """E.g. ``camber (- = top in)``, ``track (between contact points)``."""
+        return f"{self.label} ({self.note})" if self.note else self.label
 
 
 REGISTRY: dict[str, Field] = {}
@@ -83,12 +88,11 @@ def field(name: str) -> Field:
 
 
 def spec(label: str | None = None, sign: str = "", description: str = "", *,
-         unit: str | None = None, digits: int = 4, default: Any = dataclasses.MISSING):
+         digits: int = 4, default: Any = dataclasses.MISSING):
     """A field of a :func:`registered` dataclass with its registry entry
     (registered when the class is made); without a label, the field must be
     registered already (the same quantity in another result)."""
-    meta = {"label": label, "sign": sign, "description": description, "unit": unit,
-            "digits": digits}
+    meta = {"label": label, "sign": sign, "description": description, "digits": digits}
     return dataclasses.field(default=default, metadata=meta)
 
 
@@ -110,7 +114,7 @@ def registered(cls):
             if f.name not in REGISTRY:
                 raise ValueError(f"{cls.__name__}.{f.name}: not registered, give its label")
             continue
-        register(f.name, m["label"], m["unit"], m["sign"], m["description"], m["digits"])
+        register(f.name, m["label"], None, m["sign"], m["description"], m["digits"])
     return cls
 
 
@@ -170,15 +174,15 @@ for _args in (
     ("svsa_mm", "SVSA", "mm", "+ = IC behind contact; gap = at infinity", "", 1),
     ("spring_motion_ratio", "spring MR", "", "-dL/ds, + = compresses in bump"),
     ("damper_motion_ratio", "damper MR", "", "-dL/ds, + = compresses in bump"),
-    ("arb_motion_ratio", "ARB MR", "", "lever-tip motion per wheel travel"),
-    ("arb_rotation_deg_per_mm", "ARB bar rotation rate", "deg/mm", "per wheel travel"),
+    ("arb_motion_ratio", "ARB MR", "", "", "lever-tip motion per wheel travel"),
+    ("arb_rotation_deg_per_mm", "ARB bar rotation rate", "deg/mm", "", "per wheel travel"),
     ("spring_motion_ratio_lbj", "spring MR vs LBJ travel", "",
      "-dL/dz of the lower ball joint"),
     ("camber_ground_deg", "camber to ground", "deg", "- = top in", "", 3),
     ("travel_mm", "wheel travel", "mm", "+ = bump"),
-    ("spring_length_mm", "spring length", "mm", "eye to eye"),
-    ("damper_length_mm", "damper length", "mm", "eye to eye"),
-    ("rocker_deg", "rocker angle", "deg", "from design"),
+    ("spring_length_mm", "spring length", "mm", "", "eye to eye"),
+    ("damper_length_mm", "damper length", "mm", "", "eye to eye"),
+    ("rocker_deg", "rocker angle", "deg", "", "from design"),
     ("road_wheel_deg", "road-wheel angle", "deg", "+ = steer left"),
     ("ackermann_pct", "Ackermann", "%", "100 = true Ackermann, 0 = parallel"),
     ("ackermann_mean_radius_pct", "Ackermann (mean radius)", "%",

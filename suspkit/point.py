@@ -8,8 +8,6 @@ columns of the same name (interface.md section 3).
 
 from __future__ import annotations
 
-from dataclasses import asdict
-
 from suspkit.fields import registered, spec
 
 
@@ -23,20 +21,20 @@ class DesignPoint:
     side-view slopes dx/dz of the contact point and the wheel center (+ = the
     point moves forward as it rises) set anti-dive / anti-squat."""
 
-    track_mm: float = spec("track", "between contact points", digits=1)
-    half_track_mm: float = spec("half-track", "centerline to contact point", digits=1)
+    track_mm: float = spec("track", description="between contact points", digits=1)
+    half_track_mm: float = spec("half-track", description="centerline to contact point", digits=1)
     wheel_center_x_mm: float = spec("wheel-center x", "ISO x, + = forward", digits=1)
     roll_center_height_mm: float = spec()
     spring_motion_ratio: float = spec()
     damper_motion_ratio: float = spec()
     spring_motion_ratio_lbj: float = spec()
     arb_motion_ratio: float | None = spec()
-    camber_gain_deg_per_mm: float = spec("camber gain", "d camber / d travel, bump")
-    bump_steer_deg_per_m: float = spec("bump steer", "d toe / d travel, + = toe-in in bump",
-                                       digits=3)
-    roll_camber_deg_per_deg: float = spec("roll camber", "camber to ground per body roll")
-    roll_steer_deg_per_deg: float = spec("roll steer",
-                                         "road-wheel steer (+ = left) per body roll")
+    camber_gain_deg_per_mm: float = spec("camber gain", description="d camber / d travel, bump")
+    bump_steer_deg_per_m: float = spec(
+        "bump steer", "d toe / d travel, + = toe-in in bump", digits=3)
+    roll_camber_deg_per_deg: float = spec(
+        "roll camber", description="camber to ground per body roll")
+    roll_steer_deg_per_deg: float = spec("roll steer", "road-wheel steer (+ = left) per body roll")
     camber_deg: float = spec()
     toe_deg: float = spec()
     caster_deg: float = spec()
@@ -49,7 +47,3 @@ class DesignPoint:
         "side-view slope, contact point", "dx/dz, + = moves forward in bump")
     side_view_slope_wheel_center: float = spec(
         "side-view slope, wheel center", "dx/dz, + = moves forward in bump")
-
-    def to_dict(self) -> dict[str, float | None]:
-        """Name -> value (the JSON view)."""
-        return asdict(self)

@@ -29,37 +29,36 @@ class AxleSprings(Section):
     damper_motion_ratio: Quantity = spec()
     roll_camber_deg_per_deg: Quantity = spec()
     roll_steer_deg_per_deg: Quantity = spec()
-    static_axle_load_N: Quantity = spec("static axle load", "both wheels")
-    sprung_corner_mass_kg: Quantity = spec("sprung corner mass", "axle load / 2 g - unsprung")
-    spring_rate_N_per_m: Quantity = spec("spring rate", "at the spring")
-    wheel_rate_N_per_m: Quantity = spec("wheel rate", "spring rate x MR^2")
+    static_axle_load_N: Quantity = spec("static axle load", description="both wheels")
+    sprung_corner_mass_kg: Quantity = spec(
+        "sprung corner mass", description="axle load / 2 g - unsprung")
+    spring_rate_N_per_m: Quantity = spec("spring rate", description="at the spring")
+    wheel_rate_N_per_m: Quantity = spec("wheel rate", description="spring rate x MR^2")
     tire_rate_N_per_m: Quantity = spec("tire vertical rate")
-    ride_rate_N_per_m: Quantity = spec("ride rate", "wheel and tire in series")
-    ride_frequency_hz: Quantity = spec("ride frequency", "sprung corner mass")
-    ride_frequency_corner_weight_hz: Quantity = spec("ride frequency (corner weight)",
-                                                     "whole corner mass")
-    wheel_damping_N_s_per_m: Quantity = spec("wheel damping", "damping x damper MR^2")
-    wheel_hop_frequency_hz: Quantity = spec("wheel-hop frequency", "wheel + tire rate")
-    body_mode_frequency_hz: Quantity = spec("body mode frequency", "quarter car, undamped")
-    wheel_hop_mode_frequency_hz: Quantity = spec("wheel-hop mode frequency",
-                                                 "quarter car, undamped")
+    ride_rate_N_per_m: Quantity = spec("ride rate", description="wheel and tire in series")
+    ride_frequency_hz: Quantity = spec("ride frequency", description="sprung corner mass")
+    ride_frequency_corner_weight_hz: Quantity = spec(
+        "ride frequency (corner weight)", description="whole corner mass")
+    wheel_damping_N_s_per_m: Quantity = spec("wheel damping", description="damping x damper MR^2")
+    wheel_hop_frequency_hz: Quantity = spec("wheel-hop frequency", description="wheel + tire rate")
+    body_mode_frequency_hz: Quantity = spec(
+        "body mode frequency", description="quarter car, undamped")
+    wheel_hop_mode_frequency_hz: Quantity = spec(
+        "wheel-hop mode frequency", description="quarter car, undamped")
     body_damping_ratio: Quantity | None = spec("body damping ratio", default=None)
     body_damped_frequency_hz: Quantity | None = spec("body damped frequency", default=None)
-    body_peak_transmissibility: Quantity | None = spec("body peak transmissibility",
-                                                       "road to body", default=None)
+    body_peak_transmissibility: Quantity | None = spec(
+        "body peak transmissibility", description="road to body", default=None)
     body_peak_frequency_hz: Quantity | None = spec("body peak frequency", default=None)
-    roll_stiffness_springs_Nm_per_rad: Quantity = spec("roll stiffness, springs",
-                                                       default=None)
-    roll_stiffness_arb_Nm_per_rad: Quantity = spec("roll stiffness, anti-roll bar",
-                                                   default=None)
+    roll_stiffness_springs_Nm_per_rad: Quantity = spec("roll stiffness, springs", default=None)
+    roll_stiffness_arb_Nm_per_rad: Quantity = spec("roll stiffness, anti-roll bar", default=None)
     arb_twist_rate_Nm_per_rad: Quantity = spec("bar twist rate", default=None)
     arb_motion_ratio: Quantity | None = spec(default=None)
     arb_lever_arm_mm: Quantity | None = spec("bar lever arm", default=None)
     arb_share: Quantity = spec("bar share of suspension roll stiffness", default=None)
     roll_stiffness_tires_Nm_per_rad: Quantity = spec("roll stiffness, tires", default=None)
-    roll_stiffness_Nm_per_rad: Quantity = spec("roll stiffness",
-                                               "springs + bar in series with the tires",
-                                               default=None)
+    roll_stiffness_Nm_per_rad: Quantity = spec(
+        "roll stiffness", description="springs + bar in series with the tires", default=None)
     roll_suspension_Nm_per_rad: float = hidden(0.0)   # springs + bar, at the wheels
     kinematics: Kinematics | None = hidden(None)      # SI, with sources
     notes: tuple[str, ...] = hidden(())
@@ -70,14 +69,14 @@ class AxleTransfer(Section):
     """Lateral load transfer of one axle in the file's steady turn (step
     :func:`suspkit.design.chain.cornering`); + = onto the outside wheel."""
 
-    lateral_load_transfer_N: Quantity = spec("lateral load transfer", "in the turn")
+    lateral_load_transfer_N: Quantity = spec("lateral load transfer", description="in the turn")
     lateral_load_transfer_no_overturning_N: Quantity = spec(
         "lateral load transfer, no overturning term")
     lateral_load_transfer_unsprung_N: Quantity = spec("load transfer, unsprung part")
-    lateral_load_transfer_geometric_N: Quantity = spec("load transfer, geometric part",
-                                                       "through the roll center")
-    lateral_load_transfer_elastic_N: Quantity = spec("load transfer, elastic part",
-                                                     "through the springs and bar")
+    lateral_load_transfer_geometric_N: Quantity = spec(
+        "load transfer, geometric part", description="through the roll center")
+    lateral_load_transfer_elastic_N: Quantity = spec(
+        "load transfer, elastic part", description="through the springs and bar")
     lateral_load_transfer_N_per_g: Quantity = spec("lateral load transfer per g")
     wheel_load_outside_N: Quantity = spec("outside wheel load")
     wheel_load_inside_N: Quantity = spec("inside wheel load")
@@ -107,8 +106,8 @@ class Roll(Section):
 
     total_mass_kg: Quantity = spec("total mass")
     sprung_mass_kg: Quantity = spec("sprung mass")
-    cg_height_mm: Quantity = spec("CG height", "above the ground")
-    sprung_cg_height_mm: Quantity = spec("sprung CG height", "above the ground")
+    cg_height_mm: Quantity = spec("CG height", description="above the ground")
+    sprung_cg_height_mm: Quantity = spec("sprung CG height", description="above the ground")
     roll_axis_height_at_sprung_cg_mm: Quantity = spec("roll-axis height at the sprung CG")
     sprung_cg_above_roll_axis_mm: Quantity = spec("sprung CG above the roll axis")
     roll_stiffness_Nm_per_rad: Quantity = spec()
@@ -127,8 +126,9 @@ class Roll(Section):
 class Cornering(Section):
     """The file's steady turn (step :func:`suspkit.design.chain.cornering`)."""
 
-    lateral_acceleration_g: Quantity = spec("lateral acceleration", "in the road plane")
-    road_normal_weight_N: Quantity = spec("road-normal weight", "W' on a banked road")
+    lateral_acceleration_g: Quantity = spec(
+        "lateral acceleration", description="in the road plane")
+    road_normal_weight_N: Quantity = spec("road-normal weight", description="W' on a banked road")
     lateral_load_transfer_method: Quantity = spec("load-transfer method")
     notes: tuple[str, ...] = hidden(())
 
@@ -137,9 +137,9 @@ class Cornering(Section):
 class Rollover(Section):
     """Rollover thresholds (step :func:`suspkit.design.chain.rollover`)."""
 
-    static_stability_factor: Quantity = spec("static stability factor", "t / 2h")
+    static_stability_factor: Quantity = spec("static stability factor", description="t / 2h")
     minimum_roll_stiffness_Nm_per_rad: Quantity = spec("minimum roll stiffness")
-    rollover_threshold_g: Quantity = spec("rollover threshold", "suspended vehicle")
+    rollover_threshold_g: Quantity = spec("rollover threshold", description="suspended vehicle")
     rollover_threshold_method: Quantity = spec("rollover-threshold method")
     side_pull_ratio: Quantity = spec("side-pull ratio")
     tilt_table_ratio: Quantity = spec("tilt-table ratio")
@@ -157,10 +157,9 @@ class Understeer(Section):
     understeer_tire_deg_per_g: Quantity | None = spec("understeer, tires", default=None)
     understeer_aligning_torque_deg_per_g: Quantity | None = spec(
         "understeer, aligning torque", default=None)
-    understeer_roll_steer_deg_per_g: Quantity | None = spec("understeer, roll steer",
-                                                            default=None)
-    understeer_camber_thrust_deg_per_g: Quantity | None = spec("understeer, camber thrust",
-                                                               default=None)
+    understeer_roll_steer_deg_per_g: Quantity | None = spec("understeer, roll steer", default=None)
+    understeer_camber_thrust_deg_per_g: Quantity | None = spec(
+        "understeer, camber thrust", default=None)
     understeer_lateral_force_compliance_deg_per_g: Quantity | None = spec(
         "understeer, lateral-force compliance steer", default=None)
     understeer_steering_compliance_deg_per_g: Quantity | None = spec(
@@ -209,7 +208,7 @@ class SizedAxle(Section):
     roll_stiffness_arb_Nm_per_rad: Quantity = spec()
     arb_share: Quantity = spec()
     arb_twist_rate_Nm_per_rad: Quantity = spec()
-    arb_diameter_mm: Quantity = spec("bar diameter", "solid or with the file's wall")
+    arb_diameter_mm: Quantity = spec("bar diameter", description="solid or with the file's wall")
 
 
 @registered
