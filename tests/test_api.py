@@ -9,6 +9,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import suspkit as sk
 from suspkit.design.chain import design
@@ -17,10 +19,15 @@ from suspkit.dynamics import params as P
 from suspkit.dynamics.integrate import simulate
 from suspkit.dynamics.maneuvers import build_maneuver
 from suspkit.dynamics.params import pack
-from suspkit.dynamics.vehicle_params import kinematics_tables, params_from_vehicle
+from suspkit.dynamics.vehicle_params import (
+    kinematics_tables,
+    params_from_design,
+    params_from_vehicle,
+)
 
 ECOPRT = sk.load_vehicle("hardpoints/ecoprt.toml")
 GHIKE = sk.load_vehicle("hardpoints/ghike_shim.toml")
+BASE_TABLES = kinematics_tables(design(ECOPRT, size=False))
 
 
 def test_import_suspkit_loads_nothing_heavy():
@@ -73,6 +80,32 @@ def test_vehicle_file_roll_center_changes_the_simulated_car(tmp_path):
     roll_high = high.run().steady("roll_deg")
     roll_base = base.run().steady("roll_deg")
     assert 0.0 < roll_high < 0.95 * roll_base
+
+
+@settings(max_examples=15, deadline=None)
+@given(front_mm=st.floats(0.0, 400.0), rear_mm=st.floats(-50.0, 400.0))
+def test_any_file_roll_center_is_the_tables_value_at_design(front_mm, rear_mm):
+    """For any file roll-center heights, the tables pass through them at zero travel,
+    keep the corners' curve shapes, and the model's fixed RC is the same value."""
+    car = ECOPRT.with_overrides(front={"roll_center_height_mm": front_mm},
+                                rear={"roll_center_height_mm": rear_mm})
+    d = design(car, size=False)
+    tables, base = kinematics_tables(d), BASE_TABLES
+    params = params_from_design(d)
+    for k, (mm, axle) in enumerate(((front_mm, params.front), (rear_mm, params.rear))):
+        at_design = np.interp(0.0, tables[k, 0], tables[k, 3])
+        assert at_design == pytest.approx(mm * 1e-3, abs=1e-12)
+        assert axle.roll_center_height_m == pytest.approx(mm * 1e-3, abs=1e-15)
+        np.testing.assert_allclose(np.diff(tables[k, 3]), np.diff(base[k, 3]), atol=1e-12)
+        np.testing.assert_array_equal(tables[k, :3], base[k, :3])
+
+
+def test_simulation_takes_a_design_too():
+    d = design(GHIKE, size=False)
+    spec = sk.maneuvers.straight(speed_kmh=40.0, duration_s=0.5)
+    assert sk.Simulation(d, spec).design is d
+    with pytest.raises(TypeError, match="not both"):
+        sk.Simulation(d, spec, sk.ModelOptions(), variant="1a")
 
 
 def test_corner_roll_center_tables_are_the_bump_sweep_unchanged():
