@@ -38,7 +38,7 @@ def design_command(
 
     result = design(load_vehicle(vehicle), parse_targets(target or []))
     if json_output:
-        typer.echo(json.dumps(result.to_json(), indent=2))
+        typer.echo(json.dumps(result.to_json(), indent=2, allow_nan=False))
     else:
         print_result(result, Console())
 

@@ -93,7 +93,7 @@ def simulate_command(
     summary = result.summary()
     summary["notes"] = params.meta["notes"]
     summary["tire_source"] = params.meta["tire_source"]
-    (out / "summary.json").write_text(json.dumps(summary, indent=1))
+    (out / "summary.json").write_text(json.dumps(summary, indent=1, allow_nan=False))
     from suspkit.dynamics.plots import write_plots
     write_plots(result, out)
     _print_summary(console, summary, out)

@@ -94,8 +94,8 @@ def test_rough_road_ride_metrics_grow_with_the_road_class():
     params = ghike_shim_appendix()
     rms = {}
     for road in ("B", "D"):
-        res = simulate(params, build_maneuver("rough_road", 20.0, road_class=road,
-                                              duration_s=4.0))
+        res = simulate(params, build_maneuver("rough_road", 20.0, pack(params)[0],
+                                              road_class=road, duration_s=4.0))
         rms[road] = res.summary()["ride"]
     ratio = rms["D"]["rms_body_vertical_accel_m_s2"] / rms["B"]["rms_body_vertical_accel_m_s2"]
     assert ratio == pytest.approx(4.0, rel=0.1)          # two classes: x4 in amplitude
@@ -104,7 +104,7 @@ def test_rough_road_ride_metrics_grow_with_the_road_class():
 
 
 def test_iso8608_profile_has_the_class_psd():
-    prof = iso8608_profile("C", 2000.0, seed=1)
+    prof = iso8608_profile("C", 2000.0, track_m=1.5, seed=1)
     z = prof[:, 1]
     n0 = 0.1
     # variance between 0.05 and 0.2 cycle/m from Gd(n) = 256e-6 (n/n0)^-2
@@ -125,7 +125,7 @@ def test_iso8608_profile_has_the_class_psd():
 ])
 def test_bad_manoeuvre_input_is_a_user_error(name, options, match):
     with pytest.raises(SuspkitInputError, match=match):
-        build_maneuver(name, 16.0, **options)
+        build_maneuver(name, 16.0, pack(ghike_shim_appendix())[0], **options)
 
 
 def test_hand_wheel_input_without_a_steering_ratio_is_a_user_error():

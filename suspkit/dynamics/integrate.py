@@ -7,8 +7,10 @@
   spins integrated through their linear part) over a batch of N parameter sets
   (``pack`` -> (N, N_PARAMS)), compiled, in parallel over the batch.
 
-Rollover: roll beyond ``roll_limit_deg`` or both wheels of one side more than
-50.8 mm (NHTSA's two inches) off the ground; the run stops there cleanly and
+Rollover: roll relative to the road under the car beyond ``roll_limit_deg`` or,
+on a flat road, both wheels of one side more than 50.8 mm (NHTSA's two inches)
+off the ground (on a road profile wheels leave the ground over crests and dips
+with the body level, so only the roll counts there); the run stops there cleanly and
 the summary says so. A run also stops when the speed drops below
 ``stop_speed_m_s`` (braking to rest, where the slip model degenerates).
 """
@@ -23,6 +25,7 @@ from numba import njit, prange
 from scipy.integrate import solve_ivp
 
 from suspkit.dynamics import model as mdl
+from suspkit.dynamics import params as P
 from suspkit.dynamics.maneuvers import Maneuver
 from suspkit.dynamics.model import ModelOptions, static_state
 from suspkit.dynamics.params import VehicleParams, pack
@@ -94,9 +97,13 @@ def signals_at(times, states, p, opt, sched_t, sched, ctrl, path, road, kin):
 
 
 @njit(**JIT)
-def _margins(x, zroad, ctrl):
+def _margins(x, p, zroad, ctrl, flat):
     """(lowest tire compression m, its wheel, rollover margin, speed margin m/s); each
-    event fires when its margin crosses zero from above."""
+    event fires when its margin crosses zero from above. Rollover: the body's roll
+    relative to the road under it (the mean cross-slope of the two axles' wheel
+    tracks) beyond the roll limit, or, on a ``flat`` road (NHTSA's test surface),
+    both wheels of one side 50.8 mm off the ground; on a road profile wheels leave
+    the ground over crests and dips without the body rolling, so only the roll counts."""
     lowest = 1e9
     wheel = 0
     lift = np.empty(4)
@@ -105,8 +112,12 @@ def _margins(x, zroad, ctrl):
         if xte < lowest:
             lowest, wheel = xte, i
         lift[i] = -xte
-    side_lift = max(min(lift[0], lift[2]), min(lift[1], lift[3]))
-    roll_margin = min(ctrl[mdl.ROLL_LIMIT] - abs(x[mdl.PHI]), mdl.TIP_UP_LIFT_M - side_lift)
+    cross_slope = 0.5 * (math.atan((zroad[0] - zroad[1]) / p[P.FRONT + P.TRACK])
+                         + math.atan((zroad[2] - zroad[3]) / p[P.REAR + P.TRACK]))
+    roll_margin = ctrl[mdl.ROLL_LIMIT] - abs(x[mdl.PHI] - cross_slope)
+    if flat:
+        side_lift = max(min(lift[0], lift[2]), min(lift[1], lift[3]))
+        roll_margin = min(roll_margin, mdl.TIP_UP_LIFT_M - side_lift)
     return lowest, wheel, roll_margin, x[mdl.U] - ctrl[mdl.STOP_SPEED]
 
 
@@ -116,7 +127,7 @@ def event_margins(t, x, p, sched_t, sched, ctrl, path, road):
     inp = np.empty(mdl.N_INPUT)
     zroad = np.empty(4)
     mdl.evaluate_inputs(t, x, p, sched_t, sched, ctrl, path, road, inp, zroad)
-    return _margins(x, zroad, ctrl)
+    return _margins(x, p, zroad, ctrl, road.shape[0] <= 1)
 
 
 @dataclass(frozen=True)
@@ -161,7 +172,7 @@ def simulate(params: VehicleParams, maneuver: Maneuver, options: ModelOptions | 
         raise ValueError("simulate runs one vehicle; use simulate_batch for a batch")
     p = p[0]
     arr = _arrays(maneuver, options, kin)
-    x0 = static_state(p, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s)
+    x0 = static_state(p, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s, maneuver.road)
 
     def fun(t, x):
         return rhs_single(t, x, p, *arr.args())
@@ -287,6 +298,7 @@ def _etdrk4_batch(x0, p, opt, grid, table, ctrl, path, road, kin, dt, n_steps, r
         c3 = np.full(mdl.NX, dt / 6.0)
         sig, inp, zroad, work, mass6, rhs6 = _scratch()
         events[k, :] = np.nan
+        flat = road.shape[0] <= 1
         t = 0.0
         rec = 0
         for step in range(n_steps + 1):
@@ -296,7 +308,7 @@ def _etdrk4_batch(x0, p, opt, grid, table, ctrl, path, road, kin, dt, n_steps, r
             if record:
                 out[k, rec, :] = sig
                 rec += 1
-            lowest, wheel, roll_margin, speed_margin = _margins(x, zroad, ctrl)
+            lowest, wheel, roll_margin, speed_margin = _margins(x, pk, zroad, ctrl, flat)
             if lowest < 0.0 and math.isnan(events[k, 0]):
                 events[k, 0] = t
                 events[k, 1] = wheel
@@ -382,8 +394,8 @@ def simulate_batch(params: VehicleParams, maneuver: Maneuver,
     n_steps = int(round(maneuver.duration_s / dt_s))
     record_every = max(1, int(round(output_dt_s / dt_s)))
     n_rec = n_steps // record_every + 1
-    x0 = np.array([static_state(row, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s)
-                   for row in p])
+    x0 = np.array([static_state(row, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s,
+                                maneuver.road) for row in p])
     out = np.empty((p.shape[0], n_rec, mdl.N_SIG))
     events = np.empty((p.shape[0], 4))
     _etdrk4_batch(x0, p, arr.opt, arr.sched_t, arr.sched, arr.ctrl, arr.path, arr.road,

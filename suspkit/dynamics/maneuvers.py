@@ -33,6 +33,7 @@ STEP_RISE_S = 0.2          # step steer: rise time of the ramp to the step (ISO 
 # 1300 steps instead of 3700 at 250 mm) and the table is within 3e-6 m of the curve.
 PATH_SPACING_M = 0.025
 ISO8608_CLASSES = "ABCDEFGH"
+ROAD_BAND_CYCLES_PER_M = (0.011, 2.83)   # ISO 8608's band of spatial frequencies
 
 
 @dataclass(frozen=True)
@@ -325,12 +326,20 @@ def _decel(decel_g: float) -> float:
     return check_number(decel_g, key="decel_g", low=0.0, high=1.5, positive=True, unit=" g")
 
 
-def iso8608_profile(road_class: str, length_m: float, *, seed: int = 0,
+def iso8608_profile(road_class: str, length_m: float, *, track_m: float, seed: int = 0,
                     spacing_m: float = 0.05) -> np.ndarray:
-    """(K, 3) [distance m, z_left m, z_right m]: two independent random tracks with the
-    ISO 8608 displacement PSD ``Gd(n) = Gd(n0) (n / n0)^-2``, n0 = 0.1 cycle/m,
-    Gd(n0) = 16e-6 m^3 for class A times 4 per class (the class's geometric mean),
-    built as a sum of cosines with random phases over 0.01..10 cycle/m."""
+    """(K, 3) [distance m, z_left m, z_right m]: two wheel tracks ``track_m`` apart on an
+    isotropic random surface with the ISO 8608 displacement PSD
+    ``Gd(n) = Gd(n0) (n / n0)^-2``, n0 = 0.1 cycle/m, Gd(n0) = 16e-6 m^3 for class A
+    times 4 per class (the class's geometric mean), built as a sum of cosines with
+    random phases over ISO 8608's band 0.011..2.83 cycle/m. The right track has the
+    left's waves, each shifted in phase by arccos of the coherence of an isotropic
+    surface with this PSD, ``x K1(x)`` with ``x = 2 pi n track_m`` (Dodds & Robson,
+    J. Sound Vib. 31, 1973; K1 the modified Bessel function): both tracks have the
+    class's PSD exactly and share the long waves, so the road's cross-slope stays
+    that of a road (two independent tracks tilted a class-H road by ~60 deg)."""
+    from scipy.special import k1
+
     road_class = road_class.upper()
     if len(road_class) != 1 or road_class not in ISO8608_CLASSES:
         raise SuspkitInputError(f"road class {road_class!r} is not one of A..H",
@@ -338,10 +347,14 @@ def iso8608_profile(road_class: str, length_m: float, *, seed: int = 0,
     gd0 = 16e-6 * 4.0 ** ISO8608_CLASSES.index(road_class)
     rng = np.random.default_rng(seed)
     dn = 0.01
-    n = np.arange(0.01, 10.0, dn)
+    n = np.arange(ROAD_BAND_CYCLES_PER_M[0], ROAD_BAND_CYCLES_PER_M[1], dn)
     amp = np.sqrt(2.0 * gd0 * (n / 0.1) ** -2 * dn)
+    x = 2.0 * np.pi * n * track_m
+    coherence = x * k1(x)
     s = np.arange(-10.0, length_m + 10.0, spacing_m)
-    tracks = [_cosine_sum(s, n, amp, rng.uniform(0, 2 * np.pi, n.size)) for _ in range(2)]
+    phase = rng.uniform(0, 2 * np.pi, n.size)
+    shift = np.arccos(np.clip(coherence, -1.0, 1.0)) * rng.choice([-1.0, 1.0], n.size)
+    tracks = [_cosine_sum(s, n, amp, phase), _cosine_sum(s, n, amp, phase + shift)]
     ramp = np.clip(s / 10.0, 0.0, 1.0)            # fade in over the first 10 m
     return np.column_stack([s, tracks[0] * ramp, tracks[1] * ramp])
 
@@ -358,16 +371,18 @@ def _cosine_sum(s: np.ndarray, n: np.ndarray, amp: np.ndarray, phase: np.ndarray
     return out
 
 
-def rough_road(steering: Steering, *, speed_kmh=50.0, road_class="C", duration_s=10.0,
-               seed=0) -> Maneuver:
-    """Straight run at held speed over an ISO 8608 random road (ride metrics)."""
+def rough_road(steering: Steering, params_row: np.ndarray, *, speed_kmh=50.0, road_class="C",
+               duration_s=10.0, seed=0) -> Maneuver:
+    """Straight run at held speed over an ISO 8608 random road (ride metrics), its
+    two tracks the vehicle's mean track apart."""
     v = _speed(speed_kmh)
     dur = _duration(duration_s)
+    track_m = 0.5 * (params_row[P.FRONT + P.TRACK] + params_row[P.REAR + P.TRACK])
     t, s = _table([0.0, dur], speed=v)
     return Maneuver("rough_road", dur, v, t, s,
-                    road=iso8608_profile(road_class, v * dur + 20.0, seed=seed),
+                    road=iso8608_profile(road_class, v * dur + 20.0, track_m=track_m, seed=seed),
                     max_step_s=0.002, description=f"ISO 8608 class {road_class} road",
-                    settings=_settings(locals()))
+                    settings=_settings(locals(), drop=("params_row",)))
 
 
 def straight(steering: Steering, *, speed_kmh=50.0, duration_s=2.0,
@@ -400,7 +415,7 @@ BUILDERS = {
     "constant_radius": constant_radius, "braking_in_turn": braking_in_turn,
     "split_mu": split_mu_braking, "rough_road": rough_road, "straight": straight,
 }
-NEEDS_PARAMS = ("braking_in_turn", "split_mu")
+NEEDS_PARAMS = ("braking_in_turn", "split_mu", "rough_road")
 
 
 def build_maneuver(name: str, steering_ratio: float | None, params_row: np.ndarray | None = None,

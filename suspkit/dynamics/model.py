@@ -206,6 +206,13 @@ def evaluate_inputs(t, x, p, sched_t, sched, ctrl, path, road, inp, zroad):
         for i in range(4):
             base = P.FRONT if i < 2 else P.REAR
             inp[DRIVE_COL + i] += 0.5 * force * p[base + P.DRIVE] * p[base + P.R0]
+    road_under_wheels(x, p, road, zroad)
+
+
+@njit(**JIT)
+def road_under_wheels(x, p, road, zroad):
+    """``zroad`` (4): the road height (m, + = up) under each wheel at the state's
+    position from ``road`` (K, 3) [distance, z_left, z_right] m (empty: flat)."""
     for i in range(4):
         zroad[i] = 0.0
     if road.shape[0] > 1:
@@ -468,17 +475,23 @@ def vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, want_sig, want_spin_jac, wo
                 sig[NB + 4 * k + i] = values[k]
 
 
-def static_state(params_row: np.ndarray, speed_m_s: float,
-                 roll_rate_rad_s: float = 0.0) -> np.ndarray:
+def static_state(params_row: np.ndarray, speed_m_s: float, roll_rate_rad_s: float = 0.0,
+                 road: np.ndarray | None = None) -> np.ndarray:
     """The equilibrium state of one packed vehicle in straight running at
-    ``speed_m_s`` on a flat road (seed spec 7.1): springs and tires at their
-    static compressions, wheels rolling at u / r; optionally a roll rate."""
+    ``speed_m_s`` (seed spec 7.1) on the road under it at the start: springs and
+    tires at their static compressions, the total tire compression x_t less the
+    road height under each wheel (``road`` (K, 3) as :func:`evaluate_inputs`
+    reads it; None: flat), so every wheel carries its static load at t = 0;
+    wheels rolling at u / r; optionally a roll rate."""
     x = np.zeros(NX)
     x[U] = speed_m_s
     x[WX] = roll_rate_rad_s
+    zroad = np.zeros(4)
+    if road is not None:
+        road_under_wheels(x, params_row, np.ascontiguousarray(road, dtype=float), zroad)
     for i in range(4):
         base = P.FRONT if i < 2 else P.REAR
         xti = params_row[base + P.XTI]
-        x[XT + i] = xti
+        x[XT + i] = xti - zroad[i]
         x[OMEGA + i] = speed_m_s / (params_row[base + P.R0] - xti)
     return x

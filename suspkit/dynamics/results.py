@@ -74,21 +74,36 @@ class SimulationResult:
         }
         if self.meta["maneuver"] == "rough_road":
             out["ride"] = self.ride_metrics()
-        return out
+        return _finite_or_null(out)
 
     def ride_metrics(self, skip_s: float = 1.0) -> dict:
         """RMS vertical body acceleration (m/s^2), RMS suspension travel (mm) and RMS
-        dynamic tire load (N, about the mean) per wheel, after ``skip_s``."""
+        dynamic tire load (N, about the mean) per wheel, after ``skip_s`` (the road's
+        fade-in; in a run shorter than twice that, after half the run: ``skip_s`` in
+        the result says which)."""
         t = self.table["time_s"]
+        skip_s = min(skip_s, 0.5 * float(t[-1]))
         sel = t >= skip_s
+
         def rms(name):
             x = self.table[name][sel]
             return float(np.sqrt(np.mean((x - np.mean(x)) ** 2)))
         return {
+            "skip_s": skip_s,
             "rms_body_vertical_accel_m_s2": rms("az_g") * GRAVITY_M_S2,
             "rms_travel_mm": {c: rms(f"travel_{c}_mm") for c in mdl.CORNERS},
             "rms_dynamic_tire_load_N": {c: rms(f"fz_{c}_N") for c in mdl.CORNERS},
         }
+
+
+def _finite_or_null(value):
+    """``value`` with every NaN or infinite float (nested in dicts) as None: a
+    summary is written as strict JSON."""
+    if isinstance(value, dict):
+        return {k: _finite_or_null(v) for k, v in value.items()}
+    if isinstance(value, float) and not np.isfinite(value):
+        return None
+    return value
 
 
 def _signed_peak(x: np.ndarray) -> float:
