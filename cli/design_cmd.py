@@ -12,7 +12,10 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
+from suspkit.cli.strict import report as report_warnings
+from suspkit.cli.strict import strict_option
 from suspkit.errors import SuspkitInputError
+from suspkit.plausibility import vehicle_warnings
 from suspkit.vehicle import TARGET_KEYS, check_targets, load_vehicle
 
 if TYPE_CHECKING:
@@ -32,11 +35,14 @@ def design_command(
         None, "--target", metavar="KEY=VALUE",
         help="A sizing target over the file's [targets], e.g. roll_gradient_deg_per_g=6.5 "
              f"(keys: {', '.join(sorted(TARGET_KEYS))}). Repeatable."),
+    strict: bool = strict_option(),
 ) -> None:
     """Ride, roll, load transfer, rollover and understeer of a vehicle file."""
     from suspkit.design.chain import design  # scipy: loaded when the command runs
 
-    result = design(load_vehicle(vehicle), parse_targets(target or []))
+    car = load_vehicle(vehicle)
+    report_warnings(vehicle_warnings(car), strict)
+    result = design(car, parse_targets(target or []))
     if json_output:
         typer.echo(json.dumps(result.to_json(), indent=2, allow_nan=False))
     else:

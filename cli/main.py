@@ -11,6 +11,7 @@ import sys
 
 import typer
 
+from suspkit.cli import strict
 from suspkit.errors import SuspkitInputError
 
 app = typer.Typer(
@@ -38,6 +39,7 @@ def main() -> None:
     """Entry point: run the app. A user error (bad file, bad value, unknown
     option, missing argument) becomes one line on stderr and exit code 2."""
     _register_commands()
+    strict.discard()
     try:
         code = app(standalone_mode=False)
     except SuspkitInputError as err:
@@ -54,6 +56,7 @@ def main() -> None:
             sys.exit(2)
         prefix = f"{ctx.command_path}: " if ctx is not None else ""
         _fail(prefix + err.format_message(), getattr(err, "exit_code", 2))
+    strict.flush()
     sys.exit(code if isinstance(code, int) else 0)
 
 
@@ -64,5 +67,6 @@ def _is_usage_error(err: Exception) -> bool:
 
 
 def _fail(message: str, code: int = 2) -> None:
+    strict.discard()          # a failed command prints its one error line only
     print(f"error: {message}", file=sys.stderr)
     sys.exit(code)

@@ -18,7 +18,10 @@ import typer
 from rich.console import Console
 from rich.progress import Progress
 
+from suspkit.cli.strict import report as report_warnings
+from suspkit.cli.strict import strict_option
 from suspkit.errors import SuspkitInputError
+from suspkit.plausibility import vehicle_warnings
 from suspkit.vehicle import load_vehicle
 
 # the model's variants (suspkit.dynamics.model.VARIANTS, which checks the name); the
@@ -62,6 +65,7 @@ def simulate_command(
     vary: str = typer.Option(None, help="Batch: FIELD=START:STOP:N "
                              "(fixed-step exponential RK4, 5 ms)."),
     out: Path = typer.Option(Path("simulate_out"), help="Output directory."),
+    strict: bool = strict_option(),
 ) -> None:
     """Simulate a manoeuvre with the 14-DOF model (seed 000) built from the design chain."""
     from suspkit.dynamics.integrate import simulate
@@ -71,6 +75,7 @@ def simulate_command(
     from suspkit.dynamics.vehicle_params import kinematics_tables, params_from_vehicle
 
     vehicle = load_vehicle(vehicle_file)
+    report_warnings(vehicle_warnings(vehicle), strict)
     params = params_from_vehicle(vehicle)
     options = ModelOptions(variant=variant, gyroscopic=gyroscopic, relaxation=relaxation,
                            kinematics_table=kinematics_table, tire_camber=tire_camber)

@@ -18,8 +18,11 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 from suspkit import report
 from suspkit.cli.options import DEFAULT_BUMP, DEFAULT_STEPS, parse_number, parse_range, parse_steps
+from suspkit.cli.strict import report as report_warnings
+from suspkit.cli.strict import strict_option
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
+from suspkit.plausibility import corner_warnings
 from suspkit.table import SweepTable
 from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
 
@@ -219,9 +222,13 @@ def sweep(
     grid: bool = typer.Option(False, "--grid", help="Bump x steer grid over --bump and --steer."),
     axle: str = typer.Option("front", "--axle", metavar="front|rear",
                              help="Vehicle file: which axle's corner (its wheelbase is used)."),
+    strict: bool = strict_option(),
 ) -> None:
     """Run kinematic sweeps of a corner and write tables, plots and report.html."""
     corner, wheelbase_mm = load_sweep_corner(file, axle)
+    from suspkit.sweep import design_point
+
+    report_warnings(corner_warnings(corner, design_point(corner)), strict)
     requests = plan_sweeps(bump=bump, roll=roll, steer=steer, steps=steps, travel=travel,
                            wheelbase=wheelbase, grid=grid, default_wheelbase_mm=wheelbase_mm)
     chosen = parse_formats(formats)

@@ -13,7 +13,10 @@ from rich.markup import escape
 from rich.table import Table
 
 from suspkit.anti import vehicle_anti_pct
+from suspkit.cli.strict import report as report_warnings
+from suspkit.cli.strict import strict_option
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
+from suspkit.plausibility import corner_warnings, vehicle_warnings
 from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
 
 # design_point() key -> (label, unit, digits)
@@ -43,12 +46,14 @@ def register(app: typer.Typer) -> None:
 
 
 def validate(file: Path = typer.Argument(..., metavar="FILE",
-                                        help="Hardpoint (corner) or vehicle TOML file.")) -> None:
+                                        help="Hardpoint (corner) or vehicle TOML file."),
+             strict: bool = strict_option()) -> None:
     """Check a hardpoint or vehicle file and print a summary."""
     data = read_toml(file)
     console = Console()
     if is_vehicle_table(data):
         vehicle = vehicle_from_dict(data, source=str(file), base_dir=file.parent)
+        report_warnings(vehicle_warnings(vehicle), strict)
         for table in vehicle_tables(vehicle):
             console.print(table)
     else:
@@ -56,6 +61,7 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
 
         corner = corner_from_dict(data, source=str(file))
         design = design_point(corner)
+        report_warnings(corner_warnings(corner, design), strict)
         console.print(corner_table(corner, data.get("units", "mm")))
         console.print(points_table(corner))
         console.print(design_table(design))

@@ -18,6 +18,7 @@ import numpy as np
 
 from suspkit.errors import SuspkitInputError
 from suspkit.files import read_text
+from suspkit.plausibility import check_corner
 from suspkit.toml_writer import format_hardpoint_toml
 from suspkit.validation import Reader
 
@@ -317,7 +318,9 @@ def _point(read: Reader, value, units: str, key: str) -> np.ndarray:
 
 
 def _check_geometry(corner: Corner) -> None:
-    """Coincident points, zero-length links and arms with no lever."""
+    """Coincident points, zero-length links, arms with no lever, and what cannot
+    be a corner (:func:`suspkit.plausibility.check_corner`)."""
+    check_corner(corner)
     pts = corner.points
     for a, b, what in DISTINCT_PAIRS:
         if a in pts and b in pts and np.linalg.norm(pts[a] - pts[b]) < MIN_LENGTH_MM:

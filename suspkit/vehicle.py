@@ -23,6 +23,7 @@ from pathlib import Path
 from suspkit.dynamics.tire_coefficients import check_magic_formula
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import PLAUSIBLE_RADIUS_MM, Corner, load_corner, read_toml
+from suspkit.plausibility import check_vehicle_corners
 from suspkit.validation import Reader
 
 AXLES = ("front", "rear")
@@ -71,7 +72,7 @@ RANGES = {
     "roll_stiffness_Nm_per_rad": (0.0, 1e8), "twist_rate_Nm_per_rad": (0.0, 1e8),
     "lever_arm_mm": (1.0, 2000.0), "diameter_mm": (1.0, 500.0), "wall_mm": (0.1, 250.0),
     "active_length_mm": (10.0, 5000.0), "shear_modulus_GPa": (1.0, 500.0),
-    "radius_mm": PLAUSIBLE_RADIUS_MM, "vertical_rate_N_per_m": (1e3, 1e9),
+    "vertical_rate_N_per_m": (1e3, 1e9),
     "cornering_stiffness_N_per_deg": (0.0, 1e6), "camber_stiffness_N_per_deg": (0.0, 1e6),
     "aligning_stiffness_Nm_per_deg": (0.0, 1e6),
     "ratio": (1.0, 100.0), "stiffness_Nm_per_deg": (0.0, 1e7),
@@ -310,7 +311,9 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
     wheelbase_m = reader.positive(data, "wheelbase_mm", "") * 1e-3
     axle_tables = {axle: reader.table(data, axle, "") for axle in AXLES}
     corners = {axle: _corner(axle_tables[axle], axle, reader, base_dir) for axle in AXLES}
-    tires = {axle: _tire(axle_tables[axle], axle, reader) for axle in AXLES}
+    tires = {axle: _tire(axle_tables[axle], axle, reader, corners[axle]) for axle in AXLES}
+    check_vehicle_corners(source=source, wheelbase_mm=wheelbase_m * 1e3, corners=corners,
+                          tire_radius_mm={a: tires[a].radius_m * 1e3 for a in AXLES})
     mass = _mass(reader.table(data, "mass", ""), wheelbase_m, tires, reader)
     axles = {axle: _axle(axle_tables[axle], axle, corners[axle], tires[axle], reader)
              for axle in AXLES}
@@ -348,7 +351,9 @@ def _corner(table: dict, axle: str, reader: Reader, base_dir: Path | None) -> Co
     return load_corner(path)
 
 
-def _tire(axle_table: dict, axle: str, reader: Reader) -> Tire:
+def _tire(axle_table: dict, axle: str, reader: Reader, corner: Corner | None) -> Tire:
+    """The axle's tire; its radius within PLAUSIBLE_RADIUS_MM, or, with a corner
+    file, checked against the corner's by :func:`check_vehicle_corners`."""
     prefix = f"{axle}.tire"
     table = reader.table(axle_table, "tire", axle)
     reader.keys(table, _TIRE_KEYS, prefix)
@@ -356,7 +361,8 @@ def _tire(axle_table: dict, axle: str, reader: Reader) -> Tire:
                for k in ("cornering_stiffness_N_per_deg", "camber_stiffness_N_per_deg",
                          "aligning_stiffness_Nm_per_deg")}
     rad = {k: None if v is None else math.degrees(v) for k, v in per_deg.items()}
-    radius_mm = reader.positive(table, "radius_mm", prefix)
+    radius_mm = reader.positive(table, "radius_mm", prefix,
+                                bounds=None if corner else PLAUSIBLE_RADIUS_MM)
     magic = reader.table(table, "magic_formula", prefix, required=False) or None
     check_magic_formula(magic, reader, f"{prefix}.magic_formula")
     if magic and magic.get("unloaded_radius_mm", radius_mm) < radius_mm:

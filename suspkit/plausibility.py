@@ -1,0 +1,173 @@
+"""Geometry plausibility and vehicle-to-corner cross-checks.
+
+Three kinds of check, with the thresholds below (stated in the README):
+
+- :func:`check_corner` (at load time, an error): what cannot be a corner. A
+  moving point of the upright or an arm's outer joint on the wrong side of the
+  centreline (chassis points, such as an anti-roll-bar pivot or a centre
+  rocker, may sit at or across it); a point more than the tire radius below the
+  ground; a half-track beyond :data:`MAX_HALF_TRACK_MM`; an arm whose outer
+  joint lies inboard of both its chassis pivots; a McPherson strut axis more
+  than :data:`MAX_STRUT_TILT_DEG` from vertical.
+- :func:`corner_warnings` / :func:`vehicle_warnings` (after the design point is
+  solved): the implausible, one :class:`PlausibilityWarning` each: KPI beyond
+  :data:`WARN_KPI_DEG`, caster beyond :data:`WARN_CASTER_DEG`, a spring, damper
+  or bar motion ratio beyond :data:`WARN_MOTION_RATIO`, a roll-centre height
+  outside +-:data:`WARN_ROLL_CENTER_MM`.
+- :func:`check_vehicle_corners` (at load time, an error naming both values):
+  the corners' wheel-centre x against ``wheelbase_mm``
+  (:data:`WHEELBASE_TOLERANCE`), each axle's tire radius against its corner's
+  (:data:`TIRE_RADIUS_TOLERANCE`), a steered front corner and the front ahead of
+  the rear (corner files of one vehicle share its frame: x = 0 at the front axle).
+
+Frame ISO 8855, mm, left corner (y > 0), as :mod:`suspkit.hardpoints`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from suspkit.errors import SuspkitInputError
+
+if TYPE_CHECKING:
+    from suspkit.hardpoints import Corner
+
+MAX_HALF_TRACK_MM = 3000.0
+MAX_STRUT_TILT_DEG = 45.0
+WARN_KPI_DEG = 25.0
+WARN_CASTER_DEG = 20.0
+WARN_MOTION_RATIO = 3.0
+WARN_ROLL_CENTER_MM = 1000.0
+# (relative, absolute mm): a difference within the larger of the two is accepted
+WHEELBASE_TOLERANCE = (0.02, 20.0)
+TIRE_RADIUS_TOLERANCE = (0.05, 10.0)
+
+# The arms: (outer joint, chassis pivots).
+ARMS = (("lca_outer", ("lca_front", "lca_rear")), ("uca_outer", ("uca_front", "uca_rear")))
+UPRIGHT_POINTS = ("lca_outer", "uca_outer", "tie_rod_outer", "strut_lower")
+
+
+@dataclass(frozen=True)
+class PlausibilityWarning:
+    """An implausible value: ``str()`` reads ``FILE: key: problem`` like an error."""
+
+    source: str
+    key: str
+    message: str
+
+    def __str__(self) -> str:
+        return str(SuspkitInputError(self.message, source=self.source, key=self.key))
+
+
+def _fail(corner: Corner, key: str, message: str):
+    raise SuspkitInputError(message, source=corner.source, key=key)
+
+
+def check_corner(corner: Corner) -> None:
+    """Reject what cannot be a corner (module doc); ``corner`` on either side."""
+    pts = {k: v * np.array([1.0, corner.y_sign, 1.0]) for k, v in corner.points.items()}
+    center_y = float(corner.wheel_center_mm[1]) * corner.y_sign
+    if center_y > MAX_HALF_TRACK_MM:
+        _fail(corner, "wheel.center", f"half-track {center_y:g} mm is beyond "
+              f"{MAX_HALF_TRACK_MM:g} mm: check the units")
+    moving = [*UPRIGHT_POINTS, *(k for k, body in corner.attach.items() if body == "upright")]
+    for key in dict.fromkeys(moving):
+        if key in pts and pts[key][1] <= 0.0:
+            _fail(corner, f"points.{key}", f"y = {pts[key][1]:g} mm is on the wrong side of "
+                  "the centreline: the upright and the arms' outer joints of a left corner "
+                  "have y > 0")
+    floor = -corner.wheel_radius_mm
+    for key, p in pts.items():
+        if p[2] < floor:
+            _fail(corner, f"points.{key}", f"z = {p[2]:g} mm is more than the tire radius "
+                  f"({corner.wheel_radius_mm:g} mm) below the ground: check the units and "
+                  "the frame (z = 0 on the ground)")
+    for outer, pivots in ARMS:
+        if outer in pts and all(k in pts for k in pivots):
+            inner_y = min(pts[k][1] for k in pivots)
+            if pts[outer][1] < inner_y:
+                _fail(corner, f"points.{outer}", f"y = {pts[outer][1]:g} mm is inboard of "
+                      f"the arm's chassis pivots ({' and '.join(pivots)}, y >= {inner_y:g} mm)")
+    if corner.type == "macpherson":
+        axis = pts["strut_top"] - pts["strut_lower"]
+        tilt = math.degrees(math.acos(min(1.0, abs(axis[2]) / np.linalg.norm(axis))))
+        if tilt > MAX_STRUT_TILT_DEG:
+            _fail(corner, "points.strut_top", f"the strut axis is {tilt:.1f} deg from vertical "
+                  f"(more than {MAX_STRUT_TILT_DEG:g} deg): not a McPherson strut")
+
+
+def corner_warnings(corner: Corner, point: dict, *, source: str | None = None,
+                    prefix: str = "") -> list[PlausibilityWarning]:
+    """The implausible values of a solved design point (:func:`suspkit.sweep.design_point`
+    of ``corner``); keys are the design-point names after ``prefix``."""
+    source = source or corner.source
+    checks = [("kpi_deg", WARN_KPI_DEG, "deg", "KPI"),
+              ("caster_deg", WARN_CASTER_DEG, "deg", "caster"),
+              ("spring_motion_ratio", WARN_MOTION_RATIO, "", "spring motion ratio"),
+              ("damper_motion_ratio", WARN_MOTION_RATIO, "", "damper motion ratio"),
+              ("arb_motion_ratio", WARN_MOTION_RATIO, "", "anti-roll-bar motion ratio"),
+              ("roll_center_height_mm", WARN_ROLL_CENTER_MM, "mm", "roll-centre height")]
+    warnings = []
+    for key, limit, unit, what in checks:
+        value = point.get(key)
+        if value is not None and np.isfinite(value) and abs(value) > limit:
+            warnings.append(PlausibilityWarning(
+                source, f"{prefix}{key}", f"{what} {value:.4g}{' ' + unit if unit else ''} "
+                f"is beyond +-{limit:g}{' ' + unit if unit else ''}: implausible geometry"))
+    return warnings
+
+
+def vehicle_warnings(vehicle) -> list[PlausibilityWarning]:
+    """:func:`corner_warnings` of each axle's corner (solved once, cached on the axle)."""
+    warnings = []
+    for axle in (vehicle.front, vehicle.rear):
+        if axle.corner is not None:
+            warnings += corner_warnings(axle.corner, axle.design_point,
+                                        source=axle.corner.source)
+    return warnings
+
+
+def _within(a: float, b: float, tolerance: tuple[float, float]) -> tuple[bool, float]:
+    allowed = max(tolerance[0] * max(abs(a), abs(b)), tolerance[1])
+    return abs(a - b) <= allowed, allowed
+
+
+def check_vehicle_corners(*, source: str, wheelbase_mm: float,
+                          corners: dict[str, Corner | None],
+                          tire_radius_mm: dict[str, float]) -> None:
+    """Cross-check a vehicle file against its corner files (module doc): errors name
+    the vehicle file's key and both values."""
+
+    def fail(key: str, message: str):
+        raise SuspkitInputError(message, source=source, key=key)
+
+    front, rear = corners.get("front"), corners.get("rear")
+    if front is not None and not front.steered:
+        fail("front.corner", f"{front.source} is not steered (steered = false): the front "
+             "corner must be (the rear corner given as the front?)")
+    for axle, corner in corners.items():
+        if corner is None:
+            continue
+        ok, allowed = _within(tire_radius_mm[axle], corner.wheel_radius_mm,
+                              TIRE_RADIUS_TOLERANCE)
+        if not ok:
+            fail(f"{axle}.tire.radius_mm", f"{tire_radius_mm[axle]:g} mm, but the corner "
+                 f"{corner.source} has wheel.radius = {corner.wheel_radius_mm:g} mm "
+                 f"(more than {allowed:g} mm apart)")
+    if front is None or rear is None:
+        return
+    x_front = float(front.wheel_center_mm[0])
+    x_rear = float(rear.wheel_center_mm[0])
+    if x_front <= x_rear:
+        fail("rear.corner", f"the rear corner's wheel center (x = {x_rear:g} mm, "
+             f"{rear.source}) is not behind the front's (x = {x_front:g} mm, "
+             f"{front.source}): front and rear swapped, or one corner used for both axles?")
+    ok, allowed = _within(x_front - x_rear, wheelbase_mm, WHEELBASE_TOLERANCE)
+    if not ok:
+        fail("wheelbase_mm", f"{wheelbase_mm:g} mm, but the corners' wheel centers are "
+             f"{x_front - x_rear:g} mm apart in x (front x = {x_front:g}, rear x = "
+             f"{x_rear:g} mm; more than {allowed:g} mm from the wheelbase)")
