@@ -12,7 +12,7 @@ import sys
 import typer
 
 from suspkit.cli import strict
-from suspkit.errors import SuspkitInputError
+from suspkit.errors import SuspkitInputError, one_line
 
 app = typer.Typer(
     name="suspkit",
@@ -68,5 +68,5 @@ def _is_usage_error(err: Exception) -> bool:
 
 def _fail(message: str, code: int = 2) -> None:
     strict.discard()          # a failed command prints its one error line only
-    print(f"error: {message}", file=sys.stderr)
+    print(f"error: {one_line(message)}", file=sys.stderr)
     sys.exit(code)

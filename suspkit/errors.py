@@ -13,7 +13,16 @@ class SuspkitInputError(Exception):
         self.source = source
         self.key = key
         parts = [p for p in (source, key) if p]
-        super().__init__(": ".join([*parts, message]))
+        super().__init__(one_line(": ".join([*parts, message])))
+
+
+# Characters str.splitlines() breaks at: echoed from user input, they are escaped.
+_LINE_BREAKS = {c: repr(c)[1:-1] for c in "\n\r\v\f\x1c\x1d\x1e\x85\u2028\u2029"}
+
+
+def one_line(text: str) -> str:
+    """``text`` with every line-breaking character written as its escape."""
+    return text.translate(str.maketrans(_LINE_BREAKS))
 
 
 class LinkageLockupError(SuspkitInputError):
