@@ -119,7 +119,9 @@ def test_iso8608_profile_has_the_class_psd():
 @pytest.mark.parametrize("name,options,match", [
     ("warp_drive", {}, "unknown manoeuvre"),
     ("step_steer", {"speed_kmh": -3.0}, "speed"),
-    ("step_steer", {"steer_deg": 80.0}, "road-wheel steer"),
+    ("step_steer", {"steer_deg": 80.0}, "steer: must be between -45 and 45 deg at the road"),
+    ("j_turn", {"steer_deg": 5.0, "rate_deg_s": 0.0}, "rate_deg_s: must be > 0"),
+    ("ramp_steer", {"rate_deg_s": 0.0}, "rate_deg_s: must not be 0"),
     ("double_lane_change", {"steer_deg": 2.0}, "option not accepted"),
     ("rough_road", {"road_class": "Z"}, "road class"),
 ])

@@ -288,7 +288,8 @@ def fuzz_sweep_options(capsys, options):
 
 
 MANEUVERS = st.sampled_from(["straight", "step-steer", "rough-road", "j-turn", "split-mu",
-                             "warp", "", "ROUGH_ROAD"])
+                             "fishhook", "ramp-steer", "constant-radius", "warp", "",
+                             "ROUGH_ROAD"])
 DURATIONS = st.sampled_from(["0.05", "0.1", "0", "-1", "nan", "1e400", "abc", "0.2"])
 
 
@@ -303,7 +304,9 @@ def fuzz_simulate(capsys, maneuver, duration, options):
 
 SIMULATE_OPTIONS = st.lists(st.tuples(st.sampled_from(["--speed-kmh", "--steer-deg", "--mu",
                                                        "--road-class", "--decel-g",
-                                                       "--variant"]), OPTION_TEXT),
+                                                       "--variant", "--rate-deg-s",
+                                                       "--hand-wheel-deg", "--radius-m"]),
+                                       OPTION_TEXT),
                             max_size=2)
 
 

@@ -95,9 +95,8 @@ class Steering:
         else:
             hand = default_hand_wheel_deg if hand_wheel_deg is None else hand_wheel_deg
             value = hand / self.ratio()
-        if not math.isfinite(value) or abs(value) > ROAD_WHEEL_LIMIT_DEG:
-            raise SuspkitInputError(f"road-wheel steer {value:.1f} deg is outside "
-                                    f"+-{ROAD_WHEEL_LIMIT_DEG:.0f} deg", key="steer")
+        check_number(value, key="steer", low=-ROAD_WHEEL_LIMIT_DEG, high=ROAD_WHEEL_LIMIT_DEG,
+                     unit=" deg at the road wheel")
         return math.radians(value)
 
     def ratio(self) -> float:
@@ -158,9 +157,11 @@ def ramp_steer(steering: Steering, *, speed_kmh=50.0, rate_deg_s=3.0, hand_wheel
     """Steer ramp from ``t_start_s`` at ``rate_deg_s`` (road wheel, or hand wheel with
     ``hand_wheel_rate``), speed held; seed 000: 3 deg/s at the road wheel, 50 km/h.
     Also the slowly-increasing-steer steady-state test (ISO 4138) at a low rate."""
-    rate = rate_deg_s / (steering.ratio() if hand_wheel_rate else 1.0)
-    if not math.isfinite(rate) or rate == 0.0 or abs(rate) > 100.0:
-        raise SuspkitInputError(f"steer rate {rate_deg_s} deg/s makes no sense", key="rate")
+    rate = check_number(rate_deg_s, key="rate_deg_s") / (
+        steering.ratio() if hand_wheel_rate else 1.0)
+    check_number(rate, key="rate_deg_s", low=-100.0, high=100.0, unit=" deg/s at the road wheel")
+    if rate == 0.0:
+        raise SuspkitInputError("must not be 0 (a ramp needs a rate)", key="rate_deg_s")
     v = _speed(speed_kmh)
     end = _duration(duration_s)
     t, s = _table([0.0, t_start_s, end], steer=np.radians([0.0, 0.0, rate * (end - t_start_s)]),
@@ -175,7 +176,7 @@ def j_turn(steering: Steering, *, speed_kmh=50.0, steer_deg=None, hand_wheel_deg
     """NHTSA J-turn: hand wheel to the amplitude at ``rate_deg_s`` (1000 deg/s), held,
     throttle off. Default -180 deg (right turn, as seed 000 Fig 5 reads)."""
     delta = steering.road_wheel_rad(steer_deg, hand_wheel_deg, -180.0)
-    rise = abs(math.degrees(delta)) * steering.ratio() / rate_deg_s
+    rise = abs(math.degrees(delta)) * steering.ratio() / _hand_wheel_rate(rate_deg_s)
     v = _speed(speed_kmh)
     t, s = _table([0.0, t_start_s, t_start_s + rise, _duration(duration_s)],
                   steer=[0.0, 0.0, delta, delta], speed=_held(v, hold_speed))
@@ -190,7 +191,7 @@ def fishhook(steering: Steering, *, speed_kmh=60.0, steer_deg=None, hand_wheel_d
     """NHTSA fishhook: +A at 720 deg/s, fixed dwell (NHTSA times it from the roll rate),
     -A at 720 deg/s, held 3 s, coasting. Default A = 270 deg hand wheel."""
     delta = steering.road_wheel_rad(steer_deg, hand_wheel_deg, 270.0)
-    rise = abs(math.degrees(delta)) * steering.ratio() / rate_deg_s
+    rise = abs(math.degrees(delta)) * steering.ratio() / _hand_wheel_rate(rate_deg_s)
     t1 = t_start_s + rise
     t2 = t1 + dwell_s
     t3 = t2 + 2 * rise
@@ -320,6 +321,11 @@ def split_mu_braking(steering: Steering, params_row: np.ndarray, *, speed_kmh=10
                   mu=np.tile([mu_left, mu_right, mu_left, mu_right], (4, 1)))
     return Maneuver("split_mu", duration_s, v, t, s, description="split-mu braking",
                     settings=_settings(locals(), drop=("params_row",)))
+
+
+def _hand_wheel_rate(rate_deg_s: float) -> float:
+    return check_number(rate_deg_s, key="rate_deg_s", low=0.0, high=5000.0, positive=True,
+                        unit=" deg/s at the hand wheel")
 
 
 def _decel(decel_g: float) -> float:
