@@ -21,6 +21,7 @@ from suspkit.cli.options import DEFAULT_BUMP, DEFAULT_STEPS, parse_number, parse
 from suspkit.cli.strict import report as report_warnings
 from suspkit.cli.strict import strict_option
 from suspkit.errors import SuspkitInputError
+from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
 from suspkit.plausibility import corner_warnings
 from suspkit.table import SweepTable
@@ -166,12 +167,11 @@ def summary_lines(tables: list[SweepTable]) -> list[str]:
 
 def write_outputs(corner: Corner, tables: list[SweepTable], out: Path,
                   formats: list[str]) -> list[Path]:
-    """Write each table in the requested formats, and report.html; returns the files."""
+    """Write each table in the requested formats, and report.html, into the folder
+    ``out`` (a run's staging folder, :class:`suspkit.files.OutputFolder`); returns
+    the files."""
     from suspkit.sweep import design_point
 
-    if out.exists() and not out.is_dir():
-        raise SuspkitInputError("exists and is not a directory", key="--out", source=str(out))
-    out.mkdir(parents=True, exist_ok=True)
     written: list[Path] = []
     figures = []
     data_writers = {"csv": SweepTable.write_csv, "json": SweepTable.write_json}
@@ -223,6 +223,7 @@ def sweep(
     axle: str = typer.Option("front", "--axle", metavar="front|rear",
                              help="Vehicle file: which axle's corner (its wheelbase is used)."),
     strict: bool = strict_option(),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Run kinematic sweeps of a corner and write tables, plots and report.html."""
     corner, wheelbase_mm = load_sweep_corner(file, axle)
@@ -232,12 +233,14 @@ def sweep(
     requests = plan_sweeps(bump=bump, roll=roll, steer=steer, steps=steps, travel=travel,
                            wheelbase=wheelbase, grid=grid, default_wheelbase_mm=wheelbase_mm)
     chosen = parse_formats(formats)
-    tables = [_run_with_progress(corner, request) for request in requests]
     stem = file.stem if wheelbase_mm is None else f"{file.stem}_{axle}"
-    written = write_outputs(corner, tables, out or Path("out") / stem, chosen)
+    folder = OutputFolder(out or Path("out") / stem, run="sweep", force=force)
+    with folder as stage:
+        tables = [_run_with_progress(corner, request) for request in requests]
+        written = write_outputs(corner, tables, stage, chosen)
     print(f"{corner.name} ({corner.type}, {file})")
     for line in summary_lines(tables):
         print(line)
     print("wrote:")
     for path in written:
-        print(f"  {path}")
+        print(f"  {folder.path / path.name}")

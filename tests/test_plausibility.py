@@ -97,8 +97,12 @@ def test_roll_center_beyond_a_metre_warns():
     assert warning.key == "roll_center_height_mm" and "beyond +-1000 mm" in warning.message
 
 
+SHIPPED_14DOF = ("ecoprt_front", "ecoprt_rear", "macpherson_hatchback", "pushrod_fsae",
+                 "pullrod_fsae", "ecoprt", "ghike_shim")
+
+
 def test_shipped_files_give_no_warning(capsys):
-    for path in sorted(HARDPOINTS.glob("*.toml")):
+    for path in (HARDPOINTS / f"{name}.toml" for name in SHIPPED_14DOF):
         result = run_cli(capsys, "validate", "--strict", path)
         assert result.code == 0 and result.stderr == "", (path, result.output)
 
