@@ -121,13 +121,25 @@ def corner_warnings(corner: Corner, point: dict, *, source: str | None = None,
     return warnings
 
 
+# vehicle-file override -> the design-point value it replaces
+_OVERRIDES = {"motion_ratio": "spring_motion_ratio", "damper_motion_ratio": "damper_motion_ratio",
+              "roll_center_height_mm": "roll_center_height_mm"}
+
+
 def vehicle_warnings(vehicle) -> list[PlausibilityWarning]:
-    """:func:`corner_warnings` of each axle's corner (solved once, cached on the axle)."""
+    """:func:`corner_warnings` of each axle's corner (solved once, cached on the axle),
+    and of the vehicle file's own overrides (``front.motion_ratio`` ...)."""
     warnings = []
     for axle in (vehicle.front, vehicle.rear):
         if axle.corner is not None:
             warnings += corner_warnings(axle.corner, axle.design_point,
                                         source=axle.corner.source)
+        for key, point_key in _OVERRIDES.items():
+            if key in axle.overrides:
+                for warning in corner_warnings(axle.corner, {point_key: axle.overrides[key]},
+                                               source=vehicle.source):
+                    warnings.append(PlausibilityWarning(vehicle.source, f"{axle.name}.{key}",
+                                                        warning.message))
     return warnings
 
 

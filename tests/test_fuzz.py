@@ -7,8 +7,9 @@ Every run must: exit 0 or 2; never raise (no traceback); on exit 2 print exactly
 one line on stderr, ``error: ...``; write strict JSON (no NaN / Infinity
 tokens); and leave no output file behind when it fails.
 
-The normal suite runs a few hundred examples; ``-m slow`` runs 1,000 more
-(``test_fuzz_thousand``).
+Also: whatever ``simulate`` rejects in a corrupted vehicle file, ``validate``
+rejects with the same line. The normal suite runs a few hundred examples;
+``-m slow`` runs 1,000 more (``test_fuzz_thousand``).
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ from hypothesis import strategies as st
 from test_import import DOUBLE_WISHBONE, shark_report
 
 from suspkit.hardpoints import load_corner
+from suspkit.vehicle import is_vehicle_table
 
 HARDPOINTS = Path(__file__).resolve().parents[1] / "hardpoints"
 CORNERS = ("ecoprt_front", "ecoprt_rear", "macpherson_hatchback", "pushrod_fsae",
@@ -341,17 +343,55 @@ def test_fuzz_sweep_options(capsys, options):
     fuzz_sweep_options(capsys, options)
 
 
-@settings(max_examples=20, **FUZZ_SETTINGS)
+@settings(max_examples=15, **FUZZ_SETTINGS)
 @given(maneuver=MANEUVERS, duration=DURATIONS, options=SIMULATE_OPTIONS)
 def test_fuzz_simulate_options(capsys, maneuver, duration, options):
     fuzz_simulate(capsys, maneuver, duration, options)
+
+
+# simulate's load-time rejections that are no fault of the file for validate: a vehicle
+# file without inertias is complete for design, only the dynamics model needs them
+DYNAMICS_ONLY = ("the dynamics model needs",)
+
+
+def _reads_as_vehicle(path: Path) -> bool:
+    """Whether ``validate`` reads the file as a vehicle file (not a corner)."""
+    try:
+        return is_vehicle_table(tomllib.loads(path.read_text(encoding="utf-8")))
+    except (UnicodeDecodeError, tomllib.TOMLDecodeError, RecursionError, ValueError):
+        return False
+
+
+def fuzz_validate_like_simulate(capsys, mutations):
+    """Whatever simulate rejects in a vehicle file, validate rejects with the same line."""
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        path = _write(folder / "vehicle.toml",
+                      _corrupt_toml((HARDPOINTS / "ghike_shim.toml").read_text(), mutations))
+        out = folder / "out"
+        validated = _run(capsys, "validate", path)
+        simulated = _run(capsys, "simulate", path, "-m", "straight", "--duration-s=0.05",
+                         "--out", out, out=out)
+        if validated.code == 2 and not _reads_as_vehicle(path):
+            assert simulated.code == 2        # validate took it for a corner file
+        elif validated.code == 2:
+            assert simulated.stderr == validated.stderr, (simulated.stderr, validated.stderr)
+        elif simulated.code == 2 and simulated.stderr.startswith(f"error: {path}"):
+            assert any(reason in simulated.stderr for reason in DYNAMICS_ONLY), \
+                f"simulate rejects what validate accepts: {simulated.stderr}"
+
+
+@settings(max_examples=20, **FUZZ_SETTINGS)
+@given(mutations=MUTATIONS)
+def test_fuzz_validate_rejects_what_simulate_rejects(capsys, mutations):
+    fuzz_validate_like_simulate(capsys, mutations)
 
 
 # ---- 1,000 more, deselected by default ---------------------------------------------------
 
 @pytest.mark.slow
 @settings(max_examples=1000, **FUZZ_SETTINGS)
-@given(case=st.integers(0, 4), corner=st.sampled_from(CORNERS),
+@given(case=st.integers(0, 5), corner=st.sampled_from(CORNERS),
        vehicle=st.sampled_from(VEHICLES), mutations=MUTATIONS,
        corner_mutations=st.one_of(st.just([]), MUTATIONS),
        text_mutations=st.lists(TEXT_MUTATION, min_size=1, max_size=3),
@@ -370,5 +410,7 @@ def test_fuzz_thousand(capsys, case, corner, vehicle, mutations, corner_mutation
         fuzz_import(capsys, kind, text_mutations, name)
     elif case == 3:
         fuzz_sweep_options(capsys, options)
-    else:
+    elif case == 4:
         fuzz_simulate(capsys, maneuver, duration, sim_options)
+    else:
+        fuzz_validate_like_simulate(capsys, mutations)

@@ -173,3 +173,21 @@ def test_wheelbase_within_tolerance_is_accepted(tmp_path):
 
     vehicle = load_vehicle(_vehicle(tmp_path, lambda d: d.update(wheelbase_mm=1790.0)))
     assert vehicle.wheelbase_m == pytest.approx(1.79)
+
+
+@pytest.mark.parametrize("command", [("validate",), ("design",),
+                                     ("simulate", "-m", "straight", "--duration-s=0.05")])
+def test_implausible_vehicle_file_override_warns_and_strict_rejects(capsys, tmp_path, command):
+    data = tomllib.loads((HARDPOINTS / "ghike_shim.toml").read_text())
+    data["front"]["roll_center_height_mm"] = 1500.0
+    path = tmp_path / "vehicle.toml"
+    path.write_text(tomli_w.dumps(data))
+    extra = ["--out", tmp_path / "out"] if command[0] == "simulate" else []
+    expected = (f"{path}: front.roll_center_height_mm: roll-centre height 1500 mm is beyond "
+                "+-1000 mm: implausible geometry")
+    warned = run_cli(capsys, *command, path, *extra)
+    assert warned.code == 0, warned.output
+    assert f"warning: {expected}" in warned.stderr.splitlines()
+    strict = run_cli(capsys, *command, path, "--strict", *extra)
+    assert strict.code == 2
+    assert strict.stderr.strip().splitlines() == [f"error: {expected} (--strict)"]
