@@ -88,8 +88,22 @@ class Linkage:
         self._A_loops = self._A[:self._n_loop_rows]      # views the Newton loop fills
         self._A_travel = self._A[self._n_loop_rows]
         self._cms, self._cds = self.pin.constraint_models, self.pin.constraint_datas
-        self._loop_rows = [(cm, cd, self._r[3 * k:3 * k + 3])
-                           for k, (cm, cd) in enumerate(self._constraint_pairs)]
+        # Pinocchio hands out its placements by reference and their translation and
+        # rotation as live numpy views: read once here, they follow every evaluation
+        # (checked below, _check_live_views)
+        self._held_refs = []
+        self._loop_rows = []
+        for k, (cm, cd) in enumerate(self._constraint_pairs):
+            o1, o2 = cd.oMc1, cd.oMc2
+            self._held_refs += [o1, o2]
+            self._loop_rows.append((cm, cd, o1.translation, o2.translation,
+                                    self._r[3 * k:3 * k + 3]))
+        self._upright_placement = self._data.oMi[self._upright_jid]
+        self._pose_views = []
+        for jid in self._joint_ids:
+            placement = self._data.oMi[jid]
+            self._held_refs.append(placement)
+            self._pose_views.append((placement.rotation, placement.translation))
         self._step_buf = np.zeros(2)
         self._rhs = np.zeros((self.nv, 2))
         self._rhs[self._n_loop_rows, 0] = 1.0
@@ -97,6 +111,7 @@ class Linkage:
             self._A[self.nv - 1, self._rack_v] = 1.0
             self._rhs[self.nv - 1, 1] = 1.0
         self._check_design_assembles()
+        self._check_live_views()
         self._evaluate(self.pin.q_design, 0.0, 0.0)
         self._design = Continuation(self.pin.q_design.copy(), 0.0, 0.0,
                                     np.linalg.solve(self._A, self._rhs))
@@ -118,6 +133,21 @@ class Linkage:
                 f"geometry cannot assemble at design: the linkage is singular there "
                 f"(condition number {cond:.2e})", source=corner.source, key="points")
 
+    def _check_live_views(self) -> None:
+        """The placement views read in __init__ follow an evaluation at another q."""
+        q = pin.integrate(self._model, self.pin.q_design, np.full(self.nv, 1e-3))
+        self._evaluate(q, 0.0, 0.0)
+        live = all(np.array_equal(t1, cd.oMc1.translation)
+                   and np.array_equal(t2, cd.oMc2.translation)
+                   for _cm, cd, t1, t2, _out in self._loop_rows)
+        live = live and all(np.array_equal(rotation, self._data.oMi[jid].rotation)
+                            and np.array_equal(translation, self._data.oMi[jid].translation)
+                            for jid, (rotation, translation)
+                            in zip(self._joint_ids, self._pose_views, strict=True))
+        if not live:
+            raise RuntimeError(f"Pinocchio {pin.__version__} returns placement copies, "
+                               "not views: suspkit's solver needs pin >= 3 with views")
+
     # -- residual and Jacobian -------------------------------------------------
     # The Newton loop below is the hot path (about two evaluations per solved
     # state): it writes into buffers made once in __init__ (residual slices,
@@ -126,11 +156,11 @@ class Linkage:
         """Fill ``self._r`` and ``self._A`` at q; return the squared residual norm (mm^2)."""
         model, data = self._model, self._data
         pin.computeJointJacobians(model, data, q)
-        for cm, cd, out in self._loop_rows:
+        for cm, cd, translation1, translation2, out in self._loop_rows:
             cm.calc(model, data, cd)
-            np.subtract(cd.oMc1.translation, cd.oMc2.translation, out=out)
+            np.subtract(translation1, translation2, out=out)
         r = self._r
-        x, y, z = data.oMi[self._upright_jid].act(self._wc_local).tolist()
+        x, y, z = self._upright_placement.act(self._wc_local).tolist()
         r[self._n_loop_rows] = z - self._wc_z0 - travel_mm
         self._A_loops[...] = pin.getConstraintsJacobian(model, data, self._cms, self._cds)
         # wheel-center z velocity: row z of (v + w x p) over the upright's supporting joints
@@ -285,14 +315,15 @@ class Linkage:
                                     source=self.corner.source, key="steered")
         self._begin(start)
         n = len(travel)
-        model, data = self.pin.model, self.pin.data
+        model = self.pin.model
         q_out = np.empty((n, model.nq))
         placements = np.empty((n, len(self.bodies), 4, 4))
         jac = np.empty((n, 6, self.nv))
         tangents = np.empty((n, self.nv, 2))
         residual = np.empty(n)
         iterations = np.empty(n, dtype=int)
-        oMi, step, joints = data.oMi, self._step, list(enumerate(self._joint_ids))
+        placements[:, :, 3] = (0.0, 0.0, 0.0, 1.0)
+        step, poses = self._step, list(enumerate(self._pose_views))
         for i, (travel_i, rack_i) in enumerate(zip(travel.tolist(), rack.tolist(), strict=True)):
             iterations[i] = step(travel_i, rack_i)
             residual[i] = self._res2
@@ -300,8 +331,9 @@ class Linkage:
             tangents[i] = self._tangent
             jac[i] = self._J
             placement = placements[i]
-            for k, jid in joints:
-                placement[k] = oMi[jid].homogeneous
+            for k, (rotation, translation) in poses:
+                placement[k, :3, :3] = rotation
+                placement[k, :3, 3] = translation
         np.sqrt(residual, out=residual)
         return evaluate_motion(self, travel.copy(), rack.copy(), q_out, placements, jac,
                                tangents, residual, iterations, self._held())
