@@ -17,12 +17,12 @@ import pytest
 from cli_run import run_cli
 
 from suspkit.hardpoints import read_toml
-from suspkit.vehicle import is_vehicle_table
 
 ROOT = Path(__file__).resolve().parent.parent
 GOLDEN = Path(__file__).resolve().parent / "golden"
+# corner files name a suspension type and hardpoints (vehicle files do not)
 CORNERS = sorted(p for p in (ROOT / "hardpoints").glob("*.toml")
-                 if not is_vehicle_table(read_toml(p)))
+                 if {"type", "points"} <= read_toml(p).keys())
 
 # (output stem, CLI options); steer and grid only for steered corners
 SWEEPS = (
