@@ -60,15 +60,20 @@ def test_vertical_load_spring_force_by_virtual_work(name):
         assert loads.residual_N < 1e-8
 
 
-loads_strategy = st.builds(
-    WheelLoad,
-    fx_N=st.floats(-5000, 5000), fy_N=st.floats(-5000, 5000), fz_N=st.floats(0, 8000),
-    mz_Nm=st.floats(-200, 200), spin_torque_to_chassis=st.floats(0, 1),
-    arb_torque_Nm=st.floats(-100, 100))
+@st.composite
+def loads_strategy(draw):
+    """Any tire load, its spin torque split between chassis, upright and free rolling."""
+    chassis = draw(st.floats(0, 1))
+    return WheelLoad(
+        fx_N=draw(st.floats(-5000, 5000)), fy_N=draw(st.floats(-5000, 5000)),
+        fz_N=draw(st.floats(0, 8000)), mz_Nm=draw(st.floats(-200, 200)),
+        spin_torque_to_chassis=chassis,
+        spin_torque_to_upright=(1.0 - chassis) * draw(st.floats(0, 1)),
+        arb_torque_Nm=draw(st.floats(-100, 100)))
 
 
 @settings(max_examples=30)
-@given(name=st.sampled_from(SHIPPED), load=loads_strategy, travel=st.floats(-25, 25))
+@given(name=st.sampled_from(SHIPPED), load=loads_strategy(), travel=st.floats(-25, 25))
 def test_virtual_work_of_any_load(name, load, travel):
     """Power balance along the travel tangent (rack held): tire wrench on the
     upright + bar torque on its arm = spring force x spring length speed."""
@@ -134,7 +139,8 @@ def test_independent_free_body_solve_agrees(name, skew, split):
     rack = np.array([0.0, 0.0, 4.0, -6.0]) if corner.steered else 0.0
     motion = linkage.solve_path(np.array([-20.0, 0.0, 15.0, 30.0]), rack)
     load = WheelLoad(fx_N=-2100.0, fy_N=3300.0, fz_N=4100.0, mz_Nm=-55.0,
-                     spin_torque_to_chassis=0.4, arb_torque_Nm=35.0)
+                     spin_torque_to_chassis=0.4, spin_torque_to_upright=0.5,
+                     arb_torque_Nm=35.0)
     for state in motion:
         mine = statics.solve(state, load)
         theirs = reference_loads(corner, state, load, statics.share)

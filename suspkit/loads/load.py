@@ -8,16 +8,18 @@ the contact point (+ = about +z).
 
 Wheel spin torque: the moment of the contact force about the wheel's spin
 axis (through the wheel center) is reacted by the brake caliper or the drive
-shaft. ``spin_torque_to_chassis`` is the fraction reacted by the chassis (an
-inboard brake, a half-shaft drive); the rest is reacted on the upright (an
-outboard brake caliper, a hub motor). The upright then carries the contact
-wrench minus the chassis share of that spin moment.
+shaft: ``spin_torque_to_chassis`` is the fraction reacted by the chassis (an
+inboard brake, a half-shaft drive), ``spin_torque_to_upright`` the fraction
+reacted on the upright (an outboard brake caliper, a hub motor). What is left
+(1 - both) is a free-rolling wheel, which cannot react a spin torque: its part
+of the longitudinal force acts through the wheel center (an impact). The
+upright carries the contact wrench minus the spin moment not reacted on it.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -37,14 +39,17 @@ class WheelLoad:
     mz_Nm: float = 0.0
     spin_torque_to_chassis: float = 0.0
     arb_torque_Nm: float = 0.0
+    spin_torque_to_upright: float = 1.0
 
     def __post_init__(self):
         for name in ("fx_N", "fy_N", "fz_N", "mz_Nm", "spin_torque_to_chassis",
-                     "arb_torque_Nm"):
+                     "arb_torque_Nm", "spin_torque_to_upright"):
             if not math.isfinite(getattr(self, name)):
                 raise SuspkitInputError(f"{name} must be a finite number")
-        if not 0.0 <= self.spin_torque_to_chassis <= 1.0:
-            raise SuspkitInputError("spin_torque_to_chassis must be within 0..1")
+        shares = (self.spin_torque_to_chassis, self.spin_torque_to_upright)
+        if min(shares) < 0.0 or sum(shares) > 1.0 + 1e-12:
+            raise SuspkitInputError("spin_torque_to_chassis and spin_torque_to_upright must "
+                                    "be fractions 0..1 adding up to at most 1")
 
     @property
     def force_N(self) -> np.ndarray:
@@ -52,9 +57,9 @@ class WheelLoad:
 
     def scaled(self, factor: float) -> WheelLoad:
         """The same load times ``factor`` (the torque split unchanged)."""
-        return WheelLoad(self.fx_N * factor, self.fy_N * factor, self.fz_N * factor,
-                         self.mz_Nm * factor, self.spin_torque_to_chassis,
-                         self.arb_torque_Nm * factor)
+        return replace(self, fx_N=self.fx_N * factor, fy_N=self.fy_N * factor,
+                       fz_N=self.fz_N * factor, mz_Nm=self.mz_Nm * factor,
+                       arb_torque_Nm=self.arb_torque_Nm * factor)
 
 
 def upright_wrench(load: WheelLoad, contact_mm: np.ndarray, wheel_center_mm: np.ndarray,
@@ -65,5 +70,5 @@ def upright_wrench(load: WheelLoad, contact_mm: np.ndarray, wheel_center_mm: np.
     force = load.force_N
     moment = np.array([0.0, 0.0, 1000.0 * load.mz_Nm])
     spin = float(np.dot(np.cross(contact_mm - wheel_center_mm, force), spin_axis))
-    to_chassis = load.spin_torque_to_chassis * spin
-    return force, moment - to_chassis * spin_axis, to_chassis
+    off_upright = (1.0 - load.spin_torque_to_upright) * spin
+    return force, moment - off_upright * spin_axis, load.spin_torque_to_chassis * spin

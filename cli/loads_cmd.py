@@ -1,0 +1,172 @@
+"""``suspkit loads FILE``: static loads of a corner in load cases over a travel
+range: a table per case (CSV/JSON), the member envelope (CSV/JSON), a picture
+per case (PNG) and report.html.
+
+FILE is a corner file (with ``--vehicle`` for the cases given in g) or a
+vehicle file (its ``--axle`` corner).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import typer
+
+from suspkit.cli.options import DEFAULT_BUMP, parse_range, parse_steps
+from suspkit.errors import SuspkitInputError
+from suspkit.hardpoints import corner_from_dict, read_toml
+from suspkit.loads import report
+from suspkit.loads.analysis import LoadsAnalysis, analyze
+from suspkit.loads.cases import load_cases
+from suspkit.loads.results import AXIAL_SPLITS
+from suspkit.vehicle import Vehicle, is_vehicle_table, load_vehicle, vehicle_from_dict
+
+DEFAULT_LOAD_STEPS = 11
+
+
+def register(app: typer.Typer) -> None:
+    app.command("loads")(loads)
+
+
+def resolve(file: Path, vehicle_file: Path | None, axle: str | None):
+    """(corner, vehicle or None, axle name or None) from the arguments."""
+    if axle is not None and axle not in ("front", "rear"):
+        raise SuspkitInputError(f"expected front or rear, got {axle!r}", key="--axle")
+    data = read_toml(file)
+    if is_vehicle_table(data):
+        if vehicle_file is not None:
+            raise SuspkitInputError("FILE is a vehicle file already: drop --vehicle",
+                                    key="--vehicle")
+        vehicle = vehicle_from_dict(data, source=str(file), base_dir=file.parent)
+        axle = axle or "front"
+        corner = vehicle.axle(axle).corner
+        if corner is None:
+            raise SuspkitInputError("names no corner file", source=str(file),
+                                    key=f"{axle}.corner")
+        return corner, vehicle, axle
+    corner = corner_from_dict(data, source=str(file))
+    if vehicle_file is None:
+        return corner, None, axle
+    vehicle = load_vehicle(vehicle_file)
+    return corner, vehicle, axle or _axle_of(vehicle, file)
+
+
+def _axle_of(vehicle: Vehicle, file: Path) -> str:
+    """The vehicle's axle whose corner file is ``file``."""
+    for name in ("front", "rear"):
+        corner = vehicle.axle(name).corner
+        if corner is not None and Path(corner.source).resolve() == file.resolve():
+            return name
+    raise SuspkitInputError("names neither axle's corner file: give --axle front|rear",
+                            source=vehicle.source, key="--axle")
+
+
+def parse_split(text: str) -> str | float:
+    if text in AXIAL_SPLITS:
+        return text
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not 0.0 <= value <= 1.0:
+        raise SuspkitInputError(f"expected {', '.join(AXIAL_SPLITS)} or a fraction 0..1, "
+                                f"got {text!r}", key="--axial-split")
+    return value
+
+
+def write_outputs(analysis: LoadsAnalysis, out: Path) -> list[Path]:
+    """Per case CSV/JSON and PNG, envelope.csv/json and report.html."""
+    if out.exists() and not out.is_dir():
+        raise SuspkitInputError("exists and is not a directory", key="--out", source=str(out))
+    out.mkdir(parents=True, exist_ok=True)
+    written: list[Path] = []
+    figures = []
+    i0 = int(np.argmin(np.abs(analysis.motion.travel_mm)))
+    state = analysis.motion[i0]
+    for result in analysis.cases:
+        table = result.table
+        for suffix, write in (("csv", table.write_csv), ("json", table.write_json)):
+            write(out / f"{table.name}.{suffix}")
+            written.append(out / f"{table.name}.{suffix}")
+        title = (f"{analysis.corner.name}: {result.case.name} ({result.case.summary()}), "
+                 f"travel {state.travel_mm:+g} mm")
+        fig = report.corner_figure(result.states[i0], state.points_mm, title, state.spin_axis,
+                                   analysis.corner.wheel_radius_mm)
+        png = report.figure_png(fig)
+        (out / f"{table.name}.png").write_bytes(png)
+        written.append(out / f"{table.name}.png")
+        figures.append((f"{result.case.name} at {state.travel_mm:+g} mm", png))
+    rows = report.envelope_rows(analysis)
+    columns = list(rows[0]) if rows else []
+    lines = [",".join(columns)] + [
+        ",".join("" if r[c] is None else (repr(r[c]) if isinstance(r[c], float) else str(r[c]))
+                 for c in columns) for r in rows]
+    (out / "envelope.csv").write_text("\n".join(lines) + "\n")
+    meta = dict(analysis.cases[0].table.meta) if analysis.cases else {}
+    for key in ("case", "description", "magnitudes", "inside_wheel_lifted"):
+        meta.pop(key, None)
+    meta["cases"] = {r.case.name: r.case.summary() for r in analysis.cases}
+    meta["jacking_force_N"] = analysis.jacking_N
+    (out / "envelope.json").write_text(json.dumps({"meta": meta, "rows": rows}, indent=1,
+                                                  allow_nan=False))
+    written += [out / "envelope.csv", out / "envelope.json"]
+    links = [p.name for p in written if p.suffix in (".csv", ".json")]
+    (out / "report.html").write_text(report.report_html(analysis, figures, links),
+                                     encoding="utf-8")
+    written.append(out / "report.html")
+    return written
+
+
+def loads(
+    file: Path = typer.Argument(..., metavar="FILE",
+                                help="Corner (hardpoint) TOML file, or a vehicle file."),
+    vehicle: Path | None = typer.Option(None, "--vehicle", metavar="VEH",
+                                        help="Vehicle file for the cases given in g."),
+    case: list[str] = typer.Option([], "--case", metavar="NAME",
+                                   help="Case to run (repeatable; default all)."),
+    cases_file: Path | None = typer.Option(None, "--cases", metavar="TOML",
+                                           help="User cases ([cases.NAME] tables)."),
+    bump: str = typer.Option(DEFAULT_BUMP, "--bump", metavar="MIN:MAX",
+                             help="Wheel travel range in mm (default -50:50)."),
+    steps: str | None = typer.Option(None, "--steps", metavar="N",
+                                     help=f"States over the range (default {DEFAULT_LOAD_STEPS})."),
+    axle: str | None = typer.Option(None, "--axle", metavar="front|rear",
+                                    help="Which axle of the vehicle (default: the one whose "
+                                         "corner file FILE is)."),
+    axial_split: str = typer.Option("equal", "--axial-split", metavar="RULE",
+                                    help="Pivot-axis force shared: equal, front, rear or the "
+                                         "front pivot's fraction."),
+    out: Path | None = typer.Option(None, "--out", metavar="DIR",
+                                    help="Output folder (default out/<file stem>_loads)."),
+) -> None:
+    """Static loads of a corner: member and pickup forces per load case."""
+    corner, veh, axle_name = resolve(file, vehicle, axle)
+    all_cases = load_cases(cases_file)
+    names = case or [k for k, c in all_cases.items() if veh is not None or c.explicit]
+    if not names:
+        raise SuspkitInputError("the built-in cases are in g of a vehicle: give --vehicle, "
+                                "or --cases with explicit loads (fz_N ...)", key="--vehicle")
+    unknown = [n for n in names if n not in all_cases]
+    if unknown:
+        raise SuspkitInputError(f"unknown case {unknown[0]!r} (one of {', '.join(all_cases)})",
+                                key="--case")
+    n = DEFAULT_LOAD_STEPS if steps is None else parse_steps(steps)
+    travel = np.linspace(*parse_range(bump, "--bump", "mm"), n)
+    analysis = analyze(corner, [all_cases[k] for k in names], travel, vehicle=veh,
+                       axle=axle_name, axial_split=parse_split(axial_split))
+    written = write_outputs(analysis, out or Path("out") / f"{file.stem}_loads")
+    print(f"{corner.name} ({corner.type}, {file}), axle {axle_name or '-'}: "
+          f"{len(names)} cases x {n} states")
+    print(f"{'member':<10} {'max tension N':>14} {'case @ travel':<28} "
+          f"{'max compression N':>18} case @ travel")
+    for env in analysis.envelope:
+        def cell(ext):
+            return ("-", "") if ext is None else (f"{ext.value_N:.0f}",
+                                                  f"{ext.case} @ {ext.travel_mm:+g} mm")
+        t, c = cell(env.tension), cell(env.compression)
+        print(f"{env.member:<10} {t[0]:>14} {t[1]:<28} {c[0]:>18} {c[1]}")
+    print("wrote:")
+    for path in written:
+        print(f"  {path}")

@@ -1,0 +1,206 @@
+"""Load cases over a travel range of one corner: per-case tables, the
+envelope of every member and pickup over cases and travel, and the jacking
+force of each axle in the cornering cases.
+
+ISO 8855 frame, left corner, body fixed. Columns: ``travel_mm``, the tire
+load (``fx_N fy_N fz_N mz_Nm``), each member's axial force ``<member>_N``
+(+ = tension), each upright joint's force on the upright
+``upright_<point>_{x,y,z}_N`` and magnitude ``upright_<point>_N``, each chassis
+pickup's force on the chassis ``chassis_<point>_{x,y,z}_N`` / ``chassis_<point>_N``,
+``rack_force_N``, ``arb_torque_Nm``, ``spring_motion_ratio`` and (with a
+vehicle) ``wheel_rate_N_per_m`` = spring rate x MR^2 at that travel.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from suspkit.hardpoints import Corner
+from suspkit.linkage import Linkage, Motion
+from suspkit.loads.cases import (
+    AxleLoading,
+    CaseLoad,
+    LoadCase,
+    case_load,
+    jacking_force_N,
+    lateral_forces,
+    loads_at,
+)
+from suspkit.loads.results import CornerLoads
+from suspkit.loads.statics import Statics
+from suspkit.table import SweepTable
+from suspkit.vehicle import Vehicle
+
+
+@dataclass(frozen=True, eq=False)
+class CaseResult:
+    """One case over the travel states: the load it puts on the wheel, the
+    statics of each state and its table."""
+
+    case: LoadCase
+    case_load: CaseLoad
+    states: tuple[CornerLoads, ...]
+    table: SweepTable
+
+
+@dataclass(frozen=True)
+class Extreme:
+    """The largest value of one quantity over cases and travel, and where."""
+
+    value_N: float
+    case: str
+    travel_mm: float
+
+
+@dataclass(frozen=True)
+class MemberEnvelope:
+    """Max tension (largest positive axial force) and max compression (most
+    negative, reported as a negative number) of a member; None when it never
+    is in tension / compression."""
+
+    member: str
+    tension: Extreme | None
+    compression: Extreme | None
+
+
+@dataclass(frozen=True)
+class LoadsAnalysis:
+    """Every case of one corner; ``envelope`` per member, ``pickup_max`` the
+    largest force magnitude at each chassis pickup and upright joint;
+    ``jacking_N``: axle name -> case name -> jacking force at design
+    (N, + lifts the body) for the cases with a lateral acceleration."""
+
+    corner: Corner
+    axle: str | None
+    motion: Motion
+    cases: tuple[CaseResult, ...]
+    envelope: tuple[MemberEnvelope, ...]
+    pickup_max: dict[str, Extreme]
+    jacking_N: dict[str, dict[str, float]]
+
+
+def spring_rate_N_per_m(vehicle: Vehicle | None, axle: str | None,
+                        mr_design: float) -> float | None:
+    """The spring's rate at the spring (from a wheel rate with the design MR)."""
+    if vehicle is None or axle is None:
+        return None
+    a = vehicle.axle(axle)
+    if a.spring_rate_N_per_m is not None:
+        return a.spring_rate_N_per_m
+    return a.wheel_rate_N_per_m / mr_design**2
+
+
+def _spring_mr(motion) -> np.ndarray:
+    p, v = motion.points_mm, motion.velocity_per_travel
+    u = p["spring_outer"] - p["spring_inner"]
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    return -np.einsum("ni,ni->n", u, v["spring_outer"] - v["spring_inner"])
+
+
+def case_table(case: LoadCase, results: list[CornerLoads], mr: np.ndarray,
+               spring_rate: float | None, meta: dict) -> SweepTable:
+    cols: dict[str, list[float]] = {"travel_mm": [r.travel_mm for r in results]}
+    for key in ("fx_N", "fy_N", "fz_N", "mz_Nm"):
+        cols[key] = [getattr(r.load, key) for r in results]
+    for name in results[0].members_N:
+        cols[f"{name}_N"] = [r.members_N[name] for r in results]
+    for prefix, attr in (("upright", "upright_joints"), ("chassis", "chassis_pickups")):
+        for point in getattr(results[0], attr):
+            forces = np.array([getattr(r, attr)[point].force_N for r in results])
+            for k, axis in enumerate("xyz"):
+                cols[f"{prefix}_{point}_{axis}_N"] = forces[:, k]
+            cols[f"{prefix}_{point}_N"] = np.linalg.norm(forces, axis=1)
+    cols["rack_force_N"] = [np.nan if r.rack_force_N is None else r.rack_force_N
+                            for r in results]
+    cols["arb_torque_Nm"] = [r.load.arb_torque_Nm for r in results]
+    cols["spring_motion_ratio"] = mr
+    if spring_rate is not None:
+        cols["wheel_rate_N_per_m"] = spring_rate * mr**2
+    cols["equilibrium_residual_N"] = [r.residual_N for r in results]
+    return SweepTable(case.name, cols, meta={**meta, "case": case.name,
+                                              "description": case.description,
+                                              "magnitudes": case.summary()})
+
+
+def analyze(corner: Corner, cases: list[LoadCase], travel_mm: np.ndarray, *,
+            vehicle: Vehicle | None = None, axle: str | None = None,
+            axial_split: str | float = "equal") -> LoadsAnalysis:
+    """Solve the corner over ``travel_mm`` (rack centered) and each case's
+    statics at every state."""
+    linkage = Linkage(corner)
+    statics = Statics(linkage, axial_split)
+    motion = linkage.solve_path(travel_mm)
+    states = list(motion)
+    mr = _spring_mr(motion)
+    design = linkage.solve_path(0.0)
+    loading = AxleLoading.of(vehicle, axle) if vehicle is not None and axle else None
+    rate = spring_rate_N_per_m(vehicle, axle, float(_spring_mr(design)[0]))
+    meta = {"file": corner.source, "corner": corner.name, "type": corner.type,
+            "axle": axle, "frame": "ISO 8855 (x forward, y left, z up), body fixed; left corner",
+            "units": "N, N m, mm", "signs": "member + = tension; upright_* force on the "
+            "upright, chassis_* force on the chassis", "axial_split_front": statics.share}
+    results = []
+    for case in cases:
+        cl = case_load(case, loading, corner.source)
+        solved = [statics.solve(s, loads_at(cl, motion, i, linkage))
+                  for i, s in enumerate(states)]
+        meta_case = {**meta, "inside_wheel_lifted": cl.inside_wheel_lifted}
+        results.append(CaseResult(case, cl, tuple(solved),
+                                  case_table(case, solved, mr, rate, meta_case)))
+    jacking = {}
+    if vehicle is not None:
+        jacking = jacking_forces(vehicle, [c for c in cases if c.lateral_g and not c.explicit],
+                                 {axle: design} if axle else {})
+    return LoadsAnalysis(corner, axle, motion, tuple(results), envelope(results),
+                         pickup_extremes(results), jacking)
+
+
+def jacking_forces(vehicle: Vehicle, cases: list[LoadCase], motions: dict) -> dict:
+    """Jacking force of each axle with a corner file, per cornering case."""
+    out = {}
+    for name in ("front", "rear"):
+        corner = vehicle.axle(name).corner
+        if corner is None or not cases:
+            continue
+        design = motions.get(name) or Linkage(corner).solve_path(0.0)
+        loading = AxleLoading.of(vehicle, name)
+        out[name] = {c.name: jacking_force_N(design, 0, *lateral_forces(c, loading))
+                     for c in cases}
+    return out
+
+
+def envelope(results: list[CaseResult]) -> tuple[MemberEnvelope, ...]:
+    """Max tension and compression of each member over cases and travel."""
+    members = list(results[0].states[0].members_N) if results else []
+    scale = max((abs(v) for r in results for s in r.states for v in s.members_N.values()),
+                default=0.0)
+    zero = 1e-9 * scale          # round-off of a member that carries nothing
+    out = []
+    for member in members:
+        tension = compression = None
+        for result in results:
+            for state in result.states:
+                value = state.members_N[member]
+                if value > zero and (tension is None or value > tension.value_N):
+                    tension = Extreme(value, result.case.name, state.travel_mm)
+                if value < -zero and (compression is None or value < compression.value_N):
+                    compression = Extreme(value, result.case.name, state.travel_mm)
+        out.append(MemberEnvelope(member, tension, compression))
+    return tuple(out)
+
+
+def pickup_extremes(results: list[CaseResult]) -> dict[str, Extreme]:
+    """Largest force magnitude at each joint ("chassis <point>", "upright <point>")."""
+    out: dict[str, Extreme] = {}
+    for result in results:
+        for state in result.states:
+            for prefix, joints in (("chassis", state.chassis_pickups),
+                                   ("upright", state.upright_joints)):
+                for point, jf in joints.items():
+                    key = f"{prefix} {point}"
+                    value = jf.magnitude_N
+                    if key not in out or value > out[key].value_N:
+                        out[key] = Extreme(value, result.case.name, state.travel_mm)
+    return out

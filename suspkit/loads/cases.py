@@ -1,0 +1,265 @@
+"""Load cases: the tire load of one corner of a vehicle in a manoeuvre.
+
+A case is a set of accelerations of the whole vehicle in g (ISO: ``vertical_g``
+the vertical load factor, 1 = standing; ``longitudinal_g`` + = accelerating,
+- = braking; ``lateral_g`` + = left turn) or explicit contact-patch forces.
+For the corner's wheel (files describe the LEFT corner, so a right turn,
+``lateral_g < 0``, makes it the outside wheel):
+
+- Fz = vertical_g x W_axle / 2 - longitudinal_g x W h / (2 L) (front; + at the
+  rear) + lateral transfer: the axle's transfer per g from the design chain
+  (:func:`suspkit.design.chain.design`: sprung mass about each axle's roll
+  center, the elastic part shared by roll stiffness) times ``lateral_g``;
+- Fx = longitudinal_g x W x share / 2, the axle's ``brake_share`` when braking,
+  its ``drive_share`` when accelerating;
+- Fy = lateral_g x Fz (the axle's side force shared in proportion to load);
+- Mz = ``aligning_moment_Nm``.
+
+W: vehicle weight, W_axle: the axle's static load, h: CG height, L: wheelbase.
+The spin torque of Fx is reacted per ``brake_torque_on`` (outboard brake:
+"upright", the default; inboard: "chassis") and ``drive_torque_on`` (half
+shaft: "chassis", the default; hub motor: "upright"); ``longitudinal_at =
+"center"`` makes Fx an impact on this wheel alone (the pothole): Fx =
+longitudinal_g x the static wheel load through the wheel center of a
+free-rolling wheel, no load transfer. With a bar in the corner geometry the bar carries its
+roll-stiffness share of the elastic transfer (a bar torque on its arm from the
+state's kinematics); without one the spring carries all of it.
+
+Built-in cases (:data:`BUILTIN`), each overridable key by key in a ``[cases.NAME]``
+table of a cases TOML file, which may add cases of its own.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from suspkit.design.rates import G
+from suspkit.errors import SuspkitInputError
+from suspkit.hardpoints import read_toml
+from suspkit.linkage import Linkage, Motion
+from suspkit.loads.load import WheelLoad
+from suspkit.validation import Reader
+from suspkit.vehicle import Vehicle
+
+TORQUE_ON = ("upright", "chassis")
+FORCE_AT = ("contact", "center")
+MAX_G = 20.0
+
+
+@dataclass(frozen=True)
+class LoadCase:
+    """One case (see the module doc); ``fx_N`` ... ``mz_Nm`` set: explicit loads
+    (no vehicle needed), the accelerations are then ignored."""
+
+    name: str
+    description: str = ""
+    vertical_g: float = 1.0
+    longitudinal_g: float = 0.0
+    lateral_g: float = 0.0
+    aligning_moment_Nm: float = 0.0
+    brake_torque_on: str = "upright"
+    drive_torque_on: str = "chassis"
+    longitudinal_at: str = "contact"
+    fx_N: float | None = None
+    fy_N: float | None = None
+    fz_N: float | None = None
+    mz_Nm: float | None = None
+
+    @property
+    def explicit(self) -> bool:
+        return self.fz_N is not None
+
+    def summary(self) -> str:
+        """The case's magnitudes in one line."""
+        if self.explicit:
+            return (f"Fx {self.fx_N or 0.0:g} N, Fy {self.fy_N or 0.0:g} N, Fz {self.fz_N:g} N, "
+                    f"Mz {self.mz_Nm or 0.0:g} N m")
+        text = f"{self.vertical_g:g} g vertical"
+        if self.longitudinal_g:
+            text += f", {self.longitudinal_g:+g} g longitudinal"
+            if self.longitudinal_at == "center":
+                text += " (at the wheel center)"
+        if self.lateral_g:
+            text += f", {self.lateral_g:+g} g lateral"
+        return text
+
+
+BUILTIN = {c.name: c for c in (
+    LoadCase("static", "standing, 1 g"),
+    LoadCase("bump", "3 g vertical (kerb or bump strike)", vertical_g=3.0),
+    LoadCase("braking", "1.5 g braking with the load transfer", longitudinal_g=-1.5),
+    LoadCase("acceleration", "0.8 g acceleration with the load transfer",
+             longitudinal_g=0.8),
+    LoadCase("cornering_outer", "1.5 g steady turn, this wheel outside (a right turn)",
+             lateral_g=-1.5),
+    LoadCase("cornering_inner", "1.5 g steady turn, this wheel inside (a left turn)",
+             lateral_g=1.5),
+    LoadCase("braking_cornering", "1.0 g braking in a 1.0 g turn, this wheel outside",
+             longitudinal_g=-1.0, lateral_g=-1.0),
+    LoadCase("pothole", "3 g vertical with a 2 g rearward impact through the wheel center",
+             vertical_g=3.0, longitudinal_g=-2.0, longitudinal_at="center"),
+)}
+_KEYS = ("description", "vertical_g", "longitudinal_g", "lateral_g", "aligning_moment_Nm",
+         "brake_torque_on", "drive_torque_on", "longitudinal_at", "fx_N", "fy_N", "fz_N",
+         "mz_Nm")
+
+
+def load_cases(path: str | Path | None = None) -> dict[str, LoadCase]:
+    """The built-in cases, with those of a cases TOML file (``[cases.NAME]``
+    tables, keys of :class:`LoadCase`) merged over them."""
+    cases = dict(BUILTIN)
+    if path is None:
+        return cases
+    source = str(path)
+    data = read_toml(Path(path))
+    read = Reader(source)
+    read.keys(data, ("cases",), required=("cases",))
+    for name, table in read.table(data, "cases").items():
+        prefix = f"cases.{name}"
+        if not isinstance(table, dict):
+            read.fail(prefix, "must be a table of case keys")
+        read.keys(table, _KEYS, prefix)
+        base = cases.get(name, LoadCase(name))
+        values = {}
+        for key in ("vertical_g", "longitudinal_g", "lateral_g"):
+            values[key] = read.number(table, key, prefix, required=False,
+                                      default=getattr(base, key), bounds=(-MAX_G, MAX_G))
+        for key in ("aligning_moment_Nm", "fx_N", "fy_N", "fz_N", "mz_Nm"):
+            values[key] = read.number(table, key, prefix, required=False,
+                                      default=getattr(base, key), bounds=(-1e6, 1e6))
+        for key, choices in (("brake_torque_on", TORQUE_ON), ("drive_torque_on", TORQUE_ON),
+                             ("longitudinal_at", FORCE_AT)):
+            values[key] = read.choice(table, key, choices, prefix, default=getattr(base, key))
+        values["description"] = read.string(table, "description", prefix,
+                                            default=base.description)
+        given = [k for k in ("fx_N", "fy_N", "mz_Nm") if k in table]
+        if given and "fz_N" not in table and base.fz_N is None:
+            read.fail(f"{prefix}.fz_N", f"missing: explicit loads ({given[0]}) need fz_N")
+        cases[name] = replace(base, **values)
+    return cases
+
+
+@dataclass(frozen=True)
+class AxleLoading:
+    """What the cases need of a vehicle for one axle, SI (N, m)."""
+
+    weight_N: float
+    axle_load_N: float
+    cg_height_m: float
+    wheelbase_m: float
+    front: bool
+    brake_share: float
+    drive_share: float
+    transfer_per_g_N: float
+    elastic_per_g_N: float
+    arb_share: float
+
+    @classmethod
+    def of(cls, vehicle: Vehicle, axle: str) -> AxleLoading:
+        from suspkit.design.chain import design
+
+        result = design(vehicle, size=False).section(axle)
+        a = vehicle.mass.cg_to_front_axle_m
+        weight = vehicle.mass.total_kg * G
+        share = (vehicle.wheelbase_m - a) / vehicle.wheelbase_m if axle == "front" \
+            else a / vehicle.wheelbase_m
+        total = result["lateral_load_transfer_N"].value
+        per_g = result["lateral_load_transfer_N_per_g"].value
+        elastic = result["lateral_load_transfer_elastic_N"].value
+        arb_share = result.get("arb_share")
+        return cls(weight_N=weight, axle_load_N=weight * share,
+                   cg_height_m=vehicle.mass.cg_height_m, wheelbase_m=vehicle.wheelbase_m,
+                   front=axle == "front", brake_share=vehicle.axle(axle).brake_share,
+                   drive_share=vehicle.axle(axle).drive_share, transfer_per_g_N=per_g,
+                   elastic_per_g_N=per_g * elastic / total if total else 0.0,
+                   arb_share=float(arb_share.value) if arb_share and arb_share.value else 0.0)
+
+
+@dataclass(frozen=True)
+class CaseLoad:
+    """A case's tire load on the left corner of an axle, before any state:
+    the load (bar torque not yet set) and the bar's part of the wheel load (N).
+    ``inside_wheel_lifted``: the lateral transfer exceeds the inside wheel's
+    load, so it is capped: the inside wheel carries nothing, the outside one
+    the whole axle (the vehicle is past its rollover threshold)."""
+
+    case: LoadCase
+    load: WheelLoad
+    bar_wheel_load_N: float
+    inside_wheel_lifted: bool = False
+
+
+def case_load(case: LoadCase, axle: AxleLoading | None, source: str = "") -> CaseLoad:
+    """The contact-patch load of ``case`` on the left wheel of ``axle``."""
+    if case.explicit:
+        chassis = 1.0 if case.brake_torque_on == "chassis" else 0.0
+        load = WheelLoad(case.fx_N or 0.0, case.fy_N or 0.0, case.fz_N, case.mz_Nm or 0.0,
+                         spin_torque_to_chassis=chassis, spin_torque_to_upright=1.0 - chassis)
+        return CaseLoad(case, load, 0.0)
+    if axle is None:
+        raise SuspkitInputError(f"case {case.name!r} is given in g: it needs --vehicle",
+                                source=source)
+    impact = case.longitudinal_at == "center"
+    sign = -1.0 if axle.front else 1.0
+    transfer = 0.0 if impact else sign * case.longitudinal_g * axle.weight_N \
+        * axle.cg_height_m / (2.0 * axle.wheelbase_m)
+    lateral = -case.lateral_g * axle.transfer_per_g_N     # + onto the left wheel in a right turn
+    straight = case.vertical_g * axle.axle_load_N / 2.0 + transfer
+    if straight < 0.0:
+        raise SuspkitInputError(f"case {case.name!r}: the axle lifts (Fz {straight:.0f} N)",
+                                source=source)
+    lifted = abs(lateral) > straight       # the inside wheel lifts: all on the outside one
+    fz = straight + float(np.clip(lateral, -straight, straight))
+    braking = case.longitudinal_g < 0.0
+    share = axle.brake_share if braking else axle.drive_share
+    fx = case.longitudinal_g * axle.weight_N * share / 2.0
+    torque_on = case.brake_torque_on if braking else case.drive_torque_on
+    if impact:           # on this wheel alone, in g of its static load
+        fx = case.longitudinal_g * axle.axle_load_N / 2.0
+        to_chassis, to_upright = 0.0, 0.0
+    elif fx == 0.0:
+        to_chassis, to_upright = 0.0, 1.0
+    else:
+        to_chassis = 1.0 if torque_on == "chassis" else 0.0
+        to_upright = 1.0 - to_chassis
+    load = WheelLoad(fx, case.lateral_g * fz, fz, case.aligning_moment_Nm,
+                     spin_torque_to_chassis=to_chassis, spin_torque_to_upright=to_upright)
+    bar = 0.0 if fz == 0.0 else -case.lateral_g * axle.elastic_per_g_N * axle.arb_share
+    return CaseLoad(case, load, bar * (1.0 if not lifted else straight / abs(lateral)), lifted)
+
+
+def loads_at(case_load: CaseLoad, motion: Motion, i: int, linkage: Linkage) -> WheelLoad:
+    """The case's load at state i of ``motion``: with a bar in the corner, the
+    bar torque on its arm that makes the bar carry its part of the wheel load
+    (virtual work: tau omega_arm = -F_bar v_contact,z, both per mm of travel)."""
+    load = case_load.load
+    if not linkage.corner.has_arb or case_load.bar_wheel_load_N == 0.0:
+        return load
+    axis = np.array([0.0, linkage.corner.y_sign, 0.0])
+    omega = float(axis @ motion.omega_per_travel["arb_arm"][i])      # rad/mm
+    vz = float(motion.velocity_per_travel["contact"][i][2])
+    if abs(omega) < 1e-12:
+        return load
+    torque_Nmm = -case_load.bar_wheel_load_N * vz / omega
+    return replace(load, arb_torque_Nm=torque_Nmm / 1000.0)
+
+
+def jacking_force_N(motion: Motion, i: int, fy_left_N: float, fy_right_N: float) -> float:
+    """Jacking force of an axle (N, + lifts the body) from the two wheels'
+    lateral forces at state i of the left corner's ``motion`` (the right wheel
+    its mirror): each wheel's -Fy v_y / v_z, the vertical force its links put
+    on the body for its lateral force (virtual work along the travel)."""
+    v = motion.velocity_per_travel["contact"][i]
+    ratio = float(v[1] / v[2])
+    return -fy_left_N * ratio + fy_right_N * ratio
+
+
+def lateral_forces(case: LoadCase, axle: AxleLoading) -> tuple[float, float]:
+    """(left, right) wheel lateral forces of a case, N."""
+    left = case_load(case, axle).load
+    right = case_load(replace(case, lateral_g=-case.lateral_g), axle).load
+    return left.fy_N, -right.fy_N
+

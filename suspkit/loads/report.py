@@ -1,0 +1,175 @@
+"""Pictures and the report page of a load analysis: the corner drawn in
+front and side view with each two-force member colored by tension (red) or
+compression (blue), its width by the force, and the chassis-pickup forces
+(force on the chassis) and the tire force as arrows to one scale."""
+
+from __future__ import annotations
+
+import base64
+import html
+import io
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from suspkit.loads.analysis import LoadsAnalysis  # noqa: E402
+from suspkit.loads.results import MEMBER_ENDS, CornerLoads  # noqa: E402
+
+TENSION, COMPRESSION, STRUCTURE, TIRE = "#c0392b", "#2471a3", "#7f8c8d", "#27ae60"
+_STRUCTURE = (("lca_front", "lca_outer"), ("lca_rear", "lca_outer"),
+              ("uca_front", "uca_outer"), ("uca_rear", "uca_outer"),
+              ("lca_outer", "uca_outer"), ("strut_lower", "strut_top"),
+              ("lca_outer", "tie_rod_outer"), ("rocker_pivot", "rod_inner"),
+              ("rocker_pivot", "spring_outer"), ("rocker_pivot", "rocker_axis"),
+              ("arb_pivot", "arb_link_inner"), ("lca_outer", "strut_lower"))
+VIEWS = (("front view (from ahead)", 1, 2, "y [mm]"), ("side view (from the left)", 0, 2,
+                                                       "x [mm]"))
+
+
+def _rim(center: np.ndarray, spin_axis: np.ndarray, radius_mm: float) -> np.ndarray:
+    """(N, 3) points of the wheel's rim circle."""
+    down = np.array([0.0, 0.0, -1.0])
+    down = down - (down @ spin_axis) * spin_axis
+    down /= np.linalg.norm(down)
+    side = np.cross(spin_axis, down)
+    t = np.linspace(0.0, 2.0 * np.pi, 73)[:, None]
+    return center + radius_mm * (np.cos(t) * down + np.sin(t) * side)
+
+
+def corner_figure(loads: CornerLoads, points_mm: dict[str, np.ndarray], title: str,
+                  spin_axis: np.ndarray | None = None, radius_mm: float | None = None):
+    """Front and side views of one loaded state (matplotlib Figure); the rim
+    drawn when ``spin_axis`` and ``radius_mm`` are given."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.2))
+    forces = [jf.magnitude_N for jf in loads.chassis_pickups.values()]
+    forces.append(float(np.linalg.norm(loads.load.force_N)))
+    f_max = max(forces + [1.0])
+    all_pts = np.array(list(points_mm.values()))
+    extent = float(np.ptp(all_pts, axis=0).max())
+    scale = 0.3 * extent / f_max                       # mm per N
+    m_max = max([abs(v) for v in loads.members_N.values()] + [1.0])
+    rim = None if spin_axis is None else _rim(points_mm["wheel_center"], spin_axis, radius_mm)
+    for ax, (name, i, j, label) in zip(axes, VIEWS, strict=True):
+        if rim is not None:
+            ax.plot(rim[:, i], rim[:, j], color="#bbb", lw=1.0, zorder=0)
+        for a, b in _STRUCTURE:
+            if a in points_mm and b in points_mm:
+                pa, pb = points_mm[a], points_mm[b]
+                ax.plot([pa[i], pb[i]], [pa[j], pb[j]], color=STRUCTURE, lw=1.5, zorder=1)
+        for member, value in loads.members_N.items():
+            a, b = MEMBER_ENDS[member]
+            pa, pb = points_mm[a], points_mm[b]
+            color = TENSION if value > 0 else COMPRESSION
+            ax.plot([pa[i], pb[i]], [pa[j], pb[j]], color=color if value else STRUCTURE,
+                    lw=1.0 + 5.0 * abs(value) / m_max, zorder=2, solid_capstyle="round")
+        for point, jf in loads.chassis_pickups.items():
+            p, f = jf.position_mm, jf.force_N * scale
+            if np.hypot(f[i], f[j]) > 1e-9 * extent:
+                ax.annotate("", xy=(p[i] + f[i], p[j] + f[j]), xytext=(p[i], p[j]),
+                            arrowprops={"arrowstyle": "->", "color": "black", "lw": 1.2})
+            ax.plot(p[i], p[j], "ks", ms=3)
+            ax.text(p[i], p[j], f" {point}", fontsize=6, color="#333")
+        c, f = points_mm["contact"], loads.load.force_N * scale
+        ax.annotate("", xy=(c[i] + f[i], c[j] + f[j]), xytext=(c[i], c[j]),
+                    arrowprops={"arrowstyle": "-|>", "color": TIRE, "lw": 2.0})
+        ax.plot(c[i], c[j], "o", color=TIRE, ms=4)
+        ax.set_title(name, fontsize=9)
+        ax.set_xlabel(label)
+        ax.set_ylabel("z [mm]")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.grid(True, lw=0.3)
+        if i == 0:
+            ax.invert_xaxis()            # seen from the left: forward to the left
+    fig.suptitle(f"{title}\nmembers: red tension, blue compression (width ~ force); "
+                 f"arrows: force on the chassis and the tire force, "
+                 f"{1.0 / scale:.1f} N per mm of drawing", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def figure_png(fig) -> bytes:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    plt.close(fig)
+    return buf.getvalue()
+
+
+def envelope_rows(analysis: LoadsAnalysis) -> list[dict]:
+    """One row per member: max tension / compression (N) with case and travel."""
+    rows = []
+    for env in analysis.envelope:
+        row = {"member": env.member}
+        for kind in ("tension", "compression"):
+            ext = getattr(env, kind)
+            row[f"max_{kind}_N"] = None if ext is None else ext.value_N
+            row[f"{kind}_case"] = None if ext is None else ext.case
+            row[f"{kind}_travel_mm"] = None if ext is None else ext.travel_mm
+        rows.append(row)
+    return rows
+
+
+def _fmt(value) -> str:
+    if value is None:
+        return "-"
+    return f"{value:.0f}" if isinstance(value, float) else str(value)
+
+
+def report_html(analysis: LoadsAnalysis, figures: list[tuple[str, bytes]],
+                links: list[str]) -> str:
+    """A self-contained page: the cases and magnitudes, the member envelope,
+    the largest joint forces, jacking forces and one picture per case."""
+    esc = html.escape
+    c = analysis.corner
+    parts = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
+             f"<title>{esc(c.name)}: loads</title><style>body{{font-family:sans-serif;"
+             "margin:2em}table{border-collapse:collapse}td,th{border:1px solid #ccc;"
+             "padding:2px 8px}td.num{text-align:right}</style></head><body>",
+             f"<h1>{esc(c.name)}: static loads</h1>",
+             f"<p>{esc(c.source)} ({esc(c.type)}), axle {esc(str(analysis.axle))}. ISO 8855 "
+             "frame, left corner. Members: + = tension. Joint forces: on the chassis at "
+             "chassis pickups, on the upright at upright joints. Arm pivots share the "
+             "axial force "
+             f"{analysis.cases[0].states[0].axial_split:.2f} front / rear.</p>",
+             "<h2>Cases</h2><table><tr><th>case</th><th>magnitudes</th><th>Fx N</th>"
+             "<th>Fy N</th><th>Fz N</th><th>note</th></tr>"]
+    for r in analysis.cases:
+        ld = r.case_load.load
+        note = "inside wheel lifts: capped" if r.case_load.inside_wheel_lifted else ""
+        parts.append(f"<tr><td>{esc(r.case.name)}</td><td>{esc(r.case.summary())}</td>"
+                     + "".join(f'<td class="num">{v:.0f}</td>'
+                               for v in (ld.fx_N, ld.fy_N, ld.fz_N))
+                     + f"<td>{esc(note)}</td></tr>")
+    parts.append("</table><h2>Member envelope</h2><table><tr><th>member</th>"
+                 "<th>max tension N</th><th>case</th><th>travel mm</th>"
+                 "<th>max compression N</th><th>case</th><th>travel mm</th></tr>")
+    for row in envelope_rows(analysis):
+        parts.append("<tr>" + "".join(
+            f'<td class="num">{esc(_fmt(row[k]))}</td>' for k in (
+                "member", "max_tension_N", "tension_case", "tension_travel_mm",
+                "max_compression_N", "compression_case", "compression_travel_mm")) + "</tr>")
+    parts.append("</table><h2>Largest joint forces</h2><table><tr><th>joint</th>"
+                 "<th>N</th><th>case</th><th>travel mm</th></tr>")
+    for key, ext in analysis.pickup_max.items():
+        parts.append(f"<tr><td>{esc(key)}</td><td class=\"num\">{ext.value_N:.0f}</td>"
+                     f"<td>{esc(ext.case)}</td><td class=\"num\">{ext.travel_mm:g}</td></tr>")
+    parts.append("</table>")
+    if analysis.jacking_N:
+        parts.append("<h2>Jacking force at design (N, + lifts the body)</h2><table>"
+                     "<tr><th>axle</th><th>case</th><th>N</th></tr>")
+        for axle, cases in analysis.jacking_N.items():
+            parts += [f"<tr><td>{axle}</td><td>{esc(k)}</td><td class=\"num\">{v:.0f}</td></tr>"
+                      for k, v in cases.items()]
+        parts.append("</table>")
+    for name, png in figures:
+        encoded = base64.b64encode(png).decode("ascii")
+        parts.append(f"<h2>{esc(name)}</h2><img alt=\"{esc(name)}\" "
+                     f"src=\"data:image/png;base64,{encoded}\">")
+    if links:
+        parts.append("<h2>Data files</h2><ul>")
+        parts += [f'<li><a href="{esc(n)}">{esc(n)}</a></li>' for n in links]
+        parts.append("</ul>")
+    parts.append("</body></html>")
+    return "\n".join(parts)
