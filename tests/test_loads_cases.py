@@ -217,3 +217,22 @@ def test_vehicle_file_as_file_uses_its_axle(capsys, tmp_path):
     assert "axle rear" in result.stdout
     rows = json.loads((tmp_path / "acceleration.json").read_text())["rows"]
     assert rows[0]["fx_N"] > 0.0                   # rear drive
+
+
+def test_readme_envelope_is_what_the_analysis_gives(ecoprt):
+    """The README's seed-002 front envelope rows, recomputed."""
+    vehicle, _ = ecoprt
+    analysis = analyze(vehicle.front.corner, list(BUILTIN.values()),
+                       np.linspace(-50.0, 50.0, 11), vehicle=vehicle, axle="front")
+    readme = open("README.md").read()
+    env = {e.member: e for e in analysis.envelope}
+    tie, spring = env["tie_rod"], env["spring"]
+    assert (f"| tie rod | {tie.tension.value_N:.0f} | {tie.tension.case} @ "
+            f"{tie.tension.travel_mm:+g} mm | {tie.compression.value_N:.0f} | "
+            f"{tie.compression.case} @ {tie.compression.travel_mm:+g} mm |") in readme
+    assert (f"| spring | - | - | {spring.compression.value_N:.0f} | "
+            f"{spring.compression.case} @ {spring.compression.travel_mm:+g} mm |") in readme
+    lower = analysis.pickup_max["upright lca_outer"]
+    assert f"| upright lca_outer (lower ball joint) | {lower.value_N:.0f} |" in readme
+    jack = analysis.jacking_N["front"]["cornering_outer"]
+    assert f"front {jack:.0f} N" in readme
