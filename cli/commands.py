@@ -4,10 +4,12 @@ from suspkit.cli import (
     design_cmd,
     import_cmd,
     loads_cmd,
+    sensitivity_cmd,
     simulate_cmd,
     sweep_cmd,
     validate_cmd,
     view_cmd,
 )
 
-MODULES = [validate_cmd, sweep_cmd, design_cmd, simulate_cmd, import_cmd, view_cmd, loads_cmd]
+MODULES = [validate_cmd, sweep_cmd, design_cmd, simulate_cmd, import_cmd, view_cmd,
+           sensitivity_cmd, loads_cmd]
