@@ -16,6 +16,7 @@ import typer
 
 from suspkit.cli.options import DEFAULT_BUMP, parse_range, parse_steps
 from suspkit.errors import SuspkitInputError
+from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.hardpoints import corner_from_dict, read_toml
 from suspkit.loads import report
 from suspkit.loads.analysis import LoadsAnalysis, analyze
@@ -77,10 +78,8 @@ def parse_split(text: str) -> str | float:
 
 
 def write_outputs(analysis: LoadsAnalysis, out: Path) -> list[Path]:
-    """Per case CSV/JSON and PNG, envelope.csv/json and report.html."""
-    if out.exists() and not out.is_dir():
-        raise SuspkitInputError("exists and is not a directory", key="--out", source=str(out))
-    out.mkdir(parents=True, exist_ok=True)
+    """Per case CSV/JSON and PNG, envelope.csv/json and report.html, into the
+    folder ``out`` (a run's staging folder, :class:`suspkit.files.OutputFolder`)."""
     written: list[Path] = []
     figures = []
     i0 = int(np.argmin(np.abs(analysis.motion.travel_mm)))
@@ -140,6 +139,7 @@ def loads(
                                          "front pivot's fraction."),
     out: Path | None = typer.Option(None, "--out", metavar="DIR",
                                     help="Output folder (default out/<file stem>_loads)."),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Static loads of a corner: member and pickup forces per load case."""
     corner, veh, axle_name = resolve(file, vehicle, axle)
@@ -154,9 +154,12 @@ def loads(
                                 key="--case")
     n = DEFAULT_LOAD_STEPS if steps is None else parse_steps(steps)
     travel = np.linspace(*parse_range(bump, "--bump", "mm"), n)
-    analysis = analyze(corner, [all_cases[k] for k in names], travel, vehicle=veh,
-                       axle=axle_name, axial_split=parse_split(axial_split))
-    written = write_outputs(analysis, out or Path("out") / f"{file.stem}_loads")
+    split = parse_split(axial_split)
+    folder = OutputFolder(out or Path("out") / f"{file.stem}_loads", run="loads", force=force)
+    with folder as stage:
+        analysis = analyze(corner, [all_cases[k] for k in names], travel, vehicle=veh,
+                           axle=axle_name, axial_split=split)
+        written = write_outputs(analysis, stage)
     print(f"{corner.name} ({corner.type}, {file}), axle {axle_name or '-'}: "
           f"{len(names)} cases x {n} states")
     print(f"{'member':<10} {'max tension N':>14} {'case @ travel':<28} "
@@ -169,4 +172,4 @@ def loads(
         print(f"{env.member:<10} {t[0]:>14} {t[1]:<28} {c[0]:>18} {c[1]}")
     print("wrote:")
     for path in written:
-        print(f"  {path}")
+        print(f"  {folder.path / path.name}")

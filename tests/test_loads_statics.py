@@ -28,7 +28,7 @@ from suspkit.loads.reference import reference_loads
 from suspkit.loads.statics import Statics, split_pivots
 
 SHIPPED = ["ecoprt_front", "ecoprt_rear", "macpherson_hatchback", "pushrod_fsae",
-           "pullrod_fsae"]
+           "pullrod_fsae", "sla_upper_spring"]
 _CACHE = {}
 
 
