@@ -65,7 +65,8 @@ OFF_AXIS = (
 MIN_LENGTH_MM = 0.01
 MAX_COORDINATE_MM = 1e5        # |coordinate| limit of the number check (100 m)
 MAX_WIDTH_MM = 2000.0
-TOP_KEYS = ("name", "type", "units", "steered", "wheel", "points", "attach", "notes")
+TOP_KEYS = ("name", "type", "units", "steered", "wheel", "points", "attach", "notes",
+            "bushings")
 WHEEL_KEYS = ("center", "radius", "width", "static_camber_deg", "static_toe_deg")
 PLAUSIBLE_RADIUS_MM = (50.0, 1000.0)   # loaded radius of any road wheel, kart to truck
 
@@ -290,10 +291,21 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
         name=read.string(data, "name", default=Path(source).stem), type=kind, source=source,
         steered=steered, wheel_center_mm=center, wheel_radius_mm=radius, wheel_width_mm=width,
         static_camber_deg=angles["static_camber_deg"], static_toe_deg=angles["static_toe_deg"],
-        points=points, attach=attach,
+        points=points, attach=attach, extra=_extra(read, data, points, steered, kind),
     )
     _check_geometry(corner)
     return corner
+
+
+def _extra(read: Reader, data: dict, points: dict, steered: bool, kind: str) -> dict:
+    """The optional ``[bushings]`` table, validated (suspkit.loads.bushings)."""
+    if "bushings" not in data:
+        return {}
+    from suspkit.loads.bushings import read_compliances
+
+    return {"compliances": read_compliances(
+        read, read.table(data, "bushings"), points, steered=steered,
+        has_rocker=kind in ("pushrod", "pullrod"))}
 
 
 def _point(read: Reader, value, units: str, key: str) -> np.ndarray:

@@ -1,9 +1,7 @@
 """Loads on a suspension corner: the static equilibrium of the closed-loop
-linkage under a tire load (member, ball-joint and chassis-pickup forces),
-an independent free-body check of it, and load cases from a vehicle file."""
-
-from suspkit.loads.load import WheelLoad
-from suspkit.loads.results import AXIAL_SPLITS, CornerLoads, JointForce
-from suspkit.loads.statics import Statics
-
-__all__ = ["AXIAL_SPLITS", "CornerLoads", "JointForce", "Statics", "WheelLoad"]
+linkage under a tire load (:mod:`~suspkit.loads.statics`), its independent
+free-body check (:mod:`~suspkit.loads.reference`), load cases from a vehicle
+file (:mod:`~suspkit.loads.cases`, :mod:`~suspkit.loads.analysis`), and the
+compliance of bushings and links (:mod:`~suspkit.loads.bushings`,
+:mod:`~suspkit.loads.compliance`). Submodules are imported on their own so
+that reading a hardpoint file's ``[bushings]`` pulls in no solver."""

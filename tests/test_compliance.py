@@ -1,0 +1,172 @@
+"""Elastokinematics (suspkit.loads.compliance) and the [bushings] table:
+Maxwell-Betti symmetry, the rigid limit, a single bushed arm against its
+closed form, the steering compliance against the rigid statics' rack force
+(Castigliano), linear scaling, and bad [bushings] input."""
+
+import tomllib
+
+import numpy as np
+import pytest
+
+from suspkit import metrics
+from suspkit.hardpoints import corner_from_dict
+from suspkit.linkage import Linkage
+from suspkit.loads.bushings import Bushing, Compliances
+from suspkit.loads.compliance import (
+    CHASSIS,
+    ElasticAssembly,
+    _bushing,
+    contact_compliance,
+    kc_at,
+    loaded_angles_deg,
+)
+from tests.cli_run import run_cli
+
+SHIPPED = ["ecoprt_front", "ecoprt_rear", "macpherson_hatchback", "pushrod_fsae",
+           "pullrod_fsae", "sla_upper_spring"]
+PIVOTS = ("lca_front", "lca_rear", "uca_front", "uca_rear", "rocker_pivot", "rocker_axis",
+          "strut_top")
+
+
+def with_bushings(name: str, scale: float = 1.0, **links) -> tuple:
+    data = tomllib.loads(open(f"hardpoints/{name}.toml").read())
+    bushings = {p: {"radial_N_per_mm": 4000.0 * scale, "axial_N_per_mm": 900.0 * scale,
+                    "torsional_Nm_per_deg": 0.5 * scale, "conical_Nm_per_deg": 2.0 * scale}
+                for p in PIVOTS if p in data["points"]}
+    bushings.update({k: v * scale for k, v in links.items()})
+    data["bushings"] = bushings
+    corner = corner_from_dict(data, source=name)
+    return corner, corner.extra["compliances"]
+
+
+def links_for(name: str) -> dict:
+    data = tomllib.loads(open(f"hardpoints/{name}.toml").read())
+    links = {"tie_rod_N_per_mm": 25000.0}
+    if data.get("steered", True):
+        links["steering_N_per_mm"] = 12000.0
+    if data["type"] in ("pushrod", "pullrod"):
+        links["rod_N_per_mm"] = 50000.0
+    return links
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_compliance_matrix_is_symmetric(name):
+    corner, comp = with_bushings(name, **links_for(name))
+    for state in Linkage(corner).solve_path(np.array([-20.0, 0.0, 25.0])):
+        G = contact_compliance(corner, state, comp)
+        scale = np.abs(G).max()
+        # forces and moments have different units: compare each block relative to itself
+        for rows in (slice(0, 3), slice(3, 6)):
+            for cols in (slice(0, 3), slice(3, 6)):
+                block, mirror = G[rows, cols], G[cols, rows].T
+                assert np.abs(block - mirror).max() <= 1e-6 * max(np.abs(block).max(),
+                                                                  1e-12 * scale)
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_stiff_bushings_recover_the_rigid_kinematics(name):
+    corner, soft = with_bushings(name, **links_for(name))
+    stiff = 1e12            # beyond what a file may give (1e9 N/mm): built directly
+    comp = Compliances({p: Bushing(b.radial_N_per_mm * stiff, b.axial_N_per_mm * stiff,
+                                   b.torsional_Nm_per_deg * stiff, b.conical_Nm_per_deg * stiff)
+                        for p, b in soft.bushings.items()},
+                       **{k: v * stiff for k, v in links_for(name).items()})
+    state = Linkage(corner).solve_path(15.0)[0]
+    load = np.array([-3000.0, 4000.0, 5000.0, 0.0, 0.0, 80e3])
+    camber, toe = loaded_angles_deg(corner, state, comp, load)
+    rigid_camber, rigid_toe = metrics.camber_toe_deg(state.spin_axis[None, :], corner.y_sign)
+    assert abs(camber - rigid_camber[0]) < 1e-6 and abs(toe - rigid_toe[0]) < 1e-6
+    camber_soft, toe_soft = loaded_angles_deg(corner, state, soft, load)
+    assert abs(toe_soft - rigid_toe[0]) + abs(camber_soft - rigid_camber[0]) > 1e-3
+
+
+def test_no_bushings_is_rigid():
+    corner = corner_from_dict(tomllib.loads(open("hardpoints/ecoprt_front.toml").read()),
+                              source="x")
+    assert "compliances" not in corner.extra
+    state = Linkage(corner).solve_path(0.0)[0]
+    assert np.abs(contact_compliance(corner, state, Compliances({}))).max() < 1e-12
+
+
+def test_single_bushed_arm_closed_form():
+    """An arm on two bushings at x = +-L/2 (axis x), loaded at (0, R, 0):
+    Fz gives F/(2 k_r) + F R^2 / (2 k_t) (torsion); Fy F/(2 k_r); Fx F/(2 k_a)
+    plus the yaw of the arm on its radial springs, F R^2 / (k_r L^2 / 2)."""
+    L, R, kr, ka, kt_Nm_deg = 300.0, 250.0, 3000.0, 700.0, 4.0
+    kt = kt_Nm_deg * 1000.0 * 180.0 / np.pi
+    asm = ElasticAssembly(["arm"])
+    axis = np.array([1.0, 0.0, 0.0])
+    bushing = Bushing(kr, ka, torsional_Nm_per_deg=kt_Nm_deg, conical_Nm_per_deg=0.0)
+    for x in (L / 2, -L / 2):
+        _bushing(asm, "arm", np.array([x, 0.0, 0.0]), axis, bushing)
+    point = np.array([0.0, R, 0.0])
+    P = asm.point_map("arm", point)
+    G = P @ asm.solve(P.T)
+    assert G[2, 2] == pytest.approx(1 / (2 * kr) + R**2 / (2 * kt), rel=1e-12)
+    assert G[1, 1] == pytest.approx(1 / (2 * kr), rel=1e-12)
+    assert G[0, 0] == pytest.approx(1 / (2 * ka) + R**2 / (kr * L**2 / 2), rel=1e-12)
+    assert CHASSIS == "chassis"
+
+
+@pytest.mark.parametrize("name", ["ecoprt_front", "macpherson_hatchback", "pushrod_fsae"])
+def test_steering_compliance_by_castigliano(name):
+    """Only the steering is elastic (k): with the travel held, the rack force
+    that balances a tire load is minus the load's virtual work per mm of rack
+    (the Pinocchio kinematics' rack tangent), the rack deflects by -F/k, and the
+    steer and camber change by that deflection times their rates per mm of
+    rack."""
+    k = 8000.0
+    data = tomllib.loads(open(f"hardpoints/{name}.toml").read())
+    data["bushings"] = {"steering_N_per_mm": k}
+    corner = corner_from_dict(data, source=name)
+    motion = Linkage(corner).solve_path(10.0)
+    state = motion[0]
+    camber_rate, toe_rate = metrics.camber_toe_rates_deg_per_mm(
+        motion.spin_axis, motion.omega_per_rack["upright"], corner.y_sign)
+    steer_rate = -toe_rate[0] * corner.y_sign
+    kc = kc_at(corner, state, corner.extra["compliances"])
+    # aligning moment 1 kN m = 1e6 N mm about z
+    rack_force = -1e6 * motion.omega_per_rack["upright"][0][2]
+    assert kc.steer_per_aligning_deg_per_kNm == pytest.approx(-rack_force / k * steer_rate,
+                                                              rel=1e-9)
+    # lateral force 1 kN at the contact point
+    rack_force = -1000.0 * motion.velocity_per_rack["contact"][0][1]
+    assert kc.camber_per_lateral_deg_per_kN == pytest.approx(
+        -rack_force / k * camber_rate[0], rel=1e-9)
+    assert kc.steer_per_lateral_deg_per_kN == pytest.approx(
+        -rack_force / k * steer_rate, rel=1e-9)
+
+
+def test_small_loads_scale_linearly():
+    corner, comp = with_bushings("pushrod_fsae", **links_for("pushrod_fsae"))
+    state = Linkage(corner).solve_path(0.0)[0]
+    base = np.array(loaded_angles_deg(corner, state, comp, np.zeros(6)))
+    load = np.array([-50.0, 80.0, 0.0, 0.0, 0.0, 2e3])
+    one = np.array(loaded_angles_deg(corner, state, comp, load)) - base
+    two = np.array(loaded_angles_deg(corner, state, comp, 2 * load)) - base
+    np.testing.assert_allclose(two, 2 * one, rtol=1e-5)
+    assert np.abs(one).max() > 0.0
+
+
+@pytest.mark.parametrize(("table", "message"), [
+    ('lca_outer = { radial_N_per_mm = 1.0, axial_N_per_mm = 1.0 }',
+     "bushings.lca_outer: is not a chassis pivot"),
+    ('spring_pad = { radial_N_per_mm = 1.0, axial_N_per_mm = 1.0 }',
+     "bushings.spring_pad: is not a point of this corner"),
+    ('lca_front = { radial_N_per_mm = -5.0, axial_N_per_mm = 1.0 }',
+     "bushings.lca_front.radial_N_per_mm: must be > 0"),
+    ('lca_front = { radial_N_per_mm = 5.0, axial_N_per_mm = nan }',
+     "bushings.lca_front.axial_N_per_mm: must be finite"),
+    ('lca_front = { radial_N_per_mm = 5.0 }', "bushings.lca_front.axial_N_per_mm: missing"),
+    ('lca_front = { radial_N_per_mm = 5.0, axial_N_per_mm = 1.0, stiff = 2 }',
+     "bushings.lca_front.stiff: unknown key"),
+    ('tie_rod_N_per_mm = 0.0', "bushings.tie_rod_N_per_mm: must be > 0"),
+    ('rod_N_per_mm = 10.0', "bushings.rod_N_per_mm: the corner has no push or pull rod"),
+])
+def test_bad_bushings_one_line_exit_2(table, message, capsys, tmp_path):
+    path = tmp_path / "corner.toml"
+    path.write_text(open("hardpoints/ecoprt_front.toml").read() + f"\n[bushings]\n{table}\n")
+    result = run_cli(capsys, "validate", path)
+    assert result.code == 2
+    assert message in result.stderr and str(path) in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
