@@ -3,6 +3,7 @@
 from suspkit.cli import (
     design_cmd,
     import_cmd,
+    kc_cmd,
     loads_cmd,
     sensitivity_cmd,
     simulate_cmd,
@@ -12,4 +13,4 @@ from suspkit.cli import (
 )
 
 MODULES = [validate_cmd, sweep_cmd, design_cmd, simulate_cmd, import_cmd, view_cmd,
-           sensitivity_cmd, loads_cmd]
+           sensitivity_cmd, loads_cmd, kc_cmd]

@@ -170,3 +170,38 @@ def test_bad_bushings_one_line_exit_2(table, message, capsys, tmp_path):
     assert result.code == 2
     assert message in result.stderr and str(path) in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
+
+
+BUSHED = """
+[bushings]
+lca_front = { radial_N_per_mm = 5000.0, axial_N_per_mm = 1200.0 }
+lca_rear = { radial_N_per_mm = 3000.0, axial_N_per_mm = 800.0 }
+uca_front = { radial_N_per_mm = 4000.0, axial_N_per_mm = 1000.0 }
+uca_rear = { radial_N_per_mm = 4000.0, axial_N_per_mm = 1000.0 }
+steering_N_per_mm = 10000.0
+"""
+
+
+def test_kc_command_writes_the_sweep_layout(capsys, tmp_path):
+    corner = tmp_path / "front.toml"
+    corner.write_text(open("hardpoints/ecoprt_front.toml").read() + BUSHED)
+    out = tmp_path / "kc"
+    result = run_cli(capsys, "kc", corner, "--vehicle", "hardpoints/ecoprt.toml", "--axle",
+                     "front", "--case", "braking", "--steps", "5", "--out", out)
+    assert result.code == 0, result.output
+    for name in ("kc.csv", "kc.json", "kc.png", "report.html"):
+        assert (out / name).stat().st_size > 0
+    import json
+    rows = json.loads((out / "kc.json").read_text())["rows"]
+    assert len(rows) == 5 and rows[2]["travel_mm"] == 0.0
+    assert rows[2]["steer_per_aligning_deg_per_kNm"] > 0.0
+    assert rows[2]["toe_loaded_deg"] != rows[2]["toe_deg"]
+
+
+def test_kc_of_a_rigid_corner_says_so(capsys, tmp_path):
+    result = run_cli(capsys, "kc", "hardpoints/ecoprt_front.toml", "--steps", "3",
+                     "--out", tmp_path / "kc")
+    assert result.code == 0 and "rigid" in result.stdout
+    result = run_cli(capsys, "kc", "hardpoints/ecoprt_front.toml", "--case", "nope",
+                     "--out", tmp_path / "kc2")
+    assert result.code == 2 and "unknown case 'nope'" in result.stderr
