@@ -4,6 +4,7 @@ closed form, the steering compliance against the rigid statics' rack force
 (Castigliano), linear scaling, and bad [bushings] input."""
 
 import tomllib
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -205,3 +206,31 @@ def test_kc_of_a_rigid_corner_says_so(capsys, tmp_path):
     result = run_cli(capsys, "kc", "hardpoints/ecoprt_front.toml", "--case", "nope",
                      "--out", tmp_path / "kc2")
     assert result.code == 2 and "unknown case 'nope'" in result.stderr
+
+
+def test_design_chain_takes_the_compliance_steer(tmp_path):
+    """With a bushed front corner the understeer gradient's lateral-force
+    compliance term is E_f W_f, E_f = -(steer per N of Fy)/2 at design (no
+    aligning stiffness in the file), and the note no longer says it is left out."""
+    from suspkit.design.chain import design
+    from suspkit.vehicle import vehicle_from_dict
+
+    corner = tmp_path / "front.toml"
+    corner.write_text(open("hardpoints/ecoprt_front.toml").read() + BUSHED)
+    data = tomllib.loads(open("hardpoints/ecoprt.toml").read())
+    data["front"]["corner"] = str(corner)
+    data["rear"]["corner"] = str(Path("hardpoints/ecoprt_rear.toml").resolve())
+    vehicle = vehicle_from_dict(data, source="veh", base_dir=tmp_path)
+    result = design(vehicle, size=False)
+    state = Linkage(vehicle.front.corner).solve_path(0.0)[0]
+    kc = kc_at(vehicle.front.corner, state, vehicle.front.corner.extra["compliances"])
+    expected = -kc.steer_per_lateral_deg_per_kN / 1000.0 / 2.0 \
+        * result.value("front", "static_axle_load_N")
+    term = result.value("vehicle", "understeer_lateral_force_compliance_deg_per_g")
+    assert term == pytest.approx(expected, rel=1e-9)
+    assert term > 0.0                                    # steers out of the turn: understeer
+    assert not any("lateral-force compliance" in n for n in result.notes)
+    rigid = design(vehicle_from_dict(tomllib.loads(open("hardpoints/ecoprt.toml").read()),
+                                     source="v", base_dir=Path("hardpoints")), size=False)
+    assert rigid.value("vehicle", "understeer_lateral_force_compliance_deg_per_g") == 0.0
+    assert any("lateral-force compliance" in n for n in rigid.notes)

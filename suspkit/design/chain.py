@@ -407,6 +407,10 @@ class _Chain:
         kin = {a: self.v.axle(a).kinematics for a in AXLES}
         steering = self.v.steering_stiffness_Nm_per_rad
         trail = self._front_trail_m(per_deg["front"]["cornering_stiffness"], aligning["front"])
+        from suspkit.loads.kc import compliance_steer_deg_per_N
+
+        compliance = {a: compliance_steer_deg_per_N(
+            self.v.axle(a).corner, aligning[a] / per_deg[a]["cornering_stiffness"]) for a in AXLES}
         terms = understeer.understeer_terms(
             self.si["front"]["axle_load_N"], self.si["rear"]["axle_load_N"],
             self.v.mass.cg_to_front_axle_m,
@@ -424,6 +428,8 @@ class _Chain:
             rear_roll_camber_deg_per_deg=-kin["rear"].roll_camber_deg_per_deg,
             steering_stiffness_Nm_per_deg=None if steering is None else math.radians(steering),
             front_trail_m=trail,
+            front_compliance_steer_deg_per_N=compliance["front"] or 0.0,
+            rear_compliance_steer_deg_per_N=compliance["rear"] or 0.0,
         )
         gradient = terms.total_deg_per_g
         out["understeer_gradient_deg_per_g"] = Quantity(gradient)
@@ -433,7 +439,9 @@ class _Chain:
             understeer.characteristic_speed_m_per_s(gradient, self.v.wheelbase_m))
         out["critical_speed_m_per_s"] = Quantity(
             understeer.critical_speed_m_per_s(gradient, self.v.wheelbase_m))
-        left_out = ["lateral-force compliance steer", "tire load sensitivity"]
+        left_out = ["tire load sensitivity"]
+        if all(c is None for c in compliance.values()):
+            left_out.insert(0, "lateral-force compliance steer (no [bushings] in the corners)")
         if steering is None:
             left_out.append("steering compliance (no [steering] stiffness_Nm_per_deg)")
         self.r.notes.append("understeer gradient leaves out: " + ", ".join(left_out))
