@@ -2,7 +2,10 @@
 Pinocchio (suspkit.loads.statics) against the independent free-body statics of
 suspkit.loads.reference solved with scipy's least squares
 (``scipy.linalg.lstsq``), on the same solved states, in the same process; and
-their largest disagreement.
+their largest disagreement. Then the compliant (K&C) evaluation per state:
+the linear elastokinematic model with bushings at the four arm pivots and
+elastic steering and tie rod (suspkit.loads.compliance), against the same
+scipy statics baseline.
 
     python bench/loads.py [--corner hardpoints/ecoprt_front.toml] [--states 101] [--repeat 5]
 
@@ -20,6 +23,8 @@ import scipy.linalg
 
 from suspkit.hardpoints import load_corner
 from suspkit.linkage import Linkage
+from suspkit.loads.bushings import Bushing, Compliances
+from suspkit.loads.compliance import kc_at
 from suspkit.loads.load import WheelLoad
 from suspkit.loads.reference import reference_loads
 from suspkit.loads.statics import Statics
@@ -70,7 +75,17 @@ def main() -> None:
         for s in states:
             reference_loads(corner, s, LOAD, statics.share, lstsq=scipy_lstsq)
 
+    pivots = [p for p in ("lca_front", "lca_rear", "uca_front", "uca_rear", "rocker_pivot",
+                          "rocker_axis", "strut_top") if p in corner.points]
+    comp = Compliances({p: Bushing(4000.0, 1000.0) for p in pivots}, tie_rod_N_per_mm=30000.0,
+                       steering_N_per_mm=10000.0 if corner.steered else None)
+
+    def compliant():
+        for s in states:
+            kc_at(corner, s, comp)
+
     t_rigid = best_of(args.repeat, rigid) / len(states) * 1e6
+    t_kc = best_of(args.repeat, compliant) / len(states) * 1e6
     t_ref = best_of(args.repeat, reference) / len(states) * 1e6
     worst = max(disagreement(statics.solve(s, LOAD),
                              reference_loads(corner, s, LOAD, statics.share, lstsq=scipy_lstsq))
@@ -80,6 +95,8 @@ def main() -> None:
     print(f"free-body statics (scipy lstsq)  {t_ref:9.1f} us/state   "
           f"ratio {t_ref / t_rigid:5.2f}")
     print(f"largest relative disagreement    {worst:9.2e}")
+    print(f"compliant K&C (linear, bushings) {t_kc:9.1f} us/state   "
+          f"scipy statics / K&C {t_ref / t_kc:5.2f}")
 
 
 if __name__ == "__main__":
