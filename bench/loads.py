@@ -16,10 +16,10 @@ combined braking-and-cornering tire load.
 from __future__ import annotations
 
 import argparse
-import time
 
 import numpy as np
 import scipy.linalg
+from kinematics import best_of  # bench/kinematics.py: best CPU time of repeated runs
 
 from suspkit.hardpoints import load_corner
 from suspkit.linkage import Linkage
@@ -30,16 +30,6 @@ from suspkit.loads.reference import reference_loads
 from suspkit.loads.statics import Statics
 
 LOAD = WheelLoad(fx_N=-1750.0, fy_N=-4500.0, fz_N=4500.0, mz_Nm=-40.0)
-
-
-def best_of(repeat: int, fn) -> float:
-    """Best CPU time (s) over ``repeat`` runs (CPU time: the machine is shared)."""
-    times = []
-    for _ in range(repeat):
-        t0 = time.process_time()
-        fn()
-        times.append(time.process_time() - t0)
-    return min(times)
 
 
 def disagreement(a, b) -> float:
