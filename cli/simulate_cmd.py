@@ -19,9 +19,12 @@ import typer
 from rich.console import Console
 from rich.progress import Progress
 
+from suspkit.cli.strict import report as report_warnings
+from suspkit.cli.strict import strict_option
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.limits import MAX_BATCH, MAX_HOP_HZ, check_stiffness, parse_cap
+from suspkit.plausibility import vehicle_warnings
 
 # the model's variants (suspkit.dynamics.model.VARIANTS, which checks the name); the
 # dynamics modules load numba and are imported only when the command runs
@@ -65,6 +68,7 @@ def simulate_command(
     vary: str = typer.Option(None, help="Batch: FIELD=START:STOP:N "
                              "(fixed-step exponential RK4, 5 ms)."),
     out: Path = typer.Option(Path("simulate_out"), help="Output directory."),
+    strict: bool = strict_option(),
     force: bool = typer.Option(False, "--force", help=FORCE_HELP),
     max_batch: str = typer.Option(None, "--max-batch", metavar="N",
                                   help=f"Cap on the --vary batch size (default {MAX_BATCH})."),
@@ -78,7 +82,7 @@ def simulate_command(
              "decel_g": decel_g, "road_class": road_class, "hold_speed": hold_speed}
     sim = _simulation(vehicle_file, maneuver, given, mu, {
         "variant": variant, "gyroscopic": gyroscopic, "relaxation": relaxation,
-        "kinematics_table": kinematics_table, "tire_camber": tire_camber})
+        "kinematics_table": kinematics_table, "tire_camber": tire_camber}, strict)
     hop_cap = parse_cap(max_hop_hz, MAX_HOP_HZ, "--max-hop-hz", integer=False)
     if vary:
         spec = _batch_spec(sim.params, vary, parse_cap(max_batch, MAX_BATCH, "--max-batch"),
@@ -106,23 +110,29 @@ def simulate_command(
 
 #: Keys of the manoeuvre builders' errors -> the options that set them.
 OPTION_OF_KEY = {"speed_kmh": "--speed-kmh", "duration_s": "--duration-s",
-                 "rate": "--rate-deg-s", "radius_m": "--radius-m", "decel_g": "--decel-g",
+                 "rate_deg_s": "--rate-deg-s", "radius_m": "--radius-m", "decel_g": "--decel-g",
                  "road_class": "--road-class", "mu": "--mu", "maneuver": "--maneuver",
                  "steer": "--steer-deg / --hand-wheel-deg",
                  "steering.ratio": "--steer-deg (the vehicle file has no [steering] ratio)"}
 
 
-def _simulation(vehicle_file: Path, maneuver: str, given: dict, mu: float, options: dict):
-    """The public API's :class:`~suspkit.dynamics.simulation.Simulation` of the options;
-    the manoeuvre's errors name the option (``--speed-kmh``)."""
+def _simulation(vehicle_file: Path, maneuver: str, given: dict, mu: float, options: dict,
+                strict: bool):
+    """The public API's :class:`~suspkit.dynamics.simulation.Simulation` of the options,
+    after the geometry warnings (``--strict``: errors); the manoeuvre's errors name the
+    option (``--speed-kmh``)."""
     import suspkit as sk  # the design chain and numba load when the command runs
 
+    car = sk.load_vehicle(vehicle_file)
+    kinematics = sk.vehicle_kinematics(car)      # the chain's solve step, once
+    report_warnings(vehicle_warnings(car, kinematics), strict)
+    design = sk.design(car, size=False, kinematics=kinematics)
     try:
         spec = sk.maneuvers.by_name(maneuver, **{k: v for k, v in given.items()
                                                  if v is not None})
         if mu != 1.0:
             spec = spec.with_friction(mu)
-        return sk.Simulation(sk.load_vehicle(vehicle_file), spec, **options)
+        return sk.Simulation(design, spec, **options)
     except SuspkitInputError as err:
         if err.source is None and err.key in OPTION_OF_KEY:
             raise SuspkitInputError(err.message, key=OPTION_OF_KEY[err.key]) from None

@@ -12,8 +12,11 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
+from suspkit.cli.strict import report as report_warnings
+from suspkit.cli.strict import strict_option
 from suspkit.fields import field
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
+from suspkit.plausibility import corner_warnings, vehicle_warnings
 from suspkit.point import DesignPoint
 from suspkit.vehicle import KINEMATIC_KEYS, is_vehicle_table, vehicle_from_dict
 
@@ -30,19 +33,25 @@ def register(app: typer.Typer) -> None:
 
 
 def validate(file: Path = typer.Argument(..., metavar="FILE",
-                                        help="Hardpoint (corner) or vehicle TOML file.")) -> None:
+                                        help="Hardpoint (corner) or vehicle TOML file."),
+             strict: bool = strict_option()) -> None:
     """Check a hardpoint or vehicle file and print a summary."""
     data = read_toml(file)
     console = Console()
     if is_vehicle_table(data):
+        from suspkit.design.kinematics import vehicle_kinematics  # the linkage solver
+
         vehicle = vehicle_from_dict(data, source=str(file), base_dir=file.parent)
-        for table in vehicle_tables(vehicle):
+        kinematics = vehicle_kinematics(vehicle)
+        report_warnings(vehicle_warnings(vehicle, kinematics), strict)
+        for table in vehicle_tables(vehicle, kinematics):
             console.print(table)
     else:
         from suspkit.sweep import design_point  # the linkage solver, only when needed
 
         corner = corner_from_dict(data, source=str(file))
         design = design_point(corner)
+        report_warnings(corner_warnings(corner, design), strict)
         console.print(corner_table(corner, data.get("units", "mm")))
         console.print(points_table(corner))
         console.print(design_table(design))
@@ -97,9 +106,10 @@ def design_table(design: DesignPoint) -> Table:
     return table
 
 
-def vehicle_tables(vehicle) -> tuple[Table, Table]:
+def vehicle_tables(vehicle, kinematics: dict) -> tuple[Table, Table]:
     """The vehicle's wheelbase, mass and CG; then per axle its corner, rates,
-    tire and kinematics (file overrides or the solved corner)."""
+    tire and ``kinematics`` (file overrides or the solved corner:
+    :func:`suspkit.design.kinematics.vehicle_kinematics`)."""
     mass = vehicle.mass
     whole = Table(title=f"{vehicle.name} (vehicle)", show_header=False)
     whole.add_column("key", style="bold")
@@ -126,18 +136,16 @@ def vehicle_tables(vehicle) -> tuple[Table, Table]:
     row("spring rate (at spring)", [_opt(a.spring_rate_N_per_m, 0) for a in axles], "N/m")
     row("wheel rate (given)", [_opt(a.wheel_rate_N_per_m, 0) for a in axles], "N/m")
     row("tire radius", [f"{a.tire.radius_m * 1e3:.1f}" for a in axles], "mm")
-    from suspkit.design.chain import anti_geometry  # the linkage solver, only when needed
-    from suspkit.design.kinematics import axle_kinematics
+    from suspkit.design.chain import anti_geometry
 
-    kinematics = [axle_kinematics(a) for a in axles]
     for key in ("track_mm", "roll_center_height_mm", "motion_ratio", "roll_camber_deg_per_deg"):
         name, _, to_si = KINEMATIC_KEYS[key]          # shown in the file's units
         spec = field(key)
-        row(spec.label, [f"{getattr(k, name) / to_si:.{spec.digits}f}" for k in kinematics],
-            spec.unit or "-")
+        row(spec.label, [f"{getattr(kinematics[a.name], name) / to_si:.{spec.digits}f}"
+                         for a in axles], spec.unit or "-")
     row("ARB", ["yes" if a.arb else "no" for a in axles], "")
     row("brake / drive share", [f"{a.brake_share:.2f} / {a.drive_share:.2f}" for a in axles], "")
-    anti = anti_geometry(vehicle, dict(zip(("front", "rear"), kinematics, strict=True)))
+    anti = anti_geometry(vehicle, kinematics)
     if anti is not None:
         row("anti-dive / anti-lift (braking)", [f"{anti.anti_dive_front_pct.value:.1f}",
                                                 f"{anti.anti_lift_rear_pct.value:.1f}"], "%")

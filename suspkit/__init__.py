@@ -25,6 +25,7 @@ _EXPORTS = {
     "steer_sweep": "suspkit.sweep", "grid_sweep": "suspkit.sweep",
     "design_point": "suspkit.sweep", "DesignPoint": "suspkit.point",
     "VehicleDesign": "suspkit.design.results",
+    "vehicle_kinematics": "suspkit.design.kinematics",
     "Quantity": "suspkit.fields", "field": "suspkit.fields",
     "Simulation": "suspkit.dynamics.simulation",
     "SimulationResult": "suspkit.dynamics.results",

@@ -5,7 +5,7 @@ The chain is a sequence of pure steps, each a function of the vehicle and
 the typed results of the steps before it, returning one frozen section of
 :mod:`suspkit.design.results`:
 
-1. :func:`~suspkit.design.kinematics.axle_kinematics` per axle (the only step
+1. :func:`~suspkit.design.kinematics.vehicle_kinematics` (the only step
    that solves the linkage), and :func:`static_loads`;
 2. :func:`axle_springs` per axle: rates, ride, quarter car, roll stiffness;
 3. :func:`roll`: masses, roll axis, roll gradient;
@@ -28,7 +28,7 @@ from suspkit.design import arb, rates, ride, sizing
 from suspkit.design import load_transfer as lt
 from suspkit.design import rollover as ro
 from suspkit.design import understeer as us
-from suspkit.design.kinematics import axle_kinematics
+from suspkit.design.kinematics import vehicle_kinematics
 from suspkit.design.results import (
     AntiGeometry,
     AxleDesign,
@@ -73,13 +73,16 @@ class StaticLoads:
     sprung_share: dict[str, float]   # axle -> share of the sprung weight
 
 
-def design(vehicle: Vehicle, targets: dict | None = None, *, size: bool = True
-           ) -> VehicleDesign:
+def design(vehicle: Vehicle, targets: dict | None = None, *, size: bool = True,
+           kinematics: dict[str, Kinematics] | None = None) -> VehicleDesign:
     """Run the design chain. ``targets`` (file units, the ``[targets]`` keys)
     are merged over the vehicle's own; with any (and ``size``), the result has
     ``sizing``. ``size=False`` analyses the vehicle as it is, so that an
-    infeasible target does not stop a caller that needs no sizing."""
-    kin = {a: axle_kinematics(vehicle.axle(a)) for a in AXLES}
+    infeasible target does not stop a caller that needs no sizing.
+    ``kinematics``: the first step's result (:func:`axle_kinematics` per axle
+    name, :func:`~suspkit.design.kinematics.vehicle_kinematics`) when the
+    caller has it already; solved here otherwise."""
+    kin = kinematics or vehicle_kinematics(vehicle)
     loads = static_loads(vehicle)
     springs = {a: axle_springs(vehicle, a, kin[a], loads) for a in AXLES}
     rolled = roll(vehicle, springs, loads)
@@ -421,6 +424,10 @@ def understeer(vehicle: Vehicle, springs: dict[str, AxleSprings], rolled: Roll) 
     steering = vehicle.steering_stiffness_Nm_per_rad
     trail = _front_trail_m(vehicle, kin["front"], per_deg["front"]["cornering_stiffness"],
                            aligning["front"])
+    from suspkit.loads.kc import compliance_steer_deg_per_N
+
+    compliance = {a: compliance_steer_deg_per_N(
+        vehicle.axle(a).corner, aligning[a] / per_deg[a]["cornering_stiffness"]) for a in AXLES}
     terms = us.understeer_terms(
         springs["front"].static_axle_load_N.value, springs["rear"].static_axle_load_N.value,
         vehicle.mass.cg_to_front_axle_m, vehicle.wheelbase_m - vehicle.mass.cg_to_front_axle_m,
@@ -437,9 +444,13 @@ def understeer(vehicle: Vehicle, springs: dict[str, AxleSprings], rolled: Roll) 
         rear_roll_camber_deg_per_deg=-kin["rear"].roll_camber_deg_per_deg,
         steering_stiffness_Nm_per_deg=None if steering is None else math.radians(steering),
         front_trail_m=trail,
+        front_compliance_steer_deg_per_N=compliance["front"] or 0.0,
+        rear_compliance_steer_deg_per_N=compliance["rear"] or 0.0,
     )
     gradient = terms.total_deg_per_g
-    left_out = ["lateral-force compliance steer", "tire load sensitivity"]
+    left_out = ["tire load sensitivity"]
+    if all(c is None for c in compliance.values()):
+        left_out.insert(0, "lateral-force compliance steer (no [bushings] in the corners)")
     if steering is None:
         left_out.append("steering compliance (no [steering] stiffness_Nm_per_deg)")
     return Understeer(

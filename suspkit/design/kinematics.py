@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from suspkit.errors import SuspkitInputError
 from suspkit.fields import FILE, KINEMATICS
-from suspkit.vehicle import KINEMATIC_KEYS, Axle, Kinematics
+from suspkit.vehicle import AXLES, KINEMATIC_KEYS, Axle, Kinematics, Vehicle
 
 
 def axle_kinematics(axle: Axle) -> Kinematics:
@@ -43,3 +43,9 @@ def axle_kinematics(axle: Axle) -> Kinematics:
     elif axle.arb is not None and point is not None and point.arb_motion_ratio is not None:
         arb_mr, source["arb_motion_ratio"] = float(point.arb_motion_ratio), KINEMATICS
     return Kinematics(**values, arb_motion_ratio=arb_mr, source=source, point=point)
+
+
+def vehicle_kinematics(vehicle: Vehicle) -> dict[str, Kinematics]:
+    """:func:`axle_kinematics` of both axles, by axle name: what
+    :func:`suspkit.design.chain.design` takes as ``kinematics``."""
+    return {a: axle_kinematics(vehicle.axle(a)) for a in AXLES}
