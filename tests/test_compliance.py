@@ -225,12 +225,12 @@ def test_design_chain_takes_the_compliance_steer(tmp_path):
     state = Linkage(vehicle.front.corner).solve_path(0.0)[0]
     kc = kc_at(vehicle.front.corner, state, vehicle.front.corner.extra["compliances"])
     expected = -kc.steer_per_lateral_deg_per_kN / 1000.0 / 2.0 \
-        * result.value("front", "static_axle_load_N")
-    term = result.value("vehicle", "understeer_lateral_force_compliance_deg_per_g")
+        * result.front["static_axle_load_N"].value
+    term = result.vehicle["understeer_lateral_force_compliance_deg_per_g"].value
     assert term == pytest.approx(expected, rel=1e-9)
     assert term > 0.0                                    # steers out of the turn: understeer
     assert not any("lateral-force compliance" in n for n in result.notes)
     rigid = design(vehicle_from_dict(tomllib.loads(open("hardpoints/ecoprt.toml").read()),
                                      source="v", base_dir=Path("hardpoints")), size=False)
-    assert rigid.value("vehicle", "understeer_lateral_force_compliance_deg_per_g") == 0.0
+    assert rigid.vehicle["understeer_lateral_force_compliance_deg_per_g"].value == 0.0
     assert any("lateral-force compliance" in n for n in rigid.notes)

@@ -161,15 +161,15 @@ class AxleLoading:
     def of(cls, vehicle: Vehicle, axle: str) -> AxleLoading:
         from suspkit.design.chain import design
 
-        result = design(vehicle, size=False).section(axle)
+        result = design(vehicle, size=False).axle(axle)
         a = vehicle.mass.cg_to_front_axle_m
         weight = vehicle.mass.total_kg * G
         share = (vehicle.wheelbase_m - a) / vehicle.wheelbase_m if axle == "front" \
             else a / vehicle.wheelbase_m
-        total = result["lateral_load_transfer_N"].value
-        per_g = result["lateral_load_transfer_N_per_g"].value
-        elastic = result["lateral_load_transfer_elastic_N"].value
-        arb_share = result.get("arb_share")
+        total = result.transfer.lateral_load_transfer_N.value
+        per_g = result.transfer.lateral_load_transfer_N_per_g.value
+        elastic = result.transfer.lateral_load_transfer_elastic_N.value
+        arb_share = result.springs.arb_share
         return cls(weight_N=weight, axle_load_N=weight * share,
                    cg_height_m=vehicle.mass.cg_height_m, wheelbase_m=vehicle.wheelbase_m,
                    front=axle == "front", brake_share=vehicle.axle(axle).brake_share,
