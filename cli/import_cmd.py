@@ -11,7 +11,7 @@ import typer
 
 from suspkit.cli.options import parse_number
 from suspkit.errors import SuspkitInputError
-from suspkit.files import FORCE_HELP, check_output_file, write_output_file
+from suspkit.files import FORCE_HELP, write_output_file
 from suspkit.importers import import_file
 
 
@@ -57,10 +57,8 @@ def import_points(
     options.update(frame=frame, units=units, kind=kind, steered=not fixed_toe,
                    radius_mm=None if radius is None else parse_number(
                        radius, "--radius", "mm", positive=True))
-    target = None if out == "-" else Path(out) if out else file.with_suffix(".toml")
-    if target is not None:
-        check_output_file(target, option="--out", force=force, inputs=(file,))
     imported = import_file(file, source_format=source_format, **options)
+    target = None if out == "-" else Path(out) if out else file.with_suffix(".toml")
     text = imported.to_toml()
     if target is None:
         sys.stdout.write(text)

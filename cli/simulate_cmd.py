@@ -22,7 +22,7 @@ from rich.progress import Progress
 
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, OutputFolder
-from suspkit.limits import MAX_BATCH, MAX_HOP_HZ, check_stiffness, parse_cap
+from suspkit.limits import MAX_BATCH, MAX_HOP_HZ, check_cap, check_stiffness, parse_cap
 from suspkit.vehicle import load_vehicle
 
 # the model's variants (suspkit.dynamics.model.VARIANTS, which checks the name); the
@@ -91,10 +91,12 @@ def simulate_command(
     if vary:
         spec = _batch_spec(params, vary, parse_cap(max_batch, MAX_BATCH, "--max-batch"),
                            vehicle_file)
-        check_stiffness(spec.variants, max_hop_hz=hop_cap, batch=True, option="--max-hop-hz")
+        check_stiffness(spec.variants, max_hop_hz=hop_cap, batch=True, option="--max-hop-hz",
+                        source=str(vehicle_file))
     else:
         spec = None
-        check_stiffness(params, max_hop_hz=hop_cap, batch=False, option="--max-hop-hz")
+        check_stiffness(params, max_hop_hz=hop_cap, batch=False, option="--max-hop-hz",
+                        source=str(vehicle_file))
     kin = kinematics_tables(vehicle) if kinematics_table else None
     console = Console(stderr=True)
     with OutputFolder(out, run="simulate", force=force) as stage:
@@ -181,9 +183,8 @@ def _parse_vary(spec: str, max_batch: float) -> tuple[str, str | None, str, np.n
                                 key="--vary") from None
     if n < 1:
         raise SuspkitInputError(f"{spec!r}: N must be at least 1, got {n}", key="--vary")
-    if n > max_batch:
-        raise SuspkitInputError(f"{spec!r}: a batch of {n} variants exceeds the cap of "
-                                f"{max_batch:g} (raise it with --max-batch)", key="--vary")
+    check_cap(n, max_batch, what=f"{spec!r}: a batch of {n} variants", key="--vary",
+              option="--max-batch")
     axle, _, name = field.strip().rpartition(".")
     if axle not in ("", "front", "rear"):
         raise SuspkitInputError(f"{field!r}: use FIELD or front.FIELD / rear.FIELD",

@@ -21,6 +21,7 @@ from suspkit.cli.options import DEFAULT_BUMP, DEFAULT_STEPS, parse_number, parse
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
+from suspkit.limits import MAX_STATES, check_cap, parse_cap
 from suspkit.table import SweepTable
 from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
 
@@ -57,9 +58,23 @@ def parse_formats(text: str) -> list[str]:
 
 def plan_sweeps(*, bump: str | None, roll: str | None, steer: str | None, steps: str | None,
                 travel: str | None, wheelbase: str | None, grid: bool,
-                default_wheelbase_mm: float | None = None) -> list[SweepRequest]:
+                default_wheelbase_mm: float | None = None,
+                max_states: float = MAX_STATES) -> list[SweepRequest]:
     """The sweeps the options ask for (bump -50:50 mm, 51 states when none is named).
-    ``default_wheelbase_mm`` (a vehicle file's) applies when --wheelbase is not given."""
+    ``default_wheelbase_mm`` (a vehicle file's) applies when --wheelbase is not given;
+    more than ``max_states`` states in all is refused."""
+    requests = _plan(bump=bump, roll=roll, steer=steer, steps=steps, travel=travel,
+                     wheelbase=wheelbase, grid=grid, default_wheelbase_mm=default_wheelbase_mm)
+    total = sum(r.values.size * (1 if r.rack_mm is None else r.rack_mm.size) for r in requests)
+    n = requests[0].values.size
+    what = (f"a {n} x {n} grid is {total} states" if grid
+            else f"{len(requests)} sweep(s) of {n} states are {total} states")
+    check_cap(total, max_states, what=what, key="--steps", option="--max-states")
+    return requests
+
+
+def _plan(*, bump, roll, steer, steps, travel, wheelbase, grid,
+          default_wheelbase_mm) -> list[SweepRequest]:
     wheelbase_mm = default_wheelbase_mm if wheelbase is None else parse_number(
         wheelbase, "--wheelbase", "mm", positive=True)
     if travel is not None and (steer is None or grid):
@@ -220,11 +235,16 @@ def sweep(
     axle: str = typer.Option("front", "--axle", metavar="front|rear",
                              help="Vehicle file: which axle's corner (its wheelbase is used)."),
     force: bool = typer.Option(False, "--force", help=FORCE_HELP),
+    max_states: str | None = typer.Option(None, "--max-states", metavar="N",
+                                          help="Cap on the states of all sweeps "
+                                               f"(default {MAX_STATES})."),
 ) -> None:
     """Run kinematic sweeps of a corner and write tables, plots and report.html."""
+    cap = parse_cap(max_states, MAX_STATES, "--max-states")
     corner, wheelbase_mm = load_sweep_corner(file, axle)
     requests = plan_sweeps(bump=bump, roll=roll, steer=steer, steps=steps, travel=travel,
-                           wheelbase=wheelbase, grid=grid, default_wheelbase_mm=wheelbase_mm)
+                           wheelbase=wheelbase, grid=grid, default_wheelbase_mm=wheelbase_mm,
+                           max_states=cap)
     chosen = parse_formats(formats)
     stem = file.stem if wheelbase_mm is None else f"{file.stem}_{axle}"
     folder = OutputFolder(out or Path("out") / stem, run="sweep", force=force)

@@ -11,6 +11,7 @@ import json
 import os
 import re
 import shutil
+import stat
 import tempfile
 from pathlib import Path
 
@@ -18,11 +19,19 @@ from suspkit.errors import SuspkitInputError
 
 
 def read_text(path: Path, *, expected: str = "a file", errors: str = "strict") -> str:
-    """The UTF-8 text of ``path``; missing, unreadable, directory or (with
-    ``errors="strict"``) non-text files raise :class:`SuspkitInputError`."""
+    """The UTF-8 text of ``path`` (a leading byte-order mark dropped); missing,
+    unreadable, directory, non-regular (a named pipe would block forever, a device
+    never end) or (with ``errors="strict"``) non-text files raise
+    :class:`SuspkitInputError`."""
     source = str(path)
     try:
-        return path.read_text(encoding="utf-8", errors=errors)
+        mode = os.stat(path).st_mode
+        if not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
+            kind = ("a named pipe" if stat.S_ISFIFO(mode) else "a socket" if stat.S_ISSOCK(mode)
+                    else "a device")
+            raise SuspkitInputError(f"is {kind}, not a regular file: expected {expected}",
+                                    source=source)
+        return path.read_text(encoding="utf-8-sig", errors=errors)
     except FileNotFoundError:
         raise SuspkitInputError("file not found", source=source) from None
     except IsADirectoryError:

@@ -27,12 +27,13 @@ BATCH_STEP_S = 5e-3
 STABLE_LAMBDA_H = 2.5
 
 
-def check_cap(value: float, cap: float, what: str, option: str) -> None:
-    """Raise unless ``value`` <= ``cap``: ``what`` names the quantity (plural noun),
-    ``option`` the flag that raises the cap."""
+def check_cap(value: float, cap: float, *, what: str, key: str, option: str) -> None:
+    """Raise unless ``value`` <= ``cap``: ``what`` describes the value (a sentence
+    fragment with the number), ``key`` the option that asked for it, ``option`` the
+    flag that raises the cap."""
     if value > cap:
-        raise SuspkitInputError(f"{what} {value:g} exceed the cap of {cap:g} "
-                                f"(raise it with {option})", key=option)
+        raise SuspkitInputError(f"{what}, over the cap of {cap:g} (raise it with {option})",
+                                key=key)
 
 
 def parse_cap(text: str | None, default: float, option: str, *, integer: bool = True) -> float:
@@ -67,7 +68,8 @@ def hop_rate_per_s(axle) -> np.ndarray:
         return np.where(disc > 0.0, over, np.sqrt(k / m))
 
 
-def check_stiffness(params, *, max_hop_hz: float, batch: bool, option: str) -> None:
+def check_stiffness(params, *, max_hop_hz: float, batch: bool, option: str,
+                    source: str | None = None) -> None:
     """Refuse a vehicle (:class:`suspkit.dynamics.params.VehicleParams`) whose
     wheel-hop mode is beyond ``max_hop_hz`` or, for a fixed-step batch, beyond
     the step's stability (|lambda| h <= :data:`STABLE_LAMBDA_H`)."""
@@ -84,9 +86,10 @@ def check_stiffness(params, *, max_hop_hz: float, batch: bool, option: str) -> N
                 f"{worst * BATCH_STEP_S:.3g} with the batch's fixed {BATCH_STEP_S * 1e3:g} ms "
                 f"step, stable up to {STABLE_LAMBDA_H:g} ({limit_hz:.0f} Hz): lower the wheel, "
                 "tire or bar rate or raise the unsprung mass, or run it alone without --vary",
-                key="--vary")
+                source=source, key="--vary")
         if hz > max_hop_hz:
             raise SuspkitInputError(
                 f"{name} wheel-hop mode {hz:.4g} Hz (wheel, tire and bar rates against the "
                 f"unsprung mass) exceeds the cap of {max_hop_hz:g} Hz (a model this stiff "
-                f"takes minutes to integrate; raise the cap with {option})", key=option)
+                f"takes minutes to integrate; raise the cap with {option})", source=source,
+                key=option)

@@ -29,6 +29,16 @@ def _one_error_line(result) -> str:
     return lines[0]
 
 
+def _corner_csv() -> str:
+    """The seed-002 front corner as a name,x,y,z CSV."""
+    from suspkit.hardpoints import load_corner
+
+    corner = load_corner(FRONT)
+    rows = {**corner.points, "wheel_center": corner.wheel_center_mm}
+    return "".join(f"{k},{float(v[0])!r},{float(v[1])!r},{float(v[2])!r}\n"
+                   for k, v in rows.items())
+
+
 def _snapshot(folder: Path) -> dict[str, bytes]:
     return {p.name: p.read_bytes() for p in sorted(folder.iterdir())}
 
@@ -221,8 +231,7 @@ def test_simulate_validates_before_creating_out(tmp_path, capsys):
 
 def test_import_out_paths(tmp_path, capsys):
     csv = tmp_path / "c.csv"
-    shutil.copy(ROOT / "tests" / "data" / "planar_four_bar.toml", tmp_path / "unused.toml")
-    csv.write_text("wheel_center,0,385,207\n")
+    csv.write_text(_corner_csv())
     missing = tmp_path / "nowhere" / "c.toml"
     line = _one_error_line(run_cli(capsys, "import", csv, "--out", missing))
     assert line == f"error: {missing}: cannot write: the folder {missing.parent} does not exist"
@@ -238,7 +247,7 @@ def locked(tmp_path):
     folder = tmp_path / "locked"
     folder.mkdir()
     shutil.copy(FRONT, folder / FRONT.name)
-    (folder / "c.csv").write_text("wheel_center,0,385,207\n")
+    (folder / "c.csv").write_text(_corner_csv())
     folder.chmod(0o555)
     yield folder
     folder.chmod(0o755)

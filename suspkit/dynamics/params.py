@@ -156,7 +156,8 @@ def _checked(params: VehicleParams, obj, name: str) -> np.ndarray:
     if not np.all(np.isfinite(value)):
         raise SuspkitInputError(f"{name} must be finite", source=_source(params), key=name)
     if name in _POSITIVE and np.any(value <= 0.0):
-        raise SuspkitInputError(f"{name} must be > 0, got {value}", source=_source(params),
+        first = float(value[value <= 0.0].flat[0])
+        raise SuspkitInputError(f"{name} must be > 0, got {first:g}", source=_source(params),
                                 key=name)
     return value
 
