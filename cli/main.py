@@ -8,6 +8,7 @@ line on stderr and exit code 2, never a traceback.
 from __future__ import annotations
 
 import sys
+import warnings
 
 import typer
 
@@ -38,6 +39,26 @@ def main() -> None:
     """Entry point: run the app. A user error (bad file, bad value, unknown
     option, missing argument) becomes one line on stderr and exit code 2."""
     _register_commands()
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", RuntimeWarning)
+        try:
+            code = _run()
+        except SystemExit as stop:
+            if stop.code in (0, None):
+                _report_warnings(caught)
+            raise
+    _report_warnings(caught)
+    sys.exit(code)
+
+
+def _report_warnings(caught: list[warnings.WarningMessage]) -> None:
+    """numpy's floating-point warnings of a run that succeeded, one line each (a run
+    that fails reports only its error: one line)."""
+    for text in dict.fromkeys(f"{w.category.__name__}: {w.message}" for w in caught):
+        print(f"warning: {text}", file=sys.stderr)
+
+
+def _run() -> int:
     try:
         code = app(standalone_mode=False)
     except SuspkitInputError as err:
@@ -54,7 +75,7 @@ def main() -> None:
             sys.exit(2)
         prefix = f"{ctx.command_path}: " if ctx is not None else ""
         _fail(prefix + err.format_message(), getattr(err, "exit_code", 2))
-    sys.exit(code if isinstance(code, int) else 0)
+    return code if isinstance(code, int) else 0
 
 
 def _is_usage_error(err: Exception) -> bool:

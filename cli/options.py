@@ -13,8 +13,13 @@ DEFAULT_STEPS = 51
 MAX_STEPS = 10_001
 
 
+#: Largest |MIN| / |MAX| of a range option per unit: 100 m of travel or rack (far
+#: beyond any linkage, which locks up first and says where), body roll to +-90 deg.
+RANGE_LIMIT = {"mm": 1e5, "deg": 90.0}
+
+
 def parse_range(text: str, option: str, unit: str) -> tuple[float, float]:
-    """``"MIN:MAX"`` -> (min, max), finite, min < max."""
+    """``"MIN:MAX"`` -> (min, max), finite, within :data:`RANGE_LIMIT`, min < max."""
     parts = text.split(":")
     if len(parts) != 2:
         raise SuspkitInputError(f"expected MIN:MAX in {unit}, got {text!r}", key=option)
@@ -25,13 +30,18 @@ def parse_range(text: str, option: str, unit: str) -> tuple[float, float]:
                                 key=option) from None
     if not (math.isfinite(low) and math.isfinite(high)):
         raise SuspkitInputError(f"MIN and MAX must be finite, got {text!r}", key=option)
+    limit = RANGE_LIMIT[unit]
+    if max(abs(low), abs(high)) > limit:
+        raise SuspkitInputError(f"MIN and MAX must be within +-{limit:g} {unit}, got {text!r}",
+                                key=option)
     if low >= high:
         raise SuspkitInputError(f"MIN must be less than MAX, got {text!r}", key=option)
     return low, high
 
 
 def parse_number(text: str, option: str, unit: str, *, positive: bool = False) -> float:
-    """A finite number (``positive``: > 0) from an option's text."""
+    """A finite number (``positive``: > 0) within :data:`RANGE_LIMIT` from an
+    option's text."""
     try:
         value = float(text)
     except ValueError:
@@ -40,6 +50,9 @@ def parse_number(text: str, option: str, unit: str, *, positive: bool = False) -
     if not math.isfinite(value) or (positive and value <= 0.0):
         need = "a positive" if positive else "a finite"
         raise SuspkitInputError(f"expected {need} number in {unit}, got {text!r}", key=option)
+    limit = RANGE_LIMIT.get(unit, math.inf)
+    if abs(value) > limit:
+        raise SuspkitInputError(f"must be within +-{limit:g} {unit}, got {text!r}", key=option)
     return value
 
 
