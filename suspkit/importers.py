@@ -171,7 +171,8 @@ def import_shark(text: str, *, source: str = "<shark>", axle: str | None = None,
         what += f" (TYPE {section.type_text})"
     data = _corner_table(
         points, kind=kind, attach=attach, radius_mm=radius_mm, steered=not rear,
-        name=name or Path(section.filename).stem or Path(source).stem, notes=notes)
+        name=name or Path(section.filename).stem or Path(source).stem, notes=notes,
+        fail=fail, spindle_key="Wheel spindle point")
     conversion = f"{what}; {conversion}"
     data["notes"] = conversion
     try:
@@ -328,7 +329,8 @@ def import_csv(text: str, *, source: str = "<csv>", frame: str = "iso", units: s
     kind_found, attach, inferred = _infer_type_and_attach(points, "", kind)
     notes += inferred
     data = _corner_table(points, kind=kind_found, attach=attach, radius_mm=radius_mm,
-                         steered=steered, name=name or Path(source).stem, notes=notes)
+                         steered=steered, name=name or Path(source).stem, notes=notes,
+                         fail=fail, spindle_key="wheel_spindle")
     data["notes"] = conversion
     _validate(data, source)
     return ImportedCorner(data=data, source=source, conversion=conversion, notes=notes)
@@ -448,13 +450,22 @@ def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
 
 
 def _corner_table(points: dict[str, np.ndarray], *, kind: str, attach: dict[str, str],
-                  radius_mm: float, steered: bool, name: str, notes: list[str]) -> dict:
-    """The hardpoint TOML table (spec section 2, mm) from ISO points."""
+                  radius_mm: float, steered: bool, name: str, notes: list[str],
+                  fail, spindle_key: str) -> dict:
+    """The hardpoint TOML table (spec section 2, mm) from ISO points; ``fail`` raises
+    the importer's error, ``spindle_key`` is the spindle point's name in the input."""
     center = points["wheel_center"]
     camber_deg = toe_deg = 0.0
     if "wheel_spindle" in points:
         axis = center - points["wheel_spindle"]
-        axis = axis / np.linalg.norm(axis)
+        length = float(np.linalg.norm(axis))
+        if length < 1.0:
+            fail(f"{length:.3g} mm from the wheel center: the spin axis is undefined",
+                 spindle_key)
+        if axis[1] < 0.5 * length:       # more than 60 deg off the outboard y axis
+            fail("must lie inboard of the wheel center on the spin axis (it is "
+                 f"{-axis[1]:+.1f} mm outboard of it, {length:.1f} mm away)", spindle_key)
+        axis = axis / length
         camber_deg = -math.degrees(math.asin(float(np.clip(axis[2], -1.0, 1.0))))
         toe_deg = math.degrees(math.atan2(axis[0], axis[1]))
     else:

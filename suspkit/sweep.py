@@ -57,7 +57,10 @@ def wheel_columns(motion: Motion, corner: Corner) -> dict[str, np.ndarray]:
     if corner.has_arb:
         lever = pts["arb_link_inner"] - pts["arb_pivot"]
         lever_mm = np.hypot(lever[:, 0], lever[:, 2])
-        rate = motion.omega_per_travel["arb_arm"][:, 1] * y_sign  # rad/mm about the bar
+        # rad/mm about the bar (+y). An angular velocity's y component is unchanged by the
+        # y mirror, so the right corner needs no y_sign: in parallel bump both bar arms
+        # turn the same way and both sides read the same MR (the design value's sign)
+        rate = motion.omega_per_travel["arb_arm"][:, 1]
         cols["arb_rotation_deg_per_mm"] = np.degrees(rate)
         cols["arb_motion_ratio"] = rate * lever_mm
     cols["closure_residual_mm"] = motion.residual_mm

@@ -17,8 +17,8 @@ def _toml_value(value) -> str:
         return "true" if value else "false"
     if isinstance(value, int | float):
         return _toml_number(float(value))
-    if isinstance(value, str):
-        return json.dumps(value, ensure_ascii=False)
+    if isinstance(value, str):     # JSON escapes U+0000..U+001F; TOML also wants U+007F
+        return json.dumps(value, ensure_ascii=False).replace("\x7f", "\\u007f")
     if isinstance(value, list):
         return "[" + ", ".join(_toml_value(v) for v in value) + "]"
     raise TypeError(f"cannot write {type(value).__name__} to TOML")
@@ -38,6 +38,9 @@ def format_hardpoint_toml(data: dict, header: list[str] = ()) -> str:
 
 
 def _wrap(text: str, width: int = 96) -> list[str]:
+    """Comment lines of ``text``; control characters (not allowed in a TOML comment)
+    shown as escapes."""
+    text = "".join(c if c.isprintable() or c == " " else repr(c)[1:-1] for c in text)
     words, lines, line = text.split(), [], ""
     for word in words:
         if line and len(line) + 1 + len(word) > width:

@@ -357,6 +357,13 @@ class _Chain:
             out_axle["wheel_load_outside_N"] = Quantity(loads.outside_N)
             out_axle["wheel_load_inside_N"] = Quantity(loads.inside_N)
             out_axle["inside_wheel_lifted"] = Quantity(loads.lifted)
+            if loads.lifted:
+                lift_g = abs(lateral) * (loads.outside_N + loads.inside_N) / 2.0 \
+                    / abs(at_turn.total_N)
+                self.r.notes.append(
+                    f"{name}: the inside wheel lifts off below {abs(lateral):g} g (near "
+                    f"{lift_g:.2f} g, linear transfer); its load of {loads.inside_N:.0f} N "
+                    "is past lift-off, not reachable")
             self.si[name]["transfer_per_g"] = per_g.total_N
 
     def rollover(self) -> None:
