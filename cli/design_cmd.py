@@ -13,8 +13,11 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
+from suspkit.cli.strict import report as report_warnings
+from suspkit.cli.strict import strict_option
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, check_output_file, write_output_file
+from suspkit.plausibility import vehicle_warnings
 from suspkit.vehicle import TARGET_KEYS, check_targets, load_vehicle
 
 if TYPE_CHECKING:
@@ -34,6 +37,7 @@ def design_command(
         None, "--target", metavar="KEY=VALUE",
         help="A sizing target over the file's \\[targets], e.g. roll_gradient_deg_per_g=6.5 "
              f"(keys: {', '.join(sorted(TARGET_KEYS))}). Repeatable."),
+    strict: bool = strict_option(),
     out: Path | None = typer.Option(None, "--out", metavar="FILE",
                                     help="Also write the JSON object to FILE."),
     force: bool = typer.Option(False, "--force", help=FORCE_HELP),
@@ -43,8 +47,10 @@ def design_command(
 
     if out is not None:
         check_output_file(out, option="--out", force=force, inputs=(vehicle,))
-    result = design(load_vehicle(vehicle), parse_targets(target or []))
-    text = json.dumps(result.to_json(), indent=2)
+    car = load_vehicle(vehicle)
+    report_warnings(vehicle_warnings(car), strict)
+    result = design(car, parse_targets(target or []))
+    text = json.dumps(result.to_json(), indent=2, allow_nan=False)
     if out is not None:
         write_output_file(out, text + "\n", option="--out", force=force, inputs=(vehicle,))
     if json_output:

@@ -12,7 +12,8 @@ import warnings
 
 import typer
 
-from suspkit.errors import SuspkitInputError
+from suspkit.cli import strict
+from suspkit.errors import SuspkitInputError, one_line
 
 app = typer.Typer(
     name="suspkit",
@@ -39,6 +40,7 @@ def main() -> None:
     """Entry point: run the app. A user error (bad file, bad value, unknown
     option, missing argument) becomes one line on stderr and exit code 2."""
     _register_commands()
+    strict.discard()
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RuntimeWarning)
         try:
@@ -75,6 +77,7 @@ def _run() -> int:
             sys.exit(2)
         prefix = f"{ctx.command_path}: " if ctx is not None else ""
         _fail(prefix + err.format_message(), getattr(err, "exit_code", 2))
+    strict.flush()
     return code if isinstance(code, int) else 0
 
 
@@ -85,5 +88,6 @@ def _is_usage_error(err: Exception) -> bool:
 
 
 def _fail(message: str, code: int = 2) -> None:
-    print(f"error: {message}", file=sys.stderr)
+    strict.discard()          # a failed command prints its one error line only
+    print(f"error: {one_line(message)}", file=sys.stderr)
     sys.exit(code)

@@ -20,9 +20,12 @@ import typer
 from rich.console import Console
 from rich.progress import Progress
 
+from suspkit.cli.strict import report as report_warnings
+from suspkit.cli.strict import strict_option
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.limits import MAX_BATCH, MAX_HOP_HZ, check_cap, check_stiffness, parse_cap
+from suspkit.plausibility import vehicle_warnings
 from suspkit.vehicle import load_vehicle
 
 # the model's variants (suspkit.dynamics.model.VARIANTS, which checks the name); the
@@ -67,6 +70,7 @@ def simulate_command(
     vary: str = typer.Option(None, help="Batch: FIELD=START:STOP:N "
                              "(fixed-step exponential RK4, 5 ms)."),
     out: Path = typer.Option(Path("simulate_out"), help="Output directory."),
+    strict: bool = strict_option(),
     force: bool = typer.Option(False, "--force", help=FORCE_HELP),
     max_batch: str = typer.Option(None, "--max-batch", metavar="N",
                                   help=f"Cap on the --vary batch size (default {MAX_BATCH})."),
@@ -80,6 +84,7 @@ def simulate_command(
     from suspkit.dynamics.vehicle_params import kinematics_tables, params_from_vehicle
 
     vehicle = load_vehicle(vehicle_file)
+    report_warnings(vehicle_warnings(vehicle), strict)
     params = params_from_vehicle(vehicle)
     options = ModelOptions(variant=variant, gyroscopic=gyroscopic, relaxation=relaxation,
                            kinematics_table=kinematics_table, tire_camber=tire_camber)
@@ -110,7 +115,7 @@ def simulate_command(
             summary = result.summary()
             summary["notes"] = params.meta["notes"]
             summary["tire_source"] = params.meta["tire_source"]
-            (stage / "summary.json").write_text(json.dumps(summary, indent=1))
+            (stage / "summary.json").write_text(json.dumps(summary, indent=1, allow_nan=False))
             from suspkit.dynamics.plots import write_plots
             write_plots(result, stage)
     if spec is not None:
@@ -121,7 +126,7 @@ def simulate_command(
 
 #: Keys of the manoeuvre builders' errors -> the options that set them.
 OPTION_OF_KEY = {"speed_kmh": "--speed-kmh", "duration_s": "--duration-s",
-                 "rate": "--rate-deg-s", "radius_m": "--radius-m", "decel_g": "--decel-g",
+                 "rate_deg_s": "--rate-deg-s", "radius_m": "--radius-m", "decel_g": "--decel-g",
                  "road_class": "--road-class", "mu": "--mu", "maneuver": "--maneuver",
                  "steer": "--steer-deg / --hand-wheel-deg",
                  "steering.ratio": "--steer-deg (the vehicle file has no [steering] ratio)"}

@@ -18,42 +18,27 @@ import numpy as np
 
 from suspkit.errors import SuspkitInputError
 from suspkit.files import read_text
+from suspkit.plausibility import check_corner
+from suspkit.suspension_types import (
+    ARB_POINTS,
+    ATTACH_KEYS,
+    COMMON_OPTIONAL_POINTS,
+    SUSPENSION_TYPES,
+    SuspensionType,
+)
 from suspkit.toml_writer import format_hardpoint_toml
 from suspkit.validation import Reader
 
-SUSPENSION_TYPES = ("double_wishbone", "macpherson", "pushrod", "pullrod")
 UNIT_TO_MM = {"mm": 1.0, "m": 1000.0, "in": 25.4}
 
-_ARMS = ("lca_front", "lca_rear", "lca_outer")
-_UPPER = ("uca_front", "uca_rear", "uca_outer")
-_STEER = ("tie_rod_inner", "tie_rod_outer")
-_SPRING = ("spring_inner", "spring_outer")
-_ROCKER = ("rod_outer", "rod_inner", "rocker_pivot", "rocker_axis")
-_STRUT = ("strut_top", "strut_lower")
-
-REQUIRED_POINTS = {
-    "double_wishbone": _ARMS + _UPPER + _STEER + _SPRING,
-    "macpherson": _ARMS + _STEER + _STRUT,
-    "pushrod": _ARMS + _UPPER + _STEER + _SPRING + _ROCKER,
-    "pullrod": _ARMS + _UPPER + _STEER + _SPRING + _ROCKER,
-}
-OPTIONAL_POINTS = ("damper_inner", "damper_outer", "arb_link_outer", "arb_link_inner", "arb_pivot")
-MACPHERSON_OPTIONAL = ("spring_inner", "spring_outer")
-ARB_POINTS = ("arb_link_outer", "arb_link_inner", "arb_pivot")
-
-ATTACH_KEYS = ("spring_outer", "damper_outer", "rod_outer", "arb_link_outer")
-BODIES = {
-    "double_wishbone": ("lca", "uca", "upright"),
-    "macpherson": ("lca", "upright"),
-    "pushrod": ("lca", "uca", "upright", "rocker"),
-    "pullrod": ("lca", "uca", "upright", "rocker"),
-}
-DEFAULT_ATTACH = {
-    "double_wishbone": {"spring_outer": "lca", "arb_link_outer": "lca"},
-    "macpherson": {"spring_outer": "upright", "arb_link_outer": "lca"},
-    "pushrod": {"spring_outer": "rocker", "rod_outer": "lca", "arb_link_outer": "rocker"},
-    "pullrod": {"spring_outer": "rocker", "rod_outer": "uca", "arb_link_outer": "rocker"},
-}
+# The per-type schema, read from the one description of each type.
+REQUIRED_POINTS = {name: t.required_points for name, t in SUSPENSION_TYPES.items()}
+OPTIONAL_POINTS = COMMON_OPTIONAL_POINTS
+# the importer's name for the strut's own optional points (spring ends)
+MACPHERSON_OPTIONAL = tuple(p for p in SUSPENSION_TYPES["macpherson"].optional_points
+                            if p not in OPTIONAL_POINTS)
+BODIES = {name: t.attach_bodies for name, t in SUSPENSION_TYPES.items()}
+DEFAULT_ATTACH = {name: dict(t.default_attach) for name, t in SUSPENSION_TYPES.items()}
 
 # Pairs of points that must be distinct: (a, b, what they form).
 DISTINCT_PAIRS = (
@@ -81,7 +66,8 @@ OFF_AXIS = (
 MIN_LENGTH_MM = 0.01
 MAX_COORDINATE_MM = 1e5        # |coordinate| limit of the number check (100 m)
 MAX_WIDTH_MM = 2000.0
-TOP_KEYS = ("name", "type", "units", "steered", "wheel", "points", "attach", "notes")
+TOP_KEYS = ("name", "type", "units", "steered", "wheel", "points", "attach", "notes",
+            "bushings")
 WHEEL_KEYS = ("center", "radius", "width", "static_camber_deg", "static_toe_deg")
 PLAUSIBLE_RADIUS_MM = (50.0, 1000.0)   # loaded radius of any road wheel, kart to truck
 
@@ -114,12 +100,17 @@ class Corner:
         return "arb_link_outer" in self.points
 
     @property
+    def kind(self) -> SuspensionType:
+        """The description of this corner's suspension type."""
+        return SUSPENSION_TYPES[self.type]
+
+    @property
     def has_rocker(self) -> bool:
-        return self.type in ("pushrod", "pullrod")
+        return self.kind.rocker
 
     @property
     def has_upper_arm(self) -> bool:
-        return self.type != "macpherson"
+        return self.kind.has_upper_arm
 
     @property
     def y_sign(self) -> float:
@@ -265,7 +256,7 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
 
     raw_points = read.table(data, "points")
     required = REQUIRED_POINTS[kind]
-    optional = OPTIONAL_POINTS + (MACPHERSON_OPTIONAL if kind == "macpherson" else ())
+    optional = SUSPENSION_TYPES[kind].optional_points
     for key in raw_points:
         if key not in required and key not in optional:
             read.fail(f"points.{key}", f"unknown point for a {kind} corner "
@@ -279,11 +270,8 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
         missing = [k for k in ARB_POINTS if k not in points]
         read.fail(f"points.{missing[0]}", "missing point (an anti-roll-bar link needs "
                   "arb_link_outer, arb_link_inner and arb_pivot)")
-    if kind == "macpherson":
-        points.setdefault("spring_inner", points["strut_top"].copy())
-        points.setdefault("spring_outer", points["strut_lower"].copy())
-    for end in ("inner", "outer"):
-        points.setdefault(f"damper_{end}", points[f"spring_{end}"].copy())
+    for point, source_point in SUSPENSION_TYPES[kind].point_defaults:
+        points.setdefault(point, points[source_point].copy())
 
     raw_attach = read.table(data, "attach", required=False)
     read.keys(raw_attach, ATTACH_KEYS, "attach")
@@ -292,7 +280,7 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
         attach[key] = read.choice(raw_attach, key, BODIES[kind], "attach", what="body",
                                   detail=f" for a {kind} corner")
     attach.setdefault("damper_outer", attach["spring_outer"])
-    if kind not in ("pushrod", "pullrod"):
+    if not SUSPENSION_TYPES[kind].rocker:
         attach.pop("rod_outer", None)
     if not arb_given:
         attach.pop("arb_link_outer", None)
@@ -304,10 +292,21 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
         name=read.string(data, "name", default=Path(source).stem), type=kind, source=source,
         steered=steered, wheel_center_mm=center, wheel_radius_mm=radius, wheel_width_mm=width,
         static_camber_deg=angles["static_camber_deg"], static_toe_deg=angles["static_toe_deg"],
-        points=points, attach=attach,
+        points=points, attach=attach, extra=_extra(read, data, points, steered, kind),
     )
     _check_geometry(corner)
     return corner
+
+
+def _extra(read: Reader, data: dict, points: dict, steered: bool, kind: str) -> dict:
+    """The optional ``[bushings]`` table, validated (suspkit.loads.bushings)."""
+    if "bushings" not in data:
+        return {}
+    from suspkit.loads.bushings import read_compliances
+
+    return {"compliances": read_compliances(
+        read, read.table(data, "bushings"), points, steered=steered,
+        has_rocker=kind in ("pushrod", "pullrod"))}
 
 
 def _point(read: Reader, value, units: str, key: str) -> np.ndarray:
@@ -317,7 +316,9 @@ def _point(read: Reader, value, units: str, key: str) -> np.ndarray:
 
 
 def _check_geometry(corner: Corner) -> None:
-    """Coincident points, zero-length links and arms with no lever."""
+    """Coincident points, zero-length links, arms with no lever, and what cannot
+    be a corner (:func:`suspkit.plausibility.check_corner`)."""
+    check_corner(corner)
     pts = corner.points
     for a, b, what in DISTINCT_PAIRS:
         if a in pts and b in pts and np.linalg.norm(pts[a] - pts[b]) < MIN_LENGTH_MM:

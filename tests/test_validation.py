@@ -178,11 +178,11 @@ def test_validate_rejects_what_simulate_rejects(capsys, tmp_path, section, key, 
 
 
 @pytest.mark.parametrize("options, fragment", [
-    (["--speed-kmh=1e400"], "speed_kmh: must be finite"),
-    (["--speed-kmh=300"], "speed_kmh: must be between 5 and 250 km/h, got 300"),
-    (["--duration-s=0"], "duration_s: must be > 0"),
-    (["--duration-s=1e9"], "duration_s: must be between 0 and 600 s"),
-    (["--mu=5"], "mu: must be between 0.05 and 2"),
+    (["--speed-kmh=1e400"], "--speed-kmh: must be finite"),
+    (["--speed-kmh=300"], "--speed-kmh: must be between 5 and 250 km/h, got 300"),
+    (["--duration-s=0"], "--duration-s: must be > 0"),
+    (["--duration-s=1e9"], "--duration-s: must be between 0 and 600 s"),
+    (["--mu=5"], "--mu: must be between 0.05 and 2"),
 ])
 def test_manoeuvre_inputs_go_through_the_checked_conversion(capsys, tmp_path, options, fragment):
     result = run_cli(capsys, "simulate", GHIKE, "-m", "straight", *options,
