@@ -1,5 +1,6 @@
-"""``suspkit simulate VEHICLE --maneuver NAME [options] [--out DIR]``: run the 14-DOF
-model on a vehicle file and write timeseries.csv, summary.json and PNG plots.
+"""``suspkit simulate VEHICLE --maneuver NAME [options] [--out DIR]``: run the vehicle
+file's model (:mod:`suspkit.models`; the 14-DOF model by default, ``--model`` to choose)
+and write timeseries.csv, summary.json and PNG plots.
 
 ``--vary FIELD=START:STOP:N`` runs a batch of N parameter variants with the
 compiled fixed-step integrator and writes batch_summary.csv instead (FIELD is a
@@ -40,7 +41,8 @@ def simulate_command(
     maneuver: str = typer.Option(..., "--maneuver", "-m", help="step-steer, ramp-steer, "
                                  "j-turn, fishhook, sine-with-dwell, double-lane-change, "
                                  "slalom, constant-radius, braking-in-turn, split-mu, "
-                                 "rough-road, straight"),
+                                 "rough-road, straight; heavy-6dof: sine-slalom, "
+                                 "crosswind"),
     speed_kmh: float = typer.Option(None, help="Initial / held speed, km/h."),
     steer_deg: float = typer.Option(None, help="Steer amplitude at the road wheel, deg "
                                     "(+ = left)."),
@@ -62,37 +64,41 @@ def simulate_command(
     vary: str = typer.Option(None, help="Batch: FIELD=START:STOP:N "
                              "(fixed-step exponential RK4, 5 ms)."),
     out: Path = typer.Option(Path("simulate_out"), help="Output directory."),
+    model: str = typer.Option(None, help="Model (overrides the file's model = ...): "
+                              "ghike-shim-14dof, heavy-6dof-m1, heavy-6dof-m2, "
+                              "heavy-6dof-m2-literal."),
 ) -> None:
-    """Simulate a manoeuvre with the 14-DOF model (seed 000) built from the design chain."""
-    from suspkit.dynamics.integrate import simulate
-    from suspkit.dynamics.maneuvers import build_maneuver, with_friction
-    from suspkit.dynamics.model import ModelOptions
-    from suspkit.dynamics.params import pack
-    from suspkit.dynamics.vehicle_params import kinematics_tables, params_from_vehicle
+    """Simulate a manoeuvre with the vehicle file's model (default: the 14-DOF model of
+    seed 000 built from the design chain; ``model = "..."`` or ``--model``)."""
+    from suspkit import models
 
     vehicle = load_vehicle(vehicle_file)
-    params = params_from_vehicle(vehicle)
-    options = ModelOptions(variant=variant, gyroscopic=gyroscopic, relaxation=relaxation,
-                           kinematics_table=kinematics_table, tire_camber=tire_camber)
-    kin = kinematics_tables(vehicle) if kinematics_table else None
+    entry = models.resolve(vehicle, model)
+    options = {"variant": variant, "gyroscopic": gyroscopic, "relaxation": relaxation,
+               "kinematics_table": kinematics_table, "tire_camber": tire_camber}
+    defaults = models.get(models.DEFAULT_MODEL).options
+    if entry.name != models.DEFAULT_MODEL:      # pass only what the user changed
+        options = {k: v for k, v in options.items() if v != defaults[k]}
     given = {"speed_kmh": speed_kmh, "steer_deg": steer_deg, "hand_wheel_deg": hand_wheel_deg,
              "rate_deg_s": rate_deg_s, "duration_s": duration_s, "radius_m": radius_m,
              "decel_g": decel_g, "road_class": road_class, "hold_speed": hold_speed}
-    man = build_maneuver(maneuver, params.steering_ratio, pack(params)[0],
-                         **{k: v for k, v in given.items() if v is not None})
-    if mu != 1.0:
-        man = with_friction(man, mu)
+    given = {k: v for k, v in given.items() if v is not None}
     out.mkdir(parents=True, exist_ok=True)
     console = Console(stderr=True)
     if vary:
-        _batch(params, man, options, kin, vary, out, console)
+        if entry.name != models.DEFAULT_MODEL:
+            raise SuspkitInputError(f"--vary runs the {models.DEFAULT_MODEL} model only",
+                                    key="vary")
+        from suspkit.dynamics.run import prepare
+        _batch(*prepare(vehicle, maneuver, given, mu=mu, options=options), vary, out, console)
         return
-    with console.status(f"simulating {man.description}"):
-        result = simulate(params, man, options, kin=kin)
+    with console.status(f"simulating {maneuver} ({entry.name})"):
+        result = entry.run(vehicle, maneuver, given, mu=mu, options=options)
     result.table.write_csv(out / "timeseries.csv")
     summary = result.summary()
-    summary["notes"] = params.meta["notes"]
-    summary["tire_source"] = params.meta["tire_source"]
+    summary["model"] = entry.name
+    summary["notes"] = result.meta["notes"]
+    summary["tire_source"] = result.meta["tire_source"]
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
     from suspkit.dynamics.plots import write_plots
     write_plots(result, out)

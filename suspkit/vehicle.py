@@ -34,12 +34,12 @@ KINEMATIC_KEYS = {
     "roll_camber_deg_per_deg": ("roll_camber_deg_per_deg", "roll_camber_deg_per_deg", 1.0),
     "roll_steer_deg_per_deg": ("roll_steer_deg_per_deg", "roll_steer_deg_per_deg", 1.0),
 }
-_TOP_KEYS = {"name", "front", "rear", "wheelbase_mm", "mass", "steering", "cornering",
-             "targets", "notes"}
+_TOP_KEYS = {"name", "model", "front", "rear", "wheelbase_mm", "mass", "steering", "cornering",
+             "targets", "notes", "aero"}
 _MASS_KEYS = {"total_kg", "sprung_kg", "cg_height_mm", "sprung_cg_height_mm",
               "cg_to_front_axle_mm", "sprung_cg_to_front_axle_mm", "unsprung_front_kg",
               "unsprung_rear_kg", "roll_inertia_kgm2", "pitch_inertia_kgm2",
-              "yaw_inertia_kgm2", "wheel_spin_inertia_kgm2"}
+              "yaw_inertia_kgm2", "wheel_spin_inertia_kgm2", "unsprung_cg_height_mm"}
 _AXLE_KEYS = {"corner", "spring_rate_N_per_m", "wheel_rate_N_per_m", "damping_N_s_per_m",
               "wheel_damping_N_s_per_m", "brake_share", "drive_share", "arb", "tire",
               *KINEMATIC_KEYS}
@@ -50,6 +50,9 @@ _ARB_GEOMETRY_KEYS = {"diameter_mm", "wall_mm", "active_length_mm", "shear_modul
 _ARB_KEYS = {"roll_stiffness_Nm_per_rad", "lever_arm_mm", "motion_ratio",
              *_ARB_RATE_KEYS, *_ARB_GEOMETRY_KEYS}
 _STEERING_KEYS = {"ratio", "stiffness_Nm_per_deg"}
+_AERO_KEYS = {"frontal_area_m2", "side_area_m2", "drag_coefficient", "side_force_coefficient",
+              "air_density_kg_m3", "center_of_pressure_height_mm",
+              "center_of_pressure_ahead_of_cg_mm"}
 _CORNERING_KEYS = {"lateral_acceleration_g", "speed_m_per_s", "radius_m", "bank_deg"}
 TARGET_KEYS = {"roll_gradient_method", "roll_gradient_deg_per_g", "front_roll_stiffness_share",
                "ride_frequency_front_hz", "ride_frequency_rear_hz", "ride_rate_front_N_per_m",
@@ -199,8 +202,10 @@ class MassProperties:
     """Masses (kg), CG positions (m) and inertias (kg m^2, sprung mass about
     its CG; None when the file omits them). CG heights are above the ground,
     CG distances are behind the front axle. Unsprung masses are per wheel, with
-    their CG at the wheel center (height = tire radius). ``file_keys``: the
-    ``[mass]`` keys the file gave (the rest are derived)."""
+    their CG at the wheel center (height = tire radius) unless the file gives
+    ``unsprung_cg_height_mm`` (one height for all four, e.g. a solid axle's beam);
+    ``unsprung_cg_height_m`` is the mass-weighted height either way.
+    ``file_keys``: the ``[mass]`` keys the file gave (the rest are derived)."""
 
     total_kg: float
     sprung_kg: float
@@ -214,7 +219,24 @@ class MassProperties:
     pitch_inertia_kgm2: float | None = None
     yaw_inertia_kgm2: float | None = None
     wheel_spin_inertia_kgm2: float | None = None
+    unsprung_cg_height_m: float | None = None
     file_keys: frozenset[str] = frozenset()
+
+
+@dataclass(frozen=True)
+class Aero:
+    """Aerodynamic data of the ``[aero]`` table, SI: areas (m^2), coefficients (-),
+    air density (kg/m^3, default 1.25 as seed 003), the center of pressure's height
+    above the ground and its distance ahead of the whole-vehicle CG (m; None: at the
+    CG). Used by the heavy-vehicle model's drag and crosswind forces."""
+
+    frontal_area_m2: float
+    side_area_m2: float
+    drag_coefficient: float
+    side_force_coefficient: float
+    air_density_kg_m3: float = 1.25
+    center_of_pressure_height_m: float | None = None
+    center_of_pressure_ahead_of_cg_m: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -233,7 +255,9 @@ class Cornering:
 class Vehicle:
     """A whole vehicle in SI. ``front`` / ``rear`` are :class:`Axle`;
     ``targets`` the ``[targets]`` table (file units, keys in TARGET_KEYS;
-    ``roll_gradient_method`` is a name, checked by :mod:`suspkit.design.chain`)."""
+    ``roll_gradient_method`` is a name, checked by :mod:`suspkit.design.chain`);
+    ``model``: the file's ``model = "..."`` (a :mod:`suspkit.models` name, None:
+    the default); ``aero``: the ``[aero]`` table, None without one."""
 
     name: str
     source: str
@@ -245,6 +269,8 @@ class Vehicle:
     steering_stiffness_Nm_per_rad: float | None = None
     cornering: Cornering = field(default_factory=Cornering)
     targets: dict[str, float | str] = field(default_factory=dict)
+    model: str | None = None
+    aero: Aero | None = None
 
     def axle(self, name: str) -> Axle:
         """The axle named ``"front"`` or ``"rear"`` (one of AXLES)."""
@@ -295,12 +321,16 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
     name = data.get("name", Path(source).stem)
     if not isinstance(name, str):
         reader.fail("name", "must be a string")
+    model = data.get("model")
+    if model is not None and not isinstance(model, str):
+        reader.fail("model", "must be a model name (a string)")
     return Vehicle(
         name=name, source=source, wheelbase_m=wheelbase_m, mass=mass,
         front=axles["front"], rear=axles["rear"], steering_ratio=ratio,
         steering_stiffness_Nm_per_rad=None if stiffness is None else math.degrees(stiffness),
         cornering=_cornering(reader.table(data, "cornering", "", required=False), reader),
         targets=_targets(reader.table(data, "targets", "", required=False), reader),
+        model=model, aero=_aero(reader.table(data, "aero", "", required=False), reader),
     )
 
 
@@ -418,8 +448,11 @@ def _mass(table: dict, wheelbase_m: float, tires: dict[str, Tire],
     if sprung <= 0.0:
         reader.fail("mass.total_kg", f"{total:g} kg leaves no sprung mass after the "
                     f"{unsprung_axles_kg:g} kg of unsprung mass")
-    # Unsprung CGs: heights at the wheel centers, x at the axles (x behind the front axle).
-    unsprung_moment_z = 2.0 * sum(unsprung[a] * tires[a].radius_m for a in AXLES)
+    # Unsprung CGs: heights at the wheel centers (or the file's one height), x at the
+    # axles (x behind the front axle).
+    unsprung_h = reader.positive(table, "unsprung_cg_height_mm", "mass", required=False)
+    unsprung_moment_z = (unsprung_axles_kg * unsprung_h * 1e-3 if unsprung_h is not None
+                         else 2.0 * sum(unsprung[a] * tires[a].radius_m for a in AXLES))
     unsprung_moment_x = 2.0 * unsprung["rear"] * wheelbase_m
 
     def whole_and_sprung(keys: tuple[str, str], unsprung_moment: float) -> tuple[str, float, float]:
@@ -450,7 +483,7 @@ def _mass(table: dict, wheelbase_m: float, tires: dict[str, Tire],
         total_kg=total, sprung_kg=sprung, unsprung_front_kg=unsprung["front"],
         unsprung_rear_kg=unsprung["rear"], cg_height_m=cg_h, sprung_cg_height_m=sprung_h,
         cg_to_front_axle_m=cg_x, sprung_cg_to_front_axle_m=sprung_x, **inertias,
-        file_keys=frozenset(table))
+        unsprung_cg_height_m=unsprung_moment_z / unsprung_axles_kg, file_keys=frozenset(table))
 
 
 def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: _Reader) -> Axle:
@@ -521,6 +554,24 @@ def arb_lever_arm_mm(corner: Corner) -> float:
     ``arb_link_inner`` to the bar's axis (parallel to y through ``arb_pivot``)."""
     lever = corner.points["arb_link_inner"] - corner.points["arb_pivot"]
     return math.hypot(lever[0], lever[2])
+
+
+def _aero(table: dict, reader: _Reader) -> Aero | None:
+    if not table:
+        return None
+    reader.keys(table, _AERO_KEYS, "aero")
+    value = {k: reader.positive(table, k, "aero", required=k in (
+        "frontal_area_m2", "side_area_m2", "drag_coefficient", "side_force_coefficient"))
+        for k in _AERO_KEYS if k != "center_of_pressure_ahead_of_cg_mm"}
+    ahead = reader.number(table, "center_of_pressure_ahead_of_cg_mm", "aero", required=False,
+                          default=0.0)
+    height = value["center_of_pressure_height_mm"]
+    return Aero(frontal_area_m2=value["frontal_area_m2"], side_area_m2=value["side_area_m2"],
+                drag_coefficient=value["drag_coefficient"],
+                side_force_coefficient=value["side_force_coefficient"],
+                air_density_kg_m3=value["air_density_kg_m3"] or 1.25,
+                center_of_pressure_height_m=None if height is None else height * 1e-3,
+                center_of_pressure_ahead_of_cg_m=ahead * 1e-3)
 
 
 def _cornering(table: dict, reader: _Reader) -> Cornering:

@@ -18,19 +18,23 @@ PLOTS = {
 
 
 def write_plots(result: SimulationResult, out_dir: Path) -> list[Path]:
-    """One PNG per entry of :data:`PLOTS`, with the lift-off / rollover times marked."""
-    t = result["time_s"]
+    """One PNG per entry of :data:`PLOTS` and of the model's own ``result.meta["plots"]``
+    (same form, with an optional third item: the signal on the x axis instead of
+    time), with the lift-off / rollover times marked on the time plots."""
     written = []
-    for filename, (signals, label) in PLOTS.items():
+    for filename, entry in {**PLOTS, **result.meta.get("plots", {})}.items():
+        signals, label = entry[:2]
+        x_name = entry[2] if len(entry) > 2 else "time_s"
+        t = result[x_name]
         fig = Figure(figsize=(7, 3.6), dpi=110)      # no pyplot: no global backend switch
         ax = fig.subplots()
         for name in signals:
             ax.plot(t, result[name], label=name)
         for when, what, style in ((result.first_lift_off_s, "first lift-off", ":"),
                                   (result.rollover_s, "rollover", "--")):
-            if when is not None:
+            if when is not None and x_name == "time_s":
                 ax.axvline(when, color="k", linestyle=style, linewidth=0.8, label=what)
-        ax.set_xlabel("time (s)")
+        ax.set_xlabel("time (s)" if x_name == "time_s" else x_name)
         ax.set_ylabel(label)
         ax.set_title(f"{result.meta['vehicle']}: {result.meta['description']}", fontsize=9)
         ax.grid(True, alpha=0.3)

@@ -33,13 +33,16 @@ class SimulationResult:
 
     @classmethod
     def from_signals(cls, time_s, signals, *, params, maneuver, options, first_lift_off_s,
-                     first_lift_off_wheel, rollover_s, solver) -> SimulationResult:
+                     first_lift_off_wheel, rollover_s, solver, signal_names=mdl.SIGNAL_NAMES,
+                     frame="ISO 8855 body frame at the sprung CG") -> SimulationResult:
+        """``signals`` (K, len(signal_names)); ``frame`` says where the body signals are
+        taken (the heavy-vehicle model's: at the ground point below the vehicle's CG)."""
         columns = {"time_s": np.asarray(time_s)}
-        columns.update({name: signals[:, k] for k, name in enumerate(mdl.SIGNAL_NAMES)})
+        columns.update({name: signals[:, k] for k, name in enumerate(signal_names)})
         meta = {"vehicle": params.name, "maneuver": maneuver.name,
                 "description": maneuver.description, "settings": maneuver.settings,
                 "model": dict(options.__dict__), "solver": solver,
-                "frame": "ISO 8855 body frame at the sprung CG; angles deg; accelerations g"}
+                "frame": f"{frame}; angles deg; accelerations g"}
         return cls(SweepTable("simulate", columns, meta), first_lift_off_s,
                    first_lift_off_wheel, rollover_s, meta)
 

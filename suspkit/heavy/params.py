@@ -1,0 +1,338 @@
+"""Parameters of the Abbassi, Ait-Amirat & Outbib 6-DOF heavy-vehicle model (seed 003),
+from a vehicle file, and its two CG forms M1 / M2.
+
+Spec: ``shared/spec/heavy-vehicle-6dof.md`` (sections 1.3, 3.4, 4, 7.2). SI. The
+model works in SAE axes at the ground point below the whole-vehicle CG G (x forward,
+y right, z down); the fields here are frame-free magnitudes except the signed
+x offsets, + forward of G. Heights are above the ground.
+
+- ``sprung_cg_x_m`` (x_s = -c_p) and ``unsprung_cg_x_m`` (x_u = +c_u) follow from
+  the vehicle file (spec 7.2): x_u is the unsprung-mass-weighted axle position,
+  x_s the sprung CG's; with the loader's consistent CG both satisfy
+  ``M_s x_s + M_u x_u = 0`` and ``M_s h_p + M_u h_u = M h`` (A_c = 0, A_h = M h).
+- Suspension constants are per axle (spec 3.4): K = 2 x wheel rate, B = 2 x wheel
+  damping (the design chain's values), B_a = the axle's anti-roll-bar roll stiffness.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from suspkit.dynamics.params import GRAVITY_M_S2
+from suspkit.dynamics.tire import N_MF, magic_formula_vector
+from suspkit.errors import SuspkitInputError
+from suspkit.heavy.tire import TRUCK_MAGIC_FORMULA, TRUCK_SOURCE
+
+FORMS = ("M1", "M2")
+M2_READINGS = ("rigid", "literal")      # the spec's R2 (default) and R1
+
+
+@dataclass(frozen=True)
+class HeavyAxle:
+    """One axle: per-axle suspension constants (N/m, N s/m, N m/rad), half gauge l (m),
+    unsprung mass of the axle (kg: two wheels plus spindle/beam), tire loaded radius (m),
+    Magic Formula coefficients, drive and brake shares."""
+
+    stiffness_N_per_m: float
+    damping_N_s_per_m: float
+    arb_roll_stiffness_Nm_per_rad: float
+    half_track_m: float
+    unsprung_mass_kg: float
+    tire_radius_m: float
+    magic_formula: dict = field(default_factory=lambda: dict(TRUCK_MAGIC_FORMULA))
+    magic_formula_source: str = TRUCK_SOURCE
+    drive_share: float = 0.5
+    brake_share: float = 0.5
+
+
+@dataclass(frozen=True)
+class HeavyParams:
+    """The whole vehicle (spec section 2 symbols in brackets). ``cg_to_front_axle_m`` a,
+    ``cg_to_rear_axle_m`` b from G; ``cg_height_m`` h; ``sprung_cg_height_m`` h_p,
+    ``unsprung_cg_height_m`` h_u; ``sprung_cg_x_m`` x_s, ``unsprung_cg_x_m`` x_u
+    (+ forward of G); sprung inertias about G_s (I_xs, I_ys, I_zs) and the sprung
+    product of inertia ``product_xz_kgm2`` (I_xzs, SAE axes); aero as
+    ``k_ax = rho S_x c_ax / 2`` (kg/m) etc., its center of pressure height above the
+    ground and distance ahead of G."""
+
+    name: str
+    sprung_mass_kg: float
+    cg_to_front_axle_m: float
+    cg_to_rear_axle_m: float
+    cg_height_m: float
+    sprung_cg_height_m: float
+    unsprung_cg_height_m: float
+    sprung_cg_x_m: float
+    unsprung_cg_x_m: float
+    roll_inertia_kgm2: float
+    pitch_inertia_kgm2: float
+    yaw_inertia_kgm2: float
+    front: HeavyAxle
+    rear: HeavyAxle
+    product_xz_kgm2: float = 0.0
+    drag_k_kg_per_m: float = 0.0
+    side_force_k_kg_per_m: float = 0.0
+    pressure_center_height_m: float | None = None     # None: at G's height h
+    pressure_center_ahead_m: float = 0.0
+    steering_ratio: float | None = None
+    gravity_m_s2: float = GRAVITY_M_S2
+    meta: dict = field(default_factory=dict)
+
+    @property
+    def unsprung_mass_kg(self) -> float:
+        return self.front.unsprung_mass_kg + self.rear.unsprung_mass_kg
+
+    @property
+    def total_mass_kg(self) -> float:
+        return self.sprung_mass_kg + self.unsprung_mass_kg
+
+    @property
+    def wheelbase_m(self) -> float:
+        return self.cg_to_front_axle_m + self.cg_to_rear_axle_m
+
+    def consistency(self) -> tuple[float, float]:
+        """(A_c = M_s x_s + M_u x_u in kg m, M h - (M_s h_p + M_u h_u) in kg m): both
+        zero when G is the true combined CG (spec 1.3)."""
+        ms, mu = self.sprung_mass_kg, self.unsprung_mass_kg
+        return (ms * self.sprung_cg_x_m + mu * self.unsprung_cg_x_m,
+                self.total_mass_kg * self.cg_height_m
+                - (ms * self.sprung_cg_height_m + mu * self.unsprung_cg_height_m))
+
+
+@dataclass(frozen=True)
+class Inertia:
+    """The model's inertia coefficients (spec eqs 5 and 8, section 4's table): roll,
+    pitch, yaw inertias about the ground point below G / about G (kg m^2), A_h and A_c
+    (kg m), the Euler coefficients A_yz, A_zx, A_xy (kg m^2), the product of inertia,
+    the bounce-pitch coupling M_s x_s (kg m), the rolling mass and height of the roll
+    coupling and roll gravity, the bounce mass, the pitch-gravity moment per g (kg m)
+    and the non-rolling (directly transferring) mass x height per axle (kg m)."""
+
+    ix_kgm2: float
+    iy_kgm2: float
+    iz_kgm2: float
+    a_h_kgm: float
+    a_c_kgm: float
+    a_yz_kgm2: float
+    a_zx_kgm2: float
+    a_xy_kgm2: float
+    i_xz_kgm2: float
+    bounce_pitch_kgm: float
+    roll_mass_kg: float
+    roll_height_m: float
+    bounce_mass_kg: float
+    pitch_gravity_kgm: float
+    direct_front_kgm: float
+    direct_rear_kgm: float
+    sprung_x_m: float
+
+
+def inertia(params: HeavyParams, form: str = "M1", m2_reading: str = "rigid",
+            pitch_gravity: str = "printed") -> Inertia:
+    """The coefficients of ``form`` M1 (eq 5) or M2 (eqs 7-8, ``m2_reading`` "rigid" =
+    the spec's R2, the whole mass rolls on the springs, or "literal" = R1, eq 9 as
+    printed). ``pitch_gravity`` "printed" uses M_s g h (M2 rigid: M g h), "a_h" the
+    consistent A_h g (spec 4e ambiguity)."""
+    if form not in FORMS:
+        raise SuspkitInputError(f"unknown form {form!r} (one of {', '.join(FORMS)})", key="form")
+    if m2_reading not in M2_READINGS:
+        raise SuspkitInputError(f"unknown M2 reading {m2_reading!r} (one of "
+                                f"{', '.join(M2_READINGS)})", key="m2_reading")
+    if pitch_gravity not in ("printed", "a_h"):
+        raise SuspkitInputError(f"unknown pitch gravity {pitch_gravity!r} (printed, a_h)",
+                                key="pitch_gravity")
+    p = params
+    ms, mu, m = p.sprung_mass_kg, p.unsprung_mass_kg, p.total_mass_kg
+    ixs, iys, izs = p.roll_inertia_kgm2, p.pitch_inertia_kgm2, p.yaw_inertia_kgm2
+    h, hp, hu = p.cg_height_m, p.sprung_cg_height_m, p.unsprung_cg_height_m
+    xs, xu = p.sprung_cg_x_m, p.unsprung_cg_x_m
+    hu_front = hu_rear = hu
+    if form == "M1":
+        ix = ixs + ms * hp**2
+        iy = iys + ms * (hp**2 + xs**2) + mu * (hu**2 + xu**2)
+        iz = izs + ms * xs**2 + mu * xu**2
+        a_h = ms * hp + mu * hu
+        a_c = ms * xs + mu * xu
+        a_yz, a_zx, a_xy = iys - izs, izs - ixs, ixs - iys
+        roll_mass, roll_h, bounce_mass, x_s = ms, hp, ms, xs
+        pitch_g = ms * h
+    else:
+        ix, iy, iz = ixs + m * h**2, iys + m * h**2, izs
+        a_h, a_c = m * h, 0.0
+        a_yz, a_zx, a_xy = iy - iz, iz - ix, ix - iy
+        x_s = 0.0
+        if m2_reading == "rigid":
+            roll_mass, roll_h, bounce_mass, pitch_g = m, h, m, m * h
+            hu_front = hu_rear = 0.0          # the whole mass rolls: no direct transfer
+        else:
+            roll_mass, roll_h, bounce_mass, pitch_g = ms, h, ms, ms * h
+            hu_front = hu_rear = h
+    if pitch_gravity == "a_h":
+        pitch_g = a_h
+    return Inertia(ix, iy, iz, a_h, a_c, a_yz, a_zx, a_xy, p.product_xz_kgm2, ms * x_s,
+                   roll_mass, roll_h, bounce_mass, pitch_g,
+                   p.front.unsprung_mass_kg * hu_front, p.rear.unsprung_mass_kg * hu_rear, x_s)
+
+
+# ---- packed layout (read by the compiled model) ----------------------------------------
+(G, M, MS, A, B, H, IX, IY, IZ, AH, AC, AYZ, AZX, AXY, IXZ, MSXS, ROLL_M, ROLL_H, BOUNCE_M,
+ PITCH_G, XREF, KAX, KAY, CP_H, CP_X, STEER_RATIO, SPEED_HOLD_MASS, Z_ST, PHI_ST) = range(29)
+_BODY_SIZE = 29
+(K, C, KARB, L, MU_AXLE, DIRECT, R, DRIVE, BRAKE, FZ0_WHEEL) = range(10)
+MF = 10
+AXLE_SIZE = MF + N_MF
+FRONT = _BODY_SIZE
+REAR = FRONT + AXLE_SIZE
+N_PARAMS = REAR + AXLE_SIZE
+
+
+def static_solution(params: HeavyParams, inert: Inertia) -> tuple[float, float]:
+    """(z_st m, phi_st rad): the bounce and pitch of static equilibrium from the
+    spring-free datum (spec 3.3): the 2x2 system with the sprung weight's static
+    nose-up moment -M_s g x_s (M_s g c_p)."""
+    g = params.gravity_m_s2
+    a, b = params.cg_to_front_axle_m, params.cg_to_rear_axle_m
+    kf, kr = params.front.stiffness_N_per_m, params.rear.stiffness_N_per_m
+    mat = np.array([[kf + kr, -(a * kf - b * kr)],
+                    [-(a * kf - b * kr), a * a * kf + b * b * kr - inert.pitch_gravity_kgm * g]])
+    rhs = np.array([inert.bounce_mass_kg * g, -inert.bounce_pitch_kgm * g])
+    z, phi = np.linalg.solve(mat, rhs)
+    return float(z), float(phi)
+
+
+def pack(params: HeavyParams, form: str = "M1", m2_reading: str = "rigid",
+         pitch_gravity: str = "printed", slip_reference: str = "G") -> np.ndarray:
+    """The (N_PARAMS,) vector the compiled model reads. ``slip_reference`` "G" (spec
+    default, a' = a, b' = b) or "printed" (x_ref = x_s + x_u, M1 only: eq 3 as printed)."""
+    if slip_reference not in ("G", "printed"):
+        raise SuspkitInputError(f"unknown slip reference {slip_reference!r} (G, printed)",
+                                key="slip_reference")
+    _check(params)
+    inert = inertia(params, form, m2_reading, pitch_gravity)
+    p = np.zeros(N_PARAMS)
+    q = params
+    p[G], p[M], p[MS] = q.gravity_m_s2, q.total_mass_kg, q.sprung_mass_kg
+    p[A], p[B], p[H] = q.cg_to_front_axle_m, q.cg_to_rear_axle_m, q.cg_height_m
+    p[IX], p[IY], p[IZ] = inert.ix_kgm2, inert.iy_kgm2, inert.iz_kgm2
+    p[AH], p[AC] = inert.a_h_kgm, inert.a_c_kgm
+    p[AYZ], p[AZX], p[AXY], p[IXZ] = (inert.a_yz_kgm2, inert.a_zx_kgm2, inert.a_xy_kgm2,
+                                      inert.i_xz_kgm2)
+    p[MSXS] = inert.bounce_pitch_kgm
+    p[ROLL_M], p[ROLL_H], p[BOUNCE_M] = inert.roll_mass_kg, inert.roll_height_m, \
+        inert.bounce_mass_kg
+    p[PITCH_G] = inert.pitch_gravity_kgm
+    p[XREF] = (q.sprung_cg_x_m + q.unsprung_cg_x_m
+               if slip_reference == "printed" and form == "M1" else 0.0)
+    p[KAX], p[KAY] = q.drag_k_kg_per_m, q.side_force_k_kg_per_m
+    p[CP_H] = q.cg_height_m if q.pressure_center_height_m is None else q.pressure_center_height_m
+    p[CP_X] = q.pressure_center_ahead_m
+    p[STEER_RATIO] = np.nan if q.steering_ratio is None else q.steering_ratio
+    p[SPEED_HOLD_MASS] = q.total_mass_kg
+    p[Z_ST], p[PHI_ST] = static_solution(q, inert)
+    length = q.wheelbase_m
+    for base, axle, arm, direct in ((FRONT, q.front, q.cg_to_rear_axle_m, inert.direct_front_kgm),
+                                    (REAR, q.rear, q.cg_to_front_axle_m, inert.direct_rear_kgm)):
+        p[base + K] = axle.stiffness_N_per_m
+        p[base + C] = axle.damping_N_s_per_m
+        p[base + KARB] = axle.arb_roll_stiffness_Nm_per_rad
+        p[base + L] = axle.half_track_m
+        p[base + MU_AXLE] = axle.unsprung_mass_kg
+        p[base + DIRECT] = direct
+        p[base + R] = axle.tire_radius_m
+        p[base + DRIVE] = axle.drive_share
+        p[base + BRAKE] = axle.brake_share
+        p[base + FZ0_WHEEL] = q.total_mass_kg * q.gravity_m_s2 * arm / (2.0 * length)
+        p[base + MF:base + MF + N_MF] = magic_formula_vector(
+            axle.magic_formula, source=q.name, key="magic_formula")
+    return p
+
+
+def _check(params: HeavyParams) -> None:
+    for obj in (params, params.front, params.rear):
+        for name, value in obj.__dict__.items():
+            if isinstance(value, bool) or not isinstance(value, int | float):
+                continue
+            if not math.isfinite(value):
+                raise SuspkitInputError(f"{name} must be finite", source=params.name, key=name)
+    for name in ("sprung_mass_kg", "cg_to_front_axle_m", "cg_to_rear_axle_m", "cg_height_m",
+                 "sprung_cg_height_m", "roll_inertia_kgm2", "pitch_inertia_kgm2",
+                 "yaw_inertia_kgm2"):
+        if getattr(params, name) <= 0.0:
+            raise SuspkitInputError(f"{name} must be > 0", source=params.name, key=name)
+    for axle in (params.front, params.rear):
+        for name in ("stiffness_N_per_m", "half_track_m", "unsprung_mass_kg", "tire_radius_m"):
+            if getattr(axle, name) <= 0.0:
+                raise SuspkitInputError(f"{name} must be > 0", source=params.name, key=name)
+
+
+def heavy_params_from_vehicle(vehicle) -> HeavyParams:
+    """:class:`HeavyParams` of a :class:`suspkit.vehicle.Vehicle` (spec 7.2): masses,
+    CGs and inertias from ``[mass]`` (h_u: ``unsprung_cg_height_mm`` or the wheel
+    centers), per-axle rates, damping and bars from the design chain, the tire set
+    from ``[axle.tire.magic_formula]`` over :data:`TRUCK_MAGIC_FORMULA`, aero from
+    ``[aero]``."""
+    from suspkit.design.chain import design
+
+    result = design(vehicle, size=False)
+    mass = vehicle.mass
+    for key in ("roll_inertia_kgm2", "pitch_inertia_kgm2", "yaw_inertia_kgm2"):
+        if getattr(mass, key) is None:
+            raise SuspkitInputError("the heavy-vehicle model needs the sprung mass's inertias",
+                                    source=vehicle.source, key=f"mass.{key}")
+    a = mass.cg_to_front_axle_m
+    b = vehicle.wheelbase_m - a
+    notes = []
+
+    def axle(name: str) -> HeavyAxle:
+        ax = vehicle.axle(name)
+        section = result.section(name)
+        table = {k: v for k, v in (ax.tire.magic_formula or {}).items()
+                 if k not in ("unloaded_radius_mm", "relaxation_length_mm")}
+        damping = section["wheel_damping_N_s_per_m"].value
+        if damping is None:
+            notes.append(f"{name}: no damping in the file, the model runs undamped")
+        unsprung = mass.unsprung_front_kg if name == "front" else mass.unsprung_rear_kg
+        return HeavyAxle(
+            stiffness_N_per_m=2.0 * section["wheel_rate_N_per_m"].value,
+            damping_N_s_per_m=2.0 * (damping or 0.0),
+            arb_roll_stiffness_Nm_per_rad=section["roll_stiffness_arb_Nm_per_rad"].value or 0.0,
+            half_track_m=0.5 * section["track_mm"].value * 1e-3,
+            unsprung_mass_kg=2.0 * unsprung, tire_radius_m=ax.tire.radius_m,
+            magic_formula={**TRUCK_MAGIC_FORMULA, **table},
+            magic_formula_source=(f"vehicle file [{name}.tire.magic_formula] over "
+                                  if table else "") + TRUCK_SOURCE,
+            drive_share=ax.drive_share, brake_share=ax.brake_share)
+
+    front, rear = axle("front"), axle("rear")
+    mu = front.unsprung_mass_kg + rear.unsprung_mass_kg
+    x_u = (front.unsprung_mass_kg * a - rear.unsprung_mass_kg * b) / mu
+    x_s = a - mass.sprung_cg_to_front_axle_m
+    aero = vehicle.aero
+    k = {}
+    if aero is not None:
+        half_rho = 0.5 * aero.air_density_kg_m3
+        k = {"drag_k_kg_per_m": half_rho * aero.frontal_area_m2 * aero.drag_coefficient,
+             "side_force_k_kg_per_m": half_rho * aero.side_area_m2 * aero.side_force_coefficient,
+             "pressure_center_height_m": aero.center_of_pressure_height_m,
+             "pressure_center_ahead_m": aero.center_of_pressure_ahead_of_cg_m}
+    else:
+        notes.append("no [aero] table: no drag and no crosswind force")
+    params = HeavyParams(
+        name=vehicle.name, sprung_mass_kg=mass.sprung_kg, cg_to_front_axle_m=a,
+        cg_to_rear_axle_m=b, cg_height_m=mass.cg_height_m,
+        sprung_cg_height_m=mass.sprung_cg_height_m,
+        unsprung_cg_height_m=mass.unsprung_cg_height_m, sprung_cg_x_m=x_s, unsprung_cg_x_m=x_u,
+        roll_inertia_kgm2=mass.roll_inertia_kgm2, pitch_inertia_kgm2=mass.pitch_inertia_kgm2,
+        yaw_inertia_kgm2=mass.yaw_inertia_kgm2, front=front, rear=rear,
+        steering_ratio=vehicle.steering_ratio, **k,
+        meta={"source": vehicle.source, "notes": notes,
+              "tire_source": {"front": front.magic_formula_source,
+                              "rear": rear.magic_formula_source}})
+    a_c, a_h_gap = params.consistency()
+    if abs(a_c) > 1e-6 * params.total_mass_kg or abs(a_h_gap) > 1e-6 * params.total_mass_kg:
+        notes.append(f"inconsistent CG geometry: A_c = {a_c:.4g} kg m, "
+                     f"M h - (M_s h_p + M_u h_u) = {a_h_gap:.4g} kg m")
+    return params

@@ -1,0 +1,293 @@
+"""Time integration of the 6-DOF heavy-vehicle model.
+
+- :func:`simulate_heavy`: one run with scipy ``solve_ivp`` (LSODA, as the 14-DOF
+  model's :func:`suspkit.dynamics.integrate.simulate`) and events: first wheel
+  lift-off (recorded), tip-up (both wheels of one side unloaded; terminal: the
+  rollover threshold of a solid-axle vehicle, beyond which the model's springs would
+  hold a body that is tipping), roll limit and stop (terminal);
+- :func:`simulate_heavy_batch`: classical fixed-step RK4, compiled and parallel over
+  a batch of parameter sets (the model has no stiff tire or wheel-spin states, so the
+  14-DOF model's exponential integrator is not needed).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit, prange
+from scipy.integrate import solve_ivp
+
+from suspkit.dynamics import model as dm
+from suspkit.dynamics.maneuvers import Maneuver
+from suspkit.dynamics.results import SimulationResult
+from suspkit.dynamics.tire import JIT
+from suspkit.heavy import model as hm
+from suspkit.heavy.params import FORMS, M2_READINGS, HeavyParams, pack
+
+FRAME = "ISO 8855 axes at the ground point below the whole-vehicle CG"
+# plots beside the 14-DOF model's (suspkit.dynamics.plots): seed 003 Figs 5a, 5b, 6b
+PLOTS = {
+    "speed.png": (("u_m_s",), "longitudinal velocity V_x (m/s)"),
+    "path.png": (("y_m",), "path: y (m, + = left)", "x_m"),
+    "pitch.png": (("pitch_deg",), "pitch angle (deg, + = nose down)"),
+}
+
+
+@dataclass(frozen=True)
+class HeavyOptions:
+    """``form`` M1 / M2; ``m2_reading`` "rigid" (spec R2, default) or "literal" (R1);
+    ``partners``: add the symmetric mass-matrix partners (A_c in yaw, M_s x_s in bounce;
+    off = the printed one-sided form); ``coriolis_exact``: the exact -2 M_s h_p V_psi
+    V_theta - M_s h_p theta dV_psi in (4a) instead of the printed single term;
+    ``pitch_gravity`` "printed" (M_s g h) or "a_h" (A_h g); ``slip_reference`` "G"
+    (a' = a, b' = b) or "printed" (x_ref = x_s + x_u)."""
+
+    form: str = "M1"
+    m2_reading: str = "rigid"
+    partners: bool = True
+    coriolis_exact: bool = False
+    pitch_gravity: str = "printed"
+    slip_reference: str = "G"
+
+    def __post_init__(self):
+        from suspkit.errors import SuspkitInputError
+        if self.form not in FORMS:
+            raise SuspkitInputError(f"unknown form {self.form!r}", key="form")
+        if self.m2_reading not in M2_READINGS:
+            raise SuspkitInputError(f"unknown M2 reading {self.m2_reading!r}",
+                                    key="m2_reading")
+
+    def vector(self) -> np.ndarray:
+        opt = np.zeros(hm.N_OPT, dtype=np.int64)
+        opt[hm.PARTNERS] = int(self.partners)
+        opt[hm.CORIOLIS_EXACT] = int(self.coriolis_exact)
+        return opt
+
+    def packed(self, params: HeavyParams) -> np.ndarray:
+        return pack(params, self.form, self.m2_reading, self.pitch_gravity,
+                    self.slip_reference)
+
+
+@njit(**JIT)
+def _scratch():
+    """(inp, iso, zroad, no_road, work, mm, rhs, sig): scratch of :func:`_derivative`."""
+    return (np.empty(dm.N_INPUT), np.zeros(dm.NX), np.empty(4), np.zeros((0, 3)),
+            np.empty((hm.N_WORK_ROWS, 4)), np.empty((6, 6)), np.empty(6), np.empty(hm.N_SIG))
+
+
+@njit(inline="always", **JIT)
+def _derivative(t, x, p, p14, opt, sched_t, sched, ctrl, path, wind, dx, want_sig, inp, iso,
+                zroad, no_road, work, mm, rhs, sig):
+    w = hm.evaluate_inputs(t, x, p14, sched_t, sched, ctrl, path, no_road, wind, inp, iso, zroad)
+    hm.vehicle_rhs(x, p, opt, inp, w, dx, sig, want_sig, work, mm, rhs)
+
+
+@njit(**JIT)
+def rhs_single(t, x, p, p14, opt, sched_t, sched, ctrl, path, wind):
+    """dx/dt of one vehicle (for solve_ivp)."""
+    dx = np.empty(hm.NX)
+    inp, iso, zroad, no_road, work, mm, rhs, sig = _scratch()
+    _derivative(t, x, p, p14, opt, sched_t, sched, ctrl, path, wind, dx, False, inp, iso, zroad,
+                no_road, work, mm, rhs, sig)
+    return dx
+
+
+@njit(**JIT)
+def signals_at(times, states, p, p14, opt, sched_t, sched, ctrl, path, wind):
+    """The output signals (K, N_SIG) at the K (time, state) rows."""
+    out = np.empty((times.shape[0], hm.N_SIG))
+    dx = np.empty(hm.NX)
+    inp, iso, zroad, no_road, work, mm, rhs, sig = _scratch()
+    for k in range(times.shape[0]):
+        _derivative(times[k], states[k], p, p14, opt, sched_t, sched, ctrl, path, wind, dx, True,
+                    inp, iso, zroad, no_road, work, mm, rhs, sig)
+        out[k] = sig
+    return out
+
+
+@njit(**JIT)
+def _margins(x, work, ctrl):
+    """(lowest unclipped wheel load N, its wheel, tip-up margin N, roll margin rad, speed
+    margin m/s): each event fires when its margin crosses zero from above."""
+    lowest = 1e18
+    wheel = 0
+    for i in range(4):
+        if work[hm.R_FZRAW, i] < lowest:
+            lowest, wheel = work[hm.R_FZRAW, i], i
+    tip = min(max(work[hm.R_FZRAW, 0], work[hm.R_FZRAW, 2]),
+              max(work[hm.R_FZRAW, 1], work[hm.R_FZRAW, 3]))
+    return (lowest, wheel, tip, ctrl[dm.ROLL_LIMIT] - abs(x[hm.TH]),
+            x[hm.VX] - ctrl[dm.STOP_SPEED])
+
+
+@njit(**JIT)
+def event_margins(t, x, p, p14, opt, sched_t, sched, ctrl, path, wind):
+    dx = np.empty(hm.NX)
+    inp, iso, zroad, no_road, work, mm, rhs, sig = _scratch()
+    _derivative(t, x, p, p14, opt, sched_t, sched, ctrl, path, wind, dx, False, inp, iso, zroad,
+                no_road, work, mm, rhs, sig)
+    return _margins(x, work, ctrl)
+
+
+def _inputs(maneuver: Maneuver):
+    wind = getattr(maneuver, "wind", np.zeros((0, 2)))
+    return (maneuver.schedule_t, maneuver.schedule, maneuver.controller(), maneuver.path,
+            np.ascontiguousarray(wind, dtype=float))
+
+
+def simulate_heavy(params: HeavyParams, maneuver: Maneuver, options: HeavyOptions | None = None,
+                   *, output_dt_s: float = 0.01, method: str = "LSODA", rtol: float = 1e-6,
+                   atol: float = 1e-8) -> SimulationResult:
+    """One run with ``solve_ivp`` and events; signals every ``output_dt_s``."""
+    options = options or HeavyOptions()
+    p = options.packed(params)
+    p14 = hm.proxy_row(p)
+    opt = options.vector()
+    args = (p, p14, opt, *_inputs(maneuver))
+    x0 = hm.static_state(p, maneuver.speed_m_s)
+    last = [None, None, None]
+
+    def margins(t, x):
+        if x is not last[1] or t != last[0]:
+            last[:] = t, x, event_margins(t, x, *args)
+        return last[2]
+
+    def lift(t, x):
+        return margins(t, x)[0]
+
+    def tip_up(t, x):
+        return margins(t, x)[2]
+
+    def roll_limit(t, x):
+        return margins(t, x)[3]
+
+    def stop(t, x):
+        return margins(t, x)[4]
+
+    for event in (lift, tip_up, roll_limit, stop):
+        event.direction = -1.0
+    for event in (tip_up, roll_limit, stop):
+        event.terminal = True
+    t_eval = np.arange(0.0, maneuver.duration_s + 0.5 * output_dt_s, output_dt_s)
+    t_eval = np.minimum(t_eval, maneuver.duration_s)
+    sol = solve_ivp(lambda t, x: rhs_single(t, x, *args), (0.0, maneuver.duration_s), x0,
+                    method=method, t_eval=t_eval, events=(lift, tip_up, roll_limit, stop),
+                    rtol=rtol, atol=atol, max_step=maneuver.max_step_s)
+    if sol.status < 0:
+        raise RuntimeError(f"integration failed: {sol.message}")
+    times, states = sol.t, sol.y.T
+    ends = [k for k in (1, 2, 3) if sol.t_events[k].size]
+    if ends:                                           # end exactly at the stop
+        times = np.append(times, [sol.t_events[k][0] for k in ends])
+        states = np.vstack([states, *[sol.y_events[k][0] for k in ends]])
+    signals = signals_at(times, np.ascontiguousarray(states), *args)
+    lift_t = float(sol.t_events[0][0]) if sol.t_events[0].size else None
+    lift_wheel = None
+    if lift_t is not None:
+        lift_wheel = hm.CORNERS[event_margins(lift_t, sol.y_events[0][0], *args)[1]]
+    tipped = [sol.t_events[k][0] for k in (1, 2) if sol.t_events[k].size]
+    result = SimulationResult.from_signals(
+        times, signals, params=params, maneuver=maneuver, options=options,
+        first_lift_off_s=lift_t, first_lift_off_wheel=lift_wheel,
+        rollover_s=float(min(tipped)) if tipped else None,
+        solver=f"solve_ivp {method} rtol={rtol} atol={atol}",
+        signal_names=hm.SIGNAL_NAMES, frame=FRAME)
+    result.meta["plots"] = PLOTS
+    return result
+
+
+@njit(parallel=True, **JIT)
+def _rk4_batch(x0, p, p14, opt, sched_t, sched, ctrl, path, wind, dt, n_steps, record_every,
+               out, events):
+    """Classical RK4 for every row of ``p`` (parallel); ``out`` (N, n_rec, N_SIG) the
+    signals every ``record_every`` steps (NaN after a stop); ``events`` (N, 4): first
+    lift-off time, its wheel, tip-up / roll-limit time, stop time (NaN when none)."""
+    n = x0.shape[0]
+    for k in prange(n):
+        x = x0[k].copy()
+        pk = p[k].copy()
+        p14k = p14[k].copy()
+        k1 = np.empty(hm.NX)
+        k2 = np.empty(hm.NX)
+        k3 = np.empty(hm.NX)
+        k4 = np.empty(hm.NX)
+        xs = np.empty(hm.NX)
+        inp, iso, zroad, no_road, work, mm, rhs, sig = _scratch()
+        events[k, :] = np.nan
+        t = 0.0
+        rec = 0
+        for step in range(n_steps + 1):
+            record = step % record_every == 0
+            _derivative(t, x, pk, p14k, opt, sched_t, sched, ctrl, path, wind, k1, record, inp,
+                        iso, zroad, no_road, work, mm, rhs, sig)
+            if record:
+                out[k, rec, :] = sig
+                rec += 1
+            lowest, wheel, tip, roll_margin, speed_margin = _margins(x, work, ctrl)
+            if lowest < 0.0 and math.isnan(events[k, 0]):
+                events[k, 0] = t
+                events[k, 1] = wheel
+            if tip < 0.0 or roll_margin < 0.0:
+                events[k, 2] = t
+                break
+            if speed_margin < 0.0:
+                events[k, 3] = t
+                break
+            if step == n_steps:
+                break
+            for j in range(hm.NX):
+                xs[j] = x[j] + 0.5 * dt * k1[j]
+            _derivative(t + 0.5 * dt, xs, pk, p14k, opt, sched_t, sched, ctrl, path, wind, k2,
+                        False, inp, iso, zroad, no_road, work, mm, rhs, sig)
+            for j in range(hm.NX):
+                xs[j] = x[j] + 0.5 * dt * k2[j]
+            _derivative(t + 0.5 * dt, xs, pk, p14k, opt, sched_t, sched, ctrl, path, wind, k3,
+                        False, inp, iso, zroad, no_road, work, mm, rhs, sig)
+            for j in range(hm.NX):
+                xs[j] = x[j] + dt * k3[j]
+            _derivative(t + dt, xs, pk, p14k, opt, sched_t, sched, ctrl, path, wind, k4, False,
+                        inp, iso, zroad, no_road, work, mm, rhs, sig)
+            for j in range(hm.NX):
+                x[j] += dt / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j])
+            t = (step + 1) * dt
+        for r in range(rec, out.shape[1]):
+            out[k, r, :] = np.nan
+
+
+@dataclass(frozen=True)
+class HeavyBatch:
+    """Signals of N runs (N, n_times, N_SIG) named by :data:`suspkit.heavy.model.SIGNAL_NAMES`,
+    NaN after a run stopped; events per run (NaN / -1 when none)."""
+
+    time_s: np.ndarray
+    signals: np.ndarray
+    first_lift_off_s: np.ndarray
+    first_lift_off_wheel: np.ndarray
+    rollover_s: np.ndarray
+    stop_s: np.ndarray
+
+    def signal(self, name: str) -> np.ndarray:
+        return self.signals[:, :, hm.SIGNAL_NAMES.index(name)]
+
+
+def simulate_heavy_batch(params: Sequence[HeavyParams], maneuver: Maneuver,
+                         options: HeavyOptions | None = None, *, dt_s: float = 5e-3,
+                         output_dt_s: float = 0.01) -> HeavyBatch:
+    """Fixed-step RK4 over the parameter sets ``params``, compiled and parallel."""
+    options = options or HeavyOptions()
+    p = np.array([options.packed(q) for q in params])
+    p14 = np.array([hm.proxy_row(row) for row in p])
+    n_steps = int(round(maneuver.duration_s / dt_s))
+    record_every = max(1, int(round(output_dt_s / dt_s)))
+    n_rec = n_steps // record_every + 1
+    x0 = np.array([hm.static_state(row, maneuver.speed_m_s) for row in p])
+    out = np.empty((p.shape[0], n_rec, hm.N_SIG))
+    events = np.empty((p.shape[0], 4))
+    _rk4_batch(x0, p, p14, options.vector(), *_inputs(maneuver), dt_s, n_steps, record_every,
+               out, events)
+    wheel = np.nan_to_num(events[:, 1], nan=-1).astype(int)
+    return HeavyBatch(np.arange(n_rec) * record_every * dt_s, out, events[:, 0], wheel,
+                      events[:, 2], events[:, 3])

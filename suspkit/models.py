@@ -1,0 +1,105 @@
+"""Vehicle-dynamics model registry: a model name (``model = "..."`` in a vehicle file,
+``suspkit simulate --model``) -> the function that runs it on a vehicle file.
+
+Every model registers one entry: its runner as ``"module:function"`` (imported only
+when a run asks for it, so that reading the registry loads no numba code), the
+manoeuvres it accepts and the model options it takes. A runner is called as
+``runner(vehicle, maneuver, inputs, mu=..., options=...)`` and returns a
+:class:`suspkit.dynamics.results.SimulationResult` whose ``meta`` has ``notes`` and
+``tire_source``; ``inputs`` are the manoeuvre's keyword options (``speed_kmh`` ...),
+``options`` the model's (names in ``entry.options``).
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from suspkit.errors import SuspkitInputError
+
+DEFAULT_MODEL = "ghike-shim-14dof"
+
+
+@dataclass(frozen=True)
+class ModelEntry:
+    """One registered model: ``runner`` "module:function"; ``options`` the option names
+    (with their defaults) the runner takes; ``fixed`` options the name itself sets (one
+    runner can serve several names, e.g. M1 and M2)."""
+
+    name: str
+    description: str
+    runner: str
+    options: dict
+    fixed: dict
+
+    def load(self) -> Callable:
+        module, _, function = self.runner.partition(":")
+        return getattr(importlib.import_module(module), function)
+
+    def run(self, vehicle, maneuver: str, inputs: dict, *, mu: float = 1.0,
+            options: dict | None = None):
+        """Run ``maneuver`` on ``vehicle``; ``options`` other than this model's raise."""
+        given = dict(options or {})
+        unknown = [k for k in given if k not in self.options]
+        if unknown:
+            raise SuspkitInputError(f"option {', '.join(unknown)} does not apply to model "
+                                    f"{self.name!r} (its options: "
+                                    f"{', '.join(self.options) or 'none'})", key="model")
+        return self.load()(vehicle, maneuver, inputs, mu=mu,
+                           options={**self.options, **given, **self.fixed})
+
+
+REGISTRY: dict[str, ModelEntry] = {}
+
+
+def register(name: str, runner: str, description: str, *, options: dict | None = None,
+             fixed: dict | None = None) -> None:
+    """Add (or replace) the model ``name``."""
+    REGISTRY[name] = ModelEntry(name, description, runner, dict(options or {}),
+                                dict(fixed or {}))
+
+
+def get(name: str) -> ModelEntry:
+    if name not in REGISTRY:
+        raise SuspkitInputError(f"unknown model {name!r} (known: {', '.join(REGISTRY)})",
+                                key="model")
+    return REGISTRY[name]
+
+
+def resolve(vehicle, requested: str | None = None) -> ModelEntry:
+    """The model to run: ``requested`` (e.g. ``--model``), else the vehicle file's
+    ``model``, else :data:`DEFAULT_MODEL`."""
+    name = requested or getattr(vehicle, "model", None) or DEFAULT_MODEL
+    try:
+        return get(name)
+    except SuspkitInputError as err:
+        source = None if requested else getattr(vehicle, "source", None)
+        raise SuspkitInputError(str(err).removeprefix("model: "), source=source,
+                                key="model") from None
+
+
+def simulate_vehicle(vehicle, maneuver: str, *, model: str | None = None, mu: float = 1.0,
+                     options: dict | None = None, **inputs):
+    """Run ``maneuver`` (manoeuvre keyword options as ``inputs``) with the vehicle's model
+    (or ``model``); returns the model's SimulationResult."""
+    return resolve(vehicle, model).run(vehicle, maneuver, inputs, mu=mu, options=options)
+
+
+register(DEFAULT_MODEL, "suspkit.dynamics.run:run_vehicle",
+         "Ghike & Shim 14-DOF roll model (seed 000), from the design chain",
+         options={"variant": "1", "gyroscopic": False, "relaxation": False,
+                  "kinematics_table": False, "tire_camber": False})
+_HEAVY_OPTIONS = {"partners": True, "coriolis_exact": False, "pitch_gravity": "printed",
+                  "slip_reference": "G"}
+register("heavy-6dof-m1", "suspkit.heavy.run:run_vehicle",
+         "Abbassi et al. 6-DOF heavy vehicle (seed 003), M1: sprung, unsprung and "
+         "whole-vehicle CGs", options=_HEAVY_OPTIONS, fixed={"form": "M1"})
+register("heavy-6dof-m2", "suspkit.heavy.run:run_vehicle",
+         "Abbassi et al. 6-DOF heavy vehicle (seed 003), M2: one CG, the whole vehicle "
+         "one rigid body on the springs (spec reading R2)", options=_HEAVY_OPTIONS,
+         fixed={"form": "M2", "m2_reading": "rigid"})
+register("heavy-6dof-m2-literal", "suspkit.heavy.run:run_vehicle",
+         "Abbassi et al. 6-DOF heavy vehicle (seed 003), M2 as eq 9 prints it (spec "
+         "reading R1: M_s with h_p -> h)", options=_HEAVY_OPTIONS,
+         fixed={"form": "M2", "m2_reading": "literal"})
