@@ -132,9 +132,10 @@ def _loads_and_forces(x, p, inp, a_y, zdot, work):
 
 
 @njit(**JIT)
-def _accelerations(x, p, opt, inp, wind, zdot, work, mm, rhs):
-    """Assemble eqs (4a)-(4f) as ``mm`` acc = ``rhs`` and solve in place (rhs <- acc);
-    returns the aerodynamic (F_ax, F_ay) SAE N."""
+def assemble(x, p, opt, inp, wind, zdot, work, mm, rhs):
+    """Eqs (4a)-(4f) as ``mm`` (6, 6) acc = ``rhs`` (6), acc = (dV_x, dV_y, dV_z, dV_theta,
+    dV_phi, dV_psi), from the wheel forces in ``work``; returns the aerodynamic
+    (F_ax, F_ay) SAE N."""
     g = p[P.G]
     m = p[P.M]
     a, b = p[P.A], p[P.B]
@@ -196,7 +197,6 @@ def _accelerations(x, p, opt, inp, wind, zdot, work, mm, rhs):
     mm[5, 5] = p[P.IZ]
     rhs[5] = (a * (fxf * sf + fyf * cf) - b * fyr - lf * (dfxf * cf - dfyf * sf) - lr * dfxr
               + p[P.AXY] * vth * vph + p[P.CP_X] * f_ay - partner * p[P.AC] * vps * vx)
-    solve_in_place(mm, rhs)
     return f_ax, f_ay
 
 
@@ -212,7 +212,8 @@ def vehicle_rhs(x, p, opt, inp, wind, dx, sig, want_sig, work, mm, rhs):
     a_y = vps * vx
     for _ in range(2):
         _loads_and_forces(x, p, inp, a_y, zdot, work)
-        f_ax, f_ay = _accelerations(x, p, opt, inp, wind, zdot, work, mm, rhs)
+        f_ax, f_ay = assemble(x, p, opt, inp, wind, zdot, work, mm, rhs)
+        solve_in_place(mm, rhs)
         a_y = rhs[1] + vps * vx
     for k in range(6):
         dx[k] = rhs[k]
@@ -246,11 +247,25 @@ def vehicle_rhs(x, p, opt, inp, wind, dx, sig, want_sig, work, mm, rhs):
                 sig[NB + 4 * k + i] = values[k]
 
 
-def static_state(p: np.ndarray, speed_m_s: float) -> np.ndarray:
+def mass_matrix(p: np.ndarray, opt: np.ndarray, roll_rad: float = 0.0) -> np.ndarray:
+    """The (6, 6) mass matrix of eqs (4a)-(4f) (constant unless ``coriolis_exact``, which
+    adds -M_s h_p theta in (4a)); spec check C7: symmetric, positive definite."""
+    x = static_state(p, 10.0)
+    x[TH] = roll_rad
+    inp = np.zeros(dm.N_INPUT)
+    inp[dm.MU_COL:dm.MU_COL + 4] = 1.0
+    mm = np.empty((6, 6))
+    assemble(x, p, opt, inp, 0.0, 0.0, np.zeros((N_WORK_ROWS, 4)), mm, np.empty(6))
+    return mm
+
+
+def static_state(p: np.ndarray, speed_m_s: float, roll_rate_rad_s: float = 0.0) -> np.ndarray:
     """Straight running at ``speed_m_s`` in static equilibrium (spec 3.3): bounce and
-    pitch at the static solution, everything else zero."""
+    pitch at the static solution, everything else zero; optionally a roll rate (ISO =
+    SAE sign)."""
     x = np.zeros(NX)
     x[VX] = speed_m_s
+    x[VTH] = roll_rate_rad_s
     x[Z] = p[P.Z_ST]
     x[PH] = p[P.PHI_ST]
     return x

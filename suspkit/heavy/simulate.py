@@ -147,7 +147,7 @@ def simulate_heavy(params: HeavyParams, maneuver: Maneuver, options: HeavyOption
     p14 = hm.proxy_row(p)
     opt = options.vector()
     args = (p, p14, opt, *_inputs(maneuver))
-    x0 = hm.static_state(p, maneuver.speed_m_s)
+    x0 = hm.static_state(p, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s)
     last = [None, None, None]
 
     def margins(t, x):
@@ -283,7 +283,8 @@ def simulate_heavy_batch(params: Sequence[HeavyParams], maneuver: Maneuver,
     n_steps = int(round(maneuver.duration_s / dt_s))
     record_every = max(1, int(round(output_dt_s / dt_s)))
     n_rec = n_steps // record_every + 1
-    x0 = np.array([hm.static_state(row, maneuver.speed_m_s) for row in p])
+    x0 = np.array([hm.static_state(row, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s)
+                   for row in p])
     out = np.empty((p.shape[0], n_rec, hm.N_SIG))
     events = np.empty((p.shape[0], 4))
     _rk4_batch(x0, p, p14, options.vector(), *_inputs(maneuver), dt_s, n_steps, record_every,

@@ -1,0 +1,63 @@
+"""``suspkit simulate`` with the heavy-vehicle models: the model from the vehicle file or
+``--model`` (suspkit.models registry), outputs, and one-line errors with exit 2."""
+
+import json
+
+import pytest
+
+from suspkit import models
+from suspkit.errors import SuspkitInputError
+from suspkit.vehicle import load_vehicle
+from tests.cli_run import run_cli
+
+TRUCK = "hardpoints/heavy_truck.toml"
+
+
+def test_file_model_runs_the_paper_slalom_and_writes_its_plots(capsys, tmp_path):
+    res = run_cli(capsys, "simulate", TRUCK, "--maneuver", "sine-slalom", "--speed-kmh", "60",
+                  "--steer-deg", "2", "--out", tmp_path)
+    assert res.code == 0, res.output
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["model"] == "heavy-6dof-m1"
+    assert "Goodyear G275 MSA 335/65R22.5" in summary["tire_source"]["front"]
+    assert 0.6 < summary["max_roll_deg"] < 0.8 and summary["rollover"] is False
+    header = (tmp_path / "timeseries.csv").read_text().splitlines()[0].split(",")
+    assert {"time_s", "roll_deg", "pitch_deg", "ay_g", "fz_fl_N", "y_m", "bounce_mm"} \
+        <= set(header)
+    for png in ("roll.png", "lateral_accel.png", "yaw_rate.png", "tire_loads.png",
+                "pitch.png", "speed.png", "path.png"):
+        assert (tmp_path / png).stat().st_size > 1000
+
+
+def test_model_option_overrides_the_file(capsys, tmp_path):
+    res = run_cli(capsys, "simulate", TRUCK, "--model", "heavy-6dof-m2", "--maneuver",
+                  "crosswind", "--duration-s", "3", "--out", tmp_path)
+    assert res.code == 0, res.output
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["model"] == "heavy-6dof-m2" and summary["max_roll_deg"] < 0.0
+
+
+@pytest.mark.parametrize("args,match", [
+    (["--model", "moon-6dof", "--maneuver", "straight"], "unknown model 'moon-6dof'"),
+    (["--maneuver", "straight", "--variant", "1a"], "does not apply to model"),
+    (["--maneuver", "rough-road"], "road input"),
+    (["--maneuver", "straight", "--vary", "sprung_mass_kg=1:2:2"], "--vary runs"),
+    (["--maneuver", "moonwalk"], "unknown manoeuvre"),
+])
+def test_bad_input_is_one_line_and_exit_2(capsys, tmp_path, args, match):
+    res = run_cli(capsys, "simulate", TRUCK, *args, "--out", tmp_path)
+    assert res.code == 2
+    assert match in res.stderr and len(res.stderr.strip().splitlines()) == 1
+
+
+def test_registry_resolves_file_model_and_names_a_bad_one(tmp_path):
+    truck = load_vehicle(TRUCK)
+    assert models.resolve(truck).name == "heavy-6dof-m1"
+    assert models.resolve(truck, "heavy-6dof-m2-literal").fixed == {"form": "M2",
+                                                                     "m2_reading": "literal"}
+    bad = tmp_path / "bad.toml"
+    bad.write_text(open(TRUCK).read().replace('model = "heavy-6dof-m1"', 'model = "m3"'))
+    with pytest.raises(SuspkitInputError, match=r"bad.toml: model: unknown model 'm3'"):
+        models.resolve(load_vehicle(bad))
+    assert models.resolve(load_vehicle("hardpoints/ghike_shim.toml")).name == \
+        models.DEFAULT_MODEL
