@@ -23,6 +23,7 @@ import numpy as np
 
 from suspkit.dynamics.params import GRAVITY_M_S2
 from suspkit.dynamics.tire import N_MF, magic_formula_vector
+from suspkit.dynamics.tire_coefficients import DYNAMICS_TIRE_KEYS
 from suspkit.errors import SuspkitInputError
 from suspkit.heavy.tire import TRUCK_MAGIC_FORMULA, TRUCK_SOURCE
 
@@ -290,7 +291,7 @@ def heavy_params_from_vehicle(vehicle) -> HeavyParams:
         ax = vehicle.axle(name)
         section = result.section(name)
         table = {k: v for k, v in (ax.tire.magic_formula or {}).items()
-                 if k not in ("unloaded_radius_mm", "relaxation_length_mm")}
+                 if k not in DYNAMICS_TIRE_KEYS}
         damping = section["wheel_damping_N_s_per_m"].value
         if damping is None:
             notes.append(f"{name}: no damping in the file, the model runs undamped")
