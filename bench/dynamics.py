@@ -1,6 +1,13 @@
-"""Real-time factors of the 14-DOF model, and of CommonRoad's multi-body model as a peer.
+"""Real-time factors of the 14-DOF model, and of CommonRoad's multi-body model as a peer;
+and of the 6-DOF heavy-vehicle model (seed 003, M1 and M2).
 
-    python bench/dynamics.py [--batch 1000] [--dt-ms 10]
+    python bench/dynamics.py [--batch 1000] [--dt-ms 10] [--only 14dof|heavy]
+
+Heavy vehicle: seed 003's slalom (4 cones 40 m apart, open-loop sine steer, 2 deg at the
+road wheel, speed held) at 60 km/h, 10.7 s, of hardpoints/heavy_truck.toml; single run
+with ``solve_ivp`` (RK45, events) and with the compiled fixed-step RK4 (``--heavy-dt-ms``,
+its largest difference from RK45 in roll and tire load), and a batch of N variants
+(sprung mass +-20 %) on both cores.
 
 One input for all: a 10 s ISO 3888-1 double lane change at 80 km/h (pure-pursuit
 driver, speed held) of the seed-000 appendix car.
@@ -111,13 +118,59 @@ def peer(t: np.ndarray, steer_rad: np.ndarray) -> dict:
             f"batch (best single x {cores} cores)": best * cores}
 
 
+def heavy(n_batch: int, dt_s: float) -> dict:
+    """Real-time factors and fixed-step accuracy of the heavy-vehicle model, M1 and M2."""
+    from dataclasses import replace
+
+    from suspkit.dynamics.maneuvers import Steering
+    from suspkit.heavy.maneuvers import sine_slalom
+    from suspkit.heavy.params import heavy_params_from_vehicle
+    from suspkit.heavy.simulate import HeavyOptions, simulate_heavy, simulate_heavy_batch
+    from suspkit.vehicle import load_vehicle
+
+    truck = heavy_params_from_vehicle(load_vehicle("hardpoints/heavy_truck.toml"))
+    man = sine_slalom(Steering(truck.steering_ratio), speed_kmh=60.0, steer_deg=2.0)
+    variants = [replace(truck, sprung_mass_kg=m)
+                for m in truck.sprung_mass_kg * np.linspace(0.8, 1.2, n_batch)]
+    out = {}
+    for form in ("M1", "M2"):
+        opts = HeavyOptions(form=form)
+        result = simulate_heavy(truck, man, opts)                    # warm-up / compile
+        fixed = simulate_heavy_batch([truck], man, opts, dt_s=dt_s)
+        single_ivp, _ = _timed(lambda opts=opts: simulate_heavy(truck, man, opts))
+        single_fixed, _ = _timed(
+            lambda opts=opts: simulate_heavy_batch([truck], man, opts, dt_s=dt_s))
+        batch_wall, batch_cpu = _timed(lambda opts=opts: simulate_heavy_batch(
+            variants, man, opts, dt_s=dt_s, output_dt_s=0.05), repeat=1)
+        out[f"{form} single solve_ivp RK45"] = man.duration_s / single_ivp
+        out[f"{form} single fixed step {dt_s * 1e3:g} ms"] = man.duration_s / single_fixed
+        out[f"{form} batch {n_batch}, aggregate"] = n_batch * man.duration_s / batch_wall
+        out[f"{form} batch {n_batch}, per CPU-second"] = n_batch * man.duration_s / batch_cpu
+        n = min(result["time_s"].size, fixed.time_s.size)
+        out[f"{form} fixed vs RK45, max |diff| roll_deg"] = float(np.max(np.abs(
+            fixed.signal("roll_deg")[0, :n] - result["roll_deg"][:n])))
+        out[f"{form} fixed vs RK45, max |diff| fz_rr_N"] = float(np.max(np.abs(
+            fixed.signal("fz_rr_N")[0, :n] - result["fz_rr_N"][:n])))
+    return out
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--batch", type=int, default=1000)
     parser.add_argument("--dt-ms", type=float, default=10.0,
                         help="fixed step of the compiled runs (ms)")
+    parser.add_argument("--heavy-dt-ms", type=float, default=10.0,
+                        help="fixed step of the heavy-vehicle model's compiled runs (ms)")
+    parser.add_argument("--only", choices=("14dof", "heavy"), default=None)
     args = parser.parse_args()
     load_before = os.getloadavg()[0]
+    if args.only != "14dof":
+        print(f"6-DOF heavy vehicle (seed 003), slalom 60 km/h, {os.cpu_count()} cores")
+        for key, value in heavy(args.batch, args.heavy_dt_ms * 1e-3).items():
+            unit = "x real time" if "single" in key or "batch" in key else ""
+            print(f"  {key:48s} {value:10.4g} {unit}")
+        if args.only == "heavy":
+            return
     mine, accuracy, t, steer = ours(args.batch, args.dt_ms * 1e-3)
     theirs = peer(t, steer)
     print(f"10 s ISO 3888-1 double lane change, 80 km/h, {os.cpu_count()} cores, "

@@ -1,7 +1,8 @@
 """Time integration of the 6-DOF heavy-vehicle model.
 
-- :func:`simulate_heavy`: one run with scipy ``solve_ivp`` (LSODA, as the 14-DOF
-  model's :func:`suspkit.dynamics.integrate.simulate`) and events: first wheel
+- :func:`simulate_heavy`: one run with scipy ``solve_ivp`` (RK45 by default: the model
+  is not stiff, and RK45 is 1.4x faster than LSODA here at the same accuracy, 1e-6 deg
+  of roll against a 1e-10 DOP853 reference) and events: first wheel
   lift-off (recorded), tip-up (both wheels of one side unloaded; terminal: the
   rollover threshold of a solid-axle vehicle, beyond which the model's springs would
   hold a body that is tipping), roll limit and stop (terminal);
@@ -139,7 +140,7 @@ def _inputs(maneuver: Maneuver):
 
 
 def simulate_heavy(params: HeavyParams, maneuver: Maneuver, options: HeavyOptions | None = None,
-                   *, output_dt_s: float = 0.01, method: str = "LSODA", rtol: float = 1e-6,
+                   *, output_dt_s: float = 0.01, method: str = "RK45", rtol: float = 1e-6,
                    atol: float = 1e-8) -> SimulationResult:
     """One run with ``solve_ivp`` and events; signals every ``output_dt_s``."""
     options = options or HeavyOptions()
@@ -200,7 +201,7 @@ def simulate_heavy(params: HeavyParams, maneuver: Maneuver, options: HeavyOption
 
 
 @njit(parallel=True, **JIT)
-def _rk4_batch(x0, p, p14, opt, sched_t, sched, ctrl, path, wind, dt, n_steps, record_every,
+def _rk4_batch(x0, p, p14, opt, grid, table, ctrl, path, wind, dt, n_steps, record_every,
                out, events):
     """Classical RK4 for every row of ``p`` (parallel); ``out`` (N, n_rec, N_SIG) the
     signals every ``record_every`` steps (NaN after a stop); ``events`` (N, 4): first
@@ -221,7 +222,7 @@ def _rk4_batch(x0, p, p14, opt, sched_t, sched, ctrl, path, wind, dt, n_steps, r
         rec = 0
         for step in range(n_steps + 1):
             record = step % record_every == 0
-            _derivative(t, x, pk, p14k, opt, sched_t, sched, ctrl, path, wind, k1, record, inp,
+            _derivative(t, x, pk, p14k, opt, grid, table, ctrl, path, wind, k1, record, inp,
                         iso, zroad, no_road, work, mm, rhs, sig)
             if record:
                 out[k, rec, :] = sig
@@ -240,15 +241,15 @@ def _rk4_batch(x0, p, p14, opt, sched_t, sched, ctrl, path, wind, dt, n_steps, r
                 break
             for j in range(hm.NX):
                 xs[j] = x[j] + 0.5 * dt * k1[j]
-            _derivative(t + 0.5 * dt, xs, pk, p14k, opt, sched_t, sched, ctrl, path, wind, k2,
+            _derivative(t + 0.5 * dt, xs, pk, p14k, opt, grid, table, ctrl, path, wind, k2,
                         False, inp, iso, zroad, no_road, work, mm, rhs, sig)
             for j in range(hm.NX):
                 xs[j] = x[j] + 0.5 * dt * k2[j]
-            _derivative(t + 0.5 * dt, xs, pk, p14k, opt, sched_t, sched, ctrl, path, wind, k3,
+            _derivative(t + 0.5 * dt, xs, pk, p14k, opt, grid, table, ctrl, path, wind, k3,
                         False, inp, iso, zroad, no_road, work, mm, rhs, sig)
             for j in range(hm.NX):
                 xs[j] = x[j] + dt * k3[j]
-            _derivative(t + dt, xs, pk, p14k, opt, sched_t, sched, ctrl, path, wind, k4, False,
+            _derivative(t + dt, xs, pk, p14k, opt, grid, table, ctrl, path, wind, k4, False,
                         inp, iso, zroad, no_road, work, mm, rhs, sig)
             for j in range(hm.NX):
                 x[j] += dt / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j])
