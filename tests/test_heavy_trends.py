@@ -24,6 +24,8 @@ SPEEDS_KMH = (30.0, 60.0, 90.0)
 def _peaks(result) -> dict:
     return {"roll": float(np.max(np.abs(result["roll_deg"]))),
             "pitch": float(np.max(np.abs(result["pitch_deg"]))),
+            "pitch_excursion": float(np.max(np.abs(result["pitch_deg"]
+                                                   - result["pitch_deg"][0]))),
             "path": float(np.max(np.abs(result["y_m"]))),
             "vx_min": float(np.min(result["u_m_s"])),
             "vx_mean": float(np.mean(result["u_m_s"])),
@@ -61,15 +63,30 @@ def test_fig6a_fig7_m1_rolls_less_than_m2_at_every_speed_the_gap_growing(runs):
 
 
 def test_fig6b_fig7_m1_pitches_less_than_m2_at_every_speed_the_gap_growing(runs):
-    """Figs. 6b and 7: M1 peak pitch lower than M2 at every speed, the gap growing with
-    speed (M1's larger pitch inertia I_y and smaller pitch-gravity term M_s g h vs M g h;
-    the gap here is 1.2-1.5 % of the peak, not "considerable")."""
+    """Figs. 6b and 7: M1 peak pitch angle (relative to the truck at rest, as plotted)
+    lower than M2 at every speed, the gap growing with speed; 1.2-1.5 % of the peak, not
+    "considerable". Most of that peak is the straight-running trim from the drag's
+    moment at the 1.9 m center of pressure (0.0095 deg at 60 km/h), where M1 is stiffer
+    in pitch (a^2 K_f + b^2 K_r - M_s g h against M g h)."""
     gaps = []
     for v in SPEEDS_KMH:
         m1, m2 = runs[(2.0, v)]["M1"]["pitch"], runs[(2.0, v)]["M2"]["pitch"]
         assert m1 < m2
         gaps.append(m2 - m1)
     assert gaps[0] < gaps[1] < gaps[2]
+
+
+def test_fig6b_slalom_pitch_excursion_is_reproduced_at_90_kmh_only(runs):
+    """Fig. 6b read as the slalom's own pitch excursion (from the straight-running
+    trim): M1 < M2 only at 90 km/h; at 30 and 60 km/h M1's is larger by 2-4 %: its sprung
+    CG 30 mm behind G couples bounce into pitch (-M_s x_s in eqs 4c/4e, with the vertical
+    kinematics' V_y theta heave at twice the steer frequency); setting M_s x_s = 0 brings
+    M1 to M2's value. Pinned so that a change to the reconstruction shows."""
+    for v, m1_lower in ((30.0, False), (60.0, False), (90.0, True)):
+        m1 = runs[(2.0, v)]["M1"]["pitch_excursion"]
+        m2 = runs[(2.0, v)]["M2"]["pitch_excursion"]
+        assert (m1 < m2) == m1_lower
+        assert m1 == pytest.approx(m2, rel=0.05)
 
 
 def test_fig5b_m1_path_magnitude_lower(runs):

@@ -260,12 +260,12 @@ def mass_matrix(p: np.ndarray, opt: np.ndarray, roll_rad: float = 0.0) -> np.nda
 
 
 def static_state(p: np.ndarray, speed_m_s: float, roll_rate_rad_s: float = 0.0) -> np.ndarray:
-    """Straight running at ``speed_m_s`` in static equilibrium (spec 3.3): bounce and
-    pitch at the static solution, everything else zero; optionally a roll rate (ISO =
-    SAE sign)."""
+    """Straight running at ``speed_m_s`` in equilibrium (spec 3.3; at speed with the
+    drag's nose-up moment at the center of pressure, so that a run does not start with a
+    pitch transient): bounce and pitch trimmed, everything else zero; optionally a roll
+    rate (ISO = SAE sign)."""
     x = np.zeros(NX)
     x[VX] = speed_m_s
     x[VTH] = roll_rate_rad_s
-    x[Z] = p[P.Z_ST]
-    x[PH] = p[P.PHI_ST]
+    x[Z], x[PH] = P.trim(p, p[P.CP_H] * p[P.KAX] * speed_m_s * abs(speed_m_s))
     return x

@@ -190,16 +190,16 @@ REAR = FRONT + AXLE_SIZE
 N_PARAMS = REAR + AXLE_SIZE
 
 
-def static_solution(params: HeavyParams, inert: Inertia) -> tuple[float, float]:
-    """(z_st m, phi_st rad): the bounce and pitch of static equilibrium from the
-    spring-free datum (spec 3.3): the 2x2 system with the sprung weight's static
-    nose-up moment -M_s g x_s (M_s g c_p)."""
-    g = params.gravity_m_s2
-    a, b = params.cg_to_front_axle_m, params.cg_to_rear_axle_m
-    kf, kr = params.front.stiffness_N_per_m, params.rear.stiffness_N_per_m
+def trim(p: np.ndarray, pitch_moment_Nm: float = 0.0) -> tuple[float, float]:
+    """(z m, phi rad) of equilibrium from the spring-free datum (spec 3.3) of a packed
+    vector (the suspension, mass and gravity entries): the 2x2 system with the sprung
+    weight's static nose-up moment -M_s g x_s (M_s g c_p) plus ``pitch_moment_Nm``
+    (SAE, + nose up; e.g. the drag's at the center of pressure)."""
+    g, a, b = p[G], p[A], p[B]
+    kf, kr = p[FRONT + K], p[REAR + K]
     mat = np.array([[kf + kr, -(a * kf - b * kr)],
-                    [-(a * kf - b * kr), a * a * kf + b * b * kr - inert.pitch_gravity_kgm * g]])
-    rhs = np.array([inert.bounce_mass_kg * g, -inert.bounce_pitch_kgm * g])
+                    [-(a * kf - b * kr), a * a * kf + b * b * kr - p[PITCH_G] * g]])
+    rhs = np.array([p[BOUNCE_M] * g, -p[MSXS] * g + pitch_moment_Nm])
     z, phi = np.linalg.solve(mat, rhs)
     return float(z), float(phi)
 
@@ -232,7 +232,6 @@ def pack(params: HeavyParams, form: str = "M1", m2_reading: str = "rigid",
     p[CP_X] = q.pressure_center_ahead_m
     p[STEER_RATIO] = np.nan if q.steering_ratio is None else q.steering_ratio
     p[SPEED_HOLD_MASS] = q.total_mass_kg
-    p[Z_ST], p[PHI_ST] = static_solution(q, inert)
     length = q.wheelbase_m
     for base, axle, arm, direct in ((FRONT, q.front, q.cg_to_rear_axle_m, inert.direct_front_kgm),
                                     (REAR, q.rear, q.cg_to_front_axle_m, inert.direct_rear_kgm)):
@@ -248,6 +247,7 @@ def pack(params: HeavyParams, form: str = "M1", m2_reading: str = "rigid",
         p[base + FZ0_WHEEL] = q.total_mass_kg * q.gravity_m_s2 * arm / (2.0 * length)
         p[base + MF:base + MF + N_MF] = magic_formula_vector(
             axle.magic_formula, source=q.name, key="magic_formula")
+    p[Z_ST], p[PHI_ST] = trim(p)
     return p
 
 

@@ -20,6 +20,8 @@ def run_vehicle(vehicle, maneuver: str, inputs: dict, *, mu: float = 1.0,
     if mu != 1.0:
         man = with_friction(man, mu)
     result = simulate_heavy(params, man, opts)
+    form = opts.form if opts.form == "M1" else f"M2 {opts.m2_reading}"
+    result.meta["description"] = f"{man.description}, {form}"
     result.meta["notes"] = params.meta["notes"]
     result.meta["tire_source"] = params.meta["tire_source"]
     return result
