@@ -137,7 +137,7 @@ def test_c3_c4_steady_roll_and_load_transfer_match_the_design_chain(vehicle, tru
     result = _steady_turn(truck, FORMS[form], 60.0, 1.0)
     ay = result.steady("ay_g")
     assert 0.05 < ay < 0.2
-    assert result.steady("roll_deg") / ay == pytest.approx(expected, rel=2e-3)
+    assert result.steady("roll_deg") / ay == pytest.approx(expected, rel=1e-3)
     length = truck.wheelbase_m
     shares = {"front": truck.cg_to_rear_axle_m / length, "rear": truck.cg_to_front_axle_m / length}
     for axle, left, right in (("front", "fl", "fr"), ("rear", "rl", "rr")):
@@ -147,7 +147,7 @@ def test_c3_c4_steady_roll_and_load_transfer_match_the_design_chain(vehicle, tru
             k_axle[axle] / k_total, roll_h, 0.0, unsprung_w if direct_h else 0.0,
             direct_h, k_total).total_N
         model = 0.5 * (result.steady(f"fz_{right}_N") - result.steady(f"fz_{left}_N"))
-        assert model == pytest.approx(formula, rel=3e-3)
+        assert model == pytest.approx(formula, rel=1e-3)
 
 
 @pytest.mark.parametrize("speed_kmh", [30.0, 60.0, 90.0])

@@ -150,6 +150,40 @@ def _arrays(maneuver: Maneuver, options: ModelOptions, kin: np.ndarray | None) -
 IMPLICIT_METHODS = ("LSODA", "BDF", "Radau")   # given the compiled Jacobian
 
 
+def solve_with_events(fun, x0: np.ndarray, maneuver: Maneuver, margins, events, *,
+                      method: str, rtol: float, atol: float, output_dt_s: float, jac=None):
+    """``solve_ivp`` over the manoeuvre with event functions read from one compiled
+    ``margins(t, x)`` tuple (evaluated once per (t, x): solve_ivp asks each event at the
+    same point); ``events`` = ((index into the margins, terminal), ...), each firing when
+    its margin crosses zero from above. Returns (sol, times, states) sampled every
+    ``output_dt_s``, a terminal event's own (t, x) appended (the run ends exactly there)."""
+    last = [None, None, None]
+
+    def cached(t, x):
+        if x is not last[1] or t != last[0]:
+            last[:] = t, x, margins(t, x)
+        return last[2]
+
+    functions = []
+    for index, terminal in events:
+        def event(t, x, index=index):
+            return cached(t, x)[index]
+        event.direction = -1.0
+        event.terminal = terminal
+        functions.append(event)
+    t_eval = np.minimum(np.arange(0.0, maneuver.duration_s + 0.5 * output_dt_s, output_dt_s),
+                        maneuver.duration_s)
+    sol = solve_ivp(fun, (0.0, maneuver.duration_s), x0, method=method, t_eval=t_eval,
+                    events=functions, rtol=rtol, atol=atol, max_step=maneuver.max_step_s,
+                    **({"jac": jac} if jac is not None else {}))
+    if sol.status < 0:
+        raise RuntimeError(f"integration failed: {sol.message}")
+    ends = [k for k, (_, terminal) in enumerate(events) if terminal and sol.t_events[k].size]
+    times = np.append(sol.t, [sol.t_events[k][0] for k in ends])
+    states = np.vstack([sol.y.T, *[sol.y_events[k][0][None, :] for k in ends]])
+    return sol, times, states
+
+
 def simulate(params: VehicleParams, maneuver: Maneuver, options: ModelOptions | None = None,
              *, kin: np.ndarray | None = None, output_dt_s: float = 0.01,
              method: str = "LSODA", rtol: float = 1e-6, atol: float = 1e-8) -> SimulationResult:
@@ -169,38 +203,10 @@ def simulate(params: VehicleParams, maneuver: Maneuver, options: ModelOptions | 
     def jac(t, x):
         return jacobian_single(t, x, p, *arr.args())
 
-    last = [None, None, None]        # t, x, margins: solve_ivp asks each event at one (t, x)
-
-    def margins(t, x):
-        if x is not last[1] or t != last[0]:
-            last[:] = t, x, event_margins(t, x, p, *arr.inputs())
-        return last[2]
-
-    def lift_event(t, x):
-        return margins(t, x)[0]
-
-    def rollover_event(t, x):
-        return margins(t, x)[2]
-
-    def stop_event(t, x):
-        return margins(t, x)[3]
-
-    lift_event.direction = -1.0
-    rollover_event.direction = -1.0
-    rollover_event.terminal = True
-    stop_event.direction = -1.0
-    stop_event.terminal = True
-    t_eval = np.arange(0.0, maneuver.duration_s + 0.5 * output_dt_s, output_dt_s)
-    sol = solve_ivp(fun, (0.0, maneuver.duration_s), x0, method=method, t_eval=t_eval,
-                    events=(lift_event, rollover_event, stop_event), rtol=rtol, atol=atol,
-                    max_step=maneuver.max_step_s,
-                    **({"jac": jac} if method in IMPLICIT_METHODS else {}))
-    if sol.status < 0:
-        raise RuntimeError(f"integration failed: {sol.message}")
-    times, states = sol.t, sol.y.T
-    if sol.t_events[1].size or sol.t_events[2].size:       # end exactly at the stop
-        times = np.append(times, sol.t_events[1].tolist() + sol.t_events[2].tolist())
-        states = np.vstack([states, *sol.y_events[1], *sol.y_events[2]])
+    sol, times, states = solve_with_events(
+        fun, x0, maneuver, lambda t, x: event_margins(t, x, p, *arr.inputs()),
+        ((0, False), (2, True), (3, True)), method=method, rtol=rtol, atol=atol,
+        output_dt_s=output_dt_s, jac=jac if method in IMPLICIT_METHODS else None)
     signals = signals_at(times, np.ascontiguousarray(states), p, *arr.args())
     lift_t = float(sol.t_events[0][0]) if sol.t_events[0].size else None
     lift_wheel = None

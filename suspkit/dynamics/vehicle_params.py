@@ -27,16 +27,22 @@ from suspkit.errors import SuspkitInputError
 SWEEP_TRAVEL_MM = np.linspace(-80.0, 80.0, 33)
 
 
+def require_inertias(vehicle, model: str = "the dynamics model") -> None:
+    """A dynamics model needs ``[mass]`` roll, pitch and yaw inertias: an error naming
+    the first missing one."""
+    for key in ("roll_inertia_kgm2", "pitch_inertia_kgm2", "yaw_inertia_kgm2"):
+        if getattr(vehicle.mass, key) is None:
+            raise SuspkitInputError(f"{model} needs the sprung mass's inertias",
+                                    source=vehicle.source, key=f"mass.{key}")
+
+
 def params_from_vehicle(vehicle) -> VehicleParams:
     """:class:`VehicleParams` of a :class:`suspkit.vehicle.Vehicle` (see module doc)."""
     from suspkit.design.chain import design
 
+    require_inertias(vehicle)
     result = design(vehicle, size=False)   # the car as built; sizing targets do not apply
     mass = vehicle.mass
-    for key in ("roll_inertia_kgm2", "pitch_inertia_kgm2", "yaw_inertia_kgm2"):
-        if getattr(mass, key) is None:
-            raise SuspkitInputError("the dynamics model needs the sprung mass's inertias",
-                                    source=vehicle.source, key=f"mass.{key}")
     a = mass.sprung_cg_to_front_axle_m
     b = vehicle.wheelbase_m - a
     notes = []

@@ -276,13 +276,11 @@ def heavy_params_from_vehicle(vehicle) -> HeavyParams:
     from ``[axle.tire.magic_formula]`` over :data:`TRUCK_MAGIC_FORMULA`, aero from
     ``[aero]``."""
     from suspkit.design.chain import design
+    from suspkit.dynamics.vehicle_params import require_inertias
 
+    require_inertias(vehicle, "the heavy-vehicle model")
     result = design(vehicle, size=False)
     mass = vehicle.mass
-    for key in ("roll_inertia_kgm2", "pitch_inertia_kgm2", "yaw_inertia_kgm2"):
-        if getattr(mass, key) is None:
-            raise SuspkitInputError("the heavy-vehicle model needs the sprung mass's inertias",
-                                    source=vehicle.source, key=f"mass.{key}")
     a = mass.cg_to_front_axle_m
     b = vehicle.wheelbase_m - a
     notes = []

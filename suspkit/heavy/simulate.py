@@ -19,9 +19,9 @@ from dataclasses import dataclass
 
 import numpy as np
 from numba import njit, prange
-from scipy.integrate import solve_ivp
 
 from suspkit.dynamics import model as dm
+from suspkit.dynamics.integrate import solve_with_events
 from suspkit.dynamics.maneuvers import Maneuver
 from suspkit.dynamics.results import SimulationResult
 from suspkit.dynamics.tire import JIT
@@ -149,41 +149,11 @@ def simulate_heavy(params: HeavyParams, maneuver: Maneuver, options: HeavyOption
     opt = options.vector()
     args = (p, p14, opt, *_inputs(maneuver))
     x0 = hm.static_state(p, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s)
-    last = [None, None, None]
-
-    def margins(t, x):
-        if x is not last[1] or t != last[0]:
-            last[:] = t, x, event_margins(t, x, *args)
-        return last[2]
-
-    def lift(t, x):
-        return margins(t, x)[0]
-
-    def tip_up(t, x):
-        return margins(t, x)[2]
-
-    def roll_limit(t, x):
-        return margins(t, x)[3]
-
-    def stop(t, x):
-        return margins(t, x)[4]
-
-    for event in (lift, tip_up, roll_limit, stop):
-        event.direction = -1.0
-    for event in (tip_up, roll_limit, stop):
-        event.terminal = True
-    t_eval = np.arange(0.0, maneuver.duration_s + 0.5 * output_dt_s, output_dt_s)
-    t_eval = np.minimum(t_eval, maneuver.duration_s)
-    sol = solve_ivp(lambda t, x: rhs_single(t, x, *args), (0.0, maneuver.duration_s), x0,
-                    method=method, t_eval=t_eval, events=(lift, tip_up, roll_limit, stop),
-                    rtol=rtol, atol=atol, max_step=maneuver.max_step_s)
-    if sol.status < 0:
-        raise RuntimeError(f"integration failed: {sol.message}")
-    times, states = sol.t, sol.y.T
-    ends = [k for k in (1, 2, 3) if sol.t_events[k].size]
-    if ends:                                           # end exactly at the stop
-        times = np.append(times, [sol.t_events[k][0] for k in ends])
-        states = np.vstack([states, *[sol.y_events[k][0] for k in ends]])
+    # margins: lowest load (lift-off, recorded), tip-up, roll limit, stop (terminal)
+    sol, times, states = solve_with_events(
+        lambda t, x: rhs_single(t, x, *args), x0, maneuver,
+        lambda t, x: event_margins(t, x, *args), ((0, False), (2, True), (3, True), (4, True)),
+        method=method, rtol=rtol, atol=atol, output_dt_s=output_dt_s)
     signals = signals_at(times, np.ascontiguousarray(states), *args)
     lift_t = float(sol.t_events[0][0]) if sol.t_events[0].size else None
     lift_wheel = None
