@@ -61,3 +61,28 @@ def test_registry_resolves_file_model_and_names_a_bad_one(tmp_path):
         models.resolve(load_vehicle(bad))
     assert models.resolve(load_vehicle("hardpoints/ghike_shim.toml")).name == \
         models.DEFAULT_MODEL
+
+
+@pytest.mark.parametrize("edit,match", [
+    (('model = "heavy-6dof-m1"', "model = 3"), "model: must be a string"),
+    (("frontal_area_m2 = 7.0", "frontal_area_m2 = -7.0"), "aero.frontal_area_m2"),
+    (("drag_coefficient = 0.6", "drag_coef = 0.6"), "aero.drag_coef: unknown key"),
+    (("unsprung_cg_height_mm = 500.0", "unsprung_cg_height_mm = true"),
+     "mass.unsprung_cg_height_mm: must be a number"),
+])
+def test_bad_truck_file_names_file_and_key(tmp_path, edit, match):
+    bad = tmp_path / "truck.toml"
+    bad.write_text(open(TRUCK).read().replace(*edit))
+    with pytest.raises(SuspkitInputError, match=match):
+        load_vehicle(bad)
+
+
+def test_unsprung_cg_height_sets_the_whole_vehicle_cg(tmp_path):
+    """[mass] unsprung_cg_height_mm enters the combined CG: h = (M_s h_p + M_u h_u) / M."""
+    truck = load_vehicle(TRUCK)
+    assert truck.mass.unsprung_cg_height_m == pytest.approx(0.5)
+    assert truck.mass.cg_height_m == pytest.approx((8000 * 1.35 + 1500 * 0.5) / 9500)
+    low = tmp_path / "truck.toml"
+    low.write_text(open(TRUCK).read().replace("unsprung_cg_height_mm = 500.0",
+                                              "unsprung_cg_height_mm = 400.0"))
+    assert load_vehicle(low).mass.cg_height_m == pytest.approx((8000 * 1.35 + 1500 * 0.4) / 9500)

@@ -227,3 +227,22 @@ def test_crosswind_pushes_and_rolls_the_truck_downwind(truck):
     assert result["aero_side_force_N"][k] == pytest.approx(
         0.5 * 1.25 * 20.0 * 1.0 * 20.0**2, rel=0.05)
     assert result["y_m"][-1] > 0.1 and np.min(result["roll_deg"]) < -0.05
+
+
+def test_batch_fixed_step_matches_the_single_run(truck):
+    """simulate_heavy_batch (compiled RK4, 5 ms) against simulate_heavy (RK45, 1e-6): the
+    paper's slalom at 60 km/h, two parameter sets, within 1e-4 deg of roll and 0.1 N."""
+    from dataclasses import replace
+
+    from suspkit.heavy.maneuvers import sine_slalom
+    from suspkit.heavy.simulate import simulate_heavy_batch
+    man = sine_slalom(Steering(20.0), speed_kmh=60.0, steer_deg=2.0)
+    heavier = replace(truck, sprung_mass_kg=9000.0)
+    batch = simulate_heavy_batch([truck, heavier], man, FORMS["M2"], dt_s=5e-3)
+    for k, params in enumerate((truck, heavier)):
+        single = simulate_heavy(params, man, FORMS["M2"])
+        n = min(single["time_s"].size, batch.time_s.size)
+        assert np.max(np.abs(batch.signal("roll_deg")[k, :n] - single["roll_deg"][:n])) < 1e-4
+        assert np.max(np.abs(batch.signal("fz_rr_N")[k, :n] - single["fz_rr_N"][:n])) < 0.1
+    assert np.all(np.isnan(batch.rollover_s))
+    assert np.max(np.abs(batch.signal("roll_deg")[1])) > np.max(np.abs(batch.signal("roll_deg")[0]))
