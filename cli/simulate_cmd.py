@@ -24,7 +24,6 @@ from rich.progress import Progress
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.limits import MAX_BATCH, MAX_HOP_HZ, check_stiffness, parse_cap
-from suspkit.vehicle import load_vehicle
 
 # the model's variants (suspkit.dynamics.model.VARIANTS, which checks the name); the
 # dynamics modules load numba and are imported only when the command runs
@@ -86,8 +85,8 @@ def simulate_command(
     from suspkit.dynamics.model import ModelOptions
     from suspkit.dynamics.vehicle_params import kinematics_tables, params_from_vehicle
 
-    vehicle = load_vehicle(vehicle_file)
-    entry = models.resolve(vehicle, model)
+    entry = models.resolve_file(vehicle_file, model)
+    vehicle = entry.read(vehicle_file)
     given = {"speed_kmh": speed_kmh, "steer_deg": steer_deg, "hand_wheel_deg": hand_wheel_deg,
              "rate_deg_s": rate_deg_s, "duration_s": duration_s, "radius_m": radius_m,
              "decel_g": decel_g, "road_class": road_class, "hold_speed": hold_speed}

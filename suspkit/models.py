@@ -2,9 +2,11 @@
 ``suspkit simulate --model``) -> the function that runs it on a vehicle file.
 
 Every model registers one entry: its runner as ``"module:function"`` (imported only
-when a run asks for it, so that reading the registry loads no numba code), the
-manoeuvres it accepts and the model options it takes. A runner is called as
-``runner(vehicle, maneuver, inputs, mu=..., options=...)`` and returns a
+when a run asks for it, so that reading the registry loads no numba code), the model
+options it takes and, for a model with a file layout of its own, the loader of that
+file (default :func:`suspkit.vehicle.load_vehicle`). A runner is called as
+``runner(vehicle, maneuver, inputs, mu=..., options=...)`` (``vehicle``: what the
+loader returned) and returns a
 :class:`suspkit.dynamics.results.SimulationResult` whose ``meta`` has ``notes`` and
 ``tire_source``; ``inputs`` are the manoeuvre's keyword options (``speed_kmh`` ...),
 ``options`` the model's (names in ``entry.options``).
@@ -15,27 +17,36 @@ from __future__ import annotations
 import importlib
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 
 from suspkit.errors import SuspkitInputError
 
 DEFAULT_MODEL = "ghike-shim-14dof"
+VEHICLE_LOADER = "suspkit.vehicle:load_vehicle"
+
+
+def _function(target: str) -> Callable:
+    module, _, function = target.partition(":")
+    return getattr(importlib.import_module(module), function)
 
 
 @dataclass(frozen=True)
 class ModelEntry:
     """One registered model: ``runner`` "module:function"; ``options`` the option names
     (with their defaults) the runner takes; ``fixed`` options the name itself sets (one
-    runner can serve several names, e.g. M1 and M2)."""
+    runner can serve several names, e.g. M1 and M2); ``loader`` "module:function" that
+    reads the model's file."""
 
     name: str
     description: str
     runner: str
     options: dict
     fixed: dict
+    loader: str = VEHICLE_LOADER
 
-    def load(self) -> Callable:
-        module, _, function = self.runner.partition(":")
-        return getattr(importlib.import_module(module), function)
+    def read(self, path):
+        """The model's input read from the file ``path`` (its loader)."""
+        return _function(self.loader)(path)
 
     def run(self, vehicle, maneuver: str, inputs: dict, *, mu: float = 1.0,
             options: dict | None = None):
@@ -46,18 +57,18 @@ class ModelEntry:
             raise SuspkitInputError(f"option {', '.join(unknown)} does not apply to model "
                                     f"{self.name!r} (its options: "
                                     f"{', '.join(self.options) or 'none'})", key="model")
-        return self.load()(vehicle, maneuver, inputs, mu=mu,
-                           options={**self.options, **given, **self.fixed})
+        return _function(self.runner)(vehicle, maneuver, inputs, mu=mu,
+                                      options={**self.options, **given, **self.fixed})
 
 
 REGISTRY: dict[str, ModelEntry] = {}
 
 
 def register(name: str, runner: str, description: str, *, options: dict | None = None,
-             fixed: dict | None = None) -> None:
+             fixed: dict | None = None, loader: str = VEHICLE_LOADER) -> None:
     """Add (or replace) the model ``name``."""
     REGISTRY[name] = ModelEntry(name, description, runner, dict(options or {}),
-                                dict(fixed or {}))
+                                dict(fixed or {}), loader)
 
 
 def get(name: str) -> ModelEntry:
@@ -76,6 +87,25 @@ def resolve(vehicle, requested: str | None = None) -> ModelEntry:
     except SuspkitInputError as err:
         source = None if requested else getattr(vehicle, "source", None)
         raise SuspkitInputError(str(err).removeprefix("model: "), source=source,
+                                key="model") from None
+
+
+def resolve_file(path, requested: str | None = None) -> ModelEntry:
+    """The model of the file ``path``: ``requested``, else the file's top-level ``model``
+    (read before the file is loaded, since the model's loader reads it), else the
+    default; an unknown name is an error naming the file and key."""
+    from suspkit.hardpoints import read_toml
+
+    if requested:
+        return get(requested)
+    name = read_toml(Path(path)).get("model") or DEFAULT_MODEL
+    if not isinstance(name, str):
+        raise SuspkitInputError("must be a model name (a string)", source=str(path),
+                                key="model")
+    try:
+        return get(name)
+    except SuspkitInputError as err:
+        raise SuspkitInputError(str(err).removeprefix("model: "), source=str(path),
                                 key="model") from None
 
 

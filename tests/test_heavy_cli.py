@@ -86,3 +86,33 @@ def test_unsprung_cg_height_sets_the_whole_vehicle_cg(tmp_path):
     low.write_text(open(TRUCK).read().replace("unsprung_cg_height_mm = 500.0",
                                               "unsprung_cg_height_mm = 400.0"))
     assert load_vehicle(low).mass.cg_height_m == pytest.approx((8000 * 1.35 + 1500 * 0.4) / 9500)
+
+
+def _own_loader(path):
+    return {"read": str(path)}
+
+
+def _echo_runner(vehicle, maneuver, inputs, *, mu, options):
+    return vehicle, maneuver, inputs, mu, options
+
+
+def test_a_model_with_its_own_file_layout_registers_a_loader(tmp_path):
+    """A model whose file is not a vehicle file (its own layout) names its loader; the
+    file's model key is read before the file is loaded; fixed options win."""
+    path = tmp_path / "own.toml"
+    path.write_text('model = "own-layout-test"\n[geometry]\nx = 1.0\n')
+    models.register("own-layout-test", "tests.test_heavy_cli:_echo_runner", "test model",
+                    options={"k": 1}, fixed={"form": "X"},
+                    loader="tests.test_heavy_cli:_own_loader")
+    try:
+        entry = models.resolve_file(path)
+        assert entry.name == "own-layout-test"
+        vehicle = entry.read(path)
+        assert entry.run(vehicle, "straight", {"speed_kmh": 50.0}, mu=0.5, options={"k": 2}) \
+            == ({"read": str(path)}, "straight", {"speed_kmh": 50.0}, 0.5, {"k": 2, "form": "X"})
+        with pytest.raises(SuspkitInputError, match="does not apply"):
+            entry.run(vehicle, "straight", {}, options={"variant": "1a"})
+    finally:
+        del models.REGISTRY["own-layout-test"]
+    assert models.resolve_file("hardpoints/ghike_shim.toml").name == models.DEFAULT_MODEL
+    assert models.resolve_file(TRUCK).name == "heavy-6dof-m1"

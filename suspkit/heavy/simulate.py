@@ -25,6 +25,7 @@ from suspkit.dynamics.integrate import solve_with_events
 from suspkit.dynamics.maneuvers import Maneuver
 from suspkit.dynamics.results import SimulationResult
 from suspkit.dynamics.tire import JIT
+from suspkit.errors import SuspkitInputError
 from suspkit.heavy import model as hm
 from suspkit.heavy.params import FORMS, M2_READINGS, HeavyParams, pack
 
@@ -54,7 +55,6 @@ class HeavyOptions:
     slip_reference: str = "G"
 
     def __post_init__(self):
-        from suspkit.errors import SuspkitInputError
         if self.form not in FORMS:
             raise SuspkitInputError(f"unknown form {self.form!r}", key="form")
         if self.m2_reading not in M2_READINGS:
