@@ -116,3 +116,18 @@ def test_a_model_with_its_own_file_layout_registers_a_loader(tmp_path):
         del models.REGISTRY["own-layout-test"]
     assert models.resolve_file("hardpoints/ghike_shim.toml").name == models.DEFAULT_MODEL
     assert models.resolve_file(TRUCK).name == "heavy-6dof-m1"
+
+
+def test_a_truck_file_needs_only_its_tracks(tmp_path):
+    """Solid axles without corner files: the heavy model takes roll center 0, roll camber
+    and roll steer 0 and the rate at the wheel when the file leaves them out; the same
+    parameters as the shipped file, which gives them."""
+    from suspkit.heavy.params import heavy_params_from_vehicle
+    text = open(TRUCK).read()
+    for key in ("roll_center_height_mm = 0.0", "motion_ratio = 1.0",
+                "roll_camber_deg_per_deg = 0.0", "roll_steer_deg_per_deg = 0.0"):
+        text = text.replace(key, "")
+    short = tmp_path / "truck.toml"
+    short.write_text(text)
+    full, bare = (heavy_params_from_vehicle(load_vehicle(p)) for p in (TRUCK, short))
+    assert bare.front == full.front and bare.rear == full.rear

@@ -269,6 +269,24 @@ def _check(params: HeavyParams) -> None:
                 raise SuspkitInputError(f"{name} must be > 0", source=params.name, key=name)
 
 
+# What a solid axle without a corner file is in this model (file units): roll axis at
+# the ground, wheels upright on the road and unsteered in roll, the rate at the wheel.
+SOLID_AXLE = {"roll_center_height_mm": 0.0, "roll_camber_deg_per_deg": 0.0,
+              "roll_steer_deg_per_deg": 0.0, "motion_ratio": 1.0}
+
+
+def solid_axle_defaults(vehicle):
+    """``vehicle`` with :data:`SOLID_AXLE` for the kinematic values an axle without a
+    corner file leaves out (a truck file needs only its tracks); the file's win."""
+    extra = {}
+    for name in ("front", "rear"):
+        axle = vehicle.axle(name)
+        if axle.corner is None:
+            extra[name] = {k: v for k, v in SOLID_AXLE.items() if k not in axle.overrides
+                           and not (k == "motion_ratio" and axle.spring_rate_N_per_m)}
+    return vehicle.with_overrides(**extra) if extra else vehicle
+
+
 def heavy_params_from_vehicle(vehicle) -> HeavyParams:
     """:class:`HeavyParams` of a :class:`suspkit.vehicle.Vehicle` (spec 7.2): masses,
     CGs and inertias from ``[mass]`` (h_u: ``unsprung_cg_height_mm`` or the wheel
@@ -279,6 +297,7 @@ def heavy_params_from_vehicle(vehicle) -> HeavyParams:
     from suspkit.dynamics.vehicle_params import require_inertias
 
     require_inertias(vehicle, "the heavy-vehicle model")
+    vehicle = solid_axle_defaults(vehicle)
     result = design(vehicle, size=False)
     mass = vehicle.mass
     a = mass.cg_to_front_axle_m
