@@ -261,6 +261,23 @@ def _spin_coefficients(spin_jac, dt, lam, e_half, e_full, q, c1, c2, c3):
         q[j] = 0.5 * dt * p1
 
 
+@njit(inline="always", **JIT)
+def record_events(events, k, t, lowest, wheel, stop_margin, speed_margin):
+    """A fixed-step batch's events of run ``k`` at time ``t`` into ``events`` (N, 4):
+    the first lift-off (``lowest`` < 0: time, ``wheel``), a terminal stop (``stop_margin``
+    < 0: rollover or tip-up) or stop below the speed floor; True when the run ends."""
+    if lowest < 0.0 and math.isnan(events[k, 0]):
+        events[k, 0] = t
+        events[k, 1] = wheel
+    if stop_margin < 0.0:
+        events[k, 2] = t
+        return True
+    if speed_margin < 0.0:
+        events[k, 3] = t
+        return True
+    return False
+
+
 @njit(parallel=True, **JIT)
 def _etdrk4_batch(x0, p, opt, grid, table, ctrl, path, road, kin, dt, n_steps, record_every,
                   out, events):
@@ -303,16 +320,8 @@ def _etdrk4_batch(x0, p, opt, grid, table, ctrl, path, road, kin, dt, n_steps, r
                 out[k, rec, :] = sig
                 rec += 1
             lowest, wheel, roll_margin, speed_margin = _margins(x, zroad, ctrl)
-            if lowest < 0.0 and math.isnan(events[k, 0]):
-                events[k, 0] = t
-                events[k, 1] = wheel
-            if roll_margin < 0.0:
-                events[k, 2] = t
-                break
-            if speed_margin < 0.0:
-                events[k, 3] = t
-                break
-            if step == n_steps:
+            if record_events(events, k, t, lowest, wheel, roll_margin, speed_margin) \
+                    or step == n_steps:
                 break
             _spin_coefficients(work[mdl.SPIN_JAC_ROW], dt, lam, e_half, e_full, q, c1, c2, c3)
             # N(y) = f(y) - L y at each stage, overwriting the k's

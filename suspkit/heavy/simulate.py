@@ -13,7 +13,6 @@
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -21,7 +20,7 @@ import numpy as np
 from numba import njit, prange
 
 from suspkit.dynamics import model as dm
-from suspkit.dynamics.integrate import solve_with_events
+from suspkit.dynamics.integrate import record_events, solve_with_events
 from suspkit.dynamics.maneuvers import Maneuver
 from suspkit.dynamics.results import SimulationResult
 from suspkit.dynamics.tire import JIT
@@ -198,16 +197,8 @@ def _rk4_batch(x0, p, p14, opt, grid, table, ctrl, path, wind, dt, n_steps, reco
                 out[k, rec, :] = sig
                 rec += 1
             lowest, wheel, tip, roll_margin, speed_margin = _margins(x, work, ctrl)
-            if lowest < 0.0 and math.isnan(events[k, 0]):
-                events[k, 0] = t
-                events[k, 1] = wheel
-            if tip < 0.0 or roll_margin < 0.0:
-                events[k, 2] = t
-                break
-            if speed_margin < 0.0:
-                events[k, 3] = t
-                break
-            if step == n_steps:
+            stop = -1.0 if tip < 0.0 or roll_margin < 0.0 else 1.0
+            if record_events(events, k, t, lowest, wheel, stop, speed_margin) or step == n_steps:
                 break
             for j in range(hm.NX):
                 xs[j] = x[j] + 0.5 * dt * k1[j]
