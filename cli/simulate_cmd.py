@@ -21,9 +21,12 @@ import typer
 from rich.console import Console
 from rich.progress import Progress
 
+from suspkit.cli.strict import report as report_warnings
+from suspkit.cli.strict import strict_option
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.limits import MAX_BATCH, MAX_HOP_HZ, check_stiffness, parse_cap
+from suspkit.plausibility import vehicle_warnings
 
 # the model's variants (suspkit.dynamics.model.VARIANTS, which checks the name); the
 # dynamics modules load numba and are imported only when the command runs
@@ -68,6 +71,7 @@ def simulate_command(
     vary: str = typer.Option(None, help="Batch: FIELD=START:STOP:N "
                              "(fixed-step exponential RK4, 5 ms)."),
     out: Path = typer.Option(Path("simulate_out"), help="Output directory."),
+    strict: bool = strict_option(),
     force: bool = typer.Option(False, "--force", help=FORCE_HELP),
     max_batch: str = typer.Option(None, "--max-batch", metavar="N",
                                   help=f"Cap on the --vary batch size (default {MAX_BATCH})."),
@@ -87,6 +91,8 @@ def simulate_command(
 
     entry = models.resolve_file(vehicle_file, model)
     vehicle = entry.read(vehicle_file)
+    if entry.loader == models.VEHICLE_LOADER:       # a vehicle file (not a model's own)
+        report_warnings(vehicle_warnings(vehicle), strict)
     given = {"speed_kmh": speed_kmh, "steer_deg": steer_deg, "hand_wheel_deg": hand_wheel_deg,
              "rate_deg_s": rate_deg_s, "duration_s": duration_s, "radius_m": radius_m,
              "decel_g": decel_g, "road_class": road_class, "hold_speed": hold_speed}
@@ -132,7 +138,7 @@ def simulate_command(
 
 #: Keys of the manoeuvre builders' errors -> the options that set them.
 OPTION_OF_KEY = {"speed_kmh": "--speed-kmh", "duration_s": "--duration-s",
-                 "rate": "--rate-deg-s", "radius_m": "--radius-m", "decel_g": "--decel-g",
+                 "rate_deg_s": "--rate-deg-s", "radius_m": "--radius-m", "decel_g": "--decel-g",
                  "road_class": "--road-class", "mu": "--mu", "maneuver": "--maneuver",
                  "steer": "--steer-deg / --hand-wheel-deg",
                  "steering.ratio": "--steer-deg (the vehicle file has no [steering] ratio)"}
@@ -183,7 +189,7 @@ def _write_run(result, model: str, stage: Path) -> dict:
     summary = result.summary()
     summary.update(model=model, notes=result.meta["notes"],
                    tire_source=result.meta["tire_source"])
-    (stage / "summary.json").write_text(json.dumps(summary, indent=1))
+    (stage / "summary.json").write_text(json.dumps(summary, indent=1, allow_nan=False))
     write_plots(result, stage)
     return summary
 
