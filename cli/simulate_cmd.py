@@ -1,5 +1,6 @@
-"""``suspkit simulate VEHICLE --maneuver NAME [options] [--out DIR]``: run the 14-DOF
-model on a vehicle file and write timeseries.csv, summary.json and PNG plots.
+"""``suspkit simulate VEHICLE --maneuver NAME [options] [--out DIR]``: run the vehicle
+file's model (:mod:`suspkit.models`; the 14-DOF model by default, ``--model`` to choose)
+and write timeseries.csv, summary.json and PNG plots.
 
 ``--vary FIELD=START:STOP:N`` runs a batch of N parameter variants with the
 compiled fixed-step integrator and writes batch_summary.csv instead (FIELD is a
@@ -26,7 +27,6 @@ from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.limits import MAX_BATCH, MAX_HOP_HZ, check_cap, check_stiffness, parse_cap
 from suspkit.plausibility import vehicle_warnings
-from suspkit.vehicle import load_vehicle
 
 # the model's variants (suspkit.dynamics.model.VARIANTS, which checks the name); the
 # dynamics modules load numba and are imported only when the command runs
@@ -48,7 +48,8 @@ def simulate_command(
     maneuver: str = typer.Option(..., "--maneuver", "-m", help="step-steer, ramp-steer, "
                                  "j-turn, fishhook, sine-with-dwell, double-lane-change, "
                                  "slalom, constant-radius, braking-in-turn, split-mu, "
-                                 "rough-road, straight"),
+                                 "rough-road, straight; heavy-6dof: sine-slalom, "
+                                 "crosswind"),
     speed_kmh: float = typer.Option(None, help="Initial / held speed, km/h."),
     steer_deg: float = typer.Option(None, help="Steer amplitude at the road wheel, deg "
                                     "(+ = left)."),
@@ -77,20 +78,37 @@ def simulate_command(
     max_hop_hz: str = typer.Option(None, "--max-hop-hz", metavar="HZ",
                                    help="Cap on the wheel-hop mode frequency "
                                         f"(default {MAX_HOP_HZ:g} Hz)."),
+    model: str = typer.Option(None, help="Model (overrides the file's model = ...): "
+                              "ghike-shim-14dof, heavy-6dof-m1, heavy-6dof-m2, "
+                              "heavy-6dof-m2-literal."),
 ) -> None:
-    """Simulate a manoeuvre with the 14-DOF model (seed 000) built from the design chain."""
+    """Simulate a manoeuvre with the vehicle file's model (default: the 14-DOF model of
+    seed 000 built from the design chain; ``model = "..."`` or ``--model``)."""
+    from suspkit import models
     from suspkit.dynamics.integrate import simulate
     from suspkit.dynamics.model import ModelOptions
     from suspkit.dynamics.vehicle_params import kinematics_tables, params_from_vehicle
 
-    vehicle = load_vehicle(vehicle_file)
-    report_warnings(vehicle_warnings(vehicle), strict)
-    params = params_from_vehicle(vehicle)
-    options = ModelOptions(variant=variant, gyroscopic=gyroscopic, relaxation=relaxation,
-                           kinematics_table=kinematics_table, tire_camber=tire_camber)
+    entry = models.resolve_file(vehicle_file, model)
+    vehicle = entry.read(vehicle_file)
+    if entry.loader == models.VEHICLE_LOADER:       # a vehicle file (not a model's own)
+        report_warnings(vehicle_warnings(vehicle), strict)
     given = {"speed_kmh": speed_kmh, "steer_deg": steer_deg, "hand_wheel_deg": hand_wheel_deg,
              "rate_deg_s": rate_deg_s, "duration_s": duration_s, "radius_m": radius_m,
              "decel_g": decel_g, "road_class": road_class, "hold_speed": hold_speed}
+    if entry.name != models.DEFAULT_MODEL:
+        if vary:
+            raise SuspkitInputError(f"--vary runs the {models.DEFAULT_MODEL} model only",
+                                    key="--vary")
+        fourteen_dof = {"variant": variant, "gyroscopic": gyroscopic, "relaxation": relaxation,
+                        "kinematics_table": kinematics_table, "tire_camber": tire_camber}
+        defaults = models.get(models.DEFAULT_MODEL).options
+        changed = {k: v for k, v in fourteen_dof.items() if v != defaults[k]}
+        _run_other_model(entry, vehicle, maneuver, given, mu, changed, out, force)
+        return
+    params = params_from_vehicle(vehicle)
+    options = ModelOptions(variant=variant, gyroscopic=gyroscopic, relaxation=relaxation,
+                           kinematics_table=kinematics_table, tire_camber=tire_camber)
     man = _maneuver(maneuver, params, given, mu)
     hop_cap = parse_cap(max_hop_hz, MAX_HOP_HZ, "--max-hop-hz", integer=False)
     if vary:
@@ -111,13 +129,9 @@ def simulate_command(
         else:
             with console.status(f"simulating {man.description}"):
                 result = simulate(params, man, options, kin=kin)
-            result.table.write_csv(stage / "timeseries.csv")
-            summary = result.summary()
-            summary["notes"] = params.meta["notes"]
-            summary["tire_source"] = params.meta["tire_source"]
-            (stage / "summary.json").write_text(json.dumps(summary, indent=1, allow_nan=False))
-            from suspkit.dynamics.plots import write_plots
-            write_plots(result, stage)
+            result.meta.update(notes=params.meta["notes"],
+                               tire_source=params.meta["tire_source"])
+            summary = _write_run(result, entry.name, stage)
     if spec is not None:
         console.print(f"{len(rows)} runs written to {out}/batch_summary.csv", markup=False)
     else:
@@ -142,9 +156,44 @@ def _maneuver(name: str, params, given: dict, mu: float):
                              **{k: v for k, v in given.items() if v is not None})
         return with_friction(man, mu) if mu != 1.0 else man
     except SuspkitInputError as err:
-        if err.source is None and err.key in OPTION_OF_KEY:
-            raise SuspkitInputError(err.message, key=OPTION_OF_KEY[err.key]) from None
-        raise
+        raise _named_option(err) from None
+
+
+def _named_option(err: SuspkitInputError) -> SuspkitInputError:
+    """A manoeuvre builder's error with the option's name as its key (``--speed-kmh``)."""
+    if err.source is None and err.key in OPTION_OF_KEY:
+        return SuspkitInputError(err.message, key=OPTION_OF_KEY[err.key])
+    return err
+
+
+def _run_other_model(entry, vehicle, maneuver: str, given: dict, mu: float, options: dict,
+                     out: Path, force: bool) -> None:
+    """One run of a registered model other than the 14-DOF one (its runner builds the
+    manoeuvre: errors name the option as for the 14-DOF model)."""
+    console = Console(stderr=True)
+    inputs = {k: v for k, v in given.items() if v is not None}
+    with OutputFolder(out, run="simulate", force=force) as stage:
+        with console.status(f"simulating {maneuver} ({entry.name})"):
+            try:
+                result = entry.run(vehicle, maneuver, inputs, mu=mu, options=options)
+            except SuspkitInputError as err:
+                raise _named_option(err) from None
+        summary = _write_run(result, entry.name, stage)
+    _print_summary(console, summary, out)
+
+
+def _write_run(result, model: str, stage: Path) -> dict:
+    """timeseries.csv, summary.json (with the model, parameter notes and tire source of
+    ``result.meta``) and the plots of one run into ``stage``; returns the summary."""
+    from suspkit.dynamics.plots import write_plots
+
+    result.table.write_csv(stage / "timeseries.csv")
+    summary = result.summary()
+    summary.update(model=model, notes=result.meta["notes"],
+                   tire_source=result.meta["tire_source"])
+    (stage / "summary.json").write_text(json.dumps(summary, indent=1, allow_nan=False))
+    write_plots(result, stage)
+    return summary
 
 
 def _print_summary(console: Console, summary: dict, out: Path) -> None:
