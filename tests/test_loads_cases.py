@@ -9,6 +9,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from suspkit.hardpoints import load_corner
 from suspkit.linkage import Linkage
 from suspkit.loads.analysis import analyze
 from suspkit.loads.cases import (
@@ -96,6 +97,7 @@ def test_bar_carries_its_share_by_virtual_work(tmp_path):
     data["front"]["corner"] = os.path.abspath("hardpoints/pushrod_fsae.toml")
     data["rear"]["corner"] = os.path.abspath("hardpoints/ecoprt_rear.toml")
     del data["front"]["arb"]["motion_ratio"]
+    data["front"]["tire"]["radius_mm"] = load_corner("hardpoints/pushrod_fsae.toml").wheel_radius_mm
     vehicle = vehicle_from_dict(data, source="veh", base_dir=tmp_path)
     front = AxleLoading.of(vehicle, "front")
     linkage = Linkage(vehicle.front.corner)
