@@ -22,6 +22,8 @@ from suspkit.cli.options import (
 )
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP
+from suspkit.hardpoints import read_toml
+from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
 
 
 def register(app: typer.Typer) -> None:
@@ -79,6 +81,17 @@ def is_loopback(host: str) -> bool:
         return False
 
 
+def _vehicle_cases(file: Path) -> dict:
+    """The built-in load cases of a vehicle file for the viewer's selector ({}
+    for a corner file, whose loads need a vehicle)."""
+    from suspkit.loads.cases import vehicle_case_loads
+
+    data = read_toml(file)
+    if not is_vehicle_table(data):
+        return {}
+    return vehicle_case_loads(vehicle_from_dict(data, source=str(file), base_dir=file.parent))
+
+
 def view(
     file: Path = typer.Argument(..., help="Hardpoint (corner) or vehicle TOML file."),
     host: str = typer.Option("127.0.0.1", "--host",
@@ -115,7 +128,8 @@ def view(
     if not is_loopback(host):
         print(f"warning: serving on {host}: anyone who can reach this address can use the "
               "viewer and write files through its 'save as'", file=sys.stderr)
-    viewer = Viewer(axles, title, host=host, port=port_number, ranges=ranges)
+    viewer = Viewer(axles, title, host=host, port=port_number, ranges=ranges,
+                    load_cases=_vehicle_cases(file))
     shown = "127.0.0.1" if host in ("0.0.0.0", "::") else host
     print(f"suspkit viewer of {title}: http://{shown}:{viewer.server.get_port()}  "
           "(Ctrl-C to stop)", flush=True)

@@ -20,6 +20,11 @@ import viser
 
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import write_corner
+from suspkit.linkage import Linkage
+from suspkit.loads.arrows import force_arrows
+from suspkit.loads.cases import CaseLoad, loads_at
+from suspkit.loads.load import WheelLoad
+from suspkit.loads.statics import Statics
 from suspkit.sweep import bump_sweep
 from suspkit.web.model import AxleModel, AxleState, axles_scene
 from suspkit.web.render import M_PER_MM, SceneRenderer
@@ -40,6 +45,8 @@ READOUT_ROWS = (("camber_deg", "camber to body", "deg", 3),
                 ("arb_motion_ratio", "ARB MR", "", 4))
 CURVE_COLORS = ("#1f77b4", "#d62728")
 PLAY_FRAME_S = 1.0 / 30.0
+NO_LOAD, CUSTOM_LOAD = "none", "custom (Fx, Fy, Fz)"
+ARROW_MM_PER_N = 0.05      # force arrows: 50 mm per kN
 
 
 @dataclass(frozen=True)
@@ -56,8 +63,14 @@ class Viewer:
     """A running viser server showing ``axles`` (one or two :class:`AxleModel`)."""
 
     def __init__(self, axles: list[AxleModel], title: str, host: str = "127.0.0.1",
-                 port: int = 8080, ranges: Ranges = Ranges()):
+                 port: int = 8080, ranges: Ranges = Ranges(),
+                 load_cases: dict[str, dict[str, CaseLoad]] | None = None):
+        """``load_cases``: case name -> axle name -> its left wheel's load, for
+        the load-case selector (besides none and a custom contact force)."""
         self.axles = list(axles)
+        self.load_cases = dict(load_cases or {})
+        self._statics: dict[str, tuple[object, Statics]] = {}
+        self.loads = {}
         self.title = title
         self.ranges = ranges
         self.travel_grid_mm = np.linspace(*ranges.travel_mm, ranges.steps)
@@ -107,6 +120,12 @@ class Viewer:
             self.plot = gui.add_uplot(self._plot_data(), self._plot_series(), aspect=1.4,
                                       title="bump sweep (left wheel) vs travel (mm)",
                                       scales=self._plot_scales())
+        with gui.add_folder("Loads", expand_by_default=False):
+            self.load_dropdown = gui.add_dropdown(
+                "Load case", (NO_LOAD, CUSTOM_LOAD, *self.load_cases), initial_value=NO_LOAD)
+            self.custom_load = gui.add_vector3("Custom Fx Fy Fz (N)", (0.0, 0.0, 3000.0),
+                                               step=100.0)
+            self.load_readout = gui.add_markdown("")
         with gui.add_folder("Hardpoints", expand_by_default=False):
             self.point_dropdown = gui.add_dropdown("Point", self._point_options())
             self.point_input = gui.add_vector3("Position (mm)", self._selected_point_mm(),
@@ -130,6 +149,8 @@ class Viewer:
         self.point_input.on_update(lambda _e: self._point_typed())
         self.drag_checkbox.on_update(lambda _e: self._toggle_gizmo())
         self.save_button.on_click(lambda _e: self._save_clicked())
+        self.load_dropdown.on_update(lambda _e: self.refresh_loads())
+        self.custom_load.on_update(lambda _e: self.refresh_loads())
 
     def apply_camera(self, view: str) -> None:
         """Move every connected client's camera to the preset ``view``."""
@@ -174,6 +195,7 @@ class Viewer:
         self.update_count += 1
         self.status.content = ""
         self._refresh_gui()
+        self.refresh_loads()
 
     def _refresh_gui(self) -> None:
         s0 = self.states[0]
@@ -194,6 +216,56 @@ class Viewer:
                   f"rack {s0.rack_mm:+.1f} mm; update {self.last_update_ms:.1f} ms")
         self.readouts.content = "\n".join(rows) + "\n\n" + rc + "  \n" + timing
         self._refresh_plot()
+
+    # -- loads -----------------------------------------------------------------
+    def _statics_of(self, model: AxleModel) -> Statics:
+        """The statics of the axle's left corner (rebuilt after a hardpoint edit)."""
+        corner = model.left_corner
+        held = self._statics.get(model.name)
+        if held is None or held[0] is not corner:
+            held = (corner, Statics(Linkage(corner)))
+            self._statics[model.name] = held
+        return held[1]
+
+    def _wheel_load(self, model: AxleModel, state: AxleState, statics: Statics) -> WheelLoad:
+        case = self.load_dropdown.value
+        if case == CUSTOM_LOAD:
+            return WheelLoad(*(float(v) for v in self.custom_load.value))
+        return loads_at(self.load_cases[case][model.name], state.motion.left, 0, statics.linkage)
+
+    def refresh_loads(self) -> None:
+        """Statics of each axle's left corner at the shown state under the chosen
+        load: member and pickup forces as arrows, member forces in a table."""
+        with self._lock:
+            chosen = self.load_dropdown.value != NO_LOAD
+            self.loads = {}
+            rows = ["| member (+ tension) | " + " | ".join(m.name for m in self.axles) + " |",
+                    "|---|" + "---|" * len(self.axles)]
+            for model, state in zip(self.axles, self.states, strict=True):
+                name = f"/loads/{model.name}"
+                if not chosen or model.name not in self.load_cases.get(
+                        self.load_dropdown.value, {model.name: None}):
+                    self.server.scene.add_line_segments(name, np.zeros((0, 2, 3)),
+                                                        np.zeros((0, 2, 3)), visible=False)
+                    continue
+                statics = self._statics_of(model)
+                loads = statics.solve(state.left, self._wheel_load(model, state, statics))
+                self.loads[model.name] = loads
+                arrows = force_arrows(loads, state.left.points_mm, ARROW_MM_PER_N)
+                colors = np.repeat(arrows.colors[:, None, :], 2, axis=1)
+                self.server.scene.add_line_segments(
+                    name, (arrows.segments_mm * M_PER_MM).astype(np.float32), colors,
+                    thickness=3.0, thickness_units="screen")
+            if self.loads:
+                members = list(next(iter(self.loads.values())).members_N)
+                rows += [f"| {k} N | " + " | ".join(
+                    f"{self.loads[m.name].members_N[k]:+.0f}" if m.name in self.loads else "-"
+                    for m in self.axles) + " |" for k in members]
+                self.load_readout.content = "\n".join(rows) + (
+                    "\n\nleft wheel; arrows: force on the chassis (black), tire force "
+                    "(green), members red = tension, blue = compression; 50 mm per kN")
+            else:
+                self.load_readout.content = ""
 
     def _plot_series(self):
         series = [{"label": "travel (mm)"}]

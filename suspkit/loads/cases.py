@@ -263,3 +263,20 @@ def lateral_forces(case: LoadCase, axle: AxleLoading) -> tuple[float, float]:
     right = case_load(replace(case, lateral_g=-case.lateral_g), axle).load
     return left.fy_N, -right.fy_N
 
+
+
+def vehicle_case_loads(vehicle: Vehicle, cases: dict[str, LoadCase] | None = None
+                       ) -> dict[str, dict[str, CaseLoad]]:
+    """Case name -> axle name -> the case's load on that axle's left wheel, for
+    every axle with a corner file (the built-in cases by default); an axle the
+    case lifts off the ground is left out of that case."""
+    axles = {name: AxleLoading.of(vehicle, name) for name in ("front", "rear")
+             if vehicle.axle(name).corner is not None}
+    out: dict[str, dict[str, CaseLoad]] = {}
+    for case in (cases or BUILTIN).values():
+        for name, loading in axles.items():
+            try:
+                out.setdefault(case.name, {})[name] = case_load(case, loading, vehicle.source)
+            except SuspkitInputError:
+                continue
+    return out

@@ -1,0 +1,70 @@
+"""The viewer's load-case selector (no browser): the arrows and the member
+table follow the chosen case and the linkage's state; the arrows are the
+statics' forces to scale."""
+
+import numpy as np
+import pytest
+
+from suspkit.hardpoints import load_corner
+from suspkit.linkage import Linkage
+from suspkit.loads.arrows import force_arrows
+from suspkit.loads.cases import vehicle_case_loads
+from suspkit.loads.load import WheelLoad
+from suspkit.loads.statics import Statics
+from suspkit.vehicle import load_vehicle
+
+
+def test_force_arrows_are_the_forces_to_scale():
+    corner = load_corner("hardpoints/pushrod_fsae.toml")
+    linkage = Linkage(corner)
+    state = linkage.solve_path(10.0)[0]
+    loads = Statics(linkage).solve(state, WheelLoad(fx_N=-800.0, fy_N=1500.0, fz_N=3000.0))
+    arrows = force_arrows(loads, state.points_mm, 0.05)
+    shaft = arrows.segments_mm[arrows.names.index("lca_front.0")]
+    np.testing.assert_allclose(shaft[1] - shaft[0],
+                               0.05 * loads.chassis_pickups["lca_front"].force_N)
+    tire = arrows.segments_mm[arrows.names.index("tire.0")]
+    np.testing.assert_allclose(tire[0], state.points_mm["contact"])
+    rod = arrows.names.index("rod.0")
+    assert tuple(arrows.colors[rod]) == (36, 113, 163)        # the push rod is compressed
+    assert "damper.0" not in arrows.names                     # carries nothing
+
+
+@pytest.fixture
+def viewer():
+    from suspkit.web.app import Viewer
+    from suspkit.web.export import free_port
+    from suspkit.web.model import axles_from_file
+
+    title, axles = axles_from_file("hardpoints/ecoprt.toml")
+    app = Viewer(axles, title, port=free_port(),
+                 load_cases=vehicle_case_loads(load_vehicle("hardpoints/ecoprt.toml")))
+    yield app
+    app.stop()
+
+
+def test_viewer_selector_follows_case_and_state(viewer):
+    assert viewer.loads == {}
+    viewer.load_dropdown.value = "bump"
+    viewer.refresh_loads()
+    front = viewer.loads["front"]
+    assert front.load.fz_N == pytest.approx(3 * 2750.28 / 2, rel=1e-4)
+    assert "spring N" in viewer.load_readout.content
+    assert viewer.set_state(travel_mm=25.0)
+    assert viewer.loads["front"].travel_mm == 25.0
+    statics = Statics(Linkage(viewer.axles[0].left_corner))
+    expected = statics.solve(viewer.states[0].left, front.load).spring_force_N
+    assert viewer.loads["front"].spring_force_N == pytest.approx(expected, rel=1e-12)
+    viewer.load_dropdown.value = "custom (Fx, Fy, Fz)"
+    viewer.custom_load.value = (0.0, 0.0, 1000.0)
+    viewer.refresh_loads()
+    assert viewer.loads["rear"].load.fz_N == 1000.0
+    viewer.load_dropdown.value = "none"
+    viewer.refresh_loads()
+    assert viewer.loads == {} and viewer.load_readout.content == ""
+
+
+def test_a_case_that_lifts_an_axle_leaves_it_out():
+    cases = vehicle_case_loads(load_vehicle("hardpoints/ecoprt.toml"))
+    assert set(cases["static"]) == {"front", "rear"}
+    assert set(cases["braking"]) == {"front"}     # 1.5 g braking lifts the EcoPRT's rear axle
