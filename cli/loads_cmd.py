@@ -20,7 +20,7 @@ from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.hardpoints import corner_from_dict, read_toml
 from suspkit.loads import report
 from suspkit.loads.analysis import LoadsAnalysis, analyze
-from suspkit.loads.cases import load_cases
+from suspkit.loads.cases import AxleLoading, case_load, load_cases
 from suspkit.loads.results import AXIAL_SPLITS
 from suspkit.vehicle import Vehicle, is_vehicle_table, load_vehicle, vehicle_from_dict
 
@@ -118,6 +118,22 @@ def write_outputs(analysis: LoadsAnalysis, out: Path) -> list[Path]:
     return written
 
 
+def _lifting_cases(names: list[str], cases: dict, vehicle: Vehicle | None,
+                   axle: str | None) -> list[str]:
+    """The default cases that lift this axle off the ground (left out of a run
+    that did not name them with --case)."""
+    if vehicle is None or axle is None:
+        return []
+    loading = AxleLoading.of(vehicle, axle)
+    out = []
+    for name in names:
+        try:
+            case_load(cases[name], loading)
+        except SuspkitInputError:
+            out.append(name)
+    return out
+
+
 def loads(
     file: Path = typer.Argument(..., metavar="FILE",
                                 help="Corner (hardpoint) TOML file, or a vehicle file."),
@@ -152,6 +168,8 @@ def loads(
     if unknown:
         raise SuspkitInputError(f"unknown case {unknown[0]!r} (one of {', '.join(all_cases)})",
                                 key="--case")
+    lifted = [] if case else _lifting_cases(names, all_cases, veh, axle_name)
+    names = [n for n in names if n not in lifted]
     n = DEFAULT_LOAD_STEPS if steps is None else parse_steps(steps)
     travel = np.linspace(*parse_range(bump, "--bump", "mm"), n)
     split = parse_split(axial_split)
@@ -162,6 +180,8 @@ def loads(
         written = write_outputs(analysis, stage)
     print(f"{corner.name} ({corner.type}, {file}), axle {axle_name or '-'}: "
           f"{len(names)} cases x {n} states")
+    if lifted:
+        print(f"left out (they lift the axle off the ground): {', '.join(lifted)}")
     print(f"{'member':<10} {'max tension N':>14} {'case @ travel':<28} "
           f"{'max compression N':>18} case @ travel")
     for env in analysis.envelope:

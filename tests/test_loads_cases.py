@@ -238,3 +238,14 @@ def test_readme_envelope_is_what_the_analysis_gives(ecoprt):
     assert f"| upright lca_outer (lower ball joint) | {lower.value_N:.0f} |" in readme
     jack = analysis.jacking_N["front"]["cornering_outer"]
     assert f"front {jack:.0f} N" in readme
+
+
+def test_default_run_leaves_out_the_cases_that_lift_the_axle(capsys, tmp_path):
+    result = run_cli(capsys, "loads", "hardpoints/ecoprt.toml", "--axle", "rear", "--steps",
+                     "2", "--out", tmp_path / "o")
+    assert result.code == 0, result.output
+    assert "left out (they lift the axle off the ground): braking" in result.stdout
+    assert not (tmp_path / "o" / "braking.csv").exists()
+    asked = run_cli(capsys, "loads", "hardpoints/ecoprt.toml", "--axle", "rear", "--case",
+                    "braking", "--out", tmp_path / "p")
+    assert asked.code == 2 and "the axle lifts" in asked.stderr
