@@ -1,6 +1,7 @@
 """The list of command modules the console script registers, in help order."""
 
 from suspkit.cli import (
+    adjust_cmd,
     design_cmd,
     import_cmd,
     sensitivity_cmd,
@@ -11,4 +12,4 @@ from suspkit.cli import (
 )
 
 MODULES = [validate_cmd, sweep_cmd, design_cmd, simulate_cmd, import_cmd, view_cmd,
-           sensitivity_cmd]
+           sensitivity_cmd, adjust_cmd]

@@ -81,7 +81,8 @@ OFF_AXIS = (
 MIN_LENGTH_MM = 0.01
 MAX_COORDINATE_MM = 1e5        # |coordinate| limit of the number check (100 m)
 MAX_WIDTH_MM = 2000.0
-TOP_KEYS = ("name", "type", "units", "steered", "wheel", "points", "attach", "notes")
+TOP_KEYS = ("name", "type", "units", "steered", "wheel", "points", "attach", "notes",
+            "adjusters")
 WHEEL_KEYS = ("center", "radius", "width", "static_camber_deg", "static_toe_deg")
 PLAUSIBLE_RADIUS_MM = (50.0, 1000.0)   # loaded radius of any road wheel, kart to truck
 
@@ -305,6 +306,7 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
         steered=steered, wheel_center_mm=center, wheel_radius_mm=radius, wheel_width_mm=width,
         static_camber_deg=angles["static_camber_deg"], static_toe_deg=angles["static_toe_deg"],
         points=points, attach=attach,
+        extra={"adjusters": read.table(data, "adjusters", required=False)},
     )
     _check_geometry(corner)
     return corner

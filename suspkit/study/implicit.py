@@ -143,12 +143,29 @@ class _Body:
     design_origin: object  # (3,) the joint origin at design (body frame = world there)
 
 
-def forward(linkage: Linkage, corner: Corner, q: np.ndarray, dv, tangent) -> dict[str, _Body]:
+@dataclass(frozen=True)
+class Modification:
+    """Body-fixed changes to a corner's assembly (a setup adjustment): the
+    point ``loop_offsets[point]`` (mm, design frame) moved on the first body of
+    that loop closure (the arm's ball joint, a link's outer end), and the
+    joint of body ``joint_offsets[body]`` moved on its parent (an arm's pivots,
+    a strut top mount), so the loops no longer close at the design pose."""
+
+    loop_offsets: dict = None
+    joint_offsets: dict = None
+
+
+NO_MODIFICATION = Modification({}, {})
+
+
+def forward(linkage: Linkage, corner: Corner, q: np.ndarray, dv, tangent,
+            modification: Modification = NO_MODIFICATION) -> dict[str, _Body]:
     """World placement and velocity (along ``tangent`` (N, nv)) of every body
     of ``linkage`` built on ``corner`` (whose numbers may be Jets), at the
     configurations q (N, nq) moved by the tangent-space increment ``dv``
     (N, nv). Mirrors Pinocchio's joints: revolute/prismatic (one axis, additive),
-    spherical (quaternion, right increment), universal (R = R(a1, q1) R(a2, q2))."""
+    spherical (quaternion, right increment), universal (R = R(a1, q1) R(a2, q2)).
+    ``modification`` moves joints on their parents (body geometry unchanged)."""
     model = linkage.pin.model
     topology = build_topology(corner)
     n = len(q)
@@ -160,7 +177,10 @@ def forward(linkage: Linkage, corner: Corner, q: np.ndarray, dv, tangent) -> dic
         jid = linkage.pin.joint_id[spec.body]
         iq, iv = model.idx_qs[jid], model.idx_vs[jid]
         parent = bodies[spec.parent]
-        center = parent.origin + _rot(parent.rotation, spec.origin_mm - origin_of[spec.parent])
+        local = spec.origin_mm - origin_of[spec.parent]
+        if spec.body in modification.joint_offsets:
+            local = local + modification.joint_offsets[spec.body]
+        center = parent.origin + _rot(parent.rotation, local)
         origin = center
         if spec.kind == "revolute":
             axis_w = _rot(parent.rotation, spec.axes[0])
@@ -182,9 +202,9 @@ def forward(linkage: Linkage, corner: Corner, q: np.ndarray, dv, tangent) -> dic
             r1 = _rotation(a1, q[:, iq] + dv[:, iv])
             r2 = _rotation(a2, q[:, iq + 1] + dv[:, iv + 1])
             rotation = np.einsum("nij,njk,nkl->nil", parent.rotation, r1, r2)
-            local = (a1 * tangent[:, iv][:, None]
-                     + _rot(r1, a2) * tangent[:, iv + 1][:, None])
-            omega_j = _rot(parent.rotation, local)
+            rate = (a1 * tangent[:, iv][:, None]
+                    + _rot(r1, a2) * tangent[:, iv + 1][:, None])
+            omega_j = _rot(parent.rotation, rate)
         if omega_j is None:
             omega, v0 = parent.omega, parent.v0 + v_slide
         else:
@@ -194,7 +214,7 @@ def forward(linkage: Linkage, corner: Corner, q: np.ndarray, dv, tangent) -> dic
     return bodies
 
 
-def _point(body: _Body, p0):
+def body_point(body: _Body, p0):
     """World position of the body point designed at ``p0``."""
     return body.origin + _rot(body.rotation, p0 - body.design_origin)
 
@@ -203,20 +223,25 @@ def _velocity(body: _Body, x):
     return body.v0 + np.cross(body.omega, x)
 
 
-def residual_rows(linkage: Linkage, corner: Corner, motion: Motion, dv, tangent):
+def residual_rows(linkage: Linkage, corner: Corner, motion: Motion, dv, tangent,
+                  modification: Modification = NO_MODIFICATION):
     """(R, A t) of the solver's square system at the motion's states moved by
     ``dv``: loop residuals (mm), travel driver, rack driver; and their rate
-    along ``tangent`` (N, nv). Shapes (N, nv)."""
+    along ``tangent`` (N, nv). Shapes (N, nv). ``motion`` needs only ``q``,
+    ``travel_mm`` and ``rack_mm``."""
     topology = build_topology(corner)
-    bodies = forward(linkage, corner, motion.q, dv, tangent)
+    bodies = forward(linkage, corner, motion.q, dv, tangent, modification)
     rows, rates = [], []
     for loop in topology.loops:
         a, b = bodies[loop.body_a], bodies[loop.body_b]
-        xa, xb = _point(a, loop.position_mm), _point(b, loop.position_mm)
+        pa = loop.position_mm
+        if loop.point in modification.loop_offsets:
+            pa = pa + modification.loop_offsets[loop.point]
+        xa, xb = body_point(a, pa), body_point(b, loop.position_mm)
         rows.append(xa - xb)
         rates.append(_velocity(a, xa) - _velocity(b, xb))
     upright = bodies["upright"]
-    wc = _point(upright, corner.wheel_center_mm)
+    wc = body_point(upright, corner.wheel_center_mm)
     rows.append((wc[:, 2] - corner.wheel_center_mm[2] - motion.travel_mm)[:, None])
     rates.append(_velocity(upright, wc)[:, 2:3])
     if topology.rack_body is not None:
@@ -288,7 +313,7 @@ def jet_motion(linkage: Linkage, motion: Motion, corner: JetCorner) -> Motion:
             points[name] = np.broadcast_to(p0, (n, 3))
             velocity[name] = Jet(np.zeros((n, 3)), np.zeros((n, 3, n_params)))
             continue
-        points[name] = _point(bodies[body], p0)
+        points[name] = body_point(bodies[body], p0)
         velocity[name] = _velocity(bodies[body], points[name])
     upright = bodies["upright"]
     spin = _rot(upright.rotation, corner.spin_axis_design())

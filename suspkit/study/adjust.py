@@ -1,0 +1,410 @@
+"""Setup adjusters solved exactly on the full nonlinear linkage.
+
+An adjuster changes the corner's assembly by one number (mm):
+
+- ``shim`` at a ball joint (``uca_outer``, ``lca_outer``: the joint moved on
+  its arm) or at an arm's pivots (``uca``, ``lca``: the arm and both pivots
+  moved on the chassis), along ``direction`` (default outboard, +y);
+- ``length`` of a two-force link (``tie_rod``, ``rod``), + = longer; with a
+  thread ``pitch_mm`` also reported as turns;
+- ``mount``: the strut top (``strut_top``) moved on the chassis along
+  ``direction`` (default outboard);
+- ``ride_height``: the body raised by the value (mm; the wheel center stays
+  at its height above the ground, the linkage moves to travel -value); with
+  ``pitch_mm`` the spring perch turns that keep the spring load.
+
+The adjusted corner is the design pose re-assembled by Newton on the loop
+closures with the changed body geometry (wheel center at its design height,
+rack centered), so every point, the wheel center and the static camber and
+toe follow exactly; no small-angle step anywhere. Target values on sweep
+columns at a wheel travel are met by Newton on the adjuster values with the
+exact Jacobian (implicit function theorem through the re-assembly and the
+sweep), within each adjuster's range; a target that cannot be met is named.
+Frame and units: the left corner file's (ISO, mm, deg).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from suspkit import metrics
+from suspkit.errors import LinkageLockupError, SuspkitInputError
+from suspkit.hardpoints import Corner
+from suspkit.linkage.solver import Linkage
+from suspkit.linkage.topology import CHASSIS, build_topology
+from suspkit.study.implicit import (
+    Modification,
+    Parameters,
+    body_point,
+    forward,
+    residual_rows,
+)
+from suspkit.study.jet import Jet
+from suspkit.study.sensitivity import bump_sensitivity
+from suspkit.sweep import bump_sweep
+from suspkit.validation import Reader
+
+KINDS = {
+    "shim": ("uca_outer", "lca_outer", "uca", "lca"),
+    "length": ("tie_rod", "rod"),
+    "mount": ("strut_top",),
+    "ride_height": ("spring",),
+}
+DEFAULT_RANGE_MM = (-30.0, 30.0)
+ADJUSTER_KEYS = ("kind", "at", "direction", "pitch_mm", "range_mm")
+TOLERANCE = 1e-10            # target residual (column units)
+NEWTON_TOLERANCE_MM = 1e-12  # re-assembly closure
+MAX_ITERATIONS = 40
+
+
+@dataclass(frozen=True)
+class Adjuster:
+    """One setup adjuster (see the module docstring); ``direction`` a unit
+    vector in the left corner's frame (shim, mount), ``range_mm`` the values
+    it can take."""
+
+    name: str
+    kind: str
+    at: str
+    direction: tuple[float, float, float] = (0.0, 1.0, 0.0)
+    pitch_mm: float | None = None
+    range_mm: tuple[float, float] = DEFAULT_RANGE_MM
+
+    def turns(self, value_mm: float) -> float | None:
+        """Thread turns for ``value_mm`` (None without a pitch)."""
+        return None if self.pitch_mm is None else value_mm / self.pitch_mm
+
+
+@dataclass(frozen=True)
+class Target:
+    """A sweep column's value (column units) at wheel travel ``travel_mm``."""
+
+    column: str
+    value: float
+    travel_mm: float = 0.0
+
+
+@dataclass(frozen=True)
+class AdjustResult:
+    """The solved adjuster values (mm), the adjusted corner, each target's
+    achieved value, the targets not met (with the reason) and, for
+    comparison, the one-step linear (small-angle) prediction and what it
+    really gives."""
+
+    adjusters: tuple[Adjuster, ...]
+    values_mm: np.ndarray
+    corner: Corner
+    targets: tuple[Target, ...]
+    achieved: np.ndarray
+    unreachable: tuple[str, ...]
+    iterations: int
+    linear_mm: np.ndarray
+    linear_achieved: np.ndarray | None
+
+
+def check_adjuster(corner: Corner, adjuster: Adjuster, source: str | None = None,
+                   key: str | None = None) -> Adjuster:
+    """Raise an input error when the adjuster does not fit the corner."""
+    where = {"source": source or corner.source, "key": key or f"adjusters.{adjuster.name}"}
+    if adjuster.kind not in KINDS:
+        raise SuspkitInputError(f"unknown adjuster kind {adjuster.kind!r} "
+                                f"(one of {', '.join(KINDS)})", **where)
+    if adjuster.at not in KINDS[adjuster.kind]:
+        raise SuspkitInputError(f"a {adjuster.kind} adjuster acts at one of "
+                                f"{', '.join(KINDS[adjuster.kind])}, got {adjuster.at!r}", **where)
+    needs = {"uca_outer": corner.has_upper_arm, "uca": corner.has_upper_arm,
+             "rod": corner.has_rocker, "strut_top": corner.type == "macpherson"}
+    if not needs.get(adjuster.at, True):
+        raise SuspkitInputError(f"a {corner.type} corner has no {adjuster.at}", **where)
+    low, high = adjuster.range_mm
+    if not low < high:
+        raise SuspkitInputError(f"range_mm must be [min, max] with min < max, got "
+                                f"[{low:g}, {high:g}]", **where)
+    return adjuster
+
+
+def read_adjusters(corner: Corner) -> tuple[Adjuster, ...]:
+    """The ``[adjusters.NAME]`` tables of the corner's file, checked."""
+    tables = corner.extra.get("adjusters", {})
+    read = Reader(corner.source)
+    adjusters = []
+    for name, table in tables.items():
+        prefix = f"adjusters.{name}"
+        table = read.table(tables, name)
+        read.keys(table, ADJUSTER_KEYS, prefix, required=("kind", "at"))
+        kind = read.choice(table, "kind", KINDS, prefix, what="adjuster kind")
+        at = read.choice(table, "at", KINDS[kind], prefix, what="place",
+                         detail=f" for a {kind} adjuster")
+        direction = (0.0, 1.0, 0.0)
+        if "direction" in table:
+            d = np.array(read.vector(table["direction"], f"{prefix}.direction"))
+            if not np.linalg.norm(d) > 0:
+                read.fail(f"{prefix}.direction", "must not be zero")
+            direction = tuple(d / np.linalg.norm(d))
+        pitch = read.positive(table, "pitch_mm", prefix, required=False)
+        limits = DEFAULT_RANGE_MM
+        if "range_mm" in table:
+            value = table["range_mm"]
+            if not isinstance(value, list) or len(value) != 2:
+                read.fail(f"{prefix}.range_mm", "must be [min, max] in mm")
+            limits = tuple(read.value_number(v, f"{prefix}.range_mm") for v in value)
+        adjusters.append(check_adjuster(corner, Adjuster(name, kind, at, direction, pitch,
+                                                         limits), key=prefix))
+    return tuple(adjusters)
+
+
+def check_targets(corner: Corner, targets) -> None:
+    """Each target names a bump-sweep column of this corner (not an input)."""
+    columns = [c for c in bump_sweep(corner, [0.0]).column_names
+               if c not in ("travel_mm", "closure_residual_mm")]
+    for t in targets:
+        if t.column not in columns:
+            raise SuspkitInputError(f"unknown sweep column {t.column!r} (one of "
+                                    f"{', '.join(columns)})", key="--target")
+
+
+def default_adjuster(corner: Corner, column: str) -> Adjuster | None:
+    """The adjuster a target on ``column`` uses when the file declares none:
+    camber by a shim at the upper ball joint (a strut's top mount laterally),
+    toe by the tie-rod length."""
+    if column.startswith("camber"):
+        if corner.type == "macpherson":
+            return Adjuster("strut_top_lateral", "mount", "strut_top")
+        return Adjuster("upper_ball_joint_shim", "shim", "uca_outer")
+    if column.startswith("toe"):
+        return Adjuster("tie_rod_length", "length", "tie_rod")
+    return None
+
+
+# -- the adjusted assembly -------------------------------------------------------
+@dataclass
+class _Pose:
+    q: np.ndarray
+    travel_mm: np.ndarray
+    rack_mm: np.ndarray
+
+
+def _modification(corner: Corner, adjusters, values):
+    """(Modification, chassis point moves, body lift) for adjuster ``values``
+    (numbers or Jets)."""
+    p = corner.points
+    loop_offsets, joint_offsets, moves = {}, {}, {}
+    lift = 0.0
+    chassis = build_topology(corner).point_body
+    for k, adj in enumerate(adjusters):
+        a = values[k]
+        u = np.array(adj.direction)
+        if adj.kind == "ride_height":
+            lift = lift + a
+        elif adj.kind == "length":
+            inner, outer = (("tie_rod_inner", "tie_rod_outer") if adj.at == "tie_rod"
+                            else ("rod_outer", "rod_inner"))
+            d = p[outer] - p[inner]
+            loop_offsets[outer] = loop_offsets.get(outer, 0.0) + d / np.linalg.norm(d) * a
+        elif adj.at in ("uca_outer",):
+            loop_offsets["uca_outer"] = loop_offsets.get("uca_outer", 0.0) + u * a
+        elif adj.at == "lca_outer":
+            joint_offsets["upright"] = joint_offsets.get("upright", 0.0) + u * a
+        else:  # arm pivots or the strut top: a chassis-side joint moved
+            body = {"uca": "uca", "lca": "lca", "strut_top": "strut_mount"}[adj.at]
+            joint_offsets[body] = joint_offsets.get(body, 0.0) + u * a
+            anchors = ((f"{adj.at}_front", f"{adj.at}_rear") if adj.at in ("uca", "lca")
+                       else ("strut_top",))
+            for name in p:   # chassis points at the moved joint (a strut's spring seat)
+                if chassis[name] == CHASSIS and any(
+                        np.linalg.norm(p[name] - p[anchor]) < 1e-9 for anchor in anchors):
+                    moves[name] = moves.get(name, 0.0) + u * a
+    return Modification(loop_offsets, joint_offsets), moves, lift
+
+
+def _real(x):
+    return x.v if isinstance(x, Jet) else x
+
+
+def _real_modification(mod: Modification) -> Modification:
+    return Modification({k: _real(v) for k, v in mod.loop_offsets.items()},
+                        {k: _real(v) for k, v in mod.joint_offsets.items()})
+
+
+def _closure(linkage: Linkage, corner: Corner, q: np.ndarray, mod: Modification, travel):
+    """(residual (nv,), Jacobian (nv, nv)) of the re-assembly at q."""
+    nv = linkage.nv
+    dv = Jet(np.zeros((1, nv)), np.eye(nv)[None])
+    res, _ = residual_rows(linkage, corner, _Pose(q, np.array([travel]), np.zeros(1)), dv,
+                           np.zeros((1, nv)), mod)
+    return res.v[0], res.d[0]
+
+
+def _assemble(linkage: Linkage, corner: Corner, mod: Modification, travel: float,
+              q: np.ndarray) -> np.ndarray | None:
+    """Newton from q to the closed assembly; None when it does not converge."""
+    model = linkage.pin.model
+    for _ in range(MAX_ITERATIONS):
+        r, a = _closure(linkage, corner, q, mod, travel)
+        if not np.all(np.isfinite(r)):
+            return None
+        if np.max(np.abs(r)) < NEWTON_TOLERANCE_MM:
+            return q
+        try:
+            dq = np.linalg.solve(a, -r)
+        except np.linalg.LinAlgError:
+            return None
+        q = pin.integrate(model, q[0], dq)[None]
+    return None
+
+
+def adjusted_corner(corner: Corner, adjusters, values_mm) -> tuple[Corner, np.ndarray]:
+    """The corner re-assembled with the adjusters at ``values_mm`` and the exact
+    derivative of its parameters (:class:`Parameters` order) with respect to
+    the values, (P, m). Raises :class:`LinkageLockupError` when it cannot
+    assemble (walked there in steps, so only a real end of reach stops it)."""
+    left = corner if corner.side == "left" else corner.mirrored()
+    values_mm = np.asarray(values_mm, dtype=float)
+    m = len(adjusters)
+    linkage = Linkage(left)
+    nv = linkage.nv
+    q = linkage.pin.q_design[None]
+    fractions, done = [1.0], 0.0
+    while fractions:
+        f = fractions[0]
+        mod, _, lift = _modification(left, adjusters, f * values_mm)
+        q_new = _assemble(linkage, left, mod, -lift, q)
+        if q_new is None:
+            if f - done < 1e-4:
+                raise LinkageLockupError(
+                    "cannot assemble with adjusters " + ", ".join(
+                        f"{a.name} = {v:+.3f} mm" for a, v in zip(adjusters, values_mm,
+                                                                   strict=True))
+                    + f": the linkage runs out of reach at {done:.0%} of the way",
+                    source=left.source)
+            fractions.insert(0, 0.5 * (done + f))
+            continue
+        q, done = q_new, fractions.pop(0)
+    # implicit function theorem through the re-assembly: seeds [values (m), dv (nv)]
+    mod, _, lift = _modification(left, adjusters, Jet(values_mm, np.eye(m + nv)[:m]))
+    dv = Jet(np.zeros((1, nv)), np.concatenate([np.zeros((1, nv, m)), np.eye(nv)[None]], 2))
+    res, _ = residual_rows(linkage, left, _Pose(q, -_row(lift), np.zeros(1)), dv,
+                           np.zeros((1, nv)), mod)
+    a_mat = res.d[0, :, m:]
+    dq = -np.linalg.solve(a_mat, res.d[0, :, :m])
+    values = Jet(values_mm, np.eye(m))
+    mod, moves, lift = _modification(left, adjusters, values)
+    bodies = forward(linkage, left, q, Jet(np.zeros((1, nv)), dq[None]), np.zeros((1, nv)), mod)
+    params = _parameters(left, linkage, bodies, moves, lift, m)
+    real = Parameters.of(left).corner(left, params.v).with_points()
+    return real, params.d
+
+
+def _row(lift):
+    """The body lift as a one-state travel array (a Jet keeps its derivative)."""
+    return lift[None] if isinstance(lift, Jet) else np.atleast_1d(float(lift))
+
+
+def _parameters(left: Corner, linkage: Linkage, bodies, moves, lift, m: int) -> Jet:
+    """The adjusted corner's parameter vector (Jet over the m adjuster values)."""
+    up = np.array([0.0, 0.0, 1.0])
+    topology = linkage.topology
+    parts = []
+    for name, p0 in left.points.items():
+        body = topology.point_body[name]
+        if body == CHASSIS:
+            x = Jet(p0, np.zeros((3, m))) + moves.get(name, 0.0)
+        else:
+            x = body_point(bodies[body], p0)[0]
+        parts.append(x + up * lift)
+    upright = bodies["upright"]
+    wc = body_point(upright, left.wheel_center_mm)[0] + up * lift
+    spin = np.einsum("nij,j->ni", upright.rotation, left.spin_axis_design())
+    camber, toe = metrics.camber_toe_deg(spin, left.y_sign)
+    radius = Jet(np.array([left.wheel_radius_mm]), np.zeros((1, m)))
+    return np.concatenate([*parts, wc, radius, camber, toe])
+
+
+def perch_change_mm(original: Corner, adjusted: Corner) -> float:
+    """How far the spring perch moves (mm, + = the spring's mounts farther
+    apart) so the spring keeps its installed length, hence its load, when the
+    ride height changes from ``original`` to ``adjusted``."""
+    lengths = [bump_sweep(c, [0.0])["spring_length_mm"][0] for c in (original, adjusted)]
+    return float(lengths[1] - lengths[0])
+
+
+# -- meeting targets ----------------------------------------------------------------
+def _evaluate(corner: Corner, adjusters, values, targets):
+    """(achieved (n,), Jacobian (n, m), adjusted corner)."""
+    adjusted, dtheta = adjusted_corner(corner, adjusters, values)
+    travels = sorted({t.travel_mm for t in targets})
+    sens = bump_sensitivity(adjusted, travels)
+    achieved, jac = [], []
+    for t in targets:
+        if t.column not in sens.columns:
+            raise SuspkitInputError(f"unknown sweep column {t.column!r} (one of "
+                                    f"{', '.join(sens.columns)})", key="--target")
+        i, k = travels.index(t.travel_mm), sens.columns.index(t.column)
+        achieved.append(sens.values[i, k])
+        jac.append(sens.derivative[i, k] @ dtheta)
+    return np.array(achieved), np.array(jac), adjusted
+
+
+def solve_adjusters(corner: Corner, adjusters, targets) -> AdjustResult:
+    """Adjuster values (mm) meeting ``targets``: Newton with the exact Jacobian
+    (least squares, minimum-norm steps), each value kept within its range; a
+    step that leaves the linkage's reach is halved."""
+    adjusters, targets = tuple(adjusters), tuple(targets)
+    if not adjusters or not targets:
+        raise SuspkitInputError("needs at least one target and one adjuster", key="--target")
+    check_targets(corner, targets)
+    goal = np.array([t.value for t in targets])
+    low = np.array([a.range_mm[0] for a in adjusters])
+    high = np.array([a.range_mm[1] for a in adjusters])
+    values = np.zeros(len(adjusters))
+    achieved, jac, adjusted = _evaluate(corner, adjusters, values, targets)
+    linear = np.linalg.lstsq(jac, goal - achieved, rcond=None)[0]
+    iterations = 0
+    while iterations < MAX_ITERATIONS:
+        iterations += 1
+        error = goal - achieved
+        if np.max(np.abs(error)) < TOLERANCE:
+            break
+        step = np.linalg.lstsq(jac, error, rcond=None)[0]
+        for _ in range(30):
+            trial = np.clip(values + step, low, high)
+            try:
+                new = _evaluate(corner, adjusters, trial, targets)
+            except LinkageLockupError:
+                step *= 0.5
+                continue
+            if np.linalg.norm(goal - new[0]) < np.linalg.norm(error) or np.allclose(trial,
+                                                                                    values):
+                break
+            step *= 0.5
+        else:
+            break
+        if np.allclose(trial, values, rtol=0.0, atol=1e-13):
+            break
+        values = trial
+        achieved, jac, adjusted = new
+    linear_achieved = None
+    try:
+        linear_achieved = _evaluate(corner, adjusters, np.clip(linear, low, high), targets)[0]
+    except LinkageLockupError:
+        pass
+    error = np.abs(goal - achieved)
+    tolerance = np.maximum(1e-8, 1e-9 * np.abs(goal))
+    unreachable = tuple(_why(t, a, adjusters, values, low, high)
+                        for t, a, e, tol in zip(targets, achieved, error, tolerance, strict=True)
+                        if e > tol)
+    return AdjustResult(adjusters, values, adjusted, targets, achieved, unreachable,
+                        iterations, linear, linear_achieved)
+
+
+def _why(target: Target, achieved: float, adjusters, values, low, high) -> str:
+    at_limit = [f"{a.name} at its {'upper' if math.isclose(v, h) else 'lower'} limit "
+                f"{v:+g} mm" for a, v, lo, h in zip(adjusters, values, low, high, strict=True)
+                if math.isclose(v, lo) or math.isclose(v, h)]
+    reason = "; ".join(at_limit) if at_limit else "no combination of the adjusters reaches it"
+    return (f"{target.column} = {target.value:g} at travel {target.travel_mm:+g} mm unreachable "
+            f"(best {achieved:.6g}: {reason})")
