@@ -5,8 +5,6 @@ written with ``--out``."""
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import tomli_w
@@ -14,6 +12,7 @@ import typer
 
 from suspkit.cli.options import parse_number
 from suspkit.errors import SuspkitInputError
+from suspkit.files import FORCE_HELP, check_output_file, write_output_file
 from suspkit.hardpoints import corner_to_dict, load_corner
 from suspkit.study.adjust import (
     KINDS,
@@ -52,18 +51,6 @@ def parse_adjuster(text: str) -> Adjuster:
     return Adjuster(name.strip(), parts[0].strip(), parts[1].strip(), pitch_mm=pitch)
 
 
-def _write_atomic(path: Path, text: str) -> None:
-    if path.is_dir():
-        raise SuspkitInputError("is a directory: --out names the file to write", source=str(path))
-    try:
-        with tempfile.NamedTemporaryFile("w", dir=path.parent or ".", prefix=f".{path.name}.",
-                                         suffix=".tmp", delete=False, encoding="utf-8") as tmp:
-            tmp.write(text)
-        os.replace(tmp.name, path)
-    except OSError as err:
-        raise SuspkitInputError(f"cannot write ({err.strerror})", source=str(path)) from None
-
-
 def adjust(
     file: Path = typer.Argument(..., metavar="FILE", help="Hardpoint (corner) TOML file."),
     target: list[str] = typer.Option(..., "--target", metavar="COLUMN=VALUE",
@@ -76,9 +63,12 @@ def adjust(
                                             "the defaults per target)."),
     out: Path | None = typer.Option(None, "--out", metavar="FILE.toml",
                                     help="Write the adjusted hardpoint file."),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Solve setup adjusters exactly to meet target values."""
     corner = load_corner(file)
+    if out is not None:
+        check_output_file(out, option="--out", force=force, inputs=(file,))
     travel_mm = parse_number(travel, "--travel", "mm")
     targets = [parse_target(t, travel_mm) for t in target]
     check_targets(corner, targets)
@@ -124,5 +114,5 @@ def adjust(
         tables = corner.extra.get("adjusters")
         if tables:
             text += "\n" + tomli_w.dumps({"adjusters": tables})
-        _write_atomic(out, text)
+        write_output_file(out, text, option="--out", force=force, inputs=(file,))
         print(f"wrote: {out}")

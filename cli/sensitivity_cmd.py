@@ -12,6 +12,7 @@ import typer
 from suspkit.cli.options import DEFAULT_BUMP, parse_number, parse_range, parse_steps
 from suspkit.cli.sweep_cmd import load_sweep_corner
 from suspkit.errors import SuspkitInputError
+from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.hardpoints import read_toml
 from suspkit.study import sensitivity_report as report
 from suspkit.study.sensitivity import AntiGeometry, bump_sensitivity, steer_sensitivity
@@ -41,6 +42,7 @@ def sensitivity(
                              help="Vehicle file: which axle's corner (anti % and wheelbase)."),
     out: Path | None = typer.Option(None, "--out", metavar="DIR",
                                     help="Output folder (default out/<file stem>_sensitivity)."),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Exact sensitivities of the sweep columns to the hardpoints."""
     corner, wheelbase_mm = load_sweep_corner(file, axle)
@@ -53,23 +55,21 @@ def sensitivity(
                                axle)
     n = DEFAULT_SENSITIVITY_STEPS if steps is None else parse_steps(steps)
     travel = np.linspace(*parse_range(bump, "--bump", "mm"), n)
-    results = [bump_sensitivity(corner, travel, anti)]
-    if steer is not None:
-        racks = np.linspace(*parse_range(steer, "--steer", "mm"), n)
-        results.append(steer_sensitivity(corner, racks, wheelbase_mm=wheelbase_mm))
-    if metric not in results[0].columns:
-        raise SuspkitInputError(f"unknown column {metric!r} (one of "
-                                f"{', '.join(results[0].columns)})", key="--metric")
-    folder = out or Path("out") / f"{file.stem}_sensitivity"
-    if folder.exists() and not folder.is_dir():
-        raise SuspkitInputError("exists and is not a directory", key="--out", source=str(folder))
-    written = []
-    for sens in results:
-        sub = folder / sens.sweep
-        sub.mkdir(parents=True, exist_ok=True)
-        chosen = next((c for c in (metric, f"{metric}_left") if c in sens.columns),
-                      report.key_columns(sens)[0])
-        written += report.write_report(sens, sub, chosen)
+    racks = None if steer is None else np.linspace(*parse_range(steer, "--steer", "mm"), n)
+    folder = OutputFolder(out or Path("out") / f"{file.stem}_sensitivity", run="sensitivity",
+                          force=force)
+    with folder as stage:
+        results = [bump_sensitivity(corner, travel, anti)]
+        if racks is not None:
+            results.append(steer_sensitivity(corner, racks, wheelbase_mm=wheelbase_mm))
+        if metric not in results[0].columns:
+            raise SuspkitInputError(f"unknown column {metric!r} (one of "
+                                    f"{', '.join(results[0].columns)})", key="--metric")
+        written = []
+        for sens in results:
+            chosen = next((c for c in (metric, f"{metric}_left") if c in sens.columns),
+                          report.key_columns(sens)[0])
+            written += [folder.path / p.name for p in report.write_report(sens, stage, chosen)]
     bump_sens = results[0]
     print(f"{corner.name} ({corner.type}, {file}): {len(bump_sens.parameters)} parameters x "
           f"{len(bump_sens.columns)} columns x {len(travel)} states, exact (IFT)")

@@ -145,10 +145,10 @@ def test_sensitivity_cli_writes_tables_and_figures(capsys, tmp_path):
     assert result.code == 0, result.output
     assert "camber gain is moved most by points." in result.stdout
     assert "deg/m per mm" in result.stdout
-    names = sorted(p.name for p in (tmp_path / "bump").iterdir())
-    assert names == ["heatmap.png", "ranked.csv", "sensitivities.csv",
-                     "tornado_camber_gain_deg_per_mm.png"]
-    lines = (tmp_path / "bump" / "sensitivities.csv").read_text().splitlines()
+    names = sorted(p.name for p in tmp_path.iterdir() if not p.name.startswith("."))
+    assert names == ["bump_heatmap.png", "bump_ranked.csv", "bump_sensitivities.csv",
+                     "bump_tornado_camber_gain_deg_per_mm.png"]
+    lines = (tmp_path / "bump_sensitivities.csv").read_text().splitlines()
     sens = bump_sensitivity(load_corner(HP / "ecoprt_front.toml"), np.linspace(-30, 30, 5))
     assert len(lines) == 1 + sens.derivative.size
 

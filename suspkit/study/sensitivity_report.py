@@ -123,9 +123,10 @@ def strongest_point(sens: Sensitivity, column: str) -> tuple[str, float, float]:
 
 
 def write_report(sens: Sensitivity, folder: Path, metric: str, at: float = 0.0) -> list[Path]:
-    """sensitivities.csv (every state/column/parameter), ranked.csv (per key
-    column, each parameter at its strongest state), heatmap.png and
-    tornado_<metric>.png (at the state nearest ``at``)."""
+    """<sweep>_sensitivities.csv (every state/column/parameter),
+    <sweep>_ranked.csv (per key column, each parameter at its strongest state),
+    <sweep>_heatmap.png and <sweep>_tornado_<metric>.png (at the state nearest
+    ``at``), in ``folder``."""
     columns = key_columns(sens)
     files = {
         "sensitivities.csv": csv_text(["input", "column", "parameter", "value", "derivative"],
@@ -137,6 +138,7 @@ def write_report(sens: Sensitivity, folder: Path, metric: str, at: float = 0.0) 
     }
     written = []
     for name, data in files.items():
-        (folder / name).write_bytes(data)
-        written.append(folder / name)
+        path = folder / f"{sens.sweep}_{name}"
+        path.write_bytes(data)
+        written.append(path)
     return written
