@@ -6,10 +6,11 @@ from suspkit.cli import (
     import_cmd,
     sensitivity_cmd,
     simulate_cmd,
+    study_cmd,
     sweep_cmd,
     validate_cmd,
     view_cmd,
 )
 
 MODULES = [validate_cmd, sweep_cmd, design_cmd, simulate_cmd, import_cmd, view_cmd,
-           sensitivity_cmd, adjust_cmd]
+           sensitivity_cmd, adjust_cmd, study_cmd]

@@ -96,13 +96,15 @@ class JetCorner(Corner):
                          self.y_sign * np.cos(delta) * np.cos(gamma), -np.sin(gamma)])
 
 
-def jet_corner(corner: Corner) -> JetCorner:
-    """``corner`` with every parameter a Jet seeded by the identity (the
-    derivative with respect to the LEFT corner file's parameters; a right
-    corner is the mirror, so its y derivatives change sign)."""
+def jet_corner(corner: Corner, seeds: np.ndarray | None = None) -> JetCorner:
+    """``corner`` with every parameter a Jet seeded by ``seeds`` (P, K): the
+    derivative with respect to K variables that move the LEFT corner file's
+    parameters by d parameters / d variables (default the identity: the
+    parameters themselves). A right corner is the mirror, so its y
+    derivatives change sign."""
     left = corner if corner.side == "left" else corner.mirrored()
     params = Parameters.of(left)
-    seeded = Jet(params.values, np.eye(len(params)))
+    seeded = Jet(params.values, np.eye(len(params)) if seeds is None else seeds)
     jc = JetCorner(**{f: getattr(left, f) for f in Corner.__dataclass_fields__})
     jc = _with_values(jc, seeded)
     return jc if corner.side == "left" else jc.mirrored()

@@ -96,23 +96,25 @@ def _collect(sweep_name: str, input_name: str, inputs: np.ndarray, cols: dict,
                        parameters)
 
 
-def bump_sensitivity(corner: Corner, travel_mm, anti_geometry: AntiGeometry | None = None
-                     ) -> Sensitivity:
+def bump_sensitivity(corner: Corner, travel_mm, anti_geometry: AntiGeometry | None = None,
+                     seeds: np.ndarray | None = None) -> Sensitivity:
     """Exact derivatives of every bump-sweep column (both wheels in parallel
     travel, body fixed, rack 0) at the travels ``travel_mm`` (mm); with
-    ``anti_geometry`` (a vehicle's axle) the anti percentages too."""
+    ``anti_geometry`` (a vehicle's axle) the anti percentages too. ``seeds``
+    (P, K): derivatives with respect to K variables instead of the P
+    parameters (:func:`~suspkit.study.implicit.jet_corner`)."""
     travel = np.atleast_1d(np.asarray(travel_mm, dtype=float))
     axle = Axle(corner)
     motion = axle.solve(travel)
-    return bump_sensitivity_of(axle, motion, anti_geometry)
+    return bump_sensitivity_of(axle, motion, anti_geometry, seeds)
 
 
 def bump_sensitivity_of(axle: Axle, motion: AxleMotion,
-                        anti_geometry: AntiGeometry | None = None
-                        ) -> Sensitivity:
+                        anti_geometry: AntiGeometry | None = None,
+                        seeds: np.ndarray | None = None) -> Sensitivity:
     """:func:`bump_sensitivity` of an already solved symmetric bump motion."""
     left = axle.left_corner
-    jc = jet_corner(left)
+    jc = jet_corner(left, seeds)
     jm = jet_motion(axle.left, motion.left, jc)
     cols = sweep.bump_columns(jc, AxleMotion.of(jm, jm.mirrored(), symmetric=True))
     if anti_geometry is not None:

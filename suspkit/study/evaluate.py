@@ -1,0 +1,117 @@
+"""One evaluation of a study: the variables' values -> a candidate corner ->
+its bump sweep -> weighted target residuals (and their exact Jacobian with
+respect to the variables, by the implicit function theorem), with packaging,
+link-length and lock-up checks. A candidate that cannot be built or solved is
+an infeasible evaluation with its reason, never an exception."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from suspkit.errors import SuspkitInputError
+from suspkit.hardpoints import Corner
+from suspkit.study.implicit import Parameters
+from suspkit.study.sensitivity import bump_sensitivity
+from suspkit.study.spec import Study
+from suspkit.sweep import bump_sweep
+
+INFEASIBLE_RESIDUAL = 1e3   # per residual row of an infeasible candidate (least squares)
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """``x`` (mm, per variable); ``status`` "ok" or "infeasible" (``message``
+    says why); ``residual`` (R,) weighted (value - target) / tolerance over
+    every target's states; ``values`` per target, the column at its states;
+    ``jacobian`` (R, n_variables) when asked for; ``cost`` = 0.5 |residual|^2."""
+
+    index: int
+    x: np.ndarray
+    status: str
+    message: str
+    residual: np.ndarray
+    values: tuple[np.ndarray, ...]
+    jacobian: np.ndarray | None = None
+
+    @property
+    def cost(self) -> float:
+        return 0.5 * float(self.residual @ self.residual) if self.status == "ok" else np.inf
+
+
+def seeds(study: Study) -> np.ndarray:
+    """d parameters / d variables (P, n): each variable moves its points along
+    its direction."""
+    names = Parameters.of(study.corner).names
+    out = np.zeros((len(names), len(study.variables)))
+    for k, var in enumerate(study.variables):
+        for point in var.points:
+            for axis, component in zip("xyz", var.direction, strict=True):
+                out[names.index(f"points.{point}.{axis}"), k] += component
+    return out
+
+
+def candidate(study: Study, x: np.ndarray) -> Corner:
+    """The study's corner with each variable's points moved by x (mm)."""
+    moved = {}
+    base = study.corner.points
+    for var, value in zip(study.variables, x, strict=True):
+        for point in var.points:
+            moved[point] = moved.get(point, base[point]) + value * np.array(var.direction)
+    return study.corner.with_points(**moved)
+
+
+def _packaging(study: Study, corner: Corner) -> str | None:
+    """Why a candidate breaks a packaging rule (None when it does not)."""
+    for box in study.boxes:
+        p = corner.points[box.point]
+        inside = bool(np.all(p >= box.low_mm) and np.all(p <= box.high_mm))
+        if inside == box.keep_out:
+            return f"{box.point} {'inside keep-out' if box.keep_out else 'outside packaging'} box"
+    for rule in study.min_lengths:
+        length = float(np.linalg.norm(corner.points[rule.a] - corner.points[rule.b]))
+        if length < rule.min_mm:
+            return f"{rule.a}-{rule.b} {length:.2f} mm shorter than {rule.min_mm:g} mm"
+    return None
+
+
+def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
+    """Evaluate the candidate at ``x``; infeasible ones carry the reason."""
+    x = np.asarray(x, dtype=float)
+    rows = sum(t.states.size for t in study.targets)
+
+    def infeasible(message: str) -> Evaluation:
+        jac = np.zeros((rows, len(x))) if jacobian else None
+        return Evaluation(index, x, "infeasible", message,
+                          np.full(rows, INFEASIBLE_RESIDUAL), (), jac)
+
+    try:
+        corner = candidate(study, x)
+        reason = _packaging(study, corner)
+        if reason is not None:
+            return infeasible(reason)
+        if jacobian:
+            sens = bump_sensitivity(corner, study.travel_mm, seeds=seeds(study))
+            table = {c: sens.values[:, k] for k, c in enumerate(sens.columns)}
+        else:
+            table = bump_sweep(corner, study.travel_mm)
+    except SuspkitInputError as err:     # no assembly, lock-up inside the travel
+        return infeasible(str(err))
+    residual, values, jac = [], [], []
+    for t in study.targets:
+        v = table[t.column][t.states]
+        values.append(v)
+        residual.append(t.weight * (v - t.values) / t.tolerance)
+        if jacobian:
+            jac.append(t.weight * sens.column(t.column)[t.states] / t.tolerance)
+    residual = np.concatenate(residual)
+    if not np.all(np.isfinite(residual)):
+        return infeasible("a target column has no value (an instant center at infinity)")
+    return Evaluation(index, x, "ok", "", residual, tuple(values),
+                      np.concatenate(jac) if jacobian else None)
+
+
+def evaluate_batch(study: Study, batch: list[tuple[int, list[float]]]) -> list[Evaluation]:
+    """Evaluations of (index, x) pairs, in order (one Dask task)."""
+    return [evaluate(study, index, x) for index, x in batch]

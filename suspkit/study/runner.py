@@ -1,0 +1,262 @@
+"""Running a study: the mode's evaluations as batched tasks on an executor (a
+plain loop, or Dask distributed), each finished batch stored as it arrives,
+stored work skipped on resume, and the mode's result computed from the store
+alone (so a resumed or a re-scheduled run gives the same result).
+
+- ``optimize``: bounded least squares (scipy ``least_squares``, trust region)
+  with the exact Jacobian from each start: the file's design and the points of
+  a scrambled Sobol sample of the bounds; one task per start, its whole
+  history stored.
+- ``tolerance``: Monte Carlo through the full nonlinear solve (normal,
+  3 sigma = each variable's tolerance; scrambled-Sobol normal quasi-random
+  samples), the yield against every target's band with its Wilson 95 %
+  interval, and the variance of each target value linearised from the exact
+  sensitivities at the nominal, attributed per variable.
+- ``doe``: Latin hypercube (global indices by SALib RBD-FAST) or Saltelli-Sobol
+  samples (SALib Sobol' first and total indices) of the cost and of each
+  target's RMS error.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass
+from functools import partial
+
+import numpy as np
+from scipy.optimize import least_squares
+from scipy.stats import norm, qmc
+
+from suspkit.study.evaluate import Evaluation, evaluate, evaluate_batch
+from suspkit.study.spec import Study
+from suspkit.study.store import Store
+
+START_STRIDE = 1_000_000      # optimize: index = start * START_STRIDE + evaluation
+FINAL = START_STRIDE - 1      # the start's result
+Z95 = 1.959963984540054
+
+
+class LocalExecutor:
+    """Batches run in this process, in order."""
+
+    def map(self, function: Callable, batches: list) -> Iterator:
+        for batch in batches:
+            yield function(batch)
+
+
+class DaskExecutor:
+    """Batches as Dask tasks on ``client``; results as they complete. A task
+    lost with a worker is re-run by the scheduler (the evaluations are pure)."""
+
+    def __init__(self, client):
+        self.client = client
+
+    def map(self, function: Callable, batches: list) -> Iterator:
+        from distributed import as_completed
+
+        futures = self.client.map(function, batches, pure=False)
+        for future in as_completed(futures):
+            yield future.result()
+
+
+@dataclass(frozen=True)
+class StudyResult:
+    """What a study found (fields by mode; None where not applicable)."""
+
+    mode: str
+    evaluations: int
+    infeasible: int
+    best: Evaluation | None = None
+    starts: tuple[Evaluation, ...] = ()
+    yield_fraction: float | None = None
+    yield_ci: tuple[float, float] | None = None
+    mc_variance: tuple[np.ndarray, ...] = ()
+    linear_variance: tuple[np.ndarray, ...] = ()
+    attribution: tuple[np.ndarray, ...] = ()      # per target: (states, variables) shares
+    indices: dict | None = None                    # doe: SALib indices per output
+
+
+def _scaled_sobol(study: Study, n: int, seed: int) -> np.ndarray:
+    sampler = qmc.Sobol(len(study.variables), scramble=True, seed=seed)
+    return sampler.random(n)
+
+
+def start_points(study: Study) -> np.ndarray:
+    """The file's design (all zeros) and starts-1 Sobol points in the bounds."""
+    points = [np.zeros(len(study.variables))]
+    if study.starts > 1:
+        unit = _scaled_sobol(study, study.starts - 1, study.seed)
+        points += list(qmc.scale(unit, study.lower, study.upper))
+    return np.array(points)
+
+
+def tolerance_samples(study: Study) -> np.ndarray:
+    """Normal samples, sigma = tolerance / 3, from scrambled Sobol points."""
+    unit = _scaled_sobol(study, study.samples, study.seed)
+    sigma = np.array([v.tolerance_mm for v in study.variables]) / 3.0
+    return norm.ppf(np.clip(unit, 1e-12, 1 - 1e-12)) * sigma
+
+
+def doe_problem(study: Study) -> dict:
+    return {"num_vars": len(study.variables), "names": [v.name for v in study.variables],
+            "bounds": [list(v.bounds_mm) for v in study.variables]}
+
+
+def doe_samples(study: Study) -> np.ndarray:
+    if study.doe_method == "lhs":
+        unit = qmc.LatinHypercube(len(study.variables), seed=study.seed).random(study.samples)
+        return qmc.scale(unit, study.lower, study.upper)
+    from SALib.sample import sobol as saltelli
+
+    return saltelli.sample(doe_problem(study), study.samples, calc_second_order=False,
+                           seed=study.seed)
+
+
+def optimize_start(study: Study, start: tuple[int, list[float]]) -> list[Evaluation]:
+    """One start's least-squares run: its evaluation history and (index FINAL)
+    the result."""
+    number, x0 = start
+    history: list[Evaluation] = []
+    cache: dict[bytes, Evaluation] = {}
+
+    def at(x):
+        key = np.asarray(x, float).tobytes()
+        if key not in cache:
+            e = evaluate(study, number * START_STRIDE + len(history), x, jacobian=True)
+            history.append(e)
+            cache[key] = e
+        return cache[key]
+
+    fit = least_squares(lambda x: at(x).residual, np.asarray(x0, float),
+                        jac=lambda x: at(x).jacobian, bounds=(study.lower, study.upper),
+                        method="trf", x_scale="jac", ftol=1e-14, xtol=1e-14, gtol=1e-14,
+                        max_nfev=60)
+    final = at(fit.x)
+    result = Evaluation(number * START_STRIDE + FINAL, final.x, final.status,
+                        final.message or f"least_squares: {fit.message}", final.residual,
+                        final.values)
+    return [*history, result]
+
+
+def _batches(items: list, size: int) -> list[list]:
+    return [items[i:i + size] for i in range(0, len(items), size)]
+
+
+def run_study(study: Study, store: Store, executor=None, batch_size: int = 50,
+              progress: Callable[[int, int], None] | None = None) -> StudyResult:
+    """Run (or continue) the study's evaluations, storing each finished batch;
+    ``progress(done, total)`` after each."""
+    executor = executor or LocalExecutor()
+    done = store.indices()
+    if study.mode == "optimize":
+        starts = [(i, x.tolist()) for i, x in enumerate(start_points(study))]
+        pending = [s for s in starts if s[0] * START_STRIDE + FINAL not in done]
+        _run(executor, partial(optimize_start, study), [[s] for s in pending], store,
+             len(starts), len(starts) - len(pending), progress, per_item=True)
+        return _optimize_result(study, store)
+    samples = tolerance_samples(study) if study.mode == "tolerance" else doe_samples(study)
+    if study.mode == "tolerance":   # the nominal with its exact Jacobian, index -1
+        if -1 not in done:
+            store.add([evaluate(study, -1, np.zeros(len(study.variables)))])
+    tasks = [(i, x.tolist()) for i, x in enumerate(samples) if i not in done]
+    _run(executor, partial(evaluate_batch, study), _batches(tasks, batch_size), store,
+         len(samples), len(samples) - len(tasks), progress)
+    if study.mode == "tolerance":
+        return _tolerance_result(study, store)
+    return _doe_result(study, store, samples)
+
+
+def _run(executor, function, batches: list, store: Store, total: int, done: int,
+         progress, per_item: bool = False) -> None:
+    if progress is not None:
+        progress(done, total)
+    for result in executor.map(_flatten(function) if per_item else function, batches):
+        store.add(result)
+        done += 1 if per_item else sum(1 for e in result if e.index >= 0)
+        if progress is not None:
+            progress(done, total)
+
+
+def _flatten(function):
+    """A per-item task function applied to a one-item batch."""
+    return partial(_apply_first, function)
+
+
+def _apply_first(function, batch):
+    return function(batch[0])
+
+
+def _optimize_result(study: Study, store: Store) -> StudyResult:
+    evaluations = store.evaluations()
+    finals = tuple(e for e in evaluations if e.index % START_STRIDE == FINAL)
+    feasible = [e for e in finals if e.status == "ok"]
+    best = min(feasible, key=lambda e: (e.cost, e.index)) if feasible else None
+    history = [e for e in evaluations if e.index % START_STRIDE != FINAL]
+    return StudyResult("optimize", len(history), sum(e.status != "ok" for e in history),
+                       best=best, starts=finals)
+
+
+def wilson_interval(successes: int, n: int) -> tuple[float, float]:
+    """Wilson score 95 % interval of a proportion."""
+    p = successes / n
+    centre = (p + Z95 ** 2 / (2 * n)) / (1 + Z95 ** 2 / n)
+    half = Z95 * np.sqrt(p * (1 - p) / n + Z95 ** 2 / (4 * n * n)) / (1 + Z95 ** 2 / n)
+    return float(centre - half), float(centre + half)
+
+
+def _tolerance_result(study: Study, store: Store) -> StudyResult:
+    samples = [e for e in store.evaluations() if e.index >= 0]
+    ok = [e for e in samples if e.status == "ok"]
+    passed = sum(all(np.all(np.abs(v - t.values) <= t.tolerance)
+                     for v, t in zip(e.values, study.targets, strict=True)) for e in ok)
+    nominal = evaluate(study, -1, np.zeros(len(study.variables)), jacobian=True)
+    sigma = np.array([v.tolerance_mm for v in study.variables]) / 3.0
+    mc, linear, shares = [], [], []
+    row = 0
+    for k, t in enumerate(study.targets):
+        n_states = t.states.size
+        values = np.array([e.values[k] for e in ok])
+        mc.append(values.var(axis=0, ddof=1) if len(ok) > 1 else np.full(n_states, np.nan))
+        # the Jacobian rows are weight / tolerance times d value / d x
+        dvalue = nominal.jacobian[row:row + n_states] * t.tolerance / t.weight
+        parts = (dvalue * sigma) ** 2
+        linear.append(parts.sum(axis=1))
+        shares.append(parts / np.where(parts.sum(axis=1, keepdims=True) > 0,
+                                       parts.sum(axis=1, keepdims=True), 1.0))
+        row += n_states
+    return StudyResult("tolerance", len(samples), len(samples) - len(ok),
+                       yield_fraction=passed / len(samples),
+                       yield_ci=wilson_interval(passed, len(samples)), mc_variance=tuple(mc),
+                       linear_variance=tuple(linear), attribution=tuple(shares))
+
+
+def _doe_outputs(study: Study, evaluations: Iterable[Evaluation]) -> dict[str, np.ndarray]:
+    evals = list(evaluations)
+    outputs = {"cost": np.array([e.cost if e.status == "ok" else np.nan for e in evals])}
+    for k, t in enumerate(study.targets):
+        outputs[f"rms_{t.column}"] = np.array(
+            [np.sqrt(np.mean((e.values[k] - t.values) ** 2)) if e.status == "ok" else np.nan
+             for e in evals])
+    return outputs
+
+
+def _doe_result(study: Study, store: Store, samples: np.ndarray) -> StudyResult:
+    from SALib.analyze import rbd_fast
+    from SALib.analyze import sobol as sobol_analyze
+
+    evals = [e for e in store.evaluations() if e.index >= 0]
+    problem = doe_problem(study)
+    indices = {}
+    for name, y in _doe_outputs(study, evals).items():
+        if not np.all(np.isfinite(y)):
+            indices[name] = None       # infeasible samples: no global indices
+            continue
+        if study.doe_method == "lhs":
+            found = rbd_fast.analyze(problem, samples, y, seed=study.seed)
+            indices[name] = {"S1": np.asarray(found["S1"])}
+        else:
+            found = sobol_analyze.analyze(problem, y, calc_second_order=False, seed=study.seed)
+            indices[name] = {"S1": np.asarray(found["S1"]), "ST": np.asarray(found["ST"])}
+    ok = [e for e in evals if e.status == "ok"]
+    best = min(ok, key=lambda e: (e.cost, e.index)) if ok else None
+    return StudyResult("doe", len(evals), len(evals) - len(ok), best=best, indices=indices)

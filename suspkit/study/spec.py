@@ -1,0 +1,246 @@
+"""The study file (``STUDY.toml``): design variables, targets, packaging and
+the mode (optimize, tolerance, doe), read and checked by the project's
+validation reader so every mistake is one line naming the file and key.
+
+Layout (lengths mm, angles deg, left corner, ISO frame)::
+
+    corner = "front.toml"            # relative to the study file
+    mode = "optimize"                # optimize | tolerance | doe
+    [sweep]   bump_mm = [-40, 40], steps = 9
+    [[variable]]  points = ["lca_front", "lca_rear"], axis = "z" (or [dx, dy, dz]),
+                  bounds_mm = [-20, 20], tolerance_mm = 0.5 (tolerance mode)
+    [[target]]    column = "camber_deg", travel_mm = [-40, 40],
+                  value = -1.0 | reference = "original.toml", tolerance = 0.01, weight = 1
+    [[keep_in]] / [[keep_out]]  point = "uca_outer", min_mm = [..], max_mm = [..]
+    [[min_length]]  from = "uca_front", to = "uca_outer", min_mm = 150
+    [optimize]  starts = 4, seed = 0
+    [tolerance] samples = 256, seed = 0
+    [doe]       method = "lhs" | "sobol", samples = 64, seed = 0
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from suspkit.hardpoints import Corner, load_corner, read_toml
+from suspkit.sweep import bump_sweep
+from suspkit.validation import Reader
+
+MODES = ("optimize", "tolerance", "doe")
+AXES = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
+TOP_KEYS = ("name", "corner", "mode", "sweep", "variable", "target", "keep_in", "keep_out",
+            "min_length", "optimize", "tolerance", "doe")
+NOT_TARGETS = ("travel_mm", "closure_residual_mm")
+
+
+@dataclass(frozen=True)
+class Variable:
+    """Points moved together by the variable's value (mm) along ``direction``
+    (unit), within ``bounds_mm`` of the file; ``tolerance_mm`` the shop's
+    +- tolerance (tolerance mode: normal, 3 sigma)."""
+
+    name: str
+    points: tuple[str, ...]
+    direction: tuple[float, float, float]
+    bounds_mm: tuple[float, float]
+    tolerance_mm: float
+
+
+@dataclass(frozen=True)
+class TargetCurve:
+    """Column values wanted at the sweep states within ``travel_mm`` (a
+    constant or a reference corner's curve, ``values`` per state) with a
+    tolerance (column units) and a weight."""
+
+    column: str
+    travel_mm: tuple[float, float]
+    values: np.ndarray
+    states: np.ndarray        # indices into the sweep's travels
+    tolerance: float
+    weight: float
+
+
+@dataclass(frozen=True)
+class Box:
+    point: str
+    low_mm: np.ndarray
+    high_mm: np.ndarray
+    keep_out: bool
+
+
+@dataclass(frozen=True)
+class MinLength:
+    a: str
+    b: str
+    min_mm: float
+
+
+@dataclass(frozen=True)
+class Study:
+    name: str
+    source: str
+    corner: Corner
+    mode: str
+    travel_mm: np.ndarray
+    variables: tuple[Variable, ...]
+    targets: tuple[TargetCurve, ...]
+    boxes: tuple[Box, ...]
+    min_lengths: tuple[MinLength, ...]
+    starts: int
+    samples: int
+    seed: int
+    doe_method: str
+
+    @property
+    def lower(self) -> np.ndarray:
+        return np.array([v.bounds_mm[0] for v in self.variables])
+
+    @property
+    def upper(self) -> np.ndarray:
+        return np.array([v.bounds_mm[1] for v in self.variables])
+
+
+def _pair(read: Reader, table: dict, key: str, prefix: str, default=None) -> tuple[float, float]:
+    value = table.get(key, default)
+    full = f"{prefix}.{key}"
+    if value is None:
+        read.fail(full, "missing: give [min, max]")
+    if not isinstance(value, list) or len(value) != 2:
+        read.fail(full, "must be [min, max]")
+    low, high = (read.value_number(v, full) for v in value)
+    if not low < high:
+        read.fail(full, f"bounds reversed or empty: min {low:g} must be less than max {high:g}")
+    return low, high
+
+
+def _array_of_tables(read: Reader, data: dict, key: str) -> list[dict]:
+    value = data.get(key, [])
+    if not isinstance(value, list) or not all(isinstance(t, dict) for t in value):
+        read.fail(key, f"must be an array of tables ([[{key}]])")
+    return value
+
+
+def _point(read: Reader, corner: Corner, name, key: str) -> str:
+    if not isinstance(name, str) or name not in corner.points:
+        read.fail(key, f"no point {name!r} in the corner (one of {', '.join(corner.points)})")
+    return name
+
+
+def load_study(path: str | Path) -> Study:
+    """Read and check a study file."""
+    path = Path(path)
+    source = str(path)
+    data = read_toml(path)
+    read = Reader(source)
+    read.keys(data, TOP_KEYS, required=("corner", "mode", "variable"))
+    mode = read.choice(data, "mode", MODES, what="mode")
+    corner_name = read.string(data, "corner")
+    if corner_name is None:
+        read.fail("corner", "must be a string naming the corner file")
+    corner = load_corner(path.parent / corner_name)
+    sweep_table = read.table(data, "sweep", required=False)
+    read.keys(sweep_table, ("bump_mm", "steps"), "sweep")
+    bump = _pair(read, sweep_table, "bump_mm", "sweep", [-50.0, 50.0])
+    steps = int(read.number(sweep_table, "steps", "sweep", required=False, default=11,
+                            bounds=(2, 401)))
+    travel = np.linspace(*bump, steps)
+
+    variables = []
+    for i, table in enumerate(_array_of_tables(read, data, "variable")):
+        prefix = f"variable[{i}]"
+        read.keys(table, ("name", "points", "axis", "bounds_mm", "tolerance_mm"), prefix,
+                  required=("points", "axis"))
+        points = table["points"]
+        points = [points] if isinstance(points, str) else points
+        if not isinstance(points, list) or not points:
+            read.fail(f"{prefix}.points", "must be a point name or a list of them")
+        points = tuple(_point(read, corner, p, f"{prefix}.points") for p in points)
+        axis = table["axis"]
+        if isinstance(axis, str):
+            if axis not in AXES:
+                read.fail(f"{prefix}.axis", f"must be x, y, z or [dx, dy, dz], got {axis!r}")
+            direction = AXES[axis]
+        else:
+            d = np.array(read.vector(axis, f"{prefix}.axis"))
+            if not np.linalg.norm(d) > 0:
+                read.fail(f"{prefix}.axis", "must not be zero")
+            direction = tuple(d / np.linalg.norm(d))
+        bounds = _pair(read, table, "bounds_mm", prefix, [-10.0, 10.0])
+        if not bounds[0] <= 0.0 <= bounds[1]:
+            read.fail(f"{prefix}.bounds_mm", "must contain 0 (the file's own position)")
+        tol = read.positive(table, "tolerance_mm", prefix, required=False) or 0.1
+        name = read.string(table, "name", prefix, default="+".join(points) + "." + (
+            axis if isinstance(axis, str) else "dir"))
+        variables.append(Variable(name, points, direction, bounds, tol))
+    if not variables:
+        read.fail("variable", "needs at least one [[variable]]")
+
+    columns = [c for c in bump_sweep(corner, travel[:2]).column_names if c not in NOT_TARGETS]
+    references: dict[str, object] = {}
+    targets = []
+    for i, table in enumerate(_array_of_tables(read, data, "target")):
+        prefix = f"target[{i}]"
+        read.keys(table, ("column", "travel_mm", "value", "reference", "tolerance", "weight"),
+                  prefix, required=("column",))
+        column = read.choice(table, "column", columns, prefix, what="metric")
+        lo, hi = _pair(read, table, "travel_mm", prefix, [float(travel[0]), float(travel[-1])])
+        if lo < travel[0] - 1e-9 or hi > travel[-1] + 1e-9:
+            read.fail(f"{prefix}.travel_mm", f"range {lo:g}..{hi:g} mm is outside the sweep "
+                      f"{travel[0]:g}..{travel[-1]:g} mm")
+        states = np.flatnonzero((travel >= lo - 1e-9) & (travel <= hi + 1e-9))
+        if not states.size:
+            read.fail(f"{prefix}.travel_mm", "holds no sweep state: widen it or add steps")
+        if ("value" in table) == ("reference" in table):
+            read.fail(f"{prefix}.value", "give one of value / reference")
+        if "value" in table:
+            values = np.full(states.size, read.number(table, "value", prefix))
+        else:
+            ref = read.string(table, "reference", prefix)
+            if ref not in references:
+                references[ref] = bump_sweep(load_corner(path.parent / ref), travel)
+            values = references[ref][column][states]
+        tolerance = read.positive(table, "tolerance", prefix, required=False) or 1.0
+        weight = read.positive(table, "weight", prefix, required=False) or 1.0
+        targets.append(TargetCurve(column, (lo, hi), values, states, tolerance, weight))
+    if not targets:
+        read.fail("target", "needs at least one [[target]]")
+
+    boxes = []
+    for key in ("keep_in", "keep_out"):
+        for i, table in enumerate(_array_of_tables(read, data, key)):
+            prefix = f"{key}[{i}]"
+            read.keys(table, ("point", "min_mm", "max_mm"), prefix,
+                      required=("point", "min_mm", "max_mm"))
+            point = _point(read, corner, table["point"], f"{prefix}.point")
+            low = np.array(read.vector(table["min_mm"], f"{prefix}.min_mm"))
+            high = np.array(read.vector(table["max_mm"], f"{prefix}.max_mm"))
+            if not np.all(low < high):
+                read.fail(f"{prefix}.min_mm", "bounds reversed: min must be below max on each axis")
+            boxes.append(Box(point, low, high, key == "keep_out"))
+    lengths = []
+    for i, table in enumerate(_array_of_tables(read, data, "min_length")):
+        prefix = f"min_length[{i}]"
+        read.keys(table, ("from", "to", "min_mm"), prefix, required=("from", "to", "min_mm"))
+        lengths.append(MinLength(_point(read, corner, table["from"], f"{prefix}.from"),
+                                 _point(read, corner, table["to"], f"{prefix}.to"),
+                                 read.positive(table, "min_mm", prefix)))
+
+    sections = {m: read.table(data, m, required=False) for m in MODES}
+    read.keys(sections["optimize"], ("starts", "seed"), "optimize")
+    read.keys(sections["tolerance"], ("samples", "seed"), "tolerance")
+    read.keys(sections["doe"], ("method", "samples", "seed"), "doe")
+    own = sections[mode]
+    starts = int(read.number(sections["optimize"], "starts", "optimize", required=False,
+                             default=4, bounds=(1, 10000)))
+    samples = int(read.number(own, "samples", mode, required=False,
+                              default=256 if mode == "tolerance" else 64, bounds=(2, 10 ** 6)))
+    seed = int(read.number(own, "seed", mode, required=False, default=0, bounds=(0, 2 ** 31)))
+    method = read.choice(sections["doe"], "method", ("lhs", "sobol"), "doe", default="lhs",
+                         what="method")
+    return Study(name=read.string(data, "name", default=path.stem), source=source,
+                 corner=corner, mode=mode, travel_mm=travel, variables=tuple(variables),
+                 targets=tuple(targets), boxes=tuple(boxes), min_lengths=tuple(lengths),
+                 starts=starts, samples=samples, seed=seed, doe_method=method)

@@ -1,0 +1,83 @@
+"""The study's evaluations in an embedded SQLite database (WAL mode), one row
+per finished evaluation written as it arrives, so a killed worker or a killed
+study loses nothing and a resumed study continues from what is stored.
+
+Table ``evaluations``: index (primary key), status, message, cost, x,
+residual and values (JSON). Table ``meta``: the study's fingerprint, so a
+store is never resumed by a different study.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import sqlite3
+from pathlib import Path
+
+import numpy as np
+
+from suspkit.errors import SuspkitInputError
+from suspkit.study.evaluate import Evaluation
+
+
+class Store:
+    """Evaluations of one study in ``path`` (created when missing)."""
+
+    def __init__(self, path: Path, fingerprint: str, resume: bool):
+        self.path = Path(path)
+        existed = self.path.exists()
+        if existed and not resume:
+            raise SuspkitInputError("holds a study already: pass --resume to continue it, or "
+                                    "choose another --out", source=str(self.path))
+        try:
+            self.db = sqlite3.connect(self.path)
+            self.db.execute("PRAGMA journal_mode=WAL")
+            self.db.execute("PRAGMA synchronous=NORMAL")
+            self.db.execute("CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT)")
+            self.db.execute(
+                "CREATE TABLE IF NOT EXISTS evaluations (idx INTEGER PRIMARY KEY, status TEXT, "
+                "message TEXT, cost REAL, x TEXT, residual TEXT, vals TEXT)")
+            row = self.db.execute("SELECT value FROM meta WHERE key='fingerprint'").fetchone()
+        except sqlite3.DatabaseError as err:
+            raise SuspkitInputError(f"not a study store ({err})", source=str(self.path)) from None
+        if row is None:
+            self.db.execute("INSERT INTO meta VALUES ('fingerprint', ?)", (fingerprint,))
+            self.db.commit()
+        elif row[0] != fingerprint:
+            raise SuspkitInputError("holds another study (its file or corner changed): choose "
+                                    "another --out", source=str(self.path))
+
+    def close(self) -> None:
+        self.db.close()
+
+    def add(self, evaluations: list[Evaluation]) -> None:
+        """Store finished evaluations (one transaction)."""
+        rows = [(e.index, e.status, e.message, None if e.status != "ok" else e.cost,
+                 json.dumps(e.x.tolist()), json.dumps(e.residual.tolist()),
+                 json.dumps([v.tolist() for v in e.values])) for e in evaluations]
+        with self.db:
+            self.db.executemany("INSERT OR REPLACE INTO evaluations VALUES (?,?,?,?,?,?,?)",
+                                rows)
+
+    def indices(self) -> set[int]:
+        return {r[0] for r in self.db.execute("SELECT idx FROM evaluations")}
+
+    def evaluations(self) -> list[Evaluation]:
+        """Every stored evaluation, by index."""
+        out = []
+        for idx, status, message, _, x, residual, vals in self.db.execute(
+                "SELECT * FROM evaluations ORDER BY idx"):
+            out.append(Evaluation(idx, np.array(json.loads(x)), status, message,
+                                  np.array(json.loads(residual)),
+                                  tuple(np.array(v) for v in json.loads(vals))))
+        return out
+
+    def export_csv(self, path: Path, variable_names: list[str]) -> None:
+        """The evaluation history as CSV: index, status, cost, variables, message."""
+        with open(path, "w", newline="", encoding="utf-8") as handle:
+            writer = csv.writer(handle)
+            writer.writerow(["index", "status", "cost", *variable_names, "message"])
+            for e in self.evaluations():
+                cost = "" if e.status != "ok" else f"{e.cost:.10g}"
+                writer.writerow([e.index, e.status, cost, *(f"{v:.10g}" for v in e.x),
+                                 e.message])

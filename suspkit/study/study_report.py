@@ -1,0 +1,102 @@
+"""Outputs of a finished study: the best design as a hardpoint file, a
+before/after figure (targeted curves of the start and the best design, target
+bands shaded), the moved points in mm, whether the variables are
+identifiable, and a text summary per mode."""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from suspkit.hardpoints import corner_to_dict
+from suspkit.report import figure_png
+from suspkit.study.evaluate import candidate, evaluate
+from suspkit.study.runner import StudyResult
+from suspkit.study.spec import Study
+from suspkit.sweep import bump_sweep
+from suspkit.toml_writer import format_hardpoint_toml
+
+IDENTIFIABLE_RATIO = 1e-6     # smallest / largest singular value of the scaled Jacobian
+
+
+def best_file_text(study: Study, result: StudyResult) -> str:
+    corner = candidate(study, result.best.x)
+    header = [f"{study.name}: best design of suspkit study {study.source} (cost "
+              f"{result.best.cost:.6g})"]
+    return format_hardpoint_toml(corner_to_dict(corner), header)
+
+
+def moved_points(study: Study, x: np.ndarray) -> dict[str, np.ndarray]:
+    """Each moved point's displacement from the study's corner (mm)."""
+    corner = candidate(study, x)
+    return {p: corner.points[p] - study.corner.points[p]
+            for v in study.variables for p in v.points}
+
+
+def identifiability(study: Study, x: np.ndarray) -> tuple[bool, np.ndarray]:
+    """(identifiable, singular values of the residual Jacobian at x): the
+    variables are locally identifiable from the targets when the Jacobian
+    has full column rank."""
+    jac = evaluate(study, 0, x, jacobian=True).jacobian
+    singular = np.linalg.svd(jac, compute_uv=False)
+    return bool(singular[-1] > IDENTIFIABLE_RATIO * singular[0]), singular
+
+
+def before_after_png(study: Study, result: StudyResult) -> bytes:
+    travel = study.travel_mm
+    before = bump_sweep(study.corner, travel)
+    after = bump_sweep(candidate(study, result.best.x), travel)
+    n = len(study.targets)
+    fig = Figure(figsize=(4.2 * n, 3.6), layout="constrained")
+    for k, t in enumerate(study.targets):
+        ax = fig.add_subplot(1, n, k + 1)
+        x = travel[t.states]
+        ax.fill_between(x, t.values - t.tolerance, t.values + t.tolerance, color="tab:green",
+                        alpha=0.25, label="target band")
+        ax.plot(x, t.values, "g--", lw=1, label="target")
+        ax.plot(travel, before[t.column], color="0.5", label="start")
+        ax.plot(travel, after[t.column], color="tab:blue", label="best")
+        ax.set_xlabel("travel_mm")
+        ax.set_title(t.column, fontsize=9)
+        ax.grid(alpha=0.3)
+    fig.axes[0].legend(fontsize=7)
+    return figure_png(fig)
+
+
+def summary_lines(study: Study, result: StudyResult) -> list[str]:
+    lines = [f"{study.name}: {study.mode}, {len(study.variables)} variables, "
+             f"{result.evaluations} evaluations ({result.infeasible} infeasible)"]
+    if result.mode == "tolerance":
+        lo, hi = result.yield_ci
+        lines.append(f"yield {100 * result.yield_fraction:.1f} % (95 % CI {100 * lo:.1f}.."
+                     f"{100 * hi:.1f} %)")
+        for t, mc, lin, share in zip(study.targets, result.mc_variance, result.linear_variance,
+                                     result.attribution, strict=True):
+            i = int(np.argmax(lin))
+            top = int(np.argmax(share[i]))
+            lines.append(f"  {t.column}: std MC {np.sqrt(mc[i]):.4g}, linearised "
+                         f"{np.sqrt(lin[i]):.4g} (at travel {study.travel_mm[t.states[i]]:+g}"
+                         f" mm); {100 * share[i, top]:.0f} % from {study.variables[top].name}")
+        return lines
+    if result.best is None:
+        lines.append("no feasible candidate")
+        return lines
+    lines.append(f"best cost {result.best.cost:.6g} at index {result.best.index}")
+    for t, v in zip(study.targets, result.best.values, strict=True):
+        lines.append(f"  {t.column}: max |error| {np.max(np.abs(v - t.values)):.4g} "
+                     f"(tolerance {t.tolerance:g})")
+    for point, d in moved_points(study, result.best.x).items():
+        lines.append(f"  moved {point}: [{d[0]:+.3f}, {d[1]:+.3f}, {d[2]:+.3f}] mm")
+    if result.mode == "optimize":
+        ok, singular = identifiability(study, result.best.x)
+        lines.append(f"variables {'identifiable' if ok else 'NOT identifiable'} from the "
+                     f"targets (Jacobian singular values {singular[-1]:.3g}..{singular[0]:.3g})")
+    if result.indices:
+        for output, found in result.indices.items():
+            if found is None:
+                lines.append(f"  {output}: no global indices (infeasible samples)")
+                continue
+            text = ", ".join(f"{v.name} S1 {s:.2f}" for v, s in zip(study.variables,
+                                                                    found["S1"], strict=True))
+            lines.append(f"  {output}: {text}")
+    return lines
