@@ -77,8 +77,12 @@ class StudyResult:
 
 
 def _scaled_sobol(study: Study, n: int, seed: int) -> np.ndarray:
-    sampler = qmc.Sobol(len(study.variables), scramble=True, seed=seed)
-    return sampler.random(n)
+    """n quasi-random points in the unit cube: scrambled Sobol when n is a
+    power of two (its balance needs that), scrambled Halton otherwise."""
+    d = len(study.variables)
+    if n & (n - 1) == 0:
+        return qmc.Sobol(d, scramble=True, seed=seed).random(n)
+    return qmc.Halton(d, scramble=True, seed=seed).random(n)
 
 
 def start_points(study: Study) -> np.ndarray:
@@ -252,7 +256,8 @@ def _doe_result(study: Study, store: Store, samples: np.ndarray) -> StudyResult:
             indices[name] = None       # infeasible samples: no global indices
             continue
         if study.doe_method == "lhs":
-            found = rbd_fast.analyze(problem, samples, y, seed=study.seed)
+            harmonics = max(1, min(10, len(y) // 8))
+            found = rbd_fast.analyze(problem, samples, y, M=harmonics, seed=study.seed)
             indices[name] = {"S1": np.asarray(found["S1"])}
         else:
             found = sobol_analyze.analyze(problem, y, calc_second_order=False, seed=study.seed)
