@@ -1,0 +1,133 @@
+"""Study benchmark: the per-geometry cost of a candidate and evaluations per
+second on a plain loop and on Dask (1 and 2 workers), measured in one run.
+
+    python bench/study.py [--evaluations 100] [--batch 50] [--repeat 3]
+
+One evaluation = one candidate corner of the seed-002 front (six pivot
+coordinates moved by a Sobol sample within +-10 mm) swept over 21 bump states
+with every column and its exact derivative with respect to the six variables
+(``suspkit.study.evaluate.evaluate(..., jacobian=True)``). Per-geometry cost:
+building a Linkage from scratch (Pinocchio model, topology, design checks), a
+21-state bump sweep with all columns (build included), and the same with
+sensitivities; CPU time, best of ``--repeat``. Dask: a LocalCluster of single-
+threaded worker processes started before the clock, tasks of ``--batch``
+evaluations, wall time to the last result; overhead = Dask 1-worker time /
+plain-loop time - 1 (both wall). On a shared machine wall times are noisy:
+compare ratios within one run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+import textwrap
+import time
+from functools import partial
+from pathlib import Path
+
+from scipy.stats import qmc
+
+from suspkit.linkage.solver import Linkage
+from suspkit.study.evaluate import evaluate, seeds
+from suspkit.study.sensitivity import bump_sensitivity
+from suspkit.study.spec import load_study
+from suspkit.sweep import bump_sweep
+
+ROOT = Path(__file__).resolve().parent.parent
+STUDY = """
+corner = "{corner}"
+mode = "doe"
+[sweep]
+bump_mm = [-50, 50]
+steps = 21
+[[target]]
+column = "camber_deg"
+value = -1.0
+tolerance = 0.01
+[[target]]
+column = "roll_center_height_mm"
+value = 60.0
+tolerance = 1.0
+"""
+VARIABLES = [("lca_front", "z"), ("lca_front", "y"), ("lca_rear", "z"), ("uca_front", "z"),
+             ("uca_front", "y"), ("uca_rear", "z")]
+
+
+def best_cpu(repeat: int, fn) -> float:
+    times = []
+    for _ in range(repeat):
+        t0 = time.process_time()
+        fn()
+        times.append(time.process_time() - t0)
+    return min(times)
+
+
+def _warm(study) -> None:
+    """Imports and first-call costs of a worker, paid before the clock."""
+    evaluate(study, 0, [0.0] * len(study.variables), jacobian=True)
+
+
+def jacobian_batch(batch, study):
+    """One Dask task: evaluations with their exact Jacobians."""
+    return [evaluate(study, i, x, jacobian=True) for i, x in batch]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--evaluations", type=int, default=100)
+    parser.add_argument("--batch", type=int, default=50)
+    parser.add_argument("--repeat", type=int, default=3)
+    args = parser.parse_args()
+
+    folder = Path(tempfile.mkdtemp())
+    text = STUDY.format(corner=ROOT / "hardpoints" / "ecoprt_front.toml")
+    for point, axis in VARIABLES:
+        text += f'[[variable]]\npoints = "{point}"\naxis = "{axis}"\nbounds_mm = [-10, 10]\n'
+    (folder / "study.toml").write_text(textwrap.dedent(text))
+    study = load_study(folder / "study.toml")
+    corner = study.corner
+    travel = study.travel_mm
+
+    build = best_cpu(args.repeat, lambda: Linkage(corner))
+    sweep = best_cpu(args.repeat, lambda: bump_sweep(corner, travel))
+    sens = best_cpu(args.repeat, lambda: bump_sensitivity(corner, travel, seeds=seeds(study)))
+    print(f"per geometry (CPU, best of {args.repeat}):")
+    print(f"  Linkage build from scratch          {1e3 * build:8.2f} ms")
+    print(f"  21-state bump sweep, all columns    {1e3 * sweep:8.2f} ms (build included)")
+    print(f"  + exact sensitivities (6 variables) {1e3 * sens:8.2f} ms")
+
+    unit = qmc.Sobol(len(VARIABLES), scramble=True, seed=0).random(args.evaluations)
+    xs = qmc.scale(unit, study.lower, study.upper)
+    tasks = [(i, x.tolist()) for i, x in enumerate(xs)]
+    batches = [tasks[i:i + args.batch] for i in range(0, len(tasks), args.batch)]
+    _warm(study)
+    t0 = time.perf_counter()
+    for batch in batches:
+        jacobian_batch(batch, study)
+    loop = time.perf_counter() - t0
+    print(f"evaluations ({args.evaluations}, 21 states + sensitivities each, wall):")
+    print(f"  plain loop   {args.evaluations / loop:7.2f} /s")
+
+    from distributed import Client, LocalCluster
+
+    rates = {}
+    for n_workers in (1, 2):
+        with LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
+                          dashboard_address=None) as cluster, Client(cluster) as client:
+            shared = client.scatter(study, broadcast=True)
+            client.run(partial(_warm, study))
+            t0 = time.perf_counter()
+            futures = client.map(jacobian_batch, batches, study=shared, pure=False)
+            client.gather(futures)
+            wall = time.perf_counter() - t0
+        rates[n_workers] = args.evaluations / wall
+        label = f"Dask {n_workers} worker{'s' if n_workers > 1 else ''}"
+        print(f"  {label:<12} {rates[n_workers]:7.2f} /s")
+    overhead = (args.evaluations / rates[1]) / loop - 1.0
+    print(f"Dask overhead at batch {args.batch}: {100 * overhead:+.1f} % of the plain loop; "
+          f"2-worker scaling x{rates[2] / rates[1]:.2f} over 1 worker")
+    print(f"per-task overhead: {1e3 * (args.evaluations / rates[1] - loop) / len(batches):.1f} ms")
+
+
+if __name__ == "__main__":
+    main()
