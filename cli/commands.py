@@ -2,6 +2,7 @@
 
 from suspkit.cli import (
     adjust_cmd,
+    compare_cmd,
     design_cmd,
     import_cmd,
     sensitivity_cmd,
@@ -13,4 +14,4 @@ from suspkit.cli import (
 )
 
 MODULES = [validate_cmd, sweep_cmd, design_cmd, simulate_cmd, import_cmd, view_cmd,
-           sensitivity_cmd, adjust_cmd, study_cmd]
+           sensitivity_cmd, adjust_cmd, study_cmd, compare_cmd]
