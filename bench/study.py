@@ -10,10 +10,12 @@ with every column and its exact derivative with respect to the six variables
 building a Linkage from scratch (Pinocchio model, topology, design checks), a
 21-state bump sweep with all columns (build included), and the same with
 sensitivities; CPU time, best of ``--repeat``. Dask: a LocalCluster of single-
-threaded worker processes started before the clock, tasks of ``--batch``
-evaluations, wall time to the last result; overhead = Dask 1-worker time /
-plain-loop time - 1 (both wall). On a shared machine wall times are noisy:
-compare ratios within one run.
+threaded worker processes started and warmed before the clock, tasks of
+``--batch`` evaluations; the Dask overhead is the worker time not spent in the
+tasks' own work (workers x wall - the tasks' summed wall time) as a share of
+that work. On a shared machine wall times are noisy (other jobs take the
+cores): the per-CPU-second rates and the overhead share are the comparable
+numbers.
 """
 
 from __future__ import annotations
@@ -22,7 +24,6 @@ import argparse
 import tempfile
 import textwrap
 import time
-from functools import partial
 from pathlib import Path
 
 from scipy.stats import qmc
@@ -68,8 +69,11 @@ def _warm(study) -> None:
 
 
 def jacobian_batch(batch, study):
-    """One Dask task: evaluations with their exact Jacobians."""
-    return [evaluate(study, i, x, jacobian=True) for i, x in batch]
+    """One task: evaluations with their exact Jacobians; returns (the
+    evaluations, CPU s, wall s) of the task's own work."""
+    cpu, wall = time.process_time(), time.perf_counter()
+    out = [evaluate(study, i, x, jacobian=True) for i, x in batch]
+    return out, time.process_time() - cpu, time.perf_counter() - wall
 
 
 def main() -> None:
@@ -96,37 +100,39 @@ def main() -> None:
     print(f"  21-state bump sweep, all columns    {1e3 * sweep:8.2f} ms (build included)")
     print(f"  + exact sensitivities (6 variables) {1e3 * sens:8.2f} ms")
 
-    unit = qmc.Sobol(len(VARIABLES), scramble=True, seed=0).random(args.evaluations)
+    unit = qmc.Halton(len(VARIABLES), scramble=True, seed=0).random(args.evaluations)
     xs = qmc.scale(unit, study.lower, study.upper)
     tasks = [(i, x.tolist()) for i, x in enumerate(xs)]
     batches = [tasks[i:i + args.batch] for i in range(0, len(tasks), args.batch)]
     _warm(study)
-    t0 = time.perf_counter()
+    cpu0, t0 = time.process_time(), time.perf_counter()
     for batch in batches:
         jacobian_batch(batch, study)
-    loop = time.perf_counter() - t0
-    print(f"evaluations ({args.evaluations}, 21 states + sensitivities each, wall):")
-    print(f"  plain loop   {args.evaluations / loop:7.2f} /s")
+    loop_wall, loop_cpu = time.perf_counter() - t0, time.process_time() - cpu0
+    print(f"evaluations ({args.evaluations}, 21 states + sensitivities each):")
+    print(f"  plain loop    {args.evaluations / loop_wall:7.2f} /s wall, "
+          f"{args.evaluations / loop_cpu:7.2f} /s per CPU second")
 
     from distributed import Client, LocalCluster
 
-    rates = {}
     for n_workers in (1, 2):
         with LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
                           dashboard_address=None) as cluster, Client(cluster) as client:
             shared = client.scatter(study, broadcast=True)
-            client.run(partial(_warm, study))
+            client.run(_warm, study)
             t0 = time.perf_counter()
-            futures = client.map(jacobian_batch, batches, study=shared, pure=False)
-            client.gather(futures)
+            results = client.gather(client.map(jacobian_batch, batches, study=shared,
+                                               pure=False))
             wall = time.perf_counter() - t0
-        rates[n_workers] = args.evaluations / wall
+        task_cpu = sum(r[1] for r in results)
+        task_wall = sum(r[2] for r in results)
+        # time a worker was not computing: scheduling, transfer, result collection
+        overhead = n_workers * wall - task_wall
         label = f"Dask {n_workers} worker{'s' if n_workers > 1 else ''}"
-        print(f"  {label:<12} {rates[n_workers]:7.2f} /s")
-    overhead = (args.evaluations / rates[1]) / loop - 1.0
-    print(f"Dask overhead at batch {args.batch}: {100 * overhead:+.1f} % of the plain loop; "
-          f"2-worker scaling x{rates[2] / rates[1]:.2f} over 1 worker")
-    print(f"per-task overhead: {1e3 * (args.evaluations / rates[1] - loop) / len(batches):.1f} ms")
+        print(f"  {label:<13} {args.evaluations / wall:7.2f} /s wall, "
+              f"{args.evaluations / task_cpu:7.2f} /s per task CPU second; overhead "
+              f"{100 * overhead / task_wall:+.1f} % of the work at batch {args.batch} "
+              f"({1e3 * overhead / len(batches):.1f} ms per task)")
 
 
 if __name__ == "__main__":

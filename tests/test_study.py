@@ -197,3 +197,40 @@ def test_bad_study_files_are_one_line_errors(edit, message, capsys, tmp_path):
     assert result.code == 2, result.output
     assert message in result.stderr and len(result.stderr.strip().splitlines()) == 1
     assert str(path) in result.stderr
+
+
+def test_sigkilled_study_process_resumes_to_the_same_result(capsys, tmp_path):
+    import sqlite3
+    import subprocess
+    import sys
+    import time
+
+    body = ('mode = "tolerance"\n' + CURVES.format(steps=3, tc=0.05, tr=1.0)
+            + "[tolerance]\nsamples = 160\nseed = 2\n")
+    path = write_study(tmp_path, body, variables=VARIABLES[:2], corner="original.toml")
+    full = run_cli(capsys, "study", path, "--out", tmp_path / "full", "--workers", "0")
+    assert full.code == 0, full.output
+    out = tmp_path / "killed"
+    script = "from suspkit.cli.main import main; main()"
+    proc = subprocess.Popen([sys.executable, "-c", script, "study", str(path), "--out",
+                             str(out), "--workers", "0", "--batch", "4"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    rows = 0
+    deadline = time.monotonic() + 120
+    while proc.poll() is None and time.monotonic() < deadline:
+        if (out / "study.sqlite").exists():
+            try:
+                with sqlite3.connect(out / "study.sqlite") as db:
+                    rows = db.execute("SELECT COUNT(*) FROM evaluations").fetchone()[0]
+            except sqlite3.Error:
+                rows = 0
+            if rows >= 20:
+                proc.send_signal(signal.SIGKILL)
+                break
+        time.sleep(0.05)
+    proc.wait()
+    assert proc.returncode == -signal.SIGKILL and 20 <= rows < 161
+    resumed = run_cli(capsys, "study", path, "--out", out, "--workers", "0", "--resume")
+    assert resumed.code == 0, resumed.output
+    assert (out / "summary.txt").read_text() == (tmp_path / "full" / "summary.txt").read_text()
+    assert (out / "history.csv").read_text() == (tmp_path / "full" / "history.csv").read_text()
