@@ -26,6 +26,7 @@ import textwrap
 import time
 from pathlib import Path
 
+from kinematics import best_of  # bench/: CPU time, best of N
 from scipy.stats import qmc
 
 from suspkit.linkage.solver import Linkage
@@ -52,15 +53,6 @@ tolerance = 1.0
 """
 VARIABLES = [("lca_front", "z"), ("lca_front", "y"), ("lca_rear", "z"), ("uca_front", "z"),
              ("uca_front", "y"), ("uca_rear", "z")]
-
-
-def best_cpu(repeat: int, fn) -> float:
-    times = []
-    for _ in range(repeat):
-        t0 = time.process_time()
-        fn()
-        times.append(time.process_time() - t0)
-    return min(times)
 
 
 def _warm(study) -> None:
@@ -92,9 +84,9 @@ def main() -> None:
     corner = study.corner
     travel = study.travel_mm
 
-    build = best_cpu(args.repeat, lambda: Linkage(corner))
-    sweep = best_cpu(args.repeat, lambda: bump_sweep(corner, travel))
-    sens = best_cpu(args.repeat, lambda: bump_sensitivity(corner, travel, seeds=seeds(study)))
+    build = best_of(args.repeat, lambda: Linkage(corner))
+    sweep = best_of(args.repeat, lambda: bump_sweep(corner, travel))
+    sens = best_of(args.repeat, lambda: bump_sensitivity(corner, travel, seeds=seeds(study)))
     print(f"per geometry (CPU, best of {args.repeat}):")
     print(f"  Linkage build from scratch          {1e3 * build:8.2f} ms")
     print(f"  21-state bump sweep, all columns    {1e3 * sweep:8.2f} ms (build included)")
