@@ -5,6 +5,8 @@ from suspkit.cli import (
     compare_cmd,
     design_cmd,
     import_cmd,
+    kc_cmd,
+    loads_cmd,
     sensitivity_cmd,
     simulate_cmd,
     study_cmd,
@@ -14,4 +16,4 @@ from suspkit.cli import (
 )
 
 MODULES = [validate_cmd, sweep_cmd, design_cmd, simulate_cmd, import_cmd, view_cmd,
-           sensitivity_cmd, adjust_cmd, study_cmd, compare_cmd]
+           sensitivity_cmd, adjust_cmd, study_cmd, compare_cmd, loads_cmd, kc_cmd]
