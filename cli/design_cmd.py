@@ -50,9 +50,9 @@ def design_command(
     if out is not None:
         check_output_file(out, option="--out", force=force, inputs=(vehicle,))
     car = sk.load_vehicle(vehicle)
-    kinematics = sk.vehicle_kinematics(car)      # the chain's solve step, once
-    report_warnings(vehicle_warnings(car, kinematics), strict)
-    result = sk.design(car, parse_targets(target or []), kinematics=kinematics)
+    points = sk.design_points(car)      # the chain's solve step, once
+    report_warnings(vehicle_warnings(car, points), strict)
+    result = sk.design(car, parse_targets(target or []), points=points)
     text = json.dumps(result.to_json(), indent=2, allow_nan=False)
     if out is not None:
         write_output_file(out, text + "\n", option="--out", force=force, inputs=(vehicle,))

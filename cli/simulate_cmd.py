@@ -1,5 +1,6 @@
-"""``suspkit simulate VEHICLE --maneuver NAME [options] [--out DIR]``: run the 14-DOF
-model on a vehicle file and write timeseries.csv, summary.json and PNG plots.
+"""``suspkit simulate VEHICLE --maneuver NAME [options] [--out DIR]``: run the vehicle
+file's model (:mod:`suspkit.models`; the 14-DOF model by default, ``--model`` to choose)
+and write timeseries.csv, summary.json and PNG plots.
 
 ``--vary FIELD=START:STOP:N`` runs a batch of N parameter variants with the
 compiled fixed-step integrator and writes batch_summary.csv instead (FIELD is a
@@ -10,6 +11,7 @@ an axle's, e.g. ``front.arb_roll_stiffness_Nm_per_rad=0:40000:21``).
 from __future__ import annotations
 
 import csv
+import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,7 +25,7 @@ from suspkit.cli.strict import report as report_warnings
 from suspkit.cli.strict import strict_option
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, OutputFolder
-from suspkit.limits import MAX_BATCH, MAX_HOP_HZ, check_stiffness, parse_cap
+from suspkit.limits import MAX_BATCH, MAX_HOP_HZ, check_cap, check_stiffness, parse_cap
 from suspkit.plausibility import vehicle_warnings
 
 # the model's variants (suspkit.dynamics.model.VARIANTS, which checks the name); the
@@ -46,7 +48,8 @@ def simulate_command(
     maneuver: str = typer.Option(..., "--maneuver", "-m", help="step-steer, ramp-steer, "
                                  "j-turn, fishhook, sine-with-dwell, double-lane-change, "
                                  "slalom, constant-radius, braking-in-turn, split-mu, "
-                                 "rough-road, straight"),
+                                 "rough-road, straight; heavy-6dof: sine-slalom, "
+                                 "crosswind"),
     speed_kmh: float = typer.Option(None, help="Initial / held speed, km/h."),
     steer_deg: float = typer.Option(None, help="Steer amplitude at the road wheel, deg "
                                     "(+ = left)."),
@@ -75,22 +78,47 @@ def simulate_command(
     max_hop_hz: str = typer.Option(None, "--max-hop-hz", metavar="HZ",
                                    help="Cap on the wheel-hop mode frequency "
                                         f"(default {MAX_HOP_HZ:g} Hz)."),
+    model: str = typer.Option(None, help="Model (overrides the file's model = ...): "
+                              "ghike-shim-14dof, heavy-6dof-m1, heavy-6dof-m2, "
+                              "heavy-6dof-m2-literal."),
 ) -> None:
-    """Simulate a manoeuvre with the 14-DOF model (seed 000) built from the design chain."""
+    """Simulate a manoeuvre with the vehicle file's model (default: the 14-DOF model of
+    seed 000 built from the design chain; ``model = "..."`` or ``--model``)."""
+    import suspkit as sk  # the design chain and numba load when the command runs
+    from suspkit import models
+
+    entry = models.resolve_file(vehicle_file, model)
+    vehicle = entry.read(vehicle_file)
+    points = None
+    if entry.loader == models.VEHICLE_LOADER:       # a vehicle file (not a model's own)
+        points = sk.design_points(vehicle)          # the design chain's solve step, once
+        report_warnings(vehicle_warnings(vehicle, points), strict)
     given = {"speed_kmh": speed_kmh, "steer_deg": steer_deg, "hand_wheel_deg": hand_wheel_deg,
              "rate_deg_s": rate_deg_s, "duration_s": duration_s, "radius_m": radius_m,
              "decel_g": decel_g, "road_class": road_class, "hold_speed": hold_speed}
-    sim = _simulation(vehicle_file, maneuver, given, mu, {
+    if entry.name != models.DEFAULT_MODEL:
+        if vary:
+            raise SuspkitInputError(f"--vary runs the {models.DEFAULT_MODEL} model only",
+                                    key="--vary")
+        fourteen_dof = {"variant": variant, "gyroscopic": gyroscopic, "relaxation": relaxation,
+                        "kinematics_table": kinematics_table, "tire_camber": tire_camber}
+        defaults = models.get(models.DEFAULT_MODEL).options
+        changed = {k: v for k, v in fourteen_dof.items() if v != defaults[k]}
+        _run_other_model(entry, vehicle, maneuver, given, mu, changed, out, force)
+        return
+    sim = _simulation(vehicle, maneuver, given, mu, points, {
         "variant": variant, "gyroscopic": gyroscopic, "relaxation": relaxation,
-        "kinematics_table": kinematics_table, "tire_camber": tire_camber}, strict)
+        "kinematics_table": kinematics_table, "tire_camber": tire_camber})
     hop_cap = parse_cap(max_hop_hz, MAX_HOP_HZ, "--max-hop-hz", integer=False)
     if vary:
         spec = _batch_spec(sim.params, vary, parse_cap(max_batch, MAX_BATCH, "--max-batch"),
                            vehicle_file)
-        check_stiffness(spec.variants, max_hop_hz=hop_cap, batch=True, option="--max-hop-hz")
+        check_stiffness(spec.variants, max_hop_hz=hop_cap, batch=True, option="--max-hop-hz",
+                        source=str(vehicle_file))
     else:
         spec = None
-        check_stiffness(sim.params, max_hop_hz=hop_cap, batch=False, option="--max-hop-hz")
+        check_stiffness(sim.params, max_hop_hz=hop_cap, batch=False, option="--max-hop-hz",
+                        source=str(vehicle_file))
     console = Console(stderr=True)
     with OutputFolder(out, run="simulate", force=force) as stage:
         if spec is not None:
@@ -99,13 +127,11 @@ def simulate_command(
         else:
             with console.status(f"simulating {sim.maneuver.description}"):
                 result = sim.run()
-            result.to_csv(stage / "timeseries.csv")
-            result.to_json(stage / "summary.json")
-            result.plot(stage)
+            summary = _write_run(result, entry.name, stage)
     if spec is not None:
         console.print(f"{len(rows)} runs written to {out}/batch_summary.csv", markup=False)
     else:
-        _print_summary(console, result.summary(), out)
+        _print_summary(console, summary, out)
 
 
 #: Keys of the manoeuvre builders' errors -> the options that set them.
@@ -116,17 +142,13 @@ OPTION_OF_KEY = {"speed_kmh": "--speed-kmh", "duration_s": "--duration-s",
                  "steering.ratio": "--steer-deg (the vehicle file has no [steering] ratio)"}
 
 
-def _simulation(vehicle_file: Path, maneuver: str, given: dict, mu: float, options: dict,
-                strict: bool):
-    """The public API's :class:`~suspkit.dynamics.simulation.Simulation` of the options,
-    after the geometry warnings (``--strict``: errors); the manoeuvre's errors name the
-    option (``--speed-kmh``)."""
-    import suspkit as sk  # the design chain and numba load when the command runs
+def _simulation(vehicle, maneuver: str, given: dict, mu: float, points, options: dict):
+    """The public API's :class:`~suspkit.dynamics.simulation.Simulation` of the options
+    (``points``: the corners already solved); the manoeuvre's errors name the option
+    (``--speed-kmh``)."""
+    import suspkit as sk
 
-    car = sk.load_vehicle(vehicle_file)
-    kinematics = sk.vehicle_kinematics(car)      # the chain's solve step, once
-    report_warnings(vehicle_warnings(car, kinematics), strict)
-    design = sk.design(car, size=False, kinematics=kinematics)
+    design = sk.design(vehicle, size=False, points=points)
     try:
         spec = sk.maneuvers.by_name(maneuver, **{k: v for k, v in given.items()
                                                  if v is not None})
@@ -134,9 +156,42 @@ def _simulation(vehicle_file: Path, maneuver: str, given: dict, mu: float, optio
             spec = spec.with_friction(mu)
         return sk.Simulation(design, spec, **options)
     except SuspkitInputError as err:
-        if err.source is None and err.key in OPTION_OF_KEY:
-            raise SuspkitInputError(err.message, key=OPTION_OF_KEY[err.key]) from None
-        raise
+        raise _named_option(err) from None
+
+
+def _named_option(err: SuspkitInputError) -> SuspkitInputError:
+    """A manoeuvre builder's error with the option's name as its key (``--speed-kmh``)."""
+    if err.source is None and err.key in OPTION_OF_KEY:
+        return SuspkitInputError(err.message, key=OPTION_OF_KEY[err.key])
+    return err
+
+
+def _run_other_model(entry, vehicle, maneuver: str, given: dict, mu: float, options: dict,
+                     out: Path, force: bool) -> None:
+    """One run of a registered model other than the 14-DOF one (its runner builds the
+    manoeuvre: errors name the option as for the 14-DOF model)."""
+    console = Console(stderr=True)
+    inputs = {k: v for k, v in given.items() if v is not None}
+    with OutputFolder(out, run="simulate", force=force) as stage:
+        with console.status(f"simulating {maneuver} ({entry.name})"):
+            try:
+                result = entry.run(vehicle, maneuver, inputs, mu=mu, options=options)
+            except SuspkitInputError as err:
+                raise _named_option(err) from None
+        summary = _write_run(result, entry.name, stage)
+    _print_summary(console, summary, out)
+
+
+def _write_run(result, model: str, stage: Path) -> dict:
+    """timeseries.csv, summary.json (with the model, parameter notes and tire source of
+    ``result.meta``) and the plots of one run into ``stage``; returns the summary."""
+    result.to_csv(stage / "timeseries.csv")
+    summary = result.summary()
+    summary.update(model=model, notes=result.meta["notes"],
+                   tire_source=result.meta["tire_source"])
+    (stage / "summary.json").write_text(json.dumps(summary, indent=1, allow_nan=False))
+    result.plot(stage)
+    return summary
 
 
 def _print_summary(console: Console, summary: dict, out: Path) -> None:
@@ -180,9 +235,8 @@ def _parse_vary(spec: str, max_batch: float) -> tuple[str, str | None, str, np.n
                                 key="--vary") from None
     if n < 1:
         raise SuspkitInputError(f"{spec!r}: N must be at least 1, got {n}", key="--vary")
-    if n > max_batch:
-        raise SuspkitInputError(f"{spec!r}: a batch of {n} variants exceeds the cap of "
-                                f"{max_batch:g} (raise it with --max-batch)", key="--vary")
+    check_cap(n, max_batch, what=f"{spec!r}: a batch of {n} variants", key="--vary",
+              option="--max-batch")
     axle, _, name = field.strip().rpartition(".")
     if axle not in ("", "front", "rear"):
         raise SuspkitInputError(f"{field!r}: use FIELD or front.FIELD / rear.FIELD",

@@ -39,11 +39,12 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
     data = read_toml(file)
     console = Console()
     if is_vehicle_table(data):
-        from suspkit.design.kinematics import vehicle_kinematics  # the linkage solver
+        from suspkit.design.kinematics import design_points, vehicle_kinematics
 
         vehicle = vehicle_from_dict(data, source=str(file), base_dir=file.parent)
-        kinematics = vehicle_kinematics(vehicle)
-        report_warnings(vehicle_warnings(vehicle, kinematics), strict)
+        points = design_points(vehicle)          # the linkage solver, once
+        report_warnings(vehicle_warnings(vehicle, points), strict)
+        kinematics = vehicle_kinematics(vehicle, points)
         for table in vehicle_tables(vehicle, kinematics):
             console.print(table)
     else:

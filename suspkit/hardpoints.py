@@ -67,7 +67,7 @@ MIN_LENGTH_MM = 0.01
 MAX_COORDINATE_MM = 1e5        # |coordinate| limit of the number check (100 m)
 MAX_WIDTH_MM = 2000.0
 TOP_KEYS = ("name", "type", "units", "steered", "wheel", "points", "attach", "notes",
-            "bushings")
+            "bushings", "adjusters")
 WHEEL_KEYS = ("center", "radius", "width", "static_camber_deg", "static_toe_deg")
 PLAUSIBLE_RADIUS_MM = (50.0, 1000.0)   # loaded radius of any road wheel, kart to truck
 
@@ -299,14 +299,18 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
 
 
 def _extra(read: Reader, data: dict, points: dict, steered: bool, kind: str) -> dict:
-    """The optional ``[bushings]`` table, validated (suspkit.loads.bushings)."""
+    """The optional ``[bushings]`` table, validated (suspkit.loads.bushings),
+    and the optional ``[adjusters]`` tables as given (checked by
+    suspkit.study.adjust.read_adjusters)."""
+    extra = {"adjusters": read.table(data, "adjusters", required=False)}
     if "bushings" not in data:
-        return {}
+        return extra
     from suspkit.loads.bushings import read_compliances
 
-    return {"compliances": read_compliances(
+    extra["compliances"] = read_compliances(
         read, read.table(data, "bushings"), points, steered=steered,
-        has_rocker=kind in ("pushrod", "pullrod"))}
+        has_rocker=kind in ("pushrod", "pullrod"))
+    return extra
 
 
 def _point(read: Reader, value, units: str, key: str) -> np.ndarray:

@@ -36,7 +36,6 @@ from suspkit.errors import SuspkitInputError
 if TYPE_CHECKING:
     from suspkit.hardpoints import Corner
     from suspkit.point import DesignPoint
-    from suspkit.vehicle import Kinematics
 
 MAX_HALF_TRACK_MM = 3000.0
 MAX_STRUT_TILT_DEG = 45.0
@@ -133,13 +132,14 @@ _OVERRIDES = {"motion_ratio": "spring_motion_ratio", "damper_motion_ratio": "dam
               "roll_center_height_mm": "roll_center_height_mm"}
 
 
-def vehicle_warnings(vehicle, kinematics: dict[str, Kinematics]) -> list[PlausibilityWarning]:
-    """:func:`corner_warnings` of each axle's solved corner (``kinematics``: the
-    design chain's first step, :func:`suspkit.design.kinematics.axle_kinematics`,
-    per axle name), and of the vehicle file's own overrides (``front.motion_ratio`` ...)."""
+def vehicle_warnings(vehicle, points: dict[str, DesignPoint | None]
+                     ) -> list[PlausibilityWarning]:
+    """:func:`corner_warnings` of each axle's solved corner (``points``: the design
+    chain's solve step, :func:`suspkit.design.kinematics.design_points`), and of the
+    vehicle file's own overrides (``front.motion_ratio`` ...)."""
     warnings = []
     for axle in (vehicle.front, vehicle.rear):
-        point = kinematics[axle.name].point
+        point = points[axle.name]
         if point is not None:
             warnings += corner_warnings(axle.corner, point, source=axle.corner.source)
         for key, point_key in _OVERRIDES.items():

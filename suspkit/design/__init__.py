@@ -20,10 +20,10 @@ class _DesignModule(types.ModuleType):
     ``sk.design(vehicle)`` names the package once it is imported, so calling
     the package runs :func:`suspkit.design.chain.design`."""
 
-    def __call__(self, vehicle, targets=None, *, size=True, kinematics=None):
+    def __call__(self, vehicle, targets=None, *, size=True, points=None):
         from suspkit.design.chain import design
 
-        return design(vehicle, targets, size=size, kinematics=kinematics)
+        return design(vehicle, targets, size=size, points=points)
 
 
 sys.modules[__name__].__class__ = _DesignModule

@@ -5,7 +5,7 @@ The chain is a sequence of pure steps, each a function of the vehicle and
 the typed results of the steps before it, returning one frozen section of
 :mod:`suspkit.design.results`:
 
-1. :func:`~suspkit.design.kinematics.vehicle_kinematics` (the only step
+1. :func:`~suspkit.design.kinematics.design_points` (the only step
    that solves the linkage), and :func:`static_loads`;
 2. :func:`axle_springs` per axle: rates, ride, quarter car, roll stiffness;
 3. :func:`roll`: masses, roll axis, roll gradient;
@@ -46,6 +46,7 @@ from suspkit.design.results import (
 )
 from suspkit.errors import SuspkitInputError
 from suspkit.fields import COMPUTED, FILE, KINEMATICS, Quantity
+from suspkit.point import DesignPoint
 from suspkit.units import G_M_S2, M_PER_MM, MM_PER_M
 from suspkit.vehicle import AXLES, KINEMATIC_KEYS, Axle, Kinematics, Vehicle
 
@@ -74,15 +75,15 @@ class StaticLoads:
 
 
 def design(vehicle: Vehicle, targets: dict | None = None, *, size: bool = True,
-           kinematics: dict[str, Kinematics] | None = None) -> VehicleDesign:
+           points: dict[str, DesignPoint | None] | None = None) -> VehicleDesign:
     """Run the design chain. ``targets`` (file units, the ``[targets]`` keys)
     are merged over the vehicle's own; with any (and ``size``), the result has
     ``sizing``. ``size=False`` analyses the vehicle as it is, so that an
     infeasible target does not stop a caller that needs no sizing.
-    ``kinematics``: the first step's result (:func:`axle_kinematics` per axle
-    name, :func:`~suspkit.design.kinematics.vehicle_kinematics`) when the
-    caller has it already; solved here otherwise."""
-    kin = kinematics or vehicle_kinematics(vehicle)
+    ``points``: the corners' solved design points
+    (:func:`~suspkit.design.kinematics.design_points`) when the caller has them
+    already; solved here otherwise."""
+    kin = vehicle_kinematics(vehicle, points)
     loads = static_loads(vehicle)
     springs = {a: axle_springs(vehicle, a, kin[a], loads) for a in AXLES}
     rolled = roll(vehicle, springs, loads)
@@ -338,10 +339,10 @@ def cornering(vehicle: Vehicle, springs: dict[str, AxleSprings], rolled: Roll,
     """The file's steady turn and each axle's lateral load transfer in it."""
     lateral, factor = turn_of(vehicle)
     c = vehicle.cornering
-    notes = ()
+    notes = []
     if c.speed_m_per_s is None and c.lateral_acceleration_g is None:
-        notes = (f"no [cornering] in the file: load transfer at {DEFAULT_LATERAL_G:g} g "
-                 "on a flat road",)
+        notes.append(f"no [cornering] in the file: load transfer at {DEFAULT_LATERAL_G:g} g "
+                     "on a flat road")
     total = rolled.roll_stiffness_Nm_per_rad.value
     transfers = {}
     for name in AXLES:
@@ -361,6 +362,12 @@ def cornering(vehicle: Vehicle, springs: dict[str, AxleSprings], rolled: Roll,
             wheel_load_outside_N=Quantity(wheel.outside_N),
             wheel_load_inside_N=Quantity(wheel.inside_N),
             inside_wheel_lifted=Quantity(wheel.lifted))
+        if wheel.lifted:
+            lift_g = abs(lateral) * (wheel.outside_N + wheel.inside_N) / 2.0 \
+                / abs(at_turn.total_N)
+            notes.append(f"{name}: the inside wheel lifts off below {abs(lateral):g} g (near "
+                         f"{lift_g:.2f} g, linear transfer); its load of {wheel.inside_N:.0f} N "
+                         "is past lift-off, not reachable")
     section = Cornering(
         lateral_acceleration_g=Quantity(
             lateral, FILE if c.lateral_acceleration_g is not None else COMPUTED),
@@ -368,7 +375,7 @@ def cornering(vehicle: Vehicle, springs: dict[str, AxleSprings], rolled: Roll,
         lateral_load_transfer_method=Quantity(
             "sprung mass about each axle's roll center, elastic part with the body's "
             "overturning term (seed 001 eq 6.20), unsprung mass at the wheel centers"),
-        notes=notes)
+        notes=tuple(notes))
     return section, transfers
 
 

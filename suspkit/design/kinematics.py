@@ -1,35 +1,45 @@
 """The design chain's first step: each axle's kinematic values at design.
 
-:func:`axle_kinematics` solves the axle's corner once
-(:func:`suspkit.sweep.design_point`, the Pinocchio solver) and merges it with
-the vehicle file's overrides into a :class:`~suspkit.vehicle.Kinematics` in
-SI, each value tagged ``"file"`` or ``"kinematics"``. Nothing else in the
-chain runs the solver.
+:func:`design_points` solves each axle's corner once
+(:func:`suspkit.sweep.design_point`, the Pinocchio solver; nothing else in the
+chain runs it); :func:`axle_kinematics` merges a solved point with the
+vehicle file's overrides into a :class:`~suspkit.vehicle.Kinematics` in SI,
+each value tagged ``"file"`` or ``"kinematics"``.
 """
 
 from __future__ import annotations
+
+from typing import TYPE_CHECKING
 
 from suspkit.errors import SuspkitInputError
 from suspkit.fields import FILE, KINEMATICS
 from suspkit.vehicle import AXLES, KINEMATIC_KEYS, Axle, Kinematics, Vehicle
 
+if TYPE_CHECKING:
+    from suspkit.point import DesignPoint
 
-def axle_kinematics(axle: Axle) -> Kinematics:
-    """File overrides first, the rest from the corner's solved design point;
+
+def design_points(vehicle: Vehicle) -> dict[str, DesignPoint | None]:
+    """Each axle's solved corner (None without a corner file), by axle name."""
+    if all(vehicle.axle(a).corner is None for a in AXLES):
+        return dict.fromkeys(AXLES)
+    from suspkit import sweep  # the linkage solver, loaded when a corner is solved
+
+    return {a: None if vehicle.axle(a).corner is None else sweep.design_point(
+        vehicle.axle(a).corner) for a in AXLES}
+
+
+def axle_kinematics(axle: Axle, point: DesignPoint | None) -> Kinematics:
+    """File overrides first, the rest from the corner's solved ``point``;
     without a corner file, an error naming the keys the file must give."""
     overrides = axle.overrides_with_defaults()
-    if axle.corner is None:
+    if point is None:
         missing = [k for k in KINEMATIC_KEYS if k not in overrides]
         if axle.needs_arb_point():
             missing.append("arb.motion_ratio")
         if missing:
             raise SuspkitInputError(f"no corner file, so give {', '.join(missing)} here",
                                     source=axle.source, key=axle.name)
-        point = None
-    else:
-        from suspkit import sweep  # the linkage solver, loaded when a corner is solved
-
-        point = sweep.design_point(axle.corner)
     values: dict[str, float] = {}
     source: dict[str, str] = {}
     for key, (name, point_key, factor) in KINEMATIC_KEYS.items():
@@ -45,7 +55,10 @@ def axle_kinematics(axle: Axle) -> Kinematics:
     return Kinematics(**values, arb_motion_ratio=arb_mr, source=source, point=point)
 
 
-def vehicle_kinematics(vehicle: Vehicle) -> dict[str, Kinematics]:
-    """:func:`axle_kinematics` of both axles, by axle name: what
+def vehicle_kinematics(vehicle: Vehicle, points: dict[str, DesignPoint | None] | None = None
+                       ) -> dict[str, Kinematics]:
+    """:func:`axle_kinematics` of both axles, by axle name (``points`` from
+    :func:`design_points`, solved here when not given): what
     :func:`suspkit.design.chain.design` takes as ``kinematics``."""
-    return {a: axle_kinematics(vehicle.axle(a)) for a in AXLES}
+    points = design_points(vehicle) if points is None else points
+    return {a: axle_kinematics(vehicle.axle(a), points[a]) for a in AXLES}

@@ -35,22 +35,29 @@ from suspkit.units import G_M_S2, M_PER_MM
 SWEEP_TRAVEL_MM = np.linspace(-80.0, 80.0, 33)
 
 
+def require_inertias(vehicle, model: str = "the dynamics model") -> None:
+    """A dynamics model needs ``[mass]`` roll, pitch and yaw inertias: an error naming
+    the first missing one."""
+    for key in ("roll_inertia_kgm2", "pitch_inertia_kgm2", "yaw_inertia_kgm2"):
+        if getattr(vehicle.mass, key) is None:
+            raise SuspkitInputError(f"{model} needs the sprung mass's inertias",
+                                    source=vehicle.source, key=f"mass.{key}")
+
+
 def params_from_vehicle(vehicle) -> VehicleParams:
     """:class:`VehicleParams` of a :class:`suspkit.vehicle.Vehicle`: its design
     as built (sizing targets do not apply), then :func:`params_from_design`."""
     from suspkit.design.chain import design
 
+    require_inertias(vehicle)          # before the design: the first thing missing
     return params_from_design(design(vehicle, size=False))
 
 
 def params_from_design(result: VehicleDesign) -> VehicleParams:
     """:class:`VehicleParams` of a vehicle's design (see module doc)."""
     vehicle = result.inputs
+    require_inertias(vehicle)
     mass = vehicle.mass
-    for key in ("roll_inertia_kgm2", "pitch_inertia_kgm2", "yaw_inertia_kgm2"):
-        if getattr(mass, key) is None:
-            raise SuspkitInputError("the dynamics model needs the sprung mass's inertias",
-                                    source=vehicle.source, key=f"mass.{key}")
     a = mass.sprung_cg_to_front_axle_m
     b = vehicle.wheelbase_m - a
     notes = []
