@@ -124,8 +124,8 @@ def test_c3_c4_steady_roll_and_load_transfer_match_the_design_chain(vehicle, tru
     chain's Milliken split (suspkit.design.load_transfer, roll centers at the ground:
     elastic with the overturning term + unsprung at h_u) at the same a_y."""
     chain = design(vehicle, size=False)
-    k_axle = {a: chain.value(a, "roll_stiffness_springs_Nm_per_rad")
-              + chain.value(a, "roll_stiffness_arb_Nm_per_rad") for a in ("front", "rear")}
+    k_axle = {a: chain.axle(a)["roll_stiffness_springs_Nm_per_rad"].value
+              + chain.axle(a)["roll_stiffness_arb_Nm_per_rad"].value for a in ("front", "rear")}
     k_total = sum(k_axle.values())
     assert k_total == pytest.approx(1.8537e6, rel=1e-4)
     m, ms = truck.total_mass_kg, truck.sprung_mass_kg
@@ -143,7 +143,7 @@ def test_c3_c4_steady_roll_and_load_transfer_match_the_design_chain(vehicle, tru
     for axle, left, right in (("front", "fl", "fr"), ("rear", "rl", "rr")):
         unsprung_w = getattr(truck, axle).unsprung_mass_kg * G
         formula = lt.lateral_load_transfer(
-            ay, chain.value(axle, "track_mm") * 1e-3, roll_w, shares[axle],
+            ay, chain.axle(axle)["track_mm"].value * 1e-3, roll_w, shares[axle],
             k_axle[axle] / k_total, roll_h, 0.0, unsprung_w if direct_h else 0.0,
             direct_h, k_total).total_N
         model = 0.5 * (result.steady(f"fz_{right}_N") - result.steady(f"fz_{left}_N"))
@@ -162,7 +162,7 @@ def test_small_steer_yaw_rate_matches_the_linear_bicycle_model(vehicle, truck, s
     from dataclasses import replace
     truck = replace(truck, drag_k_kg_per_m=0.0, side_force_k_kg_per_m=0.0)
     chain = design(vehicle, size=False)
-    k_us = chain.value("vehicle", "understeer_gradient_deg_per_g")
+    k_us = chain.vehicle["understeer_gradient_deg_per_g"].value
     mf = magic_formula_vector(truck.front.magic_formula)
     loads = {"front": truck.total_mass_kg * G * truck.cg_to_rear_axle_m / truck.wheelbase_m,
              "rear": truck.total_mass_kg * G * truck.cg_to_front_axle_m / truck.wheelbase_m}

@@ -153,6 +153,6 @@ def test_arb_motion_ratio_has_one_sign_on_both_sides(capsys, tmp_path):
     assert abs(mr_left[1] - mr_right[1]) < 1e-12
     # a roll moves the links opposite ways: mirrored states give equal values
     assert abs(mr_left[0] - mr_right[2]) < 1e-12 and abs(mr_left[2] - mr_right[0]) < 1e-12
-    design = design_point(corner)["arb_motion_ratio"]
+    design = design_point(corner).arb_motion_ratio
     assert np.sign(design) == np.sign(left)
     assert abs(roll["arb_motion_ratio_left"][1] - design) < 1e-9
