@@ -12,12 +12,14 @@ import numpy as np
 
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner
+from suspkit.study.design_targets import design_outputs, with_corner
 from suspkit.study.implicit import Parameters
 from suspkit.study.sensitivity import bump_sensitivity
 from suspkit.study.spec import Study
 from suspkit.sweep import bump_sweep
 
 INFEASIBLE_RESIDUAL = 1e3   # per residual row of an infeasible candidate (least squares)
+DESIGN_STEP_MM = 1e-3       # central-difference step of the design-chain rows' Jacobian
 
 
 @dataclass(frozen=True)
@@ -76,6 +78,33 @@ def _packaging(study: Study, corner: Corner) -> str | None:
     return None
 
 
+def _design_rows(study: Study, x: np.ndarray, corner: Corner, jacobian: bool
+                 ) -> tuple[dict[str, float], dict[str, np.ndarray]]:
+    """The design-chain outputs the targets name, with the candidate on the
+    study's axle, and (``jacobian``) their derivatives (n_variables,) by
+    central differences of the whole chain, step DESIGN_STEP_MM (the chain's
+    own formulas are not differentiated exactly)."""
+    names = [t.column for t in study.targets if t.kind == "design"]
+    if not names:
+        return {}, {}
+
+    def outputs(c: Corner) -> dict[str, float]:
+        found = design_outputs(with_corner(study.vehicle, study.axle, c))
+        return {n: found[n] for n in names}
+
+    values = outputs(corner)
+    if not jacobian:
+        return values, {}
+    slopes = {n: np.zeros(len(x)) for n in names}
+    for k in range(len(x)):
+        step = np.zeros(len(x))
+        step[k] = DESIGN_STEP_MM
+        up, down = outputs(candidate(study, x + step)), outputs(candidate(study, x - step))
+        for n in names:
+            slopes[n][k] = (up[n] - down[n]) / (2 * DESIGN_STEP_MM)
+    return values, slopes
+
+
 def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
     """Evaluate the candidate at ``x``; infeasible ones carry the reason."""
     x = np.asarray(x, dtype=float)
@@ -96,15 +125,20 @@ def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
             table = {c: sens.values[:, k] for k, c in enumerate(sens.columns)}
         else:
             table = bump_sweep(corner, study.travel_mm)
+        design = _design_rows(study, x, corner, jacobian)
     except SuspkitInputError as err:     # no assembly, lock-up inside the travel
         return infeasible(str(err))
     residual, values, jac = [], [], []
     for t in study.targets:
-        v = table[t.column][t.states]
+        if t.kind == "design":
+            v, dv = np.array([design[0][t.column]]), design[1].get(t.column)
+        else:
+            v = table[t.column][t.states]
+            dv = sens.column(t.column)[t.states] if jacobian else None
         values.append(v)
         residual.append(t.weight * (v - t.values) / t.tolerance)
         if jacobian:
-            jac.append(t.weight * sens.column(t.column)[t.states] / t.tolerance)
+            jac.append(t.weight * np.atleast_2d(dv) / t.tolerance)
     residual = np.concatenate(residual)
     if not np.all(np.isfinite(residual)):
         return infeasible("a target column has no value (an instant center at infinity)")

@@ -28,11 +28,12 @@ import numpy as np
 from suspkit.hardpoints import Corner, load_corner, read_toml
 from suspkit.sweep import bump_sweep
 from suspkit.validation import Reader
+from suspkit.vehicle import AXLES, Vehicle, load_vehicle
 
 MODES = ("optimize", "tolerance", "doe")
 AXES = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
-TOP_KEYS = ("name", "corner", "mode", "sweep", "variable", "target", "keep_in", "keep_out",
-            "min_length", "optimize", "tolerance", "doe")
+TOP_KEYS = ("name", "corner", "vehicle", "axle", "mode", "sweep", "variable", "target",
+            "keep_in", "keep_out", "min_length", "optimize", "tolerance", "doe")
 NOT_TARGETS = ("travel_mm", "closure_residual_mm")
 
 
@@ -61,6 +62,7 @@ class TargetCurve:
     states: np.ndarray        # indices into the sweep's travels
     tolerance: float
     weight: float
+    kind: str = "curve"       # "curve" (a sweep column) or "design" (one design-chain value)
 
 
 @dataclass(frozen=True)
@@ -93,6 +95,8 @@ class Study:
     samples: int
     seed: int
     doe_method: str
+    vehicle: Vehicle | None = None     # with design targets: the candidate goes on ``axle``
+    axle: str = "front"
 
     @property
     def lower(self) -> np.ndarray:
@@ -135,12 +139,19 @@ def load_study(path: str | Path) -> Study:
     source = str(path)
     data = read_toml(path)
     read = Reader(source)
-    read.keys(data, TOP_KEYS, required=("corner", "mode", "variable"))
+    read.keys(data, TOP_KEYS, required=("mode", "variable"))
     mode = read.choice(data, "mode", MODES, what="mode")
+    vehicle, axle = None, read.choice(data, "axle", AXLES, default="front", what="axle")
+    if "vehicle" in data:
+        vehicle = load_vehicle(path.parent / read.string(data, "vehicle"))
     corner_name = read.string(data, "corner")
-    if corner_name is None:
-        read.fail("corner", "must be a string naming the corner file")
-    corner = load_corner(path.parent / corner_name)
+    if corner_name is not None:
+        corner = load_corner(path.parent / corner_name)
+    elif vehicle is not None and vehicle.axle(axle).corner is not None:
+        corner = vehicle.axle(axle).corner
+    else:
+        read.fail("corner", "missing: name the corner file (or a vehicle file with a "
+                  f"corner on its {axle} axle)")
     sweep_table = read.table(data, "sweep", required=False)
     read.keys(sweep_table, ("bump_mm", "steps"), "sweep")
     bump = _pair(read, sweep_table, "bump_mm", "sweep", [-50.0, 50.0])
@@ -183,6 +194,9 @@ def load_study(path: str | Path) -> Study:
     targets = []
     for i, table in enumerate(_array_of_tables(read, data, "target")):
         prefix = f"target[{i}]"
+        if "design" in table:
+            targets.append(_design_target(read, table, prefix, vehicle, axle, corner))
+            continue
         read.keys(table, ("column", "travel_mm", "value", "reference", "tolerance", "weight"),
                   prefix, required=("column",))
         column = read.choice(table, "column", columns, prefix, what="metric")
@@ -243,4 +257,24 @@ def load_study(path: str | Path) -> Study:
     return Study(name=read.string(data, "name", default=path.stem), source=source,
                  corner=corner, mode=mode, travel_mm=travel, variables=tuple(variables),
                  targets=tuple(targets), boxes=tuple(boxes), min_lengths=tuple(lengths),
-                 starts=starts, samples=samples, seed=seed, doe_method=method)
+                 starts=starts, samples=samples, seed=seed, doe_method=method,
+                 vehicle=vehicle, axle=axle)
+
+
+def _design_target(read: Reader, table: dict, prefix: str, vehicle: Vehicle | None, axle: str,
+                   corner: Corner) -> TargetCurve:
+    """``design = "SECTION.KEY"`` (a design-chain output), ``value``,
+    ``tolerance``, ``weight``: one residual row."""
+    from suspkit.study.design_targets import design_outputs, with_corner
+
+    read.keys(table, ("design", "value", "tolerance", "weight"), prefix,
+              required=("design", "value"))
+    if vehicle is None:
+        read.fail(f"{prefix}.design", "a design target needs vehicle = \"FILE.toml\" in the study")
+    names = sorted(design_outputs(with_corner(vehicle, axle, corner)))
+    name = read.choice(table, "design", names, prefix, what="design output")
+    value = read.number(table, "value", prefix)
+    tolerance = read.positive(table, "tolerance", prefix, required=False) or 1.0
+    weight = read.positive(table, "weight", prefix, required=False) or 1.0
+    return TargetCurve(name, (0.0, 0.0), np.array([value]), np.array([0]), tolerance, weight,
+                       kind="design")

@@ -46,9 +46,12 @@ def before_after_png(study: Study, result: StudyResult) -> bytes:
     travel = study.travel_mm
     before = bump_sweep(study.corner, travel)
     after = bump_sweep(candidate(study, result.best.x), travel)
-    n = len(study.targets)
+    curves = [t for t in study.targets if t.kind == "curve"]   # design targets: summary
+    n = max(len(curves), 1)
     fig = Figure(figsize=(4.2 * n, 3.6), layout="constrained")
-    for k, t in enumerate(study.targets):
+    if not curves:
+        fig.add_subplot(1, 1, 1).set_title("no curve targets", fontsize=9)
+    for k, t in enumerate(curves):
         ax = fig.add_subplot(1, n, k + 1)
         x = travel[t.states]
         ax.fill_between(x, t.values - t.tolerance, t.values + t.tolerance, color="tab:green",
@@ -59,7 +62,8 @@ def before_after_png(study: Study, result: StudyResult) -> bytes:
         ax.set_xlabel("travel_mm")
         ax.set_title(t.column, fontsize=9)
         ax.grid(alpha=0.3)
-    fig.axes[0].legend(fontsize=7)
+    if curves:
+        fig.axes[0].legend(fontsize=7)
     return figure_png(fig)
 
 
@@ -74,9 +78,11 @@ def summary_lines(study: Study, result: StudyResult) -> list[str]:
                                      result.attribution, strict=True):
             i = int(np.argmax(lin))
             top = int(np.argmax(share[i]))
+            where = (f" (at travel {study.travel_mm[t.states[i]]:+g} mm)"
+                     if t.kind == "curve" else "")
             lines.append(f"  {t.column}: std MC {np.sqrt(mc[i]):.4g}, linearised "
-                         f"{np.sqrt(lin[i]):.4g} (at travel {study.travel_mm[t.states[i]]:+g}"
-                         f" mm); {100 * share[i, top]:.0f} % from {study.variables[top].name}")
+                         f"{np.sqrt(lin[i]):.4g}{where}; "
+                         f"{100 * share[i, top]:.0f} % from {study.variables[top].name}")
         return lines
     if result.best is None:
         lines.append("no feasible candidate")
