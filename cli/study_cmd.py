@@ -28,9 +28,11 @@ def register(app: typer.Typer) -> None:
     app.command("study")(study)
 
 
-def fingerprint(path: Path, corner_source: str) -> str:
+def fingerprint(path: Path, *sources: str) -> str:
+    """The study file's and its corner's (and vehicle's) bytes, hashed."""
     digest = hashlib.sha256(path.read_bytes())
-    digest.update(Path(corner_source).read_bytes())
+    for source in sources:
+        digest.update(Path(source).read_bytes())
     return digest.hexdigest()
 
 
@@ -55,7 +57,8 @@ def study(
     if folder.exists() and not folder.is_dir():
         raise SuspkitInputError("exists and is not a folder", source=str(folder), key="--out")
     folder.mkdir(parents=True, exist_ok=True)
-    store = Store(folder / "study.sqlite", fingerprint(file, spec.corner.source), resume)
+    sources = [spec.corner.source] + ([spec.vehicle.source] if spec.vehicle else [])
+    store = Store(folder / "study.sqlite", fingerprint(file, *sources), resume)
     with ExitStack() as stack:
         executor = LocalExecutor()
         if scheduler is not None or n_workers != 0:
