@@ -116,3 +116,40 @@ def test_design_target_without_vehicle_is_an_error(capsys, tmp_path):
     result = run_cli(capsys, "study", str(path), "--out", str(tmp_path / "o"), "--workers", "0")
     code, err = result.code, result.stderr
     assert code == 2 and "needs vehicle" in err, err
+
+
+def test_load_target_against_the_independent_free_body_solve(tmp_path):
+    from suspkit.linkage import Linkage
+    from suspkit.loads.cases import BUILTIN, AxleLoading, case_load, loads_at
+    from suspkit.loads.reference import reference_loads
+    from suspkit.study.design_targets import with_corner
+
+    study = load_study(study_file(tmp_path, '''
+        [[target]]
+        load = "tie_rod_N"
+        case = "cornering_outer"
+        peak = "abs"
+        travel_mm = [-20, 20]
+        value = 600.0
+        tolerance = 10.0
+        '''))
+    x = np.array([12.0])
+    moved = evaluate(study, 0, x, jacobian=True)
+    corner = candidate(study, x)
+    linkage = Linkage(corner)
+    motion = linkage.solve_path(study.travel_mm)
+    loading = AxleLoading.of(with_corner(study.vehicle, "front", corner), "front")
+    load = case_load(BUILTIN["cornering_outer"], loading)
+    forces = [reference_loads(corner, s, loads_at(load, motion, i, linkage)).members_N["tie_rod"]
+              for i, s in enumerate(motion)]
+    peak = max(abs(f) for f in forces)
+    np.testing.assert_allclose(moved.values[0][0], peak, rtol=1e-6)
+    np.testing.assert_allclose(moved.residual[0], (peak - 600.0) / 10.0, rtol=1e-6)
+    assert moved.jacobian.shape == (1, 1) and np.isfinite(moved.jacobian).all()
+
+
+def test_load_target_bad_column_is_one_line(capsys, tmp_path):
+    path = study_file(tmp_path, '[[target]]\nload = "tie_rod"\ncase = "bump"\nvalue = 1\n')
+    result = run_cli(capsys, "study", str(path), "--out", str(tmp_path / "o"), "--workers", "0")
+    assert result.code == 2 and "target[0].load: unknown force column 'tie_rod'" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1

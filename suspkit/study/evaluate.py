@@ -19,7 +19,7 @@ from suspkit.study.spec import Study
 from suspkit.sweep import bump_sweep
 
 INFEASIBLE_RESIDUAL = 1e3   # per residual row of an infeasible candidate (least squares)
-DESIGN_STEP_MM = 1e-3       # central-difference step of the design-chain rows' Jacobian
+SCALAR_STEP_MM = 1e-3       # central-difference step of the design / load rows' Jacobian
 
 
 @dataclass(frozen=True)
@@ -78,30 +78,41 @@ def _packaging(study: Study, corner: Corner) -> str | None:
     return None
 
 
-def _design_rows(study: Study, x: np.ndarray, corner: Corner, jacobian: bool
-                 ) -> tuple[dict[str, float], dict[str, np.ndarray]]:
-    """The design-chain outputs the targets name, with the candidate on the
-    study's axle, and (``jacobian``) their derivatives (n_variables,) by
-    central differences of the whole chain, step DESIGN_STEP_MM (the chain's
-    own formulas are not differentiated exactly)."""
-    names = [t.column for t in study.targets if t.kind == "design"]
-    if not names:
+def _scalar_values(study: Study, corner: Corner) -> dict[int, float]:
+    """Target index -> value of each design-chain and load target for
+    ``corner`` (the chain run once, on the vehicle with the candidate on the
+    study's axle)."""
+    vehicle = with_corner(study.vehicle, study.axle, corner) if study.vehicle else None
+    chain = None
+    out = {}
+    for k, t in enumerate(study.targets):
+        if t.kind == "design":
+            chain = chain or design_outputs(vehicle)
+            out[k] = chain[t.column]
+        elif t.kind == "load":
+            out[k] = t.output(corner, vehicle, study.axle)
+    return out
+
+
+def _scalar_rows(study: Study, x: np.ndarray, corner: Corner, jacobian: bool
+                 ) -> tuple[dict[int, float], dict[int, np.ndarray]]:
+    """The design-chain and load targets' values and (``jacobian``) their
+    derivatives (n_variables,) by central differences of the whole chain /
+    statics, step SCALAR_STEP_MM (those formulas are not differentiated
+    exactly)."""
+    if all(t.kind == "curve" for t in study.targets):
         return {}, {}
-
-    def outputs(c: Corner) -> dict[str, float]:
-        found = design_outputs(with_corner(study.vehicle, study.axle, c))
-        return {n: found[n] for n in names}
-
-    values = outputs(corner)
+    values = _scalar_values(study, corner)
     if not jacobian:
         return values, {}
-    slopes = {n: np.zeros(len(x)) for n in names}
-    for k in range(len(x)):
+    slopes = {k: np.zeros(len(x)) for k in values}
+    for i in range(len(x)):
         step = np.zeros(len(x))
-        step[k] = DESIGN_STEP_MM
-        up, down = outputs(candidate(study, x + step)), outputs(candidate(study, x - step))
-        for n in names:
-            slopes[n][k] = (up[n] - down[n]) / (2 * DESIGN_STEP_MM)
+        step[i] = SCALAR_STEP_MM
+        up = _scalar_values(study, candidate(study, x + step))
+        down = _scalar_values(study, candidate(study, x - step))
+        for k in values:
+            slopes[k][i] = (up[k] - down[k]) / (2 * SCALAR_STEP_MM)
     return values, slopes
 
 
@@ -125,13 +136,13 @@ def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
             table = {c: sens.values[:, k] for k, c in enumerate(sens.columns)}
         else:
             table = bump_sweep(corner, study.travel_mm)
-        design = _design_rows(study, x, corner, jacobian)
+        scalar, slopes = _scalar_rows(study, x, corner, jacobian)
     except SuspkitInputError as err:     # no assembly, lock-up inside the travel
         return infeasible(str(err))
     residual, values, jac = [], [], []
-    for t in study.targets:
-        if t.kind == "design":
-            v, dv = np.array([design[0][t.column]]), design[1].get(t.column)
+    for k, t in enumerate(study.targets):
+        if t.kind != "curve":
+            v, dv = np.array([scalar[k]]), slopes.get(k)
         else:
             v = table[t.column][t.states]
             dv = sens.column(t.column)[t.states] if jacobian else None

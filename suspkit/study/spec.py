@@ -20,12 +20,14 @@ Layout (lengths mm, angles deg, left corner, ISO frame)::
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
 from suspkit.hardpoints import Corner, load_corner, read_toml
+from suspkit.study.design_targets import design_outputs, with_corner
+from suspkit.study.load_targets import PEAKS, LoadOutput
 from suspkit.sweep import bump_sweep
 from suspkit.validation import Reader
 from suspkit.vehicle import AXLES, Vehicle, load_vehicle
@@ -62,7 +64,8 @@ class TargetCurve:
     states: np.ndarray        # indices into the sweep's travels
     tolerance: float
     weight: float
-    kind: str = "curve"       # "curve" (a sweep column) or "design" (one design-chain value)
+    kind: str = "curve"       # "curve" (a sweep column), "design" (a design-chain value), "load"
+    output: LoadOutput | None = None     # "load": the peak force it takes
 
 
 @dataclass(frozen=True)
@@ -197,16 +200,13 @@ def load_study(path: str | Path) -> Study:
         if "design" in table:
             targets.append(_design_target(read, table, prefix, vehicle, axle, corner))
             continue
+        if "load" in table:
+            targets.append(_load_target(read, table, prefix, vehicle, axle, corner, travel))
+            continue
         read.keys(table, ("column", "travel_mm", "value", "reference", "tolerance", "weight"),
                   prefix, required=("column",))
         column = read.choice(table, "column", columns, prefix, what="metric")
-        lo, hi = _pair(read, table, "travel_mm", prefix, [float(travel[0]), float(travel[-1])])
-        if lo < travel[0] - 1e-9 or hi > travel[-1] + 1e-9:
-            read.fail(f"{prefix}.travel_mm", f"range {lo:g}..{hi:g} mm is outside the sweep "
-                      f"{travel[0]:g}..{travel[-1]:g} mm")
-        states = np.flatnonzero((travel >= lo - 1e-9) & (travel <= hi + 1e-9))
-        if not states.size:
-            read.fail(f"{prefix}.travel_mm", "holds no sweep state: widen it or add steps")
+        (lo, hi), states = _travel_states(read, table, prefix, travel)
         if ("value" in table) == ("reference" in table):
             read.fail(f"{prefix}.value", "give one of value / reference")
         if "value" in table:
@@ -261,12 +261,51 @@ def load_study(path: str | Path) -> Study:
                  vehicle=vehicle, axle=axle)
 
 
+def _travel_states(read: Reader, table: dict, prefix: str, travel: np.ndarray
+                   ) -> tuple[tuple[float, float], np.ndarray]:
+    """A target's ``travel_mm`` range (default the sweep) and its sweep states."""
+    lo, hi = _pair(read, table, "travel_mm", prefix, [float(travel[0]), float(travel[-1])])
+    if lo < travel[0] - 1e-9 or hi > travel[-1] + 1e-9:
+        read.fail(f"{prefix}.travel_mm", f"range {lo:g}..{hi:g} mm is outside the sweep "
+                  f"{travel[0]:g}..{travel[-1]:g} mm")
+    states = np.flatnonzero((travel >= lo - 1e-9) & (travel <= hi + 1e-9))
+    if not states.size:
+        read.fail(f"{prefix}.travel_mm", "holds no sweep state: widen it or add steps")
+    return (lo, hi), states
+
+
+def _load_target(read: Reader, table: dict, prefix: str, vehicle: Vehicle | None, axle: str,
+                 corner: Corner, travel: np.ndarray) -> TargetCurve:
+    """``load = "tie_rod_N"`` (a force column of the case table), ``case``
+    (a built-in load case; one with accelerations needs the study's vehicle),
+    ``peak`` (abs | tension | compression), ``travel_mm``, ``value``,
+    ``tolerance``, ``weight``: one residual row, N."""
+    from suspkit.loads.cases import BUILTIN
+
+    read.keys(table, ("load", "case", "peak", "travel_mm", "value", "tolerance", "weight"),
+              prefix, required=("load", "case", "value"))
+    case = BUILTIN[read.choice(table, "case", BUILTIN, prefix, what="load case")]
+    if vehicle is None and not case.explicit:
+        read.fail(f"{prefix}.case", f"case {case.name!r} needs vehicle = \"FILE.toml\" in the "
+                  "study (its wheel loads come from the vehicle)")
+    peak = read.choice(table, "peak", PEAKS, prefix, default="abs", what="peak")
+    span, states = _travel_states(read, table, prefix, travel)
+    output = LoadOutput(case, "", peak, tuple(float(t) for t in travel[states]))
+    vehicle_now = with_corner(vehicle, axle, corner) if vehicle is not None else None
+    column = read.choice(table, "load", output.columns(corner, vehicle_now, axle), prefix,
+                         what="force column")
+    value = read.number(table, "value", prefix)
+    tolerance = read.positive(table, "tolerance", prefix, required=False) or 1.0
+    weight = read.positive(table, "weight", prefix, required=False) or 1.0
+    return TargetCurve(f"{column} {peak} peak, {case.name}", span, np.array([value]),
+                       np.array([0]), tolerance, weight, kind="load",
+                       output=replace(output, column=column))
+
+
 def _design_target(read: Reader, table: dict, prefix: str, vehicle: Vehicle | None, axle: str,
                    corner: Corner) -> TargetCurve:
     """``design = "SECTION.KEY"`` (a design-chain output), ``value``,
     ``tolerance``, ``weight``: one residual row."""
-    from suspkit.study.design_targets import design_outputs, with_corner
-
     read.keys(table, ("design", "value", "tolerance", "weight"), prefix,
               required=("design", "value"))
     if vehicle is None:
