@@ -16,6 +16,7 @@ from suspkit.study.design_targets import design_outputs, with_corner
 from suspkit.study.implicit import Parameters
 from suspkit.study.sensitivity import bump_sensitivity
 from suspkit.study.spec import Study
+from suspkit.study.variables import moved_points
 from suspkit.sweep import bump_sweep
 
 INFEASIBLE_RESIDUAL = 1e3   # per residual row of an infeasible candidate (least squares)
@@ -42,26 +43,21 @@ class Evaluation:
         return 0.5 * float(self.residual @ self.residual) if self.status == "ok" else np.inf
 
 
-def seeds(study: Study) -> np.ndarray:
-    """d parameters / d variables (P, n): each variable moves its points along
-    its direction."""
+def seeds(study: Study, x=None) -> np.ndarray:
+    """d parameters / d variables (P, n) at ``x`` (default the file's design):
+    each variable's points moved or turned (:mod:`suspkit.study.variables`)."""
+    x = np.zeros(len(study.variables)) if x is None else np.asarray(x, dtype=float)
     names = Parameters.of(study.corner).names
     out = np.zeros((len(names), len(study.variables)))
-    for k, var in enumerate(study.variables):
-        for point in var.points:
-            for axis, component in zip("xyz", var.direction, strict=True):
-                out[names.index(f"points.{point}.{axis}"), k] += component
+    for point, slope in moved_points(study.variables, study.corner.points, x)[1].items():
+        for i, axis in enumerate("xyz"):
+            out[names.index(f"points.{point}.{axis}")] = slope[i]
     return out
 
 
 def candidate(study: Study, x: np.ndarray) -> Corner:
-    """The study's corner with each variable's points moved by x (mm)."""
-    moved = {}
-    base = study.corner.points
-    for var, value in zip(study.variables, x, strict=True):
-        for point in var.points:
-            moved[point] = moved.get(point, base[point]) + value * np.array(var.direction)
-    return study.corner.with_points(**moved)
+    """The study's corner with each variable's points moved by x (mm, deg)."""
+    return study.corner.with_points(**moved_points(study.variables, study.corner.points, x)[0])
 
 
 def _packaging(study: Study, corner: Corner) -> str | None:
@@ -132,7 +128,7 @@ def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
         if reason is not None:
             return infeasible(reason)
         if jacobian:
-            sens = bump_sensitivity(corner, study.travel_mm, seeds=seeds(study))
+            sens = bump_sensitivity(corner, study.travel_mm, seeds=seeds(study, x))
             table = {c: sens.values[:, k] for k, c in enumerate(sens.columns)}
         else:
             table = bump_sweep(corner, study.travel_mm)

@@ -97,13 +97,13 @@ def start_points(study: Study) -> np.ndarray:
 def tolerance_samples(study: Study) -> np.ndarray:
     """Normal samples, sigma = tolerance / 3, from scrambled Sobol points."""
     unit = _scaled_sobol(study, study.samples, study.seed)
-    sigma = np.array([v.tolerance_mm for v in study.variables]) / 3.0
+    sigma = np.array([v.tolerance for v in study.variables]) / 3.0
     return norm.ppf(np.clip(unit, 1e-12, 1 - 1e-12)) * sigma
 
 
 def doe_problem(study: Study) -> dict:
     return {"num_vars": len(study.variables), "names": [v.name for v in study.variables],
-            "bounds": [list(v.bounds_mm) for v in study.variables]}
+            "bounds": [list(v.bounds) for v in study.variables]}
 
 
 def doe_samples(study: Study) -> np.ndarray:
@@ -214,7 +214,7 @@ def _tolerance_result(study: Study, store: Store) -> StudyResult:
     passed = sum(all(np.all(np.abs(v - t.values) <= t.tolerance)
                      for v, t in zip(e.values, study.targets, strict=True)) for e in ok)
     nominal = evaluate(study, -1, np.zeros(len(study.variables)), jacobian=True)
-    sigma = np.array([v.tolerance_mm for v in study.variables]) / 3.0
+    sigma = np.array([v.tolerance for v in study.variables]) / 3.0
     mc, linear, shares = [], [], []
     row = 0
     for k, t in enumerate(study.targets):

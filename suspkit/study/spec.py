@@ -41,15 +41,24 @@ NOT_TARGETS = ("travel_mm", "closure_residual_mm")
 
 @dataclass(frozen=True)
 class Variable:
-    """Points moved together by the variable's value (mm) along ``direction``
-    (unit), within ``bounds_mm`` of the file; ``tolerance_mm`` the shop's
-    +- tolerance (tolerance mode: normal, 3 sigma)."""
+    """Points moved together by the variable's value: ``kind`` "translate"
+    (mm along the unit ``direction``, each point times its sign in
+    ``signs``) or "rotate" (deg about the unit ``direction`` through
+    ``center_mm``); within ``bounds`` of the file (mm or deg, ``unit``);
+    ``tolerance`` the shop's +- tolerance (tolerance mode: normal, 3 sigma)."""
 
     name: str
     points: tuple[str, ...]
     direction: tuple[float, float, float]
-    bounds_mm: tuple[float, float]
-    tolerance_mm: float
+    bounds: tuple[float, float]
+    tolerance: float
+    kind: str = "translate"
+    signs: tuple[float, ...] = ()
+    center_mm: tuple[float, float, float] | None = None
+
+    @property
+    def unit(self) -> str:
+        return "deg" if self.kind == "rotate" else "mm"
 
 
 @dataclass(frozen=True)
@@ -103,11 +112,11 @@ class Study:
 
     @property
     def lower(self) -> np.ndarray:
-        return np.array([v.bounds_mm[0] for v in self.variables])
+        return np.array([v.bounds[0] for v in self.variables])
 
     @property
     def upper(self) -> np.ndarray:
-        return np.array([v.bounds_mm[1] for v in self.variables])
+        return np.array([v.bounds[1] for v in self.variables])
 
 
 def _pair(read: Reader, table: dict, key: str, prefix: str, default=None) -> tuple[float, float]:
@@ -136,6 +145,72 @@ def _point(read: Reader, corner: Corner, name, key: str) -> str:
     return name
 
 
+VARIABLE_KEYS = ("name", "points", "axis", "signs", "bounds_mm", "tolerance_mm", "rotate",
+                 "about", "bounds_deg", "tolerance_deg")
+
+
+def _direction(read: Reader, value, key: str) -> tuple[float, float, float]:
+    if isinstance(value, str):
+        if value not in AXES:
+            read.fail(key, f"must be x, y, z or [dx, dy, dz], got {value!r}")
+        return AXES[value]
+    d = np.array(read.vector(value, key))
+    if not np.linalg.norm(d) > 0:
+        read.fail(key, "must not be zero")
+    return tuple(d / np.linalg.norm(d))
+
+
+def _variable(read: Reader, corner: Corner, table: dict, prefix: str) -> Variable:
+    """A translation (``axis``, ``bounds_mm``, ``tolerance_mm``, optional
+    ``signs`` per point) or a rotation (``rotate`` = its axis, ``about`` = a
+    point name or [x, y, z] mm, default the points' mean, ``bounds_deg``,
+    ``tolerance_deg``) of ``points``."""
+    read.keys(table, VARIABLE_KEYS, prefix, required=("points",))
+    points = table["points"]
+    points = [points] if isinstance(points, str) else points
+    if not isinstance(points, list) or not points:
+        read.fail(f"{prefix}.points", "must be a point name or a list of them")
+    points = tuple(_point(read, corner, p, f"{prefix}.points") for p in points)
+    if ("axis" in table) == ("rotate" in table):
+        read.fail(f"{prefix}.axis", "give one of axis (a translation) / rotate (a rotation)")
+    rotate = "rotate" in table
+    unit = "deg" if rotate else "mm"
+    wrong = [k for k in (("signs", "bounds_mm", "tolerance_mm") if rotate
+                         else ("about", "bounds_deg", "tolerance_deg")) if k in table]
+    if wrong:
+        what = "rotation" if rotate else "translation"
+        read.fail(f"{prefix}.{wrong[0]}", f"does not apply to a {what}")
+    key = "rotate" if rotate else "axis"
+    direction = _direction(read, table[key], f"{prefix}.{key}")
+    bounds = _pair(read, table, f"bounds_{unit}", prefix, [-10.0, 10.0] if not rotate
+                   else [-5.0, 5.0])
+    if not bounds[0] <= 0.0 <= bounds[1]:
+        read.fail(f"{prefix}.bounds_{unit}", "must contain 0 (the file's own position)")
+    tol = read.positive(table, f"tolerance_{unit}", prefix, required=False) or 0.1
+    signs = tuple(1.0 for _ in points)
+    if "signs" in table:
+        signs = table["signs"]
+        if not isinstance(signs, list) or len(signs) != len(points) or any(
+                s not in (1, -1) for s in signs):
+            read.fail(f"{prefix}.signs", f"must be a list of {len(points)} values 1 or -1, "
+                      "one per point")
+        signs = tuple(float(s) for s in signs)
+    center = None
+    if rotate:
+        about = table.get("about")
+        if about is None:
+            center = tuple(np.mean([corner.points[p] for p in points], axis=0))
+        elif isinstance(about, str):
+            center = tuple(corner.points[_point(read, corner, about, f"{prefix}.about")])
+        else:
+            center = tuple(read.vector(about, f"{prefix}.about"))
+    label = table[key] if isinstance(table[key], str) else "dir"
+    name = read.string(table, "name", prefix, default="+".join(points) + (
+        f".rot_{label}" if rotate else f".{label}"))
+    return Variable(name, points, direction, bounds, tol, "rotate" if rotate else "translate",
+                    signs, tuple(float(c) for c in center) if center is not None else None)
+
+
 def load_study(path: str | Path) -> Study:
     """Read and check a study file."""
     path = Path(path)
@@ -162,33 +237,8 @@ def load_study(path: str | Path) -> Study:
                             bounds=(2, 401)))
     travel = np.linspace(*bump, steps)
 
-    variables = []
-    for i, table in enumerate(_array_of_tables(read, data, "variable")):
-        prefix = f"variable[{i}]"
-        read.keys(table, ("name", "points", "axis", "bounds_mm", "tolerance_mm"), prefix,
-                  required=("points", "axis"))
-        points = table["points"]
-        points = [points] if isinstance(points, str) else points
-        if not isinstance(points, list) or not points:
-            read.fail(f"{prefix}.points", "must be a point name or a list of them")
-        points = tuple(_point(read, corner, p, f"{prefix}.points") for p in points)
-        axis = table["axis"]
-        if isinstance(axis, str):
-            if axis not in AXES:
-                read.fail(f"{prefix}.axis", f"must be x, y, z or [dx, dy, dz], got {axis!r}")
-            direction = AXES[axis]
-        else:
-            d = np.array(read.vector(axis, f"{prefix}.axis"))
-            if not np.linalg.norm(d) > 0:
-                read.fail(f"{prefix}.axis", "must not be zero")
-            direction = tuple(d / np.linalg.norm(d))
-        bounds = _pair(read, table, "bounds_mm", prefix, [-10.0, 10.0])
-        if not bounds[0] <= 0.0 <= bounds[1]:
-            read.fail(f"{prefix}.bounds_mm", "must contain 0 (the file's own position)")
-        tol = read.positive(table, "tolerance_mm", prefix, required=False) or 0.1
-        name = read.string(table, "name", prefix, default="+".join(points) + "." + (
-            axis if isinstance(axis, str) else "dir"))
-        variables.append(Variable(name, points, direction, bounds, tol))
+    variables = [_variable(read, corner, table, f"variable[{i}]")
+                 for i, table in enumerate(_array_of_tables(read, data, "variable"))]
     if not variables:
         read.fail("variable", "needs at least one [[variable]]")
 
