@@ -95,6 +95,7 @@ def test_bar_carries_its_share_by_virtual_work(tmp_path):
     data = tomllib.loads(open("hardpoints/ecoprt.toml").read())
     data["front"]["corner"] = os.path.abspath("hardpoints/pushrod_fsae.toml")
     data["rear"]["corner"] = os.path.abspath("hardpoints/ecoprt_rear.toml")
+    data["front"]["tire"]["radius_mm"] = 228.0      # the push-rod corner's wheel
     del data["front"]["arb"]["motion_ratio"]
     vehicle = vehicle_from_dict(data, source="veh", base_dir=tmp_path)
     front = AxleLoading.of(vehicle, "front")

@@ -332,7 +332,7 @@ def _decel(decel_g: float) -> float:
     return check_number(decel_g, key="decel_g", low=0.0, high=1.5, positive=True, unit=" g")
 
 
-def iso8608_profile(road_class: str, length_m: float, *, track_m: float, seed: int = 0,
+def iso8608_profile(road_class: str, length_m: float, *, track_m: float | None, seed: int = 0,
                     spacing_m: float = 0.05) -> np.ndarray:
     """(K, 3) [distance m, z_left m, z_right m]: two wheel tracks ``track_m`` apart on an
     isotropic random surface with the ISO 8608 displacement PSD
@@ -343,7 +343,8 @@ def iso8608_profile(road_class: str, length_m: float, *, track_m: float, seed: i
     surface with this PSD, ``x K1(x)`` with ``x = 2 pi n track_m`` (Dodds & Robson,
     J. Sound Vib. 31, 1973; K1 the modified Bessel function): both tracks have the
     class's PSD exactly and share the long waves, so the road's cross-slope stays
-    that of a road (two independent tracks tilted a class-H road by ~60 deg)."""
+    that of a road (two independent tracks tilted a class-H road by tens of degrees).
+    ``track_m`` None: two independent tracks (each its own random phases)."""
     from scipy.special import k1
 
     road_class = road_class.upper()
@@ -355,12 +356,15 @@ def iso8608_profile(road_class: str, length_m: float, *, track_m: float, seed: i
     dn = 0.01
     n = np.arange(ROAD_BAND_CYCLES_PER_M[0], ROAD_BAND_CYCLES_PER_M[1], dn)
     amp = np.sqrt(2.0 * gd0 * (n / 0.1) ** -2 * dn)
-    x = 2.0 * np.pi * n * track_m
-    coherence = x * k1(x)
     s = np.arange(-10.0, length_m + 10.0, spacing_m)
     phase = rng.uniform(0, 2 * np.pi, n.size)
-    shift = np.arccos(np.clip(coherence, -1.0, 1.0)) * rng.choice([-1.0, 1.0], n.size)
-    tracks = [_cosine_sum(s, n, amp, phase), _cosine_sum(s, n, amp, phase + shift)]
+    if track_m is None:
+        right = rng.uniform(0, 2 * np.pi, n.size)
+    else:
+        x = 2.0 * np.pi * n * track_m
+        shift = np.arccos(np.clip(x * k1(x), -1.0, 1.0)) * rng.choice([-1.0, 1.0], n.size)
+        right = phase + shift
+    tracks = [_cosine_sum(s, n, amp, phase), _cosine_sum(s, n, amp, right)]
     ramp = np.clip(s / 10.0, 0.0, 1.0)            # fade in over the first 10 m
     return np.column_stack([s, tracks[0] * ramp, tracks[1] * ramp])
 

@@ -105,7 +105,8 @@ def ride_road(road: str, speed_kmh: float, length_m: float, *, seed: int = 0,
     independent tracks (zero left/right coherence), high-passed at 0.3 Hz at
     ``speed_kmh`` (2nd-order Butterworth, zero phase) as the seed's measured roads."""
     road_class = ROAD_CLASSES.get(road, road)
-    profile = iso8608_profile(road_class, length_m, seed=seed, spacing_m=spacing_m)
+    profile = iso8608_profile(road_class, length_m, track_m=None, seed=seed,
+                              spacing_m=spacing_m)
     cutoff = HIGH_PASS_HZ / (speed_kmh / 3.6)           # cycles per m
     sos = butter(2, cutoff, btype="highpass", fs=1.0 / spacing_m, output="sos")
     profile[:, 1:] = sosfiltfilt(sos, profile[:, 1:], axis=0)
