@@ -338,16 +338,20 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
 
 
 def _corner(table: dict, axle: str, reader: Reader, base_dir: Path | None) -> Corner | None:
-    ref = table.get("corner")
+    ref = reader.string(table, "corner", axle)
     if ref is None:
         return None
-    if not isinstance(ref, str):
-        reader.fail(f"{axle}.corner", "must be the corner file's path (a string)")
     path = Path(ref)
     if not path.is_absolute() and base_dir is not None:
         path = base_dir / path
-    if not path.is_file():
-        reader.fail(f"{axle}.corner", f"corner file {path} not found")
+    shown = str(path) if len(str(path)) <= 200 else f"{str(path)[:200]}..."
+    try:
+        found = path.is_file()
+    except (OSError, ValueError) as err:        # a name too long, a NUL byte
+        reader.fail(f"{axle}.corner", f"corner file {shown} cannot be read "
+                    f"({getattr(err, 'strerror', None) or err})")
+    if not found:
+        reader.fail(f"{axle}.corner", f"corner file {shown} not found")
     return load_corner(path)
 
 

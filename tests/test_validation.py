@@ -190,3 +190,15 @@ def test_manoeuvre_inputs_go_through_the_checked_conversion(capsys, tmp_path, op
     assert result.code == 2 and "Traceback" not in result.output
     assert len(result.stderr.strip().splitlines()) == 1
     assert fragment in result.stderr
+
+
+@pytest.mark.parametrize("ref, fragment", [
+    ("x" * 5000, "front.corner: corner file "),
+    ("a\x00b", "front.corner: corner file "),
+    (5, "front.corner: must be a string, got 5"),
+])
+def test_odd_corner_paths_in_a_vehicle_file(capsys, tmp_path, ref, fragment):
+    data = tomllib.loads((HARDPOINTS / "ecoprt.toml").read_text())
+    data["front"]["corner"] = ref
+    path = _write_vehicle(tmp_path, data)
+    _assert_one_line(run_cli(capsys, "validate", path), path, fragment)
