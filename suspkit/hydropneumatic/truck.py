@@ -17,8 +17,9 @@ import numpy as np
 
 from suspkit.dynamics.tire import DEFAULT_MAGIC_FORMULA, magic_formula_vector
 from suspkit.errors import SuspkitInputError
-from suspkit.hydropneumatic.circuit import CONFIGURATIONS, Circuit, Strut, configuration
+from suspkit.hydropneumatic.circuit import Circuit, Strut
 from suspkit.hydropneumatic.modes import StrutLayout, circuit_mode_rates, u1bar_bars
+from suspkit.hydropneumatic.suspension import CircuitSettings, read_circuit
 from suspkit.validation import Reader
 
 GRAVITY_M_S2 = 9.81
@@ -27,25 +28,6 @@ MODEL_NAME = "hydropneumatic-14dof"
 # the MF shape factors of suspkit's default set, the friction scaled per tire by mu
 FIXTURE_MAGIC_FORMULA = {**DEFAULT_MAGIC_FORMULA, "PDX1": 1.0, "PDY1": 1.0, "PKX1": 10.0,
                          "PKY1": -6.0, "PDY3": 0.0, "PVY3": 0.0, "PHY3": 0.0}
-
-
-@dataclass(frozen=True)
-class CircuitSettings:
-    """The circuit data a vehicle file gives besides the struts: ``configuration``
-    (U1, U1bar, C1, C2, C3, C1r, roll-plane, pitch-plane), gas volume per circuit
-    (m^3), polytropic index, ambient pressure (Pa; 0 takes gauge pressures as the gas
-    law's, as the spec's reference numbers do), orifice discharge coefficient, oil
-    density (kg/m^3) and the oil lines' laminar (Pa s/m^3) and turbulent (Pa s^2/m^6)
-    losses (0: none)."""
-
-    configuration: str = "C1"
-    gas_volume_m3: float = 7.772e-4
-    polytropic_index: float = 1.4
-    ambient_pressure_Pa: float = 0.0
-    discharge_coefficient: float = 0.7
-    oil_density_kg_m3: float = 860.0
-    line_laminar_Pa_s_per_m3: float = 0.0
-    line_turbulent_Pa_s2_per_m6: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -112,16 +94,8 @@ class TruckParams:
 
     def build_circuit(self, name: str | None = None) -> Circuit:
         """The :class:`Circuit` of configuration ``name`` (default: the file's)."""
-        s = self.circuit
-        return configuration(name or s.configuration, self.front_strut, self.rear_strut,
-                             self.static_strut_loads_N(), gas_volume_m3=s.gas_volume_m3,
-                             polytropic_index=s.polytropic_index,
-                             ambient_pressure_Pa=s.ambient_pressure_Pa,
-                             discharge_coefficient=s.discharge_coefficient,
-                             oil_density_kg_m3=s.oil_density_kg_m3,
-                             line_laminar_Pa_s_per_m3=s.line_laminar_Pa_s_per_m3,
-                             line_turbulent_Pa_s2_per_m6=s.line_turbulent_Pa_s2_per_m6,
-                             source=self.name)
+        return self.circuit.build(self.front_strut, self.rear_strut,
+                                  self.static_strut_loads_N(), name, self.name)
 
     def bars_Nm_per_rad(self) -> tuple[float, float]:
         """(front, rear) anti-roll bar stiffness: the file's, or for U1bar without them
@@ -148,9 +122,6 @@ _SECTIONS = {
 # keys that may be zero (or absent, with the default)
 _NON_NEGATIVE = {"mass": ("roll_yaw_product_kgm2",), "geometry": ("cg_above_roll_axis_m",),
                  "tires": ("front_tire_damping_N_s_per_m", "rear_tire_damping_N_s_per_m")}
-_STRUT_KEYS = ("bore_m", "rod_m", "damping_N_s_per_m", "orifice_area_m2", "check_area_m2")
-_BARS = ("front_arb_Nm_per_rad", "rear_arb_Nm_per_rad")
-_SETTINGS = tuple(CircuitSettings.__dataclass_fields__)
 
 
 def truck_from_dict(data: dict, source: str = "<truck>") -> TruckParams:
@@ -171,32 +142,15 @@ def truck_from_dict(data: dict, source: str = "<truck>") -> TruckParams:
                                       bounds=(0.0, 1e9))
     if not values["cg_above_roll_axis_m"] < values["cg_height_m"]:
         read.fail("geometry.cg_above_roll_axis_m", "must be below cg_height_m")
-    circuit = read.table(data, "circuit")
-    read.keys(circuit, (*_SETTINGS, *_BARS, "front_strut", "rear_strut"), "circuit")
-    struts = {}
-    for axle in ("front", "rear"):
-        where = f"circuit.{axle}_strut"
-        table = read.table(circuit, f"{axle}_strut", "circuit")
-        read.keys(table, _STRUT_KEYS, where, required=_STRUT_KEYS[:3])
-        bore, rod = read.positive(table, "bore_m", where), read.positive(table, "rod_m", where)
-        if not rod < bore:
-            read.fail(where, "needs rod_m < bore_m")
-        valve = {k: read.number(table, k, where, bounds=(0.0, 1.0))
-                 for k in _STRUT_KEYS[3:] if k in table}
-        struts[axle] = Strut.from_diameters(
-            bore, rod, read.number(table, "damping_N_s_per_m", where, bounds=(0.0, 1e9)), **valve)
-    settings = {k: read.number(circuit, k, "circuit") for k in _SETTINGS[1:] if k in circuit}
-    settings["configuration"] = read.choice(circuit, "configuration", CONFIGURATIONS, "circuit",
-                                            default="C1", what="configuration")
-    bars = {k: read.number(circuit, k, "circuit", bounds=(0.0, 1e9)) for k in _BARS
-            if k in circuit}
+    settings, struts, bars = read_circuit(read, data)
     tire = read.table(data, "tire", required=False)
     read.keys(tire, ("magic_formula",), "tire")
     mf = {**FIXTURE_MAGIC_FORMULA, **read.table(tire, "magic_formula", "tire", required=False)}
     magic_formula_vector(mf, source=source, key="tire.magic_formula")     # checks the names
     name = read.string(data, "name", default=Path(source).stem)
     truck = TruckParams(name=name, front_strut=struts["front"], rear_strut=struts["rear"],
-                        circuit=CircuitSettings(**settings), magic_formula=mf, **bars, **values)
+                        circuit=settings, magic_formula=mf, front_arb_Nm_per_rad=bars[0],
+                        rear_arb_Nm_per_rad=bars[1], **values)
     truck.build_circuit()       # pressures positive, valves realisable: fail at load time
     return truck
 

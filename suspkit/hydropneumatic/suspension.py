@@ -1,0 +1,118 @@
+"""Hydro-pneumatic struts as the suspension of a vehicle file: the ``[circuit]`` table
+(read here for both the seed-004 truck and ``[suspension] kind = "hydropneumatic"`` of
+any vehicle file), its settings, and the circuit it builds for given strut loads."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from suspkit.hydropneumatic.circuit import CONFIGURATIONS, Circuit, Strut, configuration
+from suspkit.validation import Reader
+
+SUSPENSION_KINDS = ("springs", "hydropneumatic")
+
+
+@dataclass(frozen=True)
+class CircuitSettings:
+    """The circuit data a vehicle file gives besides the struts: ``configuration``
+    (U1, U1bar, C1, C2, C3, C1r, roll-plane, pitch-plane), gas volume per circuit
+    (m^3), polytropic index, ambient pressure (Pa; 0 takes gauge pressures as the gas
+    law's, as the spec's reference numbers do), orifice discharge coefficient, oil
+    density (kg/m^3) and the oil lines' laminar (Pa s/m^3) and turbulent (Pa s^2/m^6)
+    losses (0: none)."""
+
+    configuration: str = "C1"
+    gas_volume_m3: float = 7.772e-4
+    polytropic_index: float = 1.4
+    ambient_pressure_Pa: float = 0.0
+    discharge_coefficient: float = 0.7
+    oil_density_kg_m3: float = 860.0
+    line_laminar_Pa_s_per_m3: float = 0.0
+    line_turbulent_Pa_s2_per_m6: float = 0.0
+
+
+    def build(self, front: Strut, rear: Strut, loads_N, name: str | None = None,
+              source: str = "<circuit>") -> Circuit:
+        """The :class:`Circuit` of configuration ``name`` (default: this one's) for the
+        struts carrying ``loads_N`` (fl, fr, rl, rr) at ride height."""
+        return configuration(name or self.configuration, front, rear, loads_N,
+                             gas_volume_m3=self.gas_volume_m3,
+                             polytropic_index=self.polytropic_index,
+                             ambient_pressure_Pa=self.ambient_pressure_Pa,
+                             discharge_coefficient=self.discharge_coefficient,
+                             oil_density_kg_m3=self.oil_density_kg_m3,
+                             line_laminar_Pa_s_per_m3=self.line_laminar_Pa_s_per_m3,
+                             line_turbulent_Pa_s2_per_m6=self.line_turbulent_Pa_s2_per_m6,
+                             source=source)
+
+
+@dataclass(frozen=True)
+class StrutSuspension:
+    """``[suspension] kind = "hydropneumatic"`` of a vehicle file: the struts (one
+    design per axle, acting at the wheel through the axle's motion ratio), the circuit
+    settings and the file's bars (N m/rad at the wheels; None: none, or sized by the
+    U1bar rule)."""
+
+    settings: CircuitSettings
+    front_strut: Strut
+    rear_strut: Strut
+    front_arb_Nm_per_rad: float | None = None
+    rear_arb_Nm_per_rad: float | None = None
+
+    def circuit(self, strut_loads_N, name: str | None = None, source="<vehicle>") -> Circuit:
+        return self.settings.build(self.front_strut, self.rear_strut, strut_loads_N, name,
+                                   source)
+
+
+_STRUT_KEYS = ("bore_m", "rod_m", "damping_N_s_per_m", "orifice_area_m2", "check_area_m2")
+_BARS = ("front_arb_Nm_per_rad", "rear_arb_Nm_per_rad")
+_SETTINGS = tuple(CircuitSettings.__dataclass_fields__)
+
+
+def read_circuit(read: Reader, data: dict
+                 ) -> tuple[CircuitSettings, dict[str, Strut], tuple[float | None, float | None]]:
+    """(settings, {"front": strut, "rear": strut}, (front bar, rear bar)) of the file's
+    ``[circuit]`` table, every key checked."""
+    circuit = read.table(data, "circuit")
+    read.keys(circuit, (*_SETTINGS, *_BARS, "front_strut", "rear_strut"), "circuit")
+    struts = {}
+    for axle in ("front", "rear"):
+        where = f"circuit.{axle}_strut"
+        table = read.table(circuit, f"{axle}_strut", "circuit")
+        read.keys(table, _STRUT_KEYS, where, required=_STRUT_KEYS[:3])
+        bore, rod = read.positive(table, "bore_m", where), read.positive(table, "rod_m", where)
+        if not rod < bore:
+            read.fail(where, "needs rod_m < bore_m")
+        valve = {k: read.number(table, k, where, bounds=(0.0, 1.0))
+                 for k in _STRUT_KEYS[3:] if k in table}
+        struts[axle] = Strut.from_diameters(
+            bore, rod, read.number(table, "damping_N_s_per_m", where, bounds=(0.0, 1e9)), **valve)
+    settings = {k: read.number(circuit, k, "circuit") for k in _SETTINGS[1:] if k in circuit}
+    settings["configuration"] = read.choice(circuit, "configuration", CONFIGURATIONS, "circuit",
+                                            default="C1", what="configuration")
+    bars = tuple(read.number(circuit, k, "circuit", required=False, bounds=(0.0, 1e9))
+                 for k in _BARS)
+    return CircuitSettings(**settings), struts, bars
+
+
+def read_suspension(read: Reader, data: dict) -> StrutSuspension | None:
+    """The vehicle file's ``[suspension]`` choice: None for springs (the default),
+    a :class:`StrutSuspension` for ``kind = "hydropneumatic"`` (then ``[circuit]`` is
+    required; without it a ``[circuit]`` table is an error)."""
+    table = read.table(data, "suspension", required=False)
+    read.keys(table, ("kind",), "suspension")
+    kind = read.choice(table, "kind", SUSPENSION_KINDS, "suspension", default="springs",
+                       what="suspension kind")
+    if kind == "springs":
+        if "circuit" in data:
+            read.fail("circuit", 'a [circuit] needs [suspension] kind = "hydropneumatic"')
+        return None
+    settings, struts, bars = read_circuit(read, data)
+    return StrutSuspension(settings, struts["front"], struts["rear"], *bars)
+
+
+def corner_loads(front_N: float, rear_N: float) -> np.ndarray:
+    """Strut loads (fl, fr, rl, rr) from one front and one rear value."""
+    return np.array([front_N, front_N, rear_N, rear_N], dtype=float)
