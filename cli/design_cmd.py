@@ -20,7 +20,7 @@ from suspkit.vehicle import TARGET_KEYS, check_targets, load_vehicle
 if TYPE_CHECKING:
     from suspkit.design.chain import DesignResult, Quantity
 
-SOURCE_STYLE = {"file": "cyan", "kinematics": "green", "computed": "dim"}
+SOURCE_STYLE = {"file": "cyan", "kinematics": "green", "computed": "dim", "struts": "magenta"}
 
 
 def register(app: typer.Typer) -> None:

@@ -23,6 +23,7 @@ from pathlib import Path
 from suspkit.dynamics.tire_coefficients import check_magic_formula
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import PLAUSIBLE_RADIUS_MM, Corner, load_corner, read_toml
+from suspkit.hydropneumatic.suspension import StrutSuspension, read_suspension
 from suspkit.validation import Reader
 
 AXLES = ("front", "rear")
@@ -37,7 +38,7 @@ KINEMATIC_KEYS = {
     "roll_steer_deg_per_deg": ("roll_steer_deg_per_deg", "roll_steer_deg_per_deg", 1.0),
 }
 _TOP_KEYS = {"name", "front", "rear", "wheelbase_mm", "mass", "steering", "cornering",
-             "targets", "notes"}
+             "targets", "notes", "suspension", "circuit"}
 _MASS_KEYS = {"total_kg", "sprung_kg", "cg_height_mm", "sprung_cg_height_mm",
               "cg_to_front_axle_mm", "sprung_cg_to_front_axle_mm", "unsprung_front_kg",
               "unsprung_rear_kg", "roll_inertia_kgm2", "pitch_inertia_kgm2",
@@ -45,6 +46,8 @@ _MASS_KEYS = {"total_kg", "sprung_kg", "cg_height_mm", "sprung_cg_height_mm",
 _AXLE_KEYS = {"corner", "spring_rate_N_per_m", "wheel_rate_N_per_m", "damping_N_s_per_m",
               "wheel_damping_N_s_per_m", "brake_share", "drive_share", "arb", "tire",
               *KINEMATIC_KEYS}
+_SPRING_KEYS = ("spring_rate_N_per_m", "wheel_rate_N_per_m", "damping_N_s_per_m",
+                "wheel_damping_N_s_per_m")
 _TIRE_KEYS = {"radius_mm", "vertical_rate_N_per_m", "cornering_stiffness_N_per_deg",
               "camber_stiffness_N_per_deg", "aligning_stiffness_Nm_per_deg", "magic_formula"}
 _ARB_RATE_KEYS = {"twist_rate_Nm_per_rad"}
@@ -276,6 +279,7 @@ class Vehicle:
     steering_stiffness_Nm_per_rad: float | None = None
     cornering: Cornering = field(default_factory=Cornering)
     targets: dict[str, float | str] = field(default_factory=dict)
+    suspension: StrutSuspension | None = None    # None: springs, dampers and bars per axle
 
     def axle(self, name: str) -> Axle:
         """The axle named ``"front"`` or ``"rear"`` (one of AXLES)."""
@@ -310,10 +314,11 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
     wheelbase_m = reader.positive(data, "wheelbase_mm", "") * 1e-3
     axle_tables = {axle: reader.table(data, axle, "") for axle in AXLES}
     corners = {axle: _corner(axle_tables[axle], axle, reader, base_dir) for axle in AXLES}
+    suspension = read_suspension(reader, data)
     tires = {axle: _tire(axle_tables[axle], axle, reader) for axle in AXLES}
     mass = _mass(reader.table(data, "mass", ""), wheelbase_m, tires, reader)
-    axles = {axle: _axle(axle_tables[axle], axle, corners[axle], tires[axle], reader)
-             for axle in AXLES}
+    axles = {axle: _axle(axle_tables[axle], axle, corners[axle], tires[axle], reader,
+                         struts=suspension is not None) for axle in AXLES}
     for share in ("brake_share", "drive_share"):
         total = getattr(axles["front"], share) + getattr(axles["rear"], share)
         given = any(share in axle_tables[a] for a in AXLES)
@@ -331,6 +336,7 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
         steering_stiffness_Nm_per_rad=None if stiffness is None else math.degrees(stiffness),
         cornering=_cornering(reader.table(data, "cornering", "", required=False), reader),
         targets=_targets(reader.table(data, "targets", "", required=False), reader),
+        suspension=suspension,
     )
 
 
@@ -419,9 +425,18 @@ def _mass(table: dict, wheelbase_m: float, tires: dict[str, Tire],
         file_keys=frozenset(table))
 
 
-def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Reader) -> Axle:
+def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Reader, *,
+          struts: bool = False) -> Axle:
+    """One axle; with hydro-pneumatic ``struts`` the [circuit] replaces its spring,
+    damper and bar keys."""
     reader.keys(table, _AXLE_KEYS, axle)
-    rate_key, rate = reader.one_of(table, ("spring_rate_N_per_m", "wheel_rate_N_per_m"), axle)
+    if struts:
+        for key in (*_SPRING_KEYS, "arb"):
+            if key in table:
+                reader.fail(f"{axle}.{key}", 'replaced by [circuit] with [suspension] kind = '
+                            '"hydropneumatic"')
+    rate_key, rate = reader.one_of(table, ("spring_rate_N_per_m", "wheel_rate_N_per_m"), axle,
+                                   required=not struts)
     damping_key, damping = reader.one_of(
         table, ("damping_N_s_per_m", "wheel_damping_N_s_per_m"), axle, required=False)
     overrides = {}
@@ -431,7 +446,7 @@ def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Rea
         if value is not None:
             overrides[key] = value
     return Axle(
-        name=axle, corner=corner, tire=tire, **{rate_key: rate},
+        name=axle, corner=corner, tire=tire, **({rate_key: rate} if rate_key else {}),
         **({damping_key: damping} if damping_key else {}),
         arb=_arb(reader.table(table, "arb", axle, required=False), axle, reader, corner),
         brake_share=reader.fraction(table, "brake_share", axle, 0.5),

@@ -20,9 +20,12 @@ from suspkit.design import arb, rates, ride, rollover, sizing, understeer
 from suspkit.design import load_transfer as lt
 from suspkit.design.rates import G
 from suspkit.errors import SuspkitInputError
+from suspkit.hydropneumatic.modes import StrutLayout, spring_mode_rates
+from suspkit.hydropneumatic.suspension import StrutSetup, strut_setup
 from suspkit.vehicle import AXLES, KINEMATIC_KEYS, Axle, Vehicle
 
 FILE, KINEMATICS, COMPUTED = "file", "kinematics", "computed"
+STRUTS = "struts"            # linearised from the hydro-pneumatic [circuit]
 DEFAULT_LATERAL_G = 1.0
 
 # name -> (description, rolling weight, overturning term)
@@ -49,7 +52,7 @@ class Quantity:
 class DesignResult:
     """Sections ``front``, ``rear``, ``vehicle`` (and ``sizing`` with targets):
     ordered dicts of name -> :class:`Quantity`; ``notes`` say what was left
-    out and why."""
+    out and why; ``struts`` the linearised hydro-pneumatic struts (None: springs)."""
 
     name: str
     front: dict[str, Quantity] = field(default_factory=dict)
@@ -57,6 +60,7 @@ class DesignResult:
     vehicle: dict[str, Quantity] = field(default_factory=dict)
     sizing: dict[str, dict[str, Quantity]] | None = None
     notes: list[str] = field(default_factory=list)
+    struts: StrutSetup | None = None
 
     def section(self, name: str) -> dict[str, Quantity]:
         return {"front": self.front, "rear": self.rear, "vehicle": self.vehicle}[name]
@@ -100,6 +104,7 @@ def design(vehicle: Vehicle, targets: dict | None = None, *, size: bool = True) 
     chain.rollover()
     chain.understeer()
     chain.anti_geometry()
+    chain.modes()
     merged = {**vehicle.targets, **(targets or {})}
     if merged and size:
         result.sizing = chain.size(merged)
@@ -123,8 +128,24 @@ class _Chain:
 
     # -- per axle -----------------------------------------------------------------
     def axles(self) -> None:
+        self.struts = self.r.struts = self._strut_setup()
         for name in AXLES:
             self._axle(name, self.v.axle(name))
+
+    def layout(self) -> StrutLayout:
+        """The wheels' positions: sprung CG to the axles and half tracks (m)."""
+        a = self.v.mass.sprung_cg_to_front_axle_m
+        return StrutLayout(a, self.v.wheelbase_m - a, self.v.front.kinematics.track_m / 2,
+                           self.v.rear.kinematics.track_m / 2)
+
+    def _strut_setup(self) -> StrutSetup | None:
+        """The hydro-pneumatic struts linearised at the static state (None: springs)."""
+        if self.v.suspension is None:
+            return None
+        corner = tuple(self.sprung_weight_N * self.sprung_share[n] / 2.0 for n in AXLES)
+        return strut_setup(self.v.suspension, motion_ratios=tuple(
+            self.v.axle(n).kinematics.motion_ratio for n in AXLES), corner_sprung_N=corner,
+            layout=self.layout(), source=self.v.source)
 
     def _axle(self, name: str, axle: Axle) -> None:
         out = self.r.section(name)
@@ -146,7 +167,13 @@ class _Chain:
         out["static_axle_load_N"] = Quantity(axle_load)
         out["sprung_corner_mass_kg"] = Quantity(corner_mass)
 
-        if axle.spring_rate_N_per_m is not None:
+        if self.struts is not None:             # the struts' bounce rate per wheel
+            i = 0 if name == "front" else 2
+            wheel = float(self.struts.wheel_stiffness_N_per_m[i].sum())
+            out["spring_rate_N_per_m"] = Quantity(
+                float(self.struts.circuit.stiffness_N_per_m()[i].sum()), STRUTS)
+            out["wheel_rate_N_per_m"] = Quantity(wheel, STRUTS)
+        elif axle.spring_rate_N_per_m is not None:
             spring = axle.spring_rate_N_per_m
             wheel = rates.wheel_rate_N_per_m(spring, kin.motion_ratio)
             out["spring_rate_N_per_m"] = Quantity(spring, FILE)
@@ -170,7 +197,11 @@ class _Chain:
     def _quarter_car(self, name: str, axle: Axle, wheel_rate: float, damper_mr: float) -> None:
         out = self.r.section(name)
         si = self.si[name]
-        if axle.wheel_damping_N_s_per_m is not None:
+        if self.struts is not None:
+            i = 0 if name == "front" else 2
+            damping = float(self.struts.wheel_damping_N_s_per_m[i].sum())
+            source = STRUTS
+        elif axle.wheel_damping_N_s_per_m is not None:
             damping, source = axle.wheel_damping_N_s_per_m, FILE
         elif axle.damping_N_s_per_m is not None:
             damping, source = axle.damping_N_s_per_m * damper_mr**2, COMPUTED
@@ -200,6 +231,14 @@ class _Chain:
         track = si["track_m"]
         springs = rates.axle_roll_stiffness_Nm_per_rad(wheel_rate, track)
         bar, bar_source, twist = self._arb(name, axle, track)
+        if self.struts is not None:            # the axle's share of the circuit's roll rate
+            modes = self.struts.modes(self.layout())
+            front_struts = modes.front_roll_Nm_per_rad - self.struts.bars_Nm_per_rad[0]
+            rear_struts = (modes.roll_Nm_per_rad - modes.front_roll_Nm_per_rad
+                           - self.struts.bars_Nm_per_rad[1])
+            springs = front_struts if name == "front" else rear_struts
+            bar = self.struts.bars_Nm_per_rad[0 if name == "front" else 1]
+            bar_source = STRUTS
         tires = arb.tire_roll_stiffness_Nm_per_rad(si["tire_rate"], track)
         suspension = springs + bar
         total = rates.series_rate(suspension, tires)
@@ -240,6 +279,32 @@ class _Chain:
         return roll, COMPUTED, twist
 
     # -- vehicle ------------------------------------------------------------------
+    def modes(self) -> None:
+        """Suspension bounce, roll, pitch and warp stiffness and damping at the wheels
+        (tires excluded; spec hydropneumatic-14dof.md 4.5), springs or struts alike."""
+        layout = self.layout()
+        if self.struts is not None:
+            m, source = self.struts.modes(layout), STRUTS
+        else:
+            f, r = self.r.section("front"), self.r.section("rear")
+            m = spring_mode_rates(
+                self.si["front"]["wheel_rate"], self.si["rear"]["wheel_rate"],
+                f["wheel_damping_N_s_per_m"].value or 0.0,
+                r["wheel_damping_N_s_per_m"].value or 0.0, layout,
+                self.si["front"]["roll_arb"], self.si["rear"]["roll_arb"])
+            source = COMPUTED
+        out = self.r.vehicle
+        for key in ("bounce_N_per_m", "roll_Nm_per_rad", "pitch_Nm_per_rad", "warp_N_per_m"):
+            out[f"mode_{key.replace('_', '_stiffness_', 1)}"] = Quantity(getattr(m, key), source)
+        for key in ("bounce_damping_N_s_per_m", "roll_damping_Nm_s_per_rad",
+                    "pitch_damping_Nm_s_per_rad", "warp_damping_N_s_per_m"):
+            out[f"mode_{key}"] = Quantity(getattr(m, key), source)
+        if self.struts is not None:
+            c = self.struts.circuit
+            out["circuit_configuration"] = Quantity(c.name, FILE)
+            for k, p in enumerate(c.pressure_Pa):
+                out[f"circuit_{k}_static_pressure_MPa"] = Quantity(float(p) * 1e-6)
+
     def anti_geometry(self) -> None:
         """Anti-dive / anti-lift / anti-squat from the corners' side-view geometry
         (outboard brakes and drive), when both axles have corner files."""

@@ -41,6 +41,7 @@ from suspkit.dynamics.rigid_body import (
 )
 from suspkit.dynamics.tire import JIT, tire_forces
 from suspkit.errors import SuspkitInputError
+from suspkit.hydropneumatic.network import wheel_force
 
 # ---- state layout ----------------------------------------------------------------------
 U, V, W, WX, WY, WZ, PHI, THETA, PSI, XPOS, YPOS = range(11)
@@ -364,6 +365,13 @@ def vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, want_sig, want_spin_jac, wo
         mate = i + 1 if i % 2 == 0 else i - 1
         work[R_FZS, i] = (p[base + P.FPRE] + p[base + P.KS] * z + p[base + P.BS] * work[R_ZDOT, i]
                   + p[base + P.KARB] / (track * track) * (z - x[ZS + mate]))
+    if p[P.STRUTS] > 0.0:        # hydro-pneumatic struts replace the springs and dampers
+        for i in range(4):
+            base = P.FRONT if i < 2 else P.REAR
+            track = p[base + P.TRACK]
+            mate = i + 1 if i % 2 == 0 else i - 1
+            work[R_FZS, i] = (wheel_force(p, P.STRUTS, x[ZS:ZS + 4], work[R_ZDOT], i)
+                              + p[base + P.KARB] / (track * track) * (x[ZS + i] - x[ZS + mate]))
 
     # (25)-(30): body Newton-Euler, solved with the unsprung coupling of (34)-(35)
     rhs = rhs6

@@ -14,6 +14,9 @@ import numpy as np
 
 from suspkit.dynamics.tire import DEFAULT_MAGIC_FORMULA, DEFAULT_SOURCE, N_MF, magic_formula_vector
 from suspkit.errors import SuspkitInputError
+from suspkit.hydropneumatic.network import BLOCK_SIZE as STRUT_BLOCK_SIZE
+from suspkit.hydropneumatic.network import pack_struts
+from suspkit.hydropneumatic.suspension import StrutSetup
 
 GRAVITY_M_S2 = 9.81
 
@@ -65,6 +68,7 @@ class VehicleParams:
     steering_ratio: float | None = 16.0
     gravity_m_s2: float = GRAVITY_M_S2
     meta: dict = field(default_factory=dict)
+    struts: StrutSetup | None = None      # hydro-pneumatic struts replace springs and dampers
 
     @property
     def wheelbase_m(self):
@@ -92,7 +96,8 @@ MF = len(_AXLE)                     # offset of the Magic Formula block in an ax
 AXLE_SIZE = MF + N_MF
 FRONT = len(_BODY)                  # offset of the front axle block
 REAR = FRONT + AXLE_SIZE
-N_PARAMS = REAR + AXLE_SIZE
+STRUTS = REAR + AXLE_SIZE          # hydro-pneumatic strut block (zeros: springs)
+N_PARAMS = STRUTS + STRUT_BLOCK_SIZE
 
 _AXLE_FIELDS = {
     TRACK: "track_m", KS: "wheel_rate_N_per_m", BS: "wheel_damping_N_s_per_m",
@@ -142,6 +147,7 @@ def pack(params: VehicleParams) -> np.ndarray:
         p[:, base + FPRE] = p[:, M] * p[:, G] * arm / (2.0 * length)
         p[:, base + XTI] = (p[:, base + FPRE] + p[:, base + MU] * p[:, G]) / p[:, base + KT]
         p[:, base + LSI] = p[:, H] - (p[:, base + R0] - p[:, base + XTI])
+    p[:, STRUTS:] = pack_struts(params.struts)   # the nominal pre-charge on every row
     return p
 
 

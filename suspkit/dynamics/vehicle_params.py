@@ -88,7 +88,7 @@ def params_from_vehicle(vehicle) -> VehicleParams:
         roll_inertia_kgm2=mass.roll_inertia_kgm2, pitch_inertia_kgm2=mass.pitch_inertia_kgm2,
         yaw_inertia_kgm2=mass.yaw_inertia_kgm2, cg_to_front_axle_m=a, cg_to_rear_axle_m=b,
         sprung_cg_height_m=mass.sprung_cg_height_m, front=front, rear=rear,
-        steering_ratio=vehicle.steering_ratio,
+        steering_ratio=vehicle.steering_ratio, struts=result.struts,
         meta={"source": vehicle.source, "notes": notes,
               "tire_source": {"front": front.magic_formula_source,
                               "rear": rear.magic_formula_source}})

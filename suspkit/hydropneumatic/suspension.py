@@ -9,6 +9,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from suspkit.hydropneumatic.circuit import CONFIGURATIONS, Circuit, Strut, configuration
+from suspkit.hydropneumatic.modes import (
+    ModeRates,
+    StrutLayout,
+    mode_rates_from_matrices,
+    u1bar_bars,
+)
 from suspkit.validation import Reader
 
 SUSPENSION_KINDS = ("springs", "hydropneumatic")
@@ -113,6 +119,47 @@ def read_suspension(read: Reader, data: dict) -> StrutSuspension | None:
     return StrutSuspension(settings, struts["front"], struts["rear"], *bars)
 
 
-def corner_loads(front_N: float, rear_N: float) -> np.ndarray:
-    """Strut loads (fl, fr, rl, rr) from one front and one rear value."""
-    return np.array([front_N, front_N, rear_N, rear_N], dtype=float)
+@dataclass(frozen=True)
+class StrutSetup:
+    """A vehicle's struts at its static state: the circuit (strut level), the motion
+    ratios (strut compression / wheel travel, fl fr rl rr), the wheel-level linearised
+    stiffness and damping matrices (N/m, N s/m: K_w = R K R, R = diag(MR)) and the bars
+    (front, rear, N m/rad at the wheels)."""
+
+    circuit: Circuit
+    motion_ratios: np.ndarray
+    wheel_stiffness_N_per_m: np.ndarray
+    wheel_damping_N_s_per_m: np.ndarray
+    bars_Nm_per_rad: tuple[float, float]
+
+    def modes(self, layout: StrutLayout) -> ModeRates:
+        """Bounce, roll, pitch and warp rates at the wheels (``layout``: half tracks)."""
+        return mode_rates_from_matrices(self.wheel_stiffness_N_per_m,
+                                        self.wheel_damping_N_s_per_m, layout,
+                                        *self.bars_Nm_per_rad)
+
+
+def strut_setup(suspension: StrutSuspension, *, motion_ratios: tuple[float, float],
+                corner_sprung_N: tuple[float, float], layout: StrutLayout,
+                source: str = "<vehicle>") -> StrutSetup:
+    """The :class:`StrutSetup` of a vehicle whose wheels (``layout``: CG to axles and half
+    tracks) carry ``corner_sprung_N`` (front, rear) of sprung weight through struts at
+    ``motion_ratios`` (front, rear): strut loads = wheel load / MR. Bars: the file's, or
+    for U1bar without them the seed's rule (U1 + bars = C1 in roll, split as C1)."""
+    mr = np.array([motion_ratios[0]] * 2 + [motion_ratios[1]] * 2, dtype=float)
+    loads = np.array([corner_sprung_N[0]] * 2 + [corner_sprung_N[1]] * 2) / mr
+
+    def at_wheels(circuit: Circuit) -> tuple[np.ndarray, np.ndarray]:
+        r = np.diag(mr)
+        return r @ circuit.stiffness_N_per_m() @ r, r @ circuit.damping_N_s_per_m() @ r
+
+    circuit = suspension.circuit(loads, source=source)
+    k, c = at_wheels(circuit)
+    bars = (suspension.front_arb_Nm_per_rad, suspension.rear_arb_Nm_per_rad)
+    if bars == (None, None) and suspension.settings.configuration == "U1bar":
+        rates = {name: mode_rates_from_matrices(*at_wheels(suspension.circuit(loads, name,
+                                                                              source)), layout)
+                 for name in ("C1", "U1")}
+        bars = u1bar_bars(rates["C1"], rates["U1"])
+    bars = tuple(b or 0.0 for b in bars)
+    return StrutSetup(circuit, mr, k, c, bars)
