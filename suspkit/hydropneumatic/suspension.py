@@ -38,7 +38,6 @@ class CircuitSettings:
     line_laminar_Pa_s_per_m3: float = 0.0
     line_turbulent_Pa_s2_per_m6: float = 0.0
 
-
     def build(self, front: Strut, rear: Strut, loads_N, name: str | None = None,
               source: str = "<circuit>") -> Circuit:
         """The :class:`Circuit` of configuration ``name`` (default: this one's) for the
