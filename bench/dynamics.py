@@ -2,6 +2,10 @@
 
     python bench/dynamics.py [--batch 1000] [--dt-ms 10]
 
+Last, the hydro-pneumatic truck of seed 004 (``bench/hydropneumatic.py rtf``: braking
+in a turn with LSODA, ride with the compiled RK4 at 1 ms, single and a batch of up to
+200 variants).
+
 One input for all: a 10 s ISO 3888-1 double lane change at 80 km/h (pure-pursuit
 driver, speed held) of the seed-000 appendix car.
 
@@ -139,6 +143,11 @@ def main() -> None:
         print(f"ratio single fixed step  suspkit / CommonRoad: {fixed / peer_single:8.1f}")
         print(f"ratio batch aggregate    suspkit / CommonRoad: {batch / peer_batch:8.1f}")
     print("targets (issue 4): single >= 50x, batch >= 2000x aggregate, faster than the peer")
+    from hydropneumatic import rtf as hydro_rtf  # bench/hydropneumatic.py, same folder
+
+    print("hydro-pneumatic 14-DOF truck (seed 004; bench/hydropneumatic.py)")
+    for key, value in hydro_rtf(min(args.batch, 200)).items():
+        print(f"  {key:44s} {value:10.1f} x real time")
 
 
 if __name__ == "__main__":
