@@ -152,3 +152,20 @@ def test_bad_vehicle_file_names_the_key():
     del data["mass"]["sprung_mass_kg"]
     with pytest.raises(SuspkitInputError, match="mass.sprung_mass_kg"):
         truck_from_dict(data, "t.toml")
+
+
+def test_runner_named_maneuvers_and_errors():
+    from suspkit.hydropneumatic.run import run
+    r = run(FILE, "split-mu", {"speed_kmh": 90.0, "duration_s": 1.0},
+            options={"configuration": "U1"})
+    assert r.meta["model"]["configuration"] == "U1"
+    assert r["u_m_s"][0] == pytest.approx(25.0)
+    assert "notes" in r.meta and "tire_source" in r.meta
+    ride = run(TRUCK, "rough-road", {"speed_kmh": 50.0, "road_class": "B", "duration_s": 3.0})
+    assert ride.summary()["ride"]["rms_travel_mm"]["fl"] > 0.0
+    with pytest.raises(SuspkitInputError, match="not offered"):
+        run(TRUCK, "fishhook")
+    with pytest.raises(SuspkitInputError, match="unknown option"):
+        run(TRUCK, "ride", options={"variant": "1a"})
+    with pytest.raises(SuspkitInputError, match="configuration"):
+        run(TRUCK, "ride", options={"configuration": "C7"})
