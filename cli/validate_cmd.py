@@ -14,6 +14,9 @@ from rich.table import Table
 
 from suspkit.anti import vehicle_anti_pct
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
+from suspkit.hydropneumatic.modes import circuit_mode_rates
+from suspkit.hydropneumatic.truck import MODEL_NAME as TRUCK_MODEL
+from suspkit.hydropneumatic.truck import TruckParams, truck_from_dict
 from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
 
 # design_point() key -> (label, unit, digits)
@@ -47,7 +50,9 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
     """Check a hardpoint or vehicle file and print a summary."""
     data = read_toml(file)
     console = Console()
-    if is_vehicle_table(data):
+    if data.get("model") == TRUCK_MODEL:          # seed 004's truck: its own file layout
+        console.print(truck_table(truck_from_dict(data, source=str(file))))
+    elif is_vehicle_table(data):
         vehicle = vehicle_from_dict(data, source=str(file), base_dir=file.parent)
         for table in vehicle_tables(vehicle):
             console.print(table)
@@ -60,6 +65,26 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
         console.print(points_table(corner))
         console.print(design_table(design))
     console.print(f"[green]ok[/green]: {file}", highlight=False)
+
+
+def truck_table(truck: TruckParams) -> Table:
+    """Masses, circuit, static pressures and mode rates of a hydro-pneumatic truck."""
+    circuit = truck.build_circuit()
+    modes = circuit_mode_rates(circuit, truck.layout(), *truck.bars_Nm_per_rad())
+    table = Table(title=escape(f"{truck.name} ({TRUCK_MODEL})"), show_header=False)
+    table.add_column("key", style="bold")
+    table.add_column("value")
+    rows = [("sprung / axle masses [kg]", f"{truck.sprung_mass_kg:g} / "
+             f"{truck.front_axle_mass_kg:g} / {truck.rear_axle_mass_kg:g}"),
+            ("wheelbase [m]", f"{truck.wheelbase_m:.3f}"),
+            ("circuit", f"{circuit.name} ({circuit.topology}, {circuit.valves} valves)"),
+            ("static pressures [MPa]", ", ".join(f"{p / 1e6:.3f}" for p in circuit.pressure_Pa)),
+            ("bounce / warp [N/m]", f"{modes.bounce_N_per_m:.4g} / {modes.warp_N_per_m:.4g}"),
+            ("roll / pitch [N m/rad]",
+             f"{modes.roll_Nm_per_rad:.4g} / {modes.pitch_Nm_per_rad:.4g}")]
+    for key, value in rows:
+        table.add_row(escape(key), escape(value))
+    return table
 
 
 def _xyz(p) -> str:
