@@ -14,9 +14,7 @@ from rich.table import Table
 
 from suspkit.anti import vehicle_anti_pct
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
-from suspkit.hydropneumatic.modes import circuit_mode_rates
-from suspkit.hydropneumatic.truck import MODEL_NAME as TRUCK_MODEL
-from suspkit.hydropneumatic.truck import TruckParams, truck_from_dict
+from suspkit.hydropneumatic import MODEL_NAME as TRUCK_MODEL
 from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
 
 # design_point() key -> (label, unit, digits)
@@ -51,6 +49,8 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
     data = read_toml(file)
     console = Console()
     if data.get("model") == TRUCK_MODEL:          # seed 004's truck: its own file layout
+        from suspkit.hydropneumatic.truck import truck_from_dict  # loads numba
+
         console.print(truck_table(truck_from_dict(data, source=str(file))))
     elif is_vehicle_table(data):
         vehicle = vehicle_from_dict(data, source=str(file), base_dir=file.parent)
@@ -67,8 +67,11 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
     console.print(f"[green]ok[/green]: {file}", highlight=False)
 
 
-def truck_table(truck: TruckParams) -> Table:
-    """Masses, circuit, static pressures and mode rates of a hydro-pneumatic truck."""
+def truck_table(truck) -> Table:
+    """Masses, circuit, static pressures and mode rates of a hydro-pneumatic truck
+    (:class:`suspkit.hydropneumatic.truck.TruckParams`)."""
+    from suspkit.hydropneumatic.modes import circuit_mode_rates
+
     circuit = truck.build_circuit()
     modes = circuit_mode_rates(circuit, truck.layout(), *truck.bars_Nm_per_rad())
     table = Table(title=escape(f"{truck.name} ({TRUCK_MODEL})"), show_header=False)

@@ -16,9 +16,10 @@ from suspkit.dynamics.maneuvers import Maneuver
 from suspkit.dynamics.results import SimulationResult
 from suspkit.dynamics.tire import JIT
 from suspkit.errors import SuspkitInputError
+from suspkit.hydropneumatic import MODEL_NAME
 from suspkit.hydropneumatic import model as mdl
 from suspkit.hydropneumatic.circuit import CORNERS
-from suspkit.hydropneumatic.truck import MODEL_NAME, TruckParams
+from suspkit.hydropneumatic.truck import TruckParams
 from suspkit.table import SweepTable
 
 

@@ -17,13 +17,13 @@ import numpy as np
 
 from suspkit.dynamics.tire import DEFAULT_MAGIC_FORMULA, magic_formula_vector
 from suspkit.errors import SuspkitInputError
+from suspkit.hydropneumatic import MODEL_NAME
 from suspkit.hydropneumatic.circuit import Circuit, Strut
 from suspkit.hydropneumatic.modes import StrutLayout, circuit_mode_rates, u1bar_bars
 from suspkit.hydropneumatic.suspension import CircuitSettings, read_circuit
 from suspkit.validation import Reader
 
 GRAVITY_M_S2 = 9.81
-MODEL_NAME = "hydropneumatic-14dof"
 # the fixture's tires (spec 6.3): C_s = 10 Fz, C_alpha = 6 Fz per rad, peak = mu Fz;
 # the MF shape factors of suspkit's default set, the friction scaled per tire by mu
 FIXTURE_MAGIC_FORMULA = {**DEFAULT_MAGIC_FORMULA, "PDX1": 1.0, "PDY1": 1.0, "PKX1": 10.0,
