@@ -295,9 +295,9 @@ class Vehicle:
 
 def is_vehicle_table(data: dict) -> bool:
     """True for a parsed vehicle file: it names its axles' tables (or a
-    wheelbase) and has no hardpoints, unlike a corner file."""
+    wheelbase, or a dynamics ``model``) and has no hardpoints, unlike a corner file."""
     return "points" not in data and "type" not in data and (
-        "wheelbase_mm" in data or isinstance(data.get("front"), dict))
+        "wheelbase_mm" in data or isinstance(data.get("front"), dict) or "model" in data)
 
 
 def load_vehicle(path: str | Path) -> Vehicle:
