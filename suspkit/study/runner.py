@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from functools import partial
 
 import numpy as np
-from scipy.optimize import least_squares
+from scipy.optimize import least_squares, minimize
 from scipy.stats import norm, qmc
 
 from suspkit.study.evaluate import Evaluation, evaluate, evaluate_batch
@@ -32,6 +32,7 @@ from suspkit.study.spec import Study
 from suspkit.study.store import Store
 
 START_STRIDE = 1_000_000      # optimize: index = start * START_STRIDE + evaluation
+NUDGE_BASE = 10 ** 9          # tolerance: the nudged nominal's samples from here
 FINAL = START_STRIDE - 1      # the start's result
 Z95 = 1.959963984540054
 
@@ -60,6 +61,20 @@ class DaskExecutor:
 
 
 @dataclass(frozen=True)
+class Nudge:
+    """The nominal shift (per variable, mm or deg) that maximises the
+    linearised yield, the linearised yield at the file's nominal and at the
+    nudged one, and the yield sampled through the full solve at the nudged
+    nominal (same samples, shifted) with its Wilson 95 % interval."""
+
+    x: np.ndarray
+    linear_yield_before: float
+    linear_yield_after: float
+    yield_fraction: float
+    yield_ci: tuple[float, float]
+
+
+@dataclass(frozen=True)
 class StudyResult:
     """What a study found (fields by mode; None where not applicable)."""
 
@@ -73,6 +88,7 @@ class StudyResult:
     mc_variance: tuple[np.ndarray, ...] = ()
     linear_variance: tuple[np.ndarray, ...] = ()
     attribution: tuple[np.ndarray, ...] = ()      # per target: (states, variables) shares
+    nudge: Nudge | None = None                     # tolerance with nudge = true
     indices: dict | None = None                    # doe: SALib indices per output
 
 
@@ -163,8 +179,13 @@ def run_study(study: Study, store: Store, executor=None, batch_size: int = 50,
         if -1 not in done:
             store.add([evaluate(study, -1, np.zeros(len(study.variables)))])
     tasks = [(i, x.tolist()) for i, x in enumerate(samples) if i not in done]
+    if study.mode == "tolerance" and study.nudge:   # the same samples about the nudged nominal
+        shift = nudge_x(study, _nominal(study))
+        tasks += [(NUDGE_BASE + i, (shift + x).tolist()) for i, x in enumerate(samples)
+                  if NUDGE_BASE + i not in done]
+    total = len(samples) * (2 if study.mode == "tolerance" and study.nudge else 1)
     _run(executor, partial(evaluate_batch, study), _batches(tasks, batch_size), store,
-         len(samples), len(samples) - len(tasks), progress)
+         total, total - len(tasks), progress)
     if study.mode == "tolerance":
         return _tolerance_result(study, store)
     return _doe_result(study, store, samples)
@@ -208,12 +229,62 @@ def wilson_interval(successes: int, n: int) -> tuple[float, float]:
     return float(centre - half), float(centre + half)
 
 
+def _nominal(study: Study) -> Evaluation:
+    """The file's nominal with its exact Jacobian."""
+    return evaluate(study, -1, np.zeros(len(study.variables)), jacobian=True)
+
+
+def _passes(study: Study, e: Evaluation) -> bool:
+    return e.status == "ok" and all(np.all(np.abs(v - t.values) <= t.tolerance)
+                                    for v, t in zip(e.values, study.targets, strict=True))
+
+
+def _linear_rows(study: Study, nominal: Evaluation) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Every target row's offset value - target, d value / d x and band
+    half-width (column units) at the nominal."""
+    scale = np.concatenate([np.full(t.states.size, t.tolerance / t.weight)
+                            for t in study.targets])
+    band = np.concatenate([np.full(t.states.size, t.tolerance) for t in study.targets])
+    return nominal.residual * scale, nominal.jacobian * scale[:, None], band
+
+
+def linear_yield(study: Study, nominal: Evaluation, shift: np.ndarray) -> float:
+    """The yield of the nominal shifted by ``shift`` on the linearised model,
+    each row's band probability multiplied (rows taken as independent)."""
+    return float(np.exp(_log_yield(study, *_linear_rows(study, nominal), shift)))
+
+
+def _log_yield(study: Study, offset, slope, band, shift) -> float:
+    sigma = np.array([v.tolerance for v in study.variables]) / 3.0
+    spread = np.maximum(np.sqrt(((slope * sigma) ** 2).sum(axis=1)), 1e-300)
+    mean = offset + slope @ shift
+    p = norm.cdf((band - mean) / spread) - norm.cdf((-band - mean) / spread)
+    return float(np.sum(np.log(np.maximum(p, 1e-300))))
+
+
+def nudge_x(study: Study, nominal: Evaluation) -> np.ndarray:
+    """The shift of the nominal (within the variables' bounds) that maximises
+    the linearised yield (L-BFGS-B on its logarithm)."""
+    rows = _linear_rows(study, nominal)
+    fit = minimize(lambda s: -_log_yield(study, *rows, s), np.zeros(len(study.variables)),
+                   method="L-BFGS-B", bounds=list(zip(study.lower, study.upper, strict=True)))
+    return fit.x
+
+
 def _tolerance_result(study: Study, store: Store) -> StudyResult:
-    samples = [e for e in store.evaluations() if e.index >= 0]
+    stored = store.evaluations()
+    samples = [e for e in stored if 0 <= e.index < NUDGE_BASE]
     ok = [e for e in samples if e.status == "ok"]
-    passed = sum(all(np.all(np.abs(v - t.values) <= t.tolerance)
-                     for v, t in zip(e.values, study.targets, strict=True)) for e in ok)
-    nominal = evaluate(study, -1, np.zeros(len(study.variables)), jacobian=True)
+    passed = sum(_passes(study, e) for e in ok)
+    nominal = _nominal(study)
+    nudge = None
+    if study.nudge:
+        nudged = [e for e in stored if e.index >= NUDGE_BASE]
+        shift = nudge_x(study, nominal)
+        hits = sum(_passes(study, e) for e in nudged)
+        nudge = Nudge(shift, linear_yield(study, nominal, np.zeros_like(shift)),
+                      linear_yield(study, nominal, shift), hits / len(nudged),
+                      wilson_interval(hits, len(nudged)))
     sigma = np.array([v.tolerance for v in study.variables]) / 3.0
     mc, linear, shares = [], [], []
     row = 0
@@ -231,7 +302,8 @@ def _tolerance_result(study: Study, store: Store) -> StudyResult:
     return StudyResult("tolerance", len(samples), len(samples) - len(ok),
                        yield_fraction=passed / len(samples),
                        yield_ci=wilson_interval(passed, len(samples)), mc_variance=tuple(mc),
-                       linear_variance=tuple(linear), attribution=tuple(shares))
+                       linear_variance=tuple(linear), attribution=tuple(shares),
+                       nudge=nudge)
 
 
 def _doe_outputs(study: Study, evaluations: Iterable[Evaluation]) -> dict[str, np.ndarray]:

@@ -109,6 +109,7 @@ class Study:
     doe_method: str
     vehicle: Vehicle | None = None     # with design targets: the candidate goes on ``axle``
     axle: str = "front"
+    nudge: bool = False                # tolerance: also the nominal nudge that maximises yield
 
     @property
     def lower(self) -> np.ndarray:
@@ -143,6 +144,28 @@ def _point(read: Reader, corner: Corner, name, key: str) -> str:
     if not isinstance(name, str) or name not in corner.points:
         read.fail(key, f"no point {name!r} in the corner (one of {', '.join(corner.points)})")
     return name
+
+
+# shop tolerance presets: +- mm (3 sigma) on every coordinate of every point
+PRESETS_MM = {
+    "fs-shop": 0.5,       # a student team's welded frame on a jig, machined brackets
+    "prototype": 1.0,     # hand-built, tacked on a flat table
+    "production": 0.2,    # fixtured production chassis, CNC brackets
+}
+PRESET_RANGE = 10.0       # a preset variable's bounds: +- this many tolerances (the nudge)
+
+
+def preset_variables(corner: Corner, tolerance_mm: float, declared: list[Variable]
+                     ) -> list[Variable]:
+    """One x, y and z translation of every point at the preset's tolerance,
+    except a coordinate the study declares as a single-point variable."""
+    own = {(v.points[0], v.direction) for v in declared
+           if v.kind == "translate" and len(v.points) == 1}
+    return [Variable(f"{point}.{axis}", (point,), direction,
+                     (-PRESET_RANGE * tolerance_mm, PRESET_RANGE * tolerance_mm), tolerance_mm,
+                     signs=(1.0,))
+            for point in corner.points for axis, direction in AXES.items()
+            if (point, direction) not in own]
 
 
 VARIABLE_KEYS = ("name", "points", "axis", "signs", "bounds_mm", "tolerance_mm", "rotate",
@@ -217,7 +240,7 @@ def load_study(path: str | Path) -> Study:
     source = str(path)
     data = read_toml(path)
     read = Reader(source)
-    read.keys(data, TOP_KEYS, required=("mode", "variable"))
+    read.keys(data, TOP_KEYS, required=("mode",))
     mode = read.choice(data, "mode", MODES, what="mode")
     vehicle, axle = None, read.choice(data, "axle", AXLES, default="front", what="axle")
     if "vehicle" in data:
@@ -237,10 +260,23 @@ def load_study(path: str | Path) -> Study:
                             bounds=(2, 401)))
     travel = np.linspace(*bump, steps)
 
+    sections = {m: read.table(data, m, required=False) for m in MODES}
+    read.keys(sections["optimize"], ("starts", "seed"), "optimize")
+    read.keys(sections["tolerance"], ("samples", "seed", "preset", "nudge"), "tolerance")
+    read.keys(sections["doe"], ("method", "samples", "seed"), "doe")
     variables = [_variable(read, corner, table, f"variable[{i}]")
                  for i, table in enumerate(_array_of_tables(read, data, "variable"))]
+    if "preset" in sections["tolerance"]:
+        preset = read.choice(sections["tolerance"], "preset", PRESETS_MM, "tolerance",
+                             what="preset")
+        if mode != "tolerance":
+            read.fail("tolerance.preset", f"applies to mode = \"tolerance\", not {mode!r}")
+        variables += preset_variables(corner, PRESETS_MM[preset], variables)
+    nudge = sections["tolerance"].get("nudge", False)
+    if not isinstance(nudge, bool):
+        read.fail("tolerance.nudge", f"must be true or false, got {nudge!r}")
     if not variables:
-        read.fail("variable", "needs at least one [[variable]]")
+        read.fail("variable", "needs at least one [[variable]] (or a [tolerance] preset)")
 
     columns = [c for c in bump_sweep(corner, travel[:2]).column_names if c not in NOT_TARGETS]
     references: dict[str, object] = {}
@@ -292,10 +328,6 @@ def load_study(path: str | Path) -> Study:
                                  _point(read, corner, table["to"], f"{prefix}.to"),
                                  read.positive(table, "min_mm", prefix)))
 
-    sections = {m: read.table(data, m, required=False) for m in MODES}
-    read.keys(sections["optimize"], ("starts", "seed"), "optimize")
-    read.keys(sections["tolerance"], ("samples", "seed"), "tolerance")
-    read.keys(sections["doe"], ("method", "samples", "seed"), "doe")
     own = sections[mode]
     starts = int(read.number(sections["optimize"], "starts", "optimize", required=False,
                              default=4, bounds=(1, 10000)))
@@ -308,7 +340,7 @@ def load_study(path: str | Path) -> Study:
                  corner=corner, mode=mode, travel_mm=travel, variables=tuple(variables),
                  targets=tuple(targets), boxes=tuple(boxes), min_lengths=tuple(lengths),
                  starts=starts, samples=samples, seed=seed, doe_method=method,
-                 vehicle=vehicle, axle=axle)
+                 vehicle=vehicle, axle=axle, nudge=nudge and mode == "tolerance")
 
 
 def _travel_states(read: Reader, table: dict, prefix: str, travel: np.ndarray

@@ -83,6 +83,16 @@ def summary_lines(study: Study, result: StudyResult) -> list[str]:
             lines.append(f"  {t.column}: std MC {np.sqrt(mc[i]):.4g}, linearised "
                          f"{np.sqrt(lin[i]):.4g}{where}; "
                          f"{100 * share[i, top]:.0f} % from {study.variables[top].name}")
+        if result.nudge is not None:
+            n = result.nudge
+            lo, hi = n.yield_ci
+            lines.append(f"nudged nominal: yield {100 * n.yield_fraction:.1f} % (95 % CI "
+                         f"{100 * lo:.1f}..{100 * hi:.1f} %); linearised "
+                         f"{100 * n.linear_yield_before:.1f} % -> "
+                         f"{100 * n.linear_yield_after:.1f} %")
+            for v, value in zip(study.variables, n.x, strict=True):
+                if abs(value) > 1e-9:
+                    lines.append(f"  nudge {v.name}: {value:+.4f} {v.unit}")
         return lines
     if result.best is None:
         lines.append("no feasible candidate")
