@@ -21,7 +21,7 @@ from suspkit.files import FORCE_HELP, write_output_file
 from suspkit.study import study_report
 from suspkit.study.runner import DaskExecutor, LocalExecutor, run_study
 from suspkit.study.spec import load_study
-from suspkit.study.store import Store
+from suspkit.study.store import Store, parquet_modules
 
 
 def register(app: typer.Typer) -> None:
@@ -48,8 +48,12 @@ def study(
                                             "0 = no Dask, a plain loop)."),
     batch: str = typer.Option("50", "--batch", metavar="N", help="Evaluations per task."),
     force: bool = typer.Option(False, "--force", help=FORCE_HELP),
+    parquet: bool = typer.Option(False, "--parquet",
+                                 help="Also write history.parquet (needs pyarrow)."),
 ) -> None:
     """Run a design study (optimize, tolerance or doe)."""
+    if parquet:
+        parquet_modules()          # a missing pyarrow is named before any work
     spec = load_study(file)
     batch_size = parse_steps(batch)
     n_workers = _workers(workers)
@@ -73,6 +77,10 @@ def study(
     history = folder / "history.csv"
     store.export_csv(history, [v.name for v in spec.variables])
     written.append(history)
+    if parquet:
+        written.append(write_output_file(folder / "history.parquet",
+                                         store.export_parquet([v.name for v in spec.variables]),
+                                         option="--out", force=force, inputs=(file,)))
     store.close()
     if result.best is not None and spec.mode != "tolerance":
         for name, data in (("best.toml", study_report.best_file_text(spec, result)),

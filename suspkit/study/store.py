@@ -20,6 +20,17 @@ from suspkit.errors import SuspkitInputError
 from suspkit.study.evaluate import Evaluation
 
 
+def parquet_modules():
+    """(pyarrow, pyarrow.parquet), or the one-line error naming the package."""
+    try:
+        import pyarrow
+        import pyarrow.parquet
+    except ImportError:
+        raise SuspkitInputError("Parquet export needs the pyarrow package: pip install "
+                                "'suspkit[parquet]' (or pyarrow)", key="--parquet") from None
+    return pyarrow, pyarrow.parquet
+
+
 class Store:
     """Evaluations of one study in ``path`` (created when missing)."""
 
@@ -71,6 +82,27 @@ class Store:
                                   np.array(json.loads(residual)),
                                   tuple(np.array(v) for v in json.loads(vals))))
         return out
+
+    def export_parquet(self, variable_names: list[str]) -> bytes:
+        """The evaluation history as Parquet bytes: index, status, cost (null
+        when infeasible), one column per variable, message, residual (list)
+        and values (per target, a list)."""
+        pa, pq = parquet_modules()
+        evals = self.evaluations()
+        columns = {"index": pa.array([e.index for e in evals], pa.int64()),
+                   "status": pa.array([e.status for e in evals], pa.string()),
+                   "cost": pa.array([e.cost if e.status == "ok" else None for e in evals],
+                                    pa.float64())}
+        for k, name in enumerate(variable_names):
+            columns[name] = pa.array([float(e.x[k]) for e in evals], pa.float64())
+        columns["message"] = pa.array([e.message for e in evals], pa.string())
+        columns["residual"] = pa.array([e.residual.tolist() for e in evals],
+                                       pa.list_(pa.float64()))
+        columns["values"] = pa.array([[v.tolist() for v in e.values] for e in evals],
+                                     pa.list_(pa.list_(pa.float64())))
+        sink = pa.BufferOutputStream()
+        pq.write_table(pa.table(columns), sink)
+        return sink.getvalue().to_pybytes()
 
     def export_csv(self, path: Path, variable_names: list[str]) -> None:
         """The evaluation history as CSV: index, status, cost, variables, message."""
