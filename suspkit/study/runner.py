@@ -255,6 +255,7 @@ def linear_yield(study: Study, nominal: Evaluation, shift: np.ndarray) -> float:
 
 
 def _log_yield(study: Study, offset, slope, band, shift) -> float:
+    """log of :func:`linear_yield` from the rows of :func:`_linear_rows`."""
     sigma = np.array([v.tolerance for v in study.variables]) / 3.0
     spread = np.maximum(np.sqrt(((slope * sigma) ** 2).sum(axis=1)), 1e-300)
     mean = offset + slope @ shift
@@ -286,15 +287,14 @@ def _tolerance_result(study: Study, store: Store) -> StudyResult:
                       linear_yield(study, nominal, shift), hits / len(nudged),
                       wilson_interval(hits, len(nudged)))
     sigma = np.array([v.tolerance for v in study.variables]) / 3.0
+    slope = _linear_rows(study, nominal)[1]
     mc, linear, shares = [], [], []
     row = 0
     for k, t in enumerate(study.targets):
         n_states = t.states.size
         values = np.array([e.values[k] for e in ok])
         mc.append(values.var(axis=0, ddof=1) if len(ok) > 1 else np.full(n_states, np.nan))
-        # the Jacobian rows are weight / tolerance times d value / d x
-        dvalue = nominal.jacobian[row:row + n_states] * t.tolerance / t.weight
-        parts = (dvalue * sigma) ** 2
+        parts = (slope[row:row + n_states] * sigma) ** 2
         linear.append(parts.sum(axis=1))
         shares.append(parts / np.where(parts.sum(axis=1, keepdims=True) > 0,
                                        parts.sum(axis=1, keepdims=True), 1.0))
