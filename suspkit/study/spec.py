@@ -5,16 +5,21 @@ validation reader so every mistake is one line naming the file and key.
 Layout (lengths mm, angles deg, left corner, ISO frame)::
 
     corner = "front.toml"            # relative to the study file
+    vehicle = "car.toml", axle = "front"   # design / load targets (corner: the axle's)
     mode = "optimize"                # optimize | tolerance | doe
     [sweep]   bump_mm = [-40, 40], steps = 9
     [[variable]]  points = ["lca_front", "lca_rear"], axis = "z" (or [dx, dy, dz]),
-                  bounds_mm = [-20, 20], tolerance_mm = 0.5 (tolerance mode)
+                  signs = [1, -1], bounds_mm = [-20, 20], tolerance_mm = 0.5
+                  | points = [...], rotate = "z", about = "lca_front" | [x, y, z],
+                  bounds_deg = [-3, 3], tolerance_deg = 0.1
     [[target]]    column = "camber_deg", travel_mm = [-40, 40],
                   value = -1.0 | reference = "original.toml", tolerance = 0.01, weight = 1
+                  | design = "vehicle.roll_gradient_deg_per_g", value = 8.5, tolerance = 0.1
+                  | load = "tie_rod_N", case = "bump", peak = "abs", travel_mm, value
     [[keep_in]] / [[keep_out]]  point = "uca_outer", min_mm = [..], max_mm = [..]
     [[min_length]]  from = "uca_front", to = "uca_outer", min_mm = 150
     [optimize]  starts = 4, seed = 0
-    [tolerance] samples = 256, seed = 0
+    [tolerance] samples = 256, seed = 0, preset = "fs-shop", nudge = false
     [doe]       method = "lhs" | "sobol", samples = 64, seed = 0
 """
 
