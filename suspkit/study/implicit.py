@@ -272,6 +272,9 @@ def configuration_derivative(linkage: Linkage, motion: Motion,
     n_params = corner.wheel_radius_mm.n_params
     # seeds: the parameters (carried by the corner's Jets) and the increment dv
     grow = _grow(corner, nv)
+    if isinstance(motion.travel_mm, Jet):      # a travel that depends on the parameters
+        motion = replace(motion, travel_mm=Jet(motion.travel_mm.v, np.concatenate(
+            [motion.travel_mm.d, np.zeros((n, nv))], axis=1)))
     dv = Jet(np.zeros((n, nv)), np.concatenate(
         [np.zeros((n, nv, n_params)), np.broadcast_to(np.eye(nv), (n, nv, nv))], axis=2))
     tangent = motion.tangent[:, :, 0]

@@ -12,7 +12,7 @@ forward mode by running the sweep's own column code on Jets
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -169,3 +169,42 @@ def steer_sensitivity(corner: Corner, rack_mm, travel_mm: float = 0.0,
                        jet_motion(axle.right, motion.right, jr))
     cols = sweep.steer_columns(jc, jr, jm, wheelbase_mm)
     return _collect("steer", "rack_mm", rack, cols, Parameters.of(axle.left_corner))
+
+
+@dataclass(frozen=True)
+class _JetCorners:
+    """The two corners a roll sweep's columns read, as Jet corners."""
+
+    left_corner: object
+    right_corner: object
+
+
+def roll_sensitivity(corner: Corner, roll_deg) -> Sensitivity:
+    """Exact derivatives of every roll-sweep column (both wheels, ``_left`` /
+    ``_right``) at the body roll angles ``roll_deg`` (deg) held fixed: the
+    opposite travel s that gives each roll moves with the geometry,
+    ds/dp = -(d roll / dp) / (d roll / ds), both from the implicit function
+    theorem with the travel itself a Jet (left +s, right -s)."""
+    rolls = np.atleast_1d(np.asarray(roll_deg, dtype=float))
+    axle = Axle(corner)
+    motion = axle.solve_heave_roll(0.0, rolls)
+    n_params = len(Parameters.of(axle.left_corner))
+    seeds = np.concatenate([np.eye(n_params), np.zeros((n_params, 1))], axis=1)
+    jc = jet_corner(axle.left_corner, seeds)
+    jr = jc.mirrored()
+    sides = []
+    for side, m, c, sign in ((axle.left, motion.left, jc, 1.0), (axle.right, motion.right, jr,
+                                                                  -1.0)):
+        d = np.zeros((len(rolls), n_params + 1))
+        d[:, -1] = sign                       # travel = heave + sign * s
+        sides.append(jet_motion(side, replace(m, travel_mm=Jet(m.travel_mm, d)), c))
+    # the sweep's own column code, on the Jet corners (design references differentiated)
+    cols = sweep._roll_columns(_JetCorners(jc, jr), AxleMotion.of(*sides))
+    roll = cols["roll_deg"]
+    ds = -roll.d[:, :n_params] / roll.d[:, -1:]            # (N, P) at fixed roll
+    fixed = {}
+    for key, value in cols.items():
+        if isinstance(value, Jet) and key != "roll_deg":
+            d = value.d[..., :n_params] + value.d[..., -1:] * ds
+            fixed[key] = Jet(value.v, d)
+    return _collect("roll", "roll_deg", rolls, fixed, Parameters.of(axle.left_corner))
