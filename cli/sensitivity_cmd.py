@@ -15,7 +15,12 @@ from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.hardpoints import read_toml
 from suspkit.study import sensitivity_report as report
-from suspkit.study.sensitivity import AntiGeometry, bump_sensitivity, steer_sensitivity
+from suspkit.study.sensitivity import (
+    AntiGeometry,
+    bump_sensitivity,
+    roll_sensitivity,
+    steer_sensitivity,
+)
 from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
 
 DEFAULT_SENSITIVITY_STEPS = 21
@@ -34,6 +39,8 @@ def sensitivity(
                                      help=f"States (default {DEFAULT_SENSITIVITY_STEPS})."),
     steer: str | None = typer.Option(None, "--steer", metavar="MIN:MAX",
                                      help="Also a steer sweep, rack in mm."),
+    roll: str | None = typer.Option(None, "--roll", metavar="MIN:MAX",
+                                    help="Also a roll sweep, body roll in deg (held fixed)."),
     wheelbase: str | None = typer.Option(None, "--wheelbase", metavar="MM",
                                          help="Wheelbase in mm, for Ackermann %."),
     metric: str = typer.Option("camber_gain_deg_per_mm", "--metric", metavar="COLUMN",
@@ -56,12 +63,15 @@ def sensitivity(
     n = DEFAULT_SENSITIVITY_STEPS if steps is None else parse_steps(steps)
     travel = np.linspace(*parse_range(bump, "--bump", "mm"), n)
     racks = None if steer is None else np.linspace(*parse_range(steer, "--steer", "mm"), n)
+    rolls = None if roll is None else np.linspace(*parse_range(roll, "--roll", "deg"), n)
     folder = OutputFolder(out or Path("out") / f"{file.stem}_sensitivity", run="sensitivity",
                           force=force)
     with folder as stage:
         results = [bump_sensitivity(corner, travel, anti)]
         if racks is not None:
             results.append(steer_sensitivity(corner, racks, wheelbase_mm=wheelbase_mm))
+        if rolls is not None:
+            results.append(roll_sensitivity(corner, rolls))
         if metric not in results[0].columns:
             raise SuspkitInputError(f"unknown column {metric!r} (one of "
                                     f"{', '.join(results[0].columns)})", key="--metric")

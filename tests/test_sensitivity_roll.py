@@ -34,3 +34,17 @@ def test_roll_sensitivity_matches_re_solves(name):
         scale = np.nanmax(np.abs(sens.derivative), axis=(0, 2)) + 1e-12
         error = np.nanmax(np.abs(fd - sens.derivative[:, :, j]), axis=0) / scale
         assert np.all(error < 1e-6), (params.names[j], sens.columns[int(np.argmax(error))])
+
+
+def test_sensitivity_cli_roll_writes_its_report(capsys, tmp_path):
+    from cli_run import run_cli
+
+    out = tmp_path / "s"
+    result = run_cli(capsys, "sensitivity", "hardpoints/ecoprt_front.toml", "--bump=-20:20",
+                     "--steps", "3", "--roll=-2:2", "--out", str(out))
+    assert result.code == 0, result.stderr
+    for name in ("roll_sensitivities.csv", "roll_ranked.csv", "roll_heatmap.png"):
+        assert (out / name).stat().st_size > 0
+    bad = run_cli(capsys, "sensitivity", "hardpoints/ecoprt_front.toml", "--roll=2:x",
+                  "--out", str(tmp_path / "b"))
+    assert bad.code == 2 and "--roll" in bad.stderr
