@@ -221,12 +221,24 @@ class OutputFolder:
                 self._check_existing()
             else:
                 self._make_parents()
-            where = path.parent if self._swap else path
-            self.stage = Path(tempfile.mkdtemp(dir=where, prefix=f".{path.name}{_STAGE_MARK}"))
+            self.stage = self._make_stage()
         except OSError as err:
             self._remove_created()
             raise _os_error(path, err) from None
         return self.stage
+
+    def _make_stage(self) -> Path:
+        """The staging folder: beside the output folder (to be swapped in), or inside
+        it where it exists but its parent cannot be written (files renamed in)."""
+        prefix = f".{self.path.name}{_STAGE_MARK}"
+        if self._swap:
+            try:
+                return Path(tempfile.mkdtemp(dir=self.path.parent, prefix=prefix))
+            except OSError:
+                if not self.path.is_dir():
+                    raise
+                self._swap = False
+        return Path(tempfile.mkdtemp(dir=self.path, prefix=prefix))
 
     def _check_existing(self) -> None:
         path = self.path
@@ -293,7 +305,8 @@ class OutputFolder:
             if (path / name).is_dir() and not (path / name).is_symlink():
                 raise _fail(path / name, "cannot write (is a directory)")
         previous = _read_manifest(path)
-        stale = [n for n in previous["files"] if n not in hashes and _is_own(path, n, previous)]
+        stale = [n for n in previous["files"] if previous["run"] is not None
+                 and n not in hashes and _is_own(path, n, previous)]
         with contextlib.suppress(FileNotFoundError):
             os.unlink(path / MANIFEST)
         for name in names:

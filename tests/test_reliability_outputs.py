@@ -19,6 +19,7 @@ MANIFEST = ".suspkit-outputs.json"        # suspkit.files.MANIFEST, spelt out: t
 FRONT = ROOT / "hardpoints" / "ecoprt_front.toml"
 VEHICLE = ROOT / "hardpoints" / "ghike_shim.toml"
 SHORT = ["--bump=-10:10", "--steps=5"]
+CSV = [*SHORT, "--format=csv"]          # no plots: fast
 
 
 def _one_error_line(result) -> str:
@@ -52,14 +53,14 @@ def _no_staging_left(parent: Path) -> None:
 
 def test_a_rerun_with_fewer_sweeps_leaves_no_stale_files(tmp_path, capsys):
     out = tmp_path / "out"
-    first = run_cli(capsys, "sweep", FRONT, *SHORT, "--roll=-2:2", "--out", out)
+    first = run_cli(capsys, "sweep", FRONT, *CSV, "--roll=-2:2", "--out", out)
     assert first.code == 0, first.output
-    assert {"bump.csv", "roll.csv", "roll.png", "report.html", MANIFEST} <= set(os.listdir(out))
-    second = run_cli(capsys, "sweep", FRONT, *SHORT, "--out", out, "--format", "csv,html")
+    assert sorted(os.listdir(out)) == [MANIFEST, "bump.csv", "roll.csv"]
+    second = run_cli(capsys, "sweep", FRONT, *SHORT, "--out", out, "--format", "json")
     assert second.code == 0, second.output
-    assert sorted(os.listdir(out)) == sorted([MANIFEST, "bump.csv", "report.html"])
+    assert sorted(os.listdir(out)) == [MANIFEST, "bump.json"]
     manifest = json.loads((out / MANIFEST).read_text())
-    assert manifest["run"] == "sweep" and sorted(manifest["files"]) == ["bump.csv", "report.html"]
+    assert manifest["run"] == "sweep" and list(manifest["files"]) == ["bump.json"]
     _no_staging_left(tmp_path)
 
 
@@ -67,7 +68,9 @@ def test_a_rerun_with_fewer_sweeps_leaves_no_stale_files(tmp_path, capsys):
 def test_ctrl_c_while_writing_leaves_the_previous_results(tmp_path, capsys, monkeypatch,
                                                           victim):
     out = tmp_path / "out"
-    assert run_cli(capsys, "sweep", FRONT, *SHORT, "--roll=-2:2", "--out", out).code == 0
+    formats = "csv" if victim == "write_csv" else "csv,html"
+    assert run_cli(capsys, "sweep", FRONT, *SHORT, "--roll=-2:2", "--format", formats,
+                   "--out", out).code == 0
     before = _snapshot(out)
 
     from suspkit import report
@@ -83,18 +86,18 @@ def test_ctrl_c_while_writing_leaves_the_previous_results(tmp_path, capsys, monk
         monkeypatch.setattr(SweepTable, "write_csv", half_then_interrupt)
     else:
         monkeypatch.setattr(report, "report_html", half_then_interrupt)
-    result = run_cli(capsys, "sweep", FRONT, *SHORT, "--out", out)
+    result = run_cli(capsys, "sweep", FRONT, *SHORT, "--format", formats, "--out", out)
     assert result.code == 130
     assert _snapshot(out) == before
     _no_staging_left(tmp_path)
 
 
 def test_ctrl_c_in_a_first_run_leaves_no_folder(tmp_path, capsys, monkeypatch):
-    from suspkit import report
+    from suspkit.table import SweepTable
 
-    monkeypatch.setattr(report, "report_html", lambda *a, **k: (_ for _ in ()).throw(
+    monkeypatch.setattr(SweepTable, "write_csv", lambda *a, **k: (_ for _ in ()).throw(
         KeyboardInterrupt))
-    result = run_cli(capsys, "sweep", FRONT, *SHORT, "--out", tmp_path / "new" / "out")
+    result = run_cli(capsys, "sweep", FRONT, *CSV, "--out", tmp_path / "new" / "out")
     assert result.code == 130
     assert not (tmp_path / "new").exists()
 
@@ -133,13 +136,13 @@ def test_foreign_content_is_refused_without_force_and_kept_with_it(tmp_path, cap
     out = tmp_path / "results"
     out.mkdir()
     (out / "my_notes.txt").write_text("mine")
-    line = _one_error_line(run_cli(capsys, "sweep", FRONT, *SHORT, "--out", out))
+    line = _one_error_line(run_cli(capsys, "sweep", FRONT, *CSV, "--out", out))
     assert line == (f"error: {out}: holds 1 entry suspkit did not write or that changed since "
                     "(my_notes.txt): pass --force to write into it anyway, or choose another "
                     "--out")
-    forced = run_cli(capsys, "sweep", FRONT, *SHORT, "--roll=-1:1", "--out", out, "--force")
+    forced = run_cli(capsys, "sweep", FRONT, *CSV, "--roll=-1:1", "--out", out, "--force")
     assert forced.code == 0, forced.output
-    again = run_cli(capsys, "sweep", FRONT, *SHORT, "--out", out, "--force")
+    again = run_cli(capsys, "sweep", FRONT, *CSV, "--out", out, "--force")
     assert again.code == 0
     names = set(os.listdir(out))
     assert "my_notes.txt" in names and "bump.csv" in names and "roll.csv" not in names
@@ -148,9 +151,9 @@ def test_foreign_content_is_refused_without_force_and_kept_with_it(tmp_path, cap
 
 def test_an_edited_output_is_not_overwritten(tmp_path, capsys):
     out = tmp_path / "out"
-    assert run_cli(capsys, "sweep", FRONT, *SHORT, "--out", out).code == 0
+    assert run_cli(capsys, "sweep", FRONT, *CSV, "--out", out).code == 0
     (out / "bump.csv").write_text("edited by hand\n")
-    line = _one_error_line(run_cli(capsys, "sweep", FRONT, *SHORT, "--out", out))
+    line = _one_error_line(run_cli(capsys, "sweep", FRONT, *CSV, "--out", out))
     assert "(bump.csv): pass --force" in line
 
 
@@ -197,7 +200,7 @@ def test_output_folder_api_swaps_the_whole_set(tmp_path):
 def test_out_under_a_file(tmp_path, capsys):
     blocker = tmp_path / "file.txt"
     blocker.write_text("x")
-    line = _one_error_line(run_cli(capsys, "sweep", FRONT, *SHORT, "--out", blocker / "sub"))
+    line = _one_error_line(run_cli(capsys, "sweep", FRONT, *CSV, "--out", blocker / "sub"))
     assert line == f"error: {blocker / 'sub'}: cannot write: {blocker} is a file"
     line = _one_error_line(run_cli(capsys, "simulate", VEHICLE, "-m", "step-steer",
                                    "--out", blocker))
@@ -206,16 +209,16 @@ def test_out_under_a_file(tmp_path, capsys):
 
 
 def test_out_in_proc(capsys):
-    line = _one_error_line(run_cli(capsys, "sweep", FRONT, *SHORT, "--out", "/proc/suspkit"))
+    line = _one_error_line(run_cli(capsys, "sweep", FRONT, *CSV, "--out", "/proc/suspkit"))
     assert line.startswith("error: /proc/suspkit: cannot write (")
 
 
 def test_a_directory_named_like_an_output(tmp_path, capsys):
     out = tmp_path / "out"
     (out / "bump.csv").mkdir(parents=True)
-    line = _one_error_line(run_cli(capsys, "sweep", FRONT, *SHORT, "--out", out))
+    line = _one_error_line(run_cli(capsys, "sweep", FRONT, *CSV, "--out", out))
     assert "(bump.csv): pass --force" in line
-    line = _one_error_line(run_cli(capsys, "sweep", FRONT, *SHORT, "--out", out, "--force"))
+    line = _one_error_line(run_cli(capsys, "sweep", FRONT, *CSV, "--out", out, "--force"))
     assert line == f"error: {out / 'bump.csv'}: cannot write (is a directory)"
     assert (out / "bump.csv").is_dir() and not (out / "report.html").exists()
     _no_staging_left(tmp_path)
@@ -246,6 +249,7 @@ def locked(tmp_path):
     """A read-only folder (and its cleanup)."""
     folder = tmp_path / "locked"
     folder.mkdir()
+    (folder / "own").mkdir()                  # writable, in a read-only folder
     shutil.copy(FRONT, folder / FRONT.name)
     (folder / "c.csv").write_text(_corner_csv())
     folder.chmod(0o555)
@@ -261,9 +265,9 @@ def test_read_only_folders(locked):
     """As a user who cannot write there: --out into a read-only folder, the default
     out/ in a read-only working folder, import --out into a read-only folder."""
     cases = [
-        (["sweep", FRONT, *SHORT, "--out", locked / "out"], f"error: {locked / 'out'}: "
+        (["sweep", FRONT, *CSV, "--out", locked / "out"], f"error: {locked / 'out'}: "
                                                             "cannot write (Permission denied)"),
-        (["sweep", FRONT.name, *SHORT], "error: out/ecoprt_front: cannot write "
+        (["sweep", FRONT.name, *CSV], "error: out/ecoprt_front: cannot write "
                                         "(Permission denied)"),
         (["import", "c.csv", "--out", locked / "c.toml"], f"error: {locked / 'c.toml'}: "
                                                           "cannot write (Permission denied)"),
@@ -272,5 +276,25 @@ def test_read_only_folders(locked):
         done = run_suspkit(args, cwd=locked, env=_env())
         assert done.returncode == 2, done.stderr
         assert done.stderr.strip() == expected, done.stderr
-    assert sorted(os.listdir(locked)) == ["c.csv", FRONT.name]
+    assert sorted(os.listdir(locked)) == ["c.csv", FRONT.name, "own"]
+    # a writable output folder in a read-only one: its files are renamed into it
+    for extra in (["--roll=-1:1"], []):
+        done = run_suspkit(["sweep", FRONT, *CSV, *extra, "--out", locked / "own"],
+                           cwd=locked, env=_env())
+        assert done.returncode == 0, done.stderr
+    assert sorted(os.listdir(locked / "own")) == [MANIFEST, "bump.csv"]
     assert not stat.S_IMODE(locked.stat().st_mode) & 0o222
+
+
+def test_a_run_forced_into_a_folder_keeps_single_outputs_there(tmp_path, capsys):
+    """An imported TOML (a single output, recorded in the folder's manifest) is not
+    a leftover of a run: a sweep forced into its folder keeps it."""
+    folder = tmp_path / "work"
+    folder.mkdir()
+    csv = folder / "c.csv"
+    csv.write_text(_corner_csv())
+    assert run_cli(capsys, "import", csv).code == 0
+    assert "holds" in _one_error_line(run_cli(capsys, "sweep", FRONT, *CSV, "--out", folder))
+    assert run_cli(capsys, "sweep", FRONT, *CSV, "--out", folder, "--force").code == 0
+    assert run_cli(capsys, "sweep", FRONT, *CSV, "--out", folder, "--force").code == 0
+    assert sorted(os.listdir(folder)) == [MANIFEST, "bump.csv", "c.csv", "c.toml"]
