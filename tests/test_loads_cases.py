@@ -9,6 +9,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from suspkit.hardpoints import load_corner
 from suspkit.linkage import Linkage
 from suspkit.loads.analysis import analyze
 from suspkit.loads.cases import (
@@ -95,7 +96,9 @@ def test_bar_carries_its_share_by_virtual_work(tmp_path):
     data = tomllib.loads(open("hardpoints/ecoprt.toml").read())
     data["front"]["corner"] = os.path.abspath("hardpoints/pushrod_fsae.toml")
     data["rear"]["corner"] = os.path.abspath("hardpoints/ecoprt_rear.toml")
+    data["front"]["tire"]["radius_mm"] = 228.0      # the push-rod corner's wheel
     del data["front"]["arb"]["motion_ratio"]
+    data["front"]["tire"]["radius_mm"] = load_corner("hardpoints/pushrod_fsae.toml").wheel_radius_mm
     vehicle = vehicle_from_dict(data, source="veh", base_dir=tmp_path)
     front = AxleLoading.of(vehicle, "front")
     linkage = Linkage(vehicle.front.corner)
@@ -236,3 +239,14 @@ def test_readme_envelope_is_what_the_analysis_gives(ecoprt):
     assert f"| upright lca_outer (lower ball joint) | {lower.value_N:.0f} |" in readme
     jack = analysis.jacking_N["front"]["cornering_outer"]
     assert f"front {jack:.0f} N" in readme
+
+
+def test_default_run_leaves_out_the_cases_that_lift_the_axle(capsys, tmp_path):
+    result = run_cli(capsys, "loads", "hardpoints/ecoprt.toml", "--axle", "rear", "--steps",
+                     "2", "--out", tmp_path / "o")
+    assert result.code == 0, result.output
+    assert "left out (they lift the axle off the ground): braking" in result.stdout
+    assert not (tmp_path / "o" / "braking.csv").exists()
+    asked = run_cli(capsys, "loads", "hardpoints/ecoprt.toml", "--axle", "rear", "--case",
+                    "braking", "--out", tmp_path / "p")
+    assert asked.code == 2 and "the axle lifts" in asked.stderr
