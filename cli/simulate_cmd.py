@@ -78,6 +78,8 @@ def simulate_command(
     max_hop_hz: str = typer.Option(None, "--max-hop-hz", metavar="HZ",
                                    help="Cap on the wheel-hop mode frequency "
                                         f"(default {MAX_HOP_HZ:g} Hz)."),
+    circuit: str = typer.Option(None, help="hydropneumatic-14dof: circuit configuration "
+                                "(U1, U1bar, C1, C2, C3, C1r, roll-plane, pitch-plane)."),
     model: str = typer.Option(None, help="Model (overrides the file's model = ...): "
                               "ghike-shim-14dof, heavy-6dof-m1, heavy-6dof-m2, "
                               "heavy-6dof-m2-literal."),
@@ -104,8 +106,13 @@ def simulate_command(
                         "kinematics_table": kinematics_table, "tire_camber": tire_camber}
         defaults = models.get(models.DEFAULT_MODEL).options
         changed = {k: v for k, v in fourteen_dof.items() if v != defaults[k]}
+        if circuit is not None:
+            changed["configuration"] = circuit
         _run_other_model(entry, vehicle, maneuver, given, mu, changed, out, force)
         return
+    if circuit is not None:
+        raise SuspkitInputError("applies to the hydropneumatic-14dof model only (a vehicle "
+                                "file's struts are its [circuit] table)", key="--circuit")
     params = params_from_vehicle(vehicle)
     options = ModelOptions(variant=variant, gyroscopic=gyroscopic, relaxation=relaxation,
                            kinematics_table=kinematics_table, tire_camber=tire_camber)

@@ -133,3 +133,10 @@ register("heavy-6dof-m2-literal", "suspkit.heavy.run:run_vehicle",
          "Abbassi et al. 6-DOF heavy vehicle (seed 003), M2 as eq 9 prints it (spec "
          "reading R1: M_s with h_p -> h)", options=_HEAVY_OPTIONS,
          fixed={"form": "M2", "m2_reading": "literal"})
+register("hydropneumatic-14dof", "suspkit.hydropneumatic.run:run",
+         "Cao, Rakheja & Su 14-DOF two-axle truck on hydro-pneumatic struts and circuits "
+         "(seed 004; U1, U1bar, C1-C3, C1r)",
+         options={"configuration": None, "inertia_groups": "as_printed",
+                  "axle_roll_center_moment": True, "differential_lateral": True,
+                  "roll_axis_slip": False},
+         loader="suspkit.hydropneumatic.truck:load_truck")

@@ -98,14 +98,16 @@ def steady_turn(truck: TruckParams, *, speed_m_s=12.0, steer_deg=-4.0, duration_
                     settings={"speed_m_s": speed_m_s, "steer_deg": steer_deg})
 
 
-def ride_road(road: str, speed_kmh: float, length_m: float, *, seed: int = 0,
-              spacing_m: float = 0.05) -> np.ndarray:
+def ride_road(road: str, speed_kmh: float, length_m: float, *, track_m: float,
+              seed: int = 0, spacing_m: float = 0.05) -> np.ndarray:
     """(K, 3) [distance m, z_left m, z_right m] road for the ride runs: ISO 8608 class
-    of ``road`` (smooth A, medium-rough B, rough C, or a class letter), two
-    independent tracks (zero left/right coherence), high-passed at 0.3 Hz at
+    of ``road`` (smooth A, medium-rough B, rough C, or a class letter), the two tracks
+    ``track_m`` apart with an isotropic surface's coherence
+    (:func:`suspkit.dynamics.maneuvers.iso8608_profile`), high-passed at 0.3 Hz at
     ``speed_kmh`` (2nd-order Butterworth, zero phase) as the seed's measured roads."""
     road_class = ROAD_CLASSES.get(road, road)
-    profile = iso8608_profile(road_class, length_m, seed=seed, spacing_m=spacing_m)
+    profile = iso8608_profile(road_class, length_m, track_m=track_m, seed=seed,
+                              spacing_m=spacing_m)
     cutoff = HIGH_PASS_HZ / (speed_kmh / 3.6)           # cycles per m
     sos = butter(2, cutoff, btype="highpass", fs=1.0 / spacing_m, output="sos")
     profile[:, 1:] = sosfiltfilt(sos, profile[:, 1:], axis=0)
@@ -115,12 +117,14 @@ def ride_road(road: str, speed_kmh: float, length_m: float, *, seed: int = 0,
 def ride(truck: TruckParams, *, road="smooth", speed_kmh=50.0, duration_s=10.0,
          seed=0) -> Maneuver:
     """Seed 004 7.5 (Figs 13-16, Table 2): straight run at held ``speed_kmh`` over
-    :func:`ride_road` (the rear tires see the front tracks (l_f + l_r) / u later)."""
+    :func:`ride_road` with the front track's spacing (the rear tires see the front
+    tracks (l_f + l_r) / u later)."""
     v = speed_kmh / 3.6
     t, s = _table([0.0, duration_s], speed=v)
     lead = truck.cg_to_front_axle_m + 5.0
     return Maneuver("rough_road", duration_s, v, t, s,
-                    road=ride_road(road, speed_kmh, v * duration_s + lead + 20.0, seed=seed),
+                    road=ride_road(road, speed_kmh, v * duration_s + lead + 20.0,
+                                   track_m=2.0 * truck.front_half_track_m, seed=seed),
                     max_step_s=0.002, description=f"ride, {road} road at {speed_kmh:g} km/h",
                     settings={"road": road, "speed_kmh": speed_kmh, "seed": seed})
 
