@@ -169,3 +169,21 @@ def test_runner_named_maneuvers_and_errors():
         run(TRUCK, "ride", options={"variant": "1a"})
     with pytest.raises(SuspkitInputError, match="configuration"):
         run(TRUCK, "ride", options={"configuration": "C7"})
+
+
+def test_simulate_command_runs_the_registered_model(capsys, tmp_path):
+    """``suspkit simulate`` reads the file's ``model = "hydropneumatic-14dof"`` through the
+    registry; ``--circuit`` picks the configuration and is refused for other models."""
+    import json
+
+    from tests.cli_run import run_cli
+    result = run_cli(capsys, "simulate", FILE, "-m", "split-mu", "--duration-s", "1",
+                     "--circuit", "U1", "--out", tmp_path / "out")
+    assert result.code == 0, result.output
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["model"] == "hydropneumatic-14dof"
+    assert (tmp_path / "out" / "roll.png").exists()
+    ghike = FILE.parent / "ghike_shim.toml"
+    bad = run_cli(capsys, "simulate", ghike, "-m", "straight", "--circuit", "C1",
+                  "--out", tmp_path / "bad")
+    assert bad.code == 2 and "--circuit" in bad.stderr
