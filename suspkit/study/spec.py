@@ -20,19 +20,22 @@ Layout (lengths mm, angles deg, left corner, ISO frame)::
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
 from suspkit.hardpoints import Corner, load_corner, read_toml
+from suspkit.study.design_targets import design_outputs, with_corner
+from suspkit.study.load_targets import PEAKS, LoadOutput
 from suspkit.sweep import bump_sweep
 from suspkit.validation import Reader
+from suspkit.vehicle import AXLES, Vehicle, load_vehicle
 
 MODES = ("optimize", "tolerance", "doe")
 AXES = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
-TOP_KEYS = ("name", "corner", "mode", "sweep", "variable", "target", "keep_in", "keep_out",
-            "min_length", "optimize", "tolerance", "doe")
+TOP_KEYS = ("name", "corner", "vehicle", "axle", "mode", "sweep", "variable", "target",
+            "keep_in", "keep_out", "min_length", "optimize", "tolerance", "doe")
 NOT_TARGETS = ("travel_mm", "closure_residual_mm")
 
 
@@ -61,6 +64,8 @@ class TargetCurve:
     states: np.ndarray        # indices into the sweep's travels
     tolerance: float
     weight: float
+    kind: str = "curve"       # "curve" (a sweep column), "design" (a design-chain value), "load"
+    output: LoadOutput | None = None     # "load": the peak force it takes
 
 
 @dataclass(frozen=True)
@@ -93,6 +98,8 @@ class Study:
     samples: int
     seed: int
     doe_method: str
+    vehicle: Vehicle | None = None     # with design targets: the candidate goes on ``axle``
+    axle: str = "front"
 
     @property
     def lower(self) -> np.ndarray:
@@ -135,12 +142,19 @@ def load_study(path: str | Path) -> Study:
     source = str(path)
     data = read_toml(path)
     read = Reader(source)
-    read.keys(data, TOP_KEYS, required=("corner", "mode", "variable"))
+    read.keys(data, TOP_KEYS, required=("mode", "variable"))
     mode = read.choice(data, "mode", MODES, what="mode")
+    vehicle, axle = None, read.choice(data, "axle", AXLES, default="front", what="axle")
+    if "vehicle" in data:
+        vehicle = load_vehicle(path.parent / read.string(data, "vehicle"))
     corner_name = read.string(data, "corner")
-    if corner_name is None:
-        read.fail("corner", "must be a string naming the corner file")
-    corner = load_corner(path.parent / corner_name)
+    if corner_name is not None:
+        corner = load_corner(path.parent / corner_name)
+    elif vehicle is not None and vehicle.axle(axle).corner is not None:
+        corner = vehicle.axle(axle).corner
+    else:
+        read.fail("corner", "missing: name the corner file (or a vehicle file with a "
+                  f"corner on its {axle} axle)")
     sweep_table = read.table(data, "sweep", required=False)
     read.keys(sweep_table, ("bump_mm", "steps"), "sweep")
     bump = _pair(read, sweep_table, "bump_mm", "sweep", [-50.0, 50.0])
@@ -183,16 +197,16 @@ def load_study(path: str | Path) -> Study:
     targets = []
     for i, table in enumerate(_array_of_tables(read, data, "target")):
         prefix = f"target[{i}]"
+        if "design" in table:
+            targets.append(_design_target(read, table, prefix, vehicle, axle, corner))
+            continue
+        if "load" in table:
+            targets.append(_load_target(read, table, prefix, vehicle, axle, corner, travel))
+            continue
         read.keys(table, ("column", "travel_mm", "value", "reference", "tolerance", "weight"),
                   prefix, required=("column",))
         column = read.choice(table, "column", columns, prefix, what="metric")
-        lo, hi = _pair(read, table, "travel_mm", prefix, [float(travel[0]), float(travel[-1])])
-        if lo < travel[0] - 1e-9 or hi > travel[-1] + 1e-9:
-            read.fail(f"{prefix}.travel_mm", f"range {lo:g}..{hi:g} mm is outside the sweep "
-                      f"{travel[0]:g}..{travel[-1]:g} mm")
-        states = np.flatnonzero((travel >= lo - 1e-9) & (travel <= hi + 1e-9))
-        if not states.size:
-            read.fail(f"{prefix}.travel_mm", "holds no sweep state: widen it or add steps")
+        (lo, hi), states = _travel_states(read, table, prefix, travel)
         if ("value" in table) == ("reference" in table):
             read.fail(f"{prefix}.value", "give one of value / reference")
         if "value" in table:
@@ -243,4 +257,63 @@ def load_study(path: str | Path) -> Study:
     return Study(name=read.string(data, "name", default=path.stem), source=source,
                  corner=corner, mode=mode, travel_mm=travel, variables=tuple(variables),
                  targets=tuple(targets), boxes=tuple(boxes), min_lengths=tuple(lengths),
-                 starts=starts, samples=samples, seed=seed, doe_method=method)
+                 starts=starts, samples=samples, seed=seed, doe_method=method,
+                 vehicle=vehicle, axle=axle)
+
+
+def _travel_states(read: Reader, table: dict, prefix: str, travel: np.ndarray
+                   ) -> tuple[tuple[float, float], np.ndarray]:
+    """A target's ``travel_mm`` range (default the sweep) and its sweep states."""
+    lo, hi = _pair(read, table, "travel_mm", prefix, [float(travel[0]), float(travel[-1])])
+    if lo < travel[0] - 1e-9 or hi > travel[-1] + 1e-9:
+        read.fail(f"{prefix}.travel_mm", f"range {lo:g}..{hi:g} mm is outside the sweep "
+                  f"{travel[0]:g}..{travel[-1]:g} mm")
+    states = np.flatnonzero((travel >= lo - 1e-9) & (travel <= hi + 1e-9))
+    if not states.size:
+        read.fail(f"{prefix}.travel_mm", "holds no sweep state: widen it or add steps")
+    return (lo, hi), states
+
+
+def _load_target(read: Reader, table: dict, prefix: str, vehicle: Vehicle | None, axle: str,
+                 corner: Corner, travel: np.ndarray) -> TargetCurve:
+    """``load = "tie_rod_N"`` (a force column of the case table), ``case``
+    (a built-in load case; one with accelerations needs the study's vehicle),
+    ``peak`` (abs | tension | compression), ``travel_mm``, ``value``,
+    ``tolerance``, ``weight``: one residual row, N."""
+    from suspkit.loads.cases import BUILTIN
+
+    read.keys(table, ("load", "case", "peak", "travel_mm", "value", "tolerance", "weight"),
+              prefix, required=("load", "case", "value"))
+    case = BUILTIN[read.choice(table, "case", BUILTIN, prefix, what="load case")]
+    if vehicle is None and not case.explicit:
+        read.fail(f"{prefix}.case", f"case {case.name!r} needs vehicle = \"FILE.toml\" in the "
+                  "study (its wheel loads come from the vehicle)")
+    peak = read.choice(table, "peak", PEAKS, prefix, default="abs", what="peak")
+    span, states = _travel_states(read, table, prefix, travel)
+    output = LoadOutput(case, "", peak, tuple(float(t) for t in travel[states]))
+    vehicle_now = with_corner(vehicle, axle, corner) if vehicle is not None else None
+    column = read.choice(table, "load", output.columns(corner, vehicle_now, axle), prefix,
+                         what="force column")
+    value = read.number(table, "value", prefix)
+    tolerance = read.positive(table, "tolerance", prefix, required=False) or 1.0
+    weight = read.positive(table, "weight", prefix, required=False) or 1.0
+    return TargetCurve(f"{column} {peak} peak, {case.name}", span, np.array([value]),
+                       np.array([0]), tolerance, weight, kind="load",
+                       output=replace(output, column=column))
+
+
+def _design_target(read: Reader, table: dict, prefix: str, vehicle: Vehicle | None, axle: str,
+                   corner: Corner) -> TargetCurve:
+    """``design = "SECTION.KEY"`` (a design-chain output), ``value``,
+    ``tolerance``, ``weight``: one residual row."""
+    read.keys(table, ("design", "value", "tolerance", "weight"), prefix,
+              required=("design", "value"))
+    if vehicle is None:
+        read.fail(f"{prefix}.design", "a design target needs vehicle = \"FILE.toml\" in the study")
+    names = sorted(design_outputs(with_corner(vehicle, axle, corner)))
+    name = read.choice(table, "design", names, prefix, what="design output")
+    value = read.number(table, "value", prefix)
+    tolerance = read.positive(table, "tolerance", prefix, required=False) or 1.0
+    weight = read.positive(table, "weight", prefix, required=False) or 1.0
+    return TargetCurve(name, (0.0, 0.0), np.array([value]), np.array([0]), tolerance, weight,
+                       kind="design")
