@@ -7,9 +7,11 @@ One evaluation = one candidate corner of the seed-002 front (six pivot
 coordinates moved by a Sobol sample within +-10 mm) swept over 21 bump states
 with every column and its exact derivative with respect to the six variables
 (``suspkit.study.evaluate.evaluate(..., jacobian=True)``). Per-geometry cost:
-building a Linkage from scratch (Pinocchio model, topology, design checks), a
-21-state bump sweep with all columns (build included), and the same with
-sensitivities; CPU time, best of ``--repeat``. Dask: a LocalCluster of single-
+building a Linkage from scratch (Pinocchio model, topology, design checks)
+against updating one in place (``Linkage.update_geometry``, what
+``evaluate`` does), a 21-state bump sweep with all columns (model set-up
+included) and the same with sensitivities, each both ways; CPU time, best of
+``--repeat``. Dask: a LocalCluster of single-
 threaded worker processes started and warmed before the clock, tasks of
 ``--batch`` evaluations; the Dask overhead is the worker time not spent in the
 tasks' own work (workers x wall - the tasks' summed wall time) as a share of
@@ -29,11 +31,12 @@ from pathlib import Path
 from kinematics import best_of  # bench/: CPU time, best of N
 from scipy.stats import qmc
 
+from suspkit.linkage.axle import Axle
 from suspkit.linkage.solver import Linkage
-from suspkit.study.evaluate import evaluate, seeds
-from suspkit.study.sensitivity import bump_sensitivity
+from suspkit.study.evaluate import candidate, evaluate, seeds
+from suspkit.study.sensitivity import bump_sensitivity, bump_sensitivity_of
 from suspkit.study.spec import load_study
-from suspkit.sweep import bump_sweep
+from suspkit.sweep import bump_columns, bump_sweep
 
 ROOT = Path(__file__).resolve().parent.parent
 STUDY = """
@@ -84,13 +87,35 @@ def main() -> None:
     corner = study.corner
     travel = study.travel_mm
 
-    build = best_of(args.repeat, lambda: Linkage(corner))
-    sweep = best_of(args.repeat, lambda: bump_sweep(corner, travel))
-    sens = best_of(args.repeat, lambda: bump_sensitivity(corner, travel, seeds=seeds(study)))
-    print(f"per geometry (CPU, best of {args.repeat}):")
+    # two candidates alternated, so every in-place update really moves the points
+    moved = [candidate(study, study.lower + f * (study.upper - study.lower))
+             for f in (0.3, 0.7)]
+    linkage, axle = Linkage(corner), Axle(corner)
+
+    def in_place(fn):
+        def run():
+            for c in moved:
+                fn(c)
+        return best_of(args.repeat, run) / len(moved)
+
+    def sweep_in_place(c):
+        axle.update_geometry(c)
+        return axle, axle.solve(travel)
+
+    build = in_place(Linkage)
+    update = in_place(linkage.update_geometry)
+    sweep = in_place(lambda c: bump_sweep(c, travel))
+    sweep_up = in_place(lambda c: bump_columns(c, sweep_in_place(c)[1]))
+    sens = in_place(lambda c: bump_sensitivity(c, travel, seeds=seeds(study)))
+    sens_up = in_place(lambda c: bump_sensitivity_of(*sweep_in_place(c), seeds=seeds(study)))
+    print(f"per geometry (CPU, best of {args.repeat}; fresh build / in-place update):")
     print(f"  Linkage build from scratch          {1e3 * build:8.2f} ms")
-    print(f"  21-state bump sweep, all columns    {1e3 * sweep:8.2f} ms (build included)")
-    print(f"  + exact sensitivities (6 variables) {1e3 * sens:8.2f} ms")
+    print(f"  Linkage.update_geometry in place    {1e3 * update:8.2f} ms "
+          f"({build / update:.2f}x faster)")
+    print(f"  21-state bump sweep, all columns    {1e3 * sweep:8.2f} ms / {1e3 * sweep_up:.2f} ms "
+          f"({sweep / sweep_up:.2f}x; model set-up included)")
+    print(f"  + exact sensitivities (6 variables) {1e3 * sens:8.2f} ms / {1e3 * sens_up:.2f} ms "
+          f"({sens / sens_up:.2f}x)")
 
     unit = qmc.Halton(len(VARIABLES), scramble=True, seed=0).random(args.evaluations)
     xs = qmc.scale(unit, study.lower, study.upper)

@@ -117,6 +117,16 @@ class Axle:
         self.right_corner = self.left_corner.mirrored() if right is None else right
         self.left = Linkage(self.left_corner)
 
+    def update_geometry(self, corner: Corner) -> None:
+        """Take a mirror-symmetric axle of ``corner`` (either side; same structure
+        as this axle's corner) in place, without rebuilding the Pinocchio
+        models (:meth:`Linkage.update_geometry`)."""
+        left = corner if corner.side == "left" else corner.mirrored()
+        self.left.update_geometry(left)
+        self.left_corner, self.right_corner, self.symmetric = left, left.mirrored(), True
+        if "right" in self.__dict__:
+            self.right.update_geometry(self.right_corner)
+
     @cached_property
     def right(self) -> Linkage:
         """The right corner's linkage (built when first needed: a symmetric

@@ -41,26 +41,38 @@ def _joint_model(kind: str, axes: tuple[np.ndarray, ...]):
     raise ValueError(f"unknown joint kind {kind}")
 
 
+def _origins(topology: Topology) -> dict[str, np.ndarray]:
+    """Body name -> its joint origin at design (world, mm); the chassis at 0."""
+    origin = {CHASSIS: np.zeros(3)}
+    for spec in topology.joints:
+        origin[spec.body] = np.asarray(spec.origin_mm, dtype=float)
+    return origin
+
+
+def _loop_placements(loop, origin: dict[str, np.ndarray]) -> tuple[pin.SE3, pin.SE3]:
+    """The loop point in the frames of its two bodies' joints (identity rotation)."""
+    point = loop.position_mm
+    return (pin.SE3(np.eye(3), point - origin[loop.body_a]),
+            pin.SE3(np.eye(3), point - origin[loop.body_b]))
+
+
 def assemble(topology: Topology) -> PinocchioLinkage:
     """Build the Pinocchio model, data and constraints of a topology."""
     model = pin.Model()
     joint_id = {CHASSIS: 0}
-    origin = {CHASSIS: np.zeros(3)}
+    origin = _origins(topology)
     for spec in topology.joints:
         parent = spec.parent
         placement = pin.SE3(np.eye(3), spec.origin_mm - origin[parent])
         joint_id[spec.body] = model.addJoint(joint_id[parent], _joint_model(spec.kind, spec.axes),
                                              placement, spec.body)
-        origin[spec.body] = np.asarray(spec.origin_mm, dtype=float)
 
     constraint_models = pin.StdVec_RigidConstraintModel()
     for loop in topology.loops:
-        point = loop.position_mm
+        placement_a, placement_b = _loop_placements(loop, origin)
         constraint_models.append(pin.RigidConstraintModel(
-            pin.ContactType.CONTACT_3D, model,
-            joint_id[loop.body_a], pin.SE3(np.eye(3), point - origin[loop.body_a]),
-            joint_id[loop.body_b], pin.SE3(np.eye(3), point - origin[loop.body_b]),
-            pin.ReferenceFrame.LOCAL_WORLD_ALIGNED))
+            pin.ContactType.CONTACT_3D, model, joint_id[loop.body_a], placement_a,
+            joint_id[loop.body_b], placement_b, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED))
     constraint_datas = pin.StdVec_RigidConstraintData()
     for cm in constraint_models:
         constraint_datas.append(cm.createData())
@@ -79,3 +91,42 @@ def assemble(topology: Topology) -> PinocchioLinkage:
         model=model, data=model.createData(), constraint_models=constraint_models,
         constraint_datas=constraint_datas, joint_id=joint_id, origin_mm=origin,
         support_mask=support_mask, q_design=pin.neutral(model))
+
+
+def same_structure(a: Topology, b: Topology) -> bool:
+    """Both topologies have the same bodies, joint kinds, parents, loops and
+    point carriers (so one's Pinocchio model can take the other's geometry in
+    place)."""
+    def joints(t: Topology) -> list:
+        return [(j.body, j.parent, j.kind, len(j.axes)) for j in t.joints]
+
+    def loops(t: Topology) -> list:
+        return [(lp.point, lp.body_a, lp.body_b) for lp in t.loops]
+
+    return (a.point_body == b.point_body and a.rack_body == b.rack_body
+            and joints(a) == joints(b) and loops(a) == loops(b))
+
+
+def update_geometry(linkage: PinocchioLinkage, topology: Topology) -> None:
+    """Rewrite ``linkage``'s joint placements, joint axes and loop placements
+    (and ``origin_mm``) for ``topology``, which must have the linkage's
+    structure (:func:`same_structure`). The model then equals a fresh
+    :func:`assemble` of ``topology`` value for value. The data and constraint
+    data objects are kept (references into them stay valid): every evaluation
+    overwrites them, except the per-joint data of jointed axes, which is
+    remade."""
+    model = linkage.model
+    origin = _origins(topology)
+    for spec in topology.joints:
+        jid = linkage.joint_id[spec.body]
+        model.jointPlacements[jid] = pin.SE3(np.eye(3), spec.origin_mm - origin[spec.parent])
+        if spec.axes:
+            old = model.joints[jid]
+            new = _joint_model(spec.kind, spec.axes)
+            new.setIndexes(old.id, old.idx_q, old.idx_v, old.idx_vExtended)
+            model.joints[jid] = new
+            # a joint's data holds its motion subspace, made from the axes at creation
+            linkage.data.joints[jid] = new.createData()
+    for cm, loop in zip(linkage.constraint_models, topology.loops, strict=True):
+        cm.joint1_placement, cm.joint2_placement = _loop_placements(loop, origin)
+    linkage.origin_mm.update(origin)

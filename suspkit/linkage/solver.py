@@ -24,7 +24,7 @@ from scipy.linalg.lapack import dgesv
 
 from suspkit.errors import LinkageLockupError, SuspkitInputError
 from suspkit.hardpoints import Corner
-from suspkit.linkage.model import PinocchioLinkage, assemble
+from suspkit.linkage.model import PinocchioLinkage, assemble, same_structure, update_geometry
 from suspkit.linkage.motion import Continuation, Motion, State, evaluate_motion
 from suspkit.linkage.topology import Topology, build_topology
 
@@ -66,9 +66,7 @@ class Linkage:
         self.bodies = [spec.body for spec in self.topology.joints if spec.body in carriers]
         self._joint_ids = [self.pin.joint_id[b] for b in self.bodies]
         self._upright_jid = self.pin.joint_id["upright"]
-        self._wc_local = corner.wheel_center_mm - self.pin.origin_mm["upright"]
         self._upright_cols = self.pin.support_mask["upright"].astype(float)
-        self._wc_z0 = float(corner.wheel_center_mm[2])
         self._n_loop_rows = 3 * len(self.topology.loops)
         self._rack_v = self._rack_q = None
         n_rows = self._n_loop_rows + 1
@@ -110,11 +108,36 @@ class Linkage:
         if self._rack_v is not None:
             self._A[self.nv - 1, self._rack_v] = 1.0
             self._rhs[self.nv - 1, 1] = 1.0
-        self._check_design_assembles()
+        self._set_design()
         self._check_live_views()
+
+    def _set_design(self) -> None:
+        """The geometry-dependent state of ``self.corner``: the wheel center on the
+        upright, det J_design (checked) and the design continuation."""
+        corner = self.corner
+        self._wc_local = corner.wheel_center_mm - self.pin.origin_mm["upright"]
+        self._wc_z0 = float(corner.wheel_center_mm[2])
+        self._check_design_assembles()
         self._evaluate(self.pin.q_design, 0.0, 0.0)
         self._design = Continuation(self.pin.q_design.copy(), 0.0, 0.0,
                                     np.linalg.solve(self._A, self._rhs))
+
+    def update_geometry(self, corner: Corner) -> None:
+        """Take ``corner``'s geometry in place: a corner of this linkage's type,
+        side, steering, rocker and bar attachments with moved hardpoints (a
+        study's candidate). Rewrites the Pinocchio model's joint placements,
+        joint axes and loop placements instead of rebuilding it; every later
+        solve equals that of ``Linkage(corner)`` bit for bit. Raises
+        :class:`ValueError` for a corner of another structure and, like the
+        constructor, :class:`SuspkitInputError` when it cannot assemble at
+        design (the linkage then holds that corner until the next update)."""
+        topology = build_topology(corner)
+        if corner.side != self.corner.side or not same_structure(self.topology, topology):
+            raise ValueError(f"{corner.source}: not the same linkage structure as "
+                             f"{self.corner.source}; build a new Linkage")
+        update_geometry(self.pin, topology)
+        self.corner, self.topology = corner, topology
+        self._set_design()
 
     def _check_design_assembles(self) -> None:
         """The design pose closes and its Jacobian is regular; keeps det J_design."""

@@ -6,16 +6,18 @@ an infeasible evaluation with its reason, never an exception."""
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 
 import numpy as np
 
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner
+from suspkit.linkage.axle import Axle
 from suspkit.study.implicit import Parameters
-from suspkit.study.sensitivity import bump_sensitivity
+from suspkit.study.sensitivity import bump_sensitivity_of
 from suspkit.study.spec import Study
-from suspkit.sweep import bump_sweep
+from suspkit.sweep import bump_columns
 
 INFEASIBLE_RESIDUAL = 1e3   # per residual row of an infeasible candidate (least squares)
 
@@ -76,6 +78,23 @@ def _packaging(study: Study, corner: Corner) -> str | None:
     return None
 
 
+_workspace = threading.local()   # per thread: (the study, its candidates' axle)
+
+
+def candidate_axle(study: Study, corner: Corner) -> Axle:
+    """An axle of the candidate ``corner`` of ``study``: the first candidate of
+    a study (in this thread) builds it, later ones take their geometry in place
+    (:meth:`Axle.update_geometry`, bit-identical to a fresh build, about half
+    its cost)."""
+    held = getattr(_workspace, "held", None)
+    if held is not None and held[0] is study:
+        held[1].update_geometry(corner)
+        return held[1]
+    axle = Axle(corner)
+    _workspace.held = (study, axle)
+    return axle
+
+
 def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
     """Evaluate the candidate at ``x``; infeasible ones carry the reason."""
     x = np.asarray(x, dtype=float)
@@ -91,11 +110,13 @@ def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
         reason = _packaging(study, corner)
         if reason is not None:
             return infeasible(reason)
+        axle = candidate_axle(study, corner)
+        motion = axle.solve(study.travel_mm)
         if jacobian:
-            sens = bump_sensitivity(corner, study.travel_mm, seeds=seeds(study))
+            sens = bump_sensitivity_of(axle, motion, seeds=seeds(study))
             table = {c: sens.values[:, k] for k, c in enumerate(sens.columns)}
         else:
-            table = bump_sweep(corner, study.travel_mm)
+            table = bump_columns(axle.left_corner, motion)
     except SuspkitInputError as err:     # no assembly, lock-up inside the travel
         return infeasible(str(err))
     residual, values, jac = [], [], []
