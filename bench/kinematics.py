@@ -12,11 +12,17 @@ and mirrors it; the grid solves both); the reference solver is timed on the
 same states (positions only) and its ratio to the Pinocchio solve is printed.
 The push-rod corner locks up inside the default grid: use
 ``--travel-max 30 --rack-max 20`` for it.
+
+``--against OLD_SOLVER.py`` (e.g. ``git show main:suspkit/linkage/solver.py >
+/tmp/old_solver.py``) also times that revision's ``Linkage.solve_path`` on the
+same states, interleaved with this one's, checks that both give bit-identical
+motions and prints new/old.
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import time
 
 import numpy as np
@@ -39,6 +45,29 @@ def best_of(repeat: int, fn) -> float:
     return min(times)
 
 
+def load_solver(path: str):
+    """The Linkage class of a solver.py of another revision (same package around it)."""
+    spec = importlib.util.spec_from_file_location("old_solver", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.Linkage
+
+
+def interleaved(repeat: int, new, old) -> tuple[float, float]:
+    """Best CPU times of new() and old(), run alternately (same machine load)."""
+    t_new, t_old = [], []
+    for _ in range(repeat):
+        t_new.append(best_of(1, new))
+        t_old.append(best_of(1, old))
+    return min(t_new), min(t_old)
+
+
+def same_motion(a, b) -> bool:
+    return all(np.array_equal(a.points_mm[k], b.points_mm[k])
+               and np.array_equal(a.velocity_per_travel[k], b.velocity_per_travel[k])
+               for k in a.points_mm) and np.array_equal(a.residual_mm, b.residual_mm)
+
+
 def grid_inputs(travel_mm: np.ndarray, rack_mm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Row-by-row snake through the grid, as grid_sweep walks it."""
     t = np.repeat(travel_mm, len(rack_mm))
@@ -55,6 +84,7 @@ def main() -> None:
                         help="sweep travel -MAX..MAX mm (default 50)")
     parser.add_argument("--rack-max", type=float, default=30.0,
                         help="grid rack -MAX..MAX mm (default 30)")
+    parser.add_argument("--against", help="a solver.py of another revision to compare with")
     args = parser.parse_args()
     corner = load_corner(args.corner)
 
@@ -86,6 +116,16 @@ def main() -> None:
         print(f"{name:12s} {n:6d} {t_pin * 1e6:9.1f} us {t_sweep * 1e6:9.1f} us "
               f"{t_ref * 1e6:9.1f} us {t_ref / t_pin:7.1f}x")
     print("pin sweep = solve + all metric columns, per solved corner state")
+    if args.against:
+        old = load_solver(args.against)(corner)
+        print(f"against {args.against} (interleaved, best of {args.repeat}):")
+        for name, t, r in (("bump 101", bump, 0.0), ("grid 41x41", travel, rack)):
+            t_new, t_old = interleaved(args.repeat, lambda t=t, r=r: linkage.solve_path(t, r),
+                                       lambda t=t, r=r: old.solve_path(t, r))
+            same = same_motion(linkage.solve_path(t, r), old.solve_path(t, r))
+            print(f"  {name:12s} new {t_new / len(t) * 1e6:6.1f} us, old "
+                  f"{t_old / len(t) * 1e6:6.1f} us per state: new/old {t_new / t_old:.3f}"
+                  f"{'' if same else '  RESULTS DIFFER'}")
 
 
 if __name__ == "__main__":

@@ -190,10 +190,10 @@ class Linkage:
         coef = self._z_coef
         coef[3], coef[4] = y, -x
         self._J = J = data.J   # world joint Jacobian at q (a copy): the motion keeps it
-        np.multiply(coef @ J, self._upright_cols, out=self._A_travel)
+        np.multiply(coef.dot(J), self._upright_cols, out=self._A_travel)
         if self._rack_q is not None:
             r[self._n_loop_rows + 1] = q[self._rack_q] - rack_mm
-        self._res2 = res2 = float(r @ r)
+        self._res2 = res2 = float(r.dot(r))
         return res2
 
     def _newton(self, q: np.ndarray, travel_mm: float, rack_mm: float):
@@ -265,7 +265,7 @@ class Linkage:
         exact tangent (error O(h^4)); otherwise the tangent alone."""
         buf = self._step_buf
         buf[0], buf[1] = step
-        delta = self._tangent @ buf
+        delta = self._tangent.dot(buf)
         h = math.hypot(*step)
         if len(self._history) < 2 or h == 0.0:
             return delta
