@@ -98,8 +98,8 @@ class Linkage:
                                     self._r[3 * k:3 * k + 3]))
         self._upright_placement = self._data.oMi[self._upright_jid]
         self._pose_views = []
-        for jid in self._joint_ids:
-            placement = self._data.oMi[jid]
+        self._body_placements = [self._data.oMi[jid] for jid in self._joint_ids]
+        for placement in self._body_placements:
             self._held_refs.append(placement)
             self._pose_views.append((placement.rotation, placement.translation))
         self._step_buf = np.zeros(2)
@@ -189,8 +189,8 @@ class Linkage:
         # wheel-center z velocity: row z of (v + w x p) over the upright's supporting joints
         coef = self._z_coef
         coef[3], coef[4] = y, -x
-        self._J = J = data.J   # world joint Jacobian at q (a copy): the motion keeps it
-        np.multiply(coef.dot(J), self._upright_cols, out=self._A_travel)
+        # (ndarray.dot: the same BLAS call as @, with less dispatch overhead)
+        np.multiply(coef.dot(data.J), self._upright_cols, out=self._A_travel)
         if self._rack_q is not None:
             r[self._n_loop_rows + 1] = q[self._rack_q] - rack_mm
         self._res2 = res2 = float(r.dot(r))
@@ -345,18 +345,18 @@ class Linkage:
         tangents = np.empty((n, self.nv, 2))
         residual = np.empty(n)
         iterations = np.empty(n, dtype=int)
-        placements[:, :, 3] = (0.0, 0.0, 0.0, 1.0)
-        step, poses = self._step, list(enumerate(self._pose_views))
+        step, data = self._step, self._data
+        bodies = list(enumerate(self._body_placements))
         for i, (travel_i, rack_i) in enumerate(zip(travel.tolist(), rack.tolist(), strict=True)):
             iterations[i] = step(travel_i, rack_i)
+            # the data holds the converged state: a step ends on its last evaluation
             residual[i] = self._res2
             q_out[i] = self._q
             tangents[i] = self._tangent
-            jac[i] = self._J
+            jac[i] = data.J   # world joint Jacobian
             placement = placements[i]
-            for k, (rotation, translation) in poses:
-                placement[k, :3, :3] = rotation
-                placement[k, :3, 3] = translation
+            for k, body in bodies:
+                placement[k] = body.homogeneous
         np.sqrt(residual, out=residual)
         return evaluate_motion(self, travel.copy(), rack.copy(), q_out, placements, jac,
                                tangents, residual, iterations, self._held())
