@@ -14,12 +14,14 @@ import numpy as np
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner
 from suspkit.linkage.axle import Axle
+from suspkit.study.design_targets import design_outputs, with_corner
 from suspkit.study.implicit import Parameters
 from suspkit.study.sensitivity import bump_sensitivity_of
 from suspkit.study.spec import Study
 from suspkit.sweep import bump_columns
 
 INFEASIBLE_RESIDUAL = 1e3   # per residual row of an infeasible candidate (least squares)
+SCALAR_STEP_MM = 1e-3       # central-difference step of the design / load rows' Jacobian
 
 
 @dataclass(frozen=True)
@@ -95,6 +97,44 @@ def candidate_axle(study: Study, corner: Corner) -> Axle:
     return axle
 
 
+def _scalar_values(study: Study, corner: Corner) -> dict[int, float]:
+    """Target index -> value of each design-chain and load target for
+    ``corner`` (the chain run once, on the vehicle with the candidate on the
+    study's axle)."""
+    vehicle = with_corner(study.vehicle, study.axle, corner) if study.vehicle else None
+    chain = None
+    out = {}
+    for k, t in enumerate(study.targets):
+        if t.kind == "design":
+            chain = chain or design_outputs(vehicle)
+            out[k] = chain[t.column]
+        elif t.kind == "load":
+            out[k] = t.output(corner, vehicle, study.axle)
+    return out
+
+
+def _scalar_rows(study: Study, x: np.ndarray, corner: Corner, jacobian: bool
+                 ) -> tuple[dict[int, float], dict[int, np.ndarray]]:
+    """The design-chain and load targets' values and (``jacobian``) their
+    derivatives (n_variables,) by central differences of the whole chain /
+    statics, step SCALAR_STEP_MM (those formulas are not differentiated
+    exactly)."""
+    if all(t.kind == "curve" for t in study.targets):
+        return {}, {}
+    values = _scalar_values(study, corner)
+    if not jacobian:
+        return values, {}
+    slopes = {k: np.zeros(len(x)) for k in values}
+    for i in range(len(x)):
+        step = np.zeros(len(x))
+        step[i] = SCALAR_STEP_MM
+        up = _scalar_values(study, candidate(study, x + step))
+        down = _scalar_values(study, candidate(study, x - step))
+        for k in values:
+            slopes[k][i] = (up[k] - down[k]) / (2 * SCALAR_STEP_MM)
+    return values, slopes
+
+
 def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
     """Evaluate the candidate at ``x``; infeasible ones carry the reason."""
     x = np.asarray(x, dtype=float)
@@ -116,16 +156,21 @@ def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
             sens = bump_sensitivity_of(axle, motion, seeds=seeds(study))
             table = {c: sens.values[:, k] for k, c in enumerate(sens.columns)}
         else:
-            table = bump_columns(axle.left_corner, motion)
+            table = {"travel_mm": study.travel_mm, **bump_columns(axle.left_corner, motion)}
+        scalar, slopes = _scalar_rows(study, x, corner, jacobian)
     except SuspkitInputError as err:     # no assembly, lock-up inside the travel
         return infeasible(str(err))
     residual, values, jac = [], [], []
-    for t in study.targets:
-        v = table[t.column][t.states]
+    for k, t in enumerate(study.targets):
+        if t.kind != "curve":
+            v, dv = np.array([scalar[k]]), slopes.get(k)
+        else:
+            v = table[t.column][t.states]
+            dv = sens.column(t.column)[t.states] if jacobian else None
         values.append(v)
         residual.append(t.weight * (v - t.values) / t.tolerance)
         if jacobian:
-            jac.append(t.weight * sens.column(t.column)[t.states] / t.tolerance)
+            jac.append(t.weight * np.atleast_2d(dv) / t.tolerance)
     residual = np.concatenate(residual)
     if not np.all(np.isfinite(residual)):
         return infeasible("a target column has no value (an instant center at infinity)")
