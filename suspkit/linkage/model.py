@@ -29,6 +29,9 @@ class PinocchioLinkage:
     q_design: np.ndarray
 
 
+_IDENTITY = np.eye(3)   # every joint and loop frame's rotation (pin.SE3 copies it)
+
+
 def _joint_model(kind: str, axes: tuple[np.ndarray, ...]):
     if kind == "revolute":
         return pin.JointModelRevoluteUnaligned(axes[0])
@@ -52,8 +55,8 @@ def _origins(topology: Topology) -> dict[str, np.ndarray]:
 def _loop_placements(loop, origin: dict[str, np.ndarray]) -> tuple[pin.SE3, pin.SE3]:
     """The loop point in the frames of its two bodies' joints (identity rotation)."""
     point = loop.position_mm
-    return (pin.SE3(np.eye(3), point - origin[loop.body_a]),
-            pin.SE3(np.eye(3), point - origin[loop.body_b]))
+    return (pin.SE3(_IDENTITY, point - origin[loop.body_a]),
+            pin.SE3(_IDENTITY, point - origin[loop.body_b]))
 
 
 def assemble(topology: Topology) -> PinocchioLinkage:
@@ -63,7 +66,7 @@ def assemble(topology: Topology) -> PinocchioLinkage:
     origin = _origins(topology)
     for spec in topology.joints:
         parent = spec.parent
-        placement = pin.SE3(np.eye(3), spec.origin_mm - origin[parent])
+        placement = pin.SE3(_IDENTITY, spec.origin_mm - origin[parent])
         joint_id[spec.body] = model.addJoint(joint_id[parent], _joint_model(spec.kind, spec.axes),
                                              placement, spec.body)
 
@@ -119,7 +122,7 @@ def update_geometry(linkage: PinocchioLinkage, topology: Topology) -> None:
     origin = _origins(topology)
     for spec in topology.joints:
         jid = linkage.joint_id[spec.body]
-        model.jointPlacements[jid] = pin.SE3(np.eye(3), spec.origin_mm - origin[spec.parent])
+        model.jointPlacements[jid] = pin.SE3(_IDENTITY, spec.origin_mm - origin[spec.parent])
         if spec.axes:
             old = model.joints[jid]
             new = _joint_model(spec.kind, spec.axes)
