@@ -63,16 +63,8 @@ def _link_axes(inner: np.ndarray, outer: np.ndarray) -> tuple[np.ndarray, np.nda
     removes the link's free spin about its own axis)."""
     d = _unit(outer - inner)
     ref = np.array([0.0, 0.0, 1.0]) if abs(d[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
-    a1 = _unit(_cross(d, ref))
-    return a1, _cross(d, a1)
-
-
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """a x b of two 3-vectors: np.cross's products and differences, without its
-    axis handling (a few microseconds per call on the geometry-update path)."""
-    a0, a1, a2 = a.tolist()
-    b0, b1, b2 = b.tolist()
-    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+    a1 = _unit(np.cross(d, ref))
+    return a1, np.cross(d, a1)
 
 
 def _upper_arm_guide(p: dict, joints: list, loop) -> None:
