@@ -25,7 +25,7 @@ if TYPE_CHECKING:
     from suspkit.design.results import VehicleDesign
     from suspkit.fields import Quantity, Section
 
-SOURCE_STYLE = {"file": "cyan", "kinematics": "green", "computed": "dim"}
+SOURCE_STYLE = {"file": "cyan", "kinematics": "green", "computed": "dim", "struts": "magenta"}
 
 
 def register(app: typer.Typer) -> None:
@@ -93,6 +93,8 @@ def _format(value) -> str:
         return "yes" if value else "no"
     if isinstance(value, float):
         return f"{value:.6g}"
+    if isinstance(value, tuple):
+        return ", ".join(_format(v) for v in value)
     return str(value)
 
 

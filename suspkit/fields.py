@@ -19,6 +19,7 @@ from typing import Any
 from suspkit.units import unit_of
 
 FILE, KINEMATICS, COMPUTED = "file", "kinematics", "computed"
+STRUTS = "struts"            # linearised from the hydro-pneumatic [circuit]
 
 
 @dataclass(frozen=True)

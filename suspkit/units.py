@@ -17,11 +17,12 @@ PA_PER_GPA = 1e9         # GPa -> Pa
 # interface.md section 3); longest suffixes first so that "_deg_per_g" wins over "_g".
 SUFFIX_UNITS = (
     ("_deg_per_deg", "deg/deg"), ("_deg_per_mm", "deg/mm"), ("_deg_per_m", "deg/m"),
-    ("_deg_per_g", "deg/g"), ("_N_s_per_m", "N s/m"), ("_Nm_per_rad", "N m/rad"),
+    ("_deg_per_g", "deg/g"), ("_N_s_per_m", "N s/m"), ("_Nm_s_per_rad", "N m s/rad"),
+    ("_Nm_per_rad", "N m/rad"),
     ("_Nm_per_deg", "N m/deg"), ("_N_per_deg", "N/deg"), ("_N_per_m", "N/m"),
     ("_N_per_g", "N/g"), ("_m_per_s", "m/s"), ("_kgm2", "kg m^2"), ("_deg_s", "deg/s"),
     ("_m_s2", "m/s^2"), ("_m_s", "m/s"), ("_hz", "Hz"), ("_kmh", "km/h"), ("_pct", "%"),
-    ("_deg", "deg"), ("_rad", "rad"), ("_mm", "mm"), ("_kg", "kg"), ("_Pa", "Pa"),
+    ("_deg", "deg"), ("_rad", "rad"), ("_mm", "mm"), ("_kg", "kg"), ("_MPa", "MPa"), ("_Pa", "Pa"),
     ("_N", "N"), ("_g", "g"), ("_m", "m"), ("_s", "s"),
 )
 

@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING
 from suspkit.dynamics.tire_coefficients import check_magic_formula
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import PLAUSIBLE_RADIUS_MM, Corner, load_corner, read_toml
+from suspkit.hydropneumatic.suspension import StrutSuspension, read_suspension
 from suspkit.plausibility import check_vehicle_corners
 from suspkit.units import M_PER_MM, PA_PER_GPA
 from suspkit.validation import Reader
@@ -43,7 +44,7 @@ KINEMATIC_KEYS = {
     "roll_steer_deg_per_deg": ("roll_steer_deg_per_deg", "roll_steer_deg_per_deg", 1.0),
 }
 _TOP_KEYS = {"name", "model", "front", "rear", "wheelbase_mm", "mass", "steering", "cornering",
-             "targets", "notes", "aero"}
+             "targets", "notes", "aero", "suspension", "circuit"}
 _MASS_KEYS = {"total_kg", "sprung_kg", "cg_height_mm", "sprung_cg_height_mm",
               "cg_to_front_axle_mm", "sprung_cg_to_front_axle_mm", "unsprung_front_kg",
               "unsprung_rear_kg", "roll_inertia_kgm2", "pitch_inertia_kgm2",
@@ -51,6 +52,8 @@ _MASS_KEYS = {"total_kg", "sprung_kg", "cg_height_mm", "sprung_cg_height_mm",
 _AXLE_KEYS = {"corner", "spring_rate_N_per_m", "wheel_rate_N_per_m", "damping_N_s_per_m",
               "wheel_damping_N_s_per_m", "brake_share", "drive_share", "arb", "tire",
               *KINEMATIC_KEYS}
+_SPRING_KEYS = ("spring_rate_N_per_m", "wheel_rate_N_per_m", "damping_N_s_per_m",
+                "wheel_damping_N_s_per_m")
 _TIRE_KEYS = {"radius_mm", "vertical_rate_N_per_m", "cornering_stiffness_N_per_deg",
               "camber_stiffness_N_per_deg", "aligning_stiffness_Nm_per_deg", "magic_formula"}
 _ARB_RATE_KEYS = {"twist_rate_Nm_per_rad"}
@@ -281,6 +284,7 @@ class Vehicle:
     targets: dict[str, float | str] = field(default_factory=dict)
     model: str | None = None
     aero: Aero | None = None
+    suspension: StrutSuspension | None = None    # None: springs, dampers and bars per axle
 
     def axle(self, name: str) -> Axle:
         """The axle named ``"front"`` or ``"rear"`` (one of AXLES)."""
@@ -296,9 +300,9 @@ class Vehicle:
 
 def is_vehicle_table(data: dict) -> bool:
     """True for a parsed vehicle file: it names its axles' tables (or a
-    wheelbase) and has no hardpoints, unlike a corner file."""
+    wheelbase, or a dynamics ``model``) and has no hardpoints, unlike a corner file."""
     return "points" not in data and "type" not in data and (
-        "wheelbase_mm" in data or isinstance(data.get("front"), dict))
+        "wheelbase_mm" in data or isinstance(data.get("front"), dict) or "model" in data)
 
 
 def load_vehicle(path: str | Path) -> Vehicle:
@@ -315,12 +319,13 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
     wheelbase_m = reader.positive(data, "wheelbase_mm", "") * 1e-3
     axle_tables = {axle: reader.table(data, axle, "") for axle in AXLES}
     corners = {axle: _corner(axle_tables[axle], axle, reader, base_dir) for axle in AXLES}
+    suspension = read_suspension(reader, data)
     tires = {axle: _tire(axle_tables[axle], axle, reader, corners[axle]) for axle in AXLES}
     check_vehicle_corners(source=source, wheelbase_mm=wheelbase_m * 1e3, corners=corners,
                           tire_radius_mm={a: tires[a].radius_m * 1e3 for a in AXLES})
     mass = _mass(reader.table(data, "mass", ""), wheelbase_m, tires, reader)
-    axles = {axle: _axle(axle_tables[axle], axle, corners[axle], tires[axle], reader)
-             for axle in AXLES}
+    axles = {axle: _axle(axle_tables[axle], axle, corners[axle], tires[axle], reader,
+                         struts=suspension is not None) for axle in AXLES}
     for share in ("brake_share", "drive_share"):
         total = getattr(axles["front"], share) + getattr(axles["rear"], share)
         given = any(share in axle_tables[a] for a in AXLES)
@@ -340,20 +345,25 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
         cornering=_cornering(reader.table(data, "cornering", "", required=False), reader),
         targets=_targets(reader.table(data, "targets", "", required=False), reader),
         model=model, aero=_aero(reader.table(data, "aero", "", required=False), reader),
+        suspension=suspension,
     )
 
 
 def _corner(table: dict, axle: str, reader: Reader, base_dir: Path | None) -> Corner | None:
-    ref = table.get("corner")
+    ref = reader.string(table, "corner", axle)
     if ref is None:
         return None
-    if not isinstance(ref, str):
-        reader.fail(f"{axle}.corner", "must be the corner file's path (a string)")
     path = Path(ref)
     if not path.is_absolute() and base_dir is not None:
         path = base_dir / path
-    if not path.is_file():
-        reader.fail(f"{axle}.corner", f"corner file {path} not found")
+    shown = str(path) if len(str(path)) <= 200 else f"{str(path)[:200]}..."
+    try:
+        found = path.is_file()
+    except (OSError, ValueError) as err:        # a name too long, a NUL byte
+        reader.fail(f"{axle}.corner", f"corner file {shown} cannot be read "
+                    f"({getattr(err, 'strerror', None) or err})")
+    if not found:
+        reader.fail(f"{axle}.corner", f"corner file {shown} not found")
     return load_corner(path)
 
 
@@ -434,9 +444,18 @@ def _mass(table: dict, wheelbase_m: float, tires: dict[str, Tire],
         unsprung_cg_height_m=unsprung_moment_z / unsprung_axles_kg, file_keys=frozenset(table))
 
 
-def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Reader) -> Axle:
+def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Reader, *,
+          struts: bool = False) -> Axle:
+    """One axle; with hydro-pneumatic ``struts`` the [circuit] replaces its spring,
+    damper and bar keys."""
     reader.keys(table, _AXLE_KEYS, axle)
-    rate_key, rate = reader.one_of(table, ("spring_rate_N_per_m", "wheel_rate_N_per_m"), axle)
+    if struts:
+        for key in (*_SPRING_KEYS, "arb"):
+            if key in table:
+                reader.fail(f"{axle}.{key}", 'replaced by [circuit] with [suspension] kind = '
+                            '"hydropneumatic"')
+    rate_key, rate = reader.one_of(table, ("spring_rate_N_per_m", "wheel_rate_N_per_m"), axle,
+                                   required=not struts)
     damping_key, damping = reader.one_of(
         table, ("damping_N_s_per_m", "wheel_damping_N_s_per_m"), axle, required=False)
     overrides = {}
@@ -446,7 +465,7 @@ def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Rea
         if value is not None:
             overrides[key] = value
     return Axle(
-        name=axle, corner=corner, tire=tire, **{rate_key: rate},
+        name=axle, corner=corner, tire=tire, **({rate_key: rate} if rate_key else {}),
         **({damping_key: damping} if damping_key else {}),
         arb=_arb(reader.table(table, "arb", axle, required=False), axle, reader, corner),
         brake_share=reader.fraction(table, "brake_share", axle, 0.5),

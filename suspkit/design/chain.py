@@ -35,6 +35,7 @@ from suspkit.design.results import (
     AxleSprings,
     AxleTransfer,
     Cornering,
+    Modes,
     Roll,
     Rollover,
     SizedAxle,
@@ -45,7 +46,9 @@ from suspkit.design.results import (
     VehicleSection,
 )
 from suspkit.errors import SuspkitInputError
-from suspkit.fields import COMPUTED, FILE, KINEMATICS, Quantity
+from suspkit.fields import COMPUTED, FILE, KINEMATICS, STRUTS, Quantity
+from suspkit.hydropneumatic.modes import StrutLayout, spring_mode_rates
+from suspkit.hydropneumatic.suspension import StrutSetup, strut_setup
 from suspkit.point import DesignPoint
 from suspkit.units import G_M_S2, M_PER_MM, MM_PER_M
 from suspkit.vehicle import AXLES, KINEMATIC_KEYS, Axle, Kinematics, Vehicle
@@ -85,18 +88,22 @@ def design(vehicle: Vehicle, targets: dict | None = None, *, size: bool = True,
     already; solved here otherwise."""
     kin = vehicle_kinematics(vehicle, points)
     loads = static_loads(vehicle)
-    springs = {a: axle_springs(vehicle, a, kin[a], loads) for a in AXLES}
+    layout = strut_layout(vehicle, kin)
+    struts = struts_at_rest(vehicle, kin, loads, layout)
+    springs = {a: axle_springs(vehicle, a, kin[a], loads, struts, layout) for a in AXLES}
     rolled = roll(vehicle, springs, loads)
     turn, transfers = cornering(vehicle, springs, rolled, loads)
     section = VehicleSection(
         roll=rolled, cornering=turn, rollover=rollover(vehicle, springs, rolled, loads),
-        understeer=understeer(vehicle, springs, rolled), anti=anti_geometry(vehicle, kin))
+        understeer=understeer(vehicle, springs, rolled), anti=anti_geometry(vehicle, kin),
+        modes=modes(springs, struts, layout))
     merged = {**vehicle.targets, **(targets or {})}
     sized = size_for(vehicle, merged, springs, rolled, loads) if merged and size else None
     notes = (*springs["front"].notes, *springs["rear"].notes, *turn.notes,
              *section.understeer.notes)
     return VehicleDesign(
         name=vehicle.name, inputs=vehicle, vehicle=section, sizing=sized, notes=notes,
+        struts=struts,
         **{a: AxleDesign(springs=springs[a], transfer=transfers[a]) for a in AXLES})
 
 
@@ -110,11 +117,31 @@ def static_loads(vehicle: Vehicle) -> StaticLoads:
                        {"front": sprung_front, "rear": 1.0 - sprung_front})
 
 
+def strut_layout(vehicle: Vehicle, kin: dict[str, Kinematics]) -> StrutLayout:
+    """The wheels' positions: sprung CG to the axles and half tracks (m)."""
+    a = vehicle.mass.sprung_cg_to_front_axle_m
+    return StrutLayout(a, vehicle.wheelbase_m - a, kin["front"].track_m / 2,
+                       kin["rear"].track_m / 2)
+
+
+def struts_at_rest(vehicle: Vehicle, kin: dict[str, Kinematics], loads: StaticLoads,
+                   layout: StrutLayout) -> StrutSetup | None:
+    """The hydro-pneumatic struts linearised at the static state (None: springs)."""
+    if vehicle.suspension is None:
+        return None
+    corner = tuple(loads.sprung_weight_N * loads.sprung_share[n] / 2.0 for n in AXLES)
+    return strut_setup(vehicle.suspension, motion_ratios=tuple(
+        kin[n].motion_ratio for n in AXLES), corner_sprung_N=corner, layout=layout,
+        source=vehicle.source)
+
+
 # -- per axle ---------------------------------------------------------------------
-def axle_springs(vehicle: Vehicle, name: str, kin: Kinematics, loads: StaticLoads
+def axle_springs(vehicle: Vehicle, name: str, kin: Kinematics, loads: StaticLoads,
+                 struts: StrutSetup | None = None, layout: StrutLayout | None = None
                  ) -> AxleSprings:
     """Kinematics (file units), static load, rates, ride, quarter car and roll
-    stiffness of the axle ``name``."""
+    stiffness of the axle ``name``; with ``struts`` (and their ``layout``) the
+    wheel rate, damping and roll rate are the struts' linearised values."""
     axle = vehicle.axle(name)
     out: dict = {key: Quantity(getattr(kin, field_name) * (1.0 / to_si), kin.source[field_name])
                  for key, (field_name, _, to_si) in KINEMATIC_KEYS.items()}   # file units
@@ -128,7 +155,13 @@ def axle_springs(vehicle: Vehicle, name: str, kin: Kinematics, loads: StaticLoad
             f"({corner_mass:.3g} kg)", source=vehicle.source, key=f"mass.unsprung_{name}_kg")
     out["static_axle_load_N"] = Quantity(axle_load)
     out["sprung_corner_mass_kg"] = Quantity(corner_mass)
-    if axle.spring_rate_N_per_m is not None:
+    wheel_index = 0 if name == "front" else 2
+    if struts is not None:                      # the struts' bounce rate per wheel
+        wheel = float(struts.wheel_stiffness_N_per_m[wheel_index].sum())
+        out["spring_rate_N_per_m"] = Quantity(
+            float(struts.circuit.stiffness_N_per_m()[wheel_index].sum()), STRUTS)
+        out["wheel_rate_N_per_m"] = Quantity(wheel, STRUTS)
+    elif axle.spring_rate_N_per_m is not None:
         spring = axle.spring_rate_N_per_m
         wheel = rates.wheel_rate_N_per_m(spring, kin.motion_ratio)
         out["spring_rate_N_per_m"] = Quantity(spring, FILE)
@@ -144,17 +177,23 @@ def axle_springs(vehicle: Vehicle, name: str, kin: Kinematics, loads: StaticLoad
     out["ride_frequency_hz"] = Quantity(rates.ride_frequency_hz(ride_rate, corner_mass))
     out["ride_frequency_corner_weight_hz"] = Quantity(
         rates.ride_frequency_hz(ride_rate, axle_load / G_M_S2 / 2.0))
+    strut_damping = None if struts is None else \
+        float(struts.wheel_damping_N_s_per_m[wheel_index].sum())
     quarter, notes = _quarter_car(name, axle, corner_mass, unsprung_kg, wheel, tire,
-                                  kin.damper_motion_ratio)
-    return AxleSprings(**out, **quarter,
-                       **_roll_stiffness(vehicle, name, axle, kin, wheel, tire),
-                       kinematics=kin, notes=notes)
+                                  kin.damper_motion_ratio, strut_damping)
+    roll_rates = _roll_stiffness(vehicle, name, axle, kin, wheel, tire)
+    if struts is not None:
+        roll_rates = _strut_roll_stiffness(name, roll_rates, struts, layout)
+    return AxleSprings(**out, **quarter, **roll_rates, kinematics=kin, notes=notes)
 
 
 def _quarter_car(name: str, axle: Axle, corner_mass_kg: float, unsprung_kg: float,
-                 wheel_rate: float, tire_rate: float, damper_mr: float
+                 wheel_rate: float, tire_rate: float, damper_mr: float,
+                 strut_damping: float | None = None
                  ) -> tuple[dict[str, Quantity], tuple[str, ...]]:
-    if axle.wheel_damping_N_s_per_m is not None:
+    if strut_damping is not None:
+        damping, source = strut_damping, STRUTS
+    elif axle.wheel_damping_N_s_per_m is not None:
         damping, source = axle.wheel_damping_N_s_per_m, FILE
     elif axle.damping_N_s_per_m is not None:
         damping, source = axle.damping_N_s_per_m * damper_mr**2, COMPUTED
@@ -199,6 +238,26 @@ def _roll_stiffness(vehicle: Vehicle, name: str, axle: Axle, kin: Kinematics,
                roll_stiffness_Nm_per_rad=Quantity(rates.series_rate(suspension, tires)),
                roll_suspension_Nm_per_rad=suspension)
     return out
+
+
+def _strut_roll_stiffness(name: str, rates_out: dict, struts: StrutSetup,
+                          layout: StrutLayout) -> dict:
+    """The axle's share of the circuit's roll rate (struts and bars) in place of
+    the springs' and the bar's, the tires in series as before."""
+    m = struts.modes(layout)
+    bars = struts.bars_Nm_per_rad
+    if name == "front":
+        springs, bar = m.front_roll_Nm_per_rad - bars[0], bars[0]
+    else:
+        springs, bar = m.roll_Nm_per_rad - m.front_roll_Nm_per_rad - bars[1], bars[1]
+    tires = rates_out["roll_stiffness_tires_Nm_per_rad"].value
+    suspension = springs + bar
+    return {**rates_out,
+            "roll_stiffness_springs_Nm_per_rad": Quantity(springs),
+            "roll_stiffness_arb_Nm_per_rad": Quantity(bar, STRUTS),
+            "arb_share": Quantity(bar / suspension),
+            "roll_stiffness_Nm_per_rad": Quantity(rates.series_rate(suspension, tires)),
+            "roll_suspension_Nm_per_rad": suspension}
 
 
 def _arb(vehicle: Vehicle, name: str, axle: Axle, kin: Kinematics, track: float
@@ -490,6 +549,33 @@ def anti_geometry(vehicle: Vehicle, kin: dict[str, Kinematics]) -> AntiGeometry 
         brake_share_front=vehicle.front.brake_share, drive_share_front=vehicle.front.drive_share,
         brake_share_rear=vehicle.rear.brake_share, drive_share_rear=vehicle.rear.drive_share)
     return AntiGeometry(**{k: Quantity(v, KINEMATICS) for k, v in anti.items()})
+
+
+def modes(springs: dict[str, AxleSprings], struts: StrutSetup | None,
+          layout: StrutLayout) -> Modes:
+    """Suspension bounce, roll, pitch and warp stiffness and damping at the wheels
+    (tires excluded; spec hydropneumatic-14dof.md 4.5), springs or struts alike."""
+    if struts is not None:
+        m, source = struts.modes(layout), STRUTS
+    else:
+        f, r = springs["front"], springs["rear"]
+        m = spring_mode_rates(
+            f.wheel_rate_N_per_m.value, r.wheel_rate_N_per_m.value,
+            f.wheel_damping_N_s_per_m.value or 0.0, r.wheel_damping_N_s_per_m.value or 0.0,
+            layout, f.roll_stiffness_arb_Nm_per_rad.value,
+            r.roll_stiffness_arb_Nm_per_rad.value)
+        source = COMPUTED
+    out = {f"mode_{key.replace('_', '_stiffness_', 1)}": Quantity(getattr(m, key), source)
+           for key in ("bounce_N_per_m", "roll_Nm_per_rad", "pitch_Nm_per_rad", "warp_N_per_m")}
+    out.update({f"mode_{key}": Quantity(getattr(m, key), source)
+                for key in ("bounce_damping_N_s_per_m", "roll_damping_Nm_s_per_rad",
+                            "pitch_damping_Nm_s_per_rad", "warp_damping_N_s_per_m")})
+    if struts is not None:
+        c = struts.circuit
+        out["circuit_configuration"] = Quantity(c.name, FILE)
+        out["circuit_static_pressures_MPa"] = Quantity(
+            tuple(float(p) * 1e-6 for p in c.pressure_Pa))
+    return Modes(**out)
 
 
 # -- sizing -----------------------------------------------------------------------

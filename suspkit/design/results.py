@@ -13,9 +13,14 @@ of the views; a Quantity whose value is None is shown as null.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import suspkit.point  # noqa: F401  (registers the fields the axle sections reuse)
 from suspkit.fields import Quantity, Section, hidden, registered, spec
 from suspkit.vehicle import Kinematics, Vehicle
+
+if TYPE_CHECKING:
+    from suspkit.hydropneumatic.suspension import StrutSetup
 
 
 @registered
@@ -183,6 +188,30 @@ class AntiGeometry(Section):
 
 
 @registered
+class Modes(Section):
+    """Suspension mode stiffness and damping at the wheels, tires excluded
+    (step :func:`suspkit.design.chain.modes`; hydropneumatic-14dof.md 4.5):
+    bounce (all wheels up), roll, pitch and warp (diagonal pairs opposed), for
+    springs and bars or hydro-pneumatic struts alike; with struts also the
+    circuit and its static pressures."""
+
+    mode_bounce_stiffness_N_per_m: Quantity = spec("bounce stiffness", description="at the wheels")
+    mode_roll_stiffness_Nm_per_rad: Quantity = spec("roll stiffness (mode)",
+                                                    description="suspension, tires excluded")
+    mode_pitch_stiffness_Nm_per_rad: Quantity = spec("pitch stiffness",
+                                                     description="suspension, tires excluded")
+    mode_warp_stiffness_N_per_m: Quantity = spec("warp stiffness",
+                                                 description="diagonal pairs opposed")
+    mode_bounce_damping_N_s_per_m: Quantity = spec("bounce damping")
+    mode_roll_damping_Nm_s_per_rad: Quantity = spec("roll damping")
+    mode_pitch_damping_Nm_s_per_rad: Quantity = spec("pitch damping")
+    mode_warp_damping_N_s_per_m: Quantity = spec("warp damping")
+    circuit_configuration: Quantity | None = spec("circuit configuration", default=None)
+    circuit_static_pressures_MPa: Quantity | None = spec(
+        "circuit static pressures", description="one per circuit", default=None)
+
+
+@registered
 class VehicleSection(Section):
     """The whole vehicle's values: roll, cornering, rollover, understeer and
     (with both corner files) the anti geometry; ``notes`` say what was left
@@ -193,6 +222,7 @@ class VehicleSection(Section):
     rollover: Rollover
     understeer: Understeer
     anti: AntiGeometry | None = None
+    modes: Modes | None = None
 
 
 @registered
@@ -248,6 +278,7 @@ class VehicleDesign:
     inputs: Vehicle
     sizing: Sizing | None = None
     notes: tuple[str, ...] = ()
+    struts: StrutSetup | None = None     # the linearised hydro-pneumatic struts (None: springs)
 
     def axle(self, name: str) -> AxleDesign:
         """The axle ``"front"`` or ``"rear"``."""

@@ -24,7 +24,7 @@ from scipy.linalg.lapack import dgesv
 
 from suspkit.errors import LinkageLockupError, SuspkitInputError
 from suspkit.hardpoints import Corner
-from suspkit.linkage.model import PinocchioLinkage, assemble
+from suspkit.linkage.model import PinocchioLinkage, assemble, same_structure, update_geometry
 from suspkit.linkage.motion import Continuation, Motion, State, evaluate_motion
 from suspkit.linkage.topology import Topology, build_topology
 
@@ -66,9 +66,7 @@ class Linkage:
         self.bodies = [spec.body for spec in self.topology.joints if spec.body in carriers]
         self._joint_ids = [self.pin.joint_id[b] for b in self.bodies]
         self._upright_jid = self.pin.joint_id["upright"]
-        self._wc_local = corner.wheel_center_mm - self.pin.origin_mm["upright"]
         self._upright_cols = self.pin.support_mask["upright"].astype(float)
-        self._wc_z0 = float(corner.wheel_center_mm[2])
         self._n_loop_rows = 3 * len(self.topology.loops)
         self._rack_v = self._rack_q = None
         n_rows = self._n_loop_rows + 1
@@ -100,8 +98,8 @@ class Linkage:
                                     self._r[3 * k:3 * k + 3]))
         self._upright_placement = self._data.oMi[self._upright_jid]
         self._pose_views = []
-        for jid in self._joint_ids:
-            placement = self._data.oMi[jid]
+        self._body_placements = [self._data.oMi[jid] for jid in self._joint_ids]
+        for placement in self._body_placements:
             self._held_refs.append(placement)
             self._pose_views.append((placement.rotation, placement.translation))
         self._step_buf = np.zeros(2)
@@ -110,11 +108,36 @@ class Linkage:
         if self._rack_v is not None:
             self._A[self.nv - 1, self._rack_v] = 1.0
             self._rhs[self.nv - 1, 1] = 1.0
-        self._check_design_assembles()
+        self._set_design()
         self._check_live_views()
+
+    def _set_design(self) -> None:
+        """The geometry-dependent state of ``self.corner``: the wheel center on the
+        upright, det J_design (checked) and the design continuation."""
+        corner = self.corner
+        self._wc_local = corner.wheel_center_mm - self.pin.origin_mm["upright"]
+        self._wc_z0 = float(corner.wheel_center_mm[2])
+        self._check_design_assembles()
         self._evaluate(self.pin.q_design, 0.0, 0.0)
         self._design = Continuation(self.pin.q_design.copy(), 0.0, 0.0,
                                     np.linalg.solve(self._A, self._rhs))
+
+    def update_geometry(self, corner: Corner) -> None:
+        """Take ``corner``'s geometry in place: a corner of this linkage's type,
+        side, steering, rocker and bar attachments with moved hardpoints (a
+        study's candidate). Rewrites the Pinocchio model's joint placements,
+        joint axes and loop placements instead of rebuilding it; every later
+        solve equals that of ``Linkage(corner)`` bit for bit. Raises
+        :class:`ValueError` for a corner of another structure and, like the
+        constructor, :class:`SuspkitInputError` when it cannot assemble at
+        design (the linkage then holds that corner until the next update)."""
+        topology = build_topology(corner)
+        if corner.side != self.corner.side or not same_structure(self.topology, topology):
+            raise ValueError(f"{corner.source}: not the same linkage structure as "
+                             f"{self.corner.source}; build a new Linkage")
+        update_geometry(self.pin, topology)
+        self.corner, self.topology = corner, topology
+        self._set_design()
 
     def _check_design_assembles(self) -> None:
         """The design pose closes and its Jacobian is regular; keeps det J_design."""
@@ -166,11 +189,11 @@ class Linkage:
         # wheel-center z velocity: row z of (v + w x p) over the upright's supporting joints
         coef = self._z_coef
         coef[3], coef[4] = y, -x
-        self._J = J = data.J   # world joint Jacobian at q (a copy): the motion keeps it
-        np.multiply(coef @ J, self._upright_cols, out=self._A_travel)
+        # (ndarray.dot: the same BLAS call as @, with less dispatch overhead)
+        np.multiply(coef.dot(data.J), self._upright_cols, out=self._A_travel)
         if self._rack_q is not None:
             r[self._n_loop_rows + 1] = q[self._rack_q] - rack_mm
-        self._res2 = res2 = float(r @ r)
+        self._res2 = res2 = float(r.dot(r))
         return res2
 
     def _newton(self, q: np.ndarray, travel_mm: float, rack_mm: float):
@@ -242,7 +265,7 @@ class Linkage:
         exact tangent (error O(h^4)); otherwise the tangent alone."""
         buf = self._step_buf
         buf[0], buf[1] = step
-        delta = self._tangent @ buf
+        delta = self._tangent.dot(buf)
         h = math.hypot(*step)
         if len(self._history) < 2 or h == 0.0:
             return delta
@@ -322,18 +345,18 @@ class Linkage:
         tangents = np.empty((n, self.nv, 2))
         residual = np.empty(n)
         iterations = np.empty(n, dtype=int)
-        placements[:, :, 3] = (0.0, 0.0, 0.0, 1.0)
-        step, poses = self._step, list(enumerate(self._pose_views))
+        step, data = self._step, self._data
+        bodies = list(enumerate(self._body_placements))
         for i, (travel_i, rack_i) in enumerate(zip(travel.tolist(), rack.tolist(), strict=True)):
             iterations[i] = step(travel_i, rack_i)
+            # the data holds the converged state: a step ends on its last evaluation
             residual[i] = self._res2
             q_out[i] = self._q
             tangents[i] = self._tangent
-            jac[i] = self._J
+            jac[i] = data.J   # world joint Jacobian
             placement = placements[i]
-            for k, (rotation, translation) in poses:
-                placement[k, :3, :3] = rotation
-                placement[k, :3, 3] = translation
+            for k, body in bodies:
+                placement[k] = body.homogeneous
         np.sqrt(residual, out=residual)
         return evaluate_motion(self, travel.copy(), rack.copy(), q_out, placements, jac,
                                tangents, residual, iterations, self._held())

@@ -6,18 +6,23 @@ an infeasible evaluation with its reason, never an exception."""
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 
 import numpy as np
 
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner
+from suspkit.linkage.axle import Axle
+from suspkit.study.design_targets import design_outputs, with_corner
 from suspkit.study.implicit import Parameters
-from suspkit.study.sensitivity import bump_sensitivity
+from suspkit.study.sensitivity import bump_sensitivity_of
 from suspkit.study.spec import Study
-from suspkit.sweep import bump_sweep
+from suspkit.study.variables import moved_points
+from suspkit.sweep import bump_columns
 
 INFEASIBLE_RESIDUAL = 1e3   # per residual row of an infeasible candidate (least squares)
+SCALAR_STEP_MM = 1e-3       # central-difference step of the design / load rows' Jacobian
 
 
 @dataclass(frozen=True)
@@ -40,26 +45,21 @@ class Evaluation:
         return 0.5 * float(self.residual @ self.residual) if self.status == "ok" else np.inf
 
 
-def seeds(study: Study) -> np.ndarray:
-    """d parameters / d variables (P, n): each variable moves its points along
-    its direction."""
+def seeds(study: Study, x=None) -> np.ndarray:
+    """d parameters / d variables (P, n) at ``x`` (default the file's design):
+    each variable's points moved or turned (:mod:`suspkit.study.variables`)."""
+    x = np.zeros(len(study.variables)) if x is None else np.asarray(x, dtype=float)
     names = Parameters.of(study.corner).names
     out = np.zeros((len(names), len(study.variables)))
-    for k, var in enumerate(study.variables):
-        for point in var.points:
-            for axis, component in zip("xyz", var.direction, strict=True):
-                out[names.index(f"points.{point}.{axis}"), k] += component
+    for point, slope in moved_points(study.variables, study.corner.points, x)[1].items():
+        for i, axis in enumerate("xyz"):
+            out[names.index(f"points.{point}.{axis}")] = slope[i]
     return out
 
 
 def candidate(study: Study, x: np.ndarray) -> Corner:
-    """The study's corner with each variable's points moved by x (mm)."""
-    moved = {}
-    base = study.corner.points
-    for var, value in zip(study.variables, x, strict=True):
-        for point in var.points:
-            moved[point] = moved.get(point, base[point]) + value * np.array(var.direction)
-    return study.corner.with_points(**moved)
+    """The study's corner with each variable's points moved by x (mm, deg)."""
+    return study.corner.with_points(**moved_points(study.variables, study.corner.points, x)[0])
 
 
 def _packaging(study: Study, corner: Corner) -> str | None:
@@ -74,6 +74,61 @@ def _packaging(study: Study, corner: Corner) -> str | None:
         if length < rule.min_mm:
             return f"{rule.a}-{rule.b} {length:.2f} mm shorter than {rule.min_mm:g} mm"
     return None
+
+
+_workspace = threading.local()   # per thread: (the study, its candidates' axle)
+
+
+def candidate_axle(study: Study, corner: Corner) -> Axle:
+    """An axle of the candidate ``corner`` of ``study``: the first candidate of
+    a study (in this thread) builds it, later ones take their geometry in place
+    (:meth:`Axle.update_geometry`, bit-identical to a fresh build, about half
+    its cost)."""
+    held = getattr(_workspace, "held", None)
+    if held is not None and held[0] is study:
+        held[1].update_geometry(corner)
+        return held[1]
+    axle = Axle(corner)
+    _workspace.held = (study, axle)
+    return axle
+
+
+def _scalar_values(study: Study, corner: Corner) -> dict[int, float]:
+    """Target index -> value of each design-chain and load target for
+    ``corner`` (the chain run once, on the vehicle with the candidate on the
+    study's axle)."""
+    vehicle = with_corner(study.vehicle, study.axle, corner) if study.vehicle else None
+    chain = None
+    out = {}
+    for k, t in enumerate(study.targets):
+        if t.kind == "design":
+            chain = chain or design_outputs(vehicle)
+            out[k] = chain[t.column]
+        elif t.kind == "load":
+            out[k] = t.output(corner, vehicle, study.axle)
+    return out
+
+
+def _scalar_rows(study: Study, x: np.ndarray, corner: Corner, jacobian: bool
+                 ) -> tuple[dict[int, float], dict[int, np.ndarray]]:
+    """The design-chain and load targets' values and (``jacobian``) their
+    derivatives (n_variables,) by central differences of the whole chain /
+    statics, step SCALAR_STEP_MM (those formulas are not differentiated
+    exactly)."""
+    if all(t.kind == "curve" for t in study.targets):
+        return {}, {}
+    values = _scalar_values(study, corner)
+    if not jacobian:
+        return values, {}
+    slopes = {k: np.zeros(len(x)) for k in values}
+    for i in range(len(x)):
+        step = np.zeros(len(x))
+        step[i] = SCALAR_STEP_MM
+        up = _scalar_values(study, candidate(study, x + step))
+        down = _scalar_values(study, candidate(study, x - step))
+        for k in values:
+            slopes[k][i] = (up[k] - down[k]) / (2 * SCALAR_STEP_MM)
+    return values, slopes
 
 
 def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
@@ -91,20 +146,27 @@ def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
         reason = _packaging(study, corner)
         if reason is not None:
             return infeasible(reason)
+        axle = candidate_axle(study, corner)
+        motion = axle.solve(study.travel_mm)
         if jacobian:
-            sens = bump_sensitivity(corner, study.travel_mm, seeds=seeds(study))
+            sens = bump_sensitivity_of(axle, motion, seeds=seeds(study, x))
             table = {c: sens.values[:, k] for k, c in enumerate(sens.columns)}
         else:
-            table = bump_sweep(corner, study.travel_mm)
+            table = {"travel_mm": study.travel_mm, **bump_columns(axle.left_corner, motion)}
+        scalar, slopes = _scalar_rows(study, x, corner, jacobian)
     except SuspkitInputError as err:     # no assembly, lock-up inside the travel
         return infeasible(str(err))
     residual, values, jac = [], [], []
-    for t in study.targets:
-        v = table[t.column][t.states]
+    for k, t in enumerate(study.targets):
+        if t.kind != "curve":
+            v, dv = np.array([scalar[k]]), slopes.get(k)
+        else:
+            v = table[t.column][t.states]
+            dv = sens.column(t.column)[t.states] if jacobian else None
         values.append(v)
         residual.append(t.weight * (v - t.values) / t.tolerance)
         if jacobian:
-            jac.append(t.weight * sens.column(t.column)[t.states] / t.tolerance)
+            jac.append(t.weight * np.atleast_2d(dv) / t.tolerance)
     residual = np.concatenate(residual)
     if not np.all(np.isfinite(residual)):
         return infeasible("a target column has no value (an instant center at infinity)")

@@ -5,48 +5,65 @@ validation reader so every mistake is one line naming the file and key.
 Layout (lengths mm, angles deg, left corner, ISO frame)::
 
     corner = "front.toml"            # relative to the study file
+    vehicle = "car.toml", axle = "front"   # design / load targets (corner: the axle's)
     mode = "optimize"                # optimize | tolerance | doe
     [sweep]   bump_mm = [-40, 40], steps = 9
     [[variable]]  points = ["lca_front", "lca_rear"], axis = "z" (or [dx, dy, dz]),
-                  bounds_mm = [-20, 20], tolerance_mm = 0.5 (tolerance mode)
+                  signs = [1, -1], bounds_mm = [-20, 20], tolerance_mm = 0.5
+                  | points = [...], rotate = "z", about = "lca_front" | [x, y, z],
+                  bounds_deg = [-3, 3], tolerance_deg = 0.1
     [[target]]    column = "camber_deg", travel_mm = [-40, 40],
                   value = -1.0 | reference = "original.toml", tolerance = 0.01, weight = 1
+                  | design = "vehicle.roll_gradient_deg_per_g", value = 8.5, tolerance = 0.1
+                  | load = "tie_rod_N", case = "bump", peak = "abs", travel_mm, value
     [[keep_in]] / [[keep_out]]  point = "uca_outer", min_mm = [..], max_mm = [..]
     [[min_length]]  from = "uca_front", to = "uca_outer", min_mm = 150
     [optimize]  starts = 4, seed = 0
-    [tolerance] samples = 256, seed = 0
+    [tolerance] samples = 256, seed = 0, preset = "fs-shop", nudge = false
     [doe]       method = "lhs" | "sobol", samples = 64, seed = 0
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
 from suspkit.hardpoints import Corner, load_corner, read_toml
+from suspkit.study.design_targets import design_outputs, with_corner
+from suspkit.study.load_targets import PEAKS, LoadOutput
 from suspkit.sweep import bump_sweep
 from suspkit.validation import Reader
+from suspkit.vehicle import AXLES, Vehicle, load_vehicle
 
 MODES = ("optimize", "tolerance", "doe")
 AXES = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
-TOP_KEYS = ("name", "corner", "mode", "sweep", "variable", "target", "keep_in", "keep_out",
-            "min_length", "optimize", "tolerance", "doe")
+TOP_KEYS = ("name", "corner", "vehicle", "axle", "mode", "sweep", "variable", "target",
+            "keep_in", "keep_out", "min_length", "optimize", "tolerance", "doe")
 NOT_TARGETS = ("travel_mm", "closure_residual_mm")
 
 
 @dataclass(frozen=True)
 class Variable:
-    """Points moved together by the variable's value (mm) along ``direction``
-    (unit), within ``bounds_mm`` of the file; ``tolerance_mm`` the shop's
-    +- tolerance (tolerance mode: normal, 3 sigma)."""
+    """Points moved together by the variable's value: ``kind`` "translate"
+    (mm along the unit ``direction``, each point times its sign in
+    ``signs``) or "rotate" (deg about the unit ``direction`` through
+    ``center_mm``); within ``bounds`` of the file (mm or deg, ``unit``);
+    ``tolerance`` the shop's +- tolerance (tolerance mode: normal, 3 sigma)."""
 
     name: str
     points: tuple[str, ...]
     direction: tuple[float, float, float]
-    bounds_mm: tuple[float, float]
-    tolerance_mm: float
+    bounds: tuple[float, float]
+    tolerance: float
+    kind: str = "translate"
+    signs: tuple[float, ...] = ()
+    center_mm: tuple[float, float, float] | None = None
+
+    @property
+    def unit(self) -> str:
+        return "deg" if self.kind == "rotate" else "mm"
 
 
 @dataclass(frozen=True)
@@ -61,6 +78,8 @@ class TargetCurve:
     states: np.ndarray        # indices into the sweep's travels
     tolerance: float
     weight: float
+    kind: str = "curve"       # "curve" (a sweep column), "design" (a design-chain value), "load"
+    output: LoadOutput | None = None     # "load": the peak force it takes
 
 
 @dataclass(frozen=True)
@@ -93,14 +112,17 @@ class Study:
     samples: int
     seed: int
     doe_method: str
+    vehicle: Vehicle | None = None     # with design targets: the candidate goes on ``axle``
+    axle: str = "front"
+    nudge: bool = False                # tolerance: also the nominal nudge that maximises yield
 
     @property
     def lower(self) -> np.ndarray:
-        return np.array([v.bounds_mm[0] for v in self.variables])
+        return np.array([v.bounds[0] for v in self.variables])
 
     @property
     def upper(self) -> np.ndarray:
-        return np.array([v.bounds_mm[1] for v in self.variables])
+        return np.array([v.bounds[1] for v in self.variables])
 
 
 def _pair(read: Reader, table: dict, key: str, prefix: str, default=None) -> tuple[float, float]:
@@ -129,18 +151,113 @@ def _point(read: Reader, corner: Corner, name, key: str) -> str:
     return name
 
 
+# shop tolerance presets: +- mm (3 sigma) on every coordinate of every point
+PRESETS_MM = {
+    "fs-shop": 0.5,       # a student team's welded frame on a jig, machined brackets
+    "prototype": 1.0,     # hand-built, tacked on a flat table
+    "production": 0.2,    # fixtured production chassis, CNC brackets
+}
+PRESET_RANGE = 10.0       # a preset variable's bounds: +- this many tolerances (the nudge)
+
+
+def preset_variables(corner: Corner, tolerance_mm: float, declared: list[Variable]
+                     ) -> list[Variable]:
+    """One x, y and z translation of every point at the preset's tolerance,
+    except a coordinate the study declares as a single-point variable."""
+    own = {(v.points[0], v.direction) for v in declared
+           if v.kind == "translate" and len(v.points) == 1}
+    return [Variable(f"{point}.{axis}", (point,), direction,
+                     (-PRESET_RANGE * tolerance_mm, PRESET_RANGE * tolerance_mm), tolerance_mm,
+                     signs=(1.0,))
+            for point in corner.points for axis, direction in AXES.items()
+            if (point, direction) not in own]
+
+
+VARIABLE_KEYS = ("name", "points", "axis", "signs", "bounds_mm", "tolerance_mm", "rotate",
+                 "about", "bounds_deg", "tolerance_deg")
+
+
+def _direction(read: Reader, value, key: str) -> tuple[float, float, float]:
+    if isinstance(value, str):
+        if value not in AXES:
+            read.fail(key, f"must be x, y, z or [dx, dy, dz], got {value!r}")
+        return AXES[value]
+    d = np.array(read.vector(value, key))
+    if not np.linalg.norm(d) > 0:
+        read.fail(key, "must not be zero")
+    return tuple(d / np.linalg.norm(d))
+
+
+def _variable(read: Reader, corner: Corner, table: dict, prefix: str) -> Variable:
+    """A translation (``axis``, ``bounds_mm``, ``tolerance_mm``, optional
+    ``signs`` per point) or a rotation (``rotate`` = its axis, ``about`` = a
+    point name or [x, y, z] mm, default the points' mean, ``bounds_deg``,
+    ``tolerance_deg``) of ``points``."""
+    read.keys(table, VARIABLE_KEYS, prefix, required=("points",))
+    points = table["points"]
+    points = [points] if isinstance(points, str) else points
+    if not isinstance(points, list) or not points:
+        read.fail(f"{prefix}.points", "must be a point name or a list of them")
+    points = tuple(_point(read, corner, p, f"{prefix}.points") for p in points)
+    if ("axis" in table) == ("rotate" in table):
+        read.fail(f"{prefix}.axis", "give one of axis (a translation) / rotate (a rotation)")
+    rotate = "rotate" in table
+    unit = "deg" if rotate else "mm"
+    wrong = [k for k in (("signs", "bounds_mm", "tolerance_mm") if rotate
+                         else ("about", "bounds_deg", "tolerance_deg")) if k in table]
+    if wrong:
+        what = "rotation" if rotate else "translation"
+        read.fail(f"{prefix}.{wrong[0]}", f"does not apply to a {what}")
+    key = "rotate" if rotate else "axis"
+    direction = _direction(read, table[key], f"{prefix}.{key}")
+    bounds = _pair(read, table, f"bounds_{unit}", prefix, [-10.0, 10.0] if not rotate
+                   else [-5.0, 5.0])
+    if not bounds[0] <= 0.0 <= bounds[1]:
+        read.fail(f"{prefix}.bounds_{unit}", "must contain 0 (the file's own position)")
+    tol = read.positive(table, f"tolerance_{unit}", prefix, required=False) or 0.1
+    signs = tuple(1.0 for _ in points)
+    if "signs" in table:
+        signs = table["signs"]
+        if not isinstance(signs, list) or len(signs) != len(points) or any(
+                s not in (1, -1) for s in signs):
+            read.fail(f"{prefix}.signs", f"must be a list of {len(points)} values 1 or -1, "
+                      "one per point")
+        signs = tuple(float(s) for s in signs)
+    center = None
+    if rotate:
+        about = table.get("about")
+        if about is None:
+            center = tuple(np.mean([corner.points[p] for p in points], axis=0))
+        elif isinstance(about, str):
+            center = tuple(corner.points[_point(read, corner, about, f"{prefix}.about")])
+        else:
+            center = tuple(read.vector(about, f"{prefix}.about"))
+    label = table[key] if isinstance(table[key], str) else "dir"
+    name = read.string(table, "name", prefix, default="+".join(points) + (
+        f".rot_{label}" if rotate else f".{label}"))
+    return Variable(name, points, direction, bounds, tol, "rotate" if rotate else "translate",
+                    signs, tuple(float(c) for c in center) if center is not None else None)
+
+
 def load_study(path: str | Path) -> Study:
     """Read and check a study file."""
     path = Path(path)
     source = str(path)
     data = read_toml(path)
     read = Reader(source)
-    read.keys(data, TOP_KEYS, required=("corner", "mode", "variable"))
+    read.keys(data, TOP_KEYS, required=("mode",))
     mode = read.choice(data, "mode", MODES, what="mode")
+    vehicle, axle = None, read.choice(data, "axle", AXLES, default="front", what="axle")
+    if "vehicle" in data:
+        vehicle = load_vehicle(path.parent / read.string(data, "vehicle"))
     corner_name = read.string(data, "corner")
-    if corner_name is None:
-        read.fail("corner", "must be a string naming the corner file")
-    corner = load_corner(path.parent / corner_name)
+    if corner_name is not None:
+        corner = load_corner(path.parent / corner_name)
+    elif vehicle is not None and vehicle.axle(axle).corner is not None:
+        corner = vehicle.axle(axle).corner
+    else:
+        read.fail("corner", "missing: name the corner file (or a vehicle file with a "
+                  f"corner on its {axle} axle)")
     sweep_table = read.table(data, "sweep", required=False)
     read.keys(sweep_table, ("bump_mm", "steps"), "sweep")
     bump = _pair(read, sweep_table, "bump_mm", "sweep", [-50.0, 50.0])
@@ -148,51 +265,39 @@ def load_study(path: str | Path) -> Study:
                             bounds=(2, 401)))
     travel = np.linspace(*bump, steps)
 
-    variables = []
-    for i, table in enumerate(_array_of_tables(read, data, "variable")):
-        prefix = f"variable[{i}]"
-        read.keys(table, ("name", "points", "axis", "bounds_mm", "tolerance_mm"), prefix,
-                  required=("points", "axis"))
-        points = table["points"]
-        points = [points] if isinstance(points, str) else points
-        if not isinstance(points, list) or not points:
-            read.fail(f"{prefix}.points", "must be a point name or a list of them")
-        points = tuple(_point(read, corner, p, f"{prefix}.points") for p in points)
-        axis = table["axis"]
-        if isinstance(axis, str):
-            if axis not in AXES:
-                read.fail(f"{prefix}.axis", f"must be x, y, z or [dx, dy, dz], got {axis!r}")
-            direction = AXES[axis]
-        else:
-            d = np.array(read.vector(axis, f"{prefix}.axis"))
-            if not np.linalg.norm(d) > 0:
-                read.fail(f"{prefix}.axis", "must not be zero")
-            direction = tuple(d / np.linalg.norm(d))
-        bounds = _pair(read, table, "bounds_mm", prefix, [-10.0, 10.0])
-        if not bounds[0] <= 0.0 <= bounds[1]:
-            read.fail(f"{prefix}.bounds_mm", "must contain 0 (the file's own position)")
-        tol = read.positive(table, "tolerance_mm", prefix, required=False) or 0.1
-        name = read.string(table, "name", prefix, default="+".join(points) + "." + (
-            axis if isinstance(axis, str) else "dir"))
-        variables.append(Variable(name, points, direction, bounds, tol))
+    sections = {m: read.table(data, m, required=False) for m in MODES}
+    read.keys(sections["optimize"], ("starts", "seed"), "optimize")
+    read.keys(sections["tolerance"], ("samples", "seed", "preset", "nudge"), "tolerance")
+    read.keys(sections["doe"], ("method", "samples", "seed"), "doe")
+    variables = [_variable(read, corner, table, f"variable[{i}]")
+                 for i, table in enumerate(_array_of_tables(read, data, "variable"))]
+    if "preset" in sections["tolerance"]:
+        preset = read.choice(sections["tolerance"], "preset", PRESETS_MM, "tolerance",
+                             what="preset")
+        if mode != "tolerance":
+            read.fail("tolerance.preset", f"applies to mode = \"tolerance\", not {mode!r}")
+        variables += preset_variables(corner, PRESETS_MM[preset], variables)
+    nudge = sections["tolerance"].get("nudge", False)
+    if not isinstance(nudge, bool):
+        read.fail("tolerance.nudge", f"must be true or false, got {nudge!r}")
     if not variables:
-        read.fail("variable", "needs at least one [[variable]]")
+        read.fail("variable", "needs at least one [[variable]] (or a [tolerance] preset)")
 
     columns = [c for c in bump_sweep(corner, travel[:2]).column_names if c not in NOT_TARGETS]
     references: dict[str, object] = {}
     targets = []
     for i, table in enumerate(_array_of_tables(read, data, "target")):
         prefix = f"target[{i}]"
+        if "design" in table:
+            targets.append(_design_target(read, table, prefix, vehicle, axle, corner))
+            continue
+        if "load" in table:
+            targets.append(_load_target(read, table, prefix, vehicle, axle, corner, travel))
+            continue
         read.keys(table, ("column", "travel_mm", "value", "reference", "tolerance", "weight"),
                   prefix, required=("column",))
         column = read.choice(table, "column", columns, prefix, what="metric")
-        lo, hi = _pair(read, table, "travel_mm", prefix, [float(travel[0]), float(travel[-1])])
-        if lo < travel[0] - 1e-9 or hi > travel[-1] + 1e-9:
-            read.fail(f"{prefix}.travel_mm", f"range {lo:g}..{hi:g} mm is outside the sweep "
-                      f"{travel[0]:g}..{travel[-1]:g} mm")
-        states = np.flatnonzero((travel >= lo - 1e-9) & (travel <= hi + 1e-9))
-        if not states.size:
-            read.fail(f"{prefix}.travel_mm", "holds no sweep state: widen it or add steps")
+        (lo, hi), states = _travel_states(read, table, prefix, travel)
         if ("value" in table) == ("reference" in table):
             read.fail(f"{prefix}.value", "give one of value / reference")
         if "value" in table:
@@ -228,10 +333,6 @@ def load_study(path: str | Path) -> Study:
                                  _point(read, corner, table["to"], f"{prefix}.to"),
                                  read.positive(table, "min_mm", prefix)))
 
-    sections = {m: read.table(data, m, required=False) for m in MODES}
-    read.keys(sections["optimize"], ("starts", "seed"), "optimize")
-    read.keys(sections["tolerance"], ("samples", "seed"), "tolerance")
-    read.keys(sections["doe"], ("method", "samples", "seed"), "doe")
     own = sections[mode]
     starts = int(read.number(sections["optimize"], "starts", "optimize", required=False,
                              default=4, bounds=(1, 10000)))
@@ -243,4 +344,63 @@ def load_study(path: str | Path) -> Study:
     return Study(name=read.string(data, "name", default=path.stem), source=source,
                  corner=corner, mode=mode, travel_mm=travel, variables=tuple(variables),
                  targets=tuple(targets), boxes=tuple(boxes), min_lengths=tuple(lengths),
-                 starts=starts, samples=samples, seed=seed, doe_method=method)
+                 starts=starts, samples=samples, seed=seed, doe_method=method,
+                 vehicle=vehicle, axle=axle, nudge=nudge and mode == "tolerance")
+
+
+def _travel_states(read: Reader, table: dict, prefix: str, travel: np.ndarray
+                   ) -> tuple[tuple[float, float], np.ndarray]:
+    """A target's ``travel_mm`` range (default the sweep) and its sweep states."""
+    lo, hi = _pair(read, table, "travel_mm", prefix, [float(travel[0]), float(travel[-1])])
+    if lo < travel[0] - 1e-9 or hi > travel[-1] + 1e-9:
+        read.fail(f"{prefix}.travel_mm", f"range {lo:g}..{hi:g} mm is outside the sweep "
+                  f"{travel[0]:g}..{travel[-1]:g} mm")
+    states = np.flatnonzero((travel >= lo - 1e-9) & (travel <= hi + 1e-9))
+    if not states.size:
+        read.fail(f"{prefix}.travel_mm", "holds no sweep state: widen it or add steps")
+    return (lo, hi), states
+
+
+def _load_target(read: Reader, table: dict, prefix: str, vehicle: Vehicle | None, axle: str,
+                 corner: Corner, travel: np.ndarray) -> TargetCurve:
+    """``load = "tie_rod_N"`` (a force column of the case table), ``case``
+    (a built-in load case; one with accelerations needs the study's vehicle),
+    ``peak`` (abs | tension | compression), ``travel_mm``, ``value``,
+    ``tolerance``, ``weight``: one residual row, N."""
+    from suspkit.loads.cases import BUILTIN
+
+    read.keys(table, ("load", "case", "peak", "travel_mm", "value", "tolerance", "weight"),
+              prefix, required=("load", "case", "value"))
+    case = BUILTIN[read.choice(table, "case", BUILTIN, prefix, what="load case")]
+    if vehicle is None and not case.explicit:
+        read.fail(f"{prefix}.case", f"case {case.name!r} needs vehicle = \"FILE.toml\" in the "
+                  "study (its wheel loads come from the vehicle)")
+    peak = read.choice(table, "peak", PEAKS, prefix, default="abs", what="peak")
+    span, states = _travel_states(read, table, prefix, travel)
+    output = LoadOutput(case, "", peak, tuple(float(t) for t in travel[states]))
+    vehicle_now = with_corner(vehicle, axle, corner) if vehicle is not None else None
+    column = read.choice(table, "load", output.columns(corner, vehicle_now, axle), prefix,
+                         what="force column")
+    value = read.number(table, "value", prefix)
+    tolerance = read.positive(table, "tolerance", prefix, required=False) or 1.0
+    weight = read.positive(table, "weight", prefix, required=False) or 1.0
+    return TargetCurve(f"{column} {peak} peak, {case.name}", span, np.array([value]),
+                       np.array([0]), tolerance, weight, kind="load",
+                       output=replace(output, column=column))
+
+
+def _design_target(read: Reader, table: dict, prefix: str, vehicle: Vehicle | None, axle: str,
+                   corner: Corner) -> TargetCurve:
+    """``design = "SECTION.KEY"`` (a design-chain output), ``value``,
+    ``tolerance``, ``weight``: one residual row."""
+    read.keys(table, ("design", "value", "tolerance", "weight"), prefix,
+              required=("design", "value"))
+    if vehicle is None:
+        read.fail(f"{prefix}.design", "a design target needs vehicle = \"FILE.toml\" in the study")
+    names = sorted(design_outputs(with_corner(vehicle, axle, corner)))
+    name = read.choice(table, "design", names, prefix, what="design output")
+    value = read.number(table, "value", prefix)
+    tolerance = read.positive(table, "tolerance", prefix, required=False) or 1.0
+    weight = read.positive(table, "weight", prefix, required=False) or 1.0
+    return TargetCurve(name, (0.0, 0.0), np.array([value]), np.array([0]), tolerance, weight,
+                       kind="design")
