@@ -49,9 +49,12 @@ _MASS_KEYS = {"total_kg", "sprung_kg", "cg_height_mm", "sprung_cg_height_mm",
               "cg_to_front_axle_mm", "sprung_cg_to_front_axle_mm", "unsprung_front_kg",
               "unsprung_rear_kg", "roll_inertia_kgm2", "pitch_inertia_kgm2",
               "yaw_inertia_kgm2", "wheel_spin_inertia_kgm2", "unsprung_cg_height_mm"}
+# travel stops (docs/dynamics.md; absent: the 14-DOF model's documented defaults)
+STOP_KEYS = ("bump_stop_travel_mm", "droop_stop_travel_mm", "bump_stop_rate_N_per_m",
+             "droop_stop_rate_N_per_m")
 _AXLE_KEYS = {"corner", "spring_rate_N_per_m", "wheel_rate_N_per_m", "damping_N_s_per_m",
               "wheel_damping_N_s_per_m", "brake_share", "drive_share", "arb", "tire",
-              *KINEMATIC_KEYS}
+              *KINEMATIC_KEYS, *STOP_KEYS}
 _SPRING_KEYS = ("spring_rate_N_per_m", "wheel_rate_N_per_m", "damping_N_s_per_m",
                 "wheel_damping_N_s_per_m")
 _TIRE_KEYS = {"radius_mm", "vertical_rate_N_per_m", "cornering_stiffness_N_per_deg",
@@ -92,7 +95,10 @@ RANGES = {
     "roll_gradient_deg_per_g": (0.0, 30.0), "front_roll_stiffness_share": (0.0, 1.0),
     "ride_frequency_front_hz": (0.0, 20.0), "ride_frequency_rear_hz": (0.0, 20.0),
     "ride_rate_front_N_per_m": (0.0, 1e8), "ride_rate_rear_N_per_m": (0.0, 1e8),
-    "jounce_travel_mm": (0.0, 1000.0), "max_arb_share": (0.0, 1.0),
+    "jounce_travel_mm": (0.0, 1000.0),
+    "bump_stop_travel_mm": (1.0, 1000.0), "droop_stop_travel_mm": (1.0, 1000.0),
+    "bump_stop_rate_N_per_m": (1.0, 1e10), "droop_stop_rate_N_per_m": (1.0, 1e10),
+    "max_arb_share": (0.0, 1.0),
     "unsprung_cg_height_mm": (1.0, 10000.0),
     "frontal_area_m2": (0.01, 100.0), "side_area_m2": (0.01, 500.0),
     "drag_coefficient": (0.01, 5.0), "side_force_coefficient": (0.01, 5.0),
@@ -185,6 +191,7 @@ class Axle:
     brake_share: float = 0.5
     drive_share: float = 0.5    # as the file reader's default
     overrides: dict[str, float] = field(default_factory=dict)
+    stops: dict[str, float] = field(default_factory=dict)   # STOP_KEYS given (file units)
     source: str = "<vehicle>"
 
     def overrides_with_defaults(self) -> dict[str, float]:
@@ -458,6 +465,10 @@ def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Rea
                                    required=not struts)
     damping_key, damping = reader.one_of(
         table, ("damping_N_s_per_m", "wheel_damping_N_s_per_m"), axle, required=False)
+    for stop in ("bump", "droop"):
+        if f"{stop}_stop_rate_N_per_m" in table and f"{stop}_stop_travel_mm" not in table:
+            reader.fail(f"{axle}.{stop}_stop_rate_N_per_m",
+                        f"needs {stop}_stop_travel_mm (the travel where the stop engages)")
     overrides = {}
     for key in KINEMATIC_KEYS:
         value = reader.number(table, key, axle, required=False,
@@ -471,6 +482,7 @@ def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Rea
         brake_share=reader.fraction(table, "brake_share", axle, 0.5),
         drive_share=reader.fraction(table, "drive_share", axle, 0.5),
         overrides=overrides, source=reader.source,
+        stops={key: reader.positive(table, key, axle) for key in STOP_KEYS if key in table},
     )
 
 

@@ -253,6 +253,22 @@ def _wheel_torque(inp, x, i):
 
 
 @njit(**JIT)
+def stop_force(z, bump_m, droop_m, bump_rate, droop_rate):
+    """Travel-stop force (N, + = pushing the body up and the wheel down, as the
+    spring's) at suspension travel ``z`` (m, + = bump): zero for -droop_m <= z <= bump_m,
+    beyond a stop ``k e (1 + (e / STOP_CUBIC_TRAVEL_M)^2)`` with e the signed penetration
+    and k that stop's rate; its potential energy is
+    ``k (e^2 / 2 + e^4 / (4 STOP_CUBIC_TRAVEL_M^2))``. Rates of 0: no stops."""
+    if z > bump_m:
+        e, rate = z - bump_m, bump_rate
+    elif z < -droop_m:
+        e, rate = z + droop_m, droop_rate
+    else:
+        return 0.0
+    return rate * e * (1.0 + (e / P.STOP_CUBIC_TRAVEL_M) ** 2)
+
+
+@njit(**JIT)
 def vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, want_sig, want_spin_jac, work, mass6,
                 rhs6):
     """State derivative ``dx`` (NX) of one vehicle; with ``want_sig`` also the
@@ -379,6 +395,10 @@ def vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, want_sig, want_spin_jac, wo
             mate = i + 1 if i % 2 == 0 else i - 1
             work[R_FZS, i] = (wheel_force(p, P.STRUTS, x[ZS:ZS + 4], work[R_ZDOT], i)
                               + p[base + P.KARB] / (track * track) * (x[ZS + i] - x[ZS + mate]))
+    for i in range(4):           # bump and droop stops, between body corner and wheel
+        base = P.FRONT if i < 2 else P.REAR
+        work[R_FZS, i] += stop_force(x[ZS + i], p[base + P.ZBUMP], p[base + P.ZDROOP],
+                                     p[base + P.KBUMP], p[base + P.KDROOP])
 
     # (25)-(30): body Newton-Euler, solved with the unsprung coupling of (34)-(35)
     rhs = rhs6

@@ -29,7 +29,16 @@ class AxleParams:
     design and moves with the body (seed 000); ``wheel_rate_N_per_m`` acts along
     body z at the wheel (spring rate x MR^2); ``arb_roll_stiffness_Nm_per_rad`` is
     the bar's roll stiffness at the wheels; ``relaxation_length_m`` 0 means
-    instantaneous tire forces (the paper)."""
+    instantaneous tire forces (the paper).
+
+    Travel stops (docs/dynamics.md): ``bump_stop_travel_m`` / ``droop_stop_travel_m``
+    are the wheel travels from static (> 0, bump = wheel towards the body) at which
+    the bump / droop stop engages (None: no stop, the paper's model); beyond it the
+    stop pushes the wheel back
+    with ``F = k e (1 + (e / STOP_CUBIC_TRAVEL_M)^2)``, ``e`` the penetration (m),
+    ``k`` = ``bump_stop_rate_N_per_m`` / ``droop_stop_rate_N_per_m`` (None:
+    ``STOP_RATE_FACTOR`` x the wheel rate),
+    acting between body corner and wheel like the spring. Zero force inside."""
 
     track_m: float
     wheel_rate_N_per_m: float
@@ -45,6 +54,10 @@ class AxleParams:
     magic_formula_source: str = DEFAULT_SOURCE
     drive_share: float = 0.5
     brake_share: float = 0.5
+    bump_stop_travel_m: float | None = None
+    droop_stop_travel_m: float | None = None
+    bump_stop_rate_N_per_m: float | None = None
+    droop_stop_rate_N_per_m: float | None = None
 
 
 @dataclass(frozen=True)
@@ -89,8 +102,11 @@ class VehicleParams:
 _BODY = ("G", "M", "JX", "JY", "JZ", "A", "B", "H", "STEER_RATIO")
 G, M, JX, JY, JZ, A, B, H, STEER_RATIO = range(len(_BODY))
 _AXLE = ("TRACK", "KS", "BS", "KARB", "MU", "KT", "R0", "HRC", "JW", "RELAX",
-         "FPRE", "XTI", "LSI", "DRIVE", "BRAKE")
-TRACK, KS, BS, KARB, MU, KT, R0, HRC, JW, RELAX, FPRE, XTI, LSI, DRIVE, BRAKE = range(len(_AXLE))
+         "FPRE", "XTI", "LSI", "DRIVE", "BRAKE", "ZBUMP", "ZDROOP", "KBUMP", "KDROOP")
+(TRACK, KS, BS, KARB, MU, KT, R0, HRC, JW, RELAX, FPRE, XTI, LSI, DRIVE, BRAKE, ZBUMP, ZDROOP,
+ KBUMP, KDROOP) = range(len(_AXLE))
+STOP_RATE_FACTOR = 10.0       # default stop rate: this many times the wheel rate
+STOP_CUBIC_TRAVEL_M = 0.010   # m: the stop's cubic term equals its linear one this deep
 MF = len(_AXLE)                     # offset of the Magic Formula block in an axle block
 AXLE_SIZE = MF + N_MF
 FRONT = len(_BODY)                  # offset of the front axle block
@@ -104,6 +120,9 @@ _AXLE_FIELDS = {
     R0: "tire_free_radius_m", HRC: "roll_center_height_m", JW: "wheel_inertia_kgm2",
     RELAX: "relaxation_length_m", DRIVE: "drive_share", BRAKE: "brake_share",
 }
+# (packed travel, packed rate, travel field, rate field) of the two travel stops
+_STOPS = ((ZBUMP, KBUMP, "bump_stop_travel_m", "bump_stop_rate_N_per_m"),
+          (ZDROOP, KDROOP, "droop_stop_travel_m", "droop_stop_rate_N_per_m"))
 _BODY_FIELDS = {
     G: "gravity_m_s2", M: "sprung_mass_kg", JX: "roll_inertia_kgm2", JY: "pitch_inertia_kgm2",
     JZ: "yaw_inertia_kgm2", A: "cg_to_front_axle_m", B: "cg_to_rear_axle_m",
@@ -112,7 +131,8 @@ _BODY_FIELDS = {
 _POSITIVE = ("sprung_mass_kg", "roll_inertia_kgm2", "pitch_inertia_kgm2", "yaw_inertia_kgm2",
              "cg_to_front_axle_m", "cg_to_rear_axle_m", "sprung_cg_height_m", "steering_ratio",
              "track_m", "wheel_rate_N_per_m", "unsprung_mass_kg", "tire_rate_N_per_m",
-             "tire_free_radius_m", "wheel_inertia_kgm2")
+             "tire_free_radius_m", "wheel_inertia_kgm2", "bump_stop_travel_m",
+             "droop_stop_travel_m", "bump_stop_rate_N_per_m", "droop_stop_rate_N_per_m")
 
 
 def batch_size(params: VehicleParams) -> int:
@@ -139,6 +159,7 @@ def pack(params: VehicleParams) -> np.ndarray:
     for base, axle in ((FRONT, params.front), (REAR, params.rear)):
         for index, name in _AXLE_FIELDS.items():
             p[:, base + index] = _checked(params, axle, name)
+        _pack_stops(params, axle, p[:, base:base + MF])
         p[:, base + MF:base + MF + N_MF] = magic_formula_vector(
             axle.magic_formula, source=_source(params), key="magic_formula")
     length = p[:, A] + p[:, B]
@@ -148,6 +169,22 @@ def pack(params: VehicleParams) -> np.ndarray:
         p[:, base + LSI] = p[:, H] - (p[:, base + R0] - p[:, base + XTI])
     p[:, STRUTS:] = pack_struts(params.struts)   # the nominal pre-charge on every row
     return p
+
+
+def _pack_stops(params: VehicleParams, axle: AxleParams, block: np.ndarray) -> None:
+    """The travel stops into an axle's packed ``block`` (N, MF) in place: no stop is a
+    rate of 0 (the travel then unused); a given stop's rate defaults to
+    ``STOP_RATE_FACTOR`` x the wheel rate."""
+    for z_index, k_index, travel, rate in _STOPS:
+        if getattr(axle, travel) is None:
+            if getattr(axle, rate) is not None:
+                raise SuspkitInputError(f"needs {travel} (the travel where the stop engages)",
+                                        source=_source(params), key=rate)
+            block[:, z_index] = block[:, k_index] = 0.0
+            continue
+        block[:, z_index] = _checked(params, axle, travel)
+        block[:, k_index] = (STOP_RATE_FACTOR * block[:, KS] if getattr(axle, rate) is None
+                             else _checked(params, axle, rate))
 
 
 def _source(params: VehicleParams) -> str:

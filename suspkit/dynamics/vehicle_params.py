@@ -11,7 +11,8 @@ bump sweeps with their roll-center curve passing through the design's
 roll-center height, so a file's ``roll_center_height_mm`` reaches them too.
 Dynamics-only keys live in ``[axle.tire.magic_formula]`` (docs/dynamics.md):
 upper-case MF 5.2 coefficients, plus ``unloaded_radius_mm`` (default: the
-loaded radius plus the static tire deflection) and ``relaxation_length_mm``.
+loaded radius plus the static tire deflection) and ``relaxation_length_mm``; the
+axle's travel stops (``bump_stop_travel_mm`` ...) are the axle table's.
 Without ``PKY1`` in the table and with ``cornering_stiffness_N_per_deg`` in
 ``[axle.tire]``, PKY1 is set so that the MF cornering stiffness at the static
 wheel load equals the file's.
@@ -101,7 +102,8 @@ def params_from_design(result: VehicleDesign) -> VehicleParams:
             relaxation_length_m=extra.get("relaxation_length_mm", 0.0) * M_PER_MM,
             magic_formula={**DEFAULT_MAGIC_FORMULA, **table},
             magic_formula_source=source,
-            drive_share=axle.drive_share, brake_share=axle.brake_share)
+            drive_share=axle.drive_share, brake_share=axle.brake_share,
+            **_stops(axle.stops))
 
     front, rear = axle_params("front"), axle_params("rear")
     return VehicleParams(
@@ -113,6 +115,13 @@ def params_from_design(result: VehicleDesign) -> VehicleParams:
         meta={"source": vehicle.source, "notes": notes,
               "tire_source": {"front": front.magic_formula_source,
                               "rear": rear.magic_formula_source}})
+
+
+def _stops(stops: dict[str, float]) -> dict[str, float]:
+    """The :class:`AxleParams` travel-stop fields of an axle's file keys (file units;
+    absent keys keep the model's defaults)."""
+    return {key[:-3] + "_m" if key.endswith("_mm") else key:
+            value * M_PER_MM if key.endswith("_mm") else value for key, value in stops.items()}
 
 
 def kinematics_tables(result: VehicleDesign, travel_mm: np.ndarray = SWEEP_TRAVEL_MM
