@@ -50,6 +50,8 @@ NX = 35
 CORNERS = ("fl", "fr", "rl", "rr")
 V_LOW_M_S = 1.0            # m/s, low-speed floor of the slip denominators
 OMEGA_BRAKE_RAD_S = 1.0    # rad/s, brake torque fades in below this wheel speed (tanh)
+COMPLIANCE_MAX_ITER = 50   # fixed-point passes of the compliance steer with the tire force
+COMPLIANCE_TOL_N = 1e-6    # N, change of Fy between passes that ends them
 
 # ---- options ----------------------------------------------------------------------------
 (SMALL_ANGLE, UNSPRUNG_INERTIA, DIRECT_CONTACT_FORCE, UNSPRUNG_NO_ANGLES, PLAIN_TIRE_DEFLECTION,
@@ -340,24 +342,37 @@ def vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, want_sig, want_spin_jac, wo
             work[R_GAM, i] = phi - side * camber
         if opt[TIRE_CAMBER] == 0:
             work[R_GAM, i] = 0.0
-        cd, sd = math.cos(delta), math.sin(delta)
-        vxw = ug * cd + vg * sd
-        vyw = -ug * sd + vg * cd
-        denom = max(abs(vxw), V_LOW_M_S)
-        kappa_now = (work[R_RR, i] * x[OMEGA + i] - vxw) / denom       # (5)
-        alpha_now = math.atan(vyw / denom)                     # (6)
         relax = p[base + P.RELAX]
         relaxed = opt[RELAXATION] == 1 and relax > 0.0
+        gamma, fz = work[R_GAM, i], work[R_FZG, i]
+        # lateral-force compliance steer delta_c = c Fy, solved with the tire force by
+        # fixed-point iteration (c 0: one pass, the model without it)
+        compliance = p[base + P.CSTEER]
+        delta_kin = delta
+        fy = 0.0
+        for _ in range(1 if compliance == 0.0 else COMPLIANCE_MAX_ITER):
+            fy_before = fy
+            delta = delta_kin + compliance * fy
+            cd, sd = math.cos(delta), math.sin(delta)
+            vxw = ug * cd + vg * sd
+            vyw = -ug * sd + vg * cd
+            denom = max(abs(vxw), V_LOW_M_S)
+            kappa_now = (work[R_RR, i] * x[OMEGA + i] - vxw) / denom       # (5)
+            alpha_now = math.atan(vyw / denom)                     # (6)
+            if relaxed:
+                kappa, alpha = x[KAPPA + i], x[ALPHA + i]
+            else:
+                kappa, alpha = kappa_now, alpha_now
+            fx, fy = tire_forces(kappa, alpha, gamma, fz, inp[MU_COL + i], p, base + P.MF)
+            if abs(fy - fy_before) <= COMPLIANCE_TOL_N:
+                break
+        work[R_KAP, i], work[R_ALP, i] = kappa, alpha
         if relaxed:
-            work[R_KAP, i], work[R_ALP, i] = x[KAPPA + i], x[ALPHA + i]
-            dx[KAPPA + i] = denom / relax * (kappa_now - work[R_KAP, i])
-            dx[ALPHA + i] = denom / relax * (alpha_now - work[R_ALP, i])
+            dx[KAPPA + i] = denom / relax * (kappa_now - kappa)
+            dx[ALPHA + i] = denom / relax * (alpha_now - alpha)
         else:
-            work[R_KAP, i], work[R_ALP, i] = kappa_now, alpha_now
             dx[KAPPA + i] = 0.0
             dx[ALPHA + i] = 0.0
-        kappa, alpha, gamma, fz = work[R_KAP, i], work[R_ALP, i], work[R_GAM, i], work[R_FZG, i]
-        fx, fy = tire_forces(kappa, alpha, gamma, fz, inp[MU_COL + i], p, base + P.MF)
         work[R_FXT, i], work[R_FYT, i] = fx, fy
         if want_spin_jac:
             brake = inp[BRAKE_COL + i] * (1.0 - math.tanh(x[OMEGA + i] / OMEGA_BRAKE_RAD_S) ** 2)

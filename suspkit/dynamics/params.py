@@ -38,7 +38,11 @@ class AxleParams:
     with ``F = k e (1 + (e / STOP_CUBIC_TRAVEL_M)^2)``, ``e`` the penetration (m),
     ``k`` = ``bump_stop_rate_N_per_m`` / ``droop_stop_rate_N_per_m`` (None:
     ``STOP_RATE_FACTOR`` x the wheel rate),
-    acting between body corner and wheel like the spring. Zero force inside."""
+    acting between body corner and wheel like the spring. Zero force inside.
+
+    ``compliance_steer_rad_per_N``: lateral-force compliance steer of each wheel, ISO
+    (the road-wheel angle, + = left, grows by this times the tire's lateral force,
+    + = left; negative at the front understeers), solved with the tire force."""
 
     track_m: float
     wheel_rate_N_per_m: float
@@ -58,6 +62,7 @@ class AxleParams:
     droop_stop_travel_m: float | None = None
     bump_stop_rate_N_per_m: float | None = None
     droop_stop_rate_N_per_m: float | None = None
+    compliance_steer_rad_per_N: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -102,9 +107,10 @@ class VehicleParams:
 _BODY = ("G", "M", "JX", "JY", "JZ", "A", "B", "H", "STEER_RATIO")
 G, M, JX, JY, JZ, A, B, H, STEER_RATIO = range(len(_BODY))
 _AXLE = ("TRACK", "KS", "BS", "KARB", "MU", "KT", "R0", "HRC", "JW", "RELAX",
-         "FPRE", "XTI", "LSI", "DRIVE", "BRAKE", "ZBUMP", "ZDROOP", "KBUMP", "KDROOP")
+         "FPRE", "XTI", "LSI", "DRIVE", "BRAKE", "ZBUMP", "ZDROOP", "KBUMP", "KDROOP",
+         "CSTEER")
 (TRACK, KS, BS, KARB, MU, KT, R0, HRC, JW, RELAX, FPRE, XTI, LSI, DRIVE, BRAKE, ZBUMP, ZDROOP,
- KBUMP, KDROOP) = range(len(_AXLE))
+ KBUMP, KDROOP, CSTEER) = range(len(_AXLE))
 STOP_RATE_FACTOR = 10.0       # default stop rate: this many times the wheel rate
 STOP_CUBIC_TRAVEL_M = 0.010   # m: the stop's cubic term equals its linear one this deep
 MF = len(_AXLE)                     # offset of the Magic Formula block in an axle block
@@ -119,6 +125,7 @@ _AXLE_FIELDS = {
     KARB: "arb_roll_stiffness_Nm_per_rad", MU: "unsprung_mass_kg", KT: "tire_rate_N_per_m",
     R0: "tire_free_radius_m", HRC: "roll_center_height_m", JW: "wheel_inertia_kgm2",
     RELAX: "relaxation_length_m", DRIVE: "drive_share", BRAKE: "brake_share",
+    CSTEER: "compliance_steer_rad_per_N",
 }
 # (packed travel, packed rate, travel field, rate field) of the two travel stops
 _STOPS = ((ZBUMP, KBUMP, "bump_stop_travel_m", "bump_stop_rate_N_per_m"),

@@ -103,6 +103,7 @@ def params_from_design(result: VehicleDesign) -> VehicleParams:
             magic_formula={**DEFAULT_MAGIC_FORMULA, **table},
             magic_formula_source=source,
             drive_share=axle.drive_share, brake_share=axle.brake_share,
+            compliance_steer_rad_per_N=np.radians(axle.compliance_steer_deg_per_kN) / 1000.0,
             **_stops(axle.stops))
 
     front, rear = axle_params("front"), axle_params("rear")
