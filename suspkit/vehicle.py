@@ -193,7 +193,8 @@ class Axle:
     drive_share: float = 0.5    # as the file reader's default
     overrides: dict[str, float] = field(default_factory=dict)
     stops: dict[str, float] = field(default_factory=dict)   # STOP_KEYS given (file units)
-    compliance_steer_deg_per_kN: float = 0.0   # 14-DOF model, ISO: steer + left per kN of Fy
+    compliance_steer_deg_per_kN: float | None = None   # 14-DOF model, ISO: steer + left
+    #                                                     per kN of Fy (None: not given)
     source: str = "<vehicle>"
 
     def overrides_with_defaults(self) -> dict[str, float]:
@@ -486,7 +487,7 @@ def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Rea
         overrides=overrides, source=reader.source,
         stops={key: reader.positive(table, key, axle) for key in STOP_KEYS if key in table},
         compliance_steer_deg_per_kN=reader.number(table, "compliance_steer_deg_per_kN", axle,
-                                                  required=False, default=0.0),
+                                                  required=False),
     )
 
 

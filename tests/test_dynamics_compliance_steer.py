@@ -80,3 +80,24 @@ def test_vehicle_file_key_and_its_range(tmp_path):
     with pytest.raises(SuspkitInputError,
                        match=r"front\.compliance_steer_deg_per_kN: must be between -10 and 10"):
         load_vehicle(path)
+
+
+def test_bushed_corner_gives_the_coefficient_and_the_design_chain_term(tmp_path):
+    from tests.test_compliance import BUSHED
+
+    corner = tmp_path / "front.toml"
+    corner.write_text(open("hardpoints/ecoprt_front.toml").read() + BUSHED)
+    text = open("hardpoints/ecoprt.toml").read()
+    text = text.replace('"ecoprt_front.toml"', f'"{corner}"').replace(
+        '"ecoprt_rear.toml"', f'"{Path("hardpoints/ecoprt_rear.toml").resolve()}"')
+    path = tmp_path / "ecoprt_bushed.toml"
+    path.write_text(text)
+    vehicle = load_vehicle(path)
+    params = params_from_vehicle(vehicle)
+    assert params.front.compliance_steer_rad_per_N < 0.0        # out of the turn
+    assert params.rear.compliance_steer_rad_per_N == 0.0        # rigid rear corner
+    rigid = params.with_values(front={"compliance_steer_rad_per_N": 0.0})
+    shift = _understeer_deg_per_g(params) - _understeer_deg_per_g(rigid)
+    term = design(vehicle, size=False).vehicle[
+        "understeer_lateral_force_compliance_deg_per_g"].value
+    assert term > 0.0 and shift == pytest.approx(term, rel=0.02)

@@ -103,7 +103,7 @@ def params_from_design(result: VehicleDesign) -> VehicleParams:
             magic_formula={**DEFAULT_MAGIC_FORMULA, **table},
             magic_formula_source=source,
             drive_share=axle.drive_share, brake_share=axle.brake_share,
-            compliance_steer_rad_per_N=np.radians(axle.compliance_steer_deg_per_kN) / 1000.0,
+            compliance_steer_rad_per_N=_compliance_steer_rad_per_N(axle),
             **_stops(axle.stops))
 
     front, rear = axle_params("front"), axle_params("rear")
@@ -116,6 +116,24 @@ def params_from_design(result: VehicleDesign) -> VehicleParams:
         meta={"source": vehicle.source, "notes": notes,
               "tire_source": {"front": front.magic_formula_source,
                               "rear": rear.magic_formula_source}})
+
+
+def _compliance_steer_rad_per_N(axle) -> float:
+    """An axle's lateral-force compliance steer per wheel (rad/N, ISO: steer + left per
+    N of Fy + left): the file's ``compliance_steer_deg_per_kN``, else from its corner's
+    [bushings] at design as the design chain's understeer term takes it
+    (:func:`suspkit.loads.kc.compliance_steer_deg_per_N`, the aligning moment folded
+    in as -pneumatic trail x Fy), else 0."""
+    from suspkit.loads.kc import compliance_steer_deg_per_N
+
+    if axle.compliance_steer_deg_per_kN is not None:
+        return float(np.radians(axle.compliance_steer_deg_per_kN)) / 1000.0
+    tire = axle.tire
+    trail = 0.0
+    if tire.cornering_stiffness_N_per_rad:
+        trail = (tire.aligning_stiffness_Nm_per_rad or 0.0) / tire.cornering_stiffness_N_per_rad
+    away = compliance_steer_deg_per_N(axle.corner, trail)   # per N of the axle's force
+    return 0.0 if away is None else float(np.radians(-2.0 * away))
 
 
 def _stops(stops: dict[str, float]) -> dict[str, float]:
