@@ -45,8 +45,8 @@ def study_file(folder: Path, targets: str) -> Path:
 def test_nominal_target_zero_and_a_known_shift(tmp_path):
     vehicle = load_vehicle(HP / "ecoprt.toml")
     nominal = design(vehicle, size=False)
-    f0 = nominal.value("front", "ride_frequency_hz")
-    rg0 = nominal.value("vehicle", "roll_gradient_deg_per_g")
+    f0 = nominal.front["ride_frequency_hz"].value
+    rg0 = nominal.vehicle["roll_gradient_deg_per_g"].value
     study = load_study(study_file(tmp_path, f'''
         [[target]]
         design = "front.ride_frequency_hz"
@@ -67,11 +67,11 @@ def test_nominal_target_zero_and_a_known_shift(tmp_path):
     mr = bump_sweep(candidate(study, np.array([15.0])), np.array([0.0]))["spring_motion_ratio"][0]
     spring = vehicle.front.spring_rate_N_per_m
     tire = vehicle.front.tire.vertical_rate_N_per_m
-    mass = nominal.value("front", "sprung_corner_mass_kg")
+    mass = nominal.front["sprung_corner_mass_kg"].value
     wheel = spring * mr ** 2
     ride = wheel * tire / (wheel + tire)
     expected = np.sqrt(ride / mass) / (2 * np.pi)
-    assert abs(mr - nominal.value("front", "motion_ratio")) > 0.01     # a real shift
+    assert abs(mr - nominal.front["motion_ratio"].value) > 0.01     # a real shift
     np.testing.assert_allclose(moved.values[0][0], expected, rtol=1e-9)
     np.testing.assert_allclose(moved.residual[0], (expected - f0) / 0.01, rtol=1e-9)
     # the Jacobian row against a wider central difference of the evaluation

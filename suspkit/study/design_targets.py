@@ -28,7 +28,7 @@ def design_outputs(vehicle: Vehicle) -> dict[str, float]:
     result = design(vehicle, size=False)
     out = {}
     for section in SECTIONS:
-        for key, quantity in result.section(section).items():
+        for key, quantity in getattr(result, section).quantities().items():
             value = quantity.value
             if isinstance(value, int | float) and not isinstance(value, bool):
                 out[f"{section}.{key}"] = float(value)
