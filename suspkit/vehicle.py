@@ -54,7 +54,8 @@ STOP_KEYS = ("bump_stop_travel_mm", "droop_stop_travel_mm", "bump_stop_rate_N_pe
              "droop_stop_rate_N_per_m")
 _AXLE_KEYS = {"corner", "spring_rate_N_per_m", "wheel_rate_N_per_m", "damping_N_s_per_m",
               "wheel_damping_N_s_per_m", "brake_share", "drive_share", "arb", "tire",
-              "compliance_steer_deg_per_kN", *KINEMATIC_KEYS, *STOP_KEYS}
+              "compliance_steer_deg_per_kN", "compliance_steer_deg_per_kNm", *KINEMATIC_KEYS,
+              *STOP_KEYS}
 _SPRING_KEYS = ("spring_rate_N_per_m", "wheel_rate_N_per_m", "damping_N_s_per_m",
                 "wheel_damping_N_s_per_m")
 _TIRE_KEYS = {"radius_mm", "vertical_rate_N_per_m", "cornering_stiffness_N_per_deg",
@@ -98,7 +99,7 @@ RANGES = {
     "jounce_travel_mm": (0.0, 1000.0),
     "bump_stop_travel_mm": (1.0, 1000.0), "droop_stop_travel_mm": (1.0, 1000.0),
     "bump_stop_rate_N_per_m": (1.0, 1e10), "droop_stop_rate_N_per_m": (1.0, 1e10),
-    "compliance_steer_deg_per_kN": (-10.0, 10.0),
+    "compliance_steer_deg_per_kN": (-10.0, 10.0), "compliance_steer_deg_per_kNm": (-100.0, 100.0),
     "max_arb_share": (0.0, 1.0),
     "unsprung_cg_height_mm": (1.0, 10000.0),
     "frontal_area_m2": (0.01, 100.0), "side_area_m2": (0.01, 500.0),
@@ -195,6 +196,7 @@ class Axle:
     stops: dict[str, float] = field(default_factory=dict)   # STOP_KEYS given (file units)
     compliance_steer_deg_per_kN: float | None = None   # 14-DOF model, ISO: steer + left
     #                                                     per kN of Fy (None: not given)
+    compliance_steer_deg_per_kNm: float | None = None  # ... per kN m of Mz (ISO, + = left)
     source: str = "<vehicle>"
 
     def overrides_with_defaults(self) -> dict[str, float]:
@@ -488,6 +490,8 @@ def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Rea
         stops={key: reader.positive(table, key, axle) for key in STOP_KEYS if key in table},
         compliance_steer_deg_per_kN=reader.number(table, "compliance_steer_deg_per_kN", axle,
                                                   required=False),
+        compliance_steer_deg_per_kNm=reader.number(table, "compliance_steer_deg_per_kNm", axle,
+                                                   required=False),
     )
 
 

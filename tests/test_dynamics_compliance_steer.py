@@ -76,6 +76,15 @@ def test_vehicle_file_key_and_its_range(tmp_path):
     params = params_from_vehicle(load_vehicle(path))
     assert params.front.compliance_steer_rad_per_N == pytest.approx(math.radians(-0.25) / 1e3)
     assert params.rear.compliance_steer_rad_per_N == 0.0
+    # the aligning-moment coefficient through Mz = -t_p Fy, t_p = 20 / 803.5 m
+    trail = 20.0 / 803.5
+    aligned = text.replace("[front.tire]\n",
+                           "[front.tire]\naligning_stiffness_Nm_per_deg = 20.0\n", 1)
+    path.write_text(aligned.replace("[front]\n", "[front]\ncompliance_steer_deg_per_kNm = 2.0\n",
+                                    1))
+    params = params_from_vehicle(load_vehicle(path))
+    assert params.front.compliance_steer_rad_per_N == pytest.approx(
+        math.radians(-2.0 * trail) / 1e3, rel=1e-12)
     path.write_text(text.replace("[front]\n", "[front]\ncompliance_steer_deg_per_kN = 50\n", 1))
     with pytest.raises(SuspkitInputError,
                        match=r"front\.compliance_steer_deg_per_kN: must be between -10 and 10"):
