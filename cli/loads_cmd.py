@@ -22,6 +22,7 @@ from suspkit.loads import report
 from suspkit.loads.analysis import LoadsAnalysis, analyze
 from suspkit.loads.cases import AxleLoading, case_load, load_cases
 from suspkit.loads.results import AXIAL_SPLITS
+from suspkit.report import figure_png
 from suspkit.vehicle import Vehicle, is_vehicle_table, load_vehicle, vehicle_from_dict
 
 DEFAULT_LOAD_STEPS = 11
@@ -93,7 +94,7 @@ def write_outputs(analysis: LoadsAnalysis, out: Path) -> list[Path]:
                  f"travel {state.travel_mm:+g} mm")
         fig = report.corner_figure(result.states[i0], state.points_mm, title, state.spin_axis,
                                    analysis.corner.wheel_radius_mm)
-        png = report.figure_png(fig)
+        png = figure_png(fig)
         (out / f"{table.name}.png").write_bytes(png)
         written.append(out / f"{table.name}.png")
         figures.append((f"{result.case.name} at {state.travel_mm:+g} mm", png))

@@ -7,16 +7,14 @@ from __future__ import annotations
 
 import base64
 import html
-import io
 
-import matplotlib
+import numpy as np
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from suspkit.loads.analysis import LoadsAnalysis  # noqa: E402
-from suspkit.loads.results import MEMBER_ENDS, CornerLoads  # noqa: E402
+from suspkit.loads.analysis import LoadsAnalysis
+from suspkit.loads.kc import KC_COLUMNS
+from suspkit.loads.results import MEMBER_ENDS, CornerLoads
+from suspkit.table import SweepTable
 
 TENSION, COMPRESSION, STRUCTURE, TIRE = "#c0392b", "#2471a3", "#7f8c8d", "#27ae60"
 _STRUCTURE = (("lca_front", "lca_outer"), ("lca_rear", "lca_outer"),
@@ -42,8 +40,10 @@ def _rim(center: np.ndarray, spin_axis: np.ndarray, radius_mm: float) -> np.ndar
 def corner_figure(loads: CornerLoads, points_mm: dict[str, np.ndarray], title: str,
                   spin_axis: np.ndarray | None = None, radius_mm: float | None = None):
     """Front and side views of one loaded state (matplotlib Figure); the rim
-    drawn when ``spin_axis`` and ``radius_mm`` are given."""
-    fig, axes = plt.subplots(1, 2, figsize=(11, 5.2))
+    drawn when ``spin_axis`` and ``radius_mm`` are given. Drawn on a Figure
+    object (no pyplot, no global backend switch)."""
+    fig = Figure(figsize=(11, 5.2), dpi=110)
+    axes = fig.subplots(1, 2)
     forces = [jf.magnitude_N for jf in loads.chassis_pickups.values()]
     forces.append(float(np.linalg.norm(loads.load.force_N)))
     f_max = max(forces + [1.0])
@@ -90,11 +90,54 @@ def corner_figure(loads: CornerLoads, points_mm: dict[str, np.ndarray], title: s
     return fig
 
 
-def figure_png(fig) -> bytes:
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110)
-    plt.close(fig)
-    return buf.getvalue()
+def kc_figure(table: SweepTable) -> Figure:
+    """One panel per K&C column of a :func:`~suspkit.loads.kc.kc_sweep` table
+    against wheel travel, and the kinematic + compliant camber and toe curves
+    when the table has a load case."""
+    names = list(KC_COLUMNS)
+    loaded = "toe_loaded_deg" in table
+    n = len(names) + (2 if loaded else 0)
+    rows = (n + 2) // 3
+    fig = Figure(figsize=(12, 2.6 * rows), dpi=100)
+    axes = fig.subplots(rows, 3).ravel()
+    x = table["travel_mm"]
+    for ax, name in zip(axes, names, strict=False):
+        ax.plot(x, table[name])
+        ax.set_title(name, fontsize=8)
+    if loaded:
+        for ax, (kin, load) in zip(axes[len(names):], (("camber_deg", "camber_loaded_deg"),
+                                                        ("toe_deg", "toe_loaded_deg")),
+                                   strict=False):
+            ax.plot(x, table[kin], label="kinematic")
+            ax.plot(x, table[load], label=f"+ compliance ({table.meta['case']})")
+            ax.set_title(kin, fontsize=8)
+            ax.legend(fontsize=7)
+    for ax in axes:
+        ax.grid(True, lw=0.3)
+        ax.tick_params(labelsize=7)
+    for ax in axes[n:]:
+        ax.set_visible(False)
+    fig.supxlabel("wheel travel [mm]", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def kc_report_html(table: SweepTable, png: bytes) -> str:
+    """The K&C report page: the table's meta, the values at the state nearest
+    design, and the figure embedded (no external files)."""
+    esc = html.escape
+    i0 = int(np.argmin(np.abs(table["travel_mm"])))
+    rows = "".join(f"<tr><td>{esc(k)}</td><td>{table[k][i0]:.5g}</td></tr>"
+                   for k in KC_COLUMNS)
+    meta = "".join(f"<tr><th>{esc(str(k))}</th><td>{esc(str(v))}</td></tr>"
+                   for k, v in table.meta.items())
+    encoded = base64.b64encode(png).decode("ascii")
+    return ("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
+            f"<title>{esc(table.meta['corner'])}: K&amp;C</title></head><body>"
+            f"<h1>{esc(table.meta['corner'])}: compliance (K&amp;C)</h1><table>{meta}</table>"
+            f"<h2>At travel {table['travel_mm'][i0]:+g} mm</h2><table>{rows}</table>"
+            f"<img alt=\"K&amp;C curves\" src=\"data:image/png;base64,{encoded}\">"
+            "<p><a href=\"kc.csv\">kc.csv</a> <a href=\"kc.json\">kc.json</a></p></body></html>")
 
 
 def envelope_rows(analysis: LoadsAnalysis) -> list[dict]:
