@@ -37,9 +37,9 @@ from __future__ import annotations
 
 import argparse
 import os
-import time
 
 import numpy as np
+from timing import best_of
 
 from suspkit.dynamics.integrate import simulate, simulate_batch
 from suspkit.dynamics.maneuvers import build_maneuver
@@ -48,17 +48,6 @@ from suspkit.dynamics.params import ghike_shim_appendix
 DURATION_S = 10.0
 REFERENCE_DT_S = 2.5e-4
 COMPARED = ("roll_deg", "ay_g", "fz_fl_N", "fz_fr_N", "fz_rl_N", "fz_rr_N")
-
-
-def _timed(fn, repeat: int = 3) -> tuple[float, float]:
-    """Best (wall s, process CPU s) of ``repeat`` calls."""
-    wall, cpu = float("inf"), float("inf")
-    for _ in range(repeat):
-        w0, c0 = time.perf_counter(), time.process_time()
-        fn()
-        wall = min(wall, time.perf_counter() - w0)
-        cpu = min(cpu, time.process_time() - c0)
-    return wall, cpu
 
 
 def _max_diff(run, ref) -> dict:
@@ -75,9 +64,9 @@ def ours(n_batch: int, dt_s: float) -> tuple[dict, dict, np.ndarray, np.ndarray]
     simulate_batch(car, man, dt_s=dt_s)
     rates = car.front.wheel_rate_N_per_m * np.linspace(0.7, 1.3, n_batch)
     batch_car = car.with_values(front={"wheel_rate_N_per_m": rates})
-    single_ivp, _ = _timed(lambda: simulate(car, man))
-    single_fixed, _ = _timed(lambda: simulate_batch(car, man, dt_s=dt_s))
-    batch_wall, batch_cpu = _timed(
+    single_ivp, _ = best_of(lambda: simulate(car, man))
+    single_fixed, _ = best_of(lambda: simulate_batch(car, man, dt_s=dt_s))
+    batch_wall, batch_cpu = best_of(
         lambda: simulate_batch(batch_car, man, dt_s=dt_s, output_dt_s=0.05), repeat=1)
     rates_out = {
         "single solve_ivp LSODA": DURATION_S / single_ivp,
@@ -113,8 +102,8 @@ def peer(t: np.ndarray, steer_rad: np.ndarray) -> dict:
         return vehicle_dynamics_mb(x, [float(np.interp(tt, t, rate)), 0.0], p)
 
     grid = np.linspace(0.0, DURATION_S, 1001)
-    t_odeint, _ = _timed(lambda: odeint(f, x0, grid), repeat=1)
-    t_rk45, _ = _timed(lambda: solve_ivp(lambda tt, x: f(x, tt), (0.0, DURATION_S), x0,
+    t_odeint, _ = best_of(lambda: odeint(f, x0, grid), repeat=1)
+    t_rk45, _ = best_of(lambda: solve_ivp(lambda tt, x: f(x, tt), (0.0, DURATION_S), x0,
                                          method="RK45", t_eval=grid), repeat=1)
     cores = os.cpu_count() or 1
     best = DURATION_S / min(t_odeint, t_rk45)
@@ -141,10 +130,10 @@ def heavy(n_batch: int, dt_s: float) -> dict:
         opts = HeavyOptions(form=form)
         result = simulate_heavy(truck, man, opts)                    # warm-up / compile
         fixed = simulate_heavy_batch([truck], man, opts, dt_s=dt_s)
-        single_ivp, _ = _timed(lambda opts=opts: simulate_heavy(truck, man, opts))
-        single_fixed, _ = _timed(
+        single_ivp, _ = best_of(lambda opts=opts: simulate_heavy(truck, man, opts))
+        single_fixed, _ = best_of(
             lambda opts=opts: simulate_heavy_batch([truck], man, opts, dt_s=dt_s))
-        batch_wall, batch_cpu = _timed(lambda opts=opts: simulate_heavy_batch(
+        batch_wall, batch_cpu = best_of(lambda opts=opts: simulate_heavy_batch(
             variants, man, opts, dt_s=dt_s, output_dt_s=0.05), repeat=1)
         out[f"{form} single solve_ivp RK45"] = man.duration_s / single_ivp
         out[f"{form} single fixed step {dt_s * 1e3:g} ms"] = man.duration_s / single_fixed

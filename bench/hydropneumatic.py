@@ -17,12 +17,12 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-import time
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 from matplotlib.figure import Figure
+from timing import best_of
 
 from suspkit.dynamics.plots import write_plots
 from suspkit.hydropneumatic import maneuvers as hm
@@ -36,16 +36,6 @@ IMG = ROOT / "docs" / "img"
 CONFIGS = ("U1", "U1bar", "C1", "C2", "C3", "C1r")
 
 
-def _best(fn, repeat=3):
-    wall, cpu = float("inf"), float("inf")
-    for _ in range(repeat):
-        w0, c0 = time.perf_counter(), time.process_time()
-        fn()
-        wall = min(wall, time.perf_counter() - w0)
-        cpu = min(cpu, time.process_time() - c0)
-    return wall, cpu
-
-
 def rtf(n_batch: int) -> dict:
     """Real-time factors (x real time) of the hydro-pneumatic truck's three paths."""
     brake = hm.braking_in_turn(TRUCK)
@@ -54,9 +44,9 @@ def rtf(n_batch: int) -> dict:
     simulate_fixed(TRUCK, ride)
     variants = [replace(TRUCK, sprung_mass_kg=m)
                 for m in TRUCK.sprung_mass_kg * np.linspace(0.8, 1.2, n_batch)]
-    single_ivp, _ = _best(lambda: simulate(TRUCK, brake))
-    single_fixed, _ = _best(lambda: simulate_fixed(TRUCK, ride))
-    batch_wall, batch_cpu = _best(lambda: simulate_fixed(variants, ride, output_dt_s=0.05), 1)
+    single_ivp, _ = best_of(lambda: simulate(TRUCK, brake))
+    single_fixed, _ = best_of(lambda: simulate_fixed(TRUCK, ride))
+    batch_wall, batch_cpu = best_of(lambda: simulate_fixed(variants, ride, output_dt_s=0.05), 1)
     return {
         "braking in a turn, single solve_ivp LSODA": brake.duration_s / single_ivp,
         "ride, single fixed step RK4 1 ms": ride.duration_s / single_fixed,
