@@ -362,10 +362,10 @@ def _etdrk4_batch(x0, p, opt, grid, table, ctrl, path, road, kin, dt, n_steps, r
 
 
 @dataclass(frozen=True)
-class BatchResult:
+class BatchSignals:
     """Signals of N runs on one time grid: ``signals`` (N, n_times, N_SIG) named by
-    :data:`suspkit.dynamics.model.SIGNAL_NAMES`, NaN after a run stopped; per-run
-    events as arrays (NaN / -1 when none)."""
+    ``signal_names`` (a model's SIGNAL_NAMES), NaN after a run stopped; per-run
+    events as arrays (NaN / -1 when none). The batch result of any model."""
 
     time_s: np.ndarray
     signals: np.ndarray
@@ -373,11 +373,20 @@ class BatchResult:
     first_lift_off_wheel: np.ndarray
     rollover_s: np.ndarray
     stop_s: np.ndarray
-    solver: str = "ETDRK4 fixed step"
+    signal_names: tuple[str, ...] = mdl.SIGNAL_NAMES
 
     def signal(self, name: str) -> np.ndarray:
         """(N, n_times) array of one named signal."""
-        return self.signals[:, :, mdl.SIGNAL_NAMES.index(name)]
+        return self.signals[:, :, self.signal_names.index(name)]
+
+
+@dataclass(frozen=True)
+class BatchResult(BatchSignals):
+    """The 14-DOF model's batch (:func:`simulate_batch`): :class:`BatchSignals`
+    named by :data:`suspkit.dynamics.model.SIGNAL_NAMES`, each run available as a
+    :class:`SimulationResult`."""
+
+    solver: str = "ETDRK4 fixed step"
 
     def run(self, k: int, params: VehicleParams, maneuver: Maneuver,
             options: ModelOptions) -> SimulationResult:

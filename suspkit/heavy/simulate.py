@@ -20,7 +20,7 @@ import numpy as np
 from numba import njit, prange
 
 from suspkit.dynamics import model as dm
-from suspkit.dynamics.integrate import record_events, solve_with_events
+from suspkit.dynamics.integrate import BatchSignals, record_events, solve_with_events
 from suspkit.dynamics.maneuvers import Maneuver
 from suspkit.dynamics.results import SimulationResult
 from suspkit.dynamics.tire import JIT
@@ -219,25 +219,9 @@ def _rk4_batch(x0, p, p14, opt, grid, table, ctrl, path, wind, dt, n_steps, reco
             out[k, r, :] = np.nan
 
 
-@dataclass(frozen=True)
-class HeavyBatch:
-    """Signals of N runs (N, n_times, N_SIG) named by :data:`suspkit.heavy.model.SIGNAL_NAMES`,
-    NaN after a run stopped; events per run (NaN / -1 when none)."""
-
-    time_s: np.ndarray
-    signals: np.ndarray
-    first_lift_off_s: np.ndarray
-    first_lift_off_wheel: np.ndarray
-    rollover_s: np.ndarray
-    stop_s: np.ndarray
-
-    def signal(self, name: str) -> np.ndarray:
-        return self.signals[:, :, hm.SIGNAL_NAMES.index(name)]
-
-
 def simulate_heavy_batch(params: Sequence[HeavyParams], maneuver: Maneuver,
                          options: HeavyOptions | None = None, *, dt_s: float = 5e-3,
-                         output_dt_s: float = 0.01) -> HeavyBatch:
+                         output_dt_s: float = 0.01) -> BatchSignals:
     """Fixed-step RK4 over the parameter sets ``params``, compiled and parallel."""
     options = options or HeavyOptions()
     p = np.array([options.packed(q) for q in params])
@@ -252,5 +236,5 @@ def simulate_heavy_batch(params: Sequence[HeavyParams], maneuver: Maneuver,
     _rk4_batch(x0, p, p14, options.vector(), *_inputs(maneuver), dt_s, n_steps, record_every,
                out, events)
     wheel = np.nan_to_num(events[:, 1], nan=-1).astype(int)
-    return HeavyBatch(np.arange(n_rec) * record_every * dt_s, out, events[:, 0], wheel,
-                      events[:, 2], events[:, 3])
+    return BatchSignals(np.arange(n_rec) * record_every * dt_s, out, events[:, 0], wheel,
+                        events[:, 2], events[:, 3], signal_names=hm.SIGNAL_NAMES)
