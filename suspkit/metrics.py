@@ -22,6 +22,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from suspkit.vector import cross
+
 #: A swing arm longer than this (mm) is reported as infinite (null).
 INFINITE_SWING_ARM_MM = 1e7
 
@@ -44,7 +46,7 @@ def camber_toe_rates_deg_per_mm(spin_axis: np.ndarray, omega_per_travel: np.ndar
     upright's angular velocity per unit travel: dn/ds = w x n."""
     flip = np.array([1.0, y_sign, 1.0])
     n = spin_axis * flip
-    dn = np.cross(omega_per_travel, spin_axis) * flip
+    dn = cross(omega_per_travel, spin_axis) * flip
     camber_rate = -dn[:, 2] / np.sqrt(np.clip(1.0 - n[:, 2] ** 2, 1e-300, None))
     toe_rate = (n[:, 1] * dn[:, 0] - n[:, 0] * dn[:, 1]) / (n[:, 0] ** 2 + n[:, 1] ** 2)
     return np.degrees(camber_rate), np.degrees(toe_rate)

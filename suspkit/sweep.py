@@ -23,6 +23,7 @@ from suspkit.linkage.motion import Motion, wheel_contact_point
 from suspkit.linkage.solver import TOLERANCE_MM
 from suspkit.point import DesignPoint
 from suspkit.table import SweepTable
+from suspkit.vector import cross
 
 
 def wheel_columns(motion: Motion, corner: Corner) -> dict[str, np.ndarray]:
@@ -134,7 +135,7 @@ def _plane_construction_rc_height(corner: Corner, motion: Motion) -> np.ndarray:
     pts = motion.points_mm
 
     def arm_plane(front: str, rear: str, ball: str) -> tuple[np.ndarray, np.ndarray]:
-        normal = np.cross(pts[front] - pts[rear], pts[ball] - pts[rear])
+        normal = cross(pts[front] - pts[rear], pts[ball] - pts[rear])
         return normal / np.linalg.norm(normal, axis=1, keepdims=True), pts[rear]
 
     lower = arm_plane("lca_front", "lca_rear", "lca_outer")

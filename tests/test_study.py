@@ -80,8 +80,11 @@ def test_tolerance_linearised_variance_agrees_with_monte_carlo(tmp_path):
     for mc, lin in zip(result.mc_variance, result.linear_variance, strict=True):
         big = lin > 1e-6 * lin.max()
         np.testing.assert_allclose(mc[big], lin[big], rtol=0.05)
-    for share in result.attribution:
-        np.testing.assert_allclose(share.sum(axis=1), 1.0)
+    for share, lin in zip(result.attribution, result.linear_variance, strict=True):
+        # at design camber and toe are the file's static values: no variance to share
+        defined = lin > 0.0
+        np.testing.assert_allclose(share[defined].sum(axis=1), 1.0)
+        assert np.all(share[~defined] == 0.0)
     lo, hi = result.yield_ci
     assert 0.0 <= lo <= result.yield_fraction <= hi <= 1.0
 

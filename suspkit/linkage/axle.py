@@ -144,14 +144,15 @@ class Axle:
         """Solve the states (travel_left[i], travel_right[i], rack[i]); the right
         travel defaults to the left (parallel bump). A mirror-symmetric axle in
         parallel bump at rack 0 from the design pose solves the left corner and
-        mirrors it. ``progress(done, total)`` is called after each ``chunk``
+        mirrors it, walking outward from design (:meth:`Linkage.solve_path`).
+        ``progress(done, total)`` is called after each ``chunk``
         states of each side."""
         travel_left = np.atleast_1d(np.asarray(travel_left_mm, dtype=float))
         parallel = travel_right_mm is None
         travel_right = travel_left if parallel else np.asarray(travel_right_mm, dtype=float)
         if (self.symmetric and start is None and np.all(np.asarray(rack_mm) == 0.0)
                 and (parallel or np.array_equal(travel_left, travel_right))):
-            left = self.left.solve_path(travel_left, rack_mm)
+            left = self.left.solve_path(travel_left, rack_mm, outward=True)
             return AxleMotion.of(left, left.mirrored(), symmetric=True)
         sides = ((self.left, travel_left, None if start is None else start.left),
                  (self.right, travel_right, None if start is None else start.right))

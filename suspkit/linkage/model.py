@@ -27,6 +27,9 @@ class PinocchioLinkage:
     origin_mm: dict[str, np.ndarray]  # body name -> joint origin at design (world)
     support_mask: dict[str, np.ndarray]  # body name -> bool (nv,) of the joints moving it
     q_design: np.ndarray
+    # the geometry last written into the model (body -> (placement, axes) and loop
+    # point -> placements, as bytes), so that an update rewrites only what moved
+    written: dict[str, tuple[bytes, bytes]]
 
 
 _IDENTITY = np.eye(3)   # every joint and loop frame's rotation (pin.SE3 copies it)
@@ -52,11 +55,15 @@ def _origins(topology: Topology) -> dict[str, np.ndarray]:
     return origin
 
 
-def _loop_placements(loop, origin: dict[str, np.ndarray]) -> tuple[pin.SE3, pin.SE3]:
-    """The loop point in the frames of its two bodies' joints (identity rotation)."""
+def _loop_offsets(loop, origin: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """The loop point in the frames of its two bodies' joints (identity rotation), mm."""
     point = loop.position_mm
-    return (pin.SE3(_IDENTITY, point - origin[loop.body_a]),
-            pin.SE3(_IDENTITY, point - origin[loop.body_b]))
+    return point - origin[loop.body_a], point - origin[loop.body_b]
+
+
+def _joint_key(offset: np.ndarray, axes: tuple[np.ndarray, ...]) -> tuple[bytes, bytes]:
+    """A joint's placement offset and axes, bit for bit."""
+    return offset.tobytes(), b"".join(np.asarray(a, dtype=float).tobytes() for a in axes)
 
 
 def assemble(topology: Topology) -> PinocchioLinkage:
@@ -64,18 +71,22 @@ def assemble(topology: Topology) -> PinocchioLinkage:
     model = pin.Model()
     joint_id = {CHASSIS: 0}
     origin = _origins(topology)
+    written = {}
     for spec in topology.joints:
         parent = spec.parent
-        placement = pin.SE3(_IDENTITY, spec.origin_mm - origin[parent])
+        offset = spec.origin_mm - origin[parent]
         joint_id[spec.body] = model.addJoint(joint_id[parent], _joint_model(spec.kind, spec.axes),
-                                             placement, spec.body)
+                                             pin.SE3(_IDENTITY, offset), spec.body)
+        written[spec.body] = _joint_key(offset, spec.axes)
 
     constraint_models = pin.StdVec_RigidConstraintModel()
     for loop in topology.loops:
-        placement_a, placement_b = _loop_placements(loop, origin)
+        offset_a, offset_b = _loop_offsets(loop, origin)
         constraint_models.append(pin.RigidConstraintModel(
-            pin.ContactType.CONTACT_3D, model, joint_id[loop.body_a], placement_a,
-            joint_id[loop.body_b], placement_b, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED))
+            pin.ContactType.CONTACT_3D, model, joint_id[loop.body_a], pin.SE3(_IDENTITY, offset_a),
+            joint_id[loop.body_b], pin.SE3(_IDENTITY, offset_b),
+            pin.ReferenceFrame.LOCAL_WORLD_ALIGNED))
+        written[loop.point] = offset_a.tobytes(), offset_b.tobytes()
     constraint_datas = pin.StdVec_RigidConstraintData()
     for cm in constraint_models:
         constraint_datas.append(cm.createData())
@@ -93,7 +104,7 @@ def assemble(topology: Topology) -> PinocchioLinkage:
     return PinocchioLinkage(
         model=model, data=model.createData(), constraint_models=constraint_models,
         constraint_datas=constraint_datas, joint_id=joint_id, origin_mm=origin,
-        support_mask=support_mask, q_design=pin.neutral(model))
+        support_mask=support_mask, q_design=pin.neutral(model), written=written)
 
 
 def same_structure(a: Topology, b: Topology) -> bool:
@@ -113,23 +124,38 @@ def same_structure(a: Topology, b: Topology) -> bool:
 def update_geometry(linkage: PinocchioLinkage, topology: Topology) -> None:
     """Rewrite ``linkage``'s joint placements, joint axes and loop placements
     (and ``origin_mm``) for ``topology``, which must have the linkage's
-    structure (:func:`same_structure`). The model then equals a fresh
-    :func:`assemble` of ``topology`` value for value. The data and constraint
-    data objects are kept (references into them stay valid): every evaluation
-    overwrites them, except the per-joint data of jointed axes, which is
-    remade."""
-    model = linkage.model
+    structure (:func:`same_structure`); only those that changed (bit for bit)
+    are written. The model then equals a fresh :func:`assemble` of
+    ``topology`` value for value. The data and constraint data objects are
+    kept (references into them stay valid): every evaluation overwrites them,
+    except the per-joint data of jointed axes, which is remade when the axes
+    change."""
+    model, written = linkage.model, linkage.written
     origin = _origins(topology)
     for spec in topology.joints:
+        offset = spec.origin_mm - origin[spec.parent]
+        placement, axes = key = _joint_key(offset, spec.axes)
+        was_placement, was_axes = written[spec.body]
+        if key == (was_placement, was_axes):
+            continue
         jid = linkage.joint_id[spec.body]
-        model.jointPlacements[jid] = pin.SE3(_IDENTITY, spec.origin_mm - origin[spec.parent])
-        if spec.axes:
+        if placement != was_placement:
+            model.jointPlacements[jid] = pin.SE3(_IDENTITY, offset)
+        if axes != was_axes:
             old = model.joints[jid]
             new = _joint_model(spec.kind, spec.axes)
             new.setIndexes(old.id, old.idx_q, old.idx_v, old.idx_vExtended)
             model.joints[jid] = new
             # a joint's data holds its motion subspace, made from the axes at creation
             linkage.data.joints[jid] = new.createData()
+        written[spec.body] = key
     for cm, loop in zip(linkage.constraint_models, topology.loops, strict=True):
-        cm.joint1_placement, cm.joint2_placement = _loop_placements(loop, origin)
+        offset_a, offset_b = _loop_offsets(loop, origin)
+        key = offset_a.tobytes(), offset_b.tobytes()
+        was_a, was_b = written[loop.point]
+        if key[0] != was_a:
+            cm.joint1_placement = pin.SE3(_IDENTITY, offset_a)
+        if key[1] != was_b:
+            cm.joint2_placement = pin.SE3(_IDENTITY, offset_b)
+        written[loop.point] = key
     linkage.origin_mm.update(origin)

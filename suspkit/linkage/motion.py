@@ -147,77 +147,99 @@ def concatenate(motions: list[Motion]) -> Motion:
     return Motion(**joined)
 
 
+@dataclass(frozen=True, eq=False)
+class PointLayout:
+    """Where a linkage's named points ride: ``names`` (the corner's points, then
+    "wheel_center"), ``body`` (M,) each one's index into the linkage's moving
+    bodies (B, one past the last, for the chassis), ``local_mm`` (M, 3) each
+    point relative to its body's joint origin at design (a chassis point: the
+    point itself), ``support`` (B, nv) 1.0 where a joint moves the body,
+    ``upright`` the upright's index and ``revolute`` (body, q index) of the
+    revolute joints."""
+
+    names: tuple[str, ...]
+    body: np.ndarray
+    local_mm: np.ndarray
+    support: np.ndarray
+    upright: int
+    revolute: tuple[tuple[str, int], ...]
+
+
+def point_layout(linkage) -> PointLayout:
+    """The :class:`PointLayout` of ``linkage`` (a
+    :class:`~suspkit.linkage.solver.Linkage`) for its current corner."""
+    corner, pl, bodies = linkage.corner, linkage.pin, linkage.bodies
+    names = (*corner.points, "wheel_center")
+    carriers = [linkage.point_body(name) for name in corner.points] + ["upright"]
+    index = {body: k for k, body in enumerate(bodies)}
+    index[CHASSIS] = len(bodies)
+    origin = [pl.origin_mm[body] for body in carriers]
+    positions = [*corner.points.values(), corner.wheel_center_mm]
+    model = pl.model
+    return PointLayout(
+        names=names, body=np.array([index[body] for body in carriers]),
+        local_mm=np.array(positions, dtype=float) - np.array(origin, dtype=float),
+        support=np.array([pl.support_mask[body] for body in bodies], dtype=float),
+        upright=index["upright"],
+        revolute=tuple((spec.body, model.idx_qs[pl.joint_id[spec.body]])
+                       for spec in linkage.topology.joints if spec.kind == "revolute"))
+
+
 def evaluate_motion(linkage, travel: np.ndarray, rack: np.ndarray, q: np.ndarray,
-                    placements: np.ndarray, jacobian: np.ndarray, tangent: np.ndarray,
-                    residual: np.ndarray, iterations: np.ndarray,
+                    rotations: np.ndarray, translations: np.ndarray, jacobian: np.ndarray,
+                    tangent: np.ndarray, residual: np.ndarray, iterations: np.ndarray,
                     continuation: Continuation) -> Motion:
     """The motion of ``linkage`` (a :class:`~suspkit.linkage.solver.Linkage`)
-    from its solver's raw arrays over N states: ``placements`` (N, B, 4, 4)
-    world placements of ``linkage.bodies`` (mm), ``jacobian`` (N, 6, nv) world
-    joint Jacobian (linear rows first), ``tangent`` (N, nv, 2) exact
-    [dq/dtravel, dq/drack] per mm."""
+    from its solver's raw arrays over N states: ``rotations`` (N, B + 1, 3, 3)
+    and ``translations`` (N, B + 1, 3) world placements of ``linkage.bodies``
+    (mm) and, last, the chassis (identity), ``jacobian`` (N, 6, nv) world joint
+    Jacobian (linear rows first), ``tangent`` (N, nv, 2) exact [dq/dtravel,
+    dq/drack] per mm. Every point of every body in one pass (arrays over the
+    states and points; the dictionaries hold views of them)."""
     corner = linkage.corner
-    pl = linkage.pin
-    n = len(travel)
-    twists_t, twists_r = {}, {}
-    for body in linkage.bodies:
-        mask = pl.support_mask[body]
-        J = jacobian[:, :, mask]
-        twists_t[body] = np.einsum("nij,nj->ni", J, tangent[:, mask, 0])
-        twists_r[body] = np.einsum("nij,nj->ni", J, tangent[:, mask, 1])
+    layout: PointLayout = linkage.layout
+    n, bodies = len(travel), len(linkage.bodies)
+    # world twists of the bodies per mm of travel and of rack, (6, 2, N, B + 1),
+    # the chassis' 0: coordinates first, so each operation below runs over N x M
+    masked = jacobian[:, None] * layout.support[None, :, None, :]      # (N, B, 6, nv)
+    twists = np.zeros((6, 2, n, bodies + 1))
+    twists[..., :bodies] = np.matmul(masked, tangent[:, None]).transpose(2, 3, 0, 1)
+    at = layout.body
+    position = np.einsum("nmij,mj->inm", rotations[:, at], layout.local_mm)   # (3, N, M)
+    position += translations[:, at].transpose(2, 0, 1)
+    velocity = _velocity(twists[..., at], position[:, None])                   # (3, 2, N, M)
+    names = layout.names
+    points = dict(zip(names, np.ascontiguousarray(position.transpose(2, 1, 0)), strict=True))
+    per_input = np.ascontiguousarray(velocity.transpose(1, 3, 2, 0))           # (2, M, N, 3)
+    vel_t = dict(zip(names, per_input[0], strict=True))
+    vel_r = dict(zip(names, per_input[1], strict=True))
 
-    points, vel_t, vel_r = {}, {}, {}
-    local_points = dict(corner.points)
-    local_points["wheel_center"] = corner.wheel_center_mm
-    for name, p0 in local_points.items():
-        body = linkage.point_body(name) if name != "wheel_center" else "upright"
-        if body == CHASSIS:
-            points[name] = np.broadcast_to(p0, (n, 3)).copy()
-            vel_t[name] = np.zeros((n, 3))
-            vel_r[name] = np.zeros((n, 3))
-            continue
-        k = linkage.bodies.index(body)
-        H = placements[:, k]
-        p = np.einsum("nij,j->ni", H[:, :3, :3], p0 - pl.origin_mm[body]) + H[:, :3, 3]
-        points[name] = p
-        vel_t[name] = _point_velocity(twists_t[body], p)
-        vel_r[name] = _point_velocity(twists_r[body], p)
-
-    k_up = linkage.bodies.index("upright")
-    spin = np.einsum("nij,j->ni", placements[:, k_up, :3, :3], corner.spin_axis_design())
+    up = layout.upright
+    spin = np.einsum("nij,j->ni", rotations[:, up], corner.spin_axis_design())
     contact = wheel_contact_point(points["wheel_center"], spin, corner.wheel_radius_mm)
     points["contact"] = contact
-    vel_t["contact"] = _point_velocity(twists_t["upright"], contact)
-    vel_r["contact"] = _point_velocity(twists_r["upright"], contact)
-
-    angles = {}
-    model = pl.model
-    for spec in linkage.topology.joints:
-        if spec.kind == "revolute":
-            angles[spec.body] = q[:, model.idx_qs[pl.joint_id[spec.body]]].copy()
+    contact_velocity = _velocity(twists[..., up], contact.T[:, None]).transpose(1, 2, 0)
+    vel_t["contact"], vel_r["contact"] = np.ascontiguousarray(contact_velocity)
+    omega = np.ascontiguousarray(twists[3:, :, :, :bodies].transpose(1, 3, 2, 0))  # (2, B, N, 3)
     return Motion(
         travel_mm=travel, rack_mm=rack, points_mm=points,
         velocity_per_travel=vel_t, velocity_per_rack=vel_r,
-        omega_per_travel={b: t[:, 3:] for b, t in twists_t.items()},
-        omega_per_rack={b: t[:, 3:] for b, t in twists_r.items()},
-        spin_axis=spin, joint_angle_rad=angles, residual_mm=residual,
-        iterations=iterations, y_sign=corner.y_sign, q=q, tangent=tangent,
-        continuation=continuation)
+        omega_per_travel=dict(zip(linkage.bodies, omega[0], strict=True)),
+        omega_per_rack=dict(zip(linkage.bodies, omega[1], strict=True)),
+        spin_axis=spin, joint_angle_rad={body: q[:, i].copy() for body, i in layout.revolute},
+        residual_mm=residual, iterations=iterations, y_sign=corner.y_sign, q=q,
+        tangent=tangent, continuation=continuation)
 
 
-def _point_velocity(twist_world: np.ndarray, point: np.ndarray) -> np.ndarray:
-    """Velocity of a body-fixed point from the body's world-frame twist
-    (linear part = velocity of the body point at the world origin)."""
-    return twist_world[:, :3] + _cross(twist_world[:, 3:], point)
-
-
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise a x b of (N, 3) arrays: np.cross's products and differences
-    without its per-call axis handling (this runs once per point per path)."""
-    out = np.empty_like(b)
-    np.subtract(a[:, 1] * b[:, 2], a[:, 2] * b[:, 1], out=out[:, 0])
-    np.subtract(a[:, 2] * b[:, 0], a[:, 0] * b[:, 2], out=out[:, 1])
-    np.subtract(a[:, 0] * b[:, 1], a[:, 1] * b[:, 0], out=out[:, 2])
+def _velocity(twist: np.ndarray, point: np.ndarray) -> np.ndarray:
+    """Velocities (3, ...) of body-fixed points (3, ..., broadcasting) from their
+    bodies' world twists (6, ...; linear part = velocity of the body point at
+    the world origin): v + w x p, coordinates first."""
+    w, p = twist[3:], point
+    out = twist[:3].copy()
+    out[0] += w[1] * p[2] - w[2] * p[1]
+    out[1] += w[2] * p[0] - w[0] * p[2]
+    out[2] += w[0] * p[1] - w[1] * p[0]
     return out
 
 

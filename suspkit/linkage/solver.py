@@ -16,16 +16,24 @@ or changes sign (a link fully stretched, a rocker past center), raises
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
 import pinocchio as pin
-from scipy.linalg.lapack import dgesv
+from scipy.linalg.lapack import dgecon, dgesv
 
 from suspkit.errors import LinkageLockupError, SuspkitInputError
 from suspkit.hardpoints import Corner
 from suspkit.linkage.model import PinocchioLinkage, assemble, same_structure, update_geometry
-from suspkit.linkage.motion import Continuation, Motion, State, evaluate_motion
+from suspkit.linkage.motion import (
+    Continuation,
+    Motion,
+    PointLayout,
+    State,
+    evaluate_motion,
+    point_layout,
+)
 from suspkit.linkage.topology import Topology, build_topology
 
 TOLERANCE_MM = 1e-10          # max |residual| of a converged state (spec: < 1e-9 mm)
@@ -33,12 +41,60 @@ _TOLERANCE2 = TOLERANCE_MM ** 2
 MAX_ITERATIONS = 12
 MAX_STEP_MM = 5.0             # continuation step (travel or rack)
 MIN_STEP_MM = 1e-3            # below this a failing step is a lock-up
+HISTORY = 3                   # previous states the predictor may fit
 SINGULAR_RATIO = 1e-7         # det J / det J_design below this: singular (or sign flipped)
 
 
 def _collinear(a: tuple[float, float], b: tuple[float, float]) -> bool:
     """Two input steps point the same way (within about 2.5 deg)."""
     return a[0] * b[0] + a[1] * b[1] > 0.999 * math.hypot(a[0], a[1]) * math.hypot(b[0], b[1])
+
+
+@functools.lru_cache(maxsize=1024)
+def _predictor_weights(step: tuple[float, float], reaches: tuple[tuple[float, float], ...]
+                       ) -> tuple[float, ...] | None:
+    """Weights of the predictor q(h) = w_0 q + sum_i w_i q_i + w_last h dq/dsigma
+    for an input step of length h from the held state q, the previous states
+    q_i (newest first) reached by the input steps ``reaches`` (the held
+    state's first). Along a straight path through two or three previous states
+    at comparable spacings this is the polynomial in configuration coordinates
+    through them with the held state's exact tangent (cubic or quartic: error
+    O(h^4) or O(h^5)); None when fewer than two previous states qualify (the
+    caller takes the tangent step alone).
+
+    With sigma_i < 0 the previous states' positions along the step,
+    q(sigma) = q + sigma dq/dsigma + sigma^2 r(sigma), r interpolating
+    (q_i - q - sigma_i dq/dsigma) / sigma_i^2 at them, so q(h) = q (1 - sum c_i)
+    + sum c_i q_i + (1 - sum c_i sigma_i / h) h dq/dsigma with
+    c_i = h^2 L_i(h) / sigma_i^2 (L_i: the Lagrange basis on the sigma_i)."""
+    h = math.hypot(*step)
+    if h == 0.0:
+        return None
+    sigmas = []
+    sigma, later, previous = 0.0, step, None
+    for reach in reaches:
+        n = math.hypot(*reach)
+        # only trusted across comparable spacings on one straight line
+        comparable = h < 4.0 * n if previous is None else 0.25 * n < previous < 4.0 * n
+        if not (n > MIN_STEP_MM and comparable and _collinear(later, reach)):
+            break
+        sigma -= n
+        sigmas.append(sigma)
+        later, previous = reach, n
+    if len(sigmas) < 2:
+        return None
+    weights = [1.0]
+    along = 1.0
+    for i, s_i in enumerate(sigmas):
+        c = h * h / (s_i * s_i)
+        for j, s_j in enumerate(sigmas):
+            if j != i:
+                c *= (h - s_j) / (s_i - s_j)
+        weights[0] -= c
+        weights.append(c)
+        along -= c * s_i / h
+    weights.append(along)
+    return tuple(weights)
 
 
 class Linkage:
@@ -57,16 +113,11 @@ class Linkage:
         self.pin: PinocchioLinkage = assemble(self.topology)
         model = self.pin.model
         self._model, self._data = model, self.pin.data
-        self._constraint_pairs = [
-            (self.pin.constraint_models[i], self.pin.constraint_datas[i])
-            for i in range(len(self.pin.constraint_models))]
         self.nv = model.nv
         carriers = set(self.topology.point_body.values()) | {"upright"}
         # moving bodies that carry a hardpoint (two-force links carry none of their own)
         self.bodies = [spec.body for spec in self.topology.joints if spec.body in carriers]
         self._joint_ids = [self.pin.joint_id[b] for b in self.bodies]
-        self._upright_jid = self.pin.joint_id["upright"]
-        self._upright_cols = self.pin.support_mask["upright"].astype(float)
         self._n_loop_rows = 3 * len(self.topology.loops)
         self._rack_v = self._rack_q = None
         n_rows = self._n_loop_rows + 1
@@ -80,31 +131,47 @@ class Linkage:
                 f"linkage has {self.nv} joint freedoms but {n_rows} equations "
                 f"(internal topology error for type {corner.type})", source=corner.source)
         self._identity_piv = np.arange(self.nv, dtype=np.int32)  # scipy: 0-based
-        self._z_coef = np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
+        # The solver's constraint set: copies of the loop closures (placements synced
+        # from self.pin in _set_design) and the wheel center pinned to its design
+        # world position, whose z row is the travel driver's (residual and Jacobian)
+        self._cms = pin.StdVec_RigidConstraintModel()
+        for cm in self.pin.constraint_models:
+            self._cms.append(cm)
+        self._cms.append(pin.RigidConstraintModel(
+            pin.ContactType.CONTACT_3D, model, self.pin.joint_id["upright"], pin.SE3.Identity(),
+            0, pin.SE3.Identity(), pin.ReferenceFrame.LOCAL_WORLD_ALIGNED))
+        self._cds = pin.StdVec_RigidConstraintData()
+        for cm in self._cms:
+            self._cds.append(cm.createData())
+        self._driver = self._cms[len(self._cms) - 1]
+        n_loop = self._n_loop_rows
+        # rows of the stacked constraint Jacobian that make the square system
+        self._rows = np.array([*range(n_loop), n_loop + 2], dtype=np.intp)
         self._A = np.zeros((self.nv, self.nv))
-        self._r = np.zeros(self.nv)
-        self._A_loops = self._A[:self._n_loop_rows]      # views the Newton loop fills
-        self._A_travel = self._A[self._n_loop_rows]
-        self._cms, self._cds = self.pin.constraint_models, self.pin.constraint_datas
+        self._A_top = self._A[:n_loop + 1]               # loops and travel: filled per evaluation
+        self._minus_r = np.zeros(self.nv)                # -residual: dgesv gives -dq directly
         # Pinocchio hands out its placements by reference and their translation and
         # rotation as live numpy views: read once here, they follow every evaluation
         # (checked below, _check_live_views)
         self._held_refs = []
         self._loop_rows = []
-        for k, (cm, cd) in enumerate(self._constraint_pairs):
+        for k in range(len(self.topology.loops)):
+            cd = self._cds[k]
             o1, o2 = cd.oMc1, cd.oMc2
-            self._held_refs += [o1, o2]
-            self._loop_rows.append((cm, cd, o1.translation, o2.translation,
-                                    self._r[3 * k:3 * k + 3]))
-        self._upright_placement = self._data.oMi[self._upright_jid]
+            self._held_refs += [cd, o1, o2]
+            self._loop_rows.append((self._cms[k], cd, o1.translation, o2.translation,
+                                    self._minus_r[3 * k:3 * k + 3]))
+        driver_data = self._cds[len(self._cds) - 1]
+        self._driver_rows = (self._driver, driver_data, driver_data.oMc1.translation)
+        self._held_refs += [driver_data, driver_data.oMc1]
         self._pose_views = []
-        self._body_placements = [self._data.oMi[jid] for jid in self._joint_ids]
-        for placement in self._body_placements:
+        for jid in self._joint_ids:
+            placement = self._data.oMi[jid]
             self._held_refs.append(placement)
             self._pose_views.append((placement.rotation, placement.translation))
         self._step_buf = np.zeros(2)
         self._rhs = np.zeros((self.nv, 2))
-        self._rhs[self._n_loop_rows, 0] = 1.0
+        self._rhs[n_loop, 0] = 1.0
         if self._rack_v is not None:
             self._A[self.nv - 1, self._rack_v] = 1.0
             self._rhs[self.nv - 1, 1] = 1.0
@@ -112,15 +179,22 @@ class Linkage:
         self._check_live_views()
 
     def _set_design(self) -> None:
-        """The geometry-dependent state of ``self.corner``: the wheel center on the
-        upright, det J_design (checked) and the design continuation."""
+        """The geometry-dependent state of ``self.corner``: the solver's copies of
+        the loop placements, the wheel-center driver, det J_design (checked) and
+        the design continuation."""
         corner = self.corner
-        self._wc_local = corner.wheel_center_mm - self.pin.origin_mm["upright"]
+        for k, theirs in enumerate(self.pin.constraint_models):
+            mine = self._cms[k]
+            mine.joint1_placement = theirs.joint1_placement
+            mine.joint2_placement = theirs.joint2_placement
+        on_upright, in_world = pin.SE3.Identity(), pin.SE3.Identity()
+        on_upright.translation = corner.wheel_center_mm - self.pin.origin_mm["upright"]
+        in_world.translation = corner.wheel_center_mm
+        self._driver.joint1_placement, self._driver.joint2_placement = on_upright, in_world
         self._wc_z0 = float(corner.wheel_center_mm[2])
-        self._check_design_assembles()
-        self._evaluate(self.pin.q_design, 0.0, 0.0)
-        self._design = Continuation(self.pin.q_design.copy(), 0.0, 0.0,
-                                    np.linalg.solve(self._A, self._rhs))
+        self.layout: PointLayout = point_layout(self)
+        tangent = self._check_design_assembles()
+        self._design = Continuation(self.pin.q_design.copy(), 0.0, 0.0, tangent)
 
     def update_geometry(self, corner: Corner) -> None:
         """Take ``corner``'s geometry in place: a corner of this linkage's type,
@@ -139,30 +213,37 @@ class Linkage:
         self.corner, self.topology = corner, topology
         self._set_design()
 
-    def _check_design_assembles(self) -> None:
-        """The design pose closes and its Jacobian is regular; keeps det J_design."""
+    def _check_design_assembles(self) -> np.ndarray:
+        """The design pose closes and its Jacobian is regular; keeps det J_design
+        and returns the design tangent."""
         corner = self.corner
         res = self._evaluate(self.pin.q_design, 0.0, 0.0)
-        lu, piv, _, _ = dgesv(self._A, self._rhs)
+        lu, piv, tangent, _ = dgesv(self._A, self._rhs)
         self._det0 = self._det(lu, piv)
         if self._det0 == 0.0 or not math.isfinite(self._det0) or res > 1e-6:
             raise SuspkitInputError(
                 "geometry cannot assemble at design: the linkage is singular there "
                 "(parallel or collinear links, a ball joint on a pivot axis?)",
                 source=corner.source, key="points")
-        cond = np.linalg.cond(self._A)
+        # LAPACK's 1-norm estimate from the factors at hand (an SVD costs more than a solve)
+        rcond, _ = dgecon(lu, float(np.abs(self._A).sum(axis=0).max()), norm="1")
+        cond = 1.0 / rcond if rcond > 0.0 else math.inf
         if not math.isfinite(cond) or cond > 1e12:
             raise SuspkitInputError(
                 f"geometry cannot assemble at design: the linkage is singular there "
                 f"(condition number {cond:.2e})", source=corner.source, key="points")
+        return tangent
 
     def _check_live_views(self) -> None:
         """The placement views read in __init__ follow an evaluation at another q."""
         q = pin.integrate(self._model, self.pin.q_design, np.full(self.nv, 1e-3))
         self._evaluate(q, 0.0, 0.0)
+        cds = [cd for _cm, cd, _t1, _t2, _out in self._loop_rows] + [self._driver_rows[1]]
+        views = [(t1, t2) for _cm, _cd, t1, t2, _out in self._loop_rows]
+        views.append((self._driver_rows[2], cds[-1].oMc2.translation))
         live = all(np.array_equal(t1, cd.oMc1.translation)
                    and np.array_equal(t2, cd.oMc2.translation)
-                   for _cm, cd, t1, t2, _out in self._loop_rows)
+                   for cd, (t1, t2) in zip(cds, views, strict=True))
         live = live and all(np.array_equal(rotation, self._data.oMi[jid].rotation)
                             and np.array_equal(translation, self._data.oMi[jid].translation)
                             for jid, (rotation, translation)
@@ -176,38 +257,38 @@ class Linkage:
     # state): it writes into buffers made once in __init__ (residual slices,
     # Jacobian rows, the input-step vector) and keeps scalars as Python floats.
     def _evaluate(self, q: np.ndarray, travel_mm: float, rack_mm: float) -> float:
-        """Fill ``self._r`` and ``self._A`` at q; return the squared residual norm (mm^2)."""
+        """Fill ``self._minus_r`` (minus the residual) and ``self._A`` at q; return
+        the squared residual norm (mm^2)."""
         model, data = self._model, self._data
         pin.computeJointJacobians(model, data, q)
         for cm, cd, translation1, translation2, out in self._loop_rows:
             cm.calc(model, data, cd)
-            np.subtract(translation1, translation2, out=out)
-        r = self._r
-        x, y, z = self._upright_placement.act(self._wc_local).tolist()
-        r[self._n_loop_rows] = z - self._wc_z0 - travel_mm
-        self._A_loops[...] = pin.getConstraintsJacobian(model, data, self._cms, self._cds)
-        # wheel-center z velocity: row z of (v + w x p) over the upright's supporting joints
-        coef = self._z_coef
-        coef[3], coef[4] = y, -x
-        # (ndarray.dot: the same BLAS call as @, with less dispatch overhead)
-        np.multiply(coef.dot(data.J), self._upright_cols, out=self._A_travel)
+            np.subtract(translation2, translation1, out=out)
+        cm, cd, wheel_center = self._driver_rows
+        cm.calc(model, data, cd)
+        minus_r = self._minus_r
+        minus_r[self._n_loop_rows] = self._wc_z0 + travel_mm - wheel_center[2]
         if self._rack_q is not None:
-            r[self._n_loop_rows + 1] = q[self._rack_q] - rack_mm
-        self._res2 = res2 = float(r.dot(r))
+            minus_r[self._n_loop_rows + 1] = rack_mm - q[self._rack_q]
+        # loop rows and the wheel center's z row; the rack row is constant
+        np.take(pin.getConstraintsJacobian(model, data, self._cms, self._cds), self._rows,
+                axis=0, out=self._A_top)
+        self._res2 = res2 = float(minus_r.dot(minus_r))
         return res2
 
     def _newton(self, q: np.ndarray, travel_mm: float, rack_mm: float):
         """Newton iterations from q; returns (q, iterations) or None when they
-        fail. On success ``_A`` and ``_r`` hold the converged state's values."""
-        res = self._evaluate(q, travel_mm, rack_mm)
+        fail. On success ``_A`` and ``_minus_r`` hold the converged state's values."""
+        model, evaluate = self._model, self._evaluate
+        res = evaluate(q, travel_mm, rack_mm)
         for iteration in range(MAX_ITERATIONS):
             if res < _TOLERANCE2:
                 return q, iteration
-            _lu, _piv, dq, info = dgesv(self._A, self._r)
+            _lu, _piv, minus_dq, info = dgesv(self._A, self._minus_r)
             if info != 0:
                 return None
-            q = pin.integrate(self._model, q, np.negative(dq, out=dq))
-            new_res = self._evaluate(q, travel_mm, rack_mm)
+            q = pin.integrate(model, q, minus_dq)
+            new_res = evaluate(q, travel_mm, rack_mm)
             if not math.isfinite(new_res) or (iteration > 2 and new_res > 0.25 * res):
                 return None
             res = new_res
@@ -242,15 +323,14 @@ class Linkage:
             target_travel = start_travel + f * (travel_mm - start_travel)
             target_rack = start_rack + f * (rack_mm - start_rack)
             step = (target_travel - self._travel, target_rack - self._rack)
-            q_pred = pin.integrate(self._model, self._q, self._predict(step))
-            result = self._newton(q_pred, target_travel, target_rack)
+            result = self._newton(self._predict(step), target_travel, target_rack)
             new_tangent = None if result is None else self._tangent_if_regular()
             if new_tangent is None:
                 if max(abs(step[0]), abs(step[1])) < MIN_STEP_MM:
                     self._raise_lockup((travel_mm, rack_mm), result is None)
                 fractions.insert(0, 0.5 * (done + f))
                 continue
-            self._history = [(self._q, self._step_taken), *self._history[:1]]
+            self._history = [(self._q, self._step_taken), *self._history[:HISTORY - 1]]
             self._q, iterations = result
             self._step_taken = step
             self._tangent = new_tangent
@@ -259,33 +339,22 @@ class Linkage:
         return iterations
 
     def _predict(self, step: tuple[float, float]) -> np.ndarray:
-        """Predicted configuration change (tangent space at the held q) for an
-        input step (travel, rack). Along a straight path through the last two
-        solved states this is the cubic through them with the held state's
-        exact tangent (error O(h^4)); otherwise the tangent alone."""
+        """Predicted configuration for an input step (travel, rack) from the held
+        state: :func:`_predictor_weights` of the step and the held history, the
+        tangent step alone where those do not apply."""
         buf = self._step_buf
         buf[0], buf[1] = step
         delta = self._tangent.dot(buf)
-        h = math.hypot(*step)
-        if len(self._history) < 2 or h == 0.0:
-            return delta
-        (q1, step1), (q2, _) = self._history
-        last = self._step_taken
-        n1 = math.hypot(*last)
-        n2 = math.hypot(*step1) or math.inf
-        # the cubic is only trusted across comparable spacings on one straight line
-        comparable = n1 > MIN_STEP_MM and 0.25 < n1 / n2 < 4.0 and h < 4.0 * n1
-        if not (comparable and _collinear(step, last) and _collinear(last, step1)):
-            return delta
-        d1 = pin.difference(self._model, self._q, q1)   # previous state, at sigma = -n1
-        d2 = pin.difference(self._model, self._q, q2)   # the one before, at -(n1 + n2)
-        # x(sigma) = g sigma + a sigma^2 + b sigma^3 through both previous states, with
-        # g = delta / h the exact tangent; x(h) = delta + w1 (d1 + g n1) + w2 (d2 + g m)
-        m = n1 + n2
-        det = n1 ** 3 * m * m - n1 * n1 * m ** 3
-        w1 = -(h * h * m ** 3 + h ** 3 * m * m) / det
-        w2 = (h * h * n1 ** 3 + h ** 3 * n1 * n1) / det
-        return delta * (1.0 + (w1 * n1 + w2 * m) / h) + w1 * d1 + w2 * d2
+        history = self._history
+        weights = None
+        if len(history) >= 2:
+            reaches = (self._step_taken, *(reach for _q, reach in history[:-1]))
+            weights = _predictor_weights(step, reaches)
+        if weights is None:
+            return pin.integrate(self._model, self._q, delta)
+        rows = [self._q, *(q for q, _reach in history[:len(weights) - 2])]
+        rows.append(pin.tangentMapProduct(self._model, self._q, delta))  # h dq/dsigma
+        return pin.normalize(self._model, np.dot(weights, rows))
 
     def _raise_lockup(self, requested: tuple[float, float], diverged: bool) -> None:
         def where(travel_mm: float, rack_mm: float) -> str:
@@ -304,13 +373,16 @@ class Linkage:
     def _begin(self, start: Motion | State | None) -> None:
         """Hold the state a solve starts from (the design pose when None)."""
         if start is None:
-            cont = self._design
-        else:
-            cont = start.continuation
-            if cont is None:
-                raise ValueError("a mirrored motion carries no configuration to start from")
-            if cont.q.shape != self._design.q.shape:
-                raise ValueError("start is a motion of another linkage")
+            self._hold(self._design)
+            return
+        cont = start.continuation
+        if cont is None:
+            raise ValueError("a mirrored motion carries no configuration to start from")
+        if cont.q.shape != self._design.q.shape:
+            raise ValueError("start is a motion of another linkage")
+        self._hold(cont)
+
+    def _hold(self, cont: Continuation) -> None:
         self._q, self._tangent = cont.q, cont.tangent
         self._travel, self._rack = cont.travel_mm, cont.rack_mm
         self._history = list(cont.history)  # (q, step that reached it), newest first
@@ -320,14 +392,33 @@ class Linkage:
         return Continuation(self._q, self._travel, self._rack, self._tangent,
                             tuple(self._history), self._step_taken)
 
+    @staticmethod
+    def _reached_forward(q: np.ndarray, tangent: np.ndarray, inputs: list, k: int
+                         ) -> Continuation:
+        """Solved state k of a path (rows of q, tangent; inputs (travel, rack)) as
+        if reached walking the path forward: the states before it its history."""
+        def reach(j: int) -> tuple[float, float]:
+            if j == 0:
+                return 0.0, 0.0     # unknown: no predictor trusts it
+            return inputs[j][0] - inputs[j - 1][0], inputs[j][1] - inputs[j - 1][1]
+
+        history = tuple((q[j], reach(j)) for j in range(k - 1, max(k - 1 - HISTORY, -1), -1))
+        return Continuation(q[k], *inputs[k], tangent[k], history, reach(k))
+
     # -- public solve ---------------------------------------------------------
-    def solve_path(self, travel_mm, rack_mm=0.0, *,
-                   start: Motion | State | None = None) -> Motion:
+    def solve_path(self, travel_mm, rack_mm=0.0, *, start: Motion | State | None = None,
+                   outward: bool = False) -> Motion:
         """Solve the states (travel_mm[i], rack_mm[i]) in order, walking from
         ``start`` (a :class:`Motion` of this linkage continues from its last
         state and predictor history, a :class:`State` from that state alone;
         None from the design pose). Scalars broadcast. Returns the
-        :class:`Motion` of the N states."""
+        :class:`Motion` of the N states.
+
+        ``outward`` (without ``start``): walk outward from the design pose
+        instead, from the state nearest design back to the first and then from
+        that state on to the last: the same states to the solver's tolerance,
+        with fewer steps when the path begins far from design (a bump sweep
+        -50..50 mm from design). The motion still continues from its last state."""
         travel, rack = np.broadcast_arrays(np.atleast_1d(np.asarray(travel_mm, float)),
                                            np.atleast_1d(np.asarray(rack_mm, float)))
         if not (np.all(np.isfinite(travel)) and np.all(np.isfinite(rack))):
@@ -338,28 +429,38 @@ class Linkage:
                                     source=self.corner.source, key="steered")
         self._begin(start)
         n = len(travel)
-        model = self.pin.model
-        q_out = np.empty((n, model.nq))
-        placements = np.empty((n, len(self.bodies), 4, 4))
+        inputs = list(zip(travel.tolist(), rack.tolist(), strict=True))
+        turn = 0      # the state nearest design, by the step measure max(|travel|, |rack|)
+        if outward and start is None:
+            turn = int(np.argmin(np.maximum(np.abs(travel), np.abs(rack))))
+        q_out = np.empty((n, self._model.nq))
+        rotations = np.empty((n, len(self.bodies) + 1, 3, 3))   # the chassis last
+        translations = np.empty((n, len(self.bodies) + 1, 3))
+        rotations[:, -1] = np.eye(3)
+        translations[:, -1] = 0.0
         jac = np.empty((n, 6, self.nv))
         tangents = np.empty((n, self.nv, 2))
         residual = np.empty(n)
         iterations = np.empty(n, dtype=int)
         step, data = self._step, self._data
-        bodies = list(enumerate(self._body_placements))
-        for i, (travel_i, rack_i) in enumerate(zip(travel.tolist(), rack.tolist(), strict=True)):
-            iterations[i] = step(travel_i, rack_i)
+        poses = list(enumerate(self._pose_views))
+        for i in [*range(turn, -1, -1), *range(turn + 1, n)]:
+            if i == turn + 1 and turn > 0:     # back at the turn, walking forward
+                self._hold(self._reached_forward(q_out, tangents, inputs, turn))
+            iterations[i] = step(*inputs[i])
             # the data holds the converged state: a step ends on its last evaluation
             residual[i] = self._res2
             q_out[i] = self._q
             tangents[i] = self._tangent
             jac[i] = data.J   # world joint Jacobian
-            placement = placements[i]
-            for k, body in bodies:
-                placement[k] = body.homogeneous
+            for k, (rotation, translation) in poses:
+                rotations[i, k] = rotation
+                translations[i, k] = translation
         np.sqrt(residual, out=residual)
-        return evaluate_motion(self, travel.copy(), rack.copy(), q_out, placements, jac,
-                               tangents, residual, iterations, self._held())
+        end = (self._held() if turn < n - 1 or n == 1
+               else self._reached_forward(q_out, tangents, inputs, n - 1))
+        return evaluate_motion(self, travel.copy(), rack.copy(), q_out, rotations,
+                               translations, jac, tangents, residual, iterations, end)
 
     def point_body(self, name: str) -> str:
         return self.topology.point_body[name]

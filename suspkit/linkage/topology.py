@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from suspkit.hardpoints import Corner
+from suspkit.vector import cross
 
 CHASSIS = "chassis"
 RACK_AXIS = np.array([0.0, 1.0, 0.0])  # rack_mm + = rack toward +y, both sides
@@ -63,8 +64,8 @@ def _link_axes(inner: np.ndarray, outer: np.ndarray) -> tuple[np.ndarray, np.nda
     removes the link's free spin about its own axis)."""
     d = _unit(outer - inner)
     ref = np.array([0.0, 0.0, 1.0]) if abs(d[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
-    a1 = _unit(np.cross(d, ref))
-    return a1, np.cross(d, a1)
+    a1 = _unit(cross(d, ref))
+    return a1, cross(d, a1)
 
 
 def _upper_arm_guide(p: dict, joints: list, loop) -> None:

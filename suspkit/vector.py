@@ -1,0 +1,19 @@
+"""Small vector helpers shared by the linkage, the metrics and the sweeps."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def cross(a, b):
+    """a x b along the last axis of arrays (or :class:`~suspkit.study.jet.Jet`
+    numbers): np.cross's products and differences, bit for bit, without its
+    per-call axis handling (it costs several times more on the (3,) and (N, 3)
+    arrays of a sweep)."""
+    if isinstance(a, np.ndarray) and isinstance(b, np.ndarray) and a.ndim == b.ndim == 1:
+        a0, a1, a2 = a.tolist()
+        b0, b1, b2 = b.tolist()
+        return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
