@@ -19,6 +19,7 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
+from suspkit.linkage import kernel
 from suspkit.linkage.topology import CHASSIS
 
 #: (x, y, z) -> (x, -y, z) for positions and velocities (a polar vector).
@@ -194,33 +195,31 @@ def evaluate_motion(linkage, travel: np.ndarray, rack: np.ndarray, q: np.ndarray
     and ``translations`` (N, B + 1, 3) world placements of ``linkage.bodies``
     (mm) and, last, the chassis (identity), ``jacobian`` (N, 6, nv) world joint
     Jacobian (linear rows first), ``tangent`` (N, nv, 2) exact [dq/dtravel,
-    dq/drack] per mm. Every point of every body in one pass (arrays over the
-    states and points; the dictionaries hold views of them)."""
+    dq/drack] per mm. Every point of every body in one compiled pass
+    (:func:`~suspkit.linkage.kernel.body_points`; the dictionaries hold views
+    of its arrays)."""
     corner = linkage.corner
     layout: PointLayout = linkage.layout
-    n, bodies = len(travel), len(linkage.bodies)
-    # world twists of the bodies per mm of travel and of rack, (6, 2, N, B + 1),
-    # the chassis' 0: coordinates first, so each operation below runs over N x M
-    masked = jacobian[:, None] * layout.support[None, :, None, :]      # (N, B, 6, nv)
-    twists = np.zeros((6, 2, n, bodies + 1))
-    twists[..., :bodies] = np.matmul(masked, tangent[:, None]).transpose(2, 3, 0, 1)
-    at = layout.body
-    position = np.einsum("nmij,mj->inm", rotations[:, at], layout.local_mm)   # (3, N, M)
-    position += translations[:, at].transpose(2, 0, 1)
-    velocity = _velocity(twists[..., at], position[:, None])                   # (3, 2, N, M)
+    n, bodies, m = len(travel), len(linkage.bodies), len(layout.names)
+    twists = np.empty((2, bodies, n, 6))      # per mm of travel and of rack, world
+    kernel.body_twists(jacobian, tangent, layout.support, twists)
+    position = np.empty((m, n, 3))
+    velocity = np.empty((2, m, n, 3))
+    kernel.body_points(rotations, translations, twists, layout.body, layout.local_mm,
+                       position, velocity)
     names = layout.names
-    points = dict(zip(names, np.ascontiguousarray(position.transpose(2, 1, 0)), strict=True))
-    per_input = np.ascontiguousarray(velocity.transpose(1, 3, 2, 0))           # (2, M, N, 3)
-    vel_t = dict(zip(names, per_input[0], strict=True))
-    vel_r = dict(zip(names, per_input[1], strict=True))
+    points = dict(zip(names, position, strict=True))
+    vel_t = dict(zip(names, velocity[0], strict=True))
+    vel_r = dict(zip(names, velocity[1], strict=True))
 
     up = layout.upright
     spin = np.einsum("nij,j->ni", rotations[:, up], corner.spin_axis_design())
     contact = wheel_contact_point(points["wheel_center"], spin, corner.wheel_radius_mm)
     points["contact"] = contact
-    contact_velocity = _velocity(twists[..., up], contact.T[:, None]).transpose(1, 2, 0)
-    vel_t["contact"], vel_r["contact"] = np.ascontiguousarray(contact_velocity)
-    omega = np.ascontiguousarray(twists[3:, :, :, :bodies].transpose(1, 3, 2, 0))  # (2, B, N, 3)
+    contact_velocity = np.empty((2, n, 3))
+    kernel.point_velocity(twists, up, contact, contact_velocity)
+    vel_t["contact"], vel_r["contact"] = contact_velocity
+    omega = np.ascontiguousarray(twists[..., 3:])     # (2, B, N, 3)
     return Motion(
         travel_mm=travel, rack_mm=rack, points_mm=points,
         velocity_per_travel=vel_t, velocity_per_rack=vel_r,
@@ -229,18 +228,6 @@ def evaluate_motion(linkage, travel: np.ndarray, rack: np.ndarray, q: np.ndarray
         spin_axis=spin, joint_angle_rad={body: q[:, i].copy() for body, i in layout.revolute},
         residual_mm=residual, iterations=iterations, y_sign=corner.y_sign, q=q,
         tangent=tangent, continuation=continuation)
-
-
-def _velocity(twist: np.ndarray, point: np.ndarray) -> np.ndarray:
-    """Velocities (3, ...) of body-fixed points (3, ..., broadcasting) from their
-    bodies' world twists (6, ...; linear part = velocity of the body point at
-    the world origin): v + w x p, coordinates first."""
-    w, p = twist[3:], point
-    out = twist[:3].copy()
-    out[0] += w[1] * p[2] - w[2] * p[1]
-    out[1] += w[2] * p[0] - w[0] * p[2]
-    out[2] += w[0] * p[1] - w[1] * p[0]
-    return out
 
 
 def wheel_contact_point(center: np.ndarray, spin_axis: np.ndarray,

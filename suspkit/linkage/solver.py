@@ -25,6 +25,7 @@ from scipy.linalg.lapack import dgecon, dgesv
 
 from suspkit.errors import LinkageLockupError, SuspkitInputError
 from suspkit.hardpoints import Corner
+from suspkit.linkage import kernel
 from suspkit.linkage.model import PinocchioLinkage, assemble, same_structure, update_geometry
 from suspkit.linkage.motion import (
     Continuation,
@@ -34,7 +35,7 @@ from suspkit.linkage.motion import (
     evaluate_motion,
     point_layout,
 )
-from suspkit.linkage.topology import Topology, build_topology
+from suspkit.linkage.topology import CHASSIS, Topology, build_topology
 
 TOLERANCE_MM = 1e-10          # max |residual| of a converged state (spec: < 1e-9 mm)
 _TOLERANCE2 = TOLERANCE_MM ** 2
@@ -98,13 +99,16 @@ def _predictor_weights(step: tuple[float, float], reaches: tuple[tuple[float, fl
 
 
 class Linkage:
-    """One corner solved as a closed loop on Pinocchio.
+    """One corner solved as a closed loop: the Pinocchio model of its
+    topology, solved by Newton on the loop-closure system with the compiled
+    kinematics of that model (:mod:`suspkit.linkage.kernel`, checked against
+    Pinocchio's own in tests/test_kernel.py).
 
     :meth:`solve_path` is the one solve: a function of its inputs and of the
     explicit warm start ``start`` (a previous :class:`Motion` or :class:`State`
     of this linkage; None = the design pose). It walks from the start in steps
-    of at most ``MAX_STEP_MM``. The Pinocchio data and the Newton buffers held
-    here are scratch, overwritten by every solve.
+    of at most ``MAX_STEP_MM``. The buffers held here are scratch, overwritten
+    by every solve.
     """
 
     def __init__(self, corner: Corner):
@@ -112,12 +116,11 @@ class Linkage:
         self.topology: Topology = build_topology(corner)
         self.pin: PinocchioLinkage = assemble(self.topology)
         model = self.pin.model
-        self._model, self._data = model, self.pin.data
+        self._model = model
         self.nv = model.nv
         carriers = set(self.topology.point_body.values()) | {"upright"}
         # moving bodies that carry a hardpoint (two-force links carry none of their own)
         self.bodies = [spec.body for spec in self.topology.joints if spec.body in carriers]
-        self._joint_ids = [self.pin.joint_id[b] for b in self.bodies]
         self._n_loop_rows = 3 * len(self.topology.loops)
         self._rack_v = self._rack_q = None
         n_rows = self._n_loop_rows + 1
@@ -130,68 +133,57 @@ class Linkage:
             raise SuspkitInputError(
                 f"linkage has {self.nv} joint freedoms but {n_rows} equations "
                 f"(internal topology error for type {corner.type})", source=corner.source)
-        self._identity_piv = np.arange(self.nv, dtype=np.int32)  # scipy: 0-based
-        # The solver's constraint set: copies of the loop closures (placements synced
-        # from self.pin in _set_design) and the wheel center pinned to its design
-        # world position, whose z row is the travel driver's (residual and Jacobian)
-        self._cms = pin.StdVec_RigidConstraintModel()
-        for cm in self.pin.constraint_models:
-            self._cms.append(cm)
-        self._cms.append(pin.RigidConstraintModel(
-            pin.ContactType.CONTACT_3D, model, self.pin.joint_id["upright"], pin.SE3.Identity(),
-            0, pin.SE3.Identity(), pin.ReferenceFrame.LOCAL_WORLD_ALIGNED))
-        self._cds = pin.StdVec_RigidConstraintData()
-        for cm in self._cms:
-            self._cds.append(cm.createData())
-        self._driver = self._cms[len(self._cms) - 1]
-        n_loop = self._n_loop_rows
-        # rows of the stacked constraint Jacobian that make the square system
-        self._rows = np.array([*range(n_loop), n_loop + 2], dtype=np.intp)
+        # the kernel's view of the model: joints in model order (ids 1..J), index -1
+        # for the chassis; the geometry arrays follow in _set_design
+        joints, loops = self.topology.joints, self.topology.loops
+        index = {spec.body: k for k, spec in enumerate(joints)} | {CHASSIS: -1}
+        ids = [self.pin.joint_id[spec.body] for spec in joints]
+        if ids != list(range(1, len(joints) + 1)):
+            raise RuntimeError("joint ids out of topology order")
+        as_int = lambda values: np.array(values, dtype=np.int64)  # noqa: E731
+        self._structure = (
+            as_int([kernel.KINDS[spec.kind] for spec in joints]),
+            as_int([index[spec.parent] for spec in joints]),
+            as_int([model.idx_qs[j] for j in ids]), as_int([model.idx_vs[j] for j in ids]),
+            as_int([model.nvs[j] for j in ids]))
+        self._loop_bodies = (as_int([index[lp.body_a] for lp in loops]),
+                             as_int([index[lp.body_b] for lp in loops]))
+        self._upright = index["upright"]
+        self._racks = (-1 if self._rack_q is None else self._rack_q,
+                       -1 if self._rack_v is None else self._rack_v)
+        self._body_rows = as_int([index[body] for body in self.bodies])
+        n_joints = len(joints)
+        self._rotation = np.zeros((n_joints, 3, 3))
+        self._translation = np.zeros((n_joints, 3))
+        self._jac = np.zeros((6, self.nv))
         self._A = np.zeros((self.nv, self.nv))
-        self._A_top = self._A[:n_loop + 1]               # loops and travel: filled per evaluation
-        self._minus_r = np.zeros(self.nv)                # -residual: dgesv gives -dq directly
-        # Pinocchio hands out its placements by reference and their translation and
-        # rotation as live numpy views: read once here, they follow every evaluation
-        # (checked below, _check_live_views)
-        self._held_refs = []
-        self._loop_rows = []
-        for k in range(len(self.topology.loops)):
-            cd = self._cds[k]
-            o1, o2 = cd.oMc1, cd.oMc2
-            self._held_refs += [cd, o1, o2]
-            self._loop_rows.append((self._cms[k], cd, o1.translation, o2.translation,
-                                    self._minus_r[3 * k:3 * k + 3]))
-        driver_data = self._cds[len(self._cds) - 1]
-        self._driver_rows = (self._driver, driver_data, driver_data.oMc1.translation)
-        self._held_refs += [driver_data, driver_data.oMc1]
-        self._pose_views = []
-        for jid in self._joint_ids:
-            placement = self._data.oMi[jid]
-            self._held_refs.append(placement)
-            self._pose_views.append((placement.rotation, placement.translation))
+        self._minus_r = np.zeros(self.nv)
+        self._work = np.zeros((self.nv, self.nv + 2))
+        self._identity_piv = np.arange(self.nv, dtype=np.int32)  # scipy: 0-based
         self._step_buf = np.zeros(2)
         self._rhs = np.zeros((self.nv, 2))
-        self._rhs[n_loop, 0] = 1.0
+        self._rhs[self._n_loop_rows, 0] = 1.0
         if self._rack_v is not None:
-            self._A[self.nv - 1, self._rack_v] = 1.0
             self._rhs[self.nv - 1, 1] = 1.0
         self._set_design()
-        self._check_live_views()
 
     def _set_design(self) -> None:
-        """The geometry-dependent state of ``self.corner``: the solver's copies of
-        the loop placements, the wheel-center driver, det J_design (checked) and
-        the design continuation."""
-        corner = self.corner
-        for k, theirs in enumerate(self.pin.constraint_models):
-            mine = self._cms[k]
-            mine.joint1_placement = theirs.joint1_placement
-            mine.joint2_placement = theirs.joint2_placement
-        on_upright, in_world = pin.SE3.Identity(), pin.SE3.Identity()
-        on_upright.translation = corner.wheel_center_mm - self.pin.origin_mm["upright"]
-        in_world.translation = corner.wheel_center_mm
-        self._driver.joint1_placement, self._driver.joint2_placement = on_upright, in_world
-        self._wc_z0 = float(corner.wheel_center_mm[2])
+        """The geometry-dependent state of ``self.corner``: the kernel's
+        geometry arrays, det J_design (checked) and the design continuation."""
+        corner, origin = self.corner, self.pin.origin_mm
+        joints, loops = self.topology.joints, self.topology.loops
+        axes = np.zeros((len(joints), 2, 3))
+        for k, spec in enumerate(joints):
+            if spec.axes:
+                axes[k, :len(spec.axes)] = spec.axes
+        geometry = (
+            np.array([spec.origin_mm - origin[spec.parent] for spec in joints]), axes,
+            *self._loop_bodies,
+            np.array([lp.position_mm - origin[lp.body_a] for lp in loops]),
+            np.array([lp.position_mm - origin[lp.body_b] for lp in loops]),
+            self._upright, corner.wheel_center_mm - origin["upright"],
+            float(corner.wheel_center_mm[2]), *self._racks)
+        self._kernel = (*self._structure, *geometry)
         self.layout: PointLayout = point_layout(self)
         tangent = self._check_design_assembles()
         self._design = Continuation(self.pin.q_design.copy(), 0.0, 0.0, tangent)
@@ -234,75 +226,11 @@ class Linkage:
                 f"(condition number {cond:.2e})", source=corner.source, key="points")
         return tangent
 
-    def _check_live_views(self) -> None:
-        """The placement views read in __init__ follow an evaluation at another q."""
-        q = pin.integrate(self._model, self.pin.q_design, np.full(self.nv, 1e-3))
-        self._evaluate(q, 0.0, 0.0)
-        cds = [cd for _cm, cd, _t1, _t2, _out in self._loop_rows] + [self._driver_rows[1]]
-        views = [(t1, t2) for _cm, _cd, t1, t2, _out in self._loop_rows]
-        views.append((self._driver_rows[2], cds[-1].oMc2.translation))
-        live = all(np.array_equal(t1, cd.oMc1.translation)
-                   and np.array_equal(t2, cd.oMc2.translation)
-                   for cd, (t1, t2) in zip(cds, views, strict=True))
-        live = live and all(np.array_equal(rotation, self._data.oMi[jid].rotation)
-                            and np.array_equal(translation, self._data.oMi[jid].translation)
-                            for jid, (rotation, translation)
-                            in zip(self._joint_ids, self._pose_views, strict=True))
-        if not live:
-            raise RuntimeError(f"Pinocchio {pin.__version__} returns placement copies, "
-                               "not views: suspkit's solver needs pin >= 3 with views")
-
-    # -- residual and Jacobian -------------------------------------------------
-    # The Newton loop below is the hot path (about two evaluations per solved
-    # state): it writes into buffers made once in __init__ (residual slices,
-    # Jacobian rows, the input-step vector) and keeps scalars as Python floats.
     def _evaluate(self, q: np.ndarray, travel_mm: float, rack_mm: float) -> float:
-        """Fill ``self._minus_r`` (minus the residual) and ``self._A`` at q; return
+        """Fill ``self._A`` and ``self._minus_r`` (minus the residual) at q; return
         the squared residual norm (mm^2)."""
-        model, data = self._model, self._data
-        pin.computeJointJacobians(model, data, q)
-        for cm, cd, translation1, translation2, out in self._loop_rows:
-            cm.calc(model, data, cd)
-            np.subtract(translation2, translation1, out=out)
-        cm, cd, wheel_center = self._driver_rows
-        cm.calc(model, data, cd)
-        minus_r = self._minus_r
-        minus_r[self._n_loop_rows] = self._wc_z0 + travel_mm - wheel_center[2]
-        if self._rack_q is not None:
-            minus_r[self._n_loop_rows + 1] = rack_mm - q[self._rack_q]
-        # loop rows and the wheel center's z row; the rack row is constant
-        np.take(pin.getConstraintsJacobian(model, data, self._cms, self._cds), self._rows,
-                axis=0, out=self._A_top)
-        self._res2 = res2 = float(minus_r.dot(minus_r))
-        return res2
-
-    def _newton(self, q: np.ndarray, travel_mm: float, rack_mm: float):
-        """Newton iterations from q; returns (q, iterations) or None when they
-        fail. On success ``_A`` and ``_minus_r`` hold the converged state's values."""
-        model, evaluate = self._model, self._evaluate
-        res = evaluate(q, travel_mm, rack_mm)
-        for iteration in range(MAX_ITERATIONS):
-            if res < _TOLERANCE2:
-                return q, iteration
-            _lu, _piv, minus_dq, info = dgesv(self._A, self._minus_r)
-            if info != 0:
-                return None
-            q = pin.integrate(model, q, minus_dq)
-            new_res = evaluate(q, travel_mm, rack_mm)
-            if not math.isfinite(new_res) or (iteration > 2 and new_res > 0.25 * res):
-                return None
-            res = new_res
-        return None
-
-    def _tangent_if_regular(self) -> np.ndarray | None:
-        """Exact tangents [dq/dtravel, dq/drack] at the converged state, or None
-        when its Jacobian is singular or has changed sign since design."""
-        lu, piv, tangent, info = dgesv(self._A, self._rhs)
-        if info != 0:
-            return None
-        if not self._det(lu, piv) / self._det0 > SINGULAR_RATIO:
-            return None
-        return tangent
+        return kernel.evaluate(*self._kernel, q, travel_mm, rack_mm, self._rotation,
+                               self._translation, self._jac, self._A, self._minus_r)
 
     def _det(self, lu: np.ndarray, piv: np.ndarray) -> float:
         """Determinant of a matrix from its LAPACK LU factors."""
@@ -311,11 +239,13 @@ class Linkage:
 
     def _step(self, travel_mm: float, rack_mm: float) -> int:
         """Advance the held state to (travel, rack) by predictor-corrector with
-        step halving; returns the Newton iterations of the last step."""
+        step halving; returns the Newton iterations of the last step. The
+        buffers then hold the converged state's placements and Jacobian."""
         start_travel, start_rack = self._travel, self._rack
         total = max(abs(travel_mm - start_travel), abs(rack_mm - start_rack))
         n_steps = max(1, math.ceil(total / MAX_STEP_MM))
         fractions = [(i + 1) / n_steps for i in range(n_steps)]
+        buffers = (self._rotation, self._translation, self._jac, self._A, self._minus_r)
         done = 0.0
         iterations = 0
         while fractions:
@@ -323,17 +253,20 @@ class Linkage:
             target_travel = start_travel + f * (travel_mm - start_travel)
             target_rack = start_rack + f * (rack_mm - start_rack)
             step = (target_travel - self._travel, target_rack - self._rack)
-            result = self._newton(self._predict(step), target_travel, target_rack)
-            new_tangent = None if result is None else self._tangent_if_regular()
-            if new_tangent is None:
+            q = self._predict(step)         # a new array: converged in place
+            tangent = np.empty((self.nv, 2))
+            status, its, res2, det = kernel.converge(
+                *self._kernel, q, target_travel, target_rack, MAX_ITERATIONS, _TOLERANCE2,
+                *buffers, tangent, self._work)
+            if status != kernel.OK or not det / self._det0 > SINGULAR_RATIO:
                 if max(abs(step[0]), abs(step[1])) < MIN_STEP_MM:
-                    self._raise_lockup((travel_mm, rack_mm), result is None)
+                    self._raise_lockup((travel_mm, rack_mm), status == kernel.DIVERGED)
                 fractions.insert(0, 0.5 * (done + f))
                 continue
             self._history = [(self._q, self._step_taken), *self._history[:HISTORY - 1]]
-            self._q, iterations = result
+            self._q, iterations, self._res2 = q, its, res2
             self._step_taken = step
-            self._tangent = new_tangent
+            self._tangent = tangent
             self._travel, self._rack = target_travel, target_rack
             done = fractions.pop(0)
         return iterations
@@ -442,8 +375,7 @@ class Linkage:
         tangents = np.empty((n, self.nv, 2))
         residual = np.empty(n)
         iterations = np.empty(n, dtype=int)
-        step, data = self._step, self._data
-        poses = list(enumerate(self._pose_views))
+        step, rows = self._step, self._body_rows
         for i in [*range(turn, -1, -1), *range(turn + 1, n)]:
             if i == turn + 1 and turn > 0:     # back at the turn, walking forward
                 self._hold(self._reached_forward(q_out, tangents, inputs, turn))
@@ -452,10 +384,9 @@ class Linkage:
             residual[i] = self._res2
             q_out[i] = self._q
             tangents[i] = self._tangent
-            jac[i] = data.J   # world joint Jacobian
-            for k, (rotation, translation) in poses:
-                rotations[i, k] = rotation
-                translations[i, k] = translation
+            jac[i] = self._jac   # world joint Jacobian
+            rotations[i, :-1] = self._rotation[rows]
+            translations[i, :-1] = self._translation[rows]
         np.sqrt(residual, out=residual)
         end = (self._held() if turn < n - 1 or n == 1
                else self._reached_forward(q_out, tangents, inputs, n - 1))

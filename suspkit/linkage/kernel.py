@@ -1,0 +1,404 @@
+"""Compiled (numba) loop-closure kinematics of a :class:`~suspkit.linkage.solver.Linkage`:
+forward kinematics, Pinocchio's world joint Jacobian, the square system's
+residual and Jacobian (loop points, travel driver, rack driver), Pinocchio's
+integrate, and one converged state (Newton, then the exact tangent and
+det J). The hot loop of a solve, written once for the joint kinds of
+:mod:`suspkit.linkage.topology`; tests/test_kernel.py checks it against
+Pinocchio's own functions on every shipped corner.
+
+Conventions are Pinocchio's (so a Motion's q and tangent mean what they
+meant): joint frames with the identity rotation at design, placed at
+``offset`` from the parent joint's frame; revolute and prismatic about/along
+one unit axis, universal R(a1, q0) R(a2, q1), spherical a unit quaternion
+(x, y, z, w) with its velocity in the child frame, integrated as q * exp(v).
+World joint Jacobian columns: (p x w, w) for a rotation axis w through the
+joint origin p, (R a, 0) for a slide. mm, rad.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from suspkit.dynamics import jit_cache
+
+REVOLUTE, PRISMATIC, SPHERICAL, UNIVERSAL = 0, 1, 2, 3
+KINDS = {"revolute": REVOLUTE, "prismatic": PRISMATIC, "spherical": SPHERICAL,
+         "universal": UNIVERSAL}
+JIT = {"cache": jit_cache.ENABLED}
+
+OK, DIVERGED, SINGULAR = 0, 1, 2
+
+
+@njit(**JIT)
+def _axis_rotation(a, angle, out):
+    """Rotation (3, 3) by ``angle`` about the unit axis ``a`` (Rodrigues)."""
+    c, s = math.cos(angle), math.sin(angle)
+    k = 1.0 - c
+    x, y, z = a[0], a[1], a[2]
+    out[0, 0] = c + k * x * x
+    out[0, 1] = k * x * y - s * z
+    out[0, 2] = k * x * z + s * y
+    out[1, 0] = k * x * y + s * z
+    out[1, 1] = c + k * y * y
+    out[1, 2] = k * y * z - s * x
+    out[2, 0] = k * x * z - s * y
+    out[2, 1] = k * y * z + s * x
+    out[2, 2] = c + k * z * z
+
+
+@njit(**JIT)
+def _quaternion_rotation(q, i, out):
+    x, y, z, w = q[i], q[i + 1], q[i + 2], q[i + 3]
+    out[0, 0] = 1.0 - 2.0 * (y * y + z * z)
+    out[0, 1] = 2.0 * (x * y - z * w)
+    out[0, 2] = 2.0 * (x * z + y * w)
+    out[1, 0] = 2.0 * (x * y + z * w)
+    out[1, 1] = 1.0 - 2.0 * (x * x + z * z)
+    out[1, 2] = 2.0 * (y * z - x * w)
+    out[2, 0] = 2.0 * (x * z - y * w)
+    out[2, 1] = 2.0 * (y * z + x * w)
+    out[2, 2] = 1.0 - 2.0 * (x * x + y * y)
+
+
+@njit(**JIT)
+def _matmul3(a, b, out):
+    for r in range(3):
+        for c in range(3):
+            out[r, c] = a[r, 0] * b[0, c] + a[r, 1] * b[1, c] + a[r, 2] * b[2, c]
+
+
+@njit(**JIT)
+def forward(kind, parent, iq, offset, axes, q, rotation, translation):
+    """World placements (rotation (J, 3, 3), translation (J, 3)) of every joint
+    frame at q; joints ordered parents first, parent -1 = the chassis."""
+    local = np.empty((3, 3))
+    tmp = np.empty((3, 3))
+    shift = np.empty(3)
+    for j in range(kind.shape[0]):
+        k = kind[j]
+        shift[:] = offset[j]
+        if k == REVOLUTE:
+            _axis_rotation(axes[j, 0], q[iq[j]], local)
+        elif k == PRISMATIC:
+            local[:] = 0.0
+            for r in range(3):
+                local[r, r] = 1.0
+                shift[r] += axes[j, 0, r] * q[iq[j]]
+        elif k == SPHERICAL:
+            _quaternion_rotation(q, iq[j], local)
+        else:
+            _axis_rotation(axes[j, 0], q[iq[j]], tmp)
+            _axis_rotation(axes[j, 1], q[iq[j] + 1], rotation[j])
+            _matmul3(tmp, rotation[j], local)
+        p = parent[j]
+        if p < 0:
+            rotation[j] = local
+            translation[j] = shift
+        else:
+            _matmul3(rotation[p], local, rotation[j])
+            for r in range(3):
+                translation[j, r] = (translation[p, r] + rotation[p, r, 0] * shift[0]
+                                     + rotation[p, r, 1] * shift[1]
+                                     + rotation[p, r, 2] * shift[2])
+
+
+@njit(**JIT)
+def _axis_column(jac, col, p, w):
+    """Column (p x w, w) of a rotation about the world axis w through p."""
+    jac[0, col] = p[1] * w[2] - p[2] * w[1]
+    jac[1, col] = p[2] * w[0] - p[0] * w[2]
+    jac[2, col] = p[0] * w[1] - p[1] * w[0]
+    jac[3, col] = w[0]
+    jac[4, col] = w[1]
+    jac[5, col] = w[2]
+
+
+@njit(**JIT)
+def joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac):
+    """Pinocchio's world joint Jacobian (6, nv) (data.J after
+    computeJointJacobians) from the placements of :func:`forward`."""
+    w = np.empty(3)
+    v = np.empty(3)
+    turn = np.empty((3, 3))
+    for j in range(kind.shape[0]):
+        k = kind[j]
+        p = parent[j]
+        col = iv[j]
+        origin = translation[j]
+        if k == SPHERICAL:
+            for c in range(3):
+                _axis_column(jac, col + c, origin, rotation[j, :, c])
+            continue
+        a = axes[j, 0]
+        for r in range(3):
+            w[r] = a[r] if p < 0 else (rotation[p, r, 0] * a[0] + rotation[p, r, 1] * a[1]
+                                       + rotation[p, r, 2] * a[2])
+        if k == PRISMATIC:
+            for r in range(3):
+                jac[r, col] = w[r]
+                jac[r + 3, col] = 0.0
+            continue
+        _axis_column(jac, col, origin, w)
+        if k == UNIVERSAL:
+            _axis_rotation(a, q[iq[j]], turn)
+            b = axes[j, 1]
+            for r in range(3):
+                v[r] = turn[r, 0] * b[0] + turn[r, 1] * b[1] + turn[r, 2] * b[2]
+            for r in range(3):
+                w[r] = v[r] if p < 0 else (rotation[p, r, 0] * v[0] + rotation[p, r, 1] * v[1]
+                                           + rotation[p, r, 2] * v[2])
+            _axis_column(jac, col + 1, origin, w)
+
+
+@njit(**JIT)
+def _point(body, local, rotation, translation, out):
+    """World position of a point given in its body's joint frame (-1: the chassis)."""
+    for r in range(3):
+        if body < 0:
+            out[r] = local[r]
+        else:
+            out[r] = (translation[body, r] + rotation[body, r, 0] * local[0]
+                      + rotation[body, r, 1] * local[1] + rotation[body, r, 2] * local[2])
+
+
+@njit(**JIT)
+def _add_point_rows(body, x, sign, parent, iv, nvj, jac, out, row0, rows):
+    """out[row0:row0 + rows] += sign * (rows of) the world velocity Jacobian of
+    the body point at x: over the joints moving the body, v + w x x."""
+    j = body
+    while j >= 0:
+        for col in range(iv[j], iv[j] + nvj[j]):
+            vx = jac[0, col] + jac[4, col] * x[2] - jac[5, col] * x[1]
+            vy = jac[1, col] + jac[5, col] * x[0] - jac[3, col] * x[2]
+            vz = jac[2, col] + jac[3, col] * x[1] - jac[4, col] * x[0]
+            if rows == 3:
+                out[row0, col] += sign * vx
+                out[row0 + 1, col] += sign * vy
+                out[row0 + 2, col] += sign * vz
+            else:
+                out[row0, col] += sign * vz
+        j = parent[j]
+
+
+@njit(**JIT)
+def evaluate(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
+             upright, wheel_center, wc_z0, rack_iq, rack_iv, q, travel, rack,
+             rotation, translation, jac, system, minus_r):
+    """Fill the square system's Jacobian ``system`` and minus its residual
+    ``minus_r`` at q (loop points of body a minus body b, wheel-center z minus
+    its design value minus travel, rack joint minus rack); return |r|^2.
+    Leaves the placements and the joint Jacobian of q in their buffers."""
+    forward(kind, parent, iq, offset, axes, q, rotation, translation)
+    jac[:] = 0.0
+    joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac)
+    system[:] = 0.0
+    xa = np.empty(3)
+    xb = np.empty(3)
+    n_loops = loop_a.shape[0]
+    for k in range(n_loops):
+        _point(loop_a[k], local_a[k], rotation, translation, xa)
+        _point(loop_b[k], local_b[k], rotation, translation, xb)
+        for r in range(3):
+            minus_r[3 * k + r] = xb[r] - xa[r]
+        _add_point_rows(loop_a[k], xa, 1.0, parent, iv, nvj, jac, system, 3 * k, 3)
+        _add_point_rows(loop_b[k], xb, -1.0, parent, iv, nvj, jac, system, 3 * k, 3)
+    row = 3 * n_loops
+    _point(upright, wheel_center, rotation, translation, xa)
+    minus_r[row] = wc_z0 + travel - xa[2]
+    _add_point_rows(upright, xa, 1.0, parent, iv, nvj, jac, system, row, 1)
+    if rack_iq >= 0:
+        minus_r[row + 1] = rack - q[rack_iq]
+        system[row + 1, rack_iv] = 1.0
+    res2 = 0.0
+    for r in range(minus_r.shape[0]):
+        res2 += minus_r[r] * minus_r[r]
+    return res2
+
+
+@njit(**JIT)
+def integrate(kind, iq, iv, q, v, out):
+    """Pinocchio's integrate: q + v joint by joint, a quaternion times exp(v)
+    (v in the child frame), renormalised."""
+    for j in range(kind.shape[0]):
+        a, b = iq[j], iv[j]
+        k = kind[j]
+        if k == SPHERICAL:
+            wx, wy, wz = v[b], v[b + 1], v[b + 2]
+            angle = math.sqrt(wx * wx + wy * wy + wz * wz)
+            half = 0.5 * angle
+            s = math.sin(half) / angle if angle > 1e-12 else 0.5 - angle * angle / 48.0
+            ex, ey, ez, ew = s * wx, s * wy, s * wz, math.cos(half)
+            x, y, z, w = q[a], q[a + 1], q[a + 2], q[a + 3]
+            nx = w * ex + x * ew + y * ez - z * ey
+            ny = w * ey - x * ez + y * ew + z * ex
+            nz = w * ez + x * ey - y * ex + z * ew
+            nw = w * ew - x * ex - y * ey - z * ez
+            norm = math.sqrt(nx * nx + ny * ny + nz * nz + nw * nw)
+            out[a], out[a + 1], out[a + 2], out[a + 3] = nx / norm, ny / norm, nz / norm, nw / norm
+        elif k == UNIVERSAL:
+            out[a] = q[a] + v[b]
+            out[a + 1] = q[a + 1] + v[b + 1]
+        else:
+            out[a] = q[a] + v[b]
+
+
+@njit(**JIT)
+def _lu(a, piv):
+    """In-place LU with partial pivoting of the square ``a``; returns its
+    determinant (0.0 when a pivot vanishes)."""
+    n = a.shape[0]
+    det = 1.0
+    for c in range(n):
+        best, pivot = abs(a[c, c]), c
+        for r in range(c + 1, n):
+            if abs(a[r, c]) > best:
+                best, pivot = abs(a[r, c]), r
+        piv[c] = pivot
+        if pivot != c:
+            for k in range(n):
+                a[c, k], a[pivot, k] = a[pivot, k], a[c, k]
+            det = -det
+        d = a[c, c]
+        det *= d
+        if d == 0.0:
+            return 0.0
+        for r in range(c + 1, n):
+            f = a[r, c] / d
+            a[r, c] = f
+            for k in range(c + 1, n):
+                a[r, k] -= f * a[c, k]
+    return det
+
+
+@njit(**JIT)
+def _lu_solve(lu, piv, b):
+    """Solve in place for the columns of b (n, m) with the factors of :func:`_lu`."""
+    n, m = b.shape
+    for c in range(n):
+        p = piv[c]
+        if p != c:
+            for k in range(m):
+                b[c, k], b[p, k] = b[p, k], b[c, k]
+    for k in range(m):
+        for r in range(n):
+            s = b[r, k]
+            for c in range(r):
+                s -= lu[r, c] * b[c, k]
+            b[r, k] = s
+        for r in range(n - 1, -1, -1):
+            s = b[r, k]
+            for c in range(r + 1, n):
+                s -= lu[r, c] * b[c, k]
+            b[r, k] = s / lu[r, r]
+
+
+@njit(**JIT)
+def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
+             upright, wheel_center, wc_z0, rack_iq, rack_iv, q, travel, rack,
+             max_iterations, tolerance2, rotation, translation, jac, system, minus_r,
+             tangent, work):
+    """Newton from the predicted q (overwritten with the converged one) to
+    (travel, rack), then the exact tangent [dq/dtravel, dq/drack] (nv, 2) by
+    the converged Jacobian. Returns (status, iterations, |r|^2, det J):
+    OK, DIVERGED (no convergence: non-finite, a singular step, or a residual
+    not falling), SINGULAR (det J == 0 at the converged state; the caller
+    compares det J with the design's). Buffers: placements, joint Jacobian,
+    system Jacobian and residual of the last evaluation; ``work`` (nv, nv + 2)."""
+    nv = minus_r.shape[0]
+    piv = np.empty(nv, dtype=np.int64)
+    step = np.empty((nv, 1))
+    q_next = np.empty_like(q)
+    args = (kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
+            upright, wheel_center, wc_z0, rack_iq, rack_iv)
+    res = evaluate(*args, q, travel, rack, rotation, translation, jac, system, minus_r)
+    iterations = -1
+    for it in range(max_iterations):
+        if res < tolerance2:
+            iterations = it
+            break
+        lu = work[:, :nv]
+        lu[:] = system
+        if _lu(lu, piv) == 0.0:
+            return DIVERGED, it, res, 0.0
+        step[:, 0] = minus_r
+        _lu_solve(lu, piv, step)
+        integrate(kind, iq, iv, q, step[:, 0], q_next)
+        q[:] = q_next
+        new_res = evaluate(*args, q, travel, rack, rotation, translation, jac, system, minus_r)
+        if not math.isfinite(new_res) or (it > 2 and new_res > 0.25 * res):
+            return DIVERGED, it + 1, new_res, 0.0
+        res = new_res
+    if iterations < 0:
+        return DIVERGED, max_iterations, res, 0.0
+    lu = work[:, :nv]
+    lu[:] = system
+    det = _lu(lu, piv)
+    if det == 0.0:
+        return SINGULAR, iterations, res, 0.0
+    tangent[:] = 0.0
+    tangent[3 * loop_a.shape[0], 0] = 1.0
+    if rack_iq >= 0:
+        tangent[nv - 1, 1] = 1.0
+    _lu_solve(lu, piv, tangent)
+    return OK, iterations, res, det
+
+
+@njit(**JIT)
+def body_twists(jac, tangent, support, out):
+    """World twists of the bodies per unit of each input (K, B, N, 6): over the
+    joints moving body b (``support`` (B, nv), 1.0 where one does), joint
+    Jacobian (N, 6, nv) times tangent (N, nv, K)."""
+    n_states, _, nv = jac.shape
+    for k in range(tangent.shape[2]):
+        for b in range(support.shape[0]):
+            for n in range(n_states):
+                for r in range(6):
+                    s = 0.0
+                    for j in range(nv):
+                        if support[b, j] != 0.0:
+                            s += jac[n, r, j] * tangent[n, j, k]
+                    out[k, b, n, r] = s
+
+
+@njit(**JIT)
+def body_points(rotation, translation, twists, body, local, position, velocity):
+    """Positions (M, N, 3) and velocities per unit of each input (K, M, N, 3)
+    of body-fixed points: ``body`` (M,) indexes the placements (N, B + 1, ...;
+    the last is the chassis, at rest), ``local`` (M, 3) each point in its
+    body's joint frame at design; velocity = v + w x p of the body's twist."""
+    n_states = rotation.shape[0]
+    n_moving = twists.shape[1]
+    for m in range(body.shape[0]):
+        b = body[m]
+        x, y, z = local[m, 0], local[m, 1], local[m, 2]
+        for n in range(n_states):
+            px = (rotation[n, b, 0, 0] * x + rotation[n, b, 0, 1] * y + rotation[n, b, 0, 2] * z
+                  + translation[n, b, 0])
+            py = (rotation[n, b, 1, 0] * x + rotation[n, b, 1, 1] * y + rotation[n, b, 1, 2] * z
+                  + translation[n, b, 1])
+            pz = (rotation[n, b, 2, 0] * x + rotation[n, b, 2, 1] * y + rotation[n, b, 2, 2] * z
+                  + translation[n, b, 2])
+            position[m, n, 0], position[m, n, 1], position[m, n, 2] = px, py, pz
+            for k in range(velocity.shape[0]):
+                if b >= n_moving:
+                    velocity[k, m, n, :] = 0.0
+                    continue
+                t = twists[k, b, n]
+                velocity[k, m, n, 0] = t[0] + t[4] * pz - t[5] * py
+                velocity[k, m, n, 1] = t[1] + t[5] * px - t[3] * pz
+                velocity[k, m, n, 2] = t[2] + t[3] * py - t[4] * px
+
+
+@njit(**JIT)
+def point_velocity(twists, b, point, out):
+    """Velocities (K, N, 3) of the body-b points ``point`` (N, 3), v + w x p."""
+    for k in range(twists.shape[0]):
+        for n in range(point.shape[0]):
+            t = twists[k, b, n]
+            px, py, pz = point[n, 0], point[n, 1], point[n, 2]
+            out[k, n, 0] = t[0] + t[4] * pz - t[5] * py
+            out[k, n, 1] = t[1] + t[5] * px - t[3] * pz
+            out[k, n, 2] = t[2] + t[3] * py - t[4] * px

@@ -1,0 +1,71 @@
+"""The solver's compiled kinematics (suspkit.linkage.kernel) against Pinocchio's
+own functions on the same model: forward kinematics, the world joint
+Jacobian, the loop-closure system (loop points by Pinocchio's CONTACT_3D
+constraints, the travel row from the wheel center on the upright) and
+integrate, at random configurations of every shipped corner."""
+
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from suspkit.hardpoints import load_corner
+from suspkit.linkage import Linkage, kernel
+
+HP = Path(__file__).resolve().parent.parent / "hardpoints"
+FILES = ["ecoprt_front.toml", "ecoprt_rear.toml", "macpherson_hatchback.toml",
+         "pushrod_fsae.toml", "pullrod_fsae.toml", "sla_upper_spring.toml"]
+
+
+def _pinocchio_system(linkage: Linkage, q: np.ndarray, travel: float, rack: float):
+    """(placements, joint Jacobian, system Jacobian, residual) by Pinocchio."""
+    pl = linkage.pin
+    model, data = pl.model, pl.data
+    pin.computeJointJacobians(model, data, q)
+    n_loop = 3 * len(linkage.topology.loops)
+    residual = np.zeros(linkage.nv)
+    for k, (cm, cd) in enumerate(zip(pl.constraint_models, pl.constraint_datas, strict=True)):
+        cm.calc(model, data, cd)
+        residual[3 * k:3 * k + 3] = cd.oMc1.translation - cd.oMc2.translation
+    system = np.zeros((linkage.nv, linkage.nv))
+    system[:n_loop] = pin.getConstraintsJacobian(model, data, pl.constraint_models,
+                                                 pl.constraint_datas)
+    upright = data.oMi[pl.joint_id["upright"]]
+    wc = upright.act(linkage.corner.wheel_center_mm - pl.origin_mm["upright"])
+    residual[n_loop] = wc[2] - linkage.corner.wheel_center_mm[2] - travel
+    # z row of the wheel center's velocity: v + w x p over the upright's joints
+    J = data.J * pl.support_mask["upright"]
+    system[n_loop] = J[2] + wc[1] * J[3] - wc[0] * J[4]
+    if linkage.topology.rack_body is not None:
+        jid = pl.joint_id[linkage.topology.rack_body]
+        residual[n_loop + 1] = q[model.idx_qs[jid]] - rack
+        system[n_loop + 1, model.idx_vs[jid]] = 1.0
+    return data, system, residual
+
+
+@pytest.mark.parametrize("name", FILES)
+def test_kernel_equals_pinocchio(name):
+    linkage = Linkage(load_corner(HP / name))
+    model = linkage.pin.model
+    rng = np.random.default_rng(1)
+    steered = linkage.topology.rack_body is not None
+    for _ in range(4):
+        q = pin.integrate(model, linkage.pin.q_design, rng.normal(scale=0.15, size=linkage.nv))
+        travel, rack = rng.normal(scale=20.0), rng.normal(scale=8.0) if steered else 0.0
+        res2 = linkage._evaluate(q, travel, rack)
+        data, system, residual = _pinocchio_system(linkage, q, travel, rack)
+        for k, spec in enumerate(linkage.topology.joints):
+            placement = data.oMi[linkage.pin.joint_id[spec.body]]
+            np.testing.assert_allclose(linkage._rotation[k], placement.rotation, atol=1e-14)
+            np.testing.assert_allclose(linkage._translation[k], placement.translation,
+                                       atol=1e-11)
+        np.testing.assert_allclose(linkage._jac, data.J, atol=1e-11)
+        np.testing.assert_allclose(linkage._A, system, atol=1e-11)
+        np.testing.assert_allclose(-linkage._minus_r, residual, atol=1e-11)
+        assert res2 == pytest.approx(residual @ residual, rel=1e-12, abs=1e-20)
+        v = rng.normal(scale=0.3, size=linkage.nv)
+        out = np.empty(model.nq)
+        kind, _parent, iq, iv, _nvj = linkage._structure
+        kernel.integrate(kind, iq, iv, q, v, out)
+        np.testing.assert_allclose(out, pin.integrate(model, q, v), atol=1e-15)
