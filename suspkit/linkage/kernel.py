@@ -402,3 +402,186 @@ def point_velocity(twists, b, point, out):
             out[k, n, 0] = t[0] + t[4] * pz - t[5] * py
             out[k, n, 1] = t[1] + t[5] * px - t[3] * pz
             out[k, n, 2] = t[2] + t[3] * py - t[4] * px
+
+
+@njit(**JIT)
+def _collinear(ax, ay, bx, by):
+    """Two input steps point the same way (within about 2.5 deg)."""
+    return ax * bx + ay * by > 0.999 * math.hypot(ax, ay) * math.hypot(bx, by)
+
+
+@njit(**JIT)
+def predictor_weights(step, reaches, n_reaches, min_step, weights):
+    """Weights of the predictor q(h) = w_0 q + sum_i w_i q_i + w_last h dq/dsigma
+    for an input step (2,) of length h from the held state q, the previous
+    states q_i (newest first) reached by the input steps ``reaches`` (the held
+    state's first; (n, 2)). Along a straight path through two or three previous
+    states at comparable spacings this is the polynomial in configuration
+    coordinates through them with the held state's exact tangent (cubic or
+    quartic: error O(h^4) or O(h^5)). Returns the number m of previous states
+    used (weights[:m + 2] filled), 0 when fewer than two qualify (the caller
+    then takes the tangent step alone).
+
+    With sigma_i < 0 the previous states' positions along the step,
+    q(sigma) = q + sigma dq/dsigma + sigma^2 r(sigma), r interpolating
+    (q_i - q - sigma_i dq/dsigma) / sigma_i^2 at them, so q(h) = q (1 - sum c_i)
+    + sum c_i q_i + (1 - sum c_i sigma_i / h) h dq/dsigma with
+    c_i = h^2 L_i(h) / sigma_i^2 (L_i: the Lagrange basis on the sigma_i)."""
+    h = math.hypot(step[0], step[1])
+    if h == 0.0:
+        return 0
+    sigmas = np.empty(n_reaches)
+    m = 0
+    sigma, lx, ly, previous = 0.0, step[0], step[1], -1.0
+    for i in range(n_reaches):
+        rx, ry = reaches[i, 0], reaches[i, 1]
+        n = math.hypot(rx, ry)
+        # only trusted across comparable spacings on one straight line
+        comparable = h < 4.0 * n if previous < 0.0 else 0.25 * n < previous < 4.0 * n
+        if not (n > min_step and comparable and _collinear(lx, ly, rx, ry)):
+            break
+        sigma -= n
+        sigmas[m] = sigma
+        m += 1
+        lx, ly, previous = rx, ry, n
+    if m < 2:
+        return 0
+    weights[0] = 1.0
+    along = 1.0
+    for i in range(m):
+        s_i = sigmas[i]
+        c = h * h / (s_i * s_i)
+        for j in range(m):
+            if j != i:
+                c *= (h - sigmas[j]) / (s_i - sigmas[j])
+        weights[0] -= c
+        weights[i + 1] = c
+        along -= c * s_i / h
+    weights[m + 1] = along
+    return m
+
+
+@njit(**JIT)
+def _predict(kind, iq, iv, q, tangent, step, history, reaches, n_history, min_step, out):
+    """Predicted configuration for an input step from the held (q, tangent):
+    :func:`predictor_weights` of the held history, or the tangent step alone."""
+    nv = tangent.shape[0]
+    delta = np.empty(nv)
+    for r in range(nv):
+        delta[r] = tangent[r, 0] * step[0] + tangent[r, 1] * step[1]
+    weights = np.empty(n_history + 2)
+    used = 0
+    if n_history >= 2:
+        used = predictor_weights(step, reaches, n_history, min_step, weights)
+    if used == 0:
+        integrate(kind, iq, iv, q, delta, out)
+        return
+    last = weights[used + 1]
+    for r in range(q.shape[0]):
+        s = weights[0] * q[r]
+        for i in range(used):
+            s += weights[i + 1] * history[i, r]
+        out[r] = s
+    for j in range(kind.shape[0]):        # + w_last h dq/dsigma, joint by joint
+        a, b = iq[j], iv[j]
+        if kind[j] == SPHERICAL:            # dq = q * (w, 0) / 2 for a quaternion
+            wx, wy, wz = delta[b], delta[b + 1], delta[b + 2]
+            x, y, z, w = q[a], q[a + 1], q[a + 2], q[a + 3]
+            f = 0.5 * last
+            out[a] += f * (w * wx + y * wz - z * wy)
+            out[a + 1] += f * (w * wy - x * wz + z * wx)
+            out[a + 2] += f * (w * wz + x * wy - y * wx)
+            out[a + 3] += f * (-x * wx - y * wy - z * wz)
+            norm = math.sqrt(out[a] ** 2 + out[a + 1] ** 2 + out[a + 2] ** 2 + out[a + 3] ** 2)
+            for c in range(4):
+                out[a + c] /= norm
+        elif kind[j] == UNIVERSAL:
+            out[a] += last * delta[b]
+            out[a + 1] += last * delta[b + 1]
+        else:
+            out[a] += last * delta[b]
+
+
+@njit(**JIT)
+def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
+         upright, wheel_center, wc_z0, rack_iq, rack_iv,
+         q, tangent, history, reaches, held, targets, order, settings, rows,
+         q_out, tangent_out, jac_out, rotation_out, translation_out, residual_out,
+         iterations_out, rotation, translation, jac, system, minus_r, work):
+    """Walk from the held state to targets[order[0]], targets[order[1]], ...
+    ((travel, rack) mm), each reached in steps of at most ``max_step`` by
+    predictor (:func:`_predict`) and corrector (:func:`converge`), a failing
+    step halved down to ``min_step``; state i's configuration, tangent, joint
+    Jacobian, placements of the joints ``rows`` (the chassis last: not
+    written), |r|^2 and Newton iterations of its last step go to row i of the
+    outputs.
+
+    The held state is updated in place: ``q`` (nq), ``tangent`` (nv, 2), the
+    previous states ``history`` (H, nq) newest first, ``reaches`` (H + 1, 2):
+    the input step that reached the held state, then the one that reached
+    each previous state, and ``held`` = [travel, rack, number of previous
+    states]. ``settings`` = [max_step, min_step, det J_design, singular ratio,
+    max iterations, tolerance^2]. Returns -1 when every target is reached,
+    else the position in ``order`` of the one that locks up (the held state
+    is then the last one reached) and 1 / 0 for no assembly / a singular or
+    sign-flipped Jacobian."""
+    max_step, min_step, det0, singular = settings[0], settings[1], settings[2], settings[3]
+    max_iterations, tolerance2 = int(settings[4]), settings[5]
+    n_keep = history.shape[0]
+    candidate = np.empty_like(q)
+    new_tangent = np.empty_like(tangent)
+    step = np.empty(2)
+    for position in range(order.shape[0]):
+        i = order[position]
+        travel, rack = targets[i, 0], targets[i, 1]
+        start_travel, start_rack = held[0], held[1]
+        total = max(abs(travel - start_travel), abs(rack - start_rack))
+        n_steps = max(1, int(math.ceil(total / max_step)))
+        # fractions still to reach, the next one last (halving pushes a nearer one)
+        pending = np.empty(n_steps + 64)
+        for k in range(n_steps):
+            pending[k] = (n_steps - k) / n_steps
+        top = n_steps
+        done = 0.0
+        iterations = 0
+        res2 = 0.0
+        while top > 0:
+            f = pending[top - 1]
+            target_travel = start_travel + f * (travel - start_travel)
+            target_rack = start_rack + f * (rack - start_rack)
+            step[0], step[1] = target_travel - held[0], target_rack - held[1]
+            _predict(kind, iq, iv, q, tangent, step, history, reaches, int(held[2]), min_step,
+                     candidate)
+            status, its, res, det = converge(
+                kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
+                upright, wheel_center, wc_z0, rack_iq, rack_iv, candidate, target_travel,
+                target_rack, max_iterations, tolerance2, rotation, translation, jac, system,
+                minus_r, new_tangent, work)
+            if status != OK or not det / det0 > singular:
+                if max(abs(step[0]), abs(step[1])) < min_step or top >= pending.shape[0]:
+                    return position, 1 if status == DIVERGED else 0
+                pending[top] = 0.5 * (done + f)
+                top += 1
+                continue
+            for k in range(n_keep - 1, 0, -1):
+                history[k] = history[k - 1]
+                reaches[k + 1] = reaches[k]
+            history[0] = q
+            reaches[1] = reaches[0]
+            reaches[0] = step
+            held[2] = min(held[2] + 1.0, n_keep)
+            q[:] = candidate
+            tangent[:] = new_tangent
+            held[0], held[1] = target_travel, target_rack
+            iterations, res2 = its, res
+            done = f
+            top -= 1
+        q_out[i] = q
+        tangent_out[i] = tangent
+        jac_out[i] = jac
+        for k in range(rows.shape[0]):
+            rotation_out[i, k] = rotation[rows[k]]
+            translation_out[i, k] = translation[rows[k]]
+        residual_out[i] = res2
+        iterations_out[i] = iterations
+    return -1, 0

@@ -1,6 +1,8 @@
-"""Closed-loop position solver on Pinocchio: Newton on the loop-closure
-residual with Pinocchio's constraint Jacobian, driven by wheel travel and rack
-displacement, continued (predictor-corrector) along a path.
+"""Closed-loop position solver on a Pinocchio model: Newton on the
+loop-closure residual with its exact Jacobian (the model's compiled
+kinematics, :mod:`suspkit.linkage.kernel`, equal to Pinocchio's), driven by
+wheel travel and rack displacement, continued (predictor-corrector) along a
+path; a whole path is one compiled walk (:func:`kernel.walk`).
 
 Inputs: ``travel_mm`` = wheel-center z relative to its design value, along body
 z (+ = bump); ``rack_mm`` = rack displacement along +y (steered corners).
@@ -16,11 +18,9 @@ or changes sign (a link fully stretched, a rocker past center), raises
 
 from __future__ import annotations
 
-import functools
 import math
 
 import numpy as np
-import pinocchio as pin
 from scipy.linalg.lapack import dgecon, dgesv
 
 from suspkit.errors import LinkageLockupError, SuspkitInputError
@@ -44,58 +44,6 @@ MAX_STEP_MM = 5.0             # continuation step (travel or rack)
 MIN_STEP_MM = 1e-3            # below this a failing step is a lock-up
 HISTORY = 3                   # previous states the predictor may fit
 SINGULAR_RATIO = 1e-7         # det J / det J_design below this: singular (or sign flipped)
-
-
-def _collinear(a: tuple[float, float], b: tuple[float, float]) -> bool:
-    """Two input steps point the same way (within about 2.5 deg)."""
-    return a[0] * b[0] + a[1] * b[1] > 0.999 * math.hypot(a[0], a[1]) * math.hypot(b[0], b[1])
-
-
-@functools.lru_cache(maxsize=1024)
-def _predictor_weights(step: tuple[float, float], reaches: tuple[tuple[float, float], ...]
-                       ) -> tuple[float, ...] | None:
-    """Weights of the predictor q(h) = w_0 q + sum_i w_i q_i + w_last h dq/dsigma
-    for an input step of length h from the held state q, the previous states
-    q_i (newest first) reached by the input steps ``reaches`` (the held
-    state's first). Along a straight path through two or three previous states
-    at comparable spacings this is the polynomial in configuration coordinates
-    through them with the held state's exact tangent (cubic or quartic: error
-    O(h^4) or O(h^5)); None when fewer than two previous states qualify (the
-    caller takes the tangent step alone).
-
-    With sigma_i < 0 the previous states' positions along the step,
-    q(sigma) = q + sigma dq/dsigma + sigma^2 r(sigma), r interpolating
-    (q_i - q - sigma_i dq/dsigma) / sigma_i^2 at them, so q(h) = q (1 - sum c_i)
-    + sum c_i q_i + (1 - sum c_i sigma_i / h) h dq/dsigma with
-    c_i = h^2 L_i(h) / sigma_i^2 (L_i: the Lagrange basis on the sigma_i)."""
-    h = math.hypot(*step)
-    if h == 0.0:
-        return None
-    sigmas = []
-    sigma, later, previous = 0.0, step, None
-    for reach in reaches:
-        n = math.hypot(*reach)
-        # only trusted across comparable spacings on one straight line
-        comparable = h < 4.0 * n if previous is None else 0.25 * n < previous < 4.0 * n
-        if not (n > MIN_STEP_MM and comparable and _collinear(later, reach)):
-            break
-        sigma -= n
-        sigmas.append(sigma)
-        later, previous = reach, n
-    if len(sigmas) < 2:
-        return None
-    weights = [1.0]
-    along = 1.0
-    for i, s_i in enumerate(sigmas):
-        c = h * h / (s_i * s_i)
-        for j, s_j in enumerate(sigmas):
-            if j != i:
-                c *= (h - s_j) / (s_i - s_j)
-        weights[0] -= c
-        weights.append(c)
-        along -= c * s_i / h
-    weights.append(along)
-    return tuple(weights)
 
 
 class Linkage:
@@ -160,7 +108,8 @@ class Linkage:
         self._minus_r = np.zeros(self.nv)
         self._work = np.zeros((self.nv, self.nv + 2))
         self._identity_piv = np.arange(self.nv, dtype=np.int32)  # scipy: 0-based
-        self._step_buf = np.zeros(2)
+        self._settings = np.array([MAX_STEP_MM, MIN_STEP_MM, np.nan, SINGULAR_RATIO,
+                                   MAX_ITERATIONS, _TOLERANCE2])  # det J_design: _set_design
         self._rhs = np.zeros((self.nv, 2))
         self._rhs[self._n_loop_rows, 0] = 1.0
         if self._rack_v is not None:
@@ -186,6 +135,7 @@ class Linkage:
         self._kernel = (*self._structure, *geometry)
         self.layout: PointLayout = point_layout(self)
         tangent = self._check_design_assembles()
+        self._settings[2] = self._det0
         self._design = Continuation(self.pin.q_design.copy(), 0.0, 0.0, tangent)
 
     def update_geometry(self, corner: Corner) -> None:
@@ -237,59 +187,8 @@ class Linkage:
         det = math.prod(lu.diagonal().tolist())
         return -det if np.count_nonzero(piv != self._identity_piv) % 2 else det
 
-    def _step(self, travel_mm: float, rack_mm: float) -> int:
-        """Advance the held state to (travel, rack) by predictor-corrector with
-        step halving; returns the Newton iterations of the last step. The
-        buffers then hold the converged state's placements and Jacobian."""
-        start_travel, start_rack = self._travel, self._rack
-        total = max(abs(travel_mm - start_travel), abs(rack_mm - start_rack))
-        n_steps = max(1, math.ceil(total / MAX_STEP_MM))
-        fractions = [(i + 1) / n_steps for i in range(n_steps)]
-        buffers = (self._rotation, self._translation, self._jac, self._A, self._minus_r)
-        done = 0.0
-        iterations = 0
-        while fractions:
-            f = fractions[0]
-            target_travel = start_travel + f * (travel_mm - start_travel)
-            target_rack = start_rack + f * (rack_mm - start_rack)
-            step = (target_travel - self._travel, target_rack - self._rack)
-            q = self._predict(step)         # a new array: converged in place
-            tangent = np.empty((self.nv, 2))
-            status, its, res2, det = kernel.converge(
-                *self._kernel, q, target_travel, target_rack, MAX_ITERATIONS, _TOLERANCE2,
-                *buffers, tangent, self._work)
-            if status != kernel.OK or not det / self._det0 > SINGULAR_RATIO:
-                if max(abs(step[0]), abs(step[1])) < MIN_STEP_MM:
-                    self._raise_lockup((travel_mm, rack_mm), status == kernel.DIVERGED)
-                fractions.insert(0, 0.5 * (done + f))
-                continue
-            self._history = [(self._q, self._step_taken), *self._history[:HISTORY - 1]]
-            self._q, iterations, self._res2 = q, its, res2
-            self._step_taken = step
-            self._tangent = tangent
-            self._travel, self._rack = target_travel, target_rack
-            done = fractions.pop(0)
-        return iterations
-
-    def _predict(self, step: tuple[float, float]) -> np.ndarray:
-        """Predicted configuration for an input step (travel, rack) from the held
-        state: :func:`_predictor_weights` of the step and the held history, the
-        tangent step alone where those do not apply."""
-        buf = self._step_buf
-        buf[0], buf[1] = step
-        delta = self._tangent.dot(buf)
-        history = self._history
-        weights = None
-        if len(history) >= 2:
-            reaches = (self._step_taken, *(reach for _q, reach in history[:-1]))
-            weights = _predictor_weights(step, reaches)
-        if weights is None:
-            return pin.integrate(self._model, self._q, delta)
-        rows = [self._q, *(q for q, _reach in history[:len(weights) - 2])]
-        rows.append(pin.tangentMapProduct(self._model, self._q, delta))  # h dq/dsigma
-        return pin.normalize(self._model, np.dot(weights, rows))
-
-    def _raise_lockup(self, requested: tuple[float, float], diverged: bool) -> None:
+    def _raise_lockup(self, held: tuple[float, float], requested: tuple[float, float],
+                      diverged: bool) -> None:
         def where(travel_mm: float, rack_mm: float) -> str:
             text = f"travel {travel_mm:+.2f} mm"
             return text + (f", rack {rack_mm:+.2f} mm" if self._rack_v is not None else "")
@@ -299,31 +198,44 @@ class Linkage:
                "the linkage becomes singular there: a link fully stretched or a rocker "
                "past center")
         raise LinkageLockupError(
-            f"linkage locks up at {where(self._travel, self._rack)} (requested "
-            f"{where(*requested)}): {why}",
-            source=self.corner.source, travel_mm=self._travel, rack_mm=self._rack)
+            f"linkage locks up at {where(*held)} (requested {where(*requested)}): {why}",
+            source=self.corner.source, travel_mm=held[0], rack_mm=held[1])
 
-    def _begin(self, start: Motion | State | None) -> None:
-        """Hold the state a solve starts from (the design pose when None)."""
+    def _start(self, start: Motion | State | None) -> Continuation:
+        """The state a solve starts from (the design pose when None)."""
         if start is None:
-            self._hold(self._design)
-            return
+            return self._design
         cont = start.continuation
         if cont is None:
             raise ValueError("a mirrored motion carries no configuration to start from")
         if cont.q.shape != self._design.q.shape:
             raise ValueError("start is a motion of another linkage")
-        self._hold(cont)
+        return cont
 
-    def _hold(self, cont: Continuation) -> None:
-        self._q, self._tangent = cont.q, cont.tangent
-        self._travel, self._rack = cont.travel_mm, cont.rack_mm
-        self._history = list(cont.history)  # (q, step that reached it), newest first
-        self._step_taken = cont.step_taken  # the step that reached the held state
-
-    def _held(self) -> Continuation:
-        return Continuation(self._q, self._travel, self._rack, self._tangent,
-                            tuple(self._history), self._step_taken)
+    def _walk(self, cont: Continuation, targets: np.ndarray, order: list[int],
+              out: tuple) -> Continuation:
+        """Solve the states ``order`` of ``targets`` (N, 2) from ``cont`` into the
+        output arrays (:func:`kernel.walk`); returns where the walk ended."""
+        q, tangent = cont.q.copy(), cont.tangent.copy()
+        history = np.zeros((HISTORY, len(q)))
+        reaches = np.zeros((HISTORY + 1, 2))    # to the held state, then to each previous
+        reaches[0] = cont.step_taken
+        for k, (q_k, reach_k) in enumerate(cont.history):
+            history[k] = q_k
+            reaches[k + 1] = reach_k
+        held = np.array([cont.travel_mm, cont.rack_mm, len(cont.history)], dtype=float)
+        order = np.array(order, dtype=np.int64)
+        failed, diverged = kernel.walk(*self._kernel, q, tangent, history, reaches, held,
+                                       targets, order, self._settings, self._body_rows, *out,
+                                       self._rotation, self._translation, self._jac, self._A,
+                                       self._minus_r, self._work)
+        if failed >= 0:
+            self._raise_lockup((float(held[0]), float(held[1])),
+                               tuple(targets[order[failed]].tolist()), bool(diverged))
+        n = int(held[2])
+        return Continuation(q, float(held[0]), float(held[1]), tangent,
+                            tuple((history[k], tuple(reaches[k + 1].tolist())) for k in range(n)),
+                            tuple(reaches[0].tolist()))
 
     @staticmethod
     def _reached_forward(q: np.ndarray, tangent: np.ndarray, inputs: list, k: int
@@ -360,36 +272,32 @@ class Linkage:
         if self._rack_v is None and np.any(rack != 0.0):
             raise SuspkitInputError("corner is not steered (steered = false): no rack travel",
                                     source=self.corner.source, key="steered")
-        self._begin(start)
+        begin = self._start(start)
         n = len(travel)
-        inputs = list(zip(travel.tolist(), rack.tolist(), strict=True))
+        targets = np.stack([travel, rack], axis=1)
         turn = 0      # the state nearest design, by the step measure max(|travel|, |rack|)
         if outward and start is None:
             turn = int(np.argmin(np.maximum(np.abs(travel), np.abs(rack))))
         q_out = np.empty((n, self._model.nq))
+        tangents = np.empty((n, self.nv, 2))
+        jac = np.empty((n, 6, self.nv))
         rotations = np.empty((n, len(self.bodies) + 1, 3, 3))   # the chassis last
         translations = np.empty((n, len(self.bodies) + 1, 3))
         rotations[:, -1] = np.eye(3)
         translations[:, -1] = 0.0
-        jac = np.empty((n, 6, self.nv))
-        tangents = np.empty((n, self.nv, 2))
         residual = np.empty(n)
-        iterations = np.empty(n, dtype=int)
-        step, rows = self._step, self._body_rows
-        for i in [*range(turn, -1, -1), *range(turn + 1, n)]:
-            if i == turn + 1 and turn > 0:     # back at the turn, walking forward
-                self._hold(self._reached_forward(q_out, tangents, inputs, turn))
-            iterations[i] = step(*inputs[i])
-            # the data holds the converged state: a step ends on its last evaluation
-            residual[i] = self._res2
-            q_out[i] = self._q
-            tangents[i] = self._tangent
-            jac[i] = self._jac   # world joint Jacobian
-            rotations[i, :-1] = self._rotation[rows]
-            translations[i, :-1] = self._translation[rows]
+        iterations = np.empty(n, dtype=np.int64)
+        out = (q_out, tangents, jac, rotations, translations, residual, iterations)
+        end = self._walk(begin, targets, list(range(turn, -1, -1)) if turn else list(range(n)),
+                         out)
+        if turn:
+            inputs = targets.tolist()
+            end = self._reached_forward(q_out, tangents, inputs, turn)
+            if turn < n - 1:     # back at the turn, walking forward
+                end = self._walk(end, targets, list(range(turn + 1, n)), out)
+            else:
+                end = self._reached_forward(q_out, tangents, inputs, n - 1)
         np.sqrt(residual, out=residual)
-        end = (self._held() if turn < n - 1 or n == 1
-               else self._reached_forward(q_out, tangents, inputs, n - 1))
         return evaluate_motion(self, travel.copy(), rack.copy(), q_out, rotations,
                                translations, jac, tangents, residual, iterations, end)
 
