@@ -1,7 +1,8 @@
 """Elastokinematics (suspkit.loads.compliance) and the [bushings] table:
 Maxwell-Betti symmetry, the rigid limit, a single bushed arm against its
 closed form, the steering compliance against the rigid statics' rack force
-(Castigliano), linear scaling, and bad [bushings] input."""
+(Castigliano), linear scaling of small loads, and bad [bushings] input. The
+large-load equilibrium: tests/test_compliance_nonlinear.py."""
 
 import tomllib
 from pathlib import Path
@@ -14,13 +15,15 @@ from suspkit.hardpoints import corner_from_dict
 from suspkit.linkage import Linkage
 from suspkit.loads.bushings import Bushing, Compliances
 from suspkit.loads.compliance import (
-    CHASSIS,
-    ElasticAssembly,
-    _bushing,
+    Preloads,
+    add_bushing,
+    compliant_loads,
     contact_compliance,
     kc_at,
-    loaded_angles_deg,
 )
+from suspkit.loads.elastic import ElasticModel
+from suspkit.loads.load import WheelLoad
+from suspkit.loads.statics import Statics
 from tests.cli_run import run_cli
 
 SHIPPED = ["ecoprt_front", "ecoprt_rear", "macpherson_hatchback", "pushrod_fsae",
@@ -50,6 +53,13 @@ def links_for(name: str) -> dict:
     return links
 
 
+def loaded(corner, state, comp, load: WheelLoad):
+    """The compliant equilibrium, spring and bar carrying their rigid-statics forces."""
+    rigid = Statics(Linkage(corner)).solve(state, load)
+    preloads = Preloads(rigid.members_N["spring"], rigid.members_N.get("arb_link", 0.0))
+    return compliant_loads(corner, state, comp, load, preloads)
+
+
 @pytest.mark.parametrize("name", SHIPPED)
 def test_compliance_matrix_is_symmetric(name):
     corner, comp = with_bushings(name, **links_for(name))
@@ -73,11 +83,13 @@ def test_stiff_bushings_recover_the_rigid_kinematics(name):
                         for p, b in soft.bushings.items()},
                        **{k: v * stiff for k, v in links_for(name).items()})
     state = Linkage(corner).solve_path(15.0)[0]
-    load = np.array([-3000.0, 4000.0, 5000.0, 0.0, 0.0, 80e3])
-    camber, toe = loaded_angles_deg(corner, state, comp, load)
+    load = WheelLoad(fx_N=-3000.0, fy_N=4000.0, fz_N=5000.0, mz_Nm=80.0)
+    stiff_state = loaded(corner, state, comp, load)
     rigid_camber, rigid_toe = metrics.camber_toe_deg(state.spin_axis[None, :], corner.y_sign)
-    assert abs(camber - rigid_camber[0]) < 1e-6 and abs(toe - rigid_toe[0]) < 1e-6
-    camber_soft, toe_soft = loaded_angles_deg(corner, state, soft, load)
+    assert abs(stiff_state.camber_deg - rigid_camber[0]) < 1e-6
+    assert abs(stiff_state.toe_deg - rigid_toe[0]) < 1e-6
+    soft_state = loaded(corner, state, soft, load)
+    camber_soft, toe_soft = soft_state.camber_deg, soft_state.toe_deg
     assert abs(toe_soft - rigid_toe[0]) + abs(camber_soft - rigid_camber[0]) > 1e-3
 
 
@@ -95,18 +107,16 @@ def test_single_bushed_arm_closed_form():
     plus the yaw of the arm on its radial springs, F R^2 / (k_r L^2 / 2)."""
     L, R, kr, ka, kt_Nm_deg = 300.0, 250.0, 3000.0, 700.0, 4.0
     kt = kt_Nm_deg * 1000.0 * 180.0 / np.pi
-    asm = ElasticAssembly(["arm"])
+    model = ElasticModel({"arm": np.zeros(3)})
     axis = np.array([1.0, 0.0, 0.0])
     bushing = Bushing(kr, ka, torsional_Nm_per_deg=kt_Nm_deg, conical_Nm_per_deg=0.0)
     for x in (L / 2, -L / 2):
-        _bushing(asm, "arm", np.array([x, 0.0, 0.0]), axis, bushing)
-    point = np.array([0.0, R, 0.0])
-    P = asm.point_map("arm", point)
-    G = P @ asm.solve(P.T)
+        add_bushing(model, "arm", f"p{x}", np.array([x, 0.0, 0.0]), axis, bushing)
+    P = model.point_map(model.point("arm", np.array([0.0, R, 0.0])))
+    G = P @ model.tangent_compliance(P.T)
     assert G[2, 2] == pytest.approx(1 / (2 * kr) + R**2 / (2 * kt), rel=1e-12)
     assert G[1, 1] == pytest.approx(1 / (2 * kr), rel=1e-12)
     assert G[0, 0] == pytest.approx(1 / (2 * ka) + R**2 / (kr * L**2 / 2), rel=1e-12)
-    assert CHASSIS == "chassis"
 
 
 @pytest.mark.parametrize("name", ["ecoprt_front", "macpherson_hatchback", "pushrod_fsae"])
@@ -141,10 +151,14 @@ def test_steering_compliance_by_castigliano(name):
 def test_small_loads_scale_linearly():
     corner, comp = with_bushings("pushrod_fsae", **links_for("pushrod_fsae"))
     state = Linkage(corner).solve_path(0.0)[0]
-    base = np.array(loaded_angles_deg(corner, state, comp, np.zeros(6)))
-    load = np.array([-50.0, 80.0, 0.0, 0.0, 0.0, 2e3])
-    one = np.array(loaded_angles_deg(corner, state, comp, load)) - base
-    two = np.array(loaded_angles_deg(corner, state, comp, 2 * load)) - base
+    base = np.array(metrics.camber_toe_deg(state.spin_axis[None, :], corner.y_sign))[:, 0]
+    load = WheelLoad(fx_N=-0.005, fy_N=0.008, fz_N=0.003, mz_Nm=0.0002)   # load stiffening ~F
+
+    def change(factor):
+        s = loaded(corner, state, comp, load.scaled(factor))
+        return np.array([s.camber_deg, s.toe_deg]) - base
+
+    one, two = change(1.0), change(2.0)
     np.testing.assert_allclose(two, 2 * one, rtol=1e-5)
     assert np.abs(one).max() > 0.0
 
@@ -196,7 +210,15 @@ def test_kc_command_writes_the_sweep_layout(capsys, tmp_path):
     rows = json.loads((out / "kc.json").read_text())["rows"]
     assert len(rows) == 5 and rows[2]["travel_mm"] == 0.0
     assert rows[2]["steer_per_aligning_deg_per_kNm"] > 0.0
-    assert rows[2]["toe_loaded_deg"] != rows[2]["toe_deg"]
+    row = rows[2]
+    assert row["toe_loaded_deg"] != row["toe_deg"]
+    # the nonlinear equilibrium: the upright pitches 2.3 deg on these soft bushings, so
+    # the first-order toe change (0.222 deg) is half again the true one (0.145 deg); the
+    # rig carries only the bushings' small share of the vertical load
+    change = row["toe_loaded_deg"] - row["toe_deg"]
+    assert 1.3 * change < row["toe_loaded_linear_deg"] - row["toe_deg"] < 1.7 * change
+    assert abs(row["rig_force_N"]) < 0.01 * row["fz_N"] and row["newton_iterations"] >= 2
+    assert row["tie_rod_N"] != 0.0 and row["chassis_lca_front_N"] > 0.0
 
 
 def test_kc_of_a_rigid_corner_says_so(capsys, tmp_path):

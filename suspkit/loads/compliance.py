@@ -1,23 +1,31 @@
-"""Elastokinematics of a corner: the small-load compliance of the linkage at
-a solved state, with bushings at the chassis mounts and elastic links.
+"""Elastokinematics of a corner at a solved state, with bushings at the
+chassis mounts and elastic links: the small-load K&C compliance (the
+tangent at zero load) and the large-load compliant equilibrium under a tire
+load (:mod:`suspkit.loads.elastic`, Newton with the exact stiffness,
+continued from the rigid state).
 
-Every rigid body (arms, upright, rack, rocker, strut) gets a small
-displacement twist (t, theta) (world frame; a body point p moves by
-t + theta x p). Bushings are springs between a body and the chassis in their
-pivot-axis frame (radial, axial, torsional, conical); elastic links (tie rod,
-steering, push/pull rod) are axial springs; everything rigid is a linear
-constraint: ball joints (3 rows), rigid hinges (the two pivots held, rotation
-about the axis free), the rack's guide, the strut's slide, rigid links. The
-rig holds the wheel center's height (the travel) and the body; the bar and the
-spring then carry nothing (the travel does not change) and are left out.
-Equilibrium is the KKT system [[K, C^T], [C, 0]] [x; mu] = [f; 0]: the exact
-stiffness of the linearized problem, symmetric, so the compliance matrix at
-the contact patch is symmetric (Maxwell-Betti). The preload's geometric
-stiffness (a large-load, nonlinear solve) is not modelled.
+Bodies: the arms (or the strut), the upright, the rack and the rocker, each
+free in space. Bushings are springs between a body point and the chassis in
+the pivot-axis frame fixed in the chassis (radial, axial; torsional and
+conical on the body's rotation from the state); elastic links (tie rod,
+steering, push/pull rod) are axial springs on the distance of their ends;
+everything rigid is a constraint: ball joints (3 rows), a rigid hinge (both
+pivots held on the axis, rotation about it free), the rack's guide, the
+strut's slide in the upright, rigid links (their length). The rig holds the
+wheel center's height (the travel) and the body.
+
+Under a load case the spring and the anti-roll bar's drop link carry the
+forces the rigid statics gives them at that state and load (constant-tension
+elements along their current lines, scaled with the load), so the tire load
+flows through the linkage and the bushings as on the car and the rig's
+reaction is zero in the rigid limit; the bar's lever is taken as fixed. The
+K&C coefficients are the rig's incremental ones: the tangent at zero load,
+where spring and bar carry nothing (the travel is held). The compliance
+matrix at the contact patch is symmetric (Maxwell-Betti).
 
 Units: mm, N, rad inside; K&C results per kN (deg/kN, mm/kN) and per kN m.
 Signs: steer + = left (ISO yaw), camber per the spec (negative = top
-inboard), forces ISO at the contact point.
+inboard), forces ISO at the contact point, member forces + = tension.
 """
 
 from __future__ import annotations
@@ -30,14 +38,15 @@ import numpy as np
 from suspkit import metrics
 from suspkit.hardpoints import Corner
 from suspkit.linkage import State
+from suspkit.linkage.topology import CHASSIS, build_topology
 from suspkit.loads.bushings import Bushing, Compliances
+from suspkit.loads.elastic import Affine, Bilinear, Distance, ElasticModel, Equilibrium, cross_rows
+from suspkit.loads.load import WheelLoad, upright_wrench
+from suspkit.loads.results import MEMBER_ENDS, JointForce
 
-CHASSIS = "chassis"
-RIGID = None
-
-
-def _skew(p: np.ndarray) -> np.ndarray:
-    return np.array([[0.0, -p[2], p[1]], [p[2], 0.0, -p[0]], [-p[1], p[0], 0.0]])
+#: Pinocchio bodies of the kinematics -> bodies of the elastic model (the
+#: McPherson strut's top mount is the strut; the bar's lever is held)
+_BODY = {"strut_mount": "strut", "arb_arm": CHASSIS}
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -51,129 +60,134 @@ def _normals(axis: np.ndarray) -> np.ndarray:
     return np.array([a, np.cross(axis, a)])
 
 
-class ElasticAssembly:
-    """Rigid bodies with small displacements, springs and linear constraints."""
-
-    def __init__(self, bodies: list[str]):
-        self.index = {b: 6 * i for i, b in enumerate(bodies)}
-        self.n = 6 * len(bodies)
-        self.K = np.zeros((self.n, self.n))
-        self.rows: list[np.ndarray] = []
-
-    def point_map(self, body: str, p: np.ndarray) -> np.ndarray:
-        """(3, n): displacement of the body point at p (zero for the chassis)."""
-        B = np.zeros((3, self.n))
-        if body != CHASSIS:
-            i = self.index[body]
-            B[:, i:i + 3] = np.eye(3)
-            B[:, i + 3:i + 6] = -_skew(p)
-        return B
-
-    def rotation_map(self, body: str) -> np.ndarray:
-        R = np.zeros((3, self.n))
-        if body != CHASSIS:
-            i = self.index[body]
-            R[:, i + 3:i + 6] = np.eye(3)
-        return R
-
-    def relative(self, a: str, b: str, p: np.ndarray) -> np.ndarray:
-        return self.point_map(a, p) - self.point_map(b, p)
-
-    def spring(self, D: np.ndarray, k: float | None) -> None:
-        """A spring on the deformation rows D (m, n) with stiffness k (rigid: None)."""
-        if k is None:
-            self.rows.extend(np.atleast_2d(D))
-        else:
-            D = np.atleast_2d(D)
-            self.K += k * D.T @ D
-
-    def solve(self, loads: np.ndarray) -> np.ndarray:
-        """Displacements (n, m) under the generalized loads (n, m)."""
-        C = np.array(self.rows) if self.rows else np.zeros((0, self.n))
-        m = len(C)
-        A = np.zeros((self.n + m, self.n + m))
-        A[:self.n, :self.n] = self.K
-        A[:self.n, self.n:] = C.T
-        A[self.n:, :self.n] = C
-        rhs = np.zeros((self.n + m, loads.shape[1]))
-        rhs[:self.n] = loads
-        return np.linalg.solve(A, rhs)[:self.n]
-
-
-def _bushing(asm: ElasticAssembly, body: str, p: np.ndarray, axis: np.ndarray,
-             bushing: Bushing | None, rigid_axial: bool = True) -> None:
-    """A chassis mount of ``body`` at p with its axis; None = rigid (the axial
-    row only when ``rigid_axial``: a hinge's second pivot leaves it free)."""
-    D = asm.relative(body, CHASSIS, p)
+def add_bushing(model: ElasticModel, body: str, point: str, p: np.ndarray, axis: np.ndarray,
+                bushing: Bushing | None, rigid_axial: bool = True) -> None:
+    """A chassis mount of ``body`` at p (elements ``pivot:POINT:...``) with
+    its axis; None = rigid (the axial row only when ``rigid_axial``: a
+    hinge's second pivot leaves it free)."""
+    h = model.point(body, p)
     normals = _normals(axis)
+    name = f"pivot:{point}"
     if bushing is None:
-        asm.spring(normals @ D, RIGID)
-        if rigid_axial:
-            asm.spring(axis @ D, RIGID)
+        rows = np.vstack([normals, axis]) if rigid_axial else normals
+        model.add(f"{name}:rigid", Affine([h], rows[:, None, :]))
         return
-    asm.spring(normals @ D, bushing.radial_N_per_mm)
-    asm.spring(axis @ D, bushing.axial_N_per_mm)
-    R = asm.rotation_map(body)
+    model.add(f"{name}:radial", Affine([h], normals[:, None, :]), bushing.radial_N_per_mm)
+    model.add(f"{name}:axial", Affine([h], axis[None, None, :]), bushing.axial_N_per_mm)
     per_deg = 1000.0 * 180.0 / math.pi        # N m/deg -> N mm/rad
     if bushing.torsional_Nm_per_deg:
-        asm.spring(axis @ R, bushing.torsional_Nm_per_deg * per_deg)
+        model.add(f"{name}~torsional", model.rotation_rows(body, axis),
+                  bushing.torsional_Nm_per_deg * per_deg)
     if bushing.conical_Nm_per_deg:
-        asm.spring(normals @ R, bushing.conical_Nm_per_deg * per_deg)
+        model.add(f"{name}~conical", model.rotation_rows(body, normals),
+                  bushing.conical_Nm_per_deg * per_deg)
 
 
-def build_assembly(corner: Corner, state: State, comp: Compliances) -> ElasticAssembly:
-    """The linear elastic model of ``corner`` at ``state``."""
+def _pinned(a: int, b: int) -> Affine:
+    """X_a - X_b (3 rows): a ball joint."""
+    A = np.zeros((3, 2, 3))
+    A[:, 0], A[:, 1] = np.eye(3), -np.eye(3)
+    return Affine([a, b], A)
+
+
+@dataclass(frozen=True)
+class Preloads:
+    """Forces the rigid statics gives the force elements at the state under
+    the load (N, + = tension): the spring and the bar's drop link."""
+
+    spring_N: float = 0.0
+    arb_link_N: float = 0.0
+
+
+def corner_model(corner: Corner, state: State, comp: Compliances,
+                 load: WheelLoad | None = None, preloads: Preloads = Preloads()
+                 ) -> tuple[ElasticModel, dict[str, int]]:
+    """The elastic model of ``corner`` at ``state`` (module doc), with
+    ``load`` at the contact point when given; and its handles on the
+    upright's ``contact`` and ``wheel_center``."""
     p = state.points_mm
-    bodies = ["lca", "upright"]
-    bodies += ["strut"] if corner.type == "macpherson" else ["uca"]
+    strut = corner.type == "macpherson"
+    origins = {"lca": (p["lca_front"] + p["lca_rear"] + p["lca_outer"]) / 3.0,
+               "upright": p["wheel_center"]}
+    if strut:
+        origins["strut"] = p["strut_top"]
+    else:
+        origins["uca"] = (p["uca_front"] + p["uca_rear"] + p["uca_outer"]) / 3.0
     if corner.steered:
-        bodies.append("rack")
+        origins["rack"] = p["tie_rod_inner"]
     if corner.has_rocker:
-        bodies.append("rocker")
-    asm = ElasticAssembly(bodies)
+        origins["rocker"] = p["rocker_pivot"]
+    model = ElasticModel(origins)
     b = comp.bushings
+    handles = {name: model.point("upright", p[name]) for name in ("contact", "wheel_center")}
+
+    point_body = build_topology(corner).point_body
+
+    def body_of(point: str) -> str:
+        return _BODY.get(point_body[point], point_body[point])
 
     def hinge(body: str, first: str, second: str) -> None:
         axis = _unit(p[first] - p[second])
         both_rigid = first not in b and second not in b
-        _bushing(asm, body, p[first], axis, b.get(first))
-        _bushing(asm, body, p[second], axis, b.get(second), rigid_axial=not both_rigid)
+        add_bushing(model, body, first, p[first], axis, b.get(first))
+        add_bushing(model, body, second, p[second], axis, b.get(second),
+                    rigid_axial=not both_rigid)
 
-    def ball(point: str, a: str, c: str) -> None:
-        asm.spring(asm.relative(a, c, p[point]), RIGID)
+    def ball(point: str, arm: str) -> None:
+        model.add(f"ball:{point}", _pinned(model.point(arm, p[point]),
+                                           model.point("upright", p[point])))
 
-    def link(a_point: str, a_body: str, b_point: str, b_body: str, k: float | None) -> None:
-        u = _unit(p[b_point] - p[a_point])
-        asm.spring(u @ asm.point_map(b_body, p[b_point]) - u @ asm.point_map(a_body, p[a_point]),
-                   k)
+    def member(name: str, stiffness: float | None = None, tension: float | None = None) -> None:
+        """A two-force member between its :data:`MEMBER_ENDS`: a rigid or
+        elastic link, or (``tension``) a constant-tension force element."""
+        ends = [model.point(body_of(x), p[x]) for x in MEMBER_ENDS[name]]
+        if tension is None:
+            model.add(f"member:{name}", Distance(*ends), stiffness)
+        else:
+            model.add(f"member:{name}", Distance(*ends), 0.0, preload=tension)
 
     hinge("lca", "lca_front", "lca_rear")
-    ball("lca_outer", "lca", "upright")
-    if corner.type == "macpherson":
+    ball("lca_outer", "lca")
+    if strut:
         axis = _unit(p["strut_top"] - p["strut_lower"])
-        _bushing(asm, "strut", p["strut_top"], axis, b.get("strut_top"))
-        # the strut slides in the upright: no relative rotation, no sideways motion
-        rel = asm.relative("upright", "strut", p["strut_lower"])
-        asm.spring(_normals(axis) @ rel, RIGID)
-        asm.spring(asm.rotation_map("upright") - asm.rotation_map("strut"), RIGID)
+        add_bushing(model, "strut", "strut_top", p["strut_top"], axis, b.get("strut_top"))
+        # the strut slides in the upright: no sideways motion, no relative rotation
+        normals = [model.direction("strut", n) for n in _normals(axis)]
+        on_upright = model.point("upright", p["strut_lower"])
+        on_strut = model.point("strut", p["strut_lower"])
+        select = np.zeros((2, 2, 3, 3))
+        select[0, 0], select[1, 1] = np.eye(3), np.eye(3)
+        model.add("slide:strut_lower", Bilinear(
+            [(normals[r], on_upright, select[r]) for r in range(2)]
+            + [(normals[r], on_strut, -select[r]) for r in range(2)], rows=2))
+        model.add("lock:strut", Bilinear(
+            [cross_rows(s, u, 0.5) for s, u in zip(model.basis("strut"), model.basis("upright"),
+                                                   strict=True)], rows=3))
     else:
         hinge("uca", "uca_front", "uca_rear")
-        ball("uca_outer", "uca", "upright")
-    inner_body = "rack" if corner.steered else CHASSIS
-    link("tie_rod_inner", inner_body, "tie_rod_outer", "upright", comp.tie_rod_N_per_mm)
+        ball("uca_outer", "uca")
+    member("tie_rod", comp.tie_rod_N_per_mm)
     if corner.steered:
         # the rack's guide (rigid), its travel held by the steering system
-        y = np.array([0.0, 1.0, 0.0])
-        D = asm.relative("rack", CHASSIS, p["tie_rod_inner"])
-        asm.spring(np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]) @ D, RIGID)
-        asm.spring(asm.rotation_map("rack"), RIGID)
-        asm.spring(y @ D, comp.steering_N_per_mm)
+        h = model.point("rack", p["tie_rod_inner"])
+        model.add("rack:guide", Affine([h], np.array([[[1.0, 0.0, 0.0]], [[0.0, 0.0, 1.0]]])))
+        model.add("rack~lock", model.rotation_rows("rack", np.eye(3)))
+        model.add("rack:steering", Affine([h], np.array([[[0.0, 1.0, 0.0]]])),
+                  comp.steering_N_per_mm)
     if corner.has_rocker:
         hinge("rocker", "rocker_pivot", "rocker_axis")
-        link("rod_outer", corner.attach["rod_outer"], "rod_inner", "rocker", comp.rod_N_per_mm)
+        member("rod", comp.rod_N_per_mm)
     # the rig holds the wheel center's height
-    asm.spring(asm.point_map("upright", p["wheel_center"])[2], RIGID)
-    return asm
+    model.add("rig", Affine([handles["wheel_center"]], np.array([[[0.0, 0.0, 1.0]]])))
+    if load is not None:
+        force, moment, _ = upright_wrench(load, p["contact"], p["wheel_center"],
+                                          state.spin_axis)
+        model.load("load", "upright", force, p["contact"], moment)
+        if preloads.spring_N:
+            member("spring", tension=preloads.spring_N)
+        if preloads.arb_link_N and corner.has_arb:
+            member("arb_link", tension=preloads.arb_link_N)
+    return model, handles
 
 
 @dataclass(frozen=True)
@@ -195,12 +209,11 @@ class KandC:
 
 
 def contact_compliance(corner: Corner, state: State, comp: Compliances) -> np.ndarray:
-    """(6, 6) compliance at the contact point (module doc)."""
-    asm = build_assembly(corner, state, comp)
-    c = state.points_mm["contact"]
-    P = np.vstack([asm.point_map("upright", c), asm.rotation_map("upright")])  # (6, n)
-    x = asm.solve(P.T)
-    return P @ x
+    """(6, 6) compliance at the contact point (module doc): the tangent of
+    the elastic model at zero load."""
+    model, handles = corner_model(corner, state, comp)
+    P = np.vstack([model.point_map(handles["contact"]), model.rotation_map("upright")])
+    return P @ model.tangent_compliance(P.T)
 
 
 def kc_at(corner: Corner, state: State, comp: Compliances) -> KandC:
@@ -227,14 +240,101 @@ def kc_at(corner: Corner, state: State, comp: Compliances) -> KandC:
         wheel_center_longitudinal_mm_per_kN=float(move[0, 0]) * 1000.0)
 
 
-def loaded_angles_deg(corner: Corner, state: State, comp: Compliances,
-                      load_N_Nmm: np.ndarray) -> tuple[float, float]:
-    """(camber, toe) in deg of ``state`` under a contact load (Fx, Fy, Fz N,
-    Mx, My, Mz N mm), kinematic plus compliant to first order."""
-    G = contact_compliance(corner, state, comp)
-    rotation = G[3:] @ load_N_Nmm
-    spin = state.spin_axis
-    axis = spin + np.cross(rotation, spin)
-    axis /= np.linalg.norm(axis)
-    camber, toe = metrics.camber_toe_deg(axis[None, :], corner.y_sign)
+@dataclass(frozen=True, eq=False)
+class CompliantLoads:
+    """The compliant equilibrium of one state under ``load`` (module doc).
+
+    ``camber_deg`` / ``toe_deg``: kinematic plus compliant (spec signs);
+    ``camber_linear_deg`` / ``toe_linear_deg`` the same to first order (the
+    K&C tangent under the same forces); ``contact_displacement_mm`` and
+    ``upright_rotation_deg`` (world) of the upright from the rigid state.
+    ``members_N``: axial force of each two-force member (+ = tension; the
+    spring and drop link carry their rigid-statics forces);
+    ``upright_joints`` / ``chassis_pickups``: the force on the upright at its
+    ball joints and link ends, and on the chassis at each pivot and link end
+    (bushing forces, N, world; moments not reported); ``rack_force_N`` the
+    steering system's force on the rack along +y; ``rig_force_N`` the rig's
+    vertical force on the wheel center (0 for a rigid corner, the bushings'
+    small share of the vertical load otherwise); ``iterations`` of Newton,
+    ``residual`` the largest generalized force left (N, N mm)."""
+
+    travel_mm: float
+    load: WheelLoad
+    camber_deg: float
+    toe_deg: float
+    camber_linear_deg: float
+    toe_linear_deg: float
+    contact_displacement_mm: np.ndarray
+    upright_rotation_deg: np.ndarray
+    members_N: dict[str, float]
+    upright_joints: dict[str, JointForce]
+    chassis_pickups: dict[str, JointForce]
+    rack_force_N: float | None
+    rig_force_N: float
+    iterations: int
+    residual: float
+
+
+def _angles(corner: Corner, spin: np.ndarray) -> tuple[float, float]:
+    camber, toe = metrics.camber_toe_deg(spin[None, :], corner.y_sign)
     return float(camber[0]), float(toe[0])
+
+
+def compliant_loads(corner: Corner, state: State, comp: Compliances, load: WheelLoad,
+                    preloads: Preloads = Preloads()) -> CompliantLoads:
+    """The compliant equilibrium of ``state`` under ``load`` (module doc)."""
+    model, handles = corner_model(corner, state, comp, load, preloads)
+    eq = model.solve()
+    up = model.bodies.index("upright")
+    R = eq.rotations[up]
+    spin = state.spin_axis
+    step = model.tangent_compliance()[6 * up + 3:6 * up + 6, 0]
+    linear = spin + np.cross(step, spin)
+    camber, toe = _angles(corner, R @ spin)
+    camber_lin, toe_lin = _angles(corner, linear / np.linalg.norm(linear))
+    angle = np.arccos(np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0))
+    vee = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    rot = vee * (angle / (2.0 * np.sin(angle)) if angle > 1e-12 else 0.5)
+    return CompliantLoads(
+        travel_mm=state.travel_mm, load=load, camber_deg=camber, toe_deg=toe,
+        camber_linear_deg=camber_lin, toe_linear_deg=toe_lin,
+        contact_displacement_mm=eq.handles_mm[handles["contact"]] - state.points_mm["contact"],
+        upright_rotation_deg=np.degrees(rot),
+        **_forces(model, eq, handles, state), iterations=eq.iterations, residual=eq.residual)
+
+
+def _forces(model: ElasticModel, eq: Equilibrium, handles: dict[str, int], state: State) -> dict:
+    """Member, joint and pickup forces of a solved model (see :class:`CompliantLoads`)."""
+    p = state.points_mm
+    members, joints, pickups = {}, {}, {}
+    rack = None
+
+    def add(where: dict, point: str, force: np.ndarray) -> None:
+        total = where[point].force_N + force if point in where else force
+        where[point] = JointForce(point, p[point].copy(), total, np.zeros(3))
+
+    for e in model.elements:
+        kind, _, point = e.name.partition(":")
+        if not point or "~" in point:          # loads, the rig, rotational rows
+            continue
+        point = point.split(":")[0]
+        on = model.forces_on_handles(e, eq.handles_mm)     # the element's force on each body
+        bodies = {h: model.handle_body(h) for h in on}
+        if kind == "member":
+            members[point] = float(e.force[0])
+            for h, end in zip(e.measure.handles, MEMBER_ENDS[point], strict=True):
+                if bodies[h] in ("upright", CHASSIS):
+                    add(joints if bodies[h] == "upright" else pickups, end, on[h])
+        elif kind in ("pivot", "rack"):       # body to chassis: the chassis gets the opposite
+            for f in on.values():
+                add(pickups, "tie_rod_inner" if kind == "rack" else point, -f)
+                if point == "steering":
+                    rack = float(f[1])
+        else:                                 # ball joints, the strut's slide
+            for h, f in on.items():
+                if bodies[h] == "upright" and model.is_point(h):
+                    add(joints, point, f)
+    rig = next(e for e in model.elements if e.name == "rig")
+    rig_force = model.forces_on_handles(rig, eq.handles_mm)[handles["wheel_center"]]
+    return dict(members_N=members, upright_joints=joints, chassis_pickups=pickups,
+                rack_force_N=rack, rig_force_N=float(rig_force[2]))

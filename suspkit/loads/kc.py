@@ -6,9 +6,15 @@ aligning moment): ``travel_mm camber_deg toe_deg
 steer_per_lateral_deg_per_kN steer_per_longitudinal_deg_per_kN
 steer_per_aligning_deg_per_kNm camber_per_lateral_deg_per_kN
 camber_per_longitudinal_deg_per_kN wheel_center_lateral_mm_per_kN
-wheel_center_longitudinal_mm_per_kN`` and, under a case, ``fx_N fy_N fz_N
-camber_loaded_deg toe_loaded_deg``. Steer + = left; the rig holds the wheel
-center's height (see :mod:`suspkit.loads.compliance`).
+wheel_center_longitudinal_mm_per_kN`` and, under a case, ``fx_N fy_N fz_N``,
+the compliant equilibrium's ``camber_loaded_deg toe_loaded_deg`` (Newton on
+the nonlinear problem) and ``camber_loaded_linear_deg
+toe_loaded_linear_deg`` (the same to first order), ``contact_dx_mm
+contact_dy_mm contact_dz_mm`` (the contact point's compliant displacement),
+each member's axial force ``<member>_N`` (+ = tension), the bushing force on
+the chassis at each pivot ``chassis_<point>_N`` (magnitude), ``rig_force_N``
+and ``newton_iterations``. Steer + = left; the rig holds the wheel center's
+height (see :mod:`suspkit.loads.compliance`).
 """
 
 from __future__ import annotations
@@ -19,11 +25,11 @@ import numpy as np
 
 from suspkit import metrics
 from suspkit.hardpoints import Corner
-from suspkit.linkage import Linkage
+from suspkit.linkage import Linkage, Motion
 from suspkit.loads.bushings import Compliances
-from suspkit.loads.cases import CaseLoad
-from suspkit.loads.compliance import KandC, kc_at, loaded_angles_deg
-from suspkit.loads.load import upright_wrench
+from suspkit.loads.cases import CaseLoad, loads_at
+from suspkit.loads.compliance import CompliantLoads, KandC, Preloads, compliant_loads, kc_at
+from suspkit.loads.statics import Statics
 from suspkit.table import SweepTable
 
 KC_COLUMNS = [f.name for f in fields(KandC) if f.name not in ("travel_mm", "matrix")]
@@ -37,7 +43,8 @@ def compliances_of(corner: Corner) -> Compliances:
 def kc_sweep(corner: Corner, travel_mm: np.ndarray, case: CaseLoad | None = None) -> SweepTable:
     """The K&C table over ``travel_mm`` (rack centered)."""
     comp = compliances_of(corner)
-    motion = Linkage(corner).solve_path(travel_mm)
+    linkage = Linkage(corner)
+    motion = linkage.solve_path(travel_mm)
     camber, toe = metrics.camber_toe_deg(motion.spin_axis, corner.y_sign)
     cols: dict[str, list | np.ndarray] = {"travel_mm": motion.travel_mm, "camber_deg": camber,
                                           "toe_deg": toe}
@@ -51,20 +58,45 @@ def kc_sweep(corner: Corner, travel_mm: np.ndarray, case: CaseLoad | None = None
             "support": "body fixed, wheel-center height held (K&C rig)",
             "rigid": comp.rigid}
     if case is not None:
-        load = case.load
-        loaded = []
-        for state in motion:
-            p = state.points_mm
-            force, moment, _ = upright_wrench(load, p["contact"], p["wheel_center"],
-                                              state.spin_axis)
-            loaded.append(loaded_angles_deg(corner, state, comp,
-                                            np.concatenate([force, moment])))
-        for key in ("fx_N", "fy_N", "fz_N"):
-            cols[key] = np.full(len(motion), getattr(load, key))
-        cols["camber_loaded_deg"] = [c for c, _ in loaded]
-        cols["toe_loaded_deg"] = [t for _, t in loaded]
+        cols.update(_loaded_columns(linkage, motion, comp, case))
         meta.update(case=case.case.name, magnitudes=case.case.summary())
     return SweepTable("kc", cols, meta=meta)
+
+
+def loaded_states(linkage: Linkage, motion: Motion, comp: Compliances, case: CaseLoad
+                  ) -> list[CompliantLoads]:
+    """The compliant equilibrium of each state of ``motion`` (solved by
+    ``linkage``) under ``case``, the spring and drop link carrying their
+    rigid-statics forces."""
+    corner = linkage.corner
+    statics = Statics(linkage)
+    out = []
+    for i, state in enumerate(motion):
+        load = loads_at(case, motion, i, linkage)
+        rigid = statics.solve(state, load)
+        preloads = Preloads(rigid.members_N["spring"], rigid.members_N.get("arb_link", 0.0))
+        out.append(compliant_loads(corner, state, comp, load, preloads))
+    return out
+
+
+def _loaded_columns(linkage: Linkage, motion: Motion, comp: Compliances, case: CaseLoad
+                    ) -> dict[str, list]:
+    states = loaded_states(linkage, motion, comp, case)
+    first = states[0]
+    cols: dict[str, list] = {key: [getattr(s.load, key) for s in states]
+                             for key in ("fx_N", "fy_N", "fz_N")}
+    for key in ("camber", "toe"):
+        cols[f"{key}_loaded_deg"] = [getattr(s, f"{key}_deg") for s in states]
+        cols[f"{key}_loaded_linear_deg"] = [getattr(s, f"{key}_linear_deg") for s in states]
+    for k, axis in enumerate("xyz"):
+        cols[f"contact_d{axis}_mm"] = [float(s.contact_displacement_mm[k]) for s in states]
+    for member in first.members_N:
+        cols[f"{member}_N"] = [s.members_N[member] for s in states]
+    for point in first.chassis_pickups:
+        cols[f"chassis_{point}_N"] = [s.chassis_pickups[point].magnitude_N for s in states]
+    cols["rig_force_N"] = [s.rig_force_N for s in states]
+    cols["newton_iterations"] = [s.iterations for s in states]
+    return cols
 
 
 def compliance_steer_deg_per_N(corner: Corner | None, pneumatic_trail_m: float) -> float | None:

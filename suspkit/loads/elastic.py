@@ -1,0 +1,433 @@
+"""Large-displacement statics of rigid bodies held by springs, joints and
+loads: the equilibrium of minimum potential energy under holonomic
+constraints, by Newton's method with the exact stiffness.
+
+Each body has a pose (origin o, rotation R) relative to its reference; a
+*handle* is a body point (moves as o + R (p0 - o0)) or a body direction
+(R d0); chassis handles are fixed. A *measure* is a function of handles (an
+affine combination, a distance, a bilinear form) with its exact gradient and
+Hessian. An *element* puts a measure c to work:
+
+- a spring: energy 0.5 k (c - c0)^2 + F (c - c0) (k N/mm, F a preload,
+  e.g. the constant tension of a force element along a distance),
+- a load: energy -F c with c linear in the handles (a constant force at a
+  body point; a constant moment as couples of constant forces, conservative),
+- a rigid constraint: c = c0, with a Lagrange multiplier (its force).
+
+Newton works in the tangent space of every body: a step (t, theta) moves
+body points by t + theta x r + 0.5 theta x (theta x r) + ... (r from the
+body's origin), the exponential map's expansion, so the second derivative of
+the Lagrangian in those coordinates is exact and the iteration converges
+quadratically: the material stiffness (k grad c grad c^T), the stiffness of
+each measure's curvature weighted by its force (a preloaded link or spring),
+and the geometric stiffness of every force acting at a lever (the
+0.5 (g r^T + r g^T) - (g . r) I term). Steps are retracted with the exact
+rotation (Rodrigues). Loads are scaled from 0 (the reference, where every
+spring is unloaded and every multiplier 0) to 1 with adaptive increments.
+
+Units: mm, N, N mm, rad. Frame: the world frame of the handles.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from suspkit.errors import SuspkitInputError
+
+CHASSIS = "chassis"
+_LEVI = np.zeros((3, 3, 3))
+for _i, _j, _k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
+    _LEVI[_i, _j, _k], _LEVI[_i, _k, _j] = 1.0, -1.0
+
+
+def skew(p: np.ndarray) -> np.ndarray:
+    """The matrix of p x ."""
+    return np.array([[0.0, -p[2], p[1]], [p[2], 0.0, -p[0]], [-p[1], p[0], 0.0]])
+
+
+def rotation(theta: np.ndarray) -> np.ndarray:
+    """exp(skew(theta)) (Rodrigues)."""
+    angle = float(np.linalg.norm(theta))
+    K = skew(theta)
+    if angle < 1e-8:
+        return np.eye(3) + K + 0.5 * K @ K
+    return (np.eye(3) + np.sin(angle) / angle * K
+            + (1.0 - np.cos(angle)) / angle**2 * K @ K)
+
+
+class Affine:
+    """c = sum_i A[:, i] . X_i + b over handles X_i: rows (m,)."""
+
+    def __init__(self, handles, A, b=None):
+        self.handles = tuple(handles)
+        self.A = np.asarray(A, dtype=float).reshape(-1, len(self.handles), 3)
+        self.b = np.zeros(len(self.A)) if b is None else np.asarray(b, dtype=float)
+
+    def evaluate(self, X):
+        c = np.einsum("rkj,kj->r", self.A, X[list(self.handles)]) + self.b
+        return c, self.A, None
+
+
+class Distance:
+    """c = |X_b - X_a| (one row)."""
+
+    def __init__(self, a: int, b: int):
+        self.handles = (a, b)
+
+    def evaluate(self, X):
+        d = X[self.handles[1]] - X[self.handles[0]]
+        length = float(np.linalg.norm(d))
+        u = d / length
+        P = (np.eye(3) - np.outer(u, u)) / length
+        H = np.zeros((1, 2, 3, 2, 3))
+        H[0, 0, :, 0], H[0, 1, :, 1], H[0, 0, :, 1], H[0, 1, :, 0] = P, P, -P, -P
+        return np.array([length]), np.array([[-u, u]]), H
+
+
+class Bilinear:
+    """c_r = sum over terms (i, j, M) of X_i^T M[r] X_j (M (m, 3, 3))."""
+
+    def __init__(self, terms, rows: int):
+        self.handles = tuple(dict.fromkeys(h for i, j, _ in terms for h in (i, j)))
+        at = {h: n for n, h in enumerate(self.handles)}
+        self.terms = [(at[i], at[j], np.asarray(M, dtype=float)) for i, j, M in terms]
+        self.rows = rows
+
+    def evaluate(self, X):
+        Y = X[list(self.handles)]
+        k = len(self.handles)
+        c = np.zeros(self.rows)
+        G = np.zeros((self.rows, k, 3))
+        H = np.zeros((self.rows, k, 3, k, 3))
+        for i, j, M in self.terms:
+            c += np.einsum("a,rab,b->r", Y[i], M, Y[j])
+            G[:, i] += M @ Y[j]
+            G[:, j] += np.einsum("a,rab->rb", Y[i], M)
+            H[:, i, :, j] += M
+            H[:, j, :, i] += M.transpose(0, 2, 1)
+        return c, G, H
+
+
+def cross_rows(s: int, u: int, factor: float = 1.0) -> tuple:
+    """The term of the three rows factor (X_s x X_u) for :class:`Bilinear`."""
+    return (s, u, factor * _LEVI)
+
+
+@dataclass
+class Element:
+    """A measure at work (module doc): ``stiffness`` (m,) N/mm or None for a
+    rigid constraint, ``preload`` (m,) its force at the reference, scaled by
+    the load factor when ``scaled``; ``reference`` c0; ``force`` (m,) the
+    element's force after a solve (dV/dc, or the multiplier)."""
+
+    name: str
+    measure: object
+    stiffness: np.ndarray | None
+    preload: np.ndarray
+    scaled: bool
+    reference: np.ndarray
+    force: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class Equilibrium:
+    """A solved state: body ``origins_mm`` (B, 3) and ``rotations`` (B, 3, 3)
+    from the reference, handle positions ``handles_mm`` (H, 3), every
+    element's force per row (``forces``), the Newton ``iterations`` and load
+    ``increments``, the largest generalized force ``residual`` (N, N mm) and
+    the step sizes of the last increment's iterations (``step_history``)."""
+
+    origins_mm: np.ndarray
+    rotations: np.ndarray
+    handles_mm: np.ndarray
+    forces: dict[str, np.ndarray]
+    iterations: int
+    increments: int
+    residual: float
+    step_history: tuple[float, ...]
+
+
+class ElasticModel:
+    """Bodies (name -> reference origin, mm), handles and elements."""
+
+    def __init__(self, origins: dict[str, np.ndarray]):
+        self.bodies = list(origins)
+        self.origin0 = np.array([origins[b] for b in self.bodies], dtype=float)
+        self.n = 6 * len(self.bodies)
+        self._body: list[int] = []
+        self._ref: list[np.ndarray] = []
+        self._is_point: list[bool] = []
+        self._basis: dict[str, tuple[int, int, int]] = {}
+        self.elements: list[Element] = []
+
+    # -- building ---------------------------------------------------------
+    def _handle(self, body: str, v: np.ndarray, is_point: bool) -> int:
+        self._body.append(-1 if body == CHASSIS else self.bodies.index(body))
+        self._ref.append(np.asarray(v, dtype=float).copy())
+        self._is_point.append(is_point)
+        return len(self._body) - 1
+
+    def point(self, body: str, p: np.ndarray) -> int:
+        """A handle on the body point at world position p (mm)."""
+        return self._handle(body, p, True)
+
+    def direction(self, body: str, d: np.ndarray) -> int:
+        """A handle on a body-fixed direction (world, at the reference)."""
+        return self._handle(body, d, False)
+
+    def handle_reference(self, handle: int) -> np.ndarray:
+        """The handle's reference position (mm) or direction, world."""
+        return self._ref[handle].copy()
+
+    def handle_body(self, handle: int) -> str:
+        b = self._body[handle]
+        return CHASSIS if b < 0 else self.bodies[b]
+
+    def is_point(self, handle: int) -> bool:
+        return self._is_point[handle]
+
+    def basis(self, body: str) -> tuple[int, int, int]:
+        """Handles on the body's images of the world axes."""
+        if body not in self._basis:
+            self._basis[body] = tuple(self.direction(body, e) for e in np.eye(3))
+        return self._basis[body]
+
+    def rotation_rows(self, body: str, axes: np.ndarray) -> Affine:
+        """axes (m, 3) . v, v = 0.5 sum_k e_k x R e_k: the body's rotation
+        vector to first order (sin(angle) times the unit axis)."""
+        axes = np.atleast_2d(axes)
+        A = np.array([[0.5 * np.cross(a, e) for e in np.eye(3)] for a in axes])
+        return Affine(self.basis(body), A)
+
+    def add(self, name: str, measure, stiffness=None, preload=0.0, scaled=True) -> Element:
+        """An element (module doc): ``stiffness`` None = rigid constraint."""
+        c0 = measure.evaluate(np.array(self._ref))[0]
+        m = len(c0)
+        element = Element(name, measure,
+                          None if stiffness is None else np.broadcast_to(
+                              np.asarray(stiffness, dtype=float), (m,)).copy(),
+                          np.broadcast_to(np.asarray(preload, dtype=float), (m,)).copy(),
+                          scaled, c0, np.zeros(m))
+        self.elements.append(element)
+        return element
+
+    def load(self, name: str, body: str, force_N: np.ndarray, at_mm: np.ndarray,
+             moment_Nmm: np.ndarray | None = None) -> None:
+        """A constant force at a body point and a constant moment (as
+        couples of constant forces: conservative, equal to the moment at the
+        reference), scaled by the load factor."""
+        self.add(name, Affine([self.point(body, at_mm)], -np.asarray(force_N)[None, None, :]),
+                 stiffness=0.0, preload=1.0)
+        if moment_Nmm is not None and np.any(moment_Nmm):
+            A = np.array([[-0.5 * np.cross(np.asarray(moment_Nmm), e) for e in np.eye(3)]])
+            self.add(name + ".moment", Affine(self.basis(body), A), stiffness=0.0, preload=1.0)
+
+    # -- solving ----------------------------------------------------------
+    def _pose_handles(self, origins, rotations):
+        body = np.array(self._body)
+        ref = np.array(self._ref)
+        X = ref.copy()
+        lever = np.zeros_like(ref)
+        for h, b in enumerate(body):
+            if b < 0:
+                continue
+            if self._is_point[h]:
+                lever[h] = rotations[b] @ (ref[h] - self.origin0[b])
+                X[h] = origins[b] + lever[h]
+            else:
+                lever[h] = X[h] = rotations[b] @ ref[h]
+        return X, lever
+
+    def _handle_map(self, lever) -> np.ndarray:
+        """(3H, n): handle displacement per body step (t, theta)."""
+        T = np.zeros((3 * len(self._body), self.n))
+        for h, b in enumerate(self._body):
+            if b < 0:
+                continue
+            if self._is_point[h]:
+                T[3 * h:3 * h + 3, 6 * b:6 * b + 3] = np.eye(3)
+            T[3 * h:3 * h + 3, 6 * b + 3:6 * b + 6] = -skew(lever[h])
+        return T
+
+    def _linearize(self, X, lever, scale, multipliers):
+        """Energy gradient (n,), Lagrangian Hessian (n, n), constraint rows
+        (mc, n) and violations (mc,) at the handles X."""
+        H3 = 3 * len(self._body)
+        gX = np.zeros(H3)             # energy gradient per handle coordinate
+        gL = np.zeros(H3)             # + multipliers: drives the geometric stiffness
+        HX = np.zeros((H3, H3))
+        rows, violation = [], []
+        k_mult = 0
+        for e in self.elements:
+            c, G, H = e.measure.evaluate(X)
+            idx = np.concatenate([np.arange(3 * h, 3 * h + 3) for h in e.measure.handles])
+            Gf = G.reshape(len(c), -1)
+            if e.stiffness is None:
+                lam = multipliers[k_mult:k_mult + len(c)]
+                k_mult += len(c)
+                Cr = np.zeros((len(c), H3))
+                Cr[:, idx] = Gf
+                rows.append(Cr)
+                violation.append(c - e.reference)
+                w1, w2 = lam, None
+            else:
+                w1 = e.stiffness * (c - e.reference) + e.preload * (scale if e.scaled else 1.0)
+                w2 = e.stiffness
+                gX[idx] += w1 @ Gf
+            gL[idx] += w1 @ Gf
+            block = np.zeros((len(idx), len(idx)))
+            if w2 is not None and np.any(w2):
+                block += (Gf.T * w2) @ Gf
+            if H is not None:
+                block += np.einsum("r,rij->ij", w1, H.reshape(len(c), len(idx), len(idx)))
+            HX[np.ix_(idx, idx)] += block
+        T = self._handle_map(lever)
+        hess = T.T @ HX @ T
+        for h, b in enumerate(self._body):
+            if b < 0:
+                continue
+            g, r = gL[3 * h:3 * h + 3], lever[h]
+            hess[6 * b + 3:6 * b + 6, 6 * b + 3:6 * b + 6] += (
+                0.5 * (np.outer(g, r) + np.outer(r, g)) - (g @ r) * np.eye(3))
+        C = np.vstack(rows) @ T if rows else np.zeros((0, self.n))
+        return T.T @ gX, hess, C, (np.concatenate(violation) if violation else np.zeros(0))
+
+    def _free_body(self, kkt: np.ndarray) -> str:
+        """The body that moves most in the KKT matrix's null space."""
+        null = np.linalg.svd(kkt)[2][-1][:self.n].reshape(-1, 6)
+        return self.bodies[int(np.argmax(np.abs(null).sum(axis=1)))]
+
+    def _reference(self):
+        X, lever = self._pose_handles(self.origin0, np.tile(np.eye(3), (len(self.bodies), 1, 1)))
+        return X, lever, sum(len(e.reference) for e in self.elements if e.stiffness is None)
+
+    def point_map(self, handle: int) -> np.ndarray:
+        """(3, n): the handle's displacement per body step at the reference."""
+        X, lever, _ = self._reference()
+        return self._handle_map(lever)[3 * handle:3 * handle + 3]
+
+    def rotation_map(self, body: str) -> np.ndarray:
+        """(3, n): the body's rotation per body step."""
+        R = np.zeros((3, self.n))
+        b = self.bodies.index(body)
+        R[:, 6 * b + 3:6 * b + 6] = np.eye(3)
+        return R
+
+    def tangent_compliance(self, loads: np.ndarray | None = None) -> np.ndarray:
+        """Body steps (n, m) of the reference under small generalized loads
+        (n, m), by the linearized problem [[K, C^T], [C, 0]] (K the stiffness
+        at the unloaded reference); default: the model's own loads and
+        preloads at factor 1 (n, 1), the first-order estimate of
+        :meth:`solve`."""
+        X, lever, m = self._reference()
+        grad, K, C, _ = self._linearize(X, lever, 0.0, np.zeros(m))
+        if loads is None:
+            loads = -(self._linearize(X, lever, 1.0, np.zeros(m))[0] - grad)[:, None]
+        return self._kkt_solve(K, C, np.vstack([loads, np.zeros((m, loads.shape[1]))]))[:self.n]
+
+    def _kkt_solve(self, K, C, rhs):
+        m = len(C)
+        A = np.zeros((self.n + m, self.n + m))
+        A[:self.n, :self.n] = K
+        A[:self.n, self.n:] = C.T
+        A[self.n:, :self.n] = C
+        try:
+            solution = np.linalg.solve(A, rhs)
+        except np.linalg.LinAlgError:
+            solution = None
+        if solution is None or not np.all(np.isfinite(solution)):
+            raise self._failure()
+        return solution
+
+    def _failure(self) -> SuspkitInputError:
+        """Why a solve failed: a body the model does not hold (a null
+        direction of the tangent problem), or loads beyond its reach."""
+        X, lever, m = self._reference()
+        _, K, C, _ = self._linearize(X, lever, 0.0, np.zeros(m))
+        A = np.block([[K, C.T], [C, np.zeros((m, m))]])
+        sv = np.linalg.svd(A, compute_uv=False)
+        if sv[-1] <= 1e-13 * sv[0]:
+            return SuspkitInputError(f"the compliant model is not held: {self._free_body(A)} "
+                                     "can move freely (give its bushings a rate, or make a "
+                                     "pivot rigid)")
+        return SuspkitInputError("the compliant solve does not converge: the load deforms "
+                                 "the bushings beyond their reach (check their rates)")
+
+    def solve(self, max_iterations: int = 30, step_tol_mm: float = 1e-9,
+              first_increment: float = 1.0, min_increment: float = 1.0 / 256) -> Equilibrium:
+        """The equilibrium under the full loads (factor 1), continued from
+        the reference with adaptive increments (the first ``first_increment``;
+        a failed one is quartered, a converged one doubles the next). Steps
+        are measured in mm, rotations as mm at 1 m."""
+        B = len(self.bodies)
+        origins = self.origin0.copy()
+        rotations = np.tile(np.eye(3), (B, 1, 1))
+        m = sum(len(e.reference) for e in self.elements if e.stiffness is None)
+        lam = np.zeros(m)
+        done, increment, iterations, increments = 0.0, first_increment, 0, 0
+        history: list[float] = []
+        while done < 1.0:
+            target = min(1.0, done + increment)
+            trial = self._newton(origins, rotations, lam, done, target, max_iterations,
+                                 step_tol_mm)
+            if trial is None:
+                increment /= 4.0
+                if increment < min_increment:
+                    raise self._failure()
+                continue
+            origins, rotations, lam, its, history = trial
+            iterations += its
+            increments += 1
+            done = target
+            increment = min(1.0, 2.0 * increment)
+        X, lever = self._pose_handles(origins, rotations)
+        grad, _, C, _ = self._linearize(X, lever, 1.0, lam)
+        residual = float(np.abs(grad + C.T @ lam).max()) if self.n else 0.0
+        self._store_forces(X, lam)
+        return Equilibrium(origins, rotations, X, {e.name: e.force.copy() for e in self.elements},
+                           iterations, increments, residual, tuple(history))
+
+    def _newton(self, origins, rotations, lam, start, scale, max_iterations, step_tol_mm):
+        """Newton from the equilibrium at load factor ``start`` to ``scale``;
+        the first step is the predictor on the tangent of the start (its
+        stiffness with its own multipliers), None when it does not converge."""
+        origins, rotations = origins.copy(), rotations.copy()
+        history = []
+        for iteration in range(1, max_iterations + 1):
+            X, lever = self._pose_handles(origins, rotations)
+            grad, K, C, violation = self._linearize(X, lever, scale, lam)
+            if iteration == 1 and start != scale:
+                K = self._linearize(X, lever, start, lam)[1]
+            rhs = -np.concatenate([grad, violation])
+            solution = self._kkt_solve(K, C, rhs)
+            step = solution[:self.n].reshape(-1, 6)
+            lam = solution[self.n:]
+            size = float(max(np.abs(step[:, :3]).max(initial=0.0),
+                             1000.0 * np.abs(step[:, 3:]).max(initial=0.0)))
+            history.append(size)
+            if not np.isfinite(size) or size > 200.0:
+                return None
+            origins = origins + step[:, :3]
+            for b in range(len(self.bodies)):
+                rotations[b] = rotation(step[b, 3:]) @ rotations[b]
+            if size <= step_tol_mm:
+                return origins, rotations, lam, iteration, history
+        return None
+
+    def _store_forces(self, X, lam) -> None:
+        k = 0
+        for e in self.elements:
+            c = e.measure.evaluate(X)[0]
+            if e.stiffness is None:
+                e.force = lam[k:k + len(c)].copy()
+                k += len(c)
+            else:
+                e.force = e.stiffness * (c - e.reference) + e.preload
+
+    def forces_on_handles(self, element: Element, X: np.ndarray) -> dict[int, np.ndarray]:
+        """The force (N, world) the element applies to each of its handles
+        (for a point handle; for direction handles a moment-like vector)."""
+        _, G, _ = element.measure.evaluate(X)
+        return {h: -element.force @ G[:, i] for i, h in enumerate(element.measure.handles)}

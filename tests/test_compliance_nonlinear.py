@@ -1,0 +1,209 @@
+"""The large-load compliant equilibrium (suspkit.loads.elastic, driven by
+suspkit.loads.compliance): the rigid limit against the Pinocchio statics,
+an independent minimizer of the same potential (scipy SLSQP, absolute
+rotation vectors, finite-difference gradients), a one-degree-of-freedom
+closed form with large rotation, quadratic convergence of Newton (the exact
+stiffness), agreement with the K&C tangent to second order in the load, path
+independence, and a free body named."""
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq, minimize
+from scipy.spatial.transform import Rotation
+
+from suspkit.errors import SuspkitInputError
+from suspkit.linkage import Linkage
+from suspkit.loads.bushings import Compliances
+from suspkit.loads.compliance import Preloads, add_bushing, compliant_loads, corner_model
+from suspkit.loads.elastic import Distance, ElasticModel
+from suspkit.loads.load import WheelLoad
+from suspkit.loads.statics import Statics
+from tests.test_compliance import SHIPPED, links_for, with_bushings
+
+LOAD = WheelLoad(fx_N=-1750.0, fy_N=-4500.0, fz_N=4500.0, mz_Nm=-40.0,
+                 spin_torque_to_chassis=0.3, spin_torque_to_upright=0.7, arb_torque_Nm=60.0)
+
+
+def preloads(linkage, state, load, split="equal"):
+    rigid = Statics(linkage, axial_split=split).solve(state, load)
+    return rigid, Preloads(rigid.members_N["spring"], rigid.members_N.get("arb_link", 0.0))
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_rigid_limit_is_the_pinocchio_statics(name):
+    """No bushings: nothing moves, and every member, upright joint and chassis
+    pickup force equals the Pinocchio statics (the first pivot of a rigid
+    hinge takes the axial force: axial split "front"); the rig carries nothing."""
+    corner, _ = with_bushings(name)
+    linkage = Linkage(corner)
+    for state in linkage.solve_path(np.array([-25.0, 0.0, 30.0])):
+        rigid, pre = preloads(linkage, state, LOAD, split="front")
+        mine = compliant_loads(corner, state, Compliances({}), LOAD, pre)
+        scale = max(abs(v) for v in rigid.members_N.values())
+        assert abs(mine.rig_force_N) < 1e-9 * scale
+        assert np.abs(mine.contact_displacement_mm).max() < 1e-9
+        for member, force in mine.members_N.items():
+            assert force == pytest.approx(rigid.members_N[member], abs=1e-9 * scale)
+        for mine_joints, theirs in ((mine.upright_joints, rigid.upright_joints),
+                                    (mine.chassis_pickups, rigid.chassis_pickups)):
+            common = set(mine_joints) & set(theirs)
+            for point in common:
+                np.testing.assert_allclose(mine_joints[point].force_N, theirs[point].force_N,
+                                           atol=1e-9 * scale)
+        pivots = {"lca_front", "lca_rear", "uca_front", "uca_rear", "rocker_pivot",
+                  "rocker_axis", "strut_top", "tie_rod_inner", "spring_inner"}
+        assert pivots & set(corner.points) <= set(mine.chassis_pickups)
+        assert {"lca_outer", "tie_rod_outer"} <= set(mine.upright_joints)
+
+
+def _solved(name, travel=10.0, load=LOAD):
+    corner, comp = with_bushings(name, **links_for(name))
+    linkage = Linkage(corner)
+    state = linkage.solve_path(travel)[0]
+    _, pre = preloads(linkage, state, load)
+    model, handles = corner_model(corner, state, comp, load, pre)
+    return model, model.solve()
+
+
+def _independent(model: ElasticModel) -> tuple[np.ndarray, np.ndarray]:
+    """Minimize the model's potential under its constraints with SLSQP over
+    (origin shift mm, rotation vector mrad) per body, from the first-order
+    estimate; (origins, rotation vectors)."""
+    B = len(model.bodies)
+    handles = range(len(model._body))
+    ref = np.array([model.handle_reference(h) for h in handles])
+    body = [model.handle_body(h) for h in handles]
+    point = np.array([model.is_point(h) for h in handles])
+
+    def positions(q):
+        q = q.reshape(B, 6)
+        X = ref.copy()
+        for b, name in enumerate(model.bodies):
+            R = Rotation.from_rotvec(q[b, 3:] / 1000.0).as_matrix()
+            moving = np.array([x == name for x in body]) & point
+            turning = np.array([x == name for x in body]) & ~point
+            X[moving] = model.origin0[b] + q[b, :3] + (ref[moving] - model.origin0[b]) @ R.T
+            X[turning] = ref[turning] @ R.T
+        return X
+
+    energies = [e for e in model.elements if e.stiffness is not None]
+    constraints = [e for e in model.elements if e.stiffness is None]
+
+    def potential(q):
+        X = positions(q)
+        total = 0.0
+        for e in energies:
+            c = e.measure.evaluate(X)[0] - e.reference
+            total += float(np.sum(0.5 * e.stiffness * c * c + e.preload * c))
+        return total
+
+    def violation(q):
+        X = positions(q)
+        return np.concatenate([e.measure.evaluate(X)[0] - e.reference for e in constraints])
+
+    def central(f, q, h=1e-5):
+        cols = []
+        for i in range(len(q)):
+            d = np.zeros(len(q))
+            d[i] = h
+            cols.append((f(q + d) - f(q - d)) / (2 * h))
+        return np.array(cols).T
+
+    start = model.tangent_compliance()[:, 0].reshape(B, 6) * [1, 1, 1, 1e3, 1e3, 1e3]
+    result = minimize(potential, start.ravel(), jac=lambda q: central(potential, q),
+                      method="SLSQP", options={"ftol": 1e-16, "maxiter": 500},
+                      constraints=[{"type": "eq", "fun": violation,
+                                    "jac": lambda q: central(violation, q)}])
+    assert result.success, result.message
+    q = result.x.reshape(B, 6)
+    return model.origin0 + q[:, :3], q[:, 3:] / 1000.0
+
+
+@pytest.mark.parametrize("name", [
+    "ecoprt_front",
+    pytest.param("macpherson_hatchback", marks=pytest.mark.slow),     # 20-45 s each
+    pytest.param("pushrod_fsae", marks=pytest.mark.slow)])
+def test_an_independent_minimizer_agrees(name):
+    model, eq = _solved(name)
+    origins, rotvecs = _independent(model)
+    assert np.abs(origins - eq.origins_mm).max() < 1e-6                        # mm
+    mine = np.array([Rotation.from_matrix(R).as_rotvec() for R in eq.rotations])
+    assert np.abs(rotvecs - mine).max() < 1e-8                                 # rad
+    assert np.abs(eq.origins_mm - model.origin0).max() > 0.1    # it did deform
+
+
+def test_arm_on_a_spring_closed_form():
+    """An arm of length R on a rigid hinge (axis x) with a vertical spring
+    (rate k, unloaded at the reference) from its tip to the chassis and a
+    dead load F down at the tip: the angle solves k (l - H) dl/dtheta =
+    -F R cos(theta) with l = |tip - top|; the rotation is large (-19 deg)."""
+    R, H, k, F = 300.0, 200.0, 30.0, 3000.0
+    model = ElasticModel({"arm": np.array([0.0, R / 2, 0.0])})
+    axis = np.array([1.0, 0.0, 0.0])
+    add_bushing(model, "arm", "front", np.array([50.0, 0.0, 0.0]), axis, None)
+    add_bushing(model, "arm", "rear", np.array([-50.0, 0.0, 0.0]), axis, None, rigid_axial=False)
+    tip = np.array([0.0, R, 0.0])
+    model.add("spring", Distance(model.point("arm", tip), model.point("chassis", tip + [0, 0, H])),
+              k)
+    model.load("load", "arm", np.array([0.0, 0.0, -F]), tip)
+    eq = model.solve()
+
+    def length(t):
+        return np.hypot(R * np.cos(t) - R, R * np.sin(t) - H)
+
+    def dV(t, h=1e-7):
+        energy = lambda a: 0.5 * k * (length(a) - H) ** 2 + F * R * np.sin(a)  # noqa: E731
+        return (energy(t + h) - energy(t - h)) / (2 * h)
+
+    theta = brentq(dV, -1.2, 0.0)
+    mine = Rotation.from_matrix(eq.rotations[0]).as_rotvec()
+    assert mine[0] == pytest.approx(theta, abs=1e-8)
+    assert np.abs(mine[1:]).max() < 1e-12
+    assert np.degrees(theta) < -15.0
+    linear = model.tangent_compliance()[3, 0]
+    assert abs(linear - theta) > 1e-3        # the first-order answer is 0.066 deg off
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_newton_converges_quadratically(name):
+    _, eq = _solved(name)
+    steps = eq.step_history
+    assert eq.increments == 1 and len(steps) <= 7
+    for before, after in zip(steps, steps[1:], strict=False):
+        if before < 1.0 and after > 1e-9:              # above the round-off floor
+            assert after <= 10.0 * before**2
+    assert eq.residual < 1e-5                         # N / N mm
+
+
+def test_small_loads_meet_the_tangent_to_second_order():
+    """nonlinear - linear camber/toe shrink with the load squared."""
+    gaps = []
+    for factor in (1e-2, 1e-1):
+        corner, comp = with_bushings("ecoprt_rear", **links_for("ecoprt_rear"))
+        linkage = Linkage(corner)
+        state = linkage.solve_path(0.0)[0]
+        load = LOAD.scaled(factor)
+        _, pre = preloads(linkage, state, load)
+        s = compliant_loads(corner, state, comp, load, pre)
+        gaps.append(abs(s.toe_deg - s.toe_linear_deg) + abs(s.camber_deg - s.camber_linear_deg))
+    assert 60.0 < gaps[1] / gaps[0] < 160.0
+    assert gaps[1] > 1e-4
+
+
+def test_the_path_does_not_matter():
+    """Conservative loads: one increment or several (1/8, 1/4, 1/2, ...) give the same state."""
+    model, eq = _solved("pullrod_fsae")
+    stepped = model.solve(first_increment=1.0 / 8)
+    assert stepped.increments >= 3
+    assert np.abs(stepped.origins_mm - eq.origins_mm).max() < 1e-9
+    assert np.abs(stepped.rotations - eq.rotations).max() < 1e-12
+
+
+def test_a_free_body_is_named():
+    model = ElasticModel({"rocker": np.zeros(3)})
+    axis = np.array([0.0, 1.0, 0.0])
+    add_bushing(model, "rocker", "pivot", np.zeros(3), axis, None)
+    add_bushing(model, "rocker", "axis", axis * 40.0, axis, None, rigid_axial=False)
+    model.load("load", "rocker", np.array([0.0, 0.0, 100.0]), np.array([80.0, 0.0, 0.0]))
+    with pytest.raises(SuspkitInputError, match="rocker can move freely"):
+        model.solve()
