@@ -67,8 +67,8 @@ def _solved(name, travel=10.0, load=LOAD):
 
 def _independent(model: ElasticModel) -> tuple[np.ndarray, np.ndarray]:
     """Minimize the model's potential under its constraints with SLSQP over
-    (origin shift mm, rotation vector mrad) per body, from the first-order
-    estimate; (origins, rotation vectors)."""
+    (origin shift mm, rotation vector mrad) per body from the reference;
+    (origins, rotation vectors)."""
     B = len(model.bodies)
     handles = range(len(model._body))
     ref = np.array([model.handle_reference(h) for h in handles])
@@ -109,8 +109,7 @@ def _independent(model: ElasticModel) -> tuple[np.ndarray, np.ndarray]:
             cols.append((f(q + d) - f(q - d)) / (2 * h))
         return np.array(cols).T
 
-    start = model.tangent_compliance()[:, 0].reshape(B, 6) * [1, 1, 1, 1e3, 1e3, 1e3]
-    result = minimize(potential, start.ravel(), jac=lambda q: central(potential, q),
+    result = minimize(potential, np.zeros(6 * B), jac=lambda q: central(potential, q),
                       method="SLSQP", options={"ftol": 1e-16, "maxiter": 500},
                       constraints=[{"type": "eq", "fun": violation,
                                     "jac": lambda q: central(violation, q)}])
@@ -120,8 +119,9 @@ def _independent(model: ElasticModel) -> tuple[np.ndarray, np.ndarray]:
 
 
 @pytest.mark.parametrize("name", [
-    "ecoprt_front",
-    pytest.param("macpherson_hatchback", marks=pytest.mark.slow),     # 20-45 s each
+    "ecoprt_rear",                                                    # ~5-13 s
+    pytest.param("ecoprt_front", marks=pytest.mark.slow),             # 10-45 s each
+    pytest.param("macpherson_hatchback", marks=pytest.mark.slow),
     pytest.param("pushrod_fsae", marks=pytest.mark.slow)])
 def test_an_independent_minimizer_agrees(name):
     model, eq = _solved(name)

@@ -149,6 +149,58 @@ class Equilibrium:
     step_history: tuple[float, ...]
 
 
+class _Compiled:
+    """An :class:`ElasticModel`'s elements in stacked form: affine energies
+    and constraints as constant matrices over the handle coordinates (their
+    Hessian over the handles is constant too), the other elements kept for
+    evaluation; the multiplier rows of each constraint (``rows``)."""
+
+    def __init__(self, model: ElasticModel):
+        self.body = np.array(model._body, dtype=int)
+        self.ref = np.array(model._ref, dtype=float).reshape(-1, 3)
+        self.is_point = np.array(model._is_point, dtype=bool)
+        self.moving = np.flatnonzero(self.body >= 0)
+        H3, n = 3 * len(self.body), model.n
+        self.T_translation = np.zeros((H3, n))
+        for h in self.moving:
+            if self.is_point[h]:
+                self.T_translation[3 * h:3 * h + 3, 6 * self.body[h]:6 * self.body[h] + 3] = \
+                    np.eye(3)
+        energy, self.nonlinear, self.rows = [], [], {}
+        constraint_rows, start = [], 0
+        for e in model.elements:
+            idx = np.concatenate([np.arange(3 * h, 3 * h + 3) for h in e.measure.handles])
+            m = len(e.reference)
+            rows = None
+            if e.stiffness is None:
+                rows = self.rows[id(e)] = np.arange(start, start + m)
+                start += m
+            if isinstance(e.measure, Affine):
+                A = np.zeros((m, H3))
+                A[:, idx] = e.measure.A.reshape(m, -1)
+                (energy if rows is None else constraint_rows).append((e, A))
+            else:
+                self.nonlinear.append((e, idx, rows))
+        self.C_affine = np.zeros((start, H3))
+        self.b_constraint = np.zeros(start)
+        self.c0_constraint = np.zeros(start)
+        for e in model.elements:
+            if e.stiffness is None:
+                self.c0_constraint[self.rows[id(e)]] = e.reference
+        for e, A in constraint_rows:
+            self.C_affine[self.rows[id(e)]] = A
+            self.b_constraint[self.rows[id(e)]] = e.measure.b
+        stack = (lambda parts, width: np.concatenate(parts) if parts  # noqa: E731
+                 else np.zeros((0,) + width))
+        self.A_energy = stack([A for _, A in energy], (H3,))
+        self.b_energy = stack([e.measure.b for e, _ in energy], ())
+        self.k_energy = stack([e.stiffness for e, _ in energy], ())
+        self.c0_energy = stack([e.reference for e, _ in energy], ())
+        self.f_energy = stack([e.preload for e, _ in energy], ())
+        self.scaled_energy = stack([np.full(len(e.reference), e.scaled) for e, _ in energy], ())
+        self.H_affine = (self.A_energy.T * self.k_energy) @ self.A_energy
+
+
 class ElasticModel:
     """Bodies (name -> reference origin, mm), handles and elements."""
 
@@ -197,8 +249,8 @@ class ElasticModel:
     def rotation_rows(self, body: str, axes: np.ndarray) -> Affine:
         """axes (m, 3) . v, v = 0.5 sum_k e_k x R e_k: the body's rotation
         vector to first order (sin(angle) times the unit axis)."""
-        axes = np.atleast_2d(axes)
-        A = np.array([[0.5 * np.cross(a, e) for e in np.eye(3)] for a in axes])
+        # a . (e_k x d_k) = (a x e_k) . d_k, and a x e_k = skew(a)[:, k]
+        A = np.array([0.5 * skew(a).T for a in np.atleast_2d(axes)])
         return Affine(self.basis(body), A)
 
     def add(self, name: str, measure, stiffness=None, preload=0.0, scaled=True) -> Element:
@@ -221,78 +273,82 @@ class ElasticModel:
         self.add(name, Affine([self.point(body, at_mm)], -np.asarray(force_N)[None, None, :]),
                  stiffness=0.0, preload=1.0)
         if moment_Nmm is not None and np.any(moment_Nmm):
-            A = np.array([[-0.5 * np.cross(np.asarray(moment_Nmm), e) for e in np.eye(3)]])
+            A = -0.5 * skew(np.asarray(moment_Nmm)).T[None]
             self.add(name + ".moment", Affine(self.basis(body), A), stiffness=0.0, preload=1.0)
 
     # -- solving ----------------------------------------------------------
+    def _compiled(self) -> _Compiled:
+        """The elements stacked for :meth:`_linearize` (built on first use
+        after the last :meth:`add`)."""
+        if getattr(self, "_compiled_for", None) != len(self.elements):
+            self._compiled_cache = _Compiled(self)
+            self._compiled_for = len(self.elements)
+        return self._compiled_cache
+
     def _pose_handles(self, origins, rotations):
-        body = np.array(self._body)
-        ref = np.array(self._ref)
-        X = ref.copy()
-        lever = np.zeros_like(ref)
-        for h, b in enumerate(body):
-            if b < 0:
-                continue
-            if self._is_point[h]:
-                lever[h] = rotations[b] @ (ref[h] - self.origin0[b])
-                X[h] = origins[b] + lever[h]
-            else:
-                lever[h] = X[h] = rotations[b] @ ref[h]
+        """Handle positions (H, 3) and their levers from the body origins."""
+        k = self._compiled()
+        X = k.ref.copy()
+        lever = np.zeros_like(k.ref)
+        moving = k.body >= 0
+        b = k.body[moving]
+        local = np.where(k.is_point[moving, None], k.ref[moving] - self.origin0[b], k.ref[moving])
+        lever[moving] = np.einsum("hij,hj->hi", rotations[b], local)
+        X[moving] = lever[moving] + np.where(k.is_point[moving, None], origins[b], 0.0)
         return X, lever
 
     def _handle_map(self, lever) -> np.ndarray:
         """(3H, n): handle displacement per body step (t, theta)."""
-        T = np.zeros((3 * len(self._body), self.n))
-        for h, b in enumerate(self._body):
-            if b < 0:
-                continue
-            if self._is_point[h]:
-                T[3 * h:3 * h + 3, 6 * b:6 * b + 3] = np.eye(3)
-            T[3 * h:3 * h + 3, 6 * b + 3:6 * b + 6] = -skew(lever[h])
+        k = self._compiled()
+        T = k.T_translation.copy()
+        h = k.moving
+        r = lever[h]
+        rows, cols = 3 * h, 6 * k.body[h] + 3
+        # -skew(r): [[0, r2, -r1], [-r2, 0, r0], [r1, -r0, 0]]
+        for (a, c, comp, sign) in ((0, 1, 2, 1.0), (0, 2, 1, -1.0), (1, 0, 2, -1.0),
+                                   (1, 2, 0, 1.0), (2, 0, 1, 1.0), (2, 1, 0, -1.0)):
+            T[rows + a, cols + c] = sign * r[:, comp]
         return T
 
     def _linearize(self, X, lever, scale, multipliers):
         """Energy gradient (n,), Lagrangian Hessian (n, n), constraint rows
         (mc, n) and violations (mc,) at the handles X."""
-        H3 = 3 * len(self._body)
-        gX = np.zeros(H3)             # energy gradient per handle coordinate
-        gL = np.zeros(H3)             # + multipliers: drives the geometric stiffness
-        HX = np.zeros((H3, H3))
-        rows, violation = [], []
-        k_mult = 0
-        for e in self.elements:
+        k = self._compiled()
+        Xf = X.ravel()
+        c = k.A_energy @ Xf + k.b_energy
+        w1 = k.k_energy * (c - k.c0_energy) + k.f_energy * np.where(k.scaled_energy, scale, 1.0)
+        gX = k.A_energy.T @ w1                   # energy gradient per handle coordinate
+        gL = gX + k.C_affine.T @ multipliers     # + constraint forces: geometric stiffness
+        HX = k.H_affine.copy()
+        C = k.C_affine.copy()
+        violation = k.C_affine @ Xf + k.b_constraint
+        for e, idx, rows in k.nonlinear:
             c, G, H = e.measure.evaluate(X)
-            idx = np.concatenate([np.arange(3 * h, 3 * h + 3) for h in e.measure.handles])
             Gf = G.reshape(len(c), -1)
-            if e.stiffness is None:
-                lam = multipliers[k_mult:k_mult + len(c)]
-                k_mult += len(c)
-                Cr = np.zeros((len(c), H3))
-                Cr[:, idx] = Gf
-                rows.append(Cr)
-                violation.append(c - e.reference)
-                w1, w2 = lam, None
+            if rows is not None:
+                w1, w2 = multipliers[rows], None
+                C[np.ix_(rows, idx)] = Gf
+                violation[rows] = c - e.reference
             else:
                 w1 = e.stiffness * (c - e.reference) + e.preload * (scale if e.scaled else 1.0)
                 w2 = e.stiffness
                 gX[idx] += w1 @ Gf
             gL[idx] += w1 @ Gf
-            block = np.zeros((len(idx), len(idx)))
+            block = np.einsum("r,rij->ij", w1, H.reshape(len(c), len(idx), len(idx)))
             if w2 is not None and np.any(w2):
                 block += (Gf.T * w2) @ Gf
-            if H is not None:
-                block += np.einsum("r,rij->ij", w1, H.reshape(len(c), len(idx), len(idx)))
             HX[np.ix_(idx, idx)] += block
         T = self._handle_map(lever)
         hess = T.T @ HX @ T
-        for h, b in enumerate(self._body):
-            if b < 0:
-                continue
-            g, r = gL[3 * h:3 * h + 3], lever[h]
-            hess[6 * b + 3:6 * b + 6, 6 * b + 3:6 * b + 6] += (
-                0.5 * (np.outer(g, r) + np.outer(r, g)) - (g @ r) * np.eye(3))
-        C = np.vstack(rows) @ T if rows else np.zeros((0, self.n))
-        return T.T @ gX, hess, C, (np.concatenate(violation) if violation else np.zeros(0))
+        h = k.moving
+        g, r = gL.reshape(-1, 3)[h], lever[h]
+        geometric = (0.5 * (g[:, :, None] * r[:, None, :] + r[:, :, None] * g[:, None, :])
+                     - np.einsum("hi,hi->h", g, r)[:, None, None] * np.eye(3))
+        blocks = np.zeros((len(self.bodies), 3, 3))
+        np.add.at(blocks, k.body[h], geometric)
+        for b in range(len(self.bodies)):
+            hess[6 * b + 3:6 * b + 6, 6 * b + 3:6 * b + 6] += blocks[b]
+        return T.T @ gX, hess, C @ T, violation - k.c0_constraint
 
     def _free_body(self, kkt: np.ndarray) -> str:
         """The body that moves most in the KKT matrix's null space."""
@@ -417,12 +473,11 @@ class ElasticModel:
         return None
 
     def _store_forces(self, X, lam) -> None:
-        k = 0
+        rows = self._compiled().rows
         for e in self.elements:
             c = e.measure.evaluate(X)[0]
             if e.stiffness is None:
-                e.force = lam[k:k + len(c)].copy()
-                k += len(c)
+                e.force = lam[rows[id(e)]].copy()
             else:
                 e.force = e.stiffness * (c - e.reference) + e.preload
 
