@@ -328,7 +328,7 @@ class ElasticModel:
             if rows is not None:
                 w1, w2 = multipliers[rows], None
                 C[np.ix_(rows, idx)] = Gf
-                violation[rows] = c - e.reference
+                violation[rows] = c
             else:
                 w1 = e.stiffness * (c - e.reference) + e.preload * (scale if e.scaled else 1.0)
                 w2 = e.stiffness
