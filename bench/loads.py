@@ -2,10 +2,13 @@
 Pinocchio (suspkit.loads.statics) against the independent free-body statics of
 suspkit.loads.reference solved with scipy's least squares
 (``scipy.linalg.lstsq``), on the same solved states, in the same process; and
-their largest disagreement. Then the compliant (K&C) evaluation per state:
-the linear elastokinematic model with bushings at the four arm pivots and
-elastic steering and tie rod (suspkit.loads.compliance), against the same
-scipy statics baseline.
+their largest disagreement. Then the compliant evaluations per state, with
+bushings at the arm pivots and elastic steering and tie rod
+(suspkit.loads.compliance), against the same scipy statics baseline: the
+K&C tangent (the 6 x 6 contact compliance, linear), and the compliant
+equilibrium under the load (Newton on the nonlinear problem, the spring
+carrying its rigid-statics force; model build included, rigid statics
+for the preload not).
 
     python bench/loads.py [--corner hardpoints/ecoprt_front.toml] [--states 101] [--repeat 5]
 
@@ -24,7 +27,7 @@ from kinematics import best_of  # bench/kinematics.py: best CPU time of repeated
 from suspkit.hardpoints import load_corner
 from suspkit.linkage import Linkage
 from suspkit.loads.bushings import Bushing, Compliances
-from suspkit.loads.compliance import kc_at
+from suspkit.loads.compliance import Preloads, compliant_loads, kc_at
 from suspkit.loads.load import WheelLoad
 from suspkit.loads.reference import reference_loads
 from suspkit.loads.statics import Statics
@@ -74,8 +77,17 @@ def main() -> None:
         for s in states:
             kc_at(corner, s, comp)
 
+    preloads = [Preloads(statics.solve(s, LOAD).members_N["spring"]) for s in states]
+    iterations = []
+
+    def equilibrium():
+        iterations.clear()
+        for s, pre in zip(states, preloads, strict=True):
+            iterations.append(compliant_loads(corner, s, comp, LOAD, pre).iterations)
+
     t_rigid = best_of(args.repeat, rigid) / len(states) * 1e6
     t_kc = best_of(args.repeat, compliant) / len(states) * 1e6
+    t_eq = best_of(args.repeat, equilibrium) / len(states) * 1e6
     t_ref = best_of(args.repeat, reference) / len(states) * 1e6
     worst = max(disagreement(statics.solve(s, LOAD),
                              reference_loads(corner, s, LOAD, statics.share, lstsq=scipy_lstsq))
@@ -87,6 +99,9 @@ def main() -> None:
     print(f"largest relative disagreement    {worst:9.2e}")
     print(f"compliant K&C (linear, bushings) {t_kc:9.1f} us/state   "
           f"scipy statics / K&C {t_ref / t_kc:5.2f}")
+    print(f"compliant equilibrium (Newton)   {t_eq:9.1f} us/state   "
+          f"scipy statics / it {t_ref / t_eq:5.2f}   "
+          f"{np.mean(iterations):.1f} iterations/state")
 
 
 if __name__ == "__main__":

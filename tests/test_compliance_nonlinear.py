@@ -207,3 +207,34 @@ def test_a_free_body_is_named():
     model.load("load", "rocker", np.array([0.0, 0.0, 100.0]), np.array([80.0, 0.0, 0.0]))
     with pytest.raises(SuspkitInputError, match="rocker can move freely"):
         model.solve()
+
+
+def test_bushed_pickups_share_the_axial_force_by_stiffness():
+    """The loads tables of a bushed corner: with stiff radial rates, an arm's
+    force along its pivot axis is shared by the two bushings' axial rates
+    (3:1 here), where the rigid statics needs a convention ("equal")."""
+    import tomllib
+
+    from suspkit.hardpoints import corner_from_dict
+    from suspkit.loads.analysis import analyze
+    from suspkit.loads.cases import load_cases
+    from suspkit.vehicle import load_vehicle
+
+    data = tomllib.loads(open("hardpoints/ecoprt_front.toml").read())
+    data["bushings"] = {"lca_front": {"radial_N_per_mm": 1e8, "axial_N_per_mm": 3e6},
+                        "lca_rear": {"radial_N_per_mm": 1e8, "axial_N_per_mm": 1e6}}
+    corner = corner_from_dict(data, source="x")
+    table = analyze(corner, [load_cases()["braking_cornering"]], np.array([0.0]),
+                    vehicle=load_vehicle("hardpoints/ecoprt.toml"), axle="front").cases[0].table
+    p = Linkage(corner).solve_path(0.0)[0].points_mm
+    axis = (p["lca_front"] - p["lca_rear"]) / np.linalg.norm(p["lca_front"] - p["lca_rear"])
+
+    def axial(prefix, point):
+        return sum(table[f"{prefix}_{point}_{a}_N"][0] * axis[k] for k, a in enumerate("xyz"))
+
+    total = axial("bushed", "lca_front") + axial("bushed", "lca_rear")
+    assert abs(total) > 100.0
+    assert axial("bushed", "lca_front") / total == pytest.approx(0.75, abs=1e-3)
+    assert axial("chassis", "lca_front") / total == pytest.approx(0.5, abs=1e-3)
+    assert total == pytest.approx(axial("chassis", "lca_front") + axial("chassis", "lca_rear"),
+                                  rel=1e-3)

@@ -8,7 +8,12 @@ load (``fx_N fy_N fz_N mz_Nm``), each member's axial force ``<member>_N``
 ``upright_<point>_{x,y,z}_N`` and magnitude ``upright_<point>_N``, each chassis
 pickup's force on the chassis ``chassis_<point>_{x,y,z}_N`` / ``chassis_<point>_N``,
 ``rack_force_N``, ``arb_torque_Nm``, ``spring_motion_ratio`` and (with a
-vehicle) ``wheel_rate_N_per_m`` = spring rate x MR^2 at that travel.
+vehicle) ``wheel_rate_N_per_m`` = spring rate x MR^2 at that travel. A
+corner with ``[bushings]`` adds the compliant equilibrium's force on the
+chassis at each pickup, ``bushed_<point>_{x,y,z}_N`` / ``bushed_<point>_N``
+(the bushings share what the rigid statics splits by convention, e.g. the
+axial force of an arm), and ``bushed_toe_deg`` / ``bushed_camber_deg``
+(:mod:`suspkit.loads.compliance`).
 """
 
 from __future__ import annotations
@@ -19,6 +24,7 @@ import numpy as np
 
 from suspkit.hardpoints import Corner
 from suspkit.linkage import Linkage, Motion
+from suspkit.loads.bushings import compliances_of
 from suspkit.loads.cases import (
     AxleLoading,
     CaseLoad,
@@ -28,6 +34,7 @@ from suspkit.loads.cases import (
     lateral_forces,
     loads_at,
 )
+from suspkit.loads.compliance import CompliantLoads, compliant_from_rigid
 from suspkit.loads.results import CornerLoads
 from suspkit.loads.statics import Statics
 from suspkit.table import SweepTable
@@ -100,7 +107,8 @@ def _spring_mr(motion) -> np.ndarray:
 
 
 def case_table(case: LoadCase, results: list[CornerLoads], mr: np.ndarray,
-               spring_rate: float | None, meta: dict) -> SweepTable:
+               spring_rate: float | None, meta: dict,
+               bushed: list[CompliantLoads] | None = None) -> SweepTable:
     cols: dict[str, list[float]] = {"travel_mm": [r.travel_mm for r in results]}
     for key in ("fx_N", "fy_N", "fz_N", "mz_Nm"):
         cols[key] = [getattr(r.load, key) for r in results]
@@ -119,6 +127,14 @@ def case_table(case: LoadCase, results: list[CornerLoads], mr: np.ndarray,
     if spring_rate is not None:
         cols["wheel_rate_N_per_m"] = spring_rate * mr**2
     cols["equilibrium_residual_N"] = [r.residual_N for r in results]
+    if bushed:
+        for point in bushed[0].chassis_pickups:
+            forces = np.array([b.chassis_pickups[point].force_N for b in bushed])
+            for k, axis in enumerate("xyz"):
+                cols[f"bushed_{point}_{axis}_N"] = forces[:, k]
+            cols[f"bushed_{point}_N"] = np.linalg.norm(forces, axis=1)
+        cols["bushed_camber_deg"] = [b.camber_deg for b in bushed]
+        cols["bushed_toe_deg"] = [b.toe_deg for b in bushed]
     return SweepTable(case.name, cols, meta={**meta, "case": case.name,
                                               "description": case.description,
                                               "magnitudes": case.summary()})
@@ -131,6 +147,7 @@ def analyze(corner: Corner, cases: list[LoadCase], travel_mm: np.ndarray, *,
     statics at every state."""
     linkage = Linkage(corner)
     statics = Statics(linkage, axial_split)
+    comp = compliances_of(corner)
     motion = linkage.solve_path(travel_mm)
     states = list(motion)
     mr = _spring_mr(motion)
@@ -146,9 +163,11 @@ def analyze(corner: Corner, cases: list[LoadCase], travel_mm: np.ndarray, *,
         cl = case_load(case, loading, corner.source)
         solved = [statics.solve(s, loads_at(cl, motion, i, linkage))
                   for i, s in enumerate(states)]
+        bushed = None if comp.rigid else [compliant_from_rigid(corner, s, comp, r)
+                                          for s, r in zip(states, solved, strict=True)]
         meta_case = {**meta, "inside_wheel_lifted": cl.inside_wheel_lifted}
         results.append(CaseResult(case, cl, tuple(solved),
-                                  case_table(case, solved, mr, rate, meta_case)))
+                                  case_table(case, solved, mr, rate, meta_case, bushed)))
     jacking = {}
     if vehicle is not None:
         jacking = jacking_forces(vehicle, [c for c in cases if c.lateral_g and not c.explicit],

@@ -60,6 +60,12 @@ class Compliances:
             and self.steering_N_per_mm is None and self.rod_N_per_mm is None
 
 
+def compliances_of(corner) -> Compliances:
+    """The ``[bushings]`` of a :class:`~suspkit.hardpoints.Corner` (rigid
+    when its file has none)."""
+    return corner.extra.get("compliances", Compliances({}))
+
+
 def read_compliances(read: Reader, table: dict, points: dict, *, steered: bool,
                      has_rocker: bool) -> Compliances:
     """Validate a ``[bushings]`` table against the corner's points."""

@@ -42,7 +42,7 @@ from suspkit.linkage.topology import CHASSIS, build_topology
 from suspkit.loads.bushings import Bushing, Compliances
 from suspkit.loads.elastic import Affine, Bilinear, Distance, ElasticModel, Equilibrium, cross_rows
 from suspkit.loads.load import WheelLoad, upright_wrench
-from suspkit.loads.results import MEMBER_ENDS, JointForce
+from suspkit.loads.results import MEMBER_ENDS, CornerLoads, JointForce
 
 #: Pinocchio bodies of the kinematics -> bodies of the elastic model (the
 #: McPherson strut's top mount is the strut; the bar's lever is held)
@@ -301,6 +301,14 @@ def compliant_loads(corner: Corner, state: State, comp: Compliances, load: Wheel
         contact_displacement_mm=eq.handles_mm[handles["contact"]] - state.points_mm["contact"],
         upright_rotation_deg=np.degrees(rot),
         **_forces(model, eq, handles, state), iterations=eq.iterations, residual=eq.residual)
+
+
+def compliant_from_rigid(corner: Corner, state: State, comp: Compliances,
+                         rigid: CornerLoads) -> CompliantLoads:
+    """:func:`compliant_loads` under the load of a rigid-statics result of the
+    same state, its spring and drop-link forces as the preloads."""
+    preloads = Preloads(rigid.members_N["spring"], rigid.members_N.get("arb_link", 0.0))
+    return compliant_loads(corner, state, comp, rigid.load, preloads)
 
 
 def _forces(model: ElasticModel, eq: Equilibrium, handles: dict[str, int], state: State) -> dict:

@@ -26,18 +26,13 @@ import numpy as np
 from suspkit import metrics
 from suspkit.hardpoints import Corner
 from suspkit.linkage import Linkage, Motion
-from suspkit.loads.bushings import Compliances
+from suspkit.loads.bushings import Compliances, compliances_of
 from suspkit.loads.cases import CaseLoad, loads_at
-from suspkit.loads.compliance import CompliantLoads, KandC, Preloads, compliant_loads, kc_at
+from suspkit.loads.compliance import CompliantLoads, KandC, compliant_from_rigid, kc_at
 from suspkit.loads.statics import Statics
 from suspkit.table import SweepTable
 
 KC_COLUMNS = [f.name for f in fields(KandC) if f.name not in ("travel_mm", "matrix")]
-
-
-def compliances_of(corner: Corner) -> Compliances:
-    """The corner's ``[bushings]`` (rigid when the file has none)."""
-    return corner.extra.get("compliances", Compliances({}))
 
 
 def kc_sweep(corner: Corner, travel_mm: np.ndarray, case: CaseLoad | None = None) -> SweepTable:
@@ -68,15 +63,10 @@ def loaded_states(linkage: Linkage, motion: Motion, comp: Compliances, case: Cas
     """The compliant equilibrium of each state of ``motion`` (solved by
     ``linkage``) under ``case``, the spring and drop link carrying their
     rigid-statics forces."""
-    corner = linkage.corner
     statics = Statics(linkage)
-    out = []
-    for i, state in enumerate(motion):
-        load = loads_at(case, motion, i, linkage)
-        rigid = statics.solve(state, load)
-        preloads = Preloads(rigid.members_N["spring"], rigid.members_N.get("arb_link", 0.0))
-        out.append(compliant_loads(corner, state, comp, load, preloads))
-    return out
+    return [compliant_from_rigid(linkage.corner, state, comp,
+                                 statics.solve(state, loads_at(case, motion, i, linkage)))
+            for i, state in enumerate(motion)]
 
 
 def _loaded_columns(linkage: Linkage, motion: Motion, comp: Compliances, case: CaseLoad
