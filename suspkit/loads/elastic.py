@@ -63,7 +63,8 @@ class Affine:
     def __init__(self, handles, A, b=None):
         self.handles = tuple(handles)
         self.A = np.asarray(A, dtype=float).reshape(-1, len(self.handles), 3)
-        self.b = np.zeros(len(self.A)) if b is None else np.asarray(b, dtype=float)
+        self.rows = len(self.A)
+        self.b = np.zeros(self.rows) if b is None else np.asarray(b, dtype=float)
 
     def evaluate(self, X):
         c = np.einsum("rkj,kj->r", self.A, X[list(self.handles)]) + self.b
@@ -72,6 +73,8 @@ class Affine:
 
 class Distance:
     """c = |X_b - X_a| (one row)."""
+
+    rows = 1
 
     def __init__(self, a: int, b: int):
         self.handles = (a, b)
@@ -119,7 +122,8 @@ def cross_rows(s: int, u: int, factor: float = 1.0) -> tuple:
 class Element:
     """A measure at work (module doc): ``stiffness`` (m,) N/mm or None for a
     rigid constraint, ``preload`` (m,) its force at the reference, scaled by
-    the load factor when ``scaled``; ``reference`` c0; ``force`` (m,) the
+    the load factor when ``scaled``; ``reference`` c0 (set when the model is
+    first solved); ``force`` (m,) the
     element's force after a solve (dV/dc, or the multiplier)."""
 
     name: str
@@ -127,7 +131,7 @@ class Element:
     stiffness: np.ndarray | None
     preload: np.ndarray
     scaled: bool
-    reference: np.ndarray
+    reference: np.ndarray | None
     force: np.ndarray
 
 
@@ -160,6 +164,12 @@ class _Compiled:
         self.ref = np.array(model._ref, dtype=float).reshape(-1, 3)
         self.is_point = np.array(model._is_point, dtype=bool)
         self.moving = np.flatnonzero(self.body >= 0)
+        self.lever0 = self.ref.copy()
+        points = self.moving[self.is_point[self.moving]]
+        self.lever0[points] -= model.origin0[self.body[points]]
+        for e in model.elements:
+            if e.reference is None:
+                e.reference = e.measure.evaluate(self.ref)[0]
         H3, n = 3 * len(self.body), model.n
         self.T_translation = np.zeros((H3, n))
         for h in self.moving:
@@ -255,13 +265,10 @@ class ElasticModel:
 
     def add(self, name: str, measure, stiffness=None, preload=0.0, scaled=True) -> Element:
         """An element (module doc): ``stiffness`` None = rigid constraint."""
-        c0 = measure.evaluate(np.array(self._ref))[0]
-        m = len(c0)
+        m = measure.rows
         element = Element(name, measure,
-                          None if stiffness is None else np.broadcast_to(
-                              np.asarray(stiffness, dtype=float), (m,)).copy(),
-                          np.broadcast_to(np.asarray(preload, dtype=float), (m,)).copy(),
-                          scaled, c0, np.zeros(m))
+                          None if stiffness is None else np.full(m, stiffness, dtype=float),
+                          np.full(m, preload, dtype=float), scaled, None, np.zeros(m))
         self.elements.append(element)
         return element
 
@@ -356,8 +363,8 @@ class ElasticModel:
         return self.bodies[int(np.argmax(np.abs(null).sum(axis=1)))]
 
     def _reference(self):
-        X, lever = self._pose_handles(self.origin0, np.tile(np.eye(3), (len(self.bodies), 1, 1)))
-        return X, lever, sum(len(e.reference) for e in self.elements if e.stiffness is None)
+        k = self._compiled()
+        return k.ref, k.lever0, len(k.c0_constraint)
 
     def point_map(self, handle: int) -> np.ndarray:
         """(3, n): the handle's displacement per body step at the reference."""
@@ -420,7 +427,7 @@ class ElasticModel:
         B = len(self.bodies)
         origins = self.origin0.copy()
         rotations = np.tile(np.eye(3), (B, 1, 1))
-        m = sum(len(e.reference) for e in self.elements if e.stiffness is None)
+        m = len(self._compiled().c0_constraint)
         lam = np.zeros(m)
         done, increment, iterations, increments = 0.0, first_increment, 0, 0
         history: list[float] = []
