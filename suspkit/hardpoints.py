@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from suspkit.errors import SuspkitInputError
-from suspkit.files import read_text
+from suspkit.files import read_text, write_output_file
 from suspkit.plausibility import check_corner
 from suspkit.suspension_types import (
     ARB_POINTS,
@@ -176,14 +176,14 @@ def corner_to_dict(corner: Corner) -> dict:
     }
 
 
-def write_corner(corner: Corner, path: str | Path) -> Path:
-    """Write ``corner`` to a hardpoint TOML file; I/O problems become input errors."""
-    path = Path(path)
-    try:
-        path.write_text(format_hardpoint_toml(corner_to_dict(corner)))
-    except OSError as err:
-        raise SuspkitInputError(f"cannot write ({err.strerror})", source=str(path)) from None
-    return path
+def write_corner(corner: Corner, path: str | Path, *, option: str = "--out",
+                 force: bool = False, inputs: tuple[Path, ...] = ()) -> Path:
+    """Write ``corner`` to a hardpoint TOML file, atomically and under the
+    overwrite policy (:func:`suspkit.files.write_output_file`: never over an
+    input file or a file suspkit did not write, unless ``force``); problems
+    become input errors."""
+    return write_output_file(Path(path), format_hardpoint_toml(corner_to_dict(corner)),
+                             option=option, force=force, inputs=inputs)
 
 
 def load_corner(path: str | Path) -> Corner:

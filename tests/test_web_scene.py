@@ -363,3 +363,25 @@ def test_camber_to_ground_readout_matches_the_roll_sweep(model):
     straight = model.solve(travel_mm=10.0)
     assert straight.readouts["camber_ground_deg_left"] == pytest.approx(
         straight.readouts["camber_deg_left"], abs=1e-12)
+
+
+def test_save_as_keeps_the_overwrite_policy(tmp_path):
+    """Saving never replaces the input file or a file suspkit did not write;
+    a second save over its own output does."""
+    from suspkit.errors import SuspkitInputError
+    from suspkit.hardpoints import write_corner
+
+    corner = load_corner(FRONT)
+    source = tmp_path / "front.toml"
+    source.write_text(open(FRONT).read())
+    with pytest.raises(SuspkitInputError, match="would overwrite the input file"):
+        write_corner(corner, source, option="Save as", inputs=(source,))
+    foreign = tmp_path / "mine.toml"
+    foreign.write_text("# a user's notes\n")
+    with pytest.raises(SuspkitInputError, match="suspkit did not write it"):
+        write_corner(corner, foreign, option="Save as")
+    assert foreign.read_text() == "# a user's notes\n"
+    edited = tmp_path / "edited.toml"
+    write_corner(corner, edited, option="Save as")
+    write_corner(corner.with_points(uca_outer=[-20.0, 318.0, 285.5]), edited, option="Save as")
+    assert load_corner(edited).points["uca_outer"][0] == pytest.approx(-20.0)

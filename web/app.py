@@ -398,7 +398,8 @@ class Viewer:
     def save_as(self, path: Path) -> Path:
         """Write the (edited) left corner of the selected point's axle as a hardpoint file."""
         i, _ = self._split(self.point_dropdown.value)
-        write_corner(self.axles[i].left_corner, path)
+        inputs = tuple(Path(a.left_corner.source) for a in self.axles if a.left_corner.source)
+        write_corner(self.axles[i].left_corner, path, option="Save as", inputs=inputs)
         self.status.content = f"Saved {path}"
         return path
 
