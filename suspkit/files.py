@@ -17,6 +17,10 @@ from pathlib import Path
 
 from suspkit.errors import SuspkitInputError
 
+#: the largest input file read (bytes): hardpoint, vehicle, study and case files
+#: are a few kB, a SHARK report or road profile a few MB
+MAX_INPUT_BYTES = 64 * 2**20
+
 
 def read_text(path: Path, *, expected: str = "a file", errors: str = "strict") -> str:
     """The UTF-8 text of ``path`` (a leading byte-order mark dropped); missing,
@@ -25,12 +29,17 @@ def read_text(path: Path, *, expected: str = "a file", errors: str = "strict") -
     :class:`SuspkitInputError`."""
     source = str(path)
     try:
-        mode = os.stat(path).st_mode
+        info = os.stat(path)
+        mode = info.st_mode
         if not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
             kind = ("a named pipe" if stat.S_ISFIFO(mode) else "a socket" if stat.S_ISSOCK(mode)
                     else "a device")
             raise SuspkitInputError(f"is {kind}, not a regular file: expected {expected}",
                                     source=source)
+        if stat.S_ISREG(mode) and info.st_size > MAX_INPUT_BYTES:
+            raise SuspkitInputError(f"is {info.st_size / 2**20:.0f} MiB, over the cap of "
+                                    f"{MAX_INPUT_BYTES // 2**20} MiB for an input file: "
+                                    f"expected {expected}", source=source)
         return path.read_text(encoding="utf-8-sig", errors=errors)
     except FileNotFoundError:
         raise SuspkitInputError("file not found", source=source) from None

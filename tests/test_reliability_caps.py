@@ -123,3 +123,12 @@ def test_a_named_pipe_is_refused_not_waited_on(fifo, command, tmp_path):
 def test_a_device_is_refused(capsys):
     assert _line(run_cli(capsys, "validate", "/dev/zero")) == (
         "error: /dev/zero: is a device, not a regular file: expected a TOML file")
+
+
+def test_an_oversized_input_file_is_refused(capsys, tmp_path):
+    """A 65 MiB "hardpoint file" (sparse: no disk used) is refused before it is read."""
+    huge = tmp_path / "huge.toml"
+    with open(huge, "wb") as f:
+        f.truncate(65 * 2**20)
+    line = _line(run_cli(capsys, "validate", huge))
+    assert str(huge) in line and "over the cap of 64 MiB for an input file" in line

@@ -9,7 +9,6 @@ height above the ground and h_1 above the roll axis. Tire values per tire positi
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -17,6 +16,7 @@ import numpy as np
 
 from suspkit.dynamics.tire import DEFAULT_MAGIC_FORMULA, magic_formula_vector
 from suspkit.errors import SuspkitInputError
+from suspkit.hardpoints import read_toml
 from suspkit.hydropneumatic import MODEL_NAME
 from suspkit.hydropneumatic.circuit import Circuit, Strut
 from suspkit.hydropneumatic.modes import StrutLayout, circuit_mode_rates, u1bar_bars
@@ -159,10 +159,7 @@ def load_truck(path: str | Path) -> TruckParams:
     """Read a ``hydropneumatic-14dof`` vehicle file; bad input raises
     :class:`SuspkitInputError` naming the file and key."""
     path = Path(path)
-    try:
-        data = tomllib.loads(path.read_text())
-    except (OSError, tomllib.TOMLDecodeError) as err:
-        raise SuspkitInputError(f"cannot read: {err}", source=str(path)) from None
+    data = read_toml(path)
     if data.get("model") != MODEL_NAME:
         raise SuspkitInputError(f"model must be {MODEL_NAME!r}, got {data.get('model')!r}",
                                 source=str(path), key="model")
