@@ -52,6 +52,11 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
         kinematics = vehicle_kinematics(vehicle, points)
         for table in vehicle_tables(vehicle, kinematics):
             console.print(table)
+        missing = [f"mass.{k}" for k in ("roll_inertia_kgm2", "pitch_inertia_kgm2",
+                                         "yaw_inertia_kgm2") if getattr(vehicle.mass, k) is None]
+        if missing:
+            console.print(f"note: no {', '.join(missing)}: `suspkit design` runs, "
+                          "`suspkit simulate` needs them", highlight=False, markup=False)
     else:
         from suspkit.sweep import design_point  # the linkage solver, only when needed
 

@@ -44,3 +44,17 @@ def test_vehicle_summary_shows_wheelbase_and_both_axles(capsys):
     track = next(line for line in out.splitlines() if line.lstrip("│ ").startswith("track"))
     assert track.count("771.") == 2
     assert "ecoprt_front.toml" in out and "ecoprt_rear.toml" in out
+
+
+def test_a_vehicle_without_inertias_validates_with_a_note(capsys, tmp_path):
+    text = (ROOT / "hardpoints" / "ecoprt.toml").read_text()
+    lines = [line for line in text.splitlines() if "_inertia_kgm2" not in line]
+    path = tmp_path / "design_only.toml"
+    path.write_text("\n".join(lines).replace('corner = "', f'corner = "{ROOT / "hardpoints"}/'))
+    result = run_cli(capsys, "validate", path)
+    assert result.code == 0, result.output
+    flat = " ".join(result.stdout.split())
+    assert "no mass.roll_inertia_kgm2, mass.pitch_inertia_kgm2, mass.yaw_inertia_kgm2" in flat
+    assert "`suspkit simulate` needs them" in flat
+    assert "simulate` needs" not in run_cli(capsys, "validate",
+                                           ROOT / "hardpoints" / "ecoprt.toml").stdout
