@@ -68,3 +68,40 @@ def test_a_case_that_lifts_an_axle_leaves_it_out():
     cases = vehicle_case_loads(load_vehicle("hardpoints/ecoprt.toml"))
     assert set(cases["static"]) == {"front", "rear"}
     assert set(cases["braking"]) == {"front"}     # 1.5 g braking lifts the EcoPRT's rear axle
+
+
+def test_viewer_draws_the_compliant_equilibrium_of_a_bushed_corner(tmp_path):
+    """With [bushings], the "Compliant" box swaps the rigid statics for the
+    compliant equilibrium (bushing forces, loaded camber and toe); a rigid
+    vehicle has the box disabled."""
+    from suspkit.loads.compliance import CompliantLoads, compliant_from_rigid
+    from suspkit.web.app import Viewer
+    from suspkit.web.export import free_port
+    from suspkit.web.model import AxleModel
+    from tests.test_compliance import BUSHED
+
+    path = tmp_path / "front.toml"
+    path.write_text(open("hardpoints/ecoprt_front.toml").read() + BUSHED)
+    corner = load_corner(path)
+    cases = vehicle_case_loads(load_vehicle("hardpoints/ecoprt.toml"))
+    app = Viewer([AxleModel(corner, "front")], "bushed", port=free_port(), load_cases=cases)
+    try:
+        assert not app.bushed_checkbox.disabled
+        app.load_dropdown.value = "braking"
+        app.refresh_loads()
+        rigid = app.loads["front"]
+        app.bushed_checkbox.value = True
+        app.refresh_loads()
+        bushed = app.loads["front"]
+        assert isinstance(bushed, CompliantLoads) and "toe deg (bushed)" in app.load_readout.content
+        expected = compliant_from_rigid(corner, app.states[0].left, corner.extra["compliances"],
+                                        rigid)
+        np.testing.assert_allclose(bushed.chassis_pickups["lca_front"].force_N,
+                                   expected.chassis_pickups["lca_front"].force_N)
+        assert abs(bushed.toe_deg) > 0.05        # braking toes the bushed corner (0.145 deg)
+    finally:
+        app.stop()
+
+
+def test_the_compliant_box_is_disabled_without_bushings(viewer):
+    assert viewer.bushed_checkbox.disabled

@@ -23,7 +23,9 @@ from suspkit.fields import field
 from suspkit.hardpoints import write_corner
 from suspkit.linkage import Linkage
 from suspkit.loads.arrows import force_arrows
+from suspkit.loads.bushings import compliances_of
 from suspkit.loads.cases import CaseLoad, loads_at
+from suspkit.loads.compliance import compliant_from_rigid
 from suspkit.loads.load import WheelLoad
 from suspkit.loads.statics import Statics
 from suspkit.sweep import bump_sweep
@@ -122,6 +124,11 @@ class Viewer:
                 "Load case", (NO_LOAD, CUSTOM_LOAD, *self.load_cases), initial_value=NO_LOAD)
             self.custom_load = gui.add_vector3("Custom Fx Fy Fz (N)", (0.0, 0.0, 3000.0),
                                                step=100.0)
+            self.bushed_checkbox = gui.add_checkbox(
+                "Compliant (bushings)", initial_value=False,
+                disabled=all(compliances_of(m.left_corner).rigid for m in self.axles),
+                hint="The compliant equilibrium of a corner with [bushings]: bushing forces "
+                     "at the pickups, loaded camber and toe")
             self.load_readout = gui.add_markdown("")
         with gui.add_folder("Hardpoints", expand_by_default=False):
             self.point_dropdown = gui.add_dropdown("Point", self._point_options())
@@ -148,6 +155,7 @@ class Viewer:
         self.save_button.on_click(lambda _e: self._save_clicked())
         self.load_dropdown.on_update(lambda _e: self.refresh_loads())
         self.custom_load.on_update(lambda _e: self.refresh_loads())
+        self.bushed_checkbox.on_update(lambda _e: self.refresh_loads())
 
     def apply_camera(self, view: str) -> None:
         """Move every connected client's camera to the preset ``view``."""
@@ -238,6 +246,7 @@ class Viewer:
         with self._lock:
             chosen = self.load_dropdown.value != NO_LOAD
             self.loads = {}
+            bushed = {}
             rows = ["| member (+ tension) | " + " | ".join(m.name for m in self.axles) + " |",
                     "|---|" + "---|" * len(self.axles)]
             for model, state in zip(self.axles, self.states, strict=True):
@@ -249,6 +258,10 @@ class Viewer:
                     continue
                 statics = self._statics_of(model)
                 loads = statics.solve(state.left, self._wheel_load(model, state, statics))
+                comp = compliances_of(model.left_corner)
+                if self.bushed_checkbox.value and not comp.rigid:
+                    loads = compliant_from_rigid(model.left_corner, state.left, comp, loads)
+                    bushed[model.name] = loads
                 self.loads[model.name] = loads
                 arrows = force_arrows(loads, state.left.points_mm, ARROW_MM_PER_N)
                 colors = np.repeat(arrows.colors[:, None, :], 2, axis=1)
@@ -260,9 +273,13 @@ class Viewer:
                 rows += [f"| {k} N | " + " | ".join(
                     f"{self.loads[m.name].members_N[k]:+.0f}" if m.name in self.loads else "-"
                     for m in self.axles) + " |" for k in members]
+                rows += [f"| {k} deg (bushed) | " + " | ".join(
+                    f"{getattr(bushed[m.name], k + '_deg'):+.3f}" if m.name in bushed else "-"
+                    for m in self.axles) + " |" for k in ("camber", "toe") if bushed]
                 self.load_readout.content = "\n".join(rows) + (
-                    "\n\nleft wheel; arrows: force on the chassis (black), tire force "
-                    "(green), members red = tension, blue = compression; 50 mm per kN")
+                    "\n\nleft wheel; arrows: force on the chassis (black; the bushings' "
+                    "forces when compliant), tire force (green), members red = tension, "
+                    "blue = compression; 50 mm per kN")
             else:
                 self.load_readout.content = ""
 

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from suspkit.loads.compliance import CompliantLoads
 from suspkit.loads.results import MEMBER_ENDS, CornerLoads
 
 TENSION_RGB = (192, 57, 43)
@@ -44,10 +45,11 @@ def _arrow(start: np.ndarray, vector: np.ndarray) -> list[np.ndarray]:
             np.array([end, back - HEAD_SPREAD * head * side])]
 
 
-def force_arrows(loads: CornerLoads, points_mm: dict[str, np.ndarray],
+def force_arrows(loads: CornerLoads | CompliantLoads, points_mm: dict[str, np.ndarray],
                  mm_per_N: float) -> Arrows:
-    """The arrows of one loaded state: members between their ends, pickup and
-    tire forces from their points, ``mm_per_N`` long per newton."""
+    """The arrows of one loaded state (rigid statics or the compliant
+    equilibrium): members between their ends, pickup and tire forces from
+    their points, ``mm_per_N`` long per newton."""
     segments, colors, names = [], [], []
 
     def add(name: str, parts: list[np.ndarray], rgb: tuple[int, int, int]) -> None:
