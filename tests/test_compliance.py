@@ -219,6 +219,7 @@ def test_kc_command_writes_the_sweep_layout(capsys, tmp_path):
     assert 1.3 * change < row["toe_loaded_linear_deg"] - row["toe_deg"] < 1.7 * change
     assert abs(row["rig_force_N"]) < 0.02 * row["fz_N"] and row["newton_iterations"] >= 2
     assert row["tie_rod_N"] != 0.0 and row["chassis_lca_front_N"] > 0.0
+    assert row["loaded_steer_per_aligning_deg_per_kNm"] != row["steer_per_aligning_deg_per_kNm"]
 
 
 def test_kc_of_a_rigid_corner_says_so(capsys, tmp_path):

@@ -238,3 +238,50 @@ def test_bushed_pickups_share_the_axial_force_by_stiffness():
     assert axial("chassis", "lca_front") / total == pytest.approx(0.5, abs=1e-3)
     assert total == pytest.approx(axial("chassis", "lca_front") + axial("chassis", "lca_rear"),
                                   rel=1e-3)
+
+
+@pytest.mark.parametrize("name", ["ecoprt_front", "macpherson_hatchback", "pullrod_fsae"])
+def test_kc_about_the_loaded_state_is_its_exact_tangent(name):
+    """The K&C matrix about a loaded state equals central differences of the
+    nonlinear solve in each contact force (spring and bar forces held; the
+    spin torque all on the upright, so that a change of Fx is only that), and
+    stays symmetric (conservative loads). (A moment's columns are the pure
+    world moment; the solve applies a moment as constant-force couples, which
+    turn with the upright: they differ by its rotation, a few %.)"""
+    from dataclasses import replace
+
+    from suspkit.loads.compliance import kc_at
+
+    load = replace(LOAD, spin_torque_to_chassis=0.0, spin_torque_to_upright=1.0)
+    corner, comp = with_bushings(name, **links_for(name))
+    linkage = Linkage(corner)
+    state = linkage.solve_path(10.0)[0]
+    _, pre = preloads(linkage, state, load)
+    base = compliant_loads(corner, state, comp, load, pre)
+    G = base.kc.matrix
+
+    def solved(**change):
+        return compliant_loads(corner, state, comp, replace(load, **change), pre)
+
+    for column, key, step, unit in ((0, "fx_N", 1.0, 1.0), (1, "fy_N", 1.0, 1.0),
+                                    (2, "fz_N", 1.0, 1.0)):
+        plus = solved(**{key: getattr(load, key) + step})
+        minus = solved(**{key: getattr(load, key) - step})
+        move = (plus.contact_displacement_mm - minus.contact_displacement_mm) / (2 * step * unit)
+        turn = Rotation.from_matrix(
+            Rotation.from_rotvec(np.radians(plus.upright_rotation_deg)).as_matrix()
+            @ Rotation.from_rotvec(np.radians(minus.upright_rotation_deg)).as_matrix().T
+        ).as_rotvec() / (2 * step * unit)
+        np.testing.assert_allclose(G[:3, column], move, rtol=1e-5, atol=1e-7 * np.abs(move).max())
+        np.testing.assert_allclose(G[3:, column], turn, rtol=1e-5, atol=1e-7 * np.abs(turn).max())
+    for rows in (slice(0, 3), slice(3, 6)):
+        for cols in (slice(0, 3), slice(3, 6)):
+            block, mirror = G[rows, cols], G[cols, rows].T
+            assert np.abs(block - mirror).max() <= 1e-6 * np.abs(block).max() + 1e-15
+    at_rest = compliant_loads(corner, state, comp, load.scaled(1e-6),
+                              Preloads(pre.spring_N * 1e-6, pre.arb_link_N * 1e-6))
+    kc_at_zero = kc_at(corner, state, comp)
+    np.testing.assert_allclose(at_rest.kc.matrix, kc_at_zero.matrix, rtol=1e-4,
+                               atol=1e-6 * np.abs(kc_at_zero.matrix).max())
+    assert abs(base.kc.steer_per_lateral_deg_per_kN
+               - kc_at_zero.steer_per_lateral_deg_per_kN) > 1e-4   # the preload shows

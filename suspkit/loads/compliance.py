@@ -217,9 +217,17 @@ def contact_compliance(corner: Corner, state: State, comp: Compliances) -> np.nd
 
 
 def kc_at(corner: Corner, state: State, comp: Compliances) -> KandC:
-    """The K&C values of one state."""
-    G = contact_compliance(corner, state, comp)
-    spin, ys = state.spin_axis[None, :], corner.y_sign
+    """The K&C values of one state (at zero load)."""
+    p = state.points_mm
+    return _kandc(corner, contact_compliance(corner, state, comp), state.travel_mm,
+                  state.spin_axis, p["contact"], p["wheel_center"])
+
+
+def _kandc(corner: Corner, G: np.ndarray, travel_mm: float, spin: np.ndarray,
+           contact: np.ndarray, wheel_center: np.ndarray) -> KandC:
+    """The K&C values of a contact compliance G with the wheel's spin axis
+    and contact and wheel-center positions (mm)."""
+    spin, ys = spin[None, :], corner.y_sign
 
     def angle_rates(column: int) -> tuple[float, float]:
         camber, toe = metrics.camber_toe_rates_deg_per_mm(spin, G[3:, column][None, :], ys)
@@ -228,11 +236,11 @@ def kc_at(corner: Corner, state: State, comp: Compliances) -> KandC:
     steer_y, camber_y = angle_rates(1)
     steer_x, camber_x = angle_rates(0)
     steer_mz, _ = angle_rates(5)
-    wc = state.points_mm["wheel_center"] - state.points_mm["contact"]
+    wc = wheel_center - contact
     # wheel-center displacement = contact displacement + rotation x (wc - contact)
     move = G[:3] + np.cross(G[3:].T, wc).T
     return KandC(
-        travel_mm=state.travel_mm, matrix=G,
+        travel_mm=travel_mm, matrix=G,
         steer_per_lateral_deg_per_kN=steer_y, steer_per_longitudinal_deg_per_kN=steer_x,
         steer_per_aligning_deg_per_kNm=steer_mz * 1000.0,
         camber_per_lateral_deg_per_kN=camber_y, camber_per_longitudinal_deg_per_kN=camber_x,
@@ -255,8 +263,11 @@ class CompliantLoads:
     (bushing forces, N, world; moments not reported); ``rack_force_N`` the
     steering system's force on the rack along +y; ``rig_force_N`` the rig's
     vertical force on the wheel center (0 for a rigid corner, the bushings'
-    small share of the vertical load otherwise); ``iterations`` of Newton,
-    ``residual`` the largest generalized force left (N, N mm)."""
+    small share of the vertical load otherwise); ``kc`` the K&C values about
+    this loaded state (its tangent, the preload's geometric stiffness
+    included; incremental loads at the displaced contact point);
+    ``iterations`` of Newton, ``residual`` the largest generalized force
+    left (N, N mm)."""
 
     travel_mm: float
     load: WheelLoad
@@ -271,6 +282,7 @@ class CompliantLoads:
     chassis_pickups: dict[str, JointForce]
     rack_force_N: float | None
     rig_force_N: float
+    kc: KandC
     iterations: int
     residual: float
 
@@ -292,15 +304,19 @@ def compliant_loads(corner: Corner, state: State, comp: Compliances, load: Wheel
     linear = spin + np.cross(step, spin)
     camber, toe = _angles(corner, R @ spin)
     camber_lin, toe_lin = _angles(corner, linear / np.linalg.norm(linear))
+    P = np.vstack([model.point_map(handles["contact"], eq), model.rotation_map("upright")])
+    contact = eq.handles_mm[handles["contact"]]
+    kc = _kandc(corner, P @ model.compliance_at(eq, P.T), state.travel_mm, R @ spin, contact,
+                eq.handles_mm[handles["wheel_center"]])
     angle = np.arccos(np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0))
     vee = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
     rot = vee * (angle / (2.0 * np.sin(angle)) if angle > 1e-12 else 0.5)
     return CompliantLoads(
         travel_mm=state.travel_mm, load=load, camber_deg=camber, toe_deg=toe,
         camber_linear_deg=camber_lin, toe_linear_deg=toe_lin,
-        contact_displacement_mm=eq.handles_mm[handles["contact"]] - state.points_mm["contact"],
-        upright_rotation_deg=np.degrees(rot),
-        **_forces(model, eq, handles, state), iterations=eq.iterations, residual=eq.residual)
+        contact_displacement_mm=contact - state.points_mm["contact"],
+        upright_rotation_deg=np.degrees(rot), **_forces(model, eq, handles, state), kc=kc,
+        iterations=eq.iterations, residual=eq.residual)
 
 
 def compliant_from_rigid(corner: Corner, state: State, comp: Compliances,

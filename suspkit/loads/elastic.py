@@ -140,8 +140,9 @@ class Equilibrium:
     """A solved state: body ``origins_mm`` (B, 3) and ``rotations`` (B, 3, 3)
     from the reference, handle positions ``handles_mm`` (H, 3), every
     element's force per row (``forces``), the Newton ``iterations`` and load
-    ``increments``, the largest generalized force ``residual`` (N, N mm) and
-    the step sizes of the last increment's iterations (``step_history``)."""
+    ``increments``, the largest generalized force ``residual`` (N, N mm),
+    the step sizes of the last increment's iterations (``step_history``) and
+    the constraints' ``multipliers`` (their forces, in row order)."""
 
     origins_mm: np.ndarray
     rotations: np.ndarray
@@ -151,6 +152,7 @@ class Equilibrium:
     increments: int
     residual: float
     step_history: tuple[float, ...]
+    multipliers: np.ndarray
 
 
 class _Compiled:
@@ -366,9 +368,11 @@ class ElasticModel:
         k = self._compiled()
         return k.ref, k.lever0, len(k.c0_constraint)
 
-    def point_map(self, handle: int) -> np.ndarray:
-        """(3, n): the handle's displacement per body step at the reference."""
-        X, lever, _ = self._reference()
+    def point_map(self, handle: int, at: Equilibrium | None = None) -> np.ndarray:
+        """(3, n): the handle's displacement per body step at the reference
+        (or at the equilibrium ``at``)."""
+        lever = self._reference()[1] if at is None else \
+            self._pose_handles(at.origins_mm, at.rotations)[1]
         return self._handle_map(lever)[3 * handle:3 * handle + 3]
 
     def rotation_map(self, body: str) -> np.ndarray:
@@ -388,6 +392,15 @@ class ElasticModel:
         grad, K, C, _ = self._linearize(X, lever, 0.0, np.zeros(m))
         if loads is None:
             loads = -(self._linearize(X, lever, 1.0, np.zeros(m))[0] - grad)[:, None]
+        return self._kkt_solve(K, C, np.vstack([loads, np.zeros((m, loads.shape[1]))]))[:self.n]
+
+    def compliance_at(self, at: Equilibrium, loads: np.ndarray) -> np.ndarray:
+        """Body steps (n, m) under small extra generalized loads (n, m) about
+        the loaded equilibrium ``at``: its exact tangent stiffness (material
+        plus the preload's geometric stiffness, with its multipliers)."""
+        X, lever = self._pose_handles(at.origins_mm, at.rotations)
+        _, K, C, _ = self._linearize(X, lever, 1.0, at.multipliers)
+        m = len(at.multipliers)
         return self._kkt_solve(K, C, np.vstack([loads, np.zeros((m, loads.shape[1]))]))[:self.n]
 
     def _kkt_solve(self, K, C, rhs):
@@ -450,7 +463,7 @@ class ElasticModel:
         residual = float(np.abs(grad + C.T @ lam).max()) if self.n else 0.0
         self._store_forces(X, lam)
         return Equilibrium(origins, rotations, X, {e.name: e.force.copy() for e in self.elements},
-                           iterations, increments, residual, tuple(history))
+                           iterations, increments, residual, tuple(history), lam.copy())
 
     def _newton(self, origins, rotations, lam, start, scale, max_iterations, step_tol_mm):
         """Newton from the equilibrium at load factor ``start`` to ``scale``;

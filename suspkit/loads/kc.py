@@ -12,9 +12,11 @@ the nonlinear problem) and ``camber_loaded_linear_deg
 toe_loaded_linear_deg`` (the same to first order), ``contact_dx_mm
 contact_dy_mm contact_dz_mm`` (the contact point's compliant displacement),
 each member's axial force ``<member>_N`` (+ = tension), the bushing force on
-the chassis at each pivot ``chassis_<point>_N`` (magnitude), ``rig_force_N``
-and ``newton_iterations``. Steer + = left; the rig holds the wheel center's
-height (see :mod:`suspkit.loads.compliance`).
+the chassis at each pivot ``chassis_<point>_N`` (magnitude), the K&C values
+about the loaded state ``loaded_<K&C column>`` (the preload's geometric
+stiffness included), ``rig_force_N`` and ``newton_iterations``. Steer + =
+left; the rig holds the wheel center's height (see
+:mod:`suspkit.loads.compliance`).
 """
 
 from __future__ import annotations
@@ -84,6 +86,8 @@ def _loaded_columns(linkage: Linkage, motion: Motion, comp: Compliances, case: C
         cols[f"{member}_N"] = [s.members_N[member] for s in states]
     for point in first.chassis_pickups:
         cols[f"chassis_{point}_N"] = [s.chassis_pickups[point].magnitude_N for s in states]
+    for name in KC_COLUMNS:
+        cols[f"loaded_{name}"] = [getattr(s.kc, name) for s in states]
     cols["rig_force_N"] = [s.rig_force_N for s in states]
     cols["newton_iterations"] = [s.iterations for s in states]
     return cols

@@ -92,8 +92,8 @@ def corner_figure(loads: CornerLoads, points_mm: dict[str, np.ndarray], title: s
 
 def kc_figure(table: SweepTable) -> Figure:
     """One panel per K&C column of a :func:`~suspkit.loads.kc.kc_sweep` table
-    against wheel travel, and the kinematic + compliant camber and toe curves
-    when the table has a load case."""
+    against wheel travel (with the values about the loaded state), and the
+    kinematic + compliant camber and toe curves when the table has a load case."""
     names = list(KC_COLUMNS)
     loaded = "toe_loaded_deg" in table
     n = len(names) + (2 if loaded else 0)
@@ -102,7 +102,10 @@ def kc_figure(table: SweepTable) -> Figure:
     axes = fig.subplots(rows, 3).ravel()
     x = table["travel_mm"]
     for ax, name in zip(axes, names, strict=False):
-        ax.plot(x, table[name])
+        ax.plot(x, table[name], label="at zero load")
+        if f"loaded_{name}" in table:
+            ax.plot(x, table[f"loaded_{name}"], label=f"about {table.meta['case']}")
+            ax.legend(fontsize=7)
         ax.set_title(name, fontsize=8)
     if loaded:
         for ax, (kin, load) in zip(axes[len(names):], (("camber_deg", "camber_loaded_deg"),
