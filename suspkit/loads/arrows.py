@@ -10,8 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from suspkit.loads.compliance import CompliantLoads
-from suspkit.loads.results import MEMBER_ENDS, CornerLoads
+from suspkit.loads.results import MEMBER_ENDS, MemberForces
 
 TENSION_RGB = (192, 57, 43)
 COMPRESSION_RGB = (36, 113, 163)
@@ -45,7 +44,7 @@ def _arrow(start: np.ndarray, vector: np.ndarray) -> list[np.ndarray]:
             np.array([end, back - HEAD_SPREAD * head * side])]
 
 
-def force_arrows(loads: CornerLoads | CompliantLoads, points_mm: dict[str, np.ndarray],
+def force_arrows(loads: MemberForces, points_mm: dict[str, np.ndarray],
                  mm_per_N: float) -> Arrows:
     """The arrows of one loaded state (rigid statics or the compliant
     equilibrium): members between their ends, pickup and tire forces from

@@ -42,7 +42,7 @@ from suspkit.linkage.topology import CHASSIS, build_topology
 from suspkit.loads.bushings import Bushing, Compliances
 from suspkit.loads.elastic import Affine, Bilinear, Distance, ElasticModel, Equilibrium, cross_rows
 from suspkit.loads.load import WheelLoad, cross3, upright_wrench
-from suspkit.loads.results import MEMBER_ENDS, CornerLoads, JointForce
+from suspkit.loads.results import MEMBER_ENDS, CornerLoads, JointForce, MemberForces
 
 #: Pinocchio bodies of the kinematics -> bodies of the elastic model (the
 #: McPherson strut's top mount is the strut; the bar's lever is held)
@@ -249,8 +249,9 @@ def _kandc(corner: Corner, G: np.ndarray, travel_mm: float, spin: np.ndarray,
 
 
 @dataclass(frozen=True, eq=False)
-class CompliantLoads:
-    """The compliant equilibrium of one state under ``load`` (module doc).
+class CompliantLoads(MemberForces):
+    """The compliant equilibrium of one state under ``load`` (module doc;
+    :class:`~suspkit.loads.results.MemberForces`).
 
     ``camber_deg`` / ``toe_deg``: kinematic plus compliant (spec signs);
     ``camber_linear_deg`` / ``toe_linear_deg`` the same to first order (the
@@ -269,18 +270,12 @@ class CompliantLoads:
     ``iterations`` of Newton, ``residual`` the largest generalized force
     left (N, N mm)."""
 
-    travel_mm: float
-    load: WheelLoad
     camber_deg: float
     toe_deg: float
     camber_linear_deg: float
     toe_linear_deg: float
     contact_displacement_mm: np.ndarray
     upright_rotation_deg: np.ndarray
-    members_N: dict[str, float]
-    upright_joints: dict[str, JointForce]
-    chassis_pickups: dict[str, JointForce]
-    rack_force_N: float | None
     rig_force_N: float
     kc: KandC
     iterations: int

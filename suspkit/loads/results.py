@@ -71,32 +71,39 @@ def member_end_forces(members_N: dict[str, float], points_mm: dict[str, np.ndarr
 
 
 @dataclass(frozen=True, eq=False)
-class CornerLoads:
-    """Static equilibrium of one corner at one solved state under ``load``.
-
-    ``members_N``: axial force of each two-force member of this corner
-    (:data:`MEMBER_ENDS`, + = tension; the damper carries none in a static
-    state). ``upright_joints``: force on the upright at each of its joints
-    (ball joints, link ends on the upright; ``strut_lower`` of a McPherson
-    carries the strut's bending moment too). ``chassis_pickups``: force on the
-    chassis at each chassis point (arm pivots split per ``axial_split``; the
-    rack end and ``arb_pivot`` with their moments, the bar's own torque
-    excluded). ``joint_wrenches``: wrench from parent to child through every
-    tree joint of the Pinocchio model, at the joint's point (N, N m).
-    ``rack_force_N``: force the steering system applies to the rack along +y
-    (None when not steered). ``spin_torque_to_chassis_Nm``: the wheel torque
-    reacted by the chassis (drive shaft / inboard brake). ``residual_N``:
-    largest equilibrium residual (N, or N m for torques)."""
+class MemberForces:
+    """The forces of one loaded state that drawings and tables read:
+    ``members_N`` the axial force of each two-force member (:data:`MEMBER_ENDS`,
+    + = tension), ``upright_joints`` the force on the upright at each of its
+    joints, ``chassis_pickups`` the force on the chassis at each chassis point,
+    ``rack_force_N`` the steering system's force on the rack along +y (None
+    when not steered); at ``travel_mm`` under ``load``."""
 
     travel_mm: float
-    rack_mm: float
     load: WheelLoad
-    axial_split: float
     members_N: dict[str, float]
     upright_joints: dict[str, JointForce]
     chassis_pickups: dict[str, JointForce]
-    joint_wrenches: dict[str, JointForce]
     rack_force_N: float | None
+
+
+@dataclass(frozen=True, eq=False)
+class CornerLoads(MemberForces):
+    """Static equilibrium of one corner at one solved state under ``load``
+    (rigid linkage; :class:`MemberForces`).
+
+    The damper carries no force in a static state; ``strut_lower`` of a
+    McPherson carries the strut's bending moment too; arm pivots are split
+    per ``axial_split``; the rack end and ``arb_pivot`` carry their moments,
+    the bar's own torque excluded. ``joint_wrenches``: wrench from parent to
+    child through every tree joint of the Pinocchio model, at the joint's
+    point (N, N m). ``spin_torque_to_chassis_Nm``: the wheel torque reacted by
+    the chassis (drive shaft / inboard brake). ``residual_N``: largest
+    equilibrium residual (N, or N m for torques)."""
+
+    rack_mm: float
+    axial_split: float
+    joint_wrenches: dict[str, JointForce]
     spin_torque_to_chassis_Nm: float
     residual_N: float
 
