@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import typer
 
-from suspkit.cli.loads_cmd import resolve
+from suspkit.cli.loads_cmd import print_notes, resolve
 from suspkit.cli.options import DEFAULT_BUMP, DEFAULT_STEPS, parse_range, parse_steps
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, OutputFolder
@@ -65,6 +65,7 @@ def kc(
         (stage / "report.html").write_text(kc_report_html(table, png), encoding="utf-8")
     print(f"{corner.name} ({corner.type}, {file}): {n} states"
           + ("  (no [bushings]: rigid, every compliance is 0)" if table.meta["rigid"] else ""))
+    print_notes(f"case {case}", table.meta.get("notes", []))
     i0 = int(np.argmin(np.abs(table["travel_mm"])))
     for name in KC_COLUMNS:
         print(f"  {name:<40} {table[name][i0]:+.4g}")

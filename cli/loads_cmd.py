@@ -32,6 +32,14 @@ def register(app: typer.Typer) -> None:
     app.command("loads")(loads)
 
 
+def print_notes(what: str, notes: list[str]) -> None:
+    """One line for the states of ``what`` that have no compliant equilibrium
+    (their columns are empty), with the first reason."""
+    if notes:
+        print(f"note: {what}: {len(notes)} state(s) without a compliant equilibrium, "
+              f"left empty; first at {notes[0]}")
+
+
 def resolve(file: Path, vehicle_file: Path | None, axle: str | None):
     """(corner, vehicle or None, axle name or None) from the arguments."""
     if axle is not None and axle not in ("front", "rear"):
@@ -105,7 +113,7 @@ def write_outputs(analysis: LoadsAnalysis, out: Path) -> list[Path]:
                  for c in columns) for r in rows]
     (out / "envelope.csv").write_text("\n".join(lines) + "\n")
     meta = dict(analysis.cases[0].table.meta) if analysis.cases else {}
-    for key in ("case", "description", "magnitudes", "inside_wheel_lifted"):
+    for key in ("case", "description", "magnitudes", "inside_wheel_lifted", "bushed_notes"):
         meta.pop(key, None)
     meta["cases"] = {r.case.name: r.case.summary() for r in analysis.cases}
     meta["jacking_force_N"] = analysis.jacking_N
@@ -183,6 +191,8 @@ def loads(
           f"{len(names)} cases x {n} states")
     if lifted:
         print(f"left out (they lift the axle off the ground): {', '.join(lifted)}")
+    for result in analysis.cases:
+        print_notes(f"{result.case.name} (bushed_* columns)", result.table.meta["bushed_notes"])
     print(f"{'member':<10} {'max tension N':>14} {'case @ travel':<28} "
           f"{'max compression N':>18} case @ travel")
     for env in analysis.envelope:

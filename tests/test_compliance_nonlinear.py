@@ -285,3 +285,30 @@ def test_kc_about_the_loaded_state_is_its_exact_tangent(name):
                                atol=1e-6 * np.abs(kc_at_zero.matrix).max())
     assert abs(base.kc.steer_per_lateral_deg_per_kN
                - kc_at_zero.steer_per_lateral_deg_per_kN) > 1e-4   # the preload shows
+
+
+def test_bushings_too_soft_for_a_case_leave_its_states_empty(capsys, tmp_path):
+    """100 N/mm bushings cannot hold 3 g bump (the spring's thrust buckles the
+    arms): loads and kc still write every table, the bushed columns of those
+    states empty (NaN in CSV, null in JSON), and say so in one note per case."""
+    import json
+
+    from tests.cli_run import run_cli
+
+    soft = "{ radial_N_per_mm = 100.0, axial_N_per_mm = 30.0 }"
+    path = tmp_path / "soft.toml"
+    path.write_text(open("hardpoints/ecoprt_front.toml").read() + "\n[bushings]\n" + "".join(
+        f"{p} = {soft}\n" for p in ("lca_front", "lca_rear", "uca_front", "uca_rear")))
+    result = run_cli(capsys, "loads", path, "--vehicle", "hardpoints/ecoprt.toml", "--axle",
+                     "front", "--case", "bump", "--case", "static", "--steps", "3",
+                     "--out", tmp_path / "loads")
+    assert result.code == 0, result.output
+    assert "note: bump (bushed_* columns): 3 state(s) without a compliant equilibrium" \
+        in result.stdout and "too soft to hold it" in result.stdout
+    rows = json.loads((tmp_path / "loads" / "bump.json").read_text())["rows"]
+    assert rows[1]["bushed_lca_front_N"] is None and rows[1]["spring_N"] < 0.0
+    static = json.loads((tmp_path / "loads" / "static.json").read_text())["rows"]
+    assert static[1]["bushed_lca_front_N"] > 0.0
+    result = run_cli(capsys, "kc", path, "--vehicle", "hardpoints/ecoprt.toml", "--axle",
+                     "front", "--case", "bump", "--steps", "3", "--out", tmp_path / "kc")
+    assert result.code == 0 and "note: case bump: 3 state(s)" in result.stdout

@@ -34,7 +34,7 @@ from suspkit.loads.cases import (
     lateral_forces,
     loads_at,
 )
-from suspkit.loads.compliance import CompliantLoads, compliant_from_rigid
+from suspkit.loads.compliance import CompliantLoads, column, compliant_states, template
 from suspkit.loads.results import CornerLoads
 from suspkit.loads.statics import Statics
 from suspkit.table import SweepTable
@@ -108,7 +108,11 @@ def _spring_mr(motion) -> np.ndarray:
 
 def case_table(case: LoadCase, results: list[CornerLoads], mr: np.ndarray,
                spring_rate: float | None, meta: dict,
-               bushed: list[CompliantLoads] | None = None) -> SweepTable:
+               bushed: list[CompliantLoads | None] | None = None,
+               first: CompliantLoads | None = None) -> SweepTable:
+    """One case's table (module doc); ``bushed`` the compliant equilibrium of
+    each state (None where the bushings cannot hold it: empty cells) and
+    ``first`` the state that names its columns."""
     cols: dict[str, list[float]] = {"travel_mm": [r.travel_mm for r in results]}
     for key in ("fx_N", "fy_N", "fz_N", "mz_Nm"):
         cols[key] = [getattr(r.load, key) for r in results]
@@ -128,13 +132,14 @@ def case_table(case: LoadCase, results: list[CornerLoads], mr: np.ndarray,
         cols["wheel_rate_N_per_m"] = spring_rate * mr**2
     cols["equilibrium_residual_N"] = [r.residual_N for r in results]
     if bushed:
-        for point in bushed[0].chassis_pickups:
-            forces = np.array([b.chassis_pickups[point].force_N for b in bushed])
+        for point in first.chassis_pickups:
+            forces = np.array([[np.nan] * 3 if b is None else b.chassis_pickups[point].force_N
+                               for b in bushed])
             for k, axis in enumerate("xyz"):
                 cols[f"bushed_{point}_{axis}_N"] = forces[:, k]
             cols[f"bushed_{point}_N"] = np.linalg.norm(forces, axis=1)
-        cols["bushed_camber_deg"] = [b.camber_deg for b in bushed]
-        cols["bushed_toe_deg"] = [b.toe_deg for b in bushed]
+        cols["bushed_camber_deg"] = column(bushed, lambda b: b.camber_deg)
+        cols["bushed_toe_deg"] = column(bushed, lambda b: b.toe_deg)
     return SweepTable(case.name, cols, meta={**meta, "case": case.name,
                                               "description": case.description,
                                               "magnitudes": case.summary()})
@@ -163,11 +168,15 @@ def analyze(corner: Corner, cases: list[LoadCase], travel_mm: np.ndarray, *,
         cl = case_load(case, loading, corner.source)
         solved = [statics.solve(s, loads_at(cl, motion, i, linkage))
                   for i, s in enumerate(states)]
-        bushed = None if comp.rigid else [compliant_from_rigid(corner, s, comp, r)
-                                          for s, r in zip(states, solved, strict=True)]
-        meta_case = {**meta, "inside_wheel_lifted": cl.inside_wheel_lifted}
+        bushed, notes, first = None, [], None
+        if not comp.rigid:
+            bushed, notes = compliant_states(corner, states, comp, solved)
+            first = template(bushed, corner, states[0], comp)
+        meta_case = {**meta, "inside_wheel_lifted": cl.inside_wheel_lifted,
+                     "bushed_notes": notes}
         results.append(CaseResult(case, cl, tuple(solved),
-                                  case_table(case, solved, mr, rate, meta_case, bushed)))
+                                  case_table(case, solved, mr, rate, meta_case, bushed,
+                                             first)))
     jacking = {}
     if vehicle is not None:
         jacking = jacking_forces(vehicle, [c for c in cases if c.lateral_g and not c.explicit],

@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from suspkit import metrics
+from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner
 from suspkit.linkage import State
 from suspkit.linkage.topology import CHASSIS, build_topology
@@ -320,6 +321,34 @@ def compliant_from_rigid(corner: Corner, state: State, comp: Compliances,
     same state, its spring and drop-link forces as the preloads."""
     preloads = Preloads(rigid.members_N["spring"], rigid.members_N.get("arb_link", 0.0))
     return compliant_loads(corner, state, comp, rigid.load, preloads)
+
+
+def compliant_states(corner: Corner, states: list[State], comp: Compliances,
+                     rigid: list[CornerLoads]) -> tuple[list[CompliantLoads | None], list[str]]:
+    """:func:`compliant_from_rigid` of each state; a state the bushings cannot
+    hold is None and its reason a note ("travel 10 mm: no compliant
+    equilibrium past 28 % of the load ...")."""
+    out, notes = [], []
+    for state, result in zip(states, rigid, strict=True):
+        try:
+            out.append(compliant_from_rigid(corner, state, comp, result))
+        except SuspkitInputError as err:
+            out.append(None)
+            notes.append(f"travel {state.travel_mm:g} mm: {err.message}")
+    return out, notes
+
+
+def template(solved: list[CompliantLoads | None], corner: Corner, state: State,
+             comp: Compliances) -> CompliantLoads:
+    """The first solved state, or (none solved) the unloaded equilibrium of
+    ``state``: what names the columns of a table of ``solved``."""
+    first = next((s for s in solved if s is not None), None)
+    return first or compliant_loads(corner, state, comp, WheelLoad())
+
+
+def column(states: list, value) -> list[float]:
+    """``value(state)`` of each state, NaN where a state is None."""
+    return [math.nan if s is None else value(s) for s in states]
 
 
 def _forces(model: ElasticModel, eq: Equilibrium, handles: dict[str, int], state: State) -> dict:

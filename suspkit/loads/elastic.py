@@ -417,9 +417,10 @@ class ElasticModel:
             raise self._failure()
         return solution
 
-    def _failure(self) -> SuspkitInputError:
+    def _failure(self, reached: float = 0.0) -> SuspkitInputError:
         """Why a solve failed: a body the model does not hold (a null
-        direction of the tangent problem), or loads beyond its reach."""
+        direction of the tangent problem), or loads beyond its reach (no
+        equilibrium found past the load factor ``reached``)."""
         X, lever, m = self._reference()
         _, K, C, _ = self._linearize(X, lever, 0.0, np.zeros(m))
         A = np.block([[K, C.T], [C, np.zeros((m, m))]])
@@ -428,8 +429,8 @@ class ElasticModel:
             return SuspkitInputError(f"the compliant model is not held: {self._free_body(A)} "
                                      "can move freely (give its bushings a rate, or make a "
                                      "pivot rigid)")
-        return SuspkitInputError("the compliant solve does not converge: the load deforms "
-                                 "the bushings beyond their reach (check their rates)")
+        return SuspkitInputError(f"no compliant equilibrium past {reached:.0%} of the load: "
+                                 "the bushings are too soft to hold it (check their rates)")
 
     def solve(self, max_iterations: int = 30, step_tol_mm: float = 1e-9,
               first_increment: float = 1.0, min_increment: float = 1.0 / 256) -> Equilibrium:
@@ -451,7 +452,7 @@ class ElasticModel:
             if trial is None:
                 increment /= 4.0
                 if increment < min_increment:
-                    raise self._failure()
+                    raise self._failure(done)
                 continue
             origins, rotations, lam, its, history = trial
             iterations += its

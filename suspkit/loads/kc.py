@@ -30,7 +30,15 @@ from suspkit.hardpoints import Corner
 from suspkit.linkage import Linkage, Motion
 from suspkit.loads.bushings import Compliances, compliances_of
 from suspkit.loads.cases import CaseLoad, loads_at
-from suspkit.loads.compliance import CompliantLoads, KandC, compliant_from_rigid, kc_at
+from suspkit.loads.compliance import (
+    CompliantLoads,
+    KandC,
+    column,
+    compliant_states,
+    kc_at,
+    template,
+)
+from suspkit.loads.results import CornerLoads
 from suspkit.loads.statics import Statics
 from suspkit.table import SweepTable
 
@@ -55,42 +63,47 @@ def kc_sweep(corner: Corner, travel_mm: np.ndarray, case: CaseLoad | None = None
             "support": "body fixed, wheel-center height held (K&C rig)",
             "rigid": comp.rigid}
     if case is not None:
-        cols.update(_loaded_columns(linkage, motion, comp, case))
-        meta.update(case=case.case.name, magnitudes=case.case.summary())
+        loaded, notes = _loaded_columns(linkage, motion, comp, case)
+        cols.update(loaded)
+        meta.update(case=case.case.name, magnitudes=case.case.summary(), notes=notes)
     return SweepTable("kc", cols, meta=meta)
 
 
 def loaded_states(linkage: Linkage, motion: Motion, comp: Compliances, case: CaseLoad
-                  ) -> list[CompliantLoads]:
-    """The compliant equilibrium of each state of ``motion`` (solved by
-    ``linkage``) under ``case``, the spring and drop link carrying their
-    rigid-statics forces."""
+                  ) -> tuple[list[CornerLoads], list[CompliantLoads | None], list[str]]:
+    """The rigid statics and the compliant equilibrium of each state of
+    ``motion`` (solved by ``linkage``) under ``case`` (the spring and drop
+    link carrying their rigid-statics forces; None where the bushings cannot
+    hold the load, with a note)."""
     statics = Statics(linkage)
-    return [compliant_from_rigid(linkage.corner, state, comp,
-                                 statics.solve(state, loads_at(case, motion, i, linkage)))
-            for i, state in enumerate(motion)]
+    rigid = [statics.solve(state, loads_at(case, motion, i, linkage))
+             for i, state in enumerate(motion)]
+    return rigid, *compliant_states(linkage.corner, list(motion), comp, rigid)
 
 
 def _loaded_columns(linkage: Linkage, motion: Motion, comp: Compliances, case: CaseLoad
-                    ) -> dict[str, list]:
-    states = loaded_states(linkage, motion, comp, case)
-    first = states[0]
-    cols: dict[str, list] = {key: [getattr(s.load, key) for s in states]
+                    ) -> tuple[dict[str, list], list[str]]:
+    rigid, states, notes = loaded_states(linkage, motion, comp, case)
+    cols: dict[str, list] = {key: [getattr(r.load, key) for r in rigid]
                              for key in ("fx_N", "fy_N", "fz_N")}
+    first = template(states, linkage.corner, motion[0], comp)
     for key in ("camber", "toe"):
-        cols[f"{key}_loaded_deg"] = [getattr(s, f"{key}_deg") for s in states]
-        cols[f"{key}_loaded_linear_deg"] = [getattr(s, f"{key}_linear_deg") for s in states]
+        cols[f"{key}_loaded_deg"] = column(states, lambda s, k=key: getattr(s, f"{k}_deg"))
+        cols[f"{key}_loaded_linear_deg"] = column(
+            states, lambda s, k=key: getattr(s, f"{k}_linear_deg"))
     for k, axis in enumerate("xyz"):
-        cols[f"contact_d{axis}_mm"] = [float(s.contact_displacement_mm[k]) for s in states]
+        cols[f"contact_d{axis}_mm"] = column(
+            states, lambda s, k=k: float(s.contact_displacement_mm[k]))
     for member in first.members_N:
-        cols[f"{member}_N"] = [s.members_N[member] for s in states]
+        cols[f"{member}_N"] = column(states, lambda s, m=member: s.members_N[m])
     for point in first.chassis_pickups:
-        cols[f"chassis_{point}_N"] = [s.chassis_pickups[point].magnitude_N for s in states]
+        cols[f"chassis_{point}_N"] = column(
+            states, lambda s, p=point: s.chassis_pickups[p].magnitude_N)
     for name in KC_COLUMNS:
-        cols[f"loaded_{name}"] = [getattr(s.kc, name) for s in states]
-    cols["rig_force_N"] = [s.rig_force_N for s in states]
-    cols["newton_iterations"] = [s.iterations for s in states]
-    return cols
+        cols[f"loaded_{name}"] = column(states, lambda s, n=name: getattr(s.kc, n))
+    cols["rig_force_N"] = column(states, lambda s: s.rig_force_N)
+    cols["newton_iterations"] = column(states, lambda s: s.iterations)
+    return cols, notes
 
 
 def compliance_steer_deg_per_N(corner: Corner | None, pneumatic_trail_m: float) -> float | None:
