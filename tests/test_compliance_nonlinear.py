@@ -6,8 +6,12 @@ closed form with large rotation, quadratic convergence of Newton (the exact
 stiffness), agreement with the K&C tangent to second order in the load, path
 independence, and a free body named."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.optimize import brentq, minimize
 from scipy.spatial.transform import Rotation
 
@@ -248,8 +252,6 @@ def test_kc_about_the_loaded_state_is_its_exact_tangent(name):
     stays symmetric (conservative loads). (A moment's columns are the pure
     world moment; the solve applies a moment as constant-force couples, which
     turn with the upright: they differ by its rotation, a few %.)"""
-    from dataclasses import replace
-
     from suspkit.loads.compliance import kc_at
 
     load = replace(LOAD, spin_torque_to_chassis=0.0, spin_torque_to_upright=1.0)
@@ -312,3 +314,28 @@ def test_bushings_too_soft_for_a_case_leave_its_states_empty(capsys, tmp_path):
     result = run_cli(capsys, "kc", path, "--vehicle", "hardpoints/ecoprt.toml", "--axle",
                      "front", "--case", "bump", "--steps", "3", "--out", tmp_path / "kc")
     assert result.code == 0 and "note: case bump: 3 state(s)" in result.stdout
+
+
+@settings(max_examples=12, deadline=None)
+@given(name=st.sampled_from(SHIPPED), rate=st.floats(800.0, 30000.0),
+       axial=st.floats(0.1, 1.0), fx=st.floats(-4000.0, 4000.0),
+       fy=st.floats(-5000.0, 5000.0), fz=st.floats(0.0, 8000.0),
+       travel=st.floats(-30.0, 30.0))
+def test_the_compliant_equilibrium_balances_its_forces(name, rate, axial, fx, fy, fz, travel):
+    """Any realistic bushing rates and tire load: the solve converges, and the
+    tire force, the rig's force and the reactions at every chassis pickup sum
+    to zero (the whole suspension's force balance, which no single element
+    enforces)."""
+    corner, comp = with_bushings(name, scale=rate / 4000.0)
+    comp = Compliances({p: replace(b, axial_N_per_mm=b.radial_N_per_mm * axial)
+                        for p, b in comp.bushings.items()}, tie_rod_N_per_mm=40000.0)
+    linkage = Linkage(corner)
+    state = linkage.solve_path(travel)[0]
+    load = WheelLoad(fx_N=fx, fy_N=fy, fz_N=fz)
+    _, pre = preloads(linkage, state, load)
+    result = compliant_loads(corner, state, comp, load, pre)
+    total = load.force_N + np.array([0.0, 0.0, result.rig_force_N]) - sum(
+        jf.force_N for jf in result.chassis_pickups.values())
+    scale = max(np.abs(load.force_N).max(), abs(pre.spring_N), 1.0)
+    assert np.abs(total).max() < 1e-7 * scale
+    assert result.residual < 1e-6 * scale * 1000.0
