@@ -10,7 +10,9 @@ with every column and its exact derivative with respect to the six variables
 building a Linkage from scratch (Pinocchio model, topology, design checks)
 against updating one in place (``Linkage.update_geometry``, what
 ``evaluate`` does), a 21-state bump sweep with all columns (model set-up
-included) and the same with sensitivities, each both ways; CPU time, best of
+included; the in-place one split into update, solve and columns, with its
+Newton iterations per state) and the same with sensitivities, each both ways,
+and a 401-state sweep of the same axle per state; CPU time, best of
 ``--repeat``. Dask: a LocalCluster of single-
 threaded worker processes started and warmed before the clock, tasks of
 ``--batch`` evaluations; the Dask overhead is the worker time not spent in the
@@ -28,6 +30,7 @@ import textwrap
 import time
 from pathlib import Path
 
+import numpy as np
 from kinematics import best_of  # bench/: CPU time, best of N
 from scipy.stats import qmc
 
@@ -106,16 +109,33 @@ def main() -> None:
     update = in_place(linkage.update_geometry)
     sweep = in_place(lambda c: bump_sweep(c, travel))
     sweep_up = in_place(lambda c: bump_columns(c, sweep_in_place(c)[1]))
+    axle_update = in_place(axle.update_geometry)
+    solve_up = in_place(lambda c: sweep_in_place(c)) - axle_update
+    held = sweep_in_place(moved[0])[1]
+    columns = best_of(args.repeat, lambda: [bump_columns(moved[0], held) for _ in moved]) / 2
+    iterations = held.left.iterations
     sens = in_place(lambda c: bump_sensitivity(c, travel, seeds=seeds(study)))
     sens_up = in_place(lambda c: bump_sensitivity_of(*sweep_in_place(c), seeds=seeds(study)))
+    n = len(travel)
     print(f"per geometry (CPU, best of {args.repeat}; fresh build / in-place update):")
     print(f"  Linkage build from scratch          {1e3 * build:8.2f} ms")
     print(f"  Linkage.update_geometry in place    {1e3 * update:8.2f} ms "
           f"({build / update:.2f}x faster)")
-    print(f"  21-state bump sweep, all columns    {1e3 * sweep:8.2f} ms / {1e3 * sweep_up:.2f} ms "
-          f"({sweep / sweep_up:.2f}x; model set-up included)")
+    print(f"  {n}-state bump sweep, all columns    {1e3 * sweep:8.2f} ms / {1e3 * sweep_up:.2f} ms "
+          f"({sweep / sweep_up:.2f}x; model set-up included; target < 1 ms in place: "
+          f"{'met' if sweep_up < 1e-3 else 'not met'})")
+    print(f"    per state                         {1e6 * sweep / n:8.1f} us / "
+          f"{1e6 * sweep_up / n:.1f} us")
+    print(f"    in place: update {1e3 * axle_update:.3f} ms + solve {1e3 * solve_up:.3f} ms "
+          f"({1e6 * solve_up / n:.1f} us/state, {iterations.mean():.2f} Newton iterations/"
+          f"state, {int(iterations.sum())} in all) + columns {1e3 * columns:.3f} ms")
     print(f"  + exact sensitivities (6 variables) {1e3 * sens:8.2f} ms / {1e3 * sens_up:.2f} ms "
           f"({sens / sens_up:.2f}x)")
+    long = np.linspace(travel[0], travel[-1], 401)
+    long_solve = best_of(args.repeat, lambda: axle.solve(long))
+    long_sweep = best_of(args.repeat, lambda: bump_columns(axle.left_corner, axle.solve(long)))
+    print(f"  long sweep (401 states, same axle)  {1e6 * long_solve / len(long):8.1f} us/state "
+          f"solve, {1e6 * long_sweep / len(long):.1f} us/state with columns")
 
     unit = qmc.Halton(len(VARIABLES), scramble=True, seed=0).random(args.evaluations)
     xs = qmc.scale(unit, study.lower, study.upper)

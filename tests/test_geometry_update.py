@@ -83,3 +83,15 @@ def test_update_to_unassemblable_corner_raises_and_recovers():
         linkage.update_geometry(broken)
     linkage.update_geometry(corner)
     _assert_same(linkage.solve_path(TRAVEL), Linkage(corner).solve_path(TRAVEL))
+
+
+def test_axle_update_equals_fresh_axle_on_the_outward_bump():
+    from suspkit.linkage import Axle
+
+    base = CORNERS["ecoprt_front.toml"]
+    moved = _moved(base, [3, 7], [[2.0, -1.5, 3.0], [-2.5, 1.0, 0.5]])
+    axle = Axle(base)
+    axle.solve(np.linspace(-50.0, 50.0, 21))
+    axle.update_geometry(moved)
+    travel = np.linspace(-50.0, 50.0, 21)
+    _assert_same(axle.solve(travel).left, Axle(moved).solve(travel).left)

@@ -134,3 +134,24 @@ def test_spring_on_the_upper_arm_rides_with_it():
     table = bump_sweep(corner, np.linspace(-60.0, 60.0, 13))
     assert np.all(np.diff(table["spring_length_mm"]) < 0.0)   # compresses in bump
     assert np.all((table["spring_motion_ratio"] > 0.4) & (table["spring_motion_ratio"] < 0.7))
+
+
+def test_outward_walk_gives_the_same_states_and_continues_from_the_last():
+    linkage = build_linkage(load_corner(FRONT))
+    travel = np.linspace(-50.0, 50.0, 21)
+    plain = linkage.solve_path(travel)
+    outward = linkage.solve_path(travel, outward=True)
+    # from design outward: no walk 0 -> -50 first
+    assert outward.iterations.sum() < plain.iterations.sum()
+    assert outward.iterations[10] == 0                      # the design state itself
+    for name in ("uca_outer", "tie_rod_outer", "contact"):
+        np.testing.assert_allclose(outward.points_mm[name], plain.points_mm[name], atol=1e-9)
+    assert outward.continuation.travel_mm == 50.0
+    on = [linkage.solve_path(60.0, start=m).points_mm["uca_outer"] for m in (plain, outward)]
+    np.testing.assert_allclose(on[0], on[1], atol=1e-9)
+    # a path ending at design walks only back from it, and continues from its last state
+    down = linkage.solve_path(travel[:11], outward=True)
+    assert down.continuation.travel_mm == 0.0
+    up = linkage.solve_path([5.0, 10.0], start=down)
+    np.testing.assert_allclose(up.points_mm["uca_outer"], outward.points_mm["uca_outer"][11:13],
+                               atol=1e-9)
