@@ -15,7 +15,7 @@ continues from its last state with the predictor history it ended with, and
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
@@ -91,6 +91,11 @@ class Motion:
     q: np.ndarray | None = None
     tangent: np.ndarray | None = None
     continuation: Continuation | None = None
+    #: the arrays whose rows the dictionaries' first entries are, for a mirror in
+    #: three products: positions (M, N, 3), velocities per travel and rack
+    #: (2, M, N, 3), angular velocities per travel and rack (2, B, N, 3); None
+    #: when the dictionaries hold separate arrays
+    stacked: tuple[np.ndarray, np.ndarray, np.ndarray] | None = field(default=None, repr=False)
 
     def __len__(self) -> int:
         return len(self.travel_mm)
@@ -114,20 +119,29 @@ class Motion:
         corner at the same inputs (exact for a mirror-symmetric axle at rack 0).
         Revolute angles change sign (a mirrored axis turns the other way); it
         carries no configuration, so it is no warm start."""
-        def polar(d):
-            return {k: v * _MIRROR for k, v in d.items()}
+        stacked, rows = None, ((),) * 5
+        if self.stacked is not None:
+            position, velocity, omega = self.stacked
+            stacked = position * _MIRROR, velocity * _MIRROR, omega * _MIRROR_AXIAL
+            rows = (stacked[0], stacked[1][0], stacked[1][1], stacked[2][0], stacked[2][1])
 
-        def axial(d):
-            return {k: v * _MIRROR_AXIAL for k, v in d.items()}
+        def mirror(d: dict, rows, factor: np.ndarray) -> dict:
+            # the first len(rows) entries from the mirrored stack, the rest one by one
+            keys = list(d)
+            out = dict(zip(keys, rows, strict=False))
+            out.update((k, d[k] * factor) for k in keys[len(rows):])
+            return out
 
+        dicts = (self.points_mm, self.velocity_per_travel, self.velocity_per_rack,
+                 self.omega_per_travel, self.omega_per_rack)
+        factors = (_MIRROR, _MIRROR, _MIRROR, _MIRROR_AXIAL, _MIRROR_AXIAL)
+        points, vel_t, vel_r, omega_t, omega_r = (
+            mirror(d, r, f) for d, r, f in zip(dicts, rows, factors, strict=True))
         return replace(
-            self, points_mm=polar(self.points_mm),
-            velocity_per_travel=polar(self.velocity_per_travel),
-            velocity_per_rack=polar(self.velocity_per_rack),
-            omega_per_travel=axial(self.omega_per_travel),
-            omega_per_rack=axial(self.omega_per_rack), spin_axis=self.spin_axis * _MIRROR,
+            self, points_mm=points, velocity_per_travel=vel_t, velocity_per_rack=vel_r,
+            omega_per_travel=omega_t, omega_per_rack=omega_r, spin_axis=self.spin_axis * _MIRROR,
             joint_angle_rad={k: -v for k, v in self.joint_angle_rad.items()},
-            y_sign=-self.y_sign, q=None, tangent=None, continuation=None)
+            y_sign=-self.y_sign, q=None, tangent=None, continuation=None, stacked=stacked)
 
 
 def concatenate(motions: list[Motion]) -> Motion:
@@ -139,6 +153,8 @@ def concatenate(motions: list[Motion]) -> Motion:
         first = values[0]
         if f.name == "continuation":
             joined[f.name] = values[-1]
+        elif f.name == "stacked":
+            joined[f.name] = None
         elif isinstance(first, dict):
             joined[f.name] = {k: np.concatenate([v[k] for v in values]) for k in first}
         elif isinstance(first, np.ndarray):
@@ -227,7 +243,7 @@ def evaluate_motion(linkage, travel: np.ndarray, rack: np.ndarray, q: np.ndarray
         omega_per_rack=dict(zip(linkage.bodies, omega[1], strict=True)),
         spin_axis=spin, joint_angle_rad={body: q[:, i].copy() for body, i in layout.revolute},
         residual_mm=residual, iterations=iterations, y_sign=corner.y_sign, q=q,
-        tangent=tangent, continuation=continuation)
+        tangent=tangent, continuation=continuation, stacked=(position, velocity, omega))
 
 
 def wheel_contact_point(center: np.ndarray, spin_axis: np.ndarray,
