@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 
@@ -17,3 +19,12 @@ def cross(a, b):
     a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
     b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
     return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
+def norm(v):
+    """Euclidean length of a vector (np.linalg.norm's value, bit for bit: the
+    square root of v . v), without its dispatch on plain (3,) arrays; Jets go
+    through np.linalg.norm."""
+    if isinstance(v, np.ndarray) and v.ndim == 1:
+        return math.sqrt(v.dot(v))
+    return np.linalg.norm(v)

@@ -114,8 +114,15 @@ class Axle:
     def __init__(self, corner: Corner, right: Corner | None = None):
         self.left_corner = corner if corner.side == "left" else corner.mirrored()
         self.symmetric = right is None
-        self.right_corner = self.left_corner.mirrored() if right is None else right
+        self._right_corner = right       # None: the mirror, made when first asked for
         self.left = Linkage(self.left_corner)
+
+    @property
+    def right_corner(self) -> Corner:
+        """The right corner: the left one's mirror, or the explicit right corner."""
+        if self._right_corner is None:
+            self._right_corner = self.left_corner.mirrored()
+        return self._right_corner
 
     def update_geometry(self, corner: Corner) -> None:
         """Take a mirror-symmetric axle of ``corner`` (either side; same structure
@@ -123,7 +130,7 @@ class Axle:
         models (:meth:`Linkage.update_geometry`)."""
         left = corner if corner.side == "left" else corner.mirrored()
         self.left.update_geometry(left)
-        self.left_corner, self.right_corner, self.symmetric = left, left.mirrored(), True
+        self.left_corner, self._right_corner, self.symmetric = left, None, True
         if "right" in self.__dict__:
             self.right.update_geometry(self.right_corner)
 

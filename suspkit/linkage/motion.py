@@ -182,24 +182,28 @@ class PointLayout:
     revolute: tuple[tuple[str, int], ...]
 
 
-def point_layout(linkage) -> PointLayout:
+def point_layout(linkage, previous: PointLayout | None = None) -> PointLayout:
     """The :class:`PointLayout` of ``linkage`` (a
-    :class:`~suspkit.linkage.solver.Linkage`) for its current corner."""
+    :class:`~suspkit.linkage.solver.Linkage`) for its current corner; with the
+    ``previous`` layout of the same structure only the local offsets are new."""
     corner, pl, bodies = linkage.corner, linkage.pin, linkage.bodies
-    names = (*corner.points, "wheel_center")
-    carriers = [linkage.point_body(name) for name in corner.points] + ["upright"]
-    index = {body: k for k, body in enumerate(bodies)}
-    index[CHASSIS] = len(bodies)
-    origin = [pl.origin_mm[body] for body in carriers]
-    positions = [*corner.points.values(), corner.wheel_center_mm]
-    model = pl.model
-    return PointLayout(
-        names=names, body=np.array([index[body] for body in carriers]),
-        local_mm=np.array(positions, dtype=float) - np.array(origin, dtype=float),
-        support=np.array([pl.support_mask[body] for body in bodies], dtype=float),
-        upright=index["upright"],
-        revolute=tuple((spec.body, model.idx_qs[pl.joint_id[spec.body]])
-                       for spec in linkage.topology.joints if spec.kind == "revolute"))
+    if previous is None:
+        names = (*corner.points, "wheel_center")
+        carriers = [linkage.point_body(name) for name in corner.points] + ["upright"]
+        index = {body: k for k, body in enumerate(bodies)}
+        index[CHASSIS] = len(bodies)
+        model = pl.model
+        previous = PointLayout(
+            names=names, body=np.array([index[body] for body in carriers]), local_mm=None,
+            support=np.array([pl.support_mask[body] for body in bodies], dtype=float),
+            upright=index["upright"],
+            revolute=tuple((spec.body, model.idx_qs[pl.joint_id[spec.body]])
+                           for spec in linkage.topology.joints if spec.kind == "revolute"))
+    origin = np.array([*(pl.origin_mm[body] for body in bodies), pl.origin_mm[CHASSIS]],
+                      dtype=float)
+    positions = [corner.points[name] for name in previous.names[:-1]]
+    positions.append(corner.wheel_center_mm)
+    return replace(previous, local_mm=np.array(positions, dtype=float) - origin[previous.body])
 
 
 def evaluate_motion(linkage, travel: np.ndarray, rack: np.ndarray, q: np.ndarray,

@@ -133,7 +133,7 @@ class Linkage:
             self._upright, corner.wheel_center_mm - origin["upright"],
             float(corner.wheel_center_mm[2]), *self._racks)
         self._kernel = (*self._structure, *geometry)
-        self.layout: PointLayout = point_layout(self)
+        self.layout: PointLayout = point_layout(self, getattr(self, "layout", None))
         tangent = self._check_design_assembles()
         self._settings[2] = self._det0
         self._design = Continuation(self.pin.q_design.copy(), 0.0, 0.0, tangent)

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from suspkit.hardpoints import Corner
-from suspkit.vector import cross
+from suspkit.vector import cross, norm
 
 CHASSIS = "chassis"
 RACK_AXIS = np.array([0.0, 1.0, 0.0])  # rack_mm + = rack toward +y, both sides
@@ -56,7 +56,7 @@ class Topology:
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
-    return v / np.linalg.norm(v)
+    return v / norm(v)
 
 
 def _link_axes(inner: np.ndarray, outer: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
