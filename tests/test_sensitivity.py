@@ -15,7 +15,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from suspkit import sweep
+from suspkit import metrics, sweep
 from suspkit.hardpoints import load_corner
 from suspkit.linkage.axle import Axle
 from suspkit.study.implicit import Parameters, configuration_derivative, jet_corner
@@ -66,7 +66,15 @@ def check_bump(corner, travel=TRAVEL, params=None):
     for k, name in enumerate(sens.columns):   # the Jet values are the sweep's own
         np.testing.assert_allclose(sens.values[:, k], ref[name], rtol=1e-12, atol=1e-9)
     fd = fd_derivative(corner, sens.columns, lambda c: sweep.bump_sweep(c, travel))
-    worst = worst_relative(sens.derivative, fd)
+    exact = sens.derivative.copy()
+    # a swing arm within a decade of the infinity cutoff is 1 / (an almost vanishing
+    # rotation): there finite differences of re-solves (each converged to 1e-10 mm) are
+    # noise, and a step may cross the cutoff (NaN); the exact derivative is not compared
+    for k, name in enumerate(sens.columns):
+        if name in ("fvsa_mm", "svsa_mm"):
+            far = ~(np.abs(sens.values[:, k]) < 0.1 * metrics.INFINITE_SWING_ARM_MM)
+            exact[far, k] = fd[far, k] = np.nan
+    worst = worst_relative(exact, fd)
     bad = {c: float(w) for c, w in zip(sens.columns, worst, strict=True) if w > 1e-6}
     assert not bad, bad
     return sens
