@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from suspkit.vector import cross
+from suspkit.vector import cross, norm
 
 #: A swing arm longer than this (mm) is reported as infinite (null).
 INFINITE_SWING_ARM_MM = 1e7
@@ -92,7 +92,7 @@ def instant_centers_mm(contact: np.ndarray, v_contact: np.ndarray,
         side = contact + np.stack([v_contact[:, 2], zeros, -v_contact[:, 0]],
                                   axis=1) / omega[:, 1:2]
     for ic in (front, side):
-        ic[~(np.linalg.norm(ic - contact, axis=1) < INFINITE_SWING_ARM_MM)] = np.nan
+        ic[~(norm(ic - contact, axis=1) < INFINITE_SWING_ARM_MM)] = np.nan
     return front, side
 
 
@@ -153,17 +153,17 @@ def roll_center_mm(contact_left: np.ndarray, dir_left: np.ndarray,
         t = (diff[:, 0] * d2[:, 1] - diff[:, 1] * d2[:, 0]) / denom
     rc = a + t[:, None] * d1
     ground = a - b
-    ground_unit = ground / np.linalg.norm(ground, axis=1, keepdims=True)  # toward left
+    ground_unit = ground / norm(ground, axis=1, keepdims=True)  # toward left
     mid = 0.5 * (a + b)
     rel = rc - mid
     lateral = np.einsum("ni,ni->n", rel, ground_unit)
     height = ground_unit[:, 0] * rel[:, 1] - ground_unit[:, 1] * rel[:, 0]
-    scale = np.linalg.norm(d1, axis=1)
-    parallel = ~(np.abs(denom) > 1e-12 * scale * np.linalg.norm(d2, axis=1))
+    scale = norm(d1, axis=1)
+    parallel = ~(np.abs(denom) > 1e-12 * scale * norm(d2, axis=1))
     # parallel lines through both contact points are the ground line itself: the
     # roll center lies on the ground (height 0) at no particular lateral position
     on_ground = parallel & (np.abs(diff[:, 0] * d1[:, 1] - diff[:, 1] * d1[:, 0])
-                            <= 1e-9 * scale * np.linalg.norm(diff, axis=1))
+                            <= 1e-9 * scale * norm(diff, axis=1))
     height[parallel] = np.where(on_ground[parallel], 0.0, np.nan)
     lateral[parallel] = np.nan
     return height, lateral
@@ -174,7 +174,7 @@ def link_length_and_ratio(inner: np.ndarray, outer: np.ndarray, v_inner: np.ndar
     """Length (mm) of a link and its motion ratio MR = -dL/ds (exact, from the
     end velocities per unit travel)."""
     d = outer - inner
-    length = np.linalg.norm(d, axis=1)
+    length = norm(d, axis=1)
     rate = np.einsum("ni,ni->n", d, v_outer - v_inner) / length
     return length, -rate
 

@@ -23,7 +23,7 @@ from suspkit.linkage.motion import Motion, wheel_contact_point
 from suspkit.linkage.solver import TOLERANCE_MM
 from suspkit.point import DesignPoint
 from suspkit.table import SweepTable
-from suspkit.vector import cross
+from suspkit.vector import cross, norm
 
 
 def wheel_columns(motion: Motion, corner: Corner) -> dict[str, np.ndarray]:
@@ -136,13 +136,13 @@ def _plane_construction_rc_height(corner: Corner, motion: Motion) -> np.ndarray:
 
     def arm_plane(front: str, rear: str, ball: str) -> tuple[np.ndarray, np.ndarray]:
         normal = cross(pts[front] - pts[rear], pts[ball] - pts[rear])
-        return normal / np.linalg.norm(normal, axis=1, keepdims=True), pts[rear]
+        return normal / norm(normal, axis=1, keepdims=True), pts[rear]
 
     lower = arm_plane("lca_front", "lca_rear", "lca_outer")
     if corner.kind.guide == "strut":
         bottom, top = corner.kind.upper_plane
         axis = pts[top] - pts[bottom]
-        upper = axis / np.linalg.norm(axis, axis=1, keepdims=True), pts[top]
+        upper = axis / norm(axis, axis=1, keepdims=True), pts[top]
     else:
         upper = arm_plane(*corner.kind.upper_plane)
     contact = pts["contact"]

@@ -21,10 +21,14 @@ def cross(a, b):
     return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
 
 
-def norm(v):
-    """Euclidean length of a vector (np.linalg.norm's value, bit for bit: the
-    square root of v . v), without its dispatch on plain (3,) arrays; Jets go
+def norm(v, axis=None, keepdims=False):
+    """Euclidean length of a vector, or of each row along ``axis``: exactly
+    np.linalg.norm's value (the square root of v . v, or of the summed
+    squares along the axis) without its dispatch on plain arrays; Jets go
     through np.linalg.norm."""
-    if isinstance(v, np.ndarray) and v.ndim == 1:
-        return math.sqrt(v.dot(v))
-    return np.linalg.norm(v)
+    if isinstance(v, np.ndarray):
+        if axis is None and v.ndim == 1:
+            return math.sqrt(v.dot(v))
+        if axis is not None:
+            return np.sqrt(np.add.reduce(v * v, axis=axis, keepdims=keepdims))
+    return np.linalg.norm(v, axis=axis, keepdims=keepdims)

@@ -21,6 +21,7 @@ import numpy as np
 
 from suspkit.linkage import kernel
 from suspkit.linkage.topology import CHASSIS
+from suspkit.vector import norm
 
 #: (x, y, z) -> (x, -y, z) for positions and velocities (a polar vector).
 _MIRROR = np.array([1.0, -1.0, 1.0])
@@ -256,5 +257,5 @@ def wheel_contact_point(center: np.ndarray, spin_axis: np.ndarray,
     wheel plane): a rigid tire's contact point, (N, 3) mm."""
     down = np.array([0.0, 0.0, -1.0])
     in_plane = down - np.einsum("ni,i->n", spin_axis, down)[:, None] * spin_axis
-    in_plane /= np.linalg.norm(in_plane, axis=1, keepdims=True)
+    in_plane /= norm(in_plane, axis=1, keepdims=True)
     return center + radius_mm * in_plane
