@@ -276,7 +276,7 @@ class Linkage:
         n = len(travel)
         targets = np.stack([travel, rack], axis=1)
         turn = 0      # the state nearest design, by the step measure max(|travel|, |rack|)
-        if outward and start is None:
+        if outward and start is None and n > 1:
             turn = int(np.argmin(np.maximum(np.abs(travel), np.abs(rack))))
         q_out = np.empty((n, self._model.nq))
         tangents = np.empty((n, self.nv, 2))
