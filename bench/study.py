@@ -1,7 +1,7 @@
 """Study benchmark: the per-geometry cost of a candidate and evaluations per
 second on a plain loop and on Dask (1 and 2 workers), measured in one run.
 
-    python bench/study.py [--evaluations 100] [--batch 50] [--repeat 3]
+    python bench/study.py [--evaluations 100] [--batch 50] [--repeat 3] [--rounds 25]
 
 One evaluation = one candidate corner of the seed-002 front (six pivot
 coordinates moved by a Sobol sample within +-10 mm) swept over 21 bump states
@@ -12,8 +12,9 @@ against updating one in place (``Linkage.update_geometry``, what
 ``evaluate`` does), a 21-state bump sweep with all columns (model set-up
 included; the in-place one split into update, solve and columns, with its
 Newton iterations per state) and the same with sensitivities, each both ways,
-and a 401-state sweep of the same axle per state; CPU time, best of
-``--repeat``. Dask: a LocalCluster of single-
+and a 401-state sweep of the same axle per state; CPU time per candidate,
+best of ``--repeat`` runs of ``--rounds`` alternations of the two
+candidates (the sensitivities two). Dask: a LocalCluster of single-
 threaded worker processes started and warmed before the clock, tasks of
 ``--batch`` evaluations; the Dask overhead is the worker time not spent in the
 tasks' own work (workers x wall - the tasks' summed wall time) as a share of
@@ -79,6 +80,8 @@ def main() -> None:
     parser.add_argument("--evaluations", type=int, default=100)
     parser.add_argument("--batch", type=int, default=50)
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--rounds", type=int, default=25,
+                        help="candidate pairs per timed run of the per-geometry costs")
     args = parser.parse_args()
 
     folder = Path(tempfile.mkdtemp())
@@ -95,11 +98,12 @@ def main() -> None:
              for f in (0.3, 0.7)]
     linkage, axle = Linkage(corner), Axle(corner)
 
-    def in_place(fn):
+    def in_place(fn, rounds=args.rounds):
         def run():
-            for c in moved:
-                fn(c)
-        return best_of(args.repeat, run) / len(moved)
+            for _ in range(rounds):
+                for c in moved:
+                    fn(c)
+        return best_of(args.repeat, run) / (rounds * len(moved))
 
     def sweep_in_place(c):
         axle.update_geometry(c)
@@ -112,12 +116,13 @@ def main() -> None:
     axle_update = in_place(axle.update_geometry)
     solve_up = in_place(lambda c: sweep_in_place(c)) - axle_update
     held = sweep_in_place(moved[0])[1]
-    columns = best_of(args.repeat, lambda: [bump_columns(moved[0], held) for _ in moved]) / 2
+    columns = in_place(lambda c: bump_columns(moved[0], held))
     iterations = held.left.iterations
-    sens = in_place(lambda c: bump_sensitivity(c, travel, seeds=seeds(study)))
-    sens_up = in_place(lambda c: bump_sensitivity_of(*sweep_in_place(c), seeds=seeds(study)))
+    sens = in_place(lambda c: bump_sensitivity(c, travel, seeds=seeds(study)), 2)
+    sens_up = in_place(lambda c: bump_sensitivity_of(*sweep_in_place(c), seeds=seeds(study)), 2)
     n = len(travel)
-    print(f"per geometry (CPU, best of {args.repeat}; fresh build / in-place update):")
+    print(f"per geometry (CPU per candidate, best of {args.repeat} runs of {args.rounds} x 2 "
+          "candidates; fresh build / in-place update):")
     print(f"  Linkage build from scratch          {1e3 * build:8.2f} ms")
     print(f"  Linkage.update_geometry in place    {1e3 * update:8.2f} ms "
           f"({build / update:.2f}x faster)")
@@ -126,7 +131,7 @@ def main() -> None:
           f"{'met' if sweep_up < 1e-3 else 'not met'})")
     print(f"    per state                         {1e6 * sweep / n:8.1f} us / "
           f"{1e6 * sweep_up / n:.1f} us")
-    print(f"    in place: update {1e3 * axle_update:.3f} ms + solve {1e3 * solve_up:.3f} ms "
+    print(f"    in place: update {1e3 * axle_update:.3f} ms + axle.solve {1e3 * solve_up:.3f} ms "
           f"({1e6 * solve_up / n:.1f} us/state, {iterations.mean():.2f} Newton iterations/"
           f"state, {int(iterations.sum())} in all) + columns {1e3 * columns:.3f} ms")
     print(f"  + exact sensitivities (6 variables) {1e3 * sens:8.2f} ms / {1e3 * sens_up:.2f} ms "
