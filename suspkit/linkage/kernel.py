@@ -30,6 +30,7 @@ KINDS = {"revolute": REVOLUTE, "prismatic": PRISMATIC, "spherical": SPHERICAL,
 JIT = {"cache": jit_cache.ENABLED}
 
 OK, DIVERGED, SINGULAR = 0, 1, 2
+SCRATCH = 42   # floats of the scratch buffer an evaluation works in
 
 
 @njit(**JIT)
@@ -71,12 +72,13 @@ def _matmul3(a, b, out):
 
 
 @njit(**JIT)
-def forward(kind, parent, iq, offset, axes, q, rotation, translation):
+def forward(kind, parent, iq, offset, axes, q, rotation, translation, scratch):
     """World placements (rotation (J, 3, 3), translation (J, 3)) of every joint
-    frame at q; joints ordered parents first, parent -1 = the chassis."""
-    local = np.empty((3, 3))
-    tmp = np.empty((3, 3))
-    shift = np.empty(3)
+    frame at q; joints ordered parents first, parent -1 = the chassis.
+    ``scratch``: at least SCRATCH floats (no allocation per call)."""
+    local = scratch[0:9].reshape((3, 3))
+    tmp = scratch[9:18].reshape((3, 3))
+    shift = scratch[18:21]
     for j in range(kind.shape[0]):
         k = kind[j]
         shift[:] = offset[j]
@@ -117,12 +119,12 @@ def _axis_column(jac, col, p, w):
 
 
 @njit(**JIT)
-def joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac):
+def joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac, scratch):
     """Pinocchio's world joint Jacobian (6, nv) (data.J after
     computeJointJacobians) from the placements of :func:`forward`."""
-    w = np.empty(3)
-    v = np.empty(3)
-    turn = np.empty((3, 3))
+    w = scratch[21:24]
+    v = scratch[24:27]
+    turn = scratch[27:36].reshape((3, 3))
     for j in range(kind.shape[0]):
         k = kind[j]
         p = parent[j]
@@ -186,17 +188,17 @@ def _add_point_rows(body, x, sign, parent, iv, nvj, jac, out, row0, rows):
 @njit(**JIT)
 def evaluate(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
              upright, wheel_center, wc_z0, rack_iq, rack_iv, q, travel, rack,
-             rotation, translation, jac, system, minus_r):
+             rotation, translation, jac, system, minus_r, scratch):
     """Fill the square system's Jacobian ``system`` and minus its residual
     ``minus_r`` at q (loop points of body a minus body b, wheel-center z minus
     its design value minus travel, rack joint minus rack); return |r|^2.
     Leaves the placements and the joint Jacobian of q in their buffers."""
-    forward(kind, parent, iq, offset, axes, q, rotation, translation)
+    forward(kind, parent, iq, offset, axes, q, rotation, translation, scratch)
     jac[:] = 0.0
-    joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac)
+    joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac, scratch)
     system[:] = 0.0
-    xa = np.empty(3)
-    xb = np.empty(3)
+    xa = scratch[36:39]
+    xb = scratch[39:42]
     n_loops = loop_a.shape[0]
     for k in range(n_loops):
         _point(loop_a[k], local_a[k], rotation, translation, xa)
@@ -299,21 +301,22 @@ def _lu_solve(lu, piv, b):
 def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
              upright, wheel_center, wc_z0, rack_iq, rack_iv, q, travel, rack,
              max_iterations, tolerance2, rotation, translation, jac, system, minus_r,
-             tangent, work):
+             tangent, work, scratch):
     """Newton from the predicted q (overwritten with the converged one) to
     (travel, rack), then the exact tangent [dq/dtravel, dq/drack] (nv, 2) by
     the converged Jacobian. Returns (status, iterations, |r|^2, det J):
     OK, DIVERGED (no convergence: non-finite, a singular step, or a residual
     not falling), SINGULAR (det J == 0 at the converged state; the caller
     compares det J with the design's). Buffers: placements, joint Jacobian,
-    system Jacobian and residual of the last evaluation; ``work`` (nv, nv + 2)."""
+    system Jacobian and residual of the last evaluation; ``work`` (nv, nv + 2),
+    ``scratch`` (SCRATCH,)."""
     nv = minus_r.shape[0]
     piv = np.empty(nv, dtype=np.int64)
     step = np.empty((nv, 1))
     q_next = np.empty_like(q)
     args = (kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
             upright, wheel_center, wc_z0, rack_iq, rack_iv)
-    res = evaluate(*args, q, travel, rack, rotation, translation, jac, system, minus_r)
+    res = evaluate(*args, q, travel, rack, rotation, translation, jac, system, minus_r, scratch)
     iterations = -1
     for it in range(max_iterations):
         if res < tolerance2:
@@ -327,7 +330,8 @@ def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
         _lu_solve(lu, piv, step)
         integrate(kind, iq, iv, q, step[:, 0], q_next)
         q[:] = q_next
-        new_res = evaluate(*args, q, travel, rack, rotation, translation, jac, system, minus_r)
+        new_res = evaluate(*args, q, travel, rack, rotation, translation, jac, system, minus_r,
+                           scratch)
         if not math.isfinite(new_res) or (it > 2 and new_res > 0.25 * res):
             return DIVERGED, it + 1, new_res, 0.0
         res = new_res
@@ -530,6 +534,7 @@ def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local
     n_keep = history.shape[0]
     candidate = np.empty_like(q)
     new_tangent = np.empty_like(tangent)
+    scratch = np.empty(SCRATCH)
     step = np.empty(2)
     for position in range(order.shape[0]):
         i = order[position]
@@ -556,7 +561,7 @@ def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local
                 kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
                 upright, wheel_center, wc_z0, rack_iq, rack_iv, candidate, target_travel,
                 target_rack, max_iterations, tolerance2, rotation, translation, jac, system,
-                minus_r, new_tangent, work)
+                minus_r, new_tangent, work, scratch)
             if status != OK or not det / det0 > singular:
                 if max(abs(step[0]), abs(step[1])) < min_step or top >= pending.shape[0]:
                     return position, 1 if status == DIVERGED else 0

@@ -107,6 +107,7 @@ class Linkage:
         self._A = np.zeros((self.nv, self.nv))
         self._minus_r = np.zeros(self.nv)
         self._work = np.zeros((self.nv, self.nv + 2))
+        self._scratch = np.zeros(kernel.SCRATCH)
         self._identity_piv = np.arange(self.nv, dtype=np.int32)  # scipy: 0-based
         self._settings = np.array([MAX_STEP_MM, MIN_STEP_MM, np.nan, SINGULAR_RATIO,
                                    MAX_ITERATIONS, _TOLERANCE2])  # det J_design: _set_design
@@ -180,7 +181,8 @@ class Linkage:
         """Fill ``self._A`` and ``self._minus_r`` (minus the residual) at q; return
         the squared residual norm (mm^2)."""
         return kernel.evaluate(*self._kernel, q, travel_mm, rack_mm, self._rotation,
-                               self._translation, self._jac, self._A, self._minus_r)
+                               self._translation, self._jac, self._A, self._minus_r,
+                               self._scratch)
 
     def _det(self, lu: np.ndarray, piv: np.ndarray) -> float:
         """Determinant of a matrix from its LAPACK LU factors."""
