@@ -315,7 +315,7 @@ def roll(vehicle: Vehicle, springs: dict[str, AxleSprings], loads: StaticLoads) 
     arm_sprung = m.sprung_cg_height_m - axis_at_sprung
     front, rear = _roll_total(springs["front"]), _roll_total(springs["rear"])
     total = front + rear
-    gradients = {name: math.degrees(roll_gradient_rad_per_g(
+    gradients = {name: us.DEG_PER_RAD * (roll_gradient_rad_per_g(
         vehicle, loads, arm_total, arm_sprung, name, total)) for name in ROLL_GRADIENT_METHODS}
     return Roll(
         total_mass_kg=Quantity(m.total_kg, given("total_kg")),

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING
 
 from suspkit.errors import SuspkitInputError
 from suspkit.fields import FILE, KINEMATICS
+from suspkit.study.jet import Jet
 from suspkit.vehicle import AXLES, KINEMATIC_KEYS, Axle, Kinematics, Vehicle
 
 if TYPE_CHECKING:
@@ -46,13 +47,18 @@ def axle_kinematics(axle: Axle, point: DesignPoint | None) -> Kinematics:
         if key in overrides:
             values[name], source[name] = overrides[key] * factor, FILE
         else:
-            values[name], source[name] = float(getattr(point, point_key)) * factor, KINEMATICS
+            values[name], source[name] = _number(getattr(point, point_key)) * factor, KINEMATICS
     arb_mr = axle.arb.motion_ratio if axle.arb else None
     if arb_mr is not None:
         source["arb_motion_ratio"] = FILE
     elif axle.arb is not None and point is not None and point.arb_motion_ratio is not None:
-        arb_mr, source["arb_motion_ratio"] = float(point.arb_motion_ratio), KINEMATICS
+        arb_mr, source["arb_motion_ratio"] = _number(point.arb_motion_ratio), KINEMATICS
     return Kinematics(**values, arb_motion_ratio=arb_mr, source=source, point=point)
+
+
+def _number(value):
+    """A float (a Jet, :mod:`suspkit.study.jet`, as it is: its derivatives kept)."""
+    return value if isinstance(value, Jet) else float(value)
 
 
 def vehicle_kinematics(vehicle: Vehicle, points: dict[str, DesignPoint | None] | None = None

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from suspkit.errors import SuspkitInputError
 
 
@@ -19,7 +21,7 @@ def check_positive(**values: float) -> None:
     """Raise :class:`SuspkitInputError` (key = the argument's name) unless every
     value is finite and > 0; the design functions' shared input check."""
     for name, value in values.items():
-        if not (math.isfinite(value) and value > 0.0):
+        if not (np.isfinite(value) and value > 0.0):
             raise SuspkitInputError(f"must be > 0, got {value:g}", key=name)
 
 
@@ -67,7 +69,7 @@ def wheel_rate_for_ride_rate_N_per_m(ride_rate_N_per_m: float, tire_rate_N_per_m
 def ride_frequency_hz(rate_N_per_m: float, mass_kg: float) -> float:
     """Undamped natural frequency sqrt(k/m) / 2 pi of a mass on a spring."""
     check_positive(rate_N_per_m=rate_N_per_m, mass_kg=mass_kg)
-    return math.sqrt(rate_N_per_m / mass_kg) / (2.0 * math.pi)
+    return (rate_N_per_m / mass_kg) ** 0.5 / (2.0 * math.pi)
 
 
 def rate_for_frequency_N_per_m(frequency_hz: float, mass_kg: float) -> float:

@@ -10,10 +10,12 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from scipy.optimize import brentq
 
 from suspkit.design.rates import check_positive
 from suspkit.errors import SuspkitInputError
+from suspkit.study.jet import Jet, implicit_root, value_of
 
 
 def static_stability_factor(track_m: float, cg_height_m: float) -> float:
@@ -32,6 +34,8 @@ def tilt_table_angle_deg(rollover_ratio: float) -> float:
     """Table tilt at which a vehicle of a given tilt-table ratio tips (eq 4.6):
     atan(ratio)."""
     check_positive(rollover_ratio=rollover_ratio)
+    if isinstance(rollover_ratio, Jet):
+        return np.degrees(np.arctan(rollover_ratio))
     return math.degrees(math.atan(rollover_ratio))
 
 
@@ -43,16 +47,25 @@ def tilt_table_ratio(track_m: float, cg_height_m: float, roll_arm_m: float, weig
     alpha. Equals the SSF for a rigid vehicle. (The side-pull ratio, pulled at
     CG height on a level table, is :func:`suspended_threshold_g` itself.)"""
 
-    def excess(alpha: float) -> float:
-        return math.tan(alpha) - suspended_threshold_g(
-            track_m, cg_height_m, roll_arm_m, weight_N * math.cos(alpha),
-            roll_stiffness_Nm_per_rad, side_tire_rate_N_per_m)
-
-    upper = math.atan(static_stability_factor(track_m, cg_height_m))
-    if excess(1e-9) >= 0.0:
+    args = (track_m, cg_height_m, roll_arm_m, weight_N, roll_stiffness_Nm_per_rad,
+            side_tire_rate_N_per_m)
+    plain = tuple(float(value_of(a)) for a in args)
+    upper = np.arctan(static_stability_factor(track_m, cg_height_m))
+    if _tilt_excess(1e-9, *plain) >= 0.0:
         raise SuspkitInputError("the vehicle tips over on a level table: the CG is too high "
                                 "for the track", key="cg_height_m")
-    return math.tan(brentq(excess, 1e-9, upper, xtol=1e-13))
+    alpha = brentq(_tilt_excess, 1e-9, float(value_of(upper)), args=plain, xtol=1e-13)
+    # numbers that are Jets (suspkit.study.jet): alpha's exact derivative
+    alpha = implicit_root(_tilt_excess, alpha, *args)
+    return np.tan(alpha) if isinstance(alpha, Jet) else math.tan(alpha)
+
+
+def _tilt_excess(alpha, track_m, cg_height_m, roll_arm_m, weight_N, roll_stiffness_Nm_per_rad,
+                 side_tire_rate_N_per_m):
+    """tan(alpha) - the suspended threshold at the table's normal load W cos(alpha)."""
+    return np.tan(alpha) - suspended_threshold_g(
+        track_m, cg_height_m, roll_arm_m, weight_N * np.cos(alpha),
+        roll_stiffness_Nm_per_rad, side_tire_rate_N_per_m)
 
 
 def tire_compliance_g(weight_N: float, track_m: float, side_tire_rate_N_per_m: float) -> float:

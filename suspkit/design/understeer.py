@@ -153,7 +153,7 @@ def characteristic_speed_m_per_s(understeer_gradient_deg_per_g: float,
     (eq 5.12): sqrt(57.3 L g / K). None for a neutral or oversteering car."""
     if understeer_gradient_deg_per_g <= 0.0:
         return None
-    return math.sqrt(DEG_PER_RAD * wheelbase_m * G / understeer_gradient_deg_per_g)
+    return (DEG_PER_RAD * wheelbase_m * G / understeer_gradient_deg_per_g) ** 0.5
 
 
 def critical_speed_m_per_s(understeer_gradient_deg_per_g: float,
@@ -162,7 +162,7 @@ def critical_speed_m_per_s(understeer_gradient_deg_per_g: float,
     sqrt(-57.3 L g / K). None for a neutral or understeering car."""
     if understeer_gradient_deg_per_g >= 0.0:
         return None
-    return math.sqrt(-DEG_PER_RAD * wheelbase_m * G / understeer_gradient_deg_per_g)
+    return (-DEG_PER_RAD * wheelbase_m * G / understeer_gradient_deg_per_g) ** 0.5
 
 
 def _speed_factor(speed_m_per_s, wheelbase_m: float) -> np.ndarray:

@@ -88,10 +88,20 @@ def spring_mode_rates(front_rate_N_per_m: float, rear_rate_N_per_m: float,
                       layout: StrutLayout, arb_front_Nm_per_rad=0.0,
                       arb_rear_Nm_per_rad=0.0) -> ModeRates:
     """Mode rates of independent corner springs and dampers (rates at the spring
-    line, per corner) plus bars: the conventional suspension in the same terms."""
-    k = np.diag([front_rate_N_per_m] * 2 + [rear_rate_N_per_m] * 2)
-    c = np.diag([front_damping_N_s_per_m] * 2 + [rear_damping_N_s_per_m] * 2)
-    return mode_rates_from_matrices(k, c, layout, arb_front_Nm_per_rad, arb_rear_Nm_per_rad)
+    line, per corner) plus bars: the conventional suspension in the same terms.
+    The diagonal matrices' m^T K m in closed form (plain arithmetic, so numbers
+    carrying derivatives, :mod:`suspkit.study.jet`, pass through)."""
+    sf, sr = layout.front_half_spacing_m, layout.rear_half_spacing_m
+    lf, lr = layout.cg_to_front_m, layout.cg_to_rear_m
+
+    def rates(front, rear, bars=0.0):
+        return (2 * (front + rear), 2 * (front * sf * sf + rear * sr * sr) + bars,
+                2 * (front * lf * lf + rear * lr * lr), 2 * (front + rear))
+
+    k = rates(front_rate_N_per_m, rear_rate_N_per_m, arb_front_Nm_per_rad + arb_rear_Nm_per_rad)
+    c = rates(front_damping_N_s_per_m, rear_damping_N_s_per_m)
+    return ModeRates(*k, *c, front_roll_Nm_per_rad=2 * front_rate_N_per_m * sf * sf
+                     + arb_front_Nm_per_rad)
 
 
 def u1bar_bars(target: ModeRates, unconnected: ModeRates) -> tuple[float, float]:

@@ -4,17 +4,53 @@ with the candidate corner substituted on its axle, run through
 :func:`suspkit.design.design` (analysis only, no sizing). This module is the
 one adapter between a study and the design chain's result fields; a target
 names one as ``SECTION.KEY`` (``front.ride_frequency_hz``,
-``vehicle.roll_gradient_deg_per_g``), in the units its name says."""
+``vehicle.roll_gradient_deg_per_g``), in the units its name says.
+
+Exact derivatives (:func:`design_jacobian`): the candidate axle's design point
+(:class:`~suspkit.point.DesignPoint`, the only thing the chain takes from the
+linkage) is built from Jets (:mod:`suspkit.study.jet`) carrying d / d
+variables: the bump columns at design and the roll camber / roll steer
+secants over +-0.5 deg of roll by the implicit function theorem
+(:mod:`suspkit.study.sensitivity`), exactly as :func:`suspkit.sweep.design_point`
+defines them; the chain's own closed forms then run on those Jets (the
+quarter-car modes, the transmissibility peak and the tilt-table root by their
+implicit derivatives, :mod:`suspkit.design.ride`, :mod:`suspkit.design.rollover`).
+"""
 
 from __future__ import annotations
 
 from dataclasses import replace
 
+import numpy as np
+
+from suspkit import sweep
 from suspkit.design.chain import design
+from suspkit.design.kinematics import design_points
 from suspkit.hardpoints import Corner
+from suspkit.linkage.axle import Axle, AxleMotion
+from suspkit.loads.kc import compliances_of
+from suspkit.point import DesignPoint
+from suspkit.study.implicit import jet_corner, jet_motion
+from suspkit.study.jet import Jet, deriv_of, value_of
+from suspkit.study.sensitivity import roll_sensitivity
 from suspkit.vehicle import Vehicle
 
 SECTIONS = ("front", "rear", "vehicle")
+DESIGN_TRAVEL_MM = (-0.5, 0.0, 0.5)     # sweep.design_point's states (bump, roll deg)
+#: outputs through the lateral-force compliance steer of the corner's bushings
+#: (suspkit.loads.kc, not differentiated): no exact derivative with bushings
+COMPLIANCE_OUTPUTS = ("vehicle.understeer", "vehicle.characteristic_speed",
+                      "vehicle.critical_speed")
+#: DesignPoint fields that are the bump columns of the same name at design
+_BUMP_FIELDS = {"roll_center_height_mm": "roll_center_height_mm",
+                "spring_motion_ratio": "spring_motion_ratio",
+                "damper_motion_ratio": "damper_motion_ratio",
+                "spring_motion_ratio_lbj": "spring_motion_ratio_lbj",
+                "camber_gain_deg_per_mm": "camber_gain_deg_per_mm",
+                "bump_steer_deg_per_m": "bump_steer_deg_per_m",
+                **{k: k for k in ("camber_deg", "toe_deg", "caster_deg", "kpi_deg",
+                                  "scrub_radius_mm", "mechanical_trail_mm", "fvsa_mm",
+                                  "svsa_mm")}}
 
 
 def with_corner(vehicle: Vehicle, axle: str, corner: Corner) -> Vehicle:
@@ -23,13 +59,80 @@ def with_corner(vehicle: Vehicle, axle: str, corner: Corner) -> Vehicle:
     return replace(vehicle, **{axle: replace(vehicle.axle(axle), corner=corner)})
 
 
-def design_outputs(vehicle: Vehicle) -> dict[str, float]:
-    """Every numeric design-chain output as ``SECTION.KEY`` -> value."""
-    result = design(vehicle, size=False)
+def _outputs(vehicle: Vehicle, points=None) -> dict:
+    """Every numeric design-chain output as ``SECTION.KEY`` -> value (a
+    number, or a Jet when ``points`` carry Jets)."""
+    result = design(vehicle, size=False, points=points)
     out = {}
     for section in SECTIONS:
         for key, quantity in getattr(result, section).quantities().items():
             value = quantity.value
-            if isinstance(value, int | float) and not isinstance(value, bool):
-                out[f"{section}.{key}"] = float(value)
+            if isinstance(value, Jet) or (isinstance(value, int | float)
+                                          and not isinstance(value, bool)):
+                out[f"{section}.{key}"] = value
     return out
+
+
+def design_outputs(vehicle: Vehicle) -> dict[str, float]:
+    """Every numeric design-chain output as ``SECTION.KEY`` -> value."""
+    return {k: float(value_of(v)) for k, v in _outputs(vehicle).items()}
+
+
+def exact_outputs(vehicle: Vehicle, axle: str) -> tuple[str, ...]:
+    """The outputs :func:`design_jacobian` differentiates exactly for a study
+    on ``axle`` of ``vehicle``: all, except those through the compliance steer
+    of bushings on that axle's corner (:mod:`suspkit.loads.kc`), and none on a
+    vehicle whose hydro-pneumatic struts take the corner's motion ratio (the
+    strut linearisation is not differentiated)."""
+    names = tuple(design_outputs(vehicle))
+    if vehicle.suspension is not None and "motion_ratio" not in vehicle.axle(axle).overrides:
+        return ()
+    corner = vehicle.axle(axle).corner
+    if corner is None or compliances_of(corner).rigid:
+        return names
+    return tuple(n for n in names if not n.startswith(COMPLIANCE_OUTPUTS))
+
+
+def design_point_jet(axle: Axle, seeds: np.ndarray) -> DesignPoint:
+    """:func:`suspkit.sweep.design_point` of the axle's corner with every
+    value a Jet of its exact derivative by K variables (``seeds`` (P, K):
+    d corner parameters / d variables, :func:`~suspkit.study.implicit.jet_corner`)."""
+    left = axle.left_corner
+    jc = jet_corner(left, seeds)
+    states = np.array(DESIGN_TRAVEL_MM)
+    jm = jet_motion(axle.left, axle.solve(states).left, jc)
+    bump = sweep.bump_columns(jc, AxleMotion.of(jm, jm.mirrored(), symmetric=True))
+    rolled = roll_sensitivity(left, states, seeds, axle)
+
+    def roll_slope(name: str) -> Jet:
+        k = rolled.columns.index(name)
+        value, deriv = rolled.values[:, k], rolled.derivative[:, k]
+        return Jet(value[2] - value[0], deriv[2] - deriv[0]) / (states[2] - states[0])
+
+    contact = sweep._design_contact(jc)
+    v = jm.velocity_per_travel
+    return DesignPoint(
+        track_mm=2.0 * abs(contact[1]), half_track_mm=abs(contact[1]),
+        wheel_center_x_mm=jc.wheel_center_mm[0],
+        arb_motion_ratio=bump["arb_motion_ratio"][1] if left.has_arb else None,
+        roll_camber_deg_per_deg=roll_slope("camber_ground_deg_left"),
+        roll_steer_deg_per_deg=0.5 * (roll_slope("road_wheel_deg_left")
+                                      + roll_slope("road_wheel_deg_right")),
+        side_view_slope_contact=v["contact"][1, 0] / v["contact"][1, 2],
+        side_view_slope_wheel_center=v["wheel_center"][1, 0] / v["wheel_center"][1, 2],
+        **{f: bump[column][1] for f, column in _BUMP_FIELDS.items()})
+
+
+def design_jacobian(vehicle: Vehicle, axle_name: str, axle: Axle, seeds: np.ndarray
+                    ) -> tuple[dict[str, float], dict[str, np.ndarray]]:
+    """(value, exact derivative (K,) by the variables) of every design-chain
+    output of ``vehicle`` whose ``axle_name`` corner is ``axle``'s, the
+    variables moving that corner's parameters by ``seeds`` (P, K). Outputs
+    that do not depend on the corner have zero derivatives."""
+    points = design_points(replace(vehicle, **{axle_name: replace(
+        vehicle.axle(axle_name), corner=None)}))
+    points[axle_name] = design_point_jet(axle, seeds)
+    outputs = _outputs(vehicle, points)
+    n = seeds.shape[1]
+    return ({k: float(value_of(v)) for k, v in outputs.items()},
+            {k: deriv_of(v, n).reshape(n) for k, v in outputs.items()})

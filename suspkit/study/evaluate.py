@@ -14,7 +14,7 @@ import numpy as np
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner
 from suspkit.linkage.axle import Axle
-from suspkit.study.design_targets import design_outputs, with_corner
+from suspkit.study.design_targets import design_jacobian, design_outputs, with_corner
 from suspkit.study.implicit import Parameters
 from suspkit.study.sensitivity import bump_sensitivity_of
 from suspkit.study.spec import Study
@@ -93,41 +93,47 @@ def candidate_axle(study: Study, corner: Corner) -> Axle:
     return axle
 
 
-def _scalar_values(study: Study, corner: Corner) -> dict[int, float]:
+def _scalar_rows(study: Study, x: np.ndarray, corner: Corner, axle: Axle, jacobian: bool
+                 ) -> tuple[dict[int, float], dict[int, np.ndarray]]:
     """Target index -> value of each design-chain and load target for
     ``corner`` (the chain run once, on the vehicle with the candidate on the
-    study's axle)."""
-    vehicle = with_corner(study.vehicle, study.axle, corner) if study.vehicle else None
-    chain = None
-    out = {}
-    for k, t in enumerate(study.targets):
-        if t.kind == "design":
-            chain = chain or design_outputs(vehicle)
-            out[k] = chain[t.column]
-        elif t.kind == "load":
-            out[k] = t.output(corner, vehicle, study.axle)
-    return out
-
-
-def _scalar_rows(study: Study, x: np.ndarray, corner: Corner, jacobian: bool
-                 ) -> tuple[dict[int, float], dict[int, np.ndarray]]:
-    """The design-chain and load targets' values and (``jacobian``) their
-    derivatives (n_variables,) by central differences of the whole chain /
-    statics, step SCALAR_STEP_MM (those formulas are not differentiated
-    exactly)."""
+    study's axle) and (``jacobian``) its exact derivative (n_variables,):
+    the design chain on Jets (:func:`~suspkit.study.design_targets.design_jacobian`);
+    the load targets by central differences of the statics, step
+    SCALAR_STEP_MM (not yet differentiated exactly)."""
     if all(t.kind == "curve" for t in study.targets):
         return {}, {}
-    values = _scalar_values(study, corner)
-    if not jacobian:
-        return values, {}
-    slopes = {k: np.zeros(len(x)) for k in values}
-    for i in range(len(x)):
-        step = np.zeros(len(x))
-        step[i] = SCALAR_STEP_MM
-        up = _scalar_values(study, candidate(study, x + step))
-        down = _scalar_values(study, candidate(study, x - step))
-        for k in values:
-            slopes[k][i] = (up[k] - down[k]) / (2 * SCALAR_STEP_MM)
+    vehicle = with_corner(study.vehicle, study.axle, corner) if study.vehicle else None
+    values, slopes = {}, {}
+    if any(t.kind == "design" for t in study.targets):
+        if jacobian:
+            chain, chain_slopes = design_jacobian(vehicle, study.axle, axle, seeds(study, x))
+        else:
+            chain, chain_slopes = design_outputs(vehicle), {}
+        for k, t in enumerate(study.targets):
+            if t.kind == "design":
+                if t.column not in chain:      # e.g. no characteristic speed: oversteer
+                    raise SuspkitInputError(f"{t.column} has no value for this candidate")
+                values[k] = chain[t.column]
+                if jacobian:
+                    slopes[k] = chain_slopes[t.column]
+    loads = [k for k, t in enumerate(study.targets) if t.kind == "load"]
+    for k in loads:
+        values[k] = study.targets[k].output(corner, vehicle, study.axle)
+    if jacobian:
+        for k in loads:
+            slopes[k] = np.zeros(len(x))
+        for i in range(len(x)):
+            step = np.zeros(len(x))
+            step[i] = SCALAR_STEP_MM
+            up, down = candidate(study, x + step), candidate(study, x - step)
+            for k in loads:
+                out = study.targets[k].output
+                slopes[k][i] = (out(up, with_corner(study.vehicle, study.axle, up)
+                                    if study.vehicle else None, study.axle)
+                                - out(down, with_corner(study.vehicle, study.axle, down)
+                                      if study.vehicle else None, study.axle)
+                                ) / (2 * SCALAR_STEP_MM)
     return values, slopes
 
 
@@ -153,7 +159,7 @@ def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
             table = {c: sens.values[:, k] for k, c in enumerate(sens.columns)}
         else:
             table = {"travel_mm": study.travel_mm, **bump_columns(axle.left_corner, motion)}
-        scalar, slopes = _scalar_rows(study, x, corner, jacobian)
+        scalar, slopes = _scalar_rows(study, x, corner, axle, jacobian)
     except SuspkitInputError as err:     # no assembly, lock-up inside the travel
         return infeasible(str(err))
     residual, values, jac = [], [], []

@@ -58,6 +58,10 @@ class Jet:
     def __repr__(self) -> str:
         return f"Jet(value={self.v!r}, D={self.n_params})"
 
+    def __format__(self, spec: str) -> str:
+        """The value, formatted (messages print a Jet as its number)."""
+        return format(self.v.item() if self.v.ndim == 0 else self.v, spec)
+
     def copy(self) -> Jet:
         return Jet(self.v.copy(), self.d.copy())
 
@@ -337,3 +341,24 @@ def value_of(x) -> np.ndarray:
 def deriv_of(x, n_params: int) -> np.ndarray:
     """The derivative of a Jet (zeros for a constant), shape value.shape + (n_params,)."""
     return _full_deriv(x, n_params)
+
+
+def implicit_root(residual, root: float, *params):
+    """The root x of ``residual(x, *params) = 0`` (found by the caller, a
+    plain number) with its exact derivative by the implicit function theorem,
+    dx = -(dr/dparams dparams) / (dr/dx), when any of ``params`` is a Jet
+    (``root`` itself otherwise). ``residual`` must take Jets."""
+    jets = [p for p in params if isinstance(p, Jet)]
+    if not jets:
+        return root
+    n = jets[0].n_params
+
+    def grown(p):
+        if not isinstance(p, Jet):
+            return p
+        return Jet(p.v, np.concatenate([p.d, np.zeros(p.d.shape[:-1] + (1,))], axis=-1))
+
+    seed = np.zeros(np.shape(root) + (n + 1,))
+    seed[..., n] = 1.0
+    r = residual(Jet(root, seed), *map(grown, params))
+    return Jet(root, -r.d[..., :n] / r.d[..., n:])

@@ -179,18 +179,22 @@ class _JetCorners:
     right_corner: object
 
 
-def roll_sensitivity(corner: Corner, roll_deg) -> Sensitivity:
+def roll_sensitivity(corner: Corner, roll_deg, seeds: np.ndarray | None = None,
+                     axle: Axle | None = None) -> Sensitivity:
     """Exact derivatives of every roll-sweep column (both wheels, ``_left`` /
     ``_right``) at the body roll angles ``roll_deg`` (deg) held fixed: the
     opposite travel s that gives each roll moves with the geometry,
     ds/dp = -(d roll / dp) / (d roll / ds), both from the implicit function
-    theorem with the travel itself a Jet (left +s, right -s)."""
+    theorem with the travel itself a Jet (left +s, right -s). ``seeds``
+    (P, K): derivatives with respect to K variables instead of the P
+    parameters; ``axle``: the corner's axle when the caller has one built."""
     rolls = np.atleast_1d(np.asarray(roll_deg, dtype=float))
-    axle = Axle(corner)
+    axle = Axle(corner) if axle is None else axle
     motion = axle.solve_heave_roll(0.0, rolls)
-    n_params = len(Parameters.of(axle.left_corner))
-    seeds = np.concatenate([np.eye(n_params), np.zeros((n_params, 1))], axis=1)
-    jc = jet_corner(axle.left_corner, seeds)
+    n_all = len(Parameters.of(axle.left_corner))
+    seeds = np.eye(n_all) if seeds is None else np.asarray(seeds, dtype=float)
+    n_params = seeds.shape[1]
+    jc = jet_corner(axle.left_corner, np.concatenate([seeds, np.zeros((n_all, 1))], axis=1))
     jr = jc.mirrored()
     sides = []
     for side, m, c, sign in ((axle.left, motion.left, jc, 1.0), (axle.right, motion.right, jr,

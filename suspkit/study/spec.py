@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from suspkit.hardpoints import Corner, load_corner, read_toml
-from suspkit.study.design_targets import design_outputs, with_corner
+from suspkit.study.design_targets import design_outputs, exact_outputs, with_corner
 from suspkit.study.load_targets import PEAKS, LoadOutput
 from suspkit.sweep import bump_sweep
 from suspkit.validation import Reader
@@ -397,8 +397,13 @@ def _design_target(read: Reader, table: dict, prefix: str, vehicle: Vehicle | No
               required=("design", "value"))
     if vehicle is None:
         read.fail(f"{prefix}.design", "a design target needs vehicle = \"FILE.toml\" in the study")
-    names = sorted(design_outputs(with_corner(vehicle, axle, corner)))
+    with_candidate = with_corner(vehicle, axle, corner)
+    names = sorted(design_outputs(with_candidate))
     name = read.choice(table, "design", names, prefix, what="design output")
+    if name not in exact_outputs(with_candidate, axle):
+        read.fail(f"{prefix}.design", f"{name} has no exact derivative for this vehicle "
+                  "(bushings' compliance steer, or struts on the corner's motion ratio): "
+                  "not a study target")
     value = read.number(table, "value", prefix)
     tolerance = read.positive(table, "tolerance", prefix, required=False) or 1.0
     weight = read.positive(table, "weight", prefix, required=False) or 1.0

@@ -1,0 +1,120 @@
+"""Design-chain study targets get their Jacobian rows exactly (the candidate's
+design point as Jets through the chain's closed forms): checked against
+central differences of full re-solves (the whole chain re-run on moved
+corners) on the seed-002 vehicle (EcoPRT), with translation, symmetric and
+rotation variables, at a point away from the file's design."""
+
+import shutil
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from suspkit.design.ride import QuarterCar, modes, peak_body_transmissibility
+from suspkit.design.rollover import tilt_table_ratio
+from suspkit.study.evaluate import evaluate
+from suspkit.study.jet import Jet
+from suspkit.study.spec import load_study
+
+HP = Path(__file__).resolve().parent.parent / "hardpoints"
+
+OUTPUTS = ("front.ride_frequency_hz", "vehicle.roll_gradient_deg_per_g",
+           "vehicle.understeer_gradient_deg_per_g", "vehicle.rollover_threshold_g",
+           "vehicle.tilt_table_ratio", "front.body_mode_frequency_hz",
+           "front.body_damping_ratio", "front.body_peak_transmissibility",
+           "front.body_peak_frequency_hz", "front.lateral_load_transfer_N",
+           "vehicle.anti_dive_front_pct", "front.roll_camber_deg_per_deg",
+           "front.roll_steer_deg_per_deg", "vehicle.sprung_cg_above_roll_axis_mm",
+           "vehicle.mode_roll_stiffness_Nm_per_rad")
+VARIABLES = '''
+[[variable]]
+points = "lca_outer"
+axis = "z"
+bounds_mm = [-20, 20]
+[[variable]]
+points = ["uca_front", "uca_rear"]
+axis = "z"
+signs = [1, -1]
+bounds_mm = [-10, 10]
+[[variable]]
+points = ["lca_front", "lca_rear"]
+rotate = [1, 0, 0]
+bounds_deg = [-3, 3]
+[[variable]]
+points = "spring_outer"
+axis = "y"
+bounds_mm = [-30, 30]
+[[variable]]
+points = "tie_rod_inner"
+axis = "z"
+bounds_mm = [-10, 10]
+'''
+
+
+def study(folder: Path):
+    for name in ("ecoprt.toml", "ecoprt_front.toml", "ecoprt_rear.toml"):
+        shutil.copy(HP / name, folder / name)
+    targets = "".join(f'[[target]]\ndesign = "{name}"\nvalue = 1.0\n' for name in OUTPUTS)
+    text = textwrap.dedent('''
+        vehicle = "ecoprt.toml"
+        axle = "front"
+        mode = "optimize"
+        [sweep]
+        bump_mm = [-20, 20]
+        steps = 3
+        ''') + VARIABLES + targets
+    (folder / "study.toml").write_text(text)
+    return load_study(folder / "study.toml")
+
+
+def test_design_rows_equal_central_differences_of_full_resolves(tmp_path):
+    s = study(tmp_path)
+    x = np.array([3.0, -2.0, 0.7, 8.0, 1.5])
+    exact = evaluate(s, 0, x, jacobian=True)
+    assert exact.status == "ok"
+    h = 1e-3
+    fd = np.column_stack([
+        (evaluate(s, 1, x + h * e).residual - evaluate(s, 2, x - h * e).residual) / (2 * h)
+        for e in np.eye(len(x))])
+    for row, name in enumerate(OUTPUTS):
+        scale = np.abs(fd[row]).max()
+        assert scale > 0.0, name                    # every output moves with the geometry
+        err = np.abs(exact.jacobian[row] - fd[row]).max() / scale
+        assert err < 1e-6, (name, err, exact.jacobian[row], fd[row])
+
+
+def test_quarter_car_jets_match_differences():
+    """The modes' root derivative, the transmissibility peak (envelope and
+    implicit peak condition) and the tilt-table root, each on its own."""
+    base = np.array([120.0, 15.0, 18000.0, 900.0, 150000.0])
+    seed = np.eye(5)
+
+    def car(values, jets=False):
+        if jets:
+            return QuarterCar(*(Jet(v, seed[i]) for i, v in enumerate(values)))
+        return QuarterCar(*values)
+
+    def flat(c):
+        body, hop = modes(c)
+        return [body.natural_frequency_hz, body.damping_ratio, body.damped_frequency_hz,
+                hop.natural_frequency_hz, *peak_body_transmissibility(c)]
+
+    jets = flat(car(base, jets=True))
+    for i in range(5):
+        h = 1e-4 * base[i]
+        up, down = base.copy(), base.copy()
+        up[i] += h
+        down[i] -= h
+        fd = (np.array(flat(car(up))) - np.array(flat(car(down)))) / (2 * h)
+        exact = np.array([j.d[i] for j in jets])
+        np.testing.assert_allclose(exact, fd, rtol=1e-5, atol=1e-12)
+    args = np.array([1.5, 0.5, 0.4, 15000.0, 40000.0, 4.0e5])
+    ttr = tilt_table_ratio(*(Jet(v, np.eye(6)[i]) for i, v in enumerate(args)))
+    for i in range(6):
+        h = 1e-6 * args[i]
+        up, down = args.copy(), args.copy()
+        up[i] += h
+        down[i] -= h
+        fd = (tilt_table_ratio(*up) - tilt_table_ratio(*down)) / (2 * h)
+        assert ttr.d[i] == pytest.approx(fd, rel=1e-6, abs=1e-12)
