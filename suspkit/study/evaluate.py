@@ -22,7 +22,7 @@ from suspkit.study.variables import moved_points
 from suspkit.sweep import bump_columns
 
 INFEASIBLE_RESIDUAL = 1e3   # per residual row of an infeasible candidate (least squares)
-SCALAR_STEP_MM = 1e-3       # central-difference step of the design / load rows' Jacobian
+SCALAR_STEP_MM = 1e-3       # central-difference step of the load rows' Jacobian
 
 
 @dataclass(frozen=True)
