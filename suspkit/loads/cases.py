@@ -158,10 +158,14 @@ class AxleLoading:
     arb_share: float
 
     @classmethod
-    def of(cls, vehicle: Vehicle, axle: str) -> AxleLoading:
+    def of(cls, vehicle: Vehicle, axle: str, result=None) -> AxleLoading:
+        """The axle's loading; ``result``: the axle's section of the vehicle's
+        design (:class:`~suspkit.design.results.AxleDesign`) when the caller
+        has it (its numbers may be Jets, :mod:`suspkit.study.jet`), run here
+        otherwise."""
         from suspkit.design.chain import design
 
-        result = design(vehicle, size=False).axle(axle)
+        result = design(vehicle, size=False).axle(axle) if result is None else result
         a = vehicle.mass.cg_to_front_axle_m
         weight = vehicle.mass.total_kg * G
         share = (vehicle.wheelbase_m - a) / vehicle.wheelbase_m if axle == "front" \
@@ -174,8 +178,9 @@ class AxleLoading:
                    cg_height_m=vehicle.mass.cg_height_m, wheelbase_m=vehicle.wheelbase_m,
                    front=axle == "front", brake_share=vehicle.axle(axle).brake_share,
                    drive_share=vehicle.axle(axle).drive_share, transfer_per_g_N=per_g,
-                   elastic_per_g_N=per_g * elastic / total if total else 0.0,
-                   arb_share=float(arb_share.value) if arb_share and arb_share.value else 0.0)
+                   elastic_per_g_N=per_g * elastic / total if total != 0.0 else 0.0,
+                   arb_share=0.0 if arb_share is None or arb_share.value is None
+                   else arb_share.value)
 
 
 @dataclass(frozen=True)
@@ -212,7 +217,7 @@ def case_load(case: LoadCase, axle: AxleLoading | None, source: str = "") -> Cas
         raise SuspkitInputError(f"case {case.name!r}: the axle lifts (Fz {straight:.0f} N)",
                                 source=source)
     lifted = abs(lateral) > straight       # the inside wheel lifts: all on the outside one
-    fz = straight + float(np.clip(lateral, -straight, straight))
+    fz = straight + min(max(lateral, -straight), straight)
     braking = case.longitudinal_g < 0.0
     share = axle.brake_share if braking else axle.drive_share
     fx = case.longitudinal_g * axle.weight_N * share / 2.0
@@ -239,8 +244,8 @@ def loads_at(case_load: CaseLoad, motion: Motion, i: int, linkage: Linkage) -> W
     if not linkage.corner.has_arb or case_load.bar_wheel_load_N == 0.0:
         return load
     axis = np.array([0.0, linkage.corner.y_sign, 0.0])
-    omega = float(axis @ motion.omega_per_travel["arb_arm"][i])      # rad/mm
-    vz = float(motion.velocity_per_travel["contact"][i][2])
+    omega = np.sum(axis * motion.omega_per_travel["arb_arm"][i])     # rad/mm
+    vz = motion.velocity_per_travel["contact"][i][2]
     if abs(omega) < 1e-12:
         return load
     torque_Nmm = -case_load.bar_wheel_load_N * vz / omega

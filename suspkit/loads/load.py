@@ -18,7 +18,6 @@ upright carries the contact wrench minus the spin moment not reacted on it.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -44,7 +43,7 @@ class WheelLoad:
     def __post_init__(self):
         for name in ("fx_N", "fy_N", "fz_N", "mz_Nm", "spin_torque_to_chassis",
                      "arb_torque_Nm", "spin_torque_to_upright"):
-            if not math.isfinite(getattr(self, name)):
+            if not np.isfinite(getattr(self, name)):   # numbers or Jets (suspkit.study)
                 raise SuspkitInputError(f"{name} must be a finite number")
         shares = (self.spin_torque_to_chassis, self.spin_torque_to_upright)
         if min(shares) < 0.0 or sum(shares) > 1.0 + 1e-12:

@@ -26,6 +26,7 @@ import numpy as np
 from suspkit import sweep
 from suspkit.design.chain import design
 from suspkit.design.kinematics import design_points
+from suspkit.design.results import VehicleDesign
 from suspkit.hardpoints import Corner
 from suspkit.linkage.axle import Axle, AxleMotion
 from suspkit.loads.kc import compliances_of
@@ -59,10 +60,9 @@ def with_corner(vehicle: Vehicle, axle: str, corner: Corner) -> Vehicle:
     return replace(vehicle, **{axle: replace(vehicle.axle(axle), corner=corner)})
 
 
-def _outputs(vehicle: Vehicle, points=None) -> dict:
-    """Every numeric design-chain output as ``SECTION.KEY`` -> value (a
-    number, or a Jet when ``points`` carry Jets)."""
-    result = design(vehicle, size=False, points=points)
+def _flat(result: VehicleDesign) -> dict:
+    """Every numeric output of a design result as ``SECTION.KEY`` -> value (a
+    number or a Jet)."""
     out = {}
     for section in SECTIONS:
         for key, quantity in getattr(result, section).quantities().items():
@@ -75,7 +75,7 @@ def _outputs(vehicle: Vehicle, points=None) -> dict:
 
 def design_outputs(vehicle: Vehicle) -> dict[str, float]:
     """Every numeric design-chain output as ``SECTION.KEY`` -> value."""
-    return {k: float(value_of(v)) for k, v in _outputs(vehicle).items()}
+    return {k: float(value_of(v)) for k, v in _flat(design(vehicle, size=False)).items()}
 
 
 def exact_outputs(vehicle: Vehicle, axle: str) -> tuple[str, ...]:
@@ -123,16 +123,22 @@ def design_point_jet(axle: Axle, seeds: np.ndarray) -> DesignPoint:
         **{f: bump[column][1] for f, column in _BUMP_FIELDS.items()})
 
 
-def design_jacobian(vehicle: Vehicle, axle_name: str, axle: Axle, seeds: np.ndarray
-                    ) -> tuple[dict[str, float], dict[str, np.ndarray]]:
-    """(value, exact derivative (K,) by the variables) of every design-chain
-    output of ``vehicle`` whose ``axle_name`` corner is ``axle``'s, the
-    variables moving that corner's parameters by ``seeds`` (P, K). Outputs
-    that do not depend on the corner have zero derivatives."""
+def design_jet(vehicle: Vehicle, axle_name: str, axle: Axle, seeds: np.ndarray
+               ) -> VehicleDesign:
+    """The design chain of ``vehicle`` whose ``axle_name`` corner is
+    ``axle``'s, with every value that depends on that corner a Jet of its
+    exact derivative by the variables (``seeds`` (P, K))."""
     points = design_points(replace(vehicle, **{axle_name: replace(
         vehicle.axle(axle_name), corner=None)}))
     points[axle_name] = design_point_jet(axle, seeds)
-    outputs = _outputs(vehicle, points)
-    n = seeds.shape[1]
+    return design(vehicle, size=False, points=points)
+
+
+def design_jacobian(result: VehicleDesign, n_variables: int
+                    ) -> tuple[dict[str, float], dict[str, np.ndarray]]:
+    """(value, exact derivative (n_variables,)) of every design-chain output
+    of a :func:`design_jet` result. Outputs that do not depend on the
+    candidate corner have zero derivatives."""
+    outputs = _flat(result)
     return ({k: float(value_of(v)) for k, v in outputs.items()},
-            {k: deriv_of(v, n).reshape(n) for k, v in outputs.items()})
+            {k: deriv_of(v, n_variables).reshape(n_variables) for k, v in outputs.items()})

@@ -14,7 +14,12 @@ import numpy as np
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner
 from suspkit.linkage.axle import Axle
-from suspkit.study.design_targets import design_jacobian, design_outputs, with_corner
+from suspkit.study.design_targets import (
+    design_jacobian,
+    design_jet,
+    design_outputs,
+    with_corner,
+)
 from suspkit.study.implicit import Parameters
 from suspkit.study.sensitivity import bump_sensitivity_of
 from suspkit.study.spec import Study
@@ -22,7 +27,6 @@ from suspkit.study.variables import moved_points
 from suspkit.sweep import bump_columns
 
 INFEASIBLE_RESIDUAL = 1e3   # per residual row of an infeasible candidate (least squares)
-SCALAR_STEP_MM = 1e-3       # central-difference step of the load rows' Jacobian
 
 
 @dataclass(frozen=True)
@@ -98,16 +102,17 @@ def _scalar_rows(study: Study, x: np.ndarray, corner: Corner, axle: Axle, jacobi
     """Target index -> value of each design-chain and load target for
     ``corner`` (the chain run once, on the vehicle with the candidate on the
     study's axle) and (``jacobian``) its exact derivative (n_variables,):
-    the design chain on Jets (:func:`~suspkit.study.design_targets.design_jacobian`);
-    the load targets by central differences of the statics, step
-    SCALAR_STEP_MM (not yet differentiated exactly)."""
+    the design chain on Jets (:func:`~suspkit.study.design_targets.design_jacobian`),
+    the statics differentiated implicitly (:meth:`LoadOutput.jacobian`)."""
     if all(t.kind == "curve" for t in study.targets):
         return {}, {}
     vehicle = with_corner(study.vehicle, study.axle, corner) if study.vehicle else None
+    slope_seeds = seeds(study, x) if jacobian else None
+    jets = design_jet(vehicle, study.axle, axle, slope_seeds) if jacobian and vehicle else None
     values, slopes = {}, {}
     if any(t.kind == "design" for t in study.targets):
         if jacobian:
-            chain, chain_slopes = design_jacobian(vehicle, study.axle, axle, seeds(study, x))
+            chain, chain_slopes = design_jacobian(jets, len(x))
         else:
             chain, chain_slopes = design_outputs(vehicle), {}
         for k, t in enumerate(study.targets):
@@ -117,23 +122,14 @@ def _scalar_rows(study: Study, x: np.ndarray, corner: Corner, axle: Axle, jacobi
                 values[k] = chain[t.column]
                 if jacobian:
                     slopes[k] = chain_slopes[t.column]
-    loads = [k for k, t in enumerate(study.targets) if t.kind == "load"]
-    for k in loads:
-        values[k] = study.targets[k].output(corner, vehicle, study.axle)
-    if jacobian:
-        for k in loads:
-            slopes[k] = np.zeros(len(x))
-        for i in range(len(x)):
-            step = np.zeros(len(x))
-            step[i] = SCALAR_STEP_MM
-            up, down = candidate(study, x + step), candidate(study, x - step)
-            for k in loads:
-                out = study.targets[k].output
-                slopes[k][i] = (out(up, with_corner(study.vehicle, study.axle, up)
-                                    if study.vehicle else None, study.axle)
-                                - out(down, with_corner(study.vehicle, study.axle, down)
-                                      if study.vehicle else None, study.axle)
-                                ) / (2 * SCALAR_STEP_MM)
+    for k, t in enumerate(study.targets):
+        if t.kind != "load":
+            continue
+        if jacobian:
+            values[k], slopes[k] = t.output.jacobian(vehicle, study.axle, axle, slope_seeds,
+                                                     jets)
+        else:
+            values[k] = t.output(corner, vehicle, study.axle)
     return values, slopes
 
 

@@ -113,6 +113,9 @@ class Jet:
     def __le__(self, o): return self.v <= _value(o)
     def __gt__(self, o): return self.v > _value(o)
     def __ge__(self, o): return self.v >= _value(o)
+    def __eq__(self, o): return self.v == _value(o)
+    def __ne__(self, o): return self.v != _value(o)
+    __hash__ = None
 
 
 def _deriv_key(key):
