@@ -23,6 +23,7 @@ from suspkit.study.design_targets import (
 from suspkit.study.implicit import Parameters
 from suspkit.study.sensitivity import bump_sensitivity_of
 from suspkit.study.spec import Study
+from suspkit.study.sweeps import candidate_rows
 from suspkit.study.variables import moved_points
 from suspkit.sweep import bump_columns
 
@@ -133,6 +134,15 @@ def _scalar_rows(study: Study, x: np.ndarray, corner: Corner, axle: Axle, jacobi
     return values, slopes
 
 
+def _roll_steer_rows(study: Study, x: np.ndarray, axle: Axle, jacobian: bool) -> dict:
+    """Sweep -> (columns, their exact derivatives by the variables or None)
+    of the candidate's roll and steer sweeps that curve targets are on."""
+    kinds = {t.sweep for t in study.targets if t.kind == "curve"} - {"bump"}
+    slope_seeds = seeds(study, x) if jacobian else None
+    return {kind: candidate_rows(kind, axle, study.inputs(kind), study.wheelbase_mm,
+                                 slope_seeds) for kind in sorted(kinds)}
+
+
 def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
     """Evaluate the candidate at ``x``; infeasible ones carry the reason."""
     x = np.asarray(x, dtype=float)
@@ -156,12 +166,17 @@ def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
         else:
             table = {"travel_mm": study.travel_mm, **bump_columns(axle.left_corner, motion)}
         scalar, slopes = _scalar_rows(study, x, corner, axle, jacobian)
+        swept = _roll_steer_rows(study, x, axle, jacobian)
     except SuspkitInputError as err:     # no assembly, lock-up inside the travel
         return infeasible(str(err))
     residual, values, jac = [], [], []
     for k, t in enumerate(study.targets):
         if t.kind != "curve":
             v, dv = np.array([scalar[k]]), slopes.get(k)
+        elif t.sweep != "bump":
+            columns, derivatives = swept[t.sweep]
+            v = columns[t.column][t.states]
+            dv = derivatives[t.column][t.states] if jacobian else None
         else:
             v = table[t.column][t.states]
             dv = sens.column(t.column)[t.states] if jacobian else None

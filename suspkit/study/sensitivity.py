@@ -154,16 +154,19 @@ class AntiGeometry:
 
 
 def steer_sensitivity(corner: Corner, rack_mm, travel_mm: float = 0.0,
-                      wheelbase_mm: float | None = None) -> Sensitivity:
+                      wheelbase_mm: float | None = None, seeds: np.ndarray | None = None,
+                      axle: Axle | None = None) -> Sensitivity:
     """Exact derivatives of every steer-sweep column (both wheels solved;
-    Ackermann % with the wheelbase, mm) at the racks ``rack_mm`` (mm)."""
+    Ackermann % with the wheelbase, mm) at the racks ``rack_mm`` (mm).
+    ``seeds`` (P, K): derivatives with respect to K variables instead of the
+    P parameters; ``axle``: the corner's axle when the caller has one built."""
     if not corner.steered:
         raise SuspkitInputError("corner is not steered (steered = false): no steer sweep",
                                 source=corner.source, key="steered")
     rack = np.atleast_1d(np.asarray(rack_mm, dtype=float))
-    axle = Axle(corner)
+    axle = Axle(corner) if axle is None else axle
     motion = axle.solve(np.full(len(rack), float(travel_mm)), rack_mm=rack)
-    jc = jet_corner(axle.left_corner)
+    jc = jet_corner(axle.left_corner, seeds)
     jr = jc.mirrored()
     jm = AxleMotion.of(jet_motion(axle.left, motion.left, jc),
                        jet_motion(axle.right, motion.right, jr))

@@ -7,12 +7,13 @@ Layout (lengths mm, angles deg, left corner, ISO frame)::
     corner = "front.toml"            # relative to the study file
     vehicle = "car.toml", axle = "front"   # design / load targets (corner: the axle's)
     mode = "optimize"                # optimize | tolerance | doe
-    [sweep]   bump_mm = [-40, 40], steps = 9
+    [sweep]   bump_mm = [-40, 40], steps = 9, roll_deg = [-3, 3], rack_mm = [-30, 30]
     [[variable]]  points = ["lca_front", "lca_rear"], axis = "z" (or [dx, dy, dz]),
                   signs = [1, -1], bounds_mm = [-20, 20], tolerance_mm = 0.5
                   | points = [...], rotate = "z", about = "lca_front" | [x, y, z],
                   bounds_deg = [-3, 3], tolerance_deg = 0.1
-    [[target]]    column = "camber_deg", travel_mm = [-40, 40],
+    [[target]]    column = "camber_deg", travel_mm = [-40, 40]
+                  (or roll_deg = [-2, 2] / rack_mm = [-20, 20]: a roll / steer column),
                   value = -1.0 | reference = "original.toml", tolerance = 0.01, weight = 1
                   | design = "vehicle.roll_gradient_deg_per_g", value = 8.5, tolerance = 0.1
                   | load = "tie_rod_N", case = "bump", peak = "abs", travel_mm, value
@@ -33,7 +34,7 @@ import numpy as np
 from suspkit.hardpoints import Corner, load_corner, read_toml
 from suspkit.study.design_targets import design_outputs, exact_outputs, with_corner
 from suspkit.study.load_targets import PEAKS, LoadOutput
-from suspkit.sweep import bump_sweep
+from suspkit.study.sweeps import columns_of, target_columns
 from suspkit.validation import Reader
 from suspkit.vehicle import AXLES, Vehicle, load_vehicle
 
@@ -41,7 +42,8 @@ MODES = ("optimize", "tolerance", "doe")
 AXES = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
 TOP_KEYS = ("name", "corner", "vehicle", "axle", "mode", "sweep", "variable", "target",
             "keep_in", "keep_out", "min_length", "optimize", "tolerance", "doe")
-NOT_TARGETS = ("travel_mm", "closure_residual_mm")
+#: a curve target's range key on each sweep
+RANGE_KEYS = {"bump": "travel_mm", "roll": "roll_deg", "steer": "rack_mm"}
 
 
 @dataclass(frozen=True)
@@ -80,6 +82,7 @@ class TargetCurve:
     weight: float
     kind: str = "curve"       # "curve" (a sweep column), "design" (a design-chain value), "load"
     output: LoadOutput | None = None     # "load": the peak force it takes
+    sweep: str = "bump"       # a curve's sweep: "bump" (travel_mm), "roll" (deg), "steer" (rack mm)
 
 
 @dataclass(frozen=True)
@@ -115,6 +118,17 @@ class Study:
     vehicle: Vehicle | None = None     # with design targets: the candidate goes on ``axle``
     axle: str = "front"
     nudge: bool = False                # tolerance: also the nominal nudge that maximises yield
+    roll_deg: np.ndarray | None = None   # the roll sweep's angles (deg), roll targets
+    rack_mm: np.ndarray | None = None    # the steer sweep's racks (mm), steer targets
+
+    def inputs(self, sweep: str) -> np.ndarray:
+        """The states of a target's sweep: travels (mm), rolls (deg) or racks (mm)."""
+        return {"bump": self.travel_mm, "roll": self.roll_deg, "steer": self.rack_mm}[sweep]
+
+    @property
+    def wheelbase_mm(self) -> float | None:
+        """The vehicle's wheelbase (steer targets' Ackermann), None without one."""
+        return None if self.vehicle is None else self.vehicle.wheelbase_m * 1000.0
 
     @property
     def lower(self) -> np.ndarray:
@@ -259,11 +273,19 @@ def load_study(path: str | Path) -> Study:
         read.fail("corner", "missing: name the corner file (or a vehicle file with a "
                   f"corner on its {axle} axle)")
     sweep_table = read.table(data, "sweep", required=False)
-    read.keys(sweep_table, ("bump_mm", "steps"), "sweep")
+    read.keys(sweep_table, ("bump_mm", "steps", "roll_deg", "rack_mm"), "sweep")
     bump = _pair(read, sweep_table, "bump_mm", "sweep", [-50.0, 50.0])
     steps = int(read.number(sweep_table, "steps", "sweep", required=False, default=11,
                             bounds=(2, 401)))
     travel = np.linspace(*bump, steps)
+    sweep_inputs = {"bump": travel,
+                    "roll": np.linspace(*_pair(read, sweep_table, "roll_deg", "sweep",
+                                               [-3.0, 3.0]), steps)}
+    if "rack_mm" in sweep_table:
+        if not corner.steered:
+            read.fail("sweep.rack_mm", "the corner is not steered (steered = false)")
+        sweep_inputs["steer"] = np.linspace(*_pair(read, sweep_table, "rack_mm", "sweep"), steps)
+    wheelbase = None if vehicle is None else vehicle.wheelbase_m * 1000.0
 
     sections = {m: read.table(data, m, required=False) for m in MODES}
     read.keys(sections["optimize"], ("starts", "seed"), "optimize")
@@ -283,8 +305,8 @@ def load_study(path: str | Path) -> Study:
     if not variables:
         read.fail("variable", "needs at least one [[variable]] (or a [tolerance] preset)")
 
-    columns = [c for c in bump_sweep(corner, travel[:2]).column_names if c not in NOT_TARGETS]
-    references: dict[str, object] = {}
+    columns: dict[str, list[str]] = {}
+    references: dict[tuple[str, str], dict] = {}
     targets = []
     for i, table in enumerate(_array_of_tables(read, data, "target")):
         prefix = f"target[{i}]"
@@ -294,22 +316,29 @@ def load_study(path: str | Path) -> Study:
         if "load" in table:
             targets.append(_load_target(read, table, prefix, vehicle, axle, corner, travel))
             continue
-        read.keys(table, ("column", "travel_mm", "value", "reference", "tolerance", "weight"),
-                  prefix, required=("column",))
-        column = read.choice(table, "column", columns, prefix, what="metric")
-        (lo, hi), states = _travel_states(read, table, prefix, travel)
+        read.keys(table, ("column", *RANGE_KEYS.values(), "value", "reference", "tolerance",
+                          "weight"), prefix, required=("column",))
+        kind = _target_sweep(read, table, prefix, sweep_inputs)
+        inputs = sweep_inputs[kind]
+        if kind not in columns:
+            columns[kind] = target_columns(kind, corner, inputs, wheelbase)
+        column = read.choice(table, "column", columns[kind], prefix,
+                             what=f"{kind} metric" if kind != "bump" else "metric")
+        (lo, hi), states = _range_states(read, table, prefix, RANGE_KEYS[kind], inputs)
         if ("value" in table) == ("reference" in table):
             read.fail(f"{prefix}.value", "give one of value / reference")
         if "value" in table:
             values = np.full(states.size, read.number(table, "value", prefix))
         else:
             ref = read.string(table, "reference", prefix)
-            if ref not in references:
-                references[ref] = bump_sweep(load_corner(path.parent / ref), travel)
-            values = references[ref][column][states]
+            if (ref, kind) not in references:
+                references[ref, kind] = columns_of(kind, load_corner(path.parent / ref),
+                                                   inputs, wheelbase)
+            values = references[ref, kind][column][states]
         tolerance = read.positive(table, "tolerance", prefix, required=False) or 1.0
         weight = read.positive(table, "weight", prefix, required=False) or 1.0
-        targets.append(TargetCurve(column, (lo, hi), values, states, tolerance, weight))
+        targets.append(TargetCurve(column, (lo, hi), values, states, tolerance, weight,
+                                   sweep=kind))
     if not targets:
         read.fail("target", "needs at least one [[target]]")
 
@@ -345,19 +374,36 @@ def load_study(path: str | Path) -> Study:
                  corner=corner, mode=mode, travel_mm=travel, variables=tuple(variables),
                  targets=tuple(targets), boxes=tuple(boxes), min_lengths=tuple(lengths),
                  starts=starts, samples=samples, seed=seed, doe_method=method,
-                 vehicle=vehicle, axle=axle, nudge=nudge and mode == "tolerance")
+                 vehicle=vehicle, axle=axle, nudge=nudge and mode == "tolerance",
+                 roll_deg=sweep_inputs["roll"], rack_mm=sweep_inputs.get("steer"))
 
 
-def _travel_states(read: Reader, table: dict, prefix: str, travel: np.ndarray
-                   ) -> tuple[tuple[float, float], np.ndarray]:
-    """A target's ``travel_mm`` range (default the sweep) and its sweep states."""
-    lo, hi = _pair(read, table, "travel_mm", prefix, [float(travel[0]), float(travel[-1])])
-    if lo < travel[0] - 1e-9 or hi > travel[-1] + 1e-9:
-        read.fail(f"{prefix}.travel_mm", f"range {lo:g}..{hi:g} mm is outside the sweep "
-                  f"{travel[0]:g}..{travel[-1]:g} mm")
-    states = np.flatnonzero((travel >= lo - 1e-9) & (travel <= hi + 1e-9))
+def _target_sweep(read: Reader, table: dict, prefix: str, inputs: dict) -> str:
+    """Which sweep a curve target is on: the one whose range key it gives
+    (``travel_mm`` or none: bump; ``roll_deg``: roll; ``rack_mm``: steer)."""
+    given = [kind for kind, key in RANGE_KEYS.items() if key in table]
+    if len(given) > 1:
+        read.fail(f"{prefix}.{RANGE_KEYS[given[1]]}", "give one range: travel_mm, roll_deg "
+                  "or rack_mm")
+    kind = given[0] if given else "bump"
+    if kind not in inputs:
+        read.fail(f"{prefix}.rack_mm", "a steer target needs the steer sweep: give [sweep] "
+                  "rack_mm = [min, max]")
+    return kind
+
+
+def _range_states(read: Reader, table: dict, prefix: str, key: str, inputs: np.ndarray
+                  ) -> tuple[tuple[float, float], np.ndarray]:
+    """A target's range ``key`` (travel_mm, roll_deg, rack_mm; default the
+    whole sweep) and the sweep states inside it."""
+    unit = key.rsplit("_", 1)[1]
+    lo, hi = _pair(read, table, key, prefix, [float(inputs[0]), float(inputs[-1])])
+    if lo < inputs[0] - 1e-9 or hi > inputs[-1] + 1e-9:
+        read.fail(f"{prefix}.{key}", f"range {lo:g}..{hi:g} {unit} is outside the sweep "
+                  f"{inputs[0]:g}..{inputs[-1]:g} {unit}")
+    states = np.flatnonzero((inputs >= lo - 1e-9) & (inputs <= hi + 1e-9))
     if not states.size:
-        read.fail(f"{prefix}.travel_mm", "holds no sweep state: widen it or add steps")
+        read.fail(f"{prefix}.{key}", "holds no sweep state: widen it or add steps")
     return (lo, hi), states
 
 
@@ -376,7 +422,7 @@ def _load_target(read: Reader, table: dict, prefix: str, vehicle: Vehicle | None
         read.fail(f"{prefix}.case", f"case {case.name!r} needs vehicle = \"FILE.toml\" in the "
                   "study (its wheel loads come from the vehicle)")
     peak = read.choice(table, "peak", PEAKS, prefix, default="abs", what="peak")
-    span, states = _travel_states(read, table, prefix, travel)
+    span, states = _range_states(read, table, prefix, "travel_mm", travel)
     output = LoadOutput(case, "", peak, tuple(float(t) for t in travel[states]))
     vehicle_now = with_corner(vehicle, axle, corner) if vehicle is not None else None
     column = read.choice(table, "load", output.columns(corner, vehicle_now, axle), prefix,

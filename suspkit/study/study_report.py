@@ -13,7 +13,7 @@ from suspkit.report import figure_png
 from suspkit.study.evaluate import candidate, evaluate
 from suspkit.study.runner import StudyResult
 from suspkit.study.spec import Study
-from suspkit.sweep import bump_sweep
+from suspkit.study.sweeps import INPUTS, columns_of
 from suspkit.toml_writer import format_hardpoint_toml
 
 IDENTIFIABLE_RATIO = 1e-6     # smallest / largest singular value of the scaled Jacobian
@@ -43,23 +43,25 @@ def identifiability(study: Study, x: np.ndarray) -> tuple[bool, np.ndarray]:
 
 
 def before_after_png(study: Study, result: StudyResult) -> bytes:
-    travel = study.travel_mm
-    before = bump_sweep(study.corner, travel)
-    after = bump_sweep(candidate(study, result.best.x), travel)
     curves = [t for t in study.targets if t.kind == "curve"]   # design targets: summary
+    best = candidate(study, result.best.x)
+    sweeps = {kind: [columns_of(kind, c, study.inputs(kind), study.wheelbase_mm)
+                     for c in (study.corner, best)] for kind in {t.sweep for t in curves}}
     n = max(len(curves), 1)
     fig = Figure(figsize=(4.2 * n, 3.6), layout="constrained")
     if not curves:
         fig.add_subplot(1, 1, 1).set_title("no curve targets", fontsize=9)
     for k, t in enumerate(curves):
         ax = fig.add_subplot(1, n, k + 1)
-        x = travel[t.states]
+        inputs = study.inputs(t.sweep)
+        before, after = sweeps[t.sweep]
+        x = inputs[t.states]
         ax.fill_between(x, t.values - t.tolerance, t.values + t.tolerance, color="tab:green",
                         alpha=0.25, label="target band")
         ax.plot(x, t.values, "g--", lw=1, label="target")
-        ax.plot(travel, before[t.column], color="0.5", label="start")
-        ax.plot(travel, after[t.column], color="tab:blue", label="best")
-        ax.set_xlabel("travel_mm")
+        ax.plot(inputs, before[t.column], color="0.5", label="start")
+        ax.plot(inputs, after[t.column], color="tab:blue", label="best")
+        ax.set_xlabel(INPUTS[t.sweep][0])
         ax.set_title(t.column, fontsize=9)
         ax.grid(alpha=0.3)
     if curves:
@@ -78,7 +80,8 @@ def summary_lines(study: Study, result: StudyResult) -> list[str]:
                                      result.attribution, strict=True):
             i = int(np.argmax(lin))
             top = int(np.argmax(share[i]))
-            where = (f" (at travel {study.travel_mm[t.states[i]]:+g} mm)"
+            name, unit = INPUTS[t.sweep]
+            where = (f" (at {name} {study.inputs(t.sweep)[t.states[i]]:+g} {unit})"
                      if t.kind == "curve" else "")
             lines.append(f"  {t.column}: std MC {np.sqrt(mc[i]):.4g}, linearised "
                          f"{np.sqrt(lin[i]):.4g}{where}; "
