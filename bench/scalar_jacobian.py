@@ -23,7 +23,7 @@ from timing import best_of
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
 
-from test_study_exact_design import study  # noqa: E402
+from test_study_exact_design import X, study  # noqa: E402
 
 from suspkit.study.evaluate import _scalar_rows, candidate, candidate_axle  # noqa: E402
 from suspkit.study.spec import load_study  # noqa: E402
@@ -39,7 +39,7 @@ def main() -> None:
         path = folder / "study.toml"
         path.write_text(path.read_text() + LOADS)
         s = load_study(path)
-        x = np.array([3.0, -2.0, 0.7, 8.0, 1.5])
+        x = X
 
         def rows(kind):
             return [k for k, t in enumerate(s.targets) if t.kind == kind]

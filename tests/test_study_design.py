@@ -3,13 +3,13 @@ corner on its axle. Checked against a closed form computed here (ride
 frequency from the candidate's own spring motion ratio) and a target met by
 the nominal design."""
 
-import shutil
 import textwrap
 from pathlib import Path
 
 import numpy as np
 import pytest
 from cli_run import run_cli
+from study_files import HP, VEHICLE_HEAD, vehicle_study
 
 from suspkit.design.chain import design
 from suspkit.study.evaluate import candidate, evaluate
@@ -17,29 +17,16 @@ from suspkit.study.spec import load_study
 from suspkit.sweep import bump_sweep
 from suspkit.vehicle import load_vehicle
 
-HP = Path(__file__).resolve().parent.parent / "hardpoints"
-
 
 def study_file(folder: Path, targets: str) -> Path:
-    for name in ("ecoprt.toml", "ecoprt_front.toml", "ecoprt_rear.toml"):
-        shutil.copy(HP / name, folder / name)
-    text = textwrap.dedent('''
-        vehicle = "ecoprt.toml"
-        axle = "front"
-        mode = "optimize"
-        [sweep]
-        bump_mm = [-20, 20]
-        steps = 3
+    return vehicle_study(folder, VEHICLE_HEAD + textwrap.dedent('''
         [[variable]]
         points = "spring_outer"
         axis = "y"
         bounds_mm = [-30, 30]
         [optimize]
         starts = 1
-        ''') + textwrap.dedent(targets)
-    path = folder / "study.toml"
-    path.write_text(text)
-    return path
+        ''') + textwrap.dedent(targets))
 
 
 def test_nominal_target_zero_and_a_known_shift(tmp_path):

@@ -4,20 +4,18 @@ central differences of full re-solves (the whole chain re-run on moved
 corners) on the seed-002 vehicle (EcoPRT), with translation, symmetric and
 rotation variables, at a point away from the file's design."""
 
-import shutil
-import textwrap
 from pathlib import Path
 
 import numpy as np
 import pytest
+from study_files import VARIABLES as SHARED_VARIABLES
+from study_files import VEHICLE_HEAD, vehicle_study
 
 from suspkit.design.ride import QuarterCar, modes, peak_body_transmissibility
 from suspkit.design.rollover import tilt_table_ratio
 from suspkit.study.evaluate import evaluate
 from suspkit.study.jet import Jet
 from suspkit.study.spec import load_study
-
-HP = Path(__file__).resolve().parent.parent / "hardpoints"
 
 OUTPUTS = ("front.ride_frequency_hz", "vehicle.roll_gradient_deg_per_g",
            "vehicle.understeer_gradient_deg_per_g", "vehicle.rollover_threshold_g",
@@ -27,50 +25,28 @@ OUTPUTS = ("front.ride_frequency_hz", "vehicle.roll_gradient_deg_per_g",
            "vehicle.anti_dive_front_pct", "front.roll_camber_deg_per_deg",
            "front.roll_steer_deg_per_deg", "vehicle.sprung_cg_above_roll_axis_mm",
            "vehicle.mode_roll_stiffness_Nm_per_rad")
-VARIABLES = '''
-[[variable]]
-points = "lca_outer"
-axis = "z"
-bounds_mm = [-20, 20]
+VARIABLES = SHARED_VARIABLES + '''
 [[variable]]
 points = ["uca_front", "uca_rear"]
 axis = "z"
 signs = [1, -1]
 bounds_mm = [-10, 10]
 [[variable]]
-points = ["lca_front", "lca_rear"]
-rotate = [1, 0, 0]
-bounds_deg = [-3, 3]
-[[variable]]
 points = "spring_outer"
 axis = "y"
 bounds_mm = [-30, 30]
-[[variable]]
-points = "tie_rod_inner"
-axis = "z"
-bounds_mm = [-10, 10]
 '''
+X = np.array([3.0, -2.0, 0.7, 1.5, 8.0])       # a candidate away from the file's design
 
 
 def study(folder: Path):
-    for name in ("ecoprt.toml", "ecoprt_front.toml", "ecoprt_rear.toml"):
-        shutil.copy(HP / name, folder / name)
     targets = "".join(f'[[target]]\ndesign = "{name}"\nvalue = 1.0\n' for name in OUTPUTS)
-    text = textwrap.dedent('''
-        vehicle = "ecoprt.toml"
-        axle = "front"
-        mode = "optimize"
-        [sweep]
-        bump_mm = [-20, 20]
-        steps = 3
-        ''') + VARIABLES + targets
-    (folder / "study.toml").write_text(text)
-    return load_study(folder / "study.toml")
+    return load_study(vehicle_study(folder, VEHICLE_HEAD + VARIABLES + targets))
 
 
 def test_design_rows_equal_central_differences_of_full_resolves(tmp_path):
     s = study(tmp_path)
-    x = np.array([3.0, -2.0, 0.7, 8.0, 1.5])
+    x = X
     exact = evaluate(s, 0, x, jacobian=True)
     assert exact.status == "ok"
     h = 1e-3

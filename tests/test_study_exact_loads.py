@@ -5,13 +5,12 @@ bar torque from the Jet kinematics): values equal to the Pinocchio statics
 re-solves (corner, vehicle chain and statics re-run), on the seed-002 vehicle
 with its own front corner and with a push-rod corner (rocker, bar)."""
 
-import shutil
-import textwrap
 from pathlib import Path
 
 import numpy as np
 import pytest
 from cli_run import run_cli
+from study_files import HP, VARIABLES, VEHICLE_HEAD, vehicle_study
 
 from suspkit.hardpoints import load_corner
 from suspkit.linkage.axle import Axle
@@ -22,8 +21,6 @@ from suspkit.study.implicit import Parameters
 from suspkit.study.load_targets import LoadOutput
 from suspkit.study.spec import load_study
 from suspkit.vehicle import load_vehicle
-
-HP = Path(__file__).resolve().parent.parent / "hardpoints"
 
 
 def differences(out: LoadOutput, vehicle, corner, index, h=1e-3):
@@ -63,46 +60,27 @@ def test_peak_forces_and_exact_rows_against_full_resolves(corner_file, columns, 
 
 
 def study_file(folder: Path, column: str) -> Path:
-    for name in ("ecoprt.toml", "ecoprt_front.toml", "ecoprt_rear.toml"):
-        shutil.copy(HP / name, folder / name)
-    text = textwrap.dedent(f'''
-        vehicle = "ecoprt.toml"
-        axle = "front"
-        mode = "optimize"
-        [sweep]
-        bump_mm = [-20, 20]
-        steps = 3
-        [[variable]]
-        points = "tie_rod_inner"
-        axis = "z"
-        bounds_mm = [-10, 10]
-        [[variable]]
-        points = ["lca_front", "lca_rear"]
-        rotate = [1, 0, 0]
-        bounds_deg = [-3, 3]
-        [[target]]
-        load = "{column}"
-        case = "cornering_outer"
-        peak = "abs"
-        value = 600.0
-        tolerance = 10.0
-        [[target]]
-        design = "vehicle.roll_gradient_deg_per_g"
-        value = 8.0
-        ''')
-    path = folder / "study.toml"
-    path.write_text(text)
-    return path
+    return vehicle_study(folder, VEHICLE_HEAD + VARIABLES + f'''
+[[target]]
+load = "{column}"
+case = "cornering_outer"
+peak = "abs"
+value = 600.0
+tolerance = 10.0
+[[target]]
+design = "vehicle.roll_gradient_deg_per_g"
+value = 8.0
+''')
 
 
 def test_study_rows_equal_differences_of_the_evaluation(tmp_path):
     study = load_study(study_file(tmp_path, "tie_rod_N"))
-    x = np.array([2.0, 0.5])
+    x = np.array([2.0, -1.0, 0.5])
     exact = evaluate(study, 0, x, jacobian=True)
     h = 1e-3
     fd = np.column_stack([(evaluate(study, 1, x + h * e).residual
                            - evaluate(study, 2, x - h * e).residual) / (2 * h)
-                          for e in np.eye(2)])
+                          for e in np.eye(3)])
     np.testing.assert_allclose(exact.jacobian, fd, rtol=1e-6, atol=1e-9)
 
 

@@ -4,13 +4,13 @@ sweeps of the candidate, Jacobian rows exact (implicit function theorem)
 against central differences of full re-solves, a known answer recovered by
 the optimizer, and bad ranges as one-line errors."""
 
-import shutil
 import textwrap
 from pathlib import Path
 
 import numpy as np
 import pytest
 from cli_run import run_cli
+from study_files import VARIABLES, vehicle_study
 
 from suspkit.hardpoints import corner_to_dict
 from suspkit.study.evaluate import candidate, evaluate
@@ -19,8 +19,6 @@ from suspkit.study.spec import load_study
 from suspkit.study.store import Store
 from suspkit.sweep import roll_sweep, steer_sweep
 from suspkit.toml_writer import format_hardpoint_toml
-
-HP = Path(__file__).resolve().parent.parent / "hardpoints"
 
 HEAD = '''
 vehicle = "ecoprt.toml"
@@ -33,21 +31,6 @@ rack_mm = [-20, 20]
 steps = 5
 [optimize]
 starts = 1
-'''
-VARIABLES = '''
-[[variable]]
-points = "uca_outer"
-axis = "z"
-bounds_mm = [-15, 15]
-[[variable]]
-points = "tie_rod_inner"
-axis = "y"
-bounds_mm = [-10, 10]
-[[variable]]
-points = ["lca_front", "lca_rear"]
-rotate = "z"
-about = "lca_front"
-bounds_deg = [-3, 3]
 '''
 TARGETS = '''
 [[target]]
@@ -78,11 +61,7 @@ tolerance = 0.01
 
 
 def study_file(folder: Path, body: str = VARIABLES + TARGETS, head: str = HEAD) -> Path:
-    for name in ("ecoprt.toml", "ecoprt_front.toml", "ecoprt_rear.toml"):
-        shutil.copy(HP / name, folder / name)
-    path = folder / "study.toml"
-    path.write_text(textwrap.dedent(head) + textwrap.dedent(body))
-    return path
+    return vehicle_study(folder, textwrap.dedent(head) + textwrap.dedent(body))
 
 
 def test_values_are_the_roll_and_steer_sweeps_and_rows_are_exact(tmp_path):
@@ -163,6 +142,8 @@ def test_optimize_recovers_a_moved_point_from_roll_and_steer_curves(tmp_path):
      "target[0].rack_mm: bounds reversed"),
     ('column = "camber_deg"\nvalue = 0\n', ("roll_deg = [-3, 3]", "roll_deg = [3, -3]"),
      "sweep.roll_deg: bounds reversed"),
+    ('column = "camber_deg"\nvalue = 0\n', ('axle = "front"', 'axle = "rear"'),
+     "sweep.rack_mm: the corner is not steered"),
 ])
 def test_bad_roll_and_steer_ranges_are_one_line_errors(capsys, tmp_path, target, head_edit,
                                                        message):

@@ -26,7 +26,13 @@ from suspkit.linkage.solver import Linkage
 from suspkit.linkage.topology import build_topology
 from suspkit.loads.load import WheelLoad
 from suspkit.loads.results import MEMBER_ENDS
-from suspkit.study.implicit import JetCorner, body_point, configuration_derivative, forward
+from suspkit.study.implicit import (
+    JetCorner,
+    _velocity,
+    body_point,
+    configuration_derivative,
+    forward,
+)
 from suspkit.study.jet import Jet
 
 
@@ -66,8 +72,7 @@ def member_forces(linkage: Linkage, corner: JetCorner, motion: Motion, jet_motio
     pts = jet_motion.points_mm
 
     def velocity(body: str, at: Jet) -> Jet:
-        b = bodies[body]
-        return b.v0 + np.cross(b.omega, at)
+        return _velocity(bodies[body], at)
 
     columns = []
     for loop in topology.loops:
