@@ -29,7 +29,7 @@ from suspkit.design.kinematics import design_points
 from suspkit.design.results import VehicleDesign
 from suspkit.hardpoints import Corner
 from suspkit.linkage.axle import Axle, AxleMotion
-from suspkit.loads.kc import compliances_of
+from suspkit.loads.bushings import compliances_of
 from suspkit.point import DesignPoint
 from suspkit.study.implicit import jet_corner, jet_motion
 from suspkit.study.jet import Jet, deriv_of, value_of
