@@ -8,6 +8,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from study_files import VARIABLES as SHARED_VARIABLES
 from study_files import VEHICLE_HEAD, vehicle_study
 
@@ -58,6 +60,31 @@ def test_design_rows_equal_central_differences_of_full_resolves(tmp_path):
         assert scale > 0.0, name                    # every output moves with the geometry
         err = np.abs(exact.jacobian[row] - fd[row]).max() / scale
         assert err < 1e-6, (name, err, exact.jacobian[row], fd[row])
+
+
+@settings(max_examples=25, deadline=None)
+@given(ms=st.floats(60.0, 600.0), mu=st.floats(8.0, 80.0), k=st.floats(8e3, 8e4),
+       zeta=st.floats(0.05, 0.6), kt=st.floats(8e4, 4e5))
+def test_quarter_car_mode_jets_are_exact_for_any_car(ms, mu, k, zeta, kt):
+    """Property: for any underdamped car the mode Jets' derivatives by each
+    number equal central differences (and the plain values are unchanged)."""
+    c = 2.0 * zeta * np.sqrt(k * ms)
+    base = np.array([ms, mu, k, c, kt])
+    jets = modes(QuarterCar(*(Jet(v, np.eye(5)[i]) for i, v in enumerate(base))))
+    plain = modes(QuarterCar(*base))
+    for jet, value in zip(jets, plain, strict=True):
+        assert jet.natural_frequency_hz.v == pytest.approx(value.natural_frequency_hz,
+                                                           rel=1e-14)
+    for i in range(5):
+        h = 1e-5 * base[i]
+        up, down = base.copy(), base.copy()
+        up[i] += h
+        down[i] -= h
+        for j, (a, b) in enumerate(zip(modes(QuarterCar(*up)), modes(QuarterCar(*down)),
+                                       strict=True)):
+            fd = (a.natural_frequency_hz - b.natural_frequency_hz) / (2 * h)
+            scale = abs(jets[j].natural_frequency_hz.v) / base[i]
+            assert jets[j].natural_frequency_hz.d[i] == pytest.approx(fd, abs=1e-6 * scale)
 
 
 def test_quarter_car_jets_match_differences():
