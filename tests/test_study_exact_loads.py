@@ -1,9 +1,11 @@
 """Load study targets get their Jacobian rows exactly (the rigid statics
-differentiated implicitly, the wheel loads through the Jet design chain, the
-bar torque from the Jet kinematics): values equal to the Pinocchio statics
-(suspkit.loads.analysis), derivatives equal to central differences of full
-re-solves (corner, vehicle chain and statics re-run), on the seed-002 vehicle
-with its own front corner and with a push-rod corner (rocker, bar)."""
+differentiated implicitly, the joint wrenches as subtree sums of the Jet
+forces, the wheel loads through the Jet design chain, the bar torque from the
+Jet kinematics): values equal to the Pinocchio statics (suspkit.loads.analysis:
+rnea's joint wrenches, the pivot split), derivatives equal to central
+differences of full re-solves (corner, vehicle chain and statics re-run), on
+the seed-002 vehicle with its own front corner and with a push-rod corner
+(rocker, bar): members, rack, chassis pickups and upright joints."""
 
 from pathlib import Path
 
@@ -14,12 +16,15 @@ from study_files import HP, VARIABLES, VEHICLE_HEAD, vehicle_study
 
 from suspkit.hardpoints import load_corner
 from suspkit.linkage.axle import Axle
-from suspkit.loads.cases import BUILTIN
-from suspkit.study.design_targets import with_corner
+from suspkit.loads.analysis import analyze
+from suspkit.loads.cases import BUILTIN, AxleLoading, case_load, loads_at
+from suspkit.loads.statics import Statics
+from suspkit.study.design_targets import design_jet, with_corner
 from suspkit.study.evaluate import evaluate
-from suspkit.study.implicit import Parameters
+from suspkit.study.implicit import Parameters, jet_corner, jet_motion
 from suspkit.study.load_targets import LoadOutput
 from suspkit.study.spec import load_study
+from suspkit.study.statics_jet import force_columns
 from suspkit.vehicle import load_vehicle
 
 
@@ -39,8 +44,11 @@ def differences(out: LoadOutput, vehicle, corner, index, h=1e-3):
 
 
 @pytest.mark.parametrize("corner_file, columns, index", [
-    ("ecoprt_front.toml", ("tie_rod_N", "spring_N", "rack_force_N"), (2, 10, 25)),
-    ("pushrod_fsae.toml", ("rod_N", "arb_link_N", "spring_N"), (1, 14, 30)),
+    ("ecoprt_front.toml", ("tie_rod_N", "spring_N", "rack_force_N", "chassis_lca_front_N",
+                           "chassis_uca_rear_y_N", "upright_lca_outer_z_N",
+                           "chassis_tie_rod_inner_N"), (2, 10, 25)),
+    ("pushrod_fsae.toml", ("rod_N", "arb_link_N", "spring_N", "chassis_rocker_pivot_N",
+                           "chassis_arb_pivot_N", "upright_uca_outer_N"), (1, 14, 30)),
 ])
 def test_peak_forces_and_exact_rows_against_full_resolves(corner_file, columns, index):
     corner = load_corner(HP / corner_file)
@@ -57,6 +65,38 @@ def test_peak_forces_and_exact_rows_against_full_resolves(corner_file, columns, 
             scale = np.abs(fd).max()
             assert scale > 1e-3, (column, case)           # the force moves with the geometry
             assert np.abs(exact - fd).max() < 1e-6 * scale, (column, case, exact, fd)
+
+
+@pytest.mark.parametrize("corner_file", ["ecoprt_front.toml", "pushrod_fsae.toml",
+                                         "pullrod_fsae.toml", "macpherson_hatchback.toml",
+                                         "sla_upper_spring.toml"])
+def test_every_force_column_equals_the_pinocchio_statics(corner_file):
+    """The Jet statics' values: every target column of the case table
+    (members, rack, pickups after the pivot split, upright joints)."""
+    corner = load_corner(HP / corner_file)
+    vehicle = with_corner(load_vehicle(HP / "ecoprt.toml"), "front", corner)
+    axle = Axle(corner)
+    travel = (-15.0, 0.0, 15.0)
+    case = BUILTIN["braking_cornering"]
+    table = analyze(corner, [case], np.array(travel), vehicle=vehicle, axle="front"
+                    ).cases[0].table
+    out = LoadOutput(case, "x", "abs", travel)
+    linkage, left = axle.left, axle.left_corner
+    seeds = np.eye(len(Parameters.of(left)))[:, :1]
+    load = case_load(case, AxleLoading.of(vehicle, "front", design_jet(
+        vehicle, "front", axle, seeds).axle("front")))
+    motion = linkage.solve_path(np.array(travel))
+    jc = jet_corner(left, seeds)
+    jm = jet_motion(linkage, motion, jc)
+    statics = Statics(linkage)
+    forces = force_columns(linkage, jc, motion, jm, [loads_at(load, jm, i, linkage)
+                                                     for i in range(len(travel))],
+                           statics.members, statics.share)
+    names = out.columns(corner, vehicle, "front")
+    assert len(names) > 10 and set(names) <= set(forces)
+    for name in names:
+        scale = max(np.abs(table[name]).max(), 1.0)
+        np.testing.assert_allclose(forces[name].v, table[name], atol=1e-11 * scale, err_msg=name)
 
 
 def study_file(folder: Path, column: str) -> Path:
@@ -84,9 +124,9 @@ def test_study_rows_equal_differences_of_the_evaluation(tmp_path):
     np.testing.assert_allclose(exact.jacobian, fd, rtol=1e-6, atol=1e-9)
 
 
-def test_a_pickup_column_is_a_one_line_error(capsys, tmp_path):
-    path = study_file(tmp_path, "chassis_lca_front_N")
+def test_a_column_that_is_not_a_force_target_is_a_one_line_error(capsys, tmp_path):
+    path = study_file(tmp_path, "fz_N")          # the tire load itself: an input
     result = run_cli(capsys, "study", str(path), "--out", str(tmp_path / "o"), "--workers", "0")
     assert result.code == 2, result.stderr
-    assert "target[0].load: unknown force column 'chassis_lca_front_N'" in result.stderr
-    assert "tie_rod_N" in result.stderr and len(result.stderr.strip().splitlines()) == 1
+    assert "target[0].load: unknown force column 'fz_N'" in result.stderr
+    assert "chassis_lca_front_N" in result.stderr and len(result.stderr.strip().splitlines()) == 1

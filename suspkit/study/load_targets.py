@@ -1,6 +1,7 @@
-"""Study targets on loads (:mod:`suspkit.loads`): the peak of one member's
-axial force (or the rack force) in a load case over the target's travel
-range, for the candidate corner (with the study's vehicle, when it has one,
+"""Study targets on loads (:mod:`suspkit.loads`): the peak of one force
+column of a load case (a member's axial force, the rack force, an upright
+joint's or a chassis pickup's force component or magnitude) over the
+target's travel range, for the candidate corner (with the study's vehicle, when it has one,
 for the case's wheel loads). ISO 8855 frame, left corner, N; member forces
 + = tension.
 
@@ -19,17 +20,18 @@ import numpy as np
 
 from suspkit.design.results import VehicleDesign
 from suspkit.hardpoints import Corner
-from suspkit.linkage import Linkage
 from suspkit.linkage.axle import Axle
 from suspkit.loads.analysis import analyze
 from suspkit.loads.cases import AxleLoading, LoadCase, case_load, loads_at
 from suspkit.loads.statics import Statics
 from suspkit.study.design_targets import design_jet
 from suspkit.study.implicit import jet_corner, jet_motion
-from suspkit.study.statics_jet import member_forces
+from suspkit.study.statics_jet import force_columns
 from suspkit.vehicle import Vehicle
 
 PEAKS = ("abs", "tension", "compression")
+#: force columns of a case table that are inputs or diagnostics
+NOT_TARGETS = ("fx_N", "fy_N", "fz_N", "equilibrium_residual_N")
 
 
 @dataclass(frozen=True)
@@ -45,10 +47,13 @@ class LoadOutput:
     travel_mm: tuple[float, ...]
 
     def columns(self, corner: Corner, vehicle: Vehicle | None, axle: str) -> list[str]:
-        """Force columns of ``corner`` a target may name: each member's
-        ``<member>_N`` and, steered, ``rack_force_N``."""
-        return [f"{m}_N" for m in Statics(Linkage(corner)).members] + (
-            ["rack_force_N"] if corner.steered else [])
+        """Force columns of the case table of ``corner`` a target may name:
+        members, rack (steered), upright joints and chassis pickups (not the
+        tire load itself, the equilibrium residual or the bushed-statics
+        columns)."""
+        table = self._table(corner, vehicle, axle, np.array(self.travel_mm[:1]))
+        return [c for c in table.column_names if c.endswith("_N") and c not in NOT_TARGETS
+                and not c.startswith("bushed_") and np.isfinite(table[c][0])]
 
     def _table(self, corner, vehicle, axle, travel):
         return analyze(corner, [self.case], travel, vehicle=vehicle,
@@ -84,9 +89,9 @@ class LoadOutput:
         jc = jet_corner(corner, seeds)
         jm = jet_motion(linkage, motion, jc)
         loads = [loads_at(load, jm, i, linkage) for i in range(len(motion))]
-        member = self.column.removesuffix("_N").removesuffix("_force")
-        force = member_forces(linkage, jc, motion, jm, loads, [member] if member != "rack"
-                              else [])[member]
+        statics = Statics(linkage)
+        force = force_columns(linkage, jc, motion, jm, loads, statics.members,
+                              statics.share)[self.column]
         k = self._peak_state(force.v)
         value = force[k]
         sign = np.sign(value.v) if self.peak == "abs" else 1.0

@@ -25,7 +25,8 @@ from suspkit.linkage.motion import Motion
 from suspkit.linkage.solver import Linkage
 from suspkit.linkage.topology import build_topology
 from suspkit.loads.load import WheelLoad
-from suspkit.loads.results import MEMBER_ENDS
+from suspkit.loads.results import MEMBER_ENDS, PIVOTS
+from suspkit.loads.statics import _LINK_BODIES as LINK_BODIES
 from suspkit.study.implicit import (
     JetCorner,
     _velocity,
@@ -54,14 +55,18 @@ def _stack_loads(loads: list[WheelLoad], n: int):
             1000.0 * jet([w.arb_torque_Nm for w in loads]))
 
 
-def member_forces(linkage: Linkage, corner: JetCorner, motion: Motion, jet_motion: Motion,
-                  loads: list[WheelLoad], members: list[str]) -> dict[str, Jet]:
-    """Axial force (N, + = tension) of each of ``members`` at every state of
-    ``motion`` (solved by ``linkage`` on the real corner) under ``loads``
-    (one per state; numbers or Jets), as Jets (N,) of their exact derivative
-    by the parameters ``corner`` carries; ``jet_motion`` is
-    :func:`~suspkit.study.implicit.jet_motion` of the same; ``"rack"`` too
-    for a steered corner."""
+def force_columns(linkage: Linkage, corner: JetCorner, motion: Motion, jet_motion: Motion,
+                  loads: list[WheelLoad], member_names: list[str], share: float
+                  ) -> dict[str, Jet]:
+    """The force columns of a load case's table (:mod:`suspkit.loads.analysis`)
+    at every state of ``motion`` (solved by ``linkage`` on the real corner)
+    under ``loads`` (one per state; numbers or Jets), as Jets (N,) of their
+    exact derivative by the parameters ``corner`` carries: ``<member>_N``
+    (axial, + = tension) of each of ``member_names``, ``rack_force_N`` when
+    steered, ``upright_<point>_{x,y,z}_N`` / ``upright_<point>_N`` (on the
+    upright) and ``chassis_<point>_...`` (on the chassis), the pivot pairs
+    sharing their axial force by ``share``. ``jet_motion`` is
+    :func:`~suspkit.study.implicit.jet_motion` of the same motion."""
     n_states, nv = len(motion), linkage.nv
     n = corner.wheel_radius_mm.n_params
     dq = configuration_derivative(linkage, motion, corner).dq
@@ -109,19 +114,117 @@ def member_forces(linkage: Linkage, corner: JetCorner, motion: Motion, jet_motio
     dx = np.linalg.solve(s_v, rhs_d - np.einsum("njcp,nc->njp", s_d, x))
     unknowns = Jet(x, dx)
     n_loop = 3 * len(topology.loops)
-    at_point = {loop.point: 3 * k for k, loop in enumerate(topology.loops)}
-    out = {}
-    for name in members:
+    lam = [unknowns[:, 3 * k:3 * k + 3] for k in range(len(topology.loops))]
+    tension = unknowns[:, n_loop]
+    members = {}
+    at_point = {loop.point: k for k, loop in enumerate(topology.loops)}
+    for name in member_names:
         a, b = MEMBER_ENDS[name]
         if name == "spring":
-            out[name] = unknowns[:, n_loop]
+            members[name] = tension
         elif name == "damper":
-            out[name] = Jet(np.zeros(n_states), np.zeros((n_states, n)))
+            members[name] = Jet(np.zeros(n_states), np.zeros((n_states, n)))
         else:
-            axis = pts[b] - pts[a]
-            axis = axis / np.linalg.norm(axis, axis=1)[:, None]
-            k = at_point[b]
-            out[name] = np.sum(unknowns[:, k:k + 3] * axis, axis=1)
+            members[name] = np.sum(lam[at_point[b]] * _unit(pts[b] - pts[a]), axis=1)
+    columns = {f"{name}_N": value for name, value in members.items()}
     if rack_v is not None:
-        out["rack"] = unknowns[:, n_loop + 1]
+        columns["rack_force_N"] = unknowns[:, n_loop + 1]
+    applied = {loop.point: lam[k] for k, loop in enumerate(topology.loops)}
+    wrench = _joint_wrenches(linkage, topology, bodies, nv, pts, applied, tension, u_spring[::nv],
+                             force, moment)
+    upright, chassis = _pickups(linkage, topology, pts, members, lam, wrench, share)
+    for prefix, joints in (("upright", upright), ("chassis", chassis)):
+        for point, f in joints.items():
+            for k, axis_name in enumerate("xyz"):
+                columns[f"{prefix}_{point}_{axis_name}_N"] = f[:, k]
+            columns[f"{prefix}_{point}_N"] = _magnitude(f)
+    return columns
+
+
+def _magnitude(f: Jet) -> Jet:
+    """|f| of forces (N, 3); a zero force (a damper at rest) has derivative 0."""
+    size = np.linalg.norm(f.v, axis=1)
+    safe = np.where(size > 0.0, size, 1.0)
+    return Jet(size, np.einsum("ni,nip->np", f.v, f.d) / safe[:, None])
+
+
+def _unit(v: Jet) -> Jet:
+    return v / np.linalg.norm(v, axis=1)[:, None]
+
+
+def _joint_wrenches(linkage, topology, bodies, nv, pts, lam, tension, u_spring, force, moment):
+    """Body -> (force N (N, 3), moment N mm about the joint origin (N, 3),
+    the origin (N, 3)) of the wrench of each body's parent on it through its
+    joint: minus the applied wrenches of the body and everything it carries
+    (the rigid statics at rest, as Pinocchio's rnea gives them)."""
+    zero = Jet(np.zeros_like(force.v), np.zeros_like(force.d))
+    applied = {spec.body: [zero, zero] for spec in topology.joints}
+
+    def apply(body: str, f: Jet, at: Jet) -> None:
+        if body in applied:
+            applied[body] = [applied[body][0] + f, applied[body][1] + np.cross(at, f)]
+
+    apply("upright", force, pts["contact"])
+    applied["upright"][1] = applied["upright"][1] + moment
+    for loop in topology.loops:
+        apply(loop.body_a, lam[loop.point], pts[loop.point])
+        apply(loop.body_b, -lam[loop.point], pts[loop.point])
+    apply(topology.point_body["spring_outer"], -tension[:, None] * u_spring,
+          pts["spring_outer"])
+    carried = {}
+    for spec in reversed(topology.joints):           # children before their parents
+        f, m = applied[spec.body]
+        for child, (cf, cm) in carried.items():
+            if _parent(topology, child) == spec.body:
+                f, m = f + cf, m + cm
+        carried[spec.body] = (f, m)
+    out = {}
+    for spec in topology.joints:
+        f, m = carried[spec.body]
+        origin = bodies[spec.body].origin[::nv]
+        out[spec.body] = (-f, -m + np.cross(origin, f), origin)
     return out
+
+
+def _parent(topology, body: str) -> str:
+    """The body a joint's body hangs on."""
+    return next(spec.parent for spec in topology.joints if spec.body == body)
+
+
+def _pickups(linkage, topology, pts, members, lam, wrench, share):
+    """(upright joints, chassis pickups): point -> force (N, 3) on the upright
+    / on the chassis, by :meth:`suspkit.loads.statics.Statics._collect`'s
+    rules on the Jet forces."""
+    corner = linkage.corner
+    upright, chassis = {}, {}
+    for name, value in members.items():
+        a, b = MEMBER_ENDS[name]
+        u = _unit(pts[b] - pts[a])
+        for end, sign in ((a, 1.0), (b, -1.0)):
+            where = {"upright": upright, "chassis": chassis}.get(topology.point_body[end])
+            if where is not None:
+                where[end] = sign * value[:, None] * u
+    for k, loop in enumerate(topology.loops):
+        if loop.body_b == "upright" and loop.body_a not in LINK_BODIES:
+            upright[loop.point] = -lam[k]
+    f_up = wrench["upright"][0]
+    if corner.type == "macpherson":
+        upright["strut_lower"] = f_up
+        chassis["strut_top"] = -wrench[_parent(topology, "upright")][0]
+    else:
+        upright["lca_outer"] = f_up
+    for body, (first, second) in PIVOTS.items():
+        if body not in wrench:
+            continue
+        f, m, p = wrench[body]
+        m_second = m + np.cross(p - pts[second], f)
+        d = pts[first] - pts[second]
+        e = _unit(d)
+        f1 = (np.cross(m_second, d) / np.sum(d * d, axis=1)[:, None]
+              + share * np.sum(f * e, axis=1)[:, None] * e)
+        chassis[first], chassis[second] = -f1, -(f - f1)
+    if topology.rack_body is not None:
+        chassis["tie_rod_inner"] = -wrench[topology.rack_body][0]
+    if topology.arb_body is not None:
+        chassis["arb_pivot"] = -wrench[topology.arb_body][0]
+    return upright, chassis
