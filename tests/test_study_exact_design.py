@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from study_files import HP, VEHICLE_HEAD, vehicle_study
 from study_files import VARIABLES as SHARED_VARIABLES
-from study_files import VEHICLE_HEAD, vehicle_study
 
 from suspkit.design.ride import QuarterCar, modes, peak_body_transmissibility
 from suspkit.design.rollover import tilt_table_ratio
@@ -121,3 +121,18 @@ def test_quarter_car_jets_match_differences():
         down[i] -= h
         fd = (tilt_table_ratio(*up) - tilt_table_ratio(*down)) / (2 * h)
         assert ttr.d[i] == pytest.approx(fd, rel=1e-6, abs=1e-12)
+
+
+def test_outputs_without_an_exact_derivative_are_named():
+    """Struts that take the corner's motion ratio: none; otherwise all."""
+    from dataclasses import replace
+
+    from suspkit.study.design_targets import design_outputs, exact_outputs
+    from suspkit.vehicle import load_vehicle
+
+    hydro = load_vehicle(HP / "ghike_shim_hydro.toml")
+    front = hydro.front
+    overrides = {k: v for k, v in front.overrides.items() if k != "motion_ratio"}
+    assert exact_outputs(replace(hydro, front=replace(front, overrides=overrides)), "front") == ()
+    car = load_vehicle(HP / "ecoprt.toml")
+    assert exact_outputs(car, "front") == tuple(design_outputs(car))

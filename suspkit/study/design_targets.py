@@ -84,9 +84,9 @@ def exact_outputs(vehicle: Vehicle, axle: str) -> tuple[str, ...]:
     of bushings on that axle's corner (:mod:`suspkit.loads.kc`), and none on a
     vehicle whose hydro-pneumatic struts take the corner's motion ratio (the
     strut linearisation is not differentiated)."""
-    names = tuple(design_outputs(vehicle))
     if vehicle.suspension is not None and "motion_ratio" not in vehicle.axle(axle).overrides:
         return ()
+    names = tuple(design_outputs(vehicle))
     corner = vehicle.axle(axle).corner
     if corner is None or compliances_of(corner).rigid:
         return names

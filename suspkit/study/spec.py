@@ -425,6 +425,9 @@ def _load_target(read: Reader, table: dict, prefix: str, vehicle: Vehicle | None
     span, states = _range_states(read, table, prefix, "travel_mm", travel)
     output = LoadOutput(case, "", peak, tuple(float(t) for t in travel[states]))
     vehicle_now = with_corner(vehicle, axle, corner) if vehicle is not None else None
+    if vehicle_now is not None and not exact_outputs(vehicle_now, axle):
+        read.fail(f"{prefix}.load", "has no exact derivative for this vehicle (its struts "
+                  "take the corner's motion ratio): not a study target")
     column = read.choice(table, "load", output.columns(corner, vehicle_now, axle), prefix,
                          what="force column")
     value = read.number(table, "value", prefix)
