@@ -19,6 +19,7 @@ implicit derivatives, :mod:`suspkit.design.ride`, :mod:`suspkit.design.rollover`
 
 from __future__ import annotations
 
+import threading
 from dataclasses import replace
 
 import numpy as np
@@ -34,7 +35,7 @@ from suspkit.point import DesignPoint
 from suspkit.study.implicit import jet_corner, jet_motion
 from suspkit.study.jet import Jet, deriv_of, value_of
 from suspkit.study.sensitivity import roll_sensitivity
-from suspkit.vehicle import Vehicle
+from suspkit.vehicle import AXLES, Vehicle
 
 SECTIONS = ("front", "rear", "vehicle")
 DESIGN_TRAVEL_MM = (-0.5, 0.0, 0.5)     # sweep.design_point's states (bump, roll deg)
@@ -73,9 +74,28 @@ def _flat(result: VehicleDesign) -> dict:
     return out
 
 
-def design_outputs(vehicle: Vehicle) -> dict[str, float]:
-    """Every numeric design-chain output as ``SECTION.KEY`` -> value."""
-    return {k: float(value_of(v)) for k, v in _flat(design(vehicle, size=False)).items()}
+def design_outputs(vehicle: Vehicle, points: dict | None = None) -> dict[str, float]:
+    """Every numeric design-chain output as ``SECTION.KEY`` -> value
+    (``points``: the axles' design points when the caller has them)."""
+    return {k: float(value_of(v)) for k, v in _flat(design(vehicle, size=False,
+                                                           points=points)).items()}
+
+
+_held = threading.local()     # per thread: (the fixed axles' corners, their design points)
+
+
+def fixed_points(vehicle: Vehicle, axle_name: str) -> dict[str, DesignPoint | None]:
+    """The design points of ``vehicle``'s axles other than ``axle_name`` (the
+    study's, left out): solved once per thread while those corners stay the
+    same objects (a study's candidates share them), then reused."""
+    others = tuple(vehicle.axle(a).corner for a in AXLES if a != axle_name)
+    held = getattr(_held, "points", None)
+    if held is None or len(held[0]) != len(others) or not all(
+            a is b for a, b in zip(held[0], others, strict=True)):
+        points = design_points(replace(vehicle, **{axle_name: replace(
+            vehicle.axle(axle_name), corner=None)}))
+        held = _held.points = (others, {a: p for a, p in points.items() if a != axle_name})
+    return dict(held[1])
 
 
 def exact_outputs(vehicle: Vehicle, axle: str) -> tuple[str, ...]:
@@ -128,8 +148,7 @@ def design_jet(vehicle: Vehicle, axle_name: str, axle: Axle, seeds: np.ndarray
     """The design chain of ``vehicle`` whose ``axle_name`` corner is
     ``axle``'s, with every value that depends on that corner a Jet of its
     exact derivative by the variables (``seeds`` (P, K))."""
-    points = design_points(replace(vehicle, **{axle_name: replace(
-        vehicle.axle(axle_name), corner=None)}))
+    points = fixed_points(vehicle, axle_name)
     points[axle_name] = design_point_jet(axle, seeds)
     return design(vehicle, size=False, points=points)
 

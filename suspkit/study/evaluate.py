@@ -18,6 +18,7 @@ from suspkit.study.design_targets import (
     design_jacobian,
     design_jet,
     design_outputs,
+    fixed_points,
     with_corner,
 )
 from suspkit.study.implicit import Parameters
@@ -25,7 +26,7 @@ from suspkit.study.sensitivity import bump_sensitivity_of
 from suspkit.study.spec import Study
 from suspkit.study.sweeps import candidate_rows
 from suspkit.study.variables import moved_points
-from suspkit.sweep import bump_columns
+from suspkit.sweep import bump_columns, design_point
 
 INFEASIBLE_RESIDUAL = 1e3   # per residual row of an infeasible candidate (least squares)
 
@@ -115,7 +116,8 @@ def _scalar_rows(study: Study, x: np.ndarray, corner: Corner, axle: Axle, jacobi
         if jacobian:
             chain, chain_slopes = design_jacobian(jets, len(x))
         else:
-            chain, chain_slopes = design_outputs(vehicle), {}
+            points = {**fixed_points(vehicle, study.axle), study.axle: design_point(corner)}
+            chain, chain_slopes = design_outputs(vehicle, points), {}
         for k, t in enumerate(study.targets):
             if t.kind == "design":
                 if t.column not in chain:      # e.g. no characteristic speed: oversteer
