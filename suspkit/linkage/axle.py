@@ -114,8 +114,15 @@ class Axle:
     def __init__(self, corner: Corner, right: Corner | None = None):
         self.left_corner = corner if corner.side == "left" else corner.mirrored()
         self.symmetric = right is None
-        self.right_corner = self.left_corner.mirrored() if right is None else right
+        self._right_corner = right       # None: the mirror, made when first asked for
         self.left = Linkage(self.left_corner)
+
+    @property
+    def right_corner(self) -> Corner:
+        """The right corner: the left one's mirror, or the explicit right corner."""
+        if self._right_corner is None:
+            self._right_corner = self.left_corner.mirrored()
+        return self._right_corner
 
     def update_geometry(self, corner: Corner) -> None:
         """Take a mirror-symmetric axle of ``corner`` (either side; same structure
@@ -123,7 +130,7 @@ class Axle:
         models (:meth:`Linkage.update_geometry`)."""
         left = corner if corner.side == "left" else corner.mirrored()
         self.left.update_geometry(left)
-        self.left_corner, self.right_corner, self.symmetric = left, left.mirrored(), True
+        self.left_corner, self._right_corner, self.symmetric = left, None, True
         if "right" in self.__dict__:
             self.right.update_geometry(self.right_corner)
 
@@ -144,14 +151,15 @@ class Axle:
         """Solve the states (travel_left[i], travel_right[i], rack[i]); the right
         travel defaults to the left (parallel bump). A mirror-symmetric axle in
         parallel bump at rack 0 from the design pose solves the left corner and
-        mirrors it. ``progress(done, total)`` is called after each ``chunk``
+        mirrors it, walking outward from design (:meth:`Linkage.solve_path`).
+        ``progress(done, total)`` is called after each ``chunk``
         states of each side."""
         travel_left = np.atleast_1d(np.asarray(travel_left_mm, dtype=float))
         parallel = travel_right_mm is None
         travel_right = travel_left if parallel else np.asarray(travel_right_mm, dtype=float)
         if (self.symmetric and start is None and np.all(np.asarray(rack_mm) == 0.0)
                 and (parallel or np.array_equal(travel_left, travel_right))):
-            left = self.left.solve_path(travel_left, rack_mm)
+            left = self.left.solve_path(travel_left, rack_mm, outward=True)
             return AxleMotion.of(left, left.mirrored(), symmetric=True)
         sides = ((self.left, travel_left, None if start is None else start.left),
                  (self.right, travel_right, None if start is None else start.right))

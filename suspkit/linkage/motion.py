@@ -15,11 +15,13 @@ continues from its last state with the predictor history it ended with, and
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
+from suspkit.linkage import kernel
 from suspkit.linkage.topology import CHASSIS
+from suspkit.vector import norm
 
 #: (x, y, z) -> (x, -y, z) for positions and velocities (a polar vector).
 _MIRROR = np.array([1.0, -1.0, 1.0])
@@ -90,6 +92,11 @@ class Motion:
     q: np.ndarray | None = None
     tangent: np.ndarray | None = None
     continuation: Continuation | None = None
+    #: the arrays whose rows the dictionaries' first entries are, for a mirror in
+    #: three products: positions (M, N, 3), velocities per travel and rack
+    #: (2, M, N, 3), angular velocities per travel and rack (2, B, N, 3); None
+    #: when the dictionaries hold separate arrays
+    stacked: tuple[np.ndarray, np.ndarray, np.ndarray] | None = field(default=None, repr=False)
 
     def __len__(self) -> int:
         return len(self.travel_mm)
@@ -113,20 +120,29 @@ class Motion:
         corner at the same inputs (exact for a mirror-symmetric axle at rack 0).
         Revolute angles change sign (a mirrored axis turns the other way); it
         carries no configuration, so it is no warm start."""
-        def polar(d):
-            return {k: v * _MIRROR for k, v in d.items()}
+        stacked, rows = None, ((),) * 5
+        if self.stacked is not None:
+            position, velocity, omega = self.stacked
+            stacked = position * _MIRROR, velocity * _MIRROR, omega * _MIRROR_AXIAL
+            rows = (stacked[0], stacked[1][0], stacked[1][1], stacked[2][0], stacked[2][1])
 
-        def axial(d):
-            return {k: v * _MIRROR_AXIAL for k, v in d.items()}
+        def mirror(d: dict, rows, factor: np.ndarray) -> dict:
+            # the first len(rows) entries from the mirrored stack, the rest one by one
+            keys = list(d)
+            out = dict(zip(keys, rows, strict=False))
+            out.update((k, d[k] * factor) for k in keys[len(rows):])
+            return out
 
+        dicts = (self.points_mm, self.velocity_per_travel, self.velocity_per_rack,
+                 self.omega_per_travel, self.omega_per_rack)
+        factors = (_MIRROR, _MIRROR, _MIRROR, _MIRROR_AXIAL, _MIRROR_AXIAL)
+        points, vel_t, vel_r, omega_t, omega_r = (
+            mirror(d, r, f) for d, r, f in zip(dicts, rows, factors, strict=True))
         return replace(
-            self, points_mm=polar(self.points_mm),
-            velocity_per_travel=polar(self.velocity_per_travel),
-            velocity_per_rack=polar(self.velocity_per_rack),
-            omega_per_travel=axial(self.omega_per_travel),
-            omega_per_rack=axial(self.omega_per_rack), spin_axis=self.spin_axis * _MIRROR,
+            self, points_mm=points, velocity_per_travel=vel_t, velocity_per_rack=vel_r,
+            omega_per_travel=omega_t, omega_per_rack=omega_r, spin_axis=self.spin_axis * _MIRROR,
             joint_angle_rad={k: -v for k, v in self.joint_angle_rad.items()},
-            y_sign=-self.y_sign, q=None, tangent=None, continuation=None)
+            y_sign=-self.y_sign, q=None, tangent=None, continuation=None, stacked=stacked)
 
 
 def concatenate(motions: list[Motion]) -> Motion:
@@ -138,6 +154,8 @@ def concatenate(motions: list[Motion]) -> Motion:
         first = values[0]
         if f.name == "continuation":
             joined[f.name] = values[-1]
+        elif f.name == "stacked":
+            joined[f.name] = None
         elif isinstance(first, dict):
             joined[f.name] = {k: np.concatenate([v[k] for v in values]) for k in first}
         elif isinstance(first, np.ndarray):
@@ -147,78 +165,90 @@ def concatenate(motions: list[Motion]) -> Motion:
     return Motion(**joined)
 
 
+@dataclass(frozen=True, eq=False)
+class PointLayout:
+    """Where a linkage's named points ride: ``names`` (the corner's points, then
+    "wheel_center"), ``body`` (M,) each one's index into the linkage's moving
+    bodies (B, one past the last, for the chassis), ``local_mm`` (M, 3) each
+    point relative to its body's joint origin at design (a chassis point: the
+    point itself), ``support`` (B, nv) 1.0 where a joint moves the body,
+    ``upright`` the upright's index and ``revolute`` (body, q index) of the
+    revolute joints."""
+
+    names: tuple[str, ...]
+    body: np.ndarray
+    local_mm: np.ndarray
+    support: np.ndarray
+    upright: int
+    revolute: tuple[tuple[str, int], ...]
+
+
+def point_layout(linkage, previous: PointLayout | None = None) -> PointLayout:
+    """The :class:`PointLayout` of ``linkage`` (a
+    :class:`~suspkit.linkage.solver.Linkage`) for its current corner; with the
+    ``previous`` layout of the same structure only the local offsets are new."""
+    corner, pl, bodies = linkage.corner, linkage.pin, linkage.bodies
+    if previous is None:
+        names = (*corner.points, "wheel_center")
+        carriers = [linkage.point_body(name) for name in corner.points] + ["upright"]
+        index = {body: k for k, body in enumerate(bodies)}
+        index[CHASSIS] = len(bodies)
+        model = pl.model
+        previous = PointLayout(
+            names=names, body=np.array([index[body] for body in carriers]), local_mm=None,
+            support=np.array([pl.support_mask[body] for body in bodies], dtype=float),
+            upright=index["upright"],
+            revolute=tuple((spec.body, model.idx_qs[pl.joint_id[spec.body]])
+                           for spec in linkage.topology.joints if spec.kind == "revolute"))
+    origin = np.array([*(pl.origin_mm[body] for body in bodies), pl.origin_mm[CHASSIS]],
+                      dtype=float)
+    positions = [corner.points[name] for name in previous.names[:-1]]
+    positions.append(corner.wheel_center_mm)
+    return replace(previous, local_mm=np.array(positions, dtype=float) - origin[previous.body])
+
+
 def evaluate_motion(linkage, travel: np.ndarray, rack: np.ndarray, q: np.ndarray,
-                    placements: np.ndarray, jacobian: np.ndarray, tangent: np.ndarray,
-                    residual: np.ndarray, iterations: np.ndarray,
+                    rotations: np.ndarray, translations: np.ndarray, jacobian: np.ndarray,
+                    tangent: np.ndarray, residual: np.ndarray, iterations: np.ndarray,
                     continuation: Continuation) -> Motion:
     """The motion of ``linkage`` (a :class:`~suspkit.linkage.solver.Linkage`)
-    from its solver's raw arrays over N states: ``placements`` (N, B, 4, 4)
-    world placements of ``linkage.bodies`` (mm), ``jacobian`` (N, 6, nv) world
-    joint Jacobian (linear rows first), ``tangent`` (N, nv, 2) exact
-    [dq/dtravel, dq/drack] per mm."""
+    from its solver's raw arrays over N states: ``rotations`` (N, B + 1, 3, 3)
+    and ``translations`` (N, B + 1, 3) world placements of ``linkage.bodies``
+    (mm) and, last, the chassis (identity), ``jacobian`` (N, 6, nv) world joint
+    Jacobian (linear rows first), ``tangent`` (N, nv, 2) exact [dq/dtravel,
+    dq/drack] per mm. Every point of every body in one compiled pass
+    (:func:`~suspkit.linkage.kernel.body_points`; the dictionaries hold views
+    of its arrays)."""
     corner = linkage.corner
-    pl = linkage.pin
-    n = len(travel)
-    twists_t, twists_r = {}, {}
-    for body in linkage.bodies:
-        mask = pl.support_mask[body]
-        J = jacobian[:, :, mask]
-        twists_t[body] = np.einsum("nij,nj->ni", J, tangent[:, mask, 0])
-        twists_r[body] = np.einsum("nij,nj->ni", J, tangent[:, mask, 1])
+    layout: PointLayout = linkage.layout
+    n, bodies, m = len(travel), len(linkage.bodies), len(layout.names)
+    twists = np.empty((2, bodies, n, 6))      # per mm of travel and of rack, world
+    kernel.body_twists(jacobian, tangent, layout.support, twists)
+    position = np.empty((m, n, 3))
+    velocity = np.empty((2, m, n, 3))
+    kernel.body_points(rotations, translations, twists, layout.body, layout.local_mm,
+                       position, velocity)
+    names = layout.names
+    points = dict(zip(names, position, strict=True))
+    vel_t = dict(zip(names, velocity[0], strict=True))
+    vel_r = dict(zip(names, velocity[1], strict=True))
 
-    points, vel_t, vel_r = {}, {}, {}
-    local_points = dict(corner.points)
-    local_points["wheel_center"] = corner.wheel_center_mm
-    for name, p0 in local_points.items():
-        body = linkage.point_body(name) if name != "wheel_center" else "upright"
-        if body == CHASSIS:
-            points[name] = np.broadcast_to(p0, (n, 3)).copy()
-            vel_t[name] = np.zeros((n, 3))
-            vel_r[name] = np.zeros((n, 3))
-            continue
-        k = linkage.bodies.index(body)
-        H = placements[:, k]
-        p = np.einsum("nij,j->ni", H[:, :3, :3], p0 - pl.origin_mm[body]) + H[:, :3, 3]
-        points[name] = p
-        vel_t[name] = _point_velocity(twists_t[body], p)
-        vel_r[name] = _point_velocity(twists_r[body], p)
-
-    k_up = linkage.bodies.index("upright")
-    spin = np.einsum("nij,j->ni", placements[:, k_up, :3, :3], corner.spin_axis_design())
+    up = layout.upright
+    spin = np.einsum("nij,j->ni", rotations[:, up], corner.spin_axis_design())
     contact = wheel_contact_point(points["wheel_center"], spin, corner.wheel_radius_mm)
     points["contact"] = contact
-    vel_t["contact"] = _point_velocity(twists_t["upright"], contact)
-    vel_r["contact"] = _point_velocity(twists_r["upright"], contact)
-
-    angles = {}
-    model = pl.model
-    for spec in linkage.topology.joints:
-        if spec.kind == "revolute":
-            angles[spec.body] = q[:, model.idx_qs[pl.joint_id[spec.body]]].copy()
+    contact_velocity = np.empty((2, n, 3))
+    kernel.point_velocity(twists, up, contact, contact_velocity)
+    vel_t["contact"], vel_r["contact"] = contact_velocity
+    omega = np.ascontiguousarray(twists[..., 3:])     # (2, B, N, 3)
     return Motion(
         travel_mm=travel, rack_mm=rack, points_mm=points,
         velocity_per_travel=vel_t, velocity_per_rack=vel_r,
-        omega_per_travel={b: t[:, 3:] for b, t in twists_t.items()},
-        omega_per_rack={b: t[:, 3:] for b, t in twists_r.items()},
-        spin_axis=spin, joint_angle_rad=angles, residual_mm=residual,
-        iterations=iterations, y_sign=corner.y_sign, q=q, tangent=tangent,
-        continuation=continuation)
-
-
-def _point_velocity(twist_world: np.ndarray, point: np.ndarray) -> np.ndarray:
-    """Velocity of a body-fixed point from the body's world-frame twist
-    (linear part = velocity of the body point at the world origin)."""
-    return twist_world[:, :3] + _cross(twist_world[:, 3:], point)
-
-
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise a x b of (N, 3) arrays: np.cross's products and differences
-    without its per-call axis handling (this runs once per point per path)."""
-    out = np.empty_like(b)
-    np.subtract(a[:, 1] * b[:, 2], a[:, 2] * b[:, 1], out=out[:, 0])
-    np.subtract(a[:, 2] * b[:, 0], a[:, 0] * b[:, 2], out=out[:, 1])
-    np.subtract(a[:, 0] * b[:, 1], a[:, 1] * b[:, 0], out=out[:, 2])
-    return out
+        omega_per_travel=dict(zip(linkage.bodies, omega[0], strict=True)),
+        omega_per_rack=dict(zip(linkage.bodies, omega[1], strict=True)),
+        spin_axis=spin, joint_angle_rad={body: q[:, i].copy() for body, i in layout.revolute},
+        residual_mm=residual, iterations=iterations, y_sign=corner.y_sign, q=q,
+        tangent=tangent, continuation=continuation, stacked=(position, velocity, omega))
 
 
 def wheel_contact_point(center: np.ndarray, spin_axis: np.ndarray,
@@ -227,5 +257,5 @@ def wheel_contact_point(center: np.ndarray, spin_axis: np.ndarray,
     wheel plane): a rigid tire's contact point, (N, 3) mm."""
     down = np.array([0.0, 0.0, -1.0])
     in_plane = down - np.einsum("ni,i->n", spin_axis, down)[:, None] * spin_axis
-    in_plane /= np.linalg.norm(in_plane, axis=1, keepdims=True)
+    in_plane /= norm(in_plane, axis=1, keepdims=True)
     return center + radius_mm * in_plane
