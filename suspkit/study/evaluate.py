@@ -14,15 +14,21 @@ import numpy as np
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner
 from suspkit.linkage.axle import Axle
-from suspkit.study.design_targets import design_outputs, with_corner
+from suspkit.study.design_targets import (
+    design_jacobian,
+    design_jet,
+    design_outputs,
+    fixed_points,
+    with_corner,
+)
 from suspkit.study.implicit import Parameters
 from suspkit.study.sensitivity import bump_sensitivity_of
 from suspkit.study.spec import Study
+from suspkit.study.sweeps import candidate_rows
 from suspkit.study.variables import moved_points
-from suspkit.sweep import bump_columns
+from suspkit.sweep import bump_columns, design_point
 
 INFEASIBLE_RESIDUAL = 1e3   # per residual row of an infeasible candidate (least squares)
-SCALAR_STEP_MM = 1e-3       # central-difference step of the design / load rows' Jacobian
 
 
 @dataclass(frozen=True)
@@ -93,42 +99,50 @@ def candidate_axle(study: Study, corner: Corner) -> Axle:
     return axle
 
 
-def _scalar_values(study: Study, corner: Corner) -> dict[int, float]:
+def _scalar_rows(study: Study, x: np.ndarray, corner: Corner, axle: Axle, jacobian: bool
+                 ) -> tuple[dict[int, float], dict[int, np.ndarray]]:
     """Target index -> value of each design-chain and load target for
     ``corner`` (the chain run once, on the vehicle with the candidate on the
-    study's axle)."""
-    vehicle = with_corner(study.vehicle, study.axle, corner) if study.vehicle else None
-    chain = None
-    out = {}
-    for k, t in enumerate(study.targets):
-        if t.kind == "design":
-            chain = chain or design_outputs(vehicle)
-            out[k] = chain[t.column]
-        elif t.kind == "load":
-            out[k] = t.output(corner, vehicle, study.axle)
-    return out
-
-
-def _scalar_rows(study: Study, x: np.ndarray, corner: Corner, jacobian: bool
-                 ) -> tuple[dict[int, float], dict[int, np.ndarray]]:
-    """The design-chain and load targets' values and (``jacobian``) their
-    derivatives (n_variables,) by central differences of the whole chain /
-    statics, step SCALAR_STEP_MM (those formulas are not differentiated
-    exactly)."""
+    study's axle) and (``jacobian``) its exact derivative (n_variables,):
+    the design chain on Jets (:func:`~suspkit.study.design_targets.design_jacobian`),
+    the statics differentiated implicitly (:meth:`LoadOutput.jacobian`)."""
     if all(t.kind == "curve" for t in study.targets):
         return {}, {}
-    values = _scalar_values(study, corner)
-    if not jacobian:
-        return values, {}
-    slopes = {k: np.zeros(len(x)) for k in values}
-    for i in range(len(x)):
-        step = np.zeros(len(x))
-        step[i] = SCALAR_STEP_MM
-        up = _scalar_values(study, candidate(study, x + step))
-        down = _scalar_values(study, candidate(study, x - step))
-        for k in values:
-            slopes[k][i] = (up[k] - down[k]) / (2 * SCALAR_STEP_MM)
+    vehicle = with_corner(study.vehicle, study.axle, corner) if study.vehicle else None
+    slope_seeds = seeds(study, x) if jacobian else None
+    jets = design_jet(vehicle, study.axle, axle, slope_seeds) if jacobian and vehicle else None
+    values, slopes = {}, {}
+    if any(t.kind == "design" for t in study.targets):
+        if jacobian:
+            chain, chain_slopes = design_jacobian(jets, len(x))
+        else:
+            points = {**fixed_points(vehicle, study.axle), study.axle: design_point(corner)}
+            chain, chain_slopes = design_outputs(vehicle, points), {}
+        for k, t in enumerate(study.targets):
+            if t.kind == "design":
+                if t.column not in chain:      # e.g. no characteristic speed: oversteer
+                    raise SuspkitInputError(f"{t.column} has no value for this candidate")
+                values[k] = chain[t.column]
+                if jacobian:
+                    slopes[k] = chain_slopes[t.column]
+    for k, t in enumerate(study.targets):
+        if t.kind != "load":
+            continue
+        if jacobian:
+            values[k], slopes[k] = t.output.jacobian(vehicle, study.axle, axle, slope_seeds,
+                                                     jets)
+        else:
+            values[k] = t.output(corner, vehicle, study.axle)
     return values, slopes
+
+
+def _roll_steer_rows(study: Study, x: np.ndarray, axle: Axle, jacobian: bool) -> dict:
+    """Sweep -> (columns, their exact derivatives by the variables or None)
+    of the candidate's roll and steer sweeps that curve targets are on."""
+    kinds = {t.sweep for t in study.targets if t.kind == "curve"} - {"bump"}
+    slope_seeds = seeds(study, x) if jacobian else None
+    return {kind: candidate_rows(kind, axle, study.inputs(kind), study.wheelbase_mm,
+                                 slope_seeds) for kind in sorted(kinds)}
 
 
 def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
@@ -153,13 +167,18 @@ def evaluate(study: Study, index: int, x, jacobian: bool = False) -> Evaluation:
             table = {c: sens.values[:, k] for k, c in enumerate(sens.columns)}
         else:
             table = {"travel_mm": study.travel_mm, **bump_columns(axle.left_corner, motion)}
-        scalar, slopes = _scalar_rows(study, x, corner, jacobian)
+        scalar, slopes = _scalar_rows(study, x, corner, axle, jacobian)
+        swept = _roll_steer_rows(study, x, axle, jacobian)
     except SuspkitInputError as err:     # no assembly, lock-up inside the travel
         return infeasible(str(err))
     residual, values, jac = [], [], []
     for k, t in enumerate(study.targets):
         if t.kind != "curve":
             v, dv = np.array([scalar[k]]), slopes.get(k)
+        elif t.sweep != "bump":
+            columns, derivatives = swept[t.sweep]
+            v = columns[t.column][t.states]
+            dv = derivatives[t.column][t.states] if jacobian else None
         else:
             v = table[t.column][t.states]
             dv = sens.column(t.column)[t.states] if jacobian else None
