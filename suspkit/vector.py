@@ -8,7 +8,7 @@ import numpy as np
 
 
 def cross(a, b):
-    """a x b along the last axis of arrays (or :class:`~suspkit.study.jet.Jet`
+    """a x b along the last axis of arrays (or :class:`~suspkit.jet.Jet`
     numbers): np.cross's products and differences, bit for bit, without its
     per-call axis handling (it costs several times more on the (3,) and (N, 3)
     arrays of a sweep)."""

@@ -8,15 +8,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from study_files import HP, VEHICLE_HEAD, vehicle_study
 from study_files import VARIABLES as SHARED_VARIABLES
 
 from suspkit.design.ride import QuarterCar, modes, peak_body_transmissibility
 from suspkit.design.rollover import tilt_table_ratio
+from suspkit.jet import Jet
 from suspkit.study.evaluate import evaluate
-from suspkit.study.jet import Jet
 from suspkit.study.spec import load_study
 
 OUTPUTS = ("front.ride_frequency_hz", "vehicle.roll_gradient_deg_per_g",
@@ -67,9 +67,12 @@ def test_design_rows_equal_central_differences_of_full_resolves(tmp_path):
        zeta=st.floats(0.05, 0.6), kt=st.floats(8e4, 4e5))
 def test_quarter_car_mode_jets_are_exact_for_any_car(ms, mu, k, zeta, kt):
     """Property: for any underdamped car the mode Jets' derivatives by each
-    number equal central differences (and the plain values are unchanged)."""
+    number equal central differences (and the plain values are unchanged).
+    Near critical damping a root pair meets its conjugate and its derivative
+    grows without bound: cars with a mode above 0.95 of critical are left out."""
     c = 2.0 * zeta * np.sqrt(k * ms)
     base = np.array([ms, mu, k, c, kt])
+    assume(all(m.damping_ratio < 0.95 for m in modes(QuarterCar(*base))))
     jets = modes(QuarterCar(*(Jet(v, np.eye(5)[i]) for i, v in enumerate(base))))
     plain = modes(QuarterCar(*base))
     for jet, value in zip(jets, plain, strict=True):

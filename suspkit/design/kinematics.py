@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 
 from suspkit.errors import SuspkitInputError
 from suspkit.fields import FILE, KINEMATICS
-from suspkit.study.jet import Jet
+from suspkit.jet import Jet
 from suspkit.vehicle import AXLES, KINEMATIC_KEYS, Axle, Kinematics, Vehicle
 
 if TYPE_CHECKING:
@@ -57,7 +57,7 @@ def axle_kinematics(axle: Axle, point: DesignPoint | None) -> Kinematics:
 
 
 def _number(value):
-    """A float (a Jet, :mod:`suspkit.study.jet`, as it is: its derivatives kept)."""
+    """A float (a Jet, :mod:`suspkit.jet`, as it is: its derivatives kept)."""
     return value if isinstance(value, Jet) else float(value)
 
 

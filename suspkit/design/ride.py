@@ -16,7 +16,7 @@ from scipy.optimize import minimize_scalar
 from suspkit.design import rates
 from suspkit.design.rates import check_positive
 from suspkit.errors import SuspkitInputError
-from suspkit.study.jet import Jet, deriv_of, implicit_root, value_of
+from suspkit.jet import Jet, deriv_of, implicit_root, value_of
 
 
 @dataclass(frozen=True)
@@ -67,7 +67,7 @@ class Mode:
 
 def modes(car: QuarterCar) -> tuple[Mode, Mode]:
     """The body (ride) and wheel-hop modes, from the state matrix's
-    eigenvalues. A car whose numbers are Jets (:mod:`suspkit.study.jet`) gives
+    eigenvalues. A car whose numbers are Jets (:mod:`suspkit.jet`) gives
     each mode's values as Jets: the exact derivative of each simple root r of
     det(M s^2 + C s + K) = p(s) by dr = -(dp/dtheta dtheta) / p'(r)."""
     plain = car.plain()

@@ -15,7 +15,7 @@ from scipy.optimize import brentq
 
 from suspkit.design.rates import check_positive
 from suspkit.errors import SuspkitInputError
-from suspkit.study.jet import Jet, implicit_root, value_of
+from suspkit.jet import Jet, implicit_root, value_of
 
 
 def static_stability_factor(track_m: float, cg_height_m: float) -> float:
@@ -55,7 +55,7 @@ def tilt_table_ratio(track_m: float, cg_height_m: float, roll_arm_m: float, weig
         raise SuspkitInputError("the vehicle tips over on a level table: the CG is too high "
                                 "for the track", key="cg_height_m")
     alpha = brentq(_tilt_excess, 1e-9, float(value_of(upper)), args=plain, xtol=1e-13)
-    # numbers that are Jets (suspkit.study.jet): alpha's exact derivative
+    # numbers that are Jets (suspkit.jet): alpha's exact derivative
     alpha = implicit_root(_tilt_excess, alpha, *args)
     return np.tan(alpha) if isinstance(alpha, Jet) else math.tan(alpha)
 

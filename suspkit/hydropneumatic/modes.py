@@ -90,7 +90,7 @@ def spring_mode_rates(front_rate_N_per_m: float, rear_rate_N_per_m: float,
     """Mode rates of independent corner springs and dampers (rates at the spring
     line, per corner) plus bars: the conventional suspension in the same terms.
     The diagonal matrices' m^T K m in closed form (plain arithmetic, so numbers
-    carrying derivatives, :mod:`suspkit.study.jet`, pass through)."""
+    carrying derivatives, :mod:`suspkit.jet`, pass through)."""
     sf, sr = layout.front_half_spacing_m, layout.rear_half_spacing_m
     lf, lr = layout.cg_to_front_m, layout.cg_to_rear_m
 

@@ -161,7 +161,7 @@ class AxleLoading:
     def of(cls, vehicle: Vehicle, axle: str, result=None) -> AxleLoading:
         """The axle's loading; ``result``: the axle's section of the vehicle's
         design (:class:`~suspkit.design.results.AxleDesign`) when the caller
-        has it (its numbers may be Jets, :mod:`suspkit.study.jet`), run here
+        has it (its numbers may be Jets, :mod:`suspkit.jet`), run here
         otherwise."""
         from suspkit.design.chain import design
 

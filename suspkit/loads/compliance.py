@@ -42,8 +42,9 @@ from suspkit.linkage import State
 from suspkit.linkage.topology import CHASSIS, build_topology
 from suspkit.loads.bushings import Bushing, Compliances
 from suspkit.loads.elastic import Affine, Bilinear, Distance, ElasticModel, Equilibrium, cross_rows
-from suspkit.loads.load import WheelLoad, cross3, upright_wrench
+from suspkit.loads.load import WheelLoad, upright_wrench
 from suspkit.loads.results import MEMBER_ENDS, CornerLoads, JointForce, MemberForces
+from suspkit.vector import cross
 
 #: Pinocchio bodies of the kinematics -> bodies of the elastic model (the
 #: McPherson strut's top mount is the strut; the bar's lever is held)
@@ -57,8 +58,8 @@ def _unit(v: np.ndarray) -> np.ndarray:
 def _normals(axis: np.ndarray) -> np.ndarray:
     """(2, 3): two unit vectors normal to ``axis`` and to each other."""
     ref = np.array([0.0, 0.0, 1.0]) if abs(axis[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
-    a = _unit(cross3(axis, ref))
-    return np.array([a, cross3(axis, a)])
+    a = _unit(cross(axis, ref))
+    return np.array([a, cross(axis, a)])
 
 
 def add_bushing(model: ElasticModel, body: str, point: str, p: np.ndarray, axis: np.ndarray,

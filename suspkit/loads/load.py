@@ -23,6 +23,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from suspkit.errors import SuspkitInputError
+from suspkit.vector import cross
 
 
 @dataclass(frozen=True)
@@ -61,13 +62,6 @@ class WheelLoad:
                        arb_torque_Nm=self.arb_torque_Nm * factor)
 
 
-def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """a x b of two 3-vectors (np.cross costs ten times more on (3,) arrays)."""
-    a0, a1, a2 = a.tolist()
-    b0, b1, b2 = b.tolist()
-    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
-
-
 def upright_wrench(load: WheelLoad, contact_mm: np.ndarray, wheel_center_mm: np.ndarray,
                    spin_axis: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
     """The wrench of ``load`` on the upright: (force N at the contact point,
@@ -75,6 +69,6 @@ def upright_wrench(load: WheelLoad, contact_mm: np.ndarray, wheel_center_mm: np.
     the chassis (N mm, about the outboard spin axis)."""
     force = load.force_N
     moment = np.array([0.0, 0.0, 1000.0 * load.mz_Nm])
-    spin = float(cross3(contact_mm - wheel_center_mm, force) @ spin_axis)
+    spin = float(cross(contact_mm - wheel_center_mm, force) @ spin_axis)
     off_upright = (1.0 - load.spin_torque_to_upright) * spin
     return force, moment - off_upright * spin_axis, load.spin_torque_to_chassis * spin

@@ -29,7 +29,7 @@ import pinocchio as pin
 from suspkit.errors import SuspkitInputError
 from suspkit.linkage import Linkage, State
 from suspkit.linkage.topology import CHASSIS
-from suspkit.loads.load import WheelLoad, cross3, upright_wrench
+from suspkit.loads.load import WheelLoad, upright_wrench
 from suspkit.loads.results import (
     AXIAL_SPLITS,
     MEMBER_ENDS,
@@ -38,6 +38,7 @@ from suspkit.loads.results import (
     JointForce,
     member_end_forces,
 )
+from suspkit.vector import cross
 
 _LINK_BODIES = ("tie_rod", "rod", "arb_link")
 
@@ -64,7 +65,7 @@ def split_pivots(force_N: np.ndarray, moment_Nmm: np.ndarray, first_mm: np.ndarr
     shared ``share`` / ``1 - share``."""
     d = first_mm - second_mm
     e = d / np.linalg.norm(d)
-    first = cross3(moment_Nmm, d) / float(d @ d) + share * float(force_N @ e) * e
+    first = cross(moment_Nmm, d) / float(d @ d) + share * float(force_N @ e) * e
     return first, force_N - first
 
 
@@ -155,7 +156,7 @@ class Statics:
         def apply(body: str, f: np.ndarray, p: np.ndarray) -> None:
             if body != CHASSIS:
                 wrench[body][0] += f
-                wrench[body][1] += cross3(p, f)
+                wrench[body][1] += cross(p, f)
 
         apply("upright", force, pts["contact"])
         wrench["upright"][1] += moment
@@ -180,7 +181,7 @@ class Statics:
             jid = self.jid[spec.body]
             fw = data.oMi[jid].act(data.f[jid])
             p = data.oMi[jid].translation.copy()
-            joints[spec.body] = (fw.linear.copy(), fw.angular - cross3(p, fw.linear), p)
+            joints[spec.body] = (fw.linear.copy(), fw.angular - cross(p, fw.linear), p)
         loads = self._collect(state, lam, tension, joints)
         return CornerLoads(
             travel_mm=state.travel_mm, rack_mm=state.rack_mm, load=load,
@@ -223,7 +224,7 @@ class Statics:
         f_up, m_up, p_up = joints["upright"]
         if corner.type == "macpherson":
             p = pts["strut_lower"]
-            upright["strut_lower"] = jf("strut_lower", f_up, m_up + cross3(p_up - p, f_up))
+            upright["strut_lower"] = jf("strut_lower", f_up, m_up + cross(p_up - p, f_up))
             f_m, _, _ = joints[parent]
             chassis["strut_top"] = jf("strut_top", -f_m)
         else:
@@ -232,18 +233,18 @@ class Statics:
             if body not in joints:
                 continue
             f, m, p = joints[body]
-            m_second = m + cross3(p - pts[second], f)
+            m_second = m + cross(p - pts[second], f)
             f1, f2 = split_pivots(f, m_second, pts[first], pts[second], self.share)
             chassis[first] = jf(first, -f1)
             chassis[second] = jf(second, -f2)
         if top.rack_body is not None:
             f, m, p = joints[top.rack_body]
             pr = pts["tie_rod_inner"]
-            chassis["tie_rod_inner"] = jf("tie_rod_inner", -f, -(m + cross3(p - pr, f)))
+            chassis["tie_rod_inner"] = jf("tie_rod_inner", -f, -(m + cross(p - pr, f)))
         if top.arb_body is not None:
             f, m, p = joints[top.arb_body]
             pa = pts["arb_pivot"]
-            m = m + cross3(p - pa, f)
+            m = m + cross(p - pa, f)
             axis = np.array([0.0, corner.y_sign, 0.0])
             m = m - (m @ axis) * axis          # the bar's torque goes to the other side
             chassis["arb_pivot"] = jf("arb_pivot", -f, -m)

@@ -34,6 +34,7 @@ import pinocchio as pin
 from suspkit import metrics
 from suspkit.errors import LinkageLockupError, SuspkitInputError
 from suspkit.hardpoints import Corner
+from suspkit.jet import Jet
 from suspkit.linkage.solver import Linkage
 from suspkit.linkage.topology import CHASSIS, build_topology
 from suspkit.study.implicit import (
@@ -43,7 +44,6 @@ from suspkit.study.implicit import (
     forward,
     residual_rows,
 )
-from suspkit.study.jet import Jet
 from suspkit.study.sensitivity import bump_sensitivity
 from suspkit.sweep import bump_sweep
 from suspkit.validation import Reader

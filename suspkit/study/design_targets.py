@@ -8,7 +8,7 @@ names one as ``SECTION.KEY`` (``front.ride_frequency_hz``,
 
 Exact derivatives (:func:`design_jacobian`): the candidate axle's design point
 (:class:`~suspkit.point.DesignPoint`, the only thing the chain takes from the
-linkage) is built from Jets (:mod:`suspkit.study.jet`) carrying d / d
+linkage) is built from Jets (:mod:`suspkit.jet`) carrying d / d
 variables: the bump columns at design and the roll camber / roll steer
 secants over +-0.5 deg of roll by the implicit function theorem
 (:mod:`suspkit.study.sensitivity`), exactly as :func:`suspkit.sweep.design_point`
@@ -29,11 +29,11 @@ from suspkit.design.chain import design
 from suspkit.design.kinematics import design_points
 from suspkit.design.results import VehicleDesign
 from suspkit.hardpoints import Corner
+from suspkit.jet import Jet, deriv_of, value_of
 from suspkit.linkage.axle import Axle, AxleMotion
 from suspkit.loads.bushings import compliances_of
 from suspkit.point import DesignPoint
 from suspkit.study.implicit import jet_corner, jet_motion
-from suspkit.study.jet import Jet, deriv_of, value_of
 from suspkit.study.sensitivity import roll_sensitivity
 from suspkit.vehicle import AXLES, Vehicle
 

@@ -29,10 +29,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from suspkit.hardpoints import Corner
+from suspkit.jet import Jet
 from suspkit.linkage.motion import Motion, wheel_contact_point
 from suspkit.linkage.solver import Linkage
 from suspkit.linkage.topology import CHASSIS, build_topology
-from suspkit.study.jet import Jet
 
 _EPS = np.zeros((3, 3, 3))
 for _i, _j, _k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):

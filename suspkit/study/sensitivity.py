@@ -7,7 +7,7 @@ its mirror, so a file coordinate moves both sides). The solve's dependence is
 the implicit function theorem on the loop-closure system
 (:mod:`suspkit.study.implicit`); each column's formula is differentiated in
 forward mode by running the sweep's own column code on Jets
-(:mod:`suspkit.study.jet`). Units: column unit per parameter unit (mm or deg).
+(:mod:`suspkit.jet`). Units: column unit per parameter unit (mm or deg).
 """
 
 from __future__ import annotations
@@ -19,9 +19,9 @@ import numpy as np
 from suspkit import anti, sweep
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner
+from suspkit.jet import Jet
 from suspkit.linkage.axle import Axle, AxleMotion
 from suspkit.study.implicit import Parameters, jet_corner, jet_motion
-from suspkit.study.jet import Jet
 
 #: columns that are inputs or diagnostics, not geometry outputs
 NOT_DIFFERENTIATED = ("travel_mm", "rack_mm", "closure_residual_mm")

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from suspkit.jet import Jet
 from suspkit.linkage.motion import Motion
 from suspkit.linkage.solver import Linkage
 from suspkit.linkage.topology import build_topology
@@ -34,7 +35,6 @@ from suspkit.study.implicit import (
     configuration_derivative,
     forward,
 )
-from suspkit.study.jet import Jet
 
 
 def _rows(x: Jet, repeat: int) -> Jet:
