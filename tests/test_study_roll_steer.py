@@ -144,6 +144,8 @@ def test_optimize_recovers_a_moved_point_from_roll_and_steer_curves(tmp_path):
      "sweep.roll_deg: bounds reversed"),
     ('column = "camber_deg"\nvalue = 0\n', ('axle = "front"', 'axle = "rear"'),
      "sweep.rack_mm: the corner is not steered"),
+    ('column = "ackermann_pct"\nrack_mm = [-20, 20]\nvalue = 50\n', None,
+     "target[0].rack_mm: ackermann_pct has no value at rack 0 mm of the file's corner"),
 ])
 def test_bad_roll_and_steer_ranges_are_one_line_errors(capsys, tmp_path, target, head_edit,
                                                        message):

@@ -325,6 +325,15 @@ def load_study(path: str | Path) -> Study:
         column = read.choice(table, "column", columns[kind], prefix,
                              what=f"{kind} metric" if kind != "bump" else "metric")
         (lo, hi), states = _range_states(read, table, prefix, RANGE_KEYS[kind], inputs)
+        if (None, kind) not in references:
+            references[None, kind] = columns_of(kind, corner, inputs, wheelbase)
+        empty = states[~np.isfinite(references[None, kind][column][states])]
+        if empty.size:
+            key = RANGE_KEYS[kind]
+            read.fail(f"{prefix}.{key}", f"{column} has no value at {key.rsplit('_', 1)[0]} "
+                      f"{', '.join(f'{v:g}' for v in inputs[empty])} "
+                      f"{key.rsplit('_', 1)[1]} of the file's corner (an instant center at "
+                      "infinity, Ackermann near straight ahead): keep the range off it")
         if ("value" in table) == ("reference" in table):
             read.fail(f"{prefix}.value", "give one of value / reference")
         if "value" in table:
