@@ -74,7 +74,7 @@ def _independent(model: ElasticModel) -> tuple[np.ndarray, np.ndarray]:
     (origin shift mm, rotation vector mrad) per body from the reference;
     (origins, rotation vectors)."""
     B = len(model.bodies)
-    handles = range(len(model._body))
+    handles = range(model.n_handles)
     ref = np.array([model.handle_reference(h) for h in handles])
     body = [model.handle_body(h) for h in handles]
     point = np.array([model.is_point(h) for h in handles])

@@ -155,6 +155,11 @@ class Equilibrium:
     multipliers: np.ndarray
 
 
+def _stack(parts: list[np.ndarray], width: tuple[int, ...]) -> np.ndarray:
+    """The rows of ``parts`` stacked; (0, *width) when there are none."""
+    return np.concatenate(parts) if parts else np.zeros((0, *width))
+
+
 class _Compiled:
     """An :class:`ElasticModel`'s elements in stacked form: affine energies
     and constraints as constant matrices over the handle coordinates (their
@@ -202,14 +207,12 @@ class _Compiled:
         for e, A in constraint_rows:
             self.C_affine[self.rows[id(e)]] = A
             self.b_constraint[self.rows[id(e)]] = e.measure.b
-        stack = (lambda parts, width: np.concatenate(parts) if parts  # noqa: E731
-                 else np.zeros((0,) + width))
-        self.A_energy = stack([A for _, A in energy], (H3,))
-        self.b_energy = stack([e.measure.b for e, _ in energy], ())
-        self.k_energy = stack([e.stiffness for e, _ in energy], ())
-        self.c0_energy = stack([e.reference for e, _ in energy], ())
-        self.f_energy = stack([e.preload for e, _ in energy], ())
-        self.scaled_energy = stack([np.full(len(e.reference), e.scaled) for e, _ in energy], ())
+        self.A_energy = _stack([A for _, A in energy], (H3,))
+        self.b_energy = _stack([e.measure.b for e, _ in energy], ())
+        self.k_energy = _stack([e.stiffness for e, _ in energy], ())
+        self.c0_energy = _stack([e.reference for e, _ in energy], ())
+        self.f_energy = _stack([e.preload for e, _ in energy], ())
+        self.scaled_energy = _stack([np.full(len(e.reference), e.scaled) for e, _ in energy], ())
         self.H_affine = (self.A_energy.T * self.k_energy) @ self.A_energy
 
 
@@ -240,6 +243,10 @@ class ElasticModel:
     def direction(self, body: str, d: np.ndarray) -> int:
         """A handle on a body-fixed direction (world, at the reference)."""
         return self._handle(body, d, False)
+
+    @property
+    def n_handles(self) -> int:
+        return len(self._body)
 
     def handle_reference(self, handle: int) -> np.ndarray:
         """The handle's reference position (mm) or direction, world."""
