@@ -395,18 +395,35 @@ class ElasticModel:
         at the unloaded reference); default: the model's own loads and
         preloads at factor 1 (n, 1), the first-order estimate of
         :meth:`solve`."""
-        X, lever, m = self._reference()
-        grad, K, C, _ = self._linearize(X, lever, 0.0, np.zeros(m))
+        grad0, grad1, K, C = self._at_reference()
+        m = len(C)
         if loads is None:
-            loads = -(self._linearize(X, lever, 1.0, np.zeros(m))[0] - grad)[:, None]
+            loads = -(grad1 - grad0)[:, None]
         return self._kkt_solve(K, C, np.vstack([loads, np.zeros((m, loads.shape[1]))]))[:self.n]
+
+    def _at_reference(self):
+        """(energy gradient at load factor 0 and 1, stiffness, constraint
+        rows) at the unloaded reference, computed once per model: the K&C
+        tangent and the first Newton step of a solve share it (the gradient
+        is affine in the load factor)."""
+        k = self._compiled()
+        if getattr(k, "reference_linearization", None) is None:
+            X, lever, m = self._reference()
+            grad0, K, C, _ = self._linearize(X, lever, 0.0, np.zeros(m))
+            grad1 = self._linearize(X, lever, 1.0, np.zeros(m))[0]
+            k.reference_linearization = (grad0, grad1, K, C)
+        return k.reference_linearization
 
     def compliance_at(self, at: Equilibrium, loads: np.ndarray) -> np.ndarray:
         """Body steps (n, m) under small extra generalized loads (n, m) about
         the loaded equilibrium ``at``: its exact tangent stiffness (material
         plus the preload's geometric stiffness, with its multipliers)."""
-        X, lever = self._pose_handles(at.origins_mm, at.rotations)
-        _, K, C, _ = self._linearize(X, lever, 1.0, at.multipliers)
+        held = getattr(self, "_solved", None)
+        if held is not None and held[0] is at:
+            K, C = held[1], held[2]
+        else:
+            X, lever = self._pose_handles(at.origins_mm, at.rotations)
+            _, K, C, _ = self._linearize(X, lever, 1.0, at.multipliers)
         m = len(at.multipliers)
         return self._kkt_solve(K, C, np.vstack([loads, np.zeros((m, loads.shape[1]))]))[:self.n]
 
@@ -467,11 +484,13 @@ class ElasticModel:
             done = target
             increment = min(1.0, 2.0 * increment)
         X, lever = self._pose_handles(origins, rotations)
-        grad, _, C, _ = self._linearize(X, lever, 1.0, lam)
+        grad, K, C, _ = self._linearize(X, lever, 1.0, lam)
         residual = float(np.abs(grad + C.T @ lam).max()) if self.n else 0.0
         self._store_forces(X, lam)
-        return Equilibrium(origins, rotations, X, {e.name: e.force.copy() for e in self.elements},
-                           iterations, increments, residual, tuple(history), lam.copy())
+        eq = Equilibrium(origins, rotations, X, {e.name: e.force.copy() for e in self.elements},
+                         iterations, increments, residual, tuple(history), lam.copy())
+        self._solved = (eq, K, C)            # its tangent, for compliance_at
+        return eq
 
     def _newton(self, origins, rotations, lam, start, scale, max_iterations, step_tol_mm):
         """Newton from the equilibrium at load factor ``start`` to ``scale``;
@@ -480,10 +499,14 @@ class ElasticModel:
         origins, rotations = origins.copy(), rotations.copy()
         history = []
         for iteration in range(1, max_iterations + 1):
-            X, lever = self._pose_handles(origins, rotations)
-            grad, K, C, violation = self._linearize(X, lever, scale, lam)
-            if iteration == 1 and start != scale:
-                K = self._linearize(X, lever, start, lam)[1]
+            if iteration == 1 and start == 0.0:       # from the reference: its tangent
+                grad0, grad1, K, C = self._at_reference()
+                grad, violation = grad0 + scale * (grad1 - grad0), np.zeros(len(C))
+            else:
+                X, lever = self._pose_handles(origins, rotations)
+                grad, K, C, violation = self._linearize(X, lever, scale, lam)
+                if iteration == 1 and start != scale:
+                    K = self._linearize(X, lever, start, lam)[1]
             rhs = -np.concatenate([grad, violation])
             solution = self._kkt_solve(K, C, rhs)
             step = solution[:self.n].reshape(-1, 6)
