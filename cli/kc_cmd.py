@@ -67,8 +67,16 @@ def kc(
           + ("  (no [bushings]: rigid, every compliance is 0)" if table.meta["rigid"] else ""))
     print_notes(f"case {case}", table.meta.get("notes", []))
     i0 = int(np.argmin(np.abs(table["travel_mm"])))
+    print(f"at travel {table['travel_mm'][i0]:+g} mm" + (f" (about {case}: second column)"
+                                                         if "toe_loaded_deg" in table else ""))
     for name in KC_COLUMNS:
-        print(f"  {name:<40} {table[name][i0]:+.4g}")
+        loaded = f"  {table[f'loaded_{name}'][i0]:+.4g}" if f"loaded_{name}" in table else ""
+        print(f"  {name:<40} {table[name][i0]:+.4g}{loaded}")
+    if "toe_loaded_deg" in table:
+        for key in ("camber", "toe"):
+            print(f"  {key}_deg under {case:<28} {table[f'{key}_deg'][i0]:+.4f} -> "
+                  f"{table[f'{key}_loaded_deg'][i0]:+.4f} (first order "
+                  f"{table[f'{key}_loaded_linear_deg'][i0]:+.4f})")
     print("wrote:")
     for name in ("kc.csv", "kc.json", "kc.png", "report.html"):
         print(f"  {folder.path / name}")
