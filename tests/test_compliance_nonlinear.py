@@ -17,6 +17,7 @@ from scipy.spatial.transform import Rotation
 
 from suspkit.errors import SuspkitInputError
 from suspkit.linkage import Linkage
+from suspkit.linkage.topology import build_topology
 from suspkit.loads.bushings import Compliances
 from suspkit.loads.compliance import Preloads, add_bushing, compliant_loads, corner_model
 from suspkit.loads.elastic import Distance, ElasticModel
@@ -166,6 +167,26 @@ def test_arm_on_a_spring_closed_form():
     assert np.degrees(theta) < -15.0
     linear = model.tangent_compliance()[3, 0]
     assert abs(linear - theta) > 1e-3        # the first-order answer is 0.066 deg off
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_the_compliant_pose_moves_each_point_with_its_body(name):
+    """Deformed points: the contact point by the reported displacement,
+    chassis points not at all, and a rigid link's ends keep its length."""
+    corner, comp = with_bushings(name)            # links rigid, pivots bushed
+    linkage = Linkage(corner)
+    state = linkage.solve_path(10.0)[0]
+    _, pre = preloads(linkage, state, LOAD)
+    result = compliant_loads(corner, state, comp, LOAD, pre)
+    p, q = state.points_mm, result.points_mm
+    np.testing.assert_allclose(q["contact"] - p["contact"], result.contact_displacement_mm)
+    for name_, body in build_topology(corner).point_body.items():
+        if body == "chassis":
+            np.testing.assert_array_equal(q[name_], p[name_])
+    a, b = "tie_rod_inner", "tie_rod_outer"
+    assert np.linalg.norm(q[b] - q[a]) == pytest.approx(np.linalg.norm(p[b] - p[a]), abs=1e-9)
+    assert np.abs(q["lca_outer"] - p["lca_outer"]).max() > 0.1
+    assert np.linalg.norm(result.spin_axis) == pytest.approx(1.0, abs=1e-12)
 
 
 @pytest.mark.parametrize("name", SHIPPED)

@@ -99,6 +99,17 @@ def test_viewer_draws_the_compliant_equilibrium_of_a_bushed_corner(tmp_path):
         np.testing.assert_allclose(bushed.chassis_pickups["lca_front"].force_N,
                                    expected.chassis_pickups["lca_front"].force_N)
         assert abs(bushed.toe_deg) > 0.05        # braking toes the bushed corner (0.145 deg)
+        # the left corner drawn in its compliant pose, displacements x the slider
+        app.deform_slider.value = 10.0
+        app.refresh_loads()
+        drawn = app._drawn(app.axles[0], app.states[0]).left.points_mm
+        rigid_points = app.states[0].left.points_mm
+        np.testing.assert_allclose(drawn["contact"] - rigid_points["contact"],
+                                   10.0 * app.loads["front"].contact_displacement_mm)
+        np.testing.assert_array_equal(drawn["lca_front"], rigid_points["lca_front"])
+        app.bushed_checkbox.value = False
+        app.refresh_loads()
+        assert app._drawn(app.axles[0], app.states[0]) is app.states[0]
     finally:
         app.stop()
 

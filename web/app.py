@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import threading
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -25,7 +25,7 @@ from suspkit.linkage import Linkage
 from suspkit.loads.arrows import force_arrows
 from suspkit.loads.bushings import compliances_of
 from suspkit.loads.cases import CaseLoad, loads_at
-from suspkit.loads.compliance import compliant_from_rigid
+from suspkit.loads.compliance import CompliantLoads, compliant_from_rigid
 from suspkit.loads.load import WheelLoad
 from suspkit.loads.statics import Statics
 from suspkit.sweep import bump_sweep
@@ -88,7 +88,21 @@ class Viewer:
 
     # -- scene -----------------------------------------------------------------
     def _scene(self):
-        return axles_scene(self.axles, self.states)
+        return axles_scene(self.axles, [self._drawn(m, s) for m, s in
+                                        zip(self.axles, self.states, strict=True)])
+
+    def _drawn(self, model: AxleModel, state: AxleState) -> AxleState:
+        """The state as drawn: a compliant left corner with its displacements
+        from the rigid pose scaled by the deformation slider."""
+        loads = self.loads.get(model.name)
+        if not isinstance(loads, CompliantLoads):
+            return state
+        scale = float(self.deform_slider.value)
+        rigid = state.left
+        points = {k: p + scale * (loads.points_mm[k] - p) for k, p in rigid.points_mm.items()}
+        spin = rigid.spin_axis + scale * (loads.spin_axis - rigid.spin_axis)
+        return replace(state, left=replace(rigid, points_mm=points,
+                                           spin_axis=spin / np.linalg.norm(spin)))
 
     def _sweep(self, model: AxleModel):
         return bump_sweep(model.left_corner, self.travel_grid_mm)
@@ -129,6 +143,11 @@ class Viewer:
                 disabled=all(compliances_of(m.left_corner).rigid for m in self.axles),
                 hint="The compliant equilibrium of a corner with [bushings]: bushing forces "
                      "at the pickups, loaded camber and toe")
+            self.deform_slider = gui.add_slider(
+                "Deformation x", min=1.0, max=100.0, step=1.0, initial_value=20.0,
+                disabled=self.bushed_checkbox.disabled,
+                hint="The compliant left corner is drawn with its displacements from the "
+                     "rigid pose times this")
             self.load_readout = gui.add_markdown("")
         with gui.add_folder("Hardpoints", expand_by_default=False):
             self.point_dropdown = gui.add_dropdown("Point", self._point_options())
@@ -156,6 +175,7 @@ class Viewer:
         self.load_dropdown.on_update(lambda _e: self.refresh_loads())
         self.custom_load.on_update(lambda _e: self.refresh_loads())
         self.bushed_checkbox.on_update(lambda _e: self.refresh_loads())
+        self.deform_slider.on_update(lambda _e: self.refresh_loads())
 
     def apply_camera(self, view: str) -> None:
         """Move every connected client's camera to the preset ``view``."""
@@ -194,13 +214,13 @@ class Viewer:
 
     def _redraw(self, start: float) -> None:
         """Send the current states' scene; time the event from ``start``."""
+        self.refresh_loads(redraw=False)          # the compliant pose is drawn with it
         with self.server.atomic():
             self.renderer.update(self._scene())
         self.last_update_ms = 1e3 * (time.perf_counter() - start)
         self.update_count += 1
         self.status.content = ""
         self._refresh_gui()
-        self.refresh_loads()
 
     def _refresh_gui(self) -> None:
         s0 = self.states[0]
@@ -240,9 +260,11 @@ class Viewer:
             return WheelLoad(*(float(v) for v in self.custom_load.value))
         return loads_at(self.load_cases[case][model.name], state.motion.left, 0, statics.linkage)
 
-    def refresh_loads(self) -> None:
+    def refresh_loads(self, redraw: bool = True) -> None:
         """Statics of each axle's left corner at the shown state under the chosen
-        load: member and pickup forces as arrows, member forces in a table."""
+        load: member and pickup forces as arrows, member forces in a table; the
+        compliant corners' pose redrawn (unless ``redraw`` is False: the caller
+        draws the scene)."""
         with self._lock:
             chosen = self.load_dropdown.value != NO_LOAD
             self.loads = {}
@@ -263,7 +285,8 @@ class Viewer:
                     loads = compliant_from_rigid(model.left_corner, state.left, comp, loads)
                     bushed[model.name] = loads
                 self.loads[model.name] = loads
-                arrows = force_arrows(loads, state.left.points_mm, ARROW_MM_PER_N)
+                arrows = force_arrows(loads, self._drawn(model, state).left.points_mm,
+                                      ARROW_MM_PER_N)
                 colors = np.repeat(arrows.colors[:, None, :], 2, axis=1)
                 self.server.scene.add_line_segments(
                     name, (arrows.segments_mm * M_PER_MM).astype(np.float32), colors,
@@ -282,6 +305,8 @@ class Viewer:
                     "blue = compression; 50 mm per kN")
             else:
                 self.load_readout.content = ""
+            if redraw:
+                self.renderer.update(self._scene())
 
     def _plot_series(self):
         series = [{"label": "travel (mm)"}]

@@ -278,6 +278,8 @@ class CompliantLoads(MemberForces):
     toe_linear_deg: float
     contact_displacement_mm: np.ndarray
     upright_rotation_deg: np.ndarray
+    points_mm: dict[str, np.ndarray]
+    spin_axis: np.ndarray
     rig_force_N: float
     kc: KandC
     iterations: int
@@ -312,8 +314,24 @@ def compliant_loads(corner: Corner, state: State, comp: Compliances, load: Wheel
         travel_mm=state.travel_mm, load=load, camber_deg=camber, toe_deg=toe,
         camber_linear_deg=camber_lin, toe_linear_deg=toe_lin,
         contact_displacement_mm=contact - state.points_mm["contact"],
-        upright_rotation_deg=np.degrees(rot), **_forces(model, eq, handles, state), kc=kc,
+        upright_rotation_deg=np.degrees(rot), points_mm=_moved_points(corner, model, eq, state),
+        spin_axis=R @ spin, **_forces(model, eq, handles, state), kc=kc,
         iterations=eq.iterations, residual=eq.residual)
+
+
+def _moved_points(corner: Corner, model: ElasticModel, eq: Equilibrium, state: State
+                  ) -> dict[str, np.ndarray]:
+    """Every point of ``state`` carried by its body's compliant pose."""
+    point_body = build_topology(corner).point_body
+    moved = {}
+    for name, p in state.points_mm.items():
+        body = _BODY.get(point_body.get(name, "upright"), point_body.get(name, "upright"))
+        if body == CHASSIS or body not in model.bodies:
+            moved[name] = p.copy()
+            continue
+        b = model.bodies.index(body)
+        moved[name] = eq.origins_mm[b] + eq.rotations[b] @ (p - model.origin0[b])
+    return moved
 
 
 def compliant_from_rigid(corner: Corner, state: State, comp: Compliances,
