@@ -352,6 +352,22 @@ img{max-width:100%;height:auto;border:1px solid #eee}
 """
 
 
+def png_img_html(png: bytes, alt: str) -> str:
+    """An ``<img>`` with the PNG embedded as base64 (no external file)."""
+    encoded = base64.b64encode(png).decode("ascii")
+    return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{encoded}">'
+
+
+def data_files_html(names: Sequence[str]) -> list[str]:
+    """The "Data files" section linking a run's files (nothing without any)."""
+    if not names:
+        return []
+    esc = html.escape
+    return (["<h2>Data files</h2><ul>"]
+            + [f'<li><a href="{esc(name)}">{esc(name)}</a></li>' for name in names]
+            + ["</ul>"])
+
+
 def report_html(*, title: str, meta: dict, summary: Sequence[SummaryRow],
                 figures: Sequence[tuple[SweepTable, bytes]],
                 links: Sequence[str] = ()) -> str:
@@ -369,14 +385,9 @@ def report_html(*, title: str, meta: dict, summary: Sequence[SummaryRow],
               f"<td>{esc(r.unit)}</td><td>{esc(r.note)}</td></tr>" for r in summary]
     parts.append("</table>")
     for table, png in figures:
-        encoded = base64.b64encode(png).decode("ascii")
         parts.append(f"<h2>{esc(table.name.capitalize())} sweep "
                      f"<span class=\"meta\">({len(table)} states)</span></h2>")
-        parts.append(f'<img alt="{esc(table.name)} sweep plots" '
-                     f'src="data:image/png;base64,{encoded}">')
-    if links:
-        parts.append("<h2>Data files</h2><ul>")
-        parts += [f'<li><a href="{esc(name)}">{esc(name)}</a></li>' for name in links]
-        parts.append("</ul>")
+        parts.append(png_img_html(png, f"{table.name} sweep plots"))
+    parts += data_files_html(links)
     parts.append("</body></html>")
     return "\n".join(parts)

@@ -5,7 +5,6 @@ compression (blue), its width by the force, and the chassis-pickup forces
 
 from __future__ import annotations
 
-import base64
 import html
 
 import numpy as np
@@ -14,6 +13,7 @@ from matplotlib.figure import Figure
 from suspkit.loads.analysis import LoadsAnalysis
 from suspkit.loads.kc import KC_COLUMNS
 from suspkit.loads.results import MEMBER_ENDS, CornerLoads
+from suspkit.report import data_files_html, png_img_html
 from suspkit.table import SweepTable
 
 TENSION, COMPRESSION, STRUCTURE, TIRE = "#c0392b", "#2471a3", "#7f8c8d", "#27ae60"
@@ -134,12 +134,11 @@ def kc_report_html(table: SweepTable, png: bytes) -> str:
                    for k in KC_COLUMNS)
     meta = "".join(f"<tr><th>{esc(str(k))}</th><td>{esc(str(v))}</td></tr>"
                    for k, v in table.meta.items())
-    encoded = base64.b64encode(png).decode("ascii")
     return ("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
             f"<title>{esc(table.meta['corner'])}: K&amp;C</title></head><body>"
             f"<h1>{esc(table.meta['corner'])}: compliance (K&amp;C)</h1><table>{meta}</table>"
             f"<h2>At travel {table['travel_mm'][i0]:+g} mm</h2><table>{rows}</table>"
-            f"<img alt=\"K&amp;C curves\" src=\"data:image/png;base64,{encoded}\">"
+            + png_img_html(png, "K&C curves") +
             "<p><a href=\"kc.csv\">kc.csv</a> <a href=\"kc.json\">kc.json</a></p></body></html>")
 
 
@@ -210,12 +209,7 @@ def report_html(analysis: LoadsAnalysis, figures: list[tuple[str, bytes]],
                       for k, v in cases.items()]
         parts.append("</table>")
     for name, png in figures:
-        encoded = base64.b64encode(png).decode("ascii")
-        parts.append(f"<h2>{esc(name)}</h2><img alt=\"{esc(name)}\" "
-                     f"src=\"data:image/png;base64,{encoded}\">")
-    if links:
-        parts.append("<h2>Data files</h2><ul>")
-        parts += [f'<li><a href="{esc(n)}">{esc(n)}</a></li>' for n in links]
-        parts.append("</ul>")
+        parts.append(f"<h2>{esc(name)}</h2>{png_img_html(png, name)}")
+    parts += data_files_html(links)
     parts.append("</body></html>")
     return "\n".join(parts)

@@ -4,7 +4,6 @@ Frame and units of the sweeps (ISO, mm, deg)."""
 
 from __future__ import annotations
 
-import base64
 import html
 import math
 
@@ -12,7 +11,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from suspkit.hardpoints import Corner
-from suspkit.report import figure_png
+from suspkit.report import figure_png, png_img_html
 from suspkit.sweep import bump_sweep
 from suspkit.table import SweepTable
 
@@ -77,7 +76,6 @@ def compare_html(names: list[str], sources: list[str], rows: list[list], png: by
             f'<td class="num">{v:+.4f}</td>' if math.isfinite(v) else '<td class="num">-</td>'
             for v in row[1:]]
         parts.append("<tr>" + "".join(cells) + "</tr>")
-    encoded = base64.b64encode(png).decode("ascii")
-    parts.append(f'</table><h2>Overlaid sweeps</h2><img alt="overlaid sweeps" '
-                 f'src="data:image/png;base64,{encoded}"></body></html>')
+    parts.append("</table><h2>Overlaid sweeps</h2>" + png_img_html(png, "overlaid sweeps")
+                 + "</body></html>")
     return "\n".join(parts)
