@@ -106,6 +106,17 @@ def _spring_mr(motion) -> np.ndarray:
     return -np.einsum("ni,ni->n", u, v["spring_outer"] - v["spring_inner"])
 
 
+def _force_columns(cols: dict, prefix: str, points, states: list, attr: str) -> None:
+    """``<prefix>_<point>_{x,y,z}_N`` and ``<prefix>_<point>_N`` of each of
+    ``points`` from each state's joint forces ``attr`` (NaN for a None state)."""
+    for point in points:
+        forces = np.array([[np.nan] * 3 if s is None else getattr(s, attr)[point].force_N
+                           for s in states])
+        for k, axis in enumerate("xyz"):
+            cols[f"{prefix}_{point}_{axis}_N"] = forces[:, k]
+        cols[f"{prefix}_{point}_N"] = np.linalg.norm(forces, axis=1)
+
+
 def case_table(case: LoadCase, results: list[CornerLoads], mr: np.ndarray,
                spring_rate: float | None, meta: dict,
                bushed: list[CompliantLoads | None] | None = None,
@@ -119,11 +130,7 @@ def case_table(case: LoadCase, results: list[CornerLoads], mr: np.ndarray,
     for name in results[0].members_N:
         cols[f"{name}_N"] = [r.members_N[name] for r in results]
     for prefix, attr in (("upright", "upright_joints"), ("chassis", "chassis_pickups")):
-        for point in getattr(results[0], attr):
-            forces = np.array([getattr(r, attr)[point].force_N for r in results])
-            for k, axis in enumerate("xyz"):
-                cols[f"{prefix}_{point}_{axis}_N"] = forces[:, k]
-            cols[f"{prefix}_{point}_N"] = np.linalg.norm(forces, axis=1)
+        _force_columns(cols, prefix, getattr(results[0], attr), results, attr)
     cols["rack_force_N"] = [np.nan if r.rack_force_N is None else r.rack_force_N
                             for r in results]
     cols["arb_torque_Nm"] = [r.load.arb_torque_Nm for r in results]
@@ -132,12 +139,7 @@ def case_table(case: LoadCase, results: list[CornerLoads], mr: np.ndarray,
         cols["wheel_rate_N_per_m"] = spring_rate * mr**2
     cols["equilibrium_residual_N"] = [r.residual_N for r in results]
     if bushed:
-        for point in first.chassis_pickups:
-            forces = np.array([[np.nan] * 3 if b is None else b.chassis_pickups[point].force_N
-                               for b in bushed])
-            for k, axis in enumerate("xyz"):
-                cols[f"bushed_{point}_{axis}_N"] = forces[:, k]
-            cols[f"bushed_{point}_N"] = np.linalg.norm(forces, axis=1)
+        _force_columns(cols, "bushed", first.chassis_pickups, bushed, "chassis_pickups")
         cols["bushed_camber_deg"] = column(bushed, lambda b: b.camber_deg)
         cols["bushed_toe_deg"] = column(bushed, lambda b: b.toe_deg)
     return SweepTable(case.name, cols, meta={**meta, "case": case.name,

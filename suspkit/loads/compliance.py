@@ -101,12 +101,20 @@ class Preloads:
     arb_link_N: float = 0.0
 
 
+def point_bodies(corner: Corner) -> dict[str, str]:
+    """Each point of ``corner`` -> the body of the elastic model it sits on
+    (or the chassis)."""
+    return {name: _BODY.get(body, body) for name, body in
+            build_topology(corner).point_body.items()}
+
+
 def corner_model(corner: Corner, state: State, comp: Compliances,
-                 load: WheelLoad | None = None, preloads: Preloads = Preloads()
-                 ) -> tuple[ElasticModel, dict[str, int]]:
+                 load: WheelLoad | None = None, preloads: Preloads = Preloads(),
+                 bodies: dict[str, str] | None = None) -> tuple[ElasticModel, dict[str, int]]:
     """The elastic model of ``corner`` at ``state`` (module doc), with
     ``load`` at the contact point when given; and its handles on the
-    upright's ``contact`` and ``wheel_center``."""
+    upright's ``contact`` and ``wheel_center``. ``bodies``:
+    :func:`point_bodies` of the corner, when the caller has it."""
     p = state.points_mm
     strut = corner.type == "macpherson"
     origins = {"lca": (p["lca_front"] + p["lca_rear"] + p["lca_outer"]) / 3.0,
@@ -123,10 +131,7 @@ def corner_model(corner: Corner, state: State, comp: Compliances,
     b = comp.bushings
     handles = {name: model.point("upright", p[name]) for name in ("contact", "wheel_center")}
 
-    point_body = build_topology(corner).point_body
-
-    def body_of(point: str) -> str:
-        return _BODY.get(point_body[point], point_body[point])
+    bodies = point_bodies(corner) if bodies is None else bodies
 
     def hinge(body: str, first: str, second: str) -> None:
         axis = _unit(p[first] - p[second])
@@ -142,7 +147,7 @@ def corner_model(corner: Corner, state: State, comp: Compliances,
     def member(name: str, stiffness: float | None = None, tension: float | None = None) -> None:
         """A two-force member between its :data:`MEMBER_ENDS`: a rigid or
         elastic link, or (``tension``) a constant-tension force element."""
-        ends = [model.point(body_of(x), p[x]) for x in MEMBER_ENDS[name]]
+        ends = [model.point(bodies[x], p[x]) for x in MEMBER_ENDS[name]]
         if tension is None:
             model.add(f"member:{name}", Distance(*ends), stiffness)
         else:
@@ -294,7 +299,8 @@ def _angles(corner: Corner, spin: np.ndarray) -> tuple[float, float]:
 def compliant_loads(corner: Corner, state: State, comp: Compliances, load: WheelLoad,
                     preloads: Preloads = Preloads()) -> CompliantLoads:
     """The compliant equilibrium of ``state`` under ``load`` (module doc)."""
-    model, handles = corner_model(corner, state, comp, load, preloads)
+    bodies = point_bodies(corner)
+    model, handles = corner_model(corner, state, comp, load, preloads, bodies)
     eq = model.solve()
     up = model.bodies.index("upright")
     R = eq.rotations[up]
@@ -314,18 +320,18 @@ def compliant_loads(corner: Corner, state: State, comp: Compliances, load: Wheel
         travel_mm=state.travel_mm, load=load, camber_deg=camber, toe_deg=toe,
         camber_linear_deg=camber_lin, toe_linear_deg=toe_lin,
         contact_displacement_mm=contact - state.points_mm["contact"],
-        upright_rotation_deg=np.degrees(rot), points_mm=_moved_points(corner, model, eq, state),
+        upright_rotation_deg=np.degrees(rot), points_mm=_moved_points(bodies, model, eq, state),
         spin_axis=R @ spin, **_forces(model, eq, handles, state), kc=kc,
         iterations=eq.iterations, residual=eq.residual)
 
 
-def _moved_points(corner: Corner, model: ElasticModel, eq: Equilibrium, state: State
-                  ) -> dict[str, np.ndarray]:
-    """Every point of ``state`` carried by its body's compliant pose."""
-    point_body = build_topology(corner).point_body
+def _moved_points(bodies: dict[str, str], model: ElasticModel, eq: Equilibrium,
+                  state: State) -> dict[str, np.ndarray]:
+    """Every point of ``state`` carried by its body's compliant pose
+    (``wheel_center`` and ``contact`` are the upright's)."""
     moved = {}
     for name, p in state.points_mm.items():
-        body = _BODY.get(point_body.get(name, "upright"), point_body.get(name, "upright"))
+        body = bodies.get(name, "upright")
         if body == CHASSIS or body not in model.bodies:
             moved[name] = p.copy()
             continue

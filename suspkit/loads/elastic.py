@@ -445,8 +445,8 @@ class ElasticModel:
         """Why a solve failed: a body the model does not hold (a null
         direction of the tangent problem), or loads beyond its reach (no
         equilibrium found past the load factor ``reached``)."""
-        X, lever, m = self._reference()
-        _, K, C, _ = self._linearize(X, lever, 0.0, np.zeros(m))
+        _, _, K, C = self._at_reference()
+        m = len(C)
         A = np.block([[K, C.T], [C, np.zeros((m, m))]])
         sv = np.linalg.svd(A, compute_uv=False)
         if sv[-1] <= 1e-13 * sv[0]:
