@@ -391,10 +391,10 @@ def _forces(model: ElasticModel, eq: Equilibrium, handles: dict[str, int], state
         if not point or "~" in point:          # loads, the rig, rotational rows
             continue
         point = point.split(":")[0]
-        on = model.forces_on_handles(e, eq.handles_mm)     # the element's force on each body
+        on = model.forces_on_handles(e, eq)     # the element's force on each body
         bodies = {h: model.handle_body(h) for h in on}
         if kind == "member":
-            members[point] = float(e.force[0])
+            members[point] = float(eq.forces[e.name][0])
             for h, end in zip(e.measure.handles, MEMBER_ENDS[point], strict=True):
                 if bodies[h] in ("upright", CHASSIS):
                     add(joints if bodies[h] == "upright" else pickups, end, on[h])
@@ -408,6 +408,6 @@ def _forces(model: ElasticModel, eq: Equilibrium, handles: dict[str, int], state
                 if bodies[h] == "upright" and model.is_point(h):
                     add(joints, point, f)
     rig = next(e for e in model.elements if e.name == "rig")
-    rig_force = model.forces_on_handles(rig, eq.handles_mm)[handles["wheel_center"]]
+    rig_force = model.forces_on_handles(rig, eq)[handles["wheel_center"]]
     return dict(members_N=members, upright_joints=joints, chassis_pickups=pickups,
                 rack_force_N=rack, rig_force_N=float(rig_force[2]))

@@ -123,8 +123,8 @@ class Element:
     """A measure at work (module doc): ``stiffness`` (m,) N/mm or None for a
     rigid constraint, ``preload`` (m,) its force at the reference, scaled by
     the load factor when ``scaled``; ``reference`` c0 (set when the model is
-    first solved); ``force`` (m,) the
-    element's force after a solve (dV/dc, or the multiplier)."""
+    first solved). Its force after a solve (dV/dc, or the multiplier) is in
+    :attr:`Equilibrium.forces` under its name."""
 
     name: str
     measure: object
@@ -132,7 +132,6 @@ class Element:
     preload: np.ndarray
     scaled: bool
     reference: np.ndarray | None
-    force: np.ndarray
 
 
 @dataclass(frozen=True, eq=False)
@@ -277,7 +276,9 @@ class ElasticModel:
         m = measure.rows
         element = Element(name, measure,
                           None if stiffness is None else np.full(m, stiffness, dtype=float),
-                          np.full(m, preload, dtype=float), scaled, None, np.zeros(m))
+                          np.full(m, preload, dtype=float), scaled, None)
+        if any(e.name == name for e in self.elements):
+            raise ValueError(f"an element named {name!r} exists already")
         self.elements.append(element)
         return element
 
@@ -486,8 +487,7 @@ class ElasticModel:
         X, lever = self._pose_handles(origins, rotations)
         grad, K, C, _ = self._linearize(X, lever, 1.0, lam)
         residual = float(np.abs(grad + C.T @ lam).max()) if self.n else 0.0
-        self._store_forces(X, lam)
-        eq = Equilibrium(origins, rotations, X, {e.name: e.force.copy() for e in self.elements},
+        eq = Equilibrium(origins, rotations, X, self._forces(X, lam),
                          iterations, increments, residual, tuple(history), lam.copy())
         self._solved = (eq, K, C)            # its tangent, for compliance_at
         return eq
@@ -523,17 +523,18 @@ class ElasticModel:
                 return origins, rotations, lam, iteration, history
         return None
 
-    def _store_forces(self, X, lam) -> None:
+    def _forces(self, X, lam) -> dict[str, np.ndarray]:
+        """Each element's force per row at the handles X (multipliers lam)."""
         rows = self._compiled().rows
-        for e in self.elements:
-            c = e.measure.evaluate(X)[0]
-            if e.stiffness is None:
-                e.force = lam[rows[id(e)]].copy()
-            else:
-                e.force = e.stiffness * (c - e.reference) + e.preload
+        return {e.name: lam[rows[id(e)]].copy() if e.stiffness is None else
+                e.stiffness * (e.measure.evaluate(X)[0] - e.reference) + e.preload
+                for e in self.elements}
 
-    def forces_on_handles(self, element: Element, X: np.ndarray) -> dict[int, np.ndarray]:
-        """The force (N, world) the element applies to each of its handles
-        (for a point handle; for direction handles a moment-like vector)."""
-        _, G, _ = element.measure.evaluate(X)
-        return {h: -element.force @ G[:, i] for i, h in enumerate(element.measure.handles)}
+    @staticmethod
+    def forces_on_handles(element: Element, eq: Equilibrium) -> dict[int, np.ndarray]:
+        """The force (N, world) the element applies to each of its handles in
+        the equilibrium ``eq`` (for a point handle; for direction handles a
+        moment-like vector)."""
+        _, G, _ = element.measure.evaluate(eq.handles_mm)
+        force = eq.forces[element.name]
+        return {h: -force @ G[:, i] for i, h in enumerate(element.measure.handles)}
