@@ -1,59 +1,46 @@
 """The ``suspkit`` console script: a thin Typer layer over the library.
 
-Each command lives in its own module with a ``register(app)`` function. A
+Each command lives in its own module with a ``register(app)`` function, loaded
+only when that command runs (:mod:`suspkit.cli.app`). A
 :class:`~suspkit.errors.SuspkitInputError` raised anywhere below becomes one
-line on stderr and exit code 2, never a traceback.
+line on stderr and exit code 2, never a traceback; Ctrl-C at any moment,
+start-up included, is one line (``aborted``) and exit code 130.
 """
 
 from __future__ import annotations
 
 import sys
-import warnings
-
-import typer
-
-from suspkit.cli import strict
-from suspkit.errors import SuspkitInputError, one_line
-
-app = typer.Typer(
-    name="suspkit",
-    help="Suspension kinematics and vehicle-design workbench.",
-    no_args_is_help=True,
-    add_completion=False,
-    pretty_exceptions_enable=False,
-)
-
-
-@app.callback()
-def _root() -> None:
-    """Suspension kinematics and vehicle-design workbench."""
-
-
-def _register_commands() -> None:
-    from suspkit.cli import commands
-
-    for module in commands.MODULES:
-        module.register(app)
 
 
 def main() -> None:
     """Entry point: run the app. A user error (bad file, bad value, unknown
     option, missing argument) becomes one line on stderr and exit code 2."""
-    _register_commands()
-    strict.discard()
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", RuntimeWarning)
-        try:
-            code = _run()
-        except SystemExit as stop:
-            if stop.code in (0, None):
-                _report_warnings(caught)
-            raise
-    _report_warnings(caught)
+    try:
+        import warnings
+
+        from suspkit.cli import strict
+
+        strict.discard()
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", RuntimeWarning)
+            try:
+                code = _run()
+            except SystemExit as stop:
+                if stop.code in (0, None):
+                    _report_warnings(caught)
+                raise
+        _report_warnings(caught)
+    except KeyboardInterrupt:
+        _aborted()
     sys.exit(code)
 
 
-def _report_warnings(caught: list[warnings.WarningMessage]) -> None:
+def _aborted() -> None:
+    print("aborted", file=sys.stderr)
+    sys.exit(130)
+
+
+def _report_warnings(caught: list) -> None:
     """numpy's floating-point warnings of a run that succeeded, one line each (a run
     that fails reports only its error: one line)."""
     for text in dict.fromkeys(f"{w.category.__name__}: {w.message}" for w in caught):
@@ -61,13 +48,18 @@ def _report_warnings(caught: list[warnings.WarningMessage]) -> None:
 
 
 def _run() -> int:
+    import typer
+
+    from suspkit.cli import strict
+    from suspkit.cli.app import app
+    from suspkit.errors import SuspkitInputError
+
     try:
         code = app(standalone_mode=False)
     except SuspkitInputError as err:
         _fail(str(err))
-    except (typer.Abort, KeyboardInterrupt):
-        print("aborted", file=sys.stderr)
-        sys.exit(130)
+    except typer.Abort:
+        _aborted()
     except Exception as err:
         if not _is_usage_error(err):
             raise
@@ -88,6 +80,9 @@ def _is_usage_error(err: Exception) -> bool:
 
 
 def _fail(message: str, code: int = 2) -> None:
+    from suspkit.cli import strict
+    from suspkit.errors import one_line
+
     strict.discard()          # a failed command prints its one error line only
     print(f"error: {one_line(message)}", file=sys.stderr)
     sys.exit(code)

@@ -19,10 +19,9 @@ class CliResult:
 
 
 def run_cli(capsys, *args) -> CliResult:
-    """``suspkit *args`` through ``main()``; the command registry is restored after."""
+    """``suspkit *args`` through ``main()``."""
     from suspkit.cli import main as cli_main
 
-    registered = list(cli_main.app.registered_commands)
     argv = sys.argv
     sys.argv = ["suspkit", *map(str, args)]
     code = 0
@@ -32,6 +31,5 @@ def run_cli(capsys, *args) -> CliResult:
         code = stop.code if isinstance(stop.code, int) else (0 if stop.code is None else 1)
     finally:
         sys.argv = argv
-        cli_main.app.registered_commands[:] = registered
     captured = capsys.readouterr()
     return CliResult(code, captured.out, captured.err)
