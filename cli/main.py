@@ -19,7 +19,9 @@ def main() -> None:
         import warnings
 
         from suspkit.cli import strict
+        from suspkit.userdirs import quiet_matplotlib
 
+        quiet_matplotlib()
         strict.discard()
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RuntimeWarning)

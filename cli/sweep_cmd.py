@@ -46,6 +46,11 @@ class SweepRequest:
     travel_mm: float = 0.0              # steer only
     wheelbase_mm: float | None = None
 
+    @property
+    def states(self) -> int:
+        """The states this sweep solves (per side)."""
+        return self.values.size * (1 if self.rack_mm is None else self.rack_mm.size)
+
 
 def parse_formats(text: str) -> list[str]:
     """``"csv,json"`` -> ["csv", "json"]; each one of FORMATS."""
@@ -68,7 +73,7 @@ def plan_sweeps(*, bump: str | None, roll: str | None, steer: str | None, steps:
     more than ``max_states`` states in all is refused."""
     requests = _plan(bump=bump, roll=roll, steer=steer, steps=steps, travel=travel,
                      wheelbase=wheelbase, grid=grid, default_wheelbase_mm=default_wheelbase_mm)
-    total = sum(r.values.size * (1 if r.rack_mm is None else r.rack_mm.size) for r in requests)
+    total = sum(r.states for r in requests)
     n = requests[0].values.size
     what = (f"a {n} x {n} grid is {total} states" if grid
             else f"{len(requests)} sweep(s) of {n} states are {total} states")
@@ -246,12 +251,14 @@ def sweep(
     """Run kinematic sweeps of a corner and write tables, plots and report.html."""
     cap = parse_cap(max_states, MAX_STATES, "--max-states")
     corner, wheelbase_mm = load_sweep_corner(file, axle)
-    from suspkit.sweep import design_point
-
-    report_warnings(corner_warnings(corner, design_point(corner)), strict)
     requests = plan_sweeps(bump=bump, roll=roll, steer=steer, steps=steps, travel=travel,
                            wheelbase=wheelbase, grid=grid, default_wheelbase_mm=wheelbase_mm,
                            max_states=cap)
+    from suspkit.linkage import backend
+    from suspkit.sweep import design_point
+
+    backend.expect_states(2 * sum(r.states for r in requests))   # both sides, at most
+    report_warnings(corner_warnings(corner, design_point(corner)), strict)
     chosen = parse_formats(formats)
     stem = file.stem if wheelbase_mm is None else f"{file.stem}_{axle}"
     folder = OutputFolder(out or Path("out") / stem, run="sweep", force=force)

@@ -1,8 +1,9 @@
-"""The solver's compiled kinematics (suspkit.linkage.kernel) against Pinocchio's
-own functions on the same model: forward kinematics, the world joint
-Jacobian, the loop-closure system (loop points by Pinocchio's CONTACT_3D
-constraints, the travel row from the wheel center on the upright) and
-integrate, at random configurations of every shipped corner."""
+"""The solver's kinematics kernel (suspkit.linkage.kernel), compiled and
+interpreted, against Pinocchio's own functions on the same model: forward
+kinematics, the world joint Jacobian, the loop-closure system (loop points by
+Pinocchio's CONTACT_3D constraints, the travel row from the wheel center on the
+upright) and integrate, at random configurations of every shipped corner; and
+the two implementations against each other over whole paths."""
 
 from pathlib import Path
 
@@ -11,7 +12,7 @@ import pinocchio as pin
 import pytest
 
 from suspkit.hardpoints import load_corner
-from suspkit.linkage import Linkage, kernel
+from suspkit.linkage import Linkage, backend
 
 HP = Path(__file__).resolve().parent.parent / "hardpoints"
 FILES = ["ecoprt_front.toml", "ecoprt_rear.toml", "macpherson_hatchback.toml",
@@ -44,8 +45,13 @@ def _pinocchio_system(linkage: Linkage, q: np.ndarray, travel: float, rack: floa
     return data, system, residual
 
 
+CODES = {"interpreted": lambda: backend._interpreted, "compiled": backend.compiled}
+
+
+@pytest.mark.parametrize("code", CODES)
 @pytest.mark.parametrize("name", FILES)
-def test_kernel_equals_pinocchio(name):
+def test_kernel_equals_pinocchio(name, code):
+    kernel = CODES[code]()
     linkage = Linkage(load_corner(HP / name))
     model = linkage.pin.model
     rng = np.random.default_rng(1)
@@ -53,7 +59,7 @@ def test_kernel_equals_pinocchio(name):
     for _ in range(4):
         q = pin.integrate(model, linkage.pin.q_design, rng.normal(scale=0.15, size=linkage.nv))
         travel, rack = rng.normal(scale=20.0), rng.normal(scale=8.0) if steered else 0.0
-        res2 = linkage._evaluate(q, travel, rack)
+        res2 = linkage._evaluate(q, travel, rack, kernel)
         data, system, residual = _pinocchio_system(linkage, q, travel, rack)
         for k, spec in enumerate(linkage.topology.joints):
             placement = data.oMi[linkage.pin.joint_id[spec.body]]
@@ -69,3 +75,36 @@ def test_kernel_equals_pinocchio(name):
         kind, _parent, iq, iv, _nvj = linkage._structure
         kernel.integrate(kind, iq, iv, q, v, out)
         np.testing.assert_allclose(out, pin.integrate(model, q, v), atol=1e-15)
+
+
+@pytest.mark.parametrize("name", FILES)
+def test_interpreted_and_compiled_paths_agree(name, monkeypatch):
+    """The same code run both ways: every point of a bump (and steer) path within
+    1e-9 mm, the same Newton iterations."""
+    corner = load_corner(HP / name)
+    travel = np.linspace(-45.0, 45.0, 7)
+    rack = np.linspace(-10.0, 10.0, 7) if corner.steered else 0.0
+    motions = {}
+    for mode in ("interpreted", "compiled"):
+        monkeypatch.setenv("SUSPKIT_KERNEL", mode)
+        motions[mode] = Linkage(corner).solve_path(travel, rack)
+    a, b = motions["interpreted"], motions["compiled"]
+    for point in a.points_mm:
+        np.testing.assert_allclose(a.points_mm[point], b.points_mm[point], rtol=0, atol=1e-9,
+                                   err_msg=point)
+    np.testing.assert_array_equal(a.iterations, b.iterations)
+
+
+def test_kernel_choice(monkeypatch):
+    monkeypatch.delenv("SUSPKIT_KERNEL", raising=False)
+    monkeypatch.setattr(backend, "_expected", None)
+    assert backend.kernel() is backend.compiled()          # a script, a study: compiled
+    backend.expect_states(backend.INTERPRETED_BELOW - 1)
+    assert backend.kernel() is backend._interpreted        # a small CLI job
+    backend.expect_states(backend.INTERPRETED_BELOW)
+    assert backend.kernel() is backend.compiled()
+    monkeypatch.setenv("SUSPKIT_KERNEL", "interpreted")
+    assert backend.kernel() is backend._interpreted
+    monkeypatch.setenv("SUSPKIT_KERNEL", "compiled")
+    backend.expect_states(1)
+    assert backend.kernel() is backend.compiled()

@@ -1,10 +1,15 @@
-"""Compiled (numba) loop-closure kinematics of a :class:`~suspkit.linkage.solver.Linkage`:
+"""Loop-closure kinematics of a :class:`~suspkit.linkage.solver.Linkage`, written for numba:
 forward kinematics, Pinocchio's world joint Jacobian, the square system's
 residual and Jacobian (loop points, travel driver, rack driver), Pinocchio's
 integrate, and one converged state (Newton, then the exact tangent and
 det J). The hot loop of a solve, written once for the joint kinds of
 :mod:`suspkit.linkage.topology`; tests/test_kernel.py checks it against
 Pinocchio's own functions on every shipped corner.
+
+The functions here are plain Python; :mod:`suspkit.linkage.backend` runs them
+as they are (interpreted: no compile, no numba import, about 2 ms a state) or
+compiled by numba with a disk cache (about 20 us a state after a one-time
+compile), whichever the work at hand is cheaper with. Both run the same code.
 
 Conventions are Pinocchio's (so a Motion's q and tangent mean what they
 meant): joint frames with the identity rotation at design, placed at
@@ -20,20 +25,15 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
-
-from suspkit.dynamics import jit_cache
 
 REVOLUTE, PRISMATIC, SPHERICAL, UNIVERSAL = 0, 1, 2, 3
 KINDS = {"revolute": REVOLUTE, "prismatic": PRISMATIC, "spherical": SPHERICAL,
          "universal": UNIVERSAL}
-JIT = {"cache": jit_cache.ENABLED}
 
 OK, DIVERGED, SINGULAR = 0, 1, 2
 SCRATCH = 42   # floats of the scratch buffer an evaluation works in
 
 
-@njit(**JIT)
 def _axis_rotation(a, angle, out):
     """Rotation (3, 3) by ``angle`` about the unit axis ``a`` (Rodrigues)."""
     c, s = math.cos(angle), math.sin(angle)
@@ -50,7 +50,6 @@ def _axis_rotation(a, angle, out):
     out[2, 2] = c + k * z * z
 
 
-@njit(**JIT)
 def _quaternion_rotation(q, i, out):
     x, y, z, w = q[i], q[i + 1], q[i + 2], q[i + 3]
     out[0, 0] = 1.0 - 2.0 * (y * y + z * z)
@@ -64,14 +63,12 @@ def _quaternion_rotation(q, i, out):
     out[2, 2] = 1.0 - 2.0 * (x * x + y * y)
 
 
-@njit(**JIT)
 def _matmul3(a, b, out):
     for r in range(3):
         for c in range(3):
             out[r, c] = a[r, 0] * b[0, c] + a[r, 1] * b[1, c] + a[r, 2] * b[2, c]
 
 
-@njit(**JIT)
 def forward(kind, parent, iq, offset, axes, q, rotation, translation, scratch):
     """World placements (rotation (J, 3, 3), translation (J, 3)) of every joint
     frame at q; joints ordered parents first, parent -1 = the chassis.
@@ -107,7 +104,6 @@ def forward(kind, parent, iq, offset, axes, q, rotation, translation, scratch):
                                      + rotation[p, r, 2] * shift[2])
 
 
-@njit(**JIT)
 def _axis_column(jac, col, p, w):
     """Column (p x w, w) of a rotation about the world axis w through p."""
     jac[0, col] = p[1] * w[2] - p[2] * w[1]
@@ -118,7 +114,6 @@ def _axis_column(jac, col, p, w):
     jac[5, col] = w[2]
 
 
-@njit(**JIT)
 def joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac, scratch):
     """Pinocchio's world joint Jacobian (6, nv) (data.J after
     computeJointJacobians) from the placements of :func:`forward`."""
@@ -155,7 +150,6 @@ def joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac, sc
             _axis_column(jac, col + 1, origin, w)
 
 
-@njit(**JIT)
 def _point(body, local, rotation, translation, out):
     """World position of a point given in its body's joint frame (-1: the chassis)."""
     for r in range(3):
@@ -166,7 +160,6 @@ def _point(body, local, rotation, translation, out):
                       + rotation[body, r, 1] * local[1] + rotation[body, r, 2] * local[2])
 
 
-@njit(**JIT)
 def _add_point_rows(body, x, sign, parent, iv, nvj, jac, out, row0, rows):
     """out[row0:row0 + rows] += sign * (rows of) the world velocity Jacobian of
     the body point at x: over the joints moving the body, v + w x x."""
@@ -185,7 +178,6 @@ def _add_point_rows(body, x, sign, parent, iv, nvj, jac, out, row0, rows):
         j = parent[j]
 
 
-@njit(**JIT)
 def evaluate(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
              upright, wheel_center, wc_z0, rack_iq, rack_iv, q, travel, rack,
              rotation, translation, jac, system, minus_r, scratch):
@@ -220,7 +212,6 @@ def evaluate(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
     return res2
 
 
-@njit(**JIT)
 def integrate(kind, iq, iv, q, v, out):
     """Pinocchio's integrate: q + v joint by joint, a quaternion times exp(v)
     (v in the child frame), renormalised."""
@@ -247,8 +238,7 @@ def integrate(kind, iq, iv, q, v, out):
             out[a] = q[a] + v[b]
 
 
-@njit(**JIT)
-def _lu(a, piv):
+def lu_in_place(a, piv):
     """In-place LU with partial pivoting of the square ``a``; returns its
     determinant (0.0 when a pivot vanishes)."""
     n = a.shape[0]
@@ -275,8 +265,7 @@ def _lu(a, piv):
     return det
 
 
-@njit(**JIT)
-def _lu_solve(lu, piv, b):
+def lu_solve_in_place(lu, piv, b):
     """Solve in place for the columns of b (n, m) with the factors of :func:`_lu`."""
     n, m = b.shape
     for c in range(n):
@@ -297,7 +286,6 @@ def _lu_solve(lu, piv, b):
             b[r, k] = s / lu[r, r]
 
 
-@njit(**JIT)
 def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
              upright, wheel_center, wc_z0, rack_iq, rack_iv, q, travel, rack,
              max_iterations, tolerance2, rotation, translation, jac, system, minus_r,
@@ -324,10 +312,10 @@ def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
             break
         lu = work[:, :nv]
         lu[:] = system
-        if _lu(lu, piv) == 0.0:
+        if lu_in_place(lu, piv) == 0.0:
             return DIVERGED, it, res, 0.0
         step[:, 0] = minus_r
-        _lu_solve(lu, piv, step)
+        lu_solve_in_place(lu, piv, step)
         integrate(kind, iq, iv, q, step[:, 0], q_next)
         q[:] = q_next
         new_res = evaluate(*args, q, travel, rack, rotation, translation, jac, system, minus_r,
@@ -339,18 +327,17 @@ def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
         return DIVERGED, max_iterations, res, 0.0
     lu = work[:, :nv]
     lu[:] = system
-    det = _lu(lu, piv)
+    det = lu_in_place(lu, piv)
     if det == 0.0:
         return SINGULAR, iterations, res, 0.0
     tangent[:] = 0.0
     tangent[3 * loop_a.shape[0], 0] = 1.0
     if rack_iq >= 0:
         tangent[nv - 1, 1] = 1.0
-    _lu_solve(lu, piv, tangent)
+    lu_solve_in_place(lu, piv, tangent)
     return OK, iterations, res, det
 
 
-@njit(**JIT)
 def body_twists(jac, tangent, support, out):
     """World twists of the bodies per unit of each input (K, B, N, 6): over the
     joints moving body b (``support`` (B, nv), 1.0 where one does), joint
@@ -367,7 +354,6 @@ def body_twists(jac, tangent, support, out):
                     out[k, b, n, r] = s
 
 
-@njit(**JIT)
 def body_points(rotation, translation, twists, body, local, position, velocity):
     """Positions (M, N, 3) and velocities per unit of each input (K, M, N, 3)
     of body-fixed points: ``body`` (M,) indexes the placements (N, B + 1, ...;
@@ -396,7 +382,6 @@ def body_points(rotation, translation, twists, body, local, position, velocity):
                 velocity[k, m, n, 2] = t[2] + t[3] * py - t[4] * px
 
 
-@njit(**JIT)
 def point_velocity(twists, b, point, out):
     """Velocities (K, N, 3) of the body-b points ``point`` (N, 3), v + w x p."""
     for k in range(twists.shape[0]):
@@ -408,13 +393,11 @@ def point_velocity(twists, b, point, out):
             out[k, n, 2] = t[2] + t[3] * py - t[4] * px
 
 
-@njit(**JIT)
 def _collinear(ax, ay, bx, by):
     """Two input steps point the same way (within about 2.5 deg)."""
     return ax * bx + ay * by > 0.999 * math.hypot(ax, ay) * math.hypot(bx, by)
 
 
-@njit(**JIT)
 def predictor_weights(step, reaches, n_reaches, min_step, weights):
     """Weights of the predictor q(h) = w_0 q + sum_i w_i q_i + w_last h dq/dsigma
     for an input step (2,) of length h from the held state q, the previous
@@ -465,7 +448,6 @@ def predictor_weights(step, reaches, n_reaches, min_step, weights):
     return m
 
 
-@njit(**JIT)
 def _predict(kind, iq, iv, q, tangent, step, history, reaches, n_history, min_step, out):
     """Predicted configuration for an input step from the held (q, tangent):
     :func:`predictor_weights` of the held history, or the tangent step alone."""
@@ -506,7 +488,6 @@ def _predict(kind, iq, iv, q, tangent, step, history, reaches, n_history, min_st
             out[a] += last * delta[b]
 
 
-@njit(**JIT)
 def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
          upright, wheel_center, wc_z0, rack_iq, rack_iv,
          q, tangent, history, reaches, held, targets, order, settings, rows,

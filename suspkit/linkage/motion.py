@@ -19,7 +19,7 @@ from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
-from suspkit.linkage import kernel
+from suspkit.linkage import backend
 from suspkit.linkage.topology import CHASSIS
 from suspkit.vector import norm
 
@@ -223,6 +223,7 @@ def evaluate_motion(linkage, travel: np.ndarray, rack: np.ndarray, q: np.ndarray
     layout: PointLayout = linkage.layout
     n, bodies, m = len(travel), len(linkage.bodies), len(layout.names)
     twists = np.empty((2, bodies, n, 6))      # per mm of travel and of rack, world
+    kernel = backend.kernel()
     kernel.body_twists(jacobian, tangent, layout.support, twists)
     position = np.empty((m, n, 3))
     velocity = np.empty((2, m, n, 3))

@@ -21,11 +21,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.linalg.lapack import dgecon, dgesv
 
 from suspkit.errors import LinkageLockupError, SuspkitInputError
 from suspkit.hardpoints import Corner
-from suspkit.linkage import kernel
+from suspkit.linkage import backend, kernel
 from suspkit.linkage.model import PinocchioLinkage, assemble, same_structure, update_geometry
 from suspkit.linkage.motion import (
     Continuation,
@@ -108,7 +107,6 @@ class Linkage:
         self._minus_r = np.zeros(self.nv)
         self._work = np.zeros((self.nv, self.nv + 2))
         self._scratch = np.zeros(kernel.SCRATCH)
-        self._identity_piv = np.arange(self.nv, dtype=np.int32)  # scipy: 0-based
         self._settings = np.array([MAX_STEP_MM, MIN_STEP_MM, np.nan, SINGULAR_RATIO,
                                    MAX_ITERATIONS, _TOLERANCE2])  # det J_design: _set_design
         self._rhs = np.zeros((self.nv, 2))
@@ -159,35 +157,33 @@ class Linkage:
     def _check_design_assembles(self) -> np.ndarray:
         """The design pose closes and its Jacobian is regular; keeps det J_design
         and returns the design tangent."""
-        corner = self.corner
-        res = self._evaluate(self.pin.q_design, 0.0, 0.0)
-        lu, piv, tangent, _ = dgesv(self._A, self._rhs)
-        self._det0 = self._det(lu, piv)
+        corner, code = self.corner, backend.kernel()
+        with code.first_use:                 # the compile note, where one is due
+            res = self._evaluate(self.pin.q_design, 0.0, 0.0, code)
+            lu, piv = self._A.copy(), np.zeros(self.nv, dtype=np.int64)
+            tangent = self._rhs.copy()
+            self._det0 = code.lu_in_place(lu, piv)    # the walk's own LU and det
+            if self._det0 != 0.0:
+                code.lu_solve_in_place(lu, piv, tangent)
         if self._det0 == 0.0 or not math.isfinite(self._det0) or res > 1e-6:
             raise SuspkitInputError(
                 "geometry cannot assemble at design: the linkage is singular there "
                 "(parallel or collinear links, a ball joint on a pivot axis?)",
                 source=corner.source, key="points")
-        # LAPACK's 1-norm estimate from the factors at hand (an SVD costs more than a solve)
-        rcond, _ = dgecon(lu, float(np.abs(self._A).sum(axis=0).max()), norm="1")
-        cond = 1.0 / rcond if rcond > 0.0 else math.inf
+        cond = float(np.linalg.cond(self._A, 1))      # 1-norm, as LAPACK's estimate was
         if not math.isfinite(cond) or cond > 1e12:
             raise SuspkitInputError(
                 f"geometry cannot assemble at design: the linkage is singular there "
                 f"(condition number {cond:.2e})", source=corner.source, key="points")
         return tangent
 
-    def _evaluate(self, q: np.ndarray, travel_mm: float, rack_mm: float) -> float:
-        """Fill ``self._A`` and ``self._minus_r`` (minus the residual) at q; return
-        the squared residual norm (mm^2)."""
-        return kernel.evaluate(*self._kernel, q, travel_mm, rack_mm, self._rotation,
-                               self._translation, self._jac, self._A, self._minus_r,
-                               self._scratch)
-
-    def _det(self, lu: np.ndarray, piv: np.ndarray) -> float:
-        """Determinant of a matrix from its LAPACK LU factors."""
-        det = math.prod(lu.diagonal().tolist())
-        return -det if np.count_nonzero(piv != self._identity_piv) % 2 else det
+    def _evaluate(self, q: np.ndarray, travel_mm: float, rack_mm: float, code=None) -> float:
+        """Fill ``self._A`` and ``self._minus_r`` (minus the residual) at q with the
+        kernel ``code`` (default :func:`backend.kernel`); return the squared
+        residual norm (mm^2)."""
+        return (code or backend.kernel()).evaluate(
+            *self._kernel, q, travel_mm, rack_mm, self._rotation, self._translation, self._jac,
+            self._A, self._minus_r, self._scratch)
 
     def _raise_lockup(self, held: tuple[float, float], requested: tuple[float, float],
                       diverged: bool) -> None:
@@ -227,10 +223,10 @@ class Linkage:
             reaches[k + 1] = reach_k
         held = np.array([cont.travel_mm, cont.rack_mm, len(cont.history)], dtype=float)
         order = np.array(order, dtype=np.int64)
-        failed, diverged = kernel.walk(*self._kernel, q, tangent, history, reaches, held,
-                                       targets, order, self._settings, self._body_rows, *out,
-                                       self._rotation, self._translation, self._jac, self._A,
-                                       self._minus_r, self._work)
+        failed, diverged = backend.kernel().walk(
+            *self._kernel, q, tangent, history, reaches, held, targets, order, self._settings,
+            self._body_rows, *out, self._rotation, self._translation, self._jac, self._A,
+            self._minus_r, self._work)
         if failed >= 0:
             self._raise_lockup((float(held[0]), float(held[1])),
                                tuple(targets[order[failed]].tolist()), bool(diverged))
@@ -290,18 +286,19 @@ class Linkage:
         residual = np.empty(n)
         iterations = np.empty(n, dtype=np.int64)
         out = (q_out, tangents, jac, rotations, translations, residual, iterations)
-        end = self._walk(begin, targets, list(range(turn, -1, -1)) if turn else list(range(n)),
-                         out)
-        if turn:
-            inputs = targets.tolist()
-            end = self._reached_forward(q_out, tangents, inputs, turn)
-            if turn < n - 1:     # back at the turn, walking forward
-                end = self._walk(end, targets, list(range(turn + 1, n)), out)
-            else:
-                end = self._reached_forward(q_out, tangents, inputs, n - 1)
-        np.sqrt(residual, out=residual)
-        return evaluate_motion(self, travel.copy(), rack.copy(), q_out, rotations,
-                               translations, jac, tangents, residual, iterations, end)
+        with backend.kernel().first_use:      # the compile note, where one is due
+            end = self._walk(begin, targets,
+                             list(range(turn, -1, -1)) if turn else list(range(n)), out)
+            if turn:
+                inputs = targets.tolist()
+                end = self._reached_forward(q_out, tangents, inputs, turn)
+                if turn < n - 1:     # back at the turn, walking forward
+                    end = self._walk(end, targets, list(range(turn + 1, n)), out)
+                else:
+                    end = self._reached_forward(q_out, tangents, inputs, n - 1)
+            np.sqrt(residual, out=residual)
+            return evaluate_motion(self, travel.copy(), rack.copy(), q_out, rotations,
+                                   translations, jac, tangents, residual, iterations, end)
 
     def point_body(self, name: str) -> str:
         return self.topology.point_body[name]

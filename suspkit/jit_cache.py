@@ -1,5 +1,6 @@
 """Where numba caches the compiled dynamics code; imported before any function is
-compiled (:data:`suspkit.dynamics.tire.JIT` reads :data:`ENABLED`).
+compiled (:data:`suspkit.dynamics.tire.JIT` and the compiled kinematics kernel
+read :data:`ENABLED`).
 
 The cache lives in a per-user folder, never beside the sources (which a system
 or shared install cannot write): ``$NUMBA_CACHE_DIR`` when set, else
@@ -17,12 +18,13 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
-import tempfile
 from pathlib import Path
 
 import numba
 
-PACKAGE_DIR = Path(__file__).resolve().parents[1]
+from suspkit.userdirs import cache_home, writable_dir
+
+PACKAGE_DIR = Path(__file__).resolve().parent
 
 
 def sources_key(package_dir: Path = PACKAGE_DIR) -> str:
@@ -41,23 +43,8 @@ def base_dir(environ=os.environ) -> Path | None:
     """The user cache folder for compiled code (see module doc), None without a home."""
     if environ.get("NUMBA_CACHE_DIR"):
         return Path(environ["NUMBA_CACHE_DIR"])
-    if environ.get("XDG_CACHE_HOME"):
-        return Path(environ["XDG_CACHE_HOME"]) / "suspkit" / "numba"
-    try:
-        return Path.home() / ".cache" / "suspkit" / "numba"
-    except (RuntimeError, KeyError):
-        return None
-
-
-def writable_dir(path: Path) -> bool:
-    """Create ``path`` if needed and check that a file can be written in it."""
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-        with tempfile.TemporaryFile(dir=path):
-            pass
-    except OSError:
-        return False
-    return True
+    home = cache_home(environ)
+    return None if home is None else home / "numba"
 
 
 def cache_dir(environ=os.environ, package_dir: Path = PACKAGE_DIR) -> Path | None:
