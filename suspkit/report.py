@@ -137,23 +137,48 @@ def sweep_figure(table: SweepTable) -> Figure:
     if not groups:
         raise ValueError(f"sweep table {table.name!r} has no plottable metric columns")
     ncols = max(len(found) for _, found in groups)
-    fig = Figure(figsize=(3.6 * ncols, 3.1 * len(groups) + 0.9), dpi=100, layout="constrained")
-    FigureCanvasAgg(fig)
-    fig.suptitle(_figure_title(table), fontsize=13, fontweight="bold")
-    subfigs = np.atleast_1d(fig.subfigures(len(groups), 1))
+    fig, cells = fixed_grid(len(groups), ncols, _figure_title(table),
+                            [title for title, _ in groups])
     curves = _curves(table)
     legend: dict[str, object] = {}
-    for subfig, (title, found) in zip(subfigs, groups, strict=True):
-        subfig.suptitle(title, fontsize=11, x=0.01, ha="left")
-        axes = np.atleast_1d(subfig.subplots(1, ncols))
-        for ax, (quantity, columns) in zip(axes, found, strict=False):
+    for row, (_, found) in zip(cells, groups, strict=True):
+        for ax, (quantity, columns) in zip(row, found, strict=False):
             legend.update(_draw_quantity(ax, table, x, quantity, columns, curves))
-        for ax in axes[len(found):]:
+        for ax in row[len(found):]:
             ax.set_visible(False)
     if any(legend):
-        fig.legend(list(legend.values()), list(legend), loc="outside lower center",
+        fig.legend(list(legend.values()), list(legend), loc="lower center",
                    ncol=min(len(legend), 8), fontsize=9, frameon=False)
     return fig
+
+
+PANEL_W_IN, PANEL_H_IN = 3.6, 3.1       # one panel with its labels, inches
+TITLE_IN, LEGEND_IN = 0.6, 0.45         # figure title band, legend band
+
+
+def fixed_grid(rows: int, cols: int, title: str, row_titles: Sequence[str] = ()):
+    """A figure of ``rows`` x ``cols`` panels at fixed positions (no constrained
+    layout: the layout engine cost seconds per figure and re-ran per panel), its
+    title on top, each row's title at its top left, room for a legend below.
+    Returns (figure with an Agg canvas, rows of axes). The style every report's
+    figures share: 100 dpi, 8-point axis labels, 7-point ticks, a light grid."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    width, height = PANEL_W_IN * cols, PANEL_H_IN * rows + TITLE_IN + LEGEND_IN
+    fig = Figure(figsize=(width, height), dpi=100)
+    FigureCanvasAgg(fig)
+    fig.suptitle(title, fontsize=13, fontweight="bold", y=1.0 - 0.15 / height, va="top")
+    row_h = PANEL_H_IN / height
+    fig.subplots_adjust(left=0.75 / width, right=1.0 - 0.15 / width,
+                        top=1.0 - (TITLE_IN + 0.3) / height, bottom=(LEGEND_IN + 0.45) / height,
+                        wspace=0.85 / PANEL_W_IN * 1.6, hspace=0.85 / PANEL_H_IN * 1.4)
+    grid = fig.add_gridspec(rows, cols)
+    cells = [[fig.add_subplot(grid[r, c]) for c in range(cols)] for r in range(rows)]
+    for r, text in enumerate(row_titles):
+        top = 1.0 - (TITLE_IN + 0.05) / height - r * row_h
+        fig.text(0.01, top, text, fontsize=11, ha="left", va="top")
+    return fig, cells
 
 
 @dataclass(frozen=True)
@@ -187,6 +212,7 @@ def _draw_quantity(ax, table, x, quantity, columns, curves) -> dict[str, object]
     ax.set_xlabel(x.axis_label, fontsize=8)
     ax.set_ylabel(quantity.axis_label, fontsize=8)
     ax.tick_params(labelsize=7)
+    ax.locator_params(nbins=5)          # fewer tick labels: most of a panel's drawing time
     ax.grid(True, alpha=0.3)
     names = [name for _, name in columns]
     if not _has_values(table, names):
@@ -200,15 +226,16 @@ def _draw_quantity(ax, table, x, quantity, columns, curves) -> dict[str, object]
     if "" in by_side:   # one column for the axle or corner (RC height, a bump sweep)
         for curve in curves if table.name == "grid" else curves[:1]:
             colour = curve.colour if table.name == "grid" else "k"
-            (line,) = ax.plot(xs[curve.mask], table[by_side[""]][curve.mask], lw=1.4,
-                              color=colour)
+            (line,) = ax.plot(*through_infinity(xs[curve.mask], table[by_side[""]][curve.mask]),
+                              lw=1.4, color=colour)
             if table.name == "grid":
                 legend[curve.label] = line
     else:
         for curve in curves:
             if curve.side in by_side:
-                (line,) = ax.plot(xs[curve.mask], table[by_side[curve.side]][curve.mask], lw=1.4,
-                                  color=curve.colour)
+                (line,) = ax.plot(*through_infinity(xs[curve.mask],
+                                                    table[by_side[curve.side]][curve.mask]),
+                                  lw=1.4, color=curve.colour)
                 legend[curve.label] = line
     values = np.concatenate([table[n] for n in names])
     if _is_static(values):
@@ -218,6 +245,28 @@ def _draw_quantity(ax, table, x, quantity, columns, curves) -> dict[str, object]
         ax.text(0.02, 0.02, "axis clipped: value runs off toward infinity", fontsize=6,
                 color="0.4", transform=ax.transAxes)
     return legend
+
+
+def through_infinity(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(x, y)`` with a gap (NaN) wherever the curve passes through infinity
+    between two samples (a swing arm whose instant center crosses infinity), so
+    the plot shows no vertical line across the axes there. A sign change is
+    taken as a pass through infinity when 1/y is smoother across it than y,
+    each step compared with the steps beside it."""
+    y = np.asarray(y, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inverse = 1.0 / y
+        dy, dinv = np.abs(np.diff(y)), np.abs(np.diff(inverse))
+    gaps = []
+    for i in np.flatnonzero(y[:-1] * y[1:] < 0.0):
+        beside = [j for j in (i - 1, i + 1) if 0 <= j < dy.size]
+        near_y, near_inv = np.nanmean(dy[beside]) if beside else 0.0, \
+            np.nanmean(dinv[beside]) if beside else 0.0
+        if beside and near_y > 0 and near_inv > 0 and dinv[i] / near_inv < dy[i] / near_y:
+            gaps.append(i + 1)
+    if not gaps:
+        return x, y
+    return np.insert(np.asarray(x, dtype=float), gaps, np.nan), np.insert(y, gaps, np.nan)
 
 
 def _robust_limits(values: np.ndarray) -> tuple[float, float] | None:

@@ -58,7 +58,7 @@ def grid_table(n_rack: int = 11) -> SweepTable:
 
 
 def _axes(fig):
-    return [ax for sub in fig.subfigs for ax in sub.axes if ax.get_visible()]
+    return [ax for ax in fig.axes if ax.get_visible()]
 
 
 def _axis(fig, label: str):
@@ -81,7 +81,7 @@ def test_every_axis_names_its_unit_and_sign_convention():
 def test_one_panel_per_metric_group_and_no_column_dropped():
     table = bump_table()
     fig = report.sweep_figure(table)
-    titles = [sub._suptitle.get_text() for sub in fig.subfigs]
+    titles = [t.get_text() for t in fig.texts if t is not fig._suptitle]   # row titles
     assert titles == ["Alignment angles", "Scrub, trail and offsets",
                       "Travel, track and wheelbase change", "Roll center and swing arms",
                       "Spring, damper and ARB"]
@@ -212,3 +212,18 @@ def test_report_html_is_self_contained_and_escaped():
 def test_table_without_a_sweep_input_is_refused():
     with pytest.raises(ValueError, match="none of the sweep input columns"):
         report.sweep_figure(SweepTable("bump", {"camber_deg": np.zeros(3)}))
+
+
+def test_a_curve_through_infinity_is_drawn_with_a_gap_not_a_vertical_line():
+    """A swing arm whose instant center crosses infinity between two samples: the
+    plotted curve breaks there; a curve crossing zero smoothly does not."""
+    from suspkit.report import through_infinity
+
+    x = np.linspace(-50.0, 50.0, 11)
+    swing = 1e5 / (x - 12.5)              # crosses infinity between 10 and 20 mm
+    gx, gy = through_infinity(x, swing)
+    assert np.isnan(gy).sum() == 1 and gy.size == x.size + 1
+    assert gx[np.flatnonzero(np.isnan(gy))[0] - 1] == 10.0
+    camber = -0.05 * x                    # crosses zero: no gap
+    assert not np.isnan(through_infinity(x, camber)[1]).any()
+    assert not np.isnan(through_infinity(x, 3.0 * x**3 - 2.0)[1]).any()

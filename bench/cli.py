@@ -1,0 +1,120 @@
+"""Command start-up and small-job times, before and after, in one run.
+
+    python bench/cli.py [--runs 5] [--baseline REV]
+
+Each row is the minimum over ``--runs`` runs of a whole process (wall clock,
+and the CPU time of the child: user + system), for the current tree and for
+the tree at ``--baseline`` (default: a5967c8, main before the first-contact
+issue), checked out into a temporary folder and run from its sources. Python's
+own start (``python -c "import numpy"``) is measured in the same run as the
+floor; the targets are relative to it. The numba cache is warm for both trees
+(each is run once first); the cold first run is measured separately with an
+empty ``NUMBA_CACHE_DIR``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import resource
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+FRONT = ROOT / "hardpoints" / "ecoprt_front.toml"
+MAIN = "import sys; from suspkit.cli.main import main; sys.argv[0] = 'suspkit'; main()"
+
+CASES = [  # (label, suspkit arguments or None for a plain python command, target over floor s)
+    ("python -c 'import numpy' (floor)", None, None),
+    ("suspkit --help", ["--help"], 0.3),
+    ("suspkit validate FILE", ["validate", str(FRONT)], 0.3),
+    ("suspkit sweep FILE --format csv", ["sweep", str(FRONT), "--format", "csv"], 0.5),
+    ("suspkit sweep FILE (csv, json, png, html)", ["sweep", str(FRONT)], 1.5),
+]
+
+
+def _timed(command: list[str], env: dict, cwd: Path) -> tuple[float, float]:
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    done = subprocess.run(command, env=env, cwd=cwd, capture_output=True, text=True)
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if done.returncode != 0:
+        raise SystemExit(f"{' '.join(command)} failed:\n{done.stderr}")
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
+def _command(args: list[str] | None) -> list[str]:
+    return ([sys.executable, "-c", "import numpy"] if args is None
+            else [sys.executable, "-c", MAIN, *args])
+
+
+def _baseline_tree(rev: str, folder: Path) -> Path:
+    """The sources at ``rev``, importable as suspkit (cli/ and web/ linked in)."""
+    tree = folder / "baseline"
+    subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", "-f", str(tree), rev],
+                   check=True, capture_output=True)
+    (tree / "suspkit" / "cli").symlink_to(tree / "cli")
+    (tree / "suspkit" / "web").symlink_to(tree / "web")
+    return tree
+
+
+def _env(tree: Path | None, cache: Path, out: Path) -> dict:
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(cache), MPLCONFIGDIR=str(out / "mpl"))
+    if tree is not None:
+        env["PYTHONPATH"] = str(tree)
+    return env
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--runs", type=int, default=5)
+    parser.add_argument("--baseline", default="a5967c8")
+    options = parser.parse_args()
+    folder = Path(tempfile.mkdtemp(prefix="suspkit-bench-cli-"))
+    try:
+        trees = {"before": _baseline_tree(options.baseline, folder), "after": None}
+        results: dict[str, list[tuple[float, float]]] = {}
+        for name, tree in trees.items():
+            env = _env(tree, folder / f"numba-{name}", folder)
+            cwd = folder / f"run-{name}"
+            cwd.mkdir()
+            for _, args, _ in CASES:          # warm the caches (numba, pyc, fonts)
+                subprocess.run(_command(args), env=env, cwd=cwd, capture_output=True)
+            results[name] = []
+            for _, args, _ in CASES:
+                runs = [_timed(_command(args), env, cwd) for _ in range(options.runs)]
+                results[name].append((min(w for w, _ in runs), min(c for _, c in runs)))
+        floor = results["after"][0][0]
+        print(f"min of {options.runs} runs; wall s (CPU s); baseline {options.baseline}")
+        print(f"{'command':<44} {'before':>14} {'after':>14} {'after-floor':>11} "
+              f"{'target':>7} {'ratio':>6}")
+        for (label, _, target), before, after in zip(CASES, results["before"],
+                                                      results["after"], strict=True):
+            over = after[0] - floor
+            verdict = "" if target is None else (f"<{target:.1f} " +
+                                                 ("ok" if over < target else "MISSED"))
+            print(f"{label:<44} {before[0]:6.2f} ({before[1]:5.2f}) {after[0]:6.2f} "
+                  f"({after[1]:5.2f}) {over:11.2f} {verdict:>7} {before[0] / after[0]:6.1f}")
+        cold = {}
+        for name, tree in trees.items():
+            cache = folder / f"numba-cold-{name}"
+            env = _env(tree, cache, folder)
+            cwd = folder / f"cold-{name}"
+            cwd.mkdir()
+            cold[name] = _timed(_command(["sweep", str(FRONT)]), env, cwd)
+        print(f"{'first sweep, empty NUMBA_CACHE_DIR':<44} {cold['before'][0]:6.2f} "
+              f"({cold['before'][1]:5.2f}) {cold['after'][0]:6.2f} ({cold['after'][1]:5.2f})"
+              f" {'':>11} {'<15':>7} {cold['before'][0] / cold['after'][0]:6.1f}")
+    finally:
+        subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force",
+                        str(folder / "baseline")], capture_output=True)
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
