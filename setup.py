@@ -21,4 +21,5 @@ def packages() -> list[str]:
     return found
 
 
-setup(packages=packages(), package_dir={"suspkit": "suspkit", **LAYERS})
+if __name__ == "__main__":          # as setuptools runs it (tests import packages())
+    setup(packages=packages(), package_dir={"suspkit": "suspkit", **LAYERS})

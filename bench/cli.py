@@ -89,17 +89,19 @@ def main() -> None:
             for _, args, _ in CASES:
                 runs = [_timed(_command(args), env, cwd) for _ in range(options.runs)]
                 results[name].append((min(w for w, _ in runs), min(c for _, c in runs)))
-        floor = results["after"][0][0]
-        print(f"min of {options.runs} runs; wall s (CPU s); baseline {options.baseline}")
-        print(f"{'command':<44} {'before':>14} {'after':>14} {'after-floor':>11} "
-              f"{'target':>7} {'ratio':>6}")
+        floor = results["after"][0]
+        print(f"min of {options.runs} runs; wall s (CPU s); baseline {options.baseline}; "
+              "over floor: after minus python -c 'import numpy', wall (CPU)")
+        print(f"{'command':<44} {'before':>14} {'after':>14} {'over floor':>14} "
+              f"{'target':>10} {'ratio':>6}")
         for (label, _, target), before, after in zip(CASES, results["before"],
                                                       results["after"], strict=True):
-            over = after[0] - floor
+            over = (after[0] - floor[0], after[1] - floor[1])
             verdict = "" if target is None else (f"<{target:.1f} " +
-                                                 ("ok" if over < target else "MISSED"))
+                                                 ("ok" if over[0] < target else "MISSED"))
             print(f"{label:<44} {before[0]:6.2f} ({before[1]:5.2f}) {after[0]:6.2f} "
-                  f"({after[1]:5.2f}) {over:11.2f} {verdict:>7} {before[0] / after[0]:6.1f}")
+                  f"({after[1]:5.2f}) {over[0]:6.2f} ({over[1]:5.2f}) {verdict:>10} "
+                  f"{before[0] / after[0]:6.1f}")
         cold = {}
         for name, tree in trees.items():
             cache = folder / f"numba-cold-{name}"
@@ -109,7 +111,7 @@ def main() -> None:
             cold[name] = _timed(_command(["sweep", str(FRONT)]), env, cwd)
         print(f"{'first sweep, empty NUMBA_CACHE_DIR':<44} {cold['before'][0]:6.2f} "
               f"({cold['before'][1]:5.2f}) {cold['after'][0]:6.2f} ({cold['after'][1]:5.2f})"
-              f" {'':>11} {'<15':>7} {cold['before'][0] / cold['after'][0]:6.1f}")
+              f" {'':>14} {'<15':>10} {cold['before'][0] / cold['after'][0]:6.1f}")
     finally:
         subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force",
                         str(folder / "baseline")], capture_output=True)

@@ -13,9 +13,8 @@ from __future__ import annotations
 import importlib
 from importlib.metadata import PackageNotFoundError, version
 
-import click
 import typer
-from typer.core import TyperArgument, TyperGroup, TyperOption
+from typer.core import TyperArgument, TyperCommand, TyperGroup, TyperOption
 
 from suspkit.cli.commands import COMMANDS
 
@@ -24,7 +23,7 @@ MARKUP = "rich"
 so it shows as written."""
 
 
-def load_command(name: str) -> click.Command:
+def load_command(name: str) -> TyperCommand:
     """The Click command ``name``, built from its module's ``register``."""
     module_name, _ = COMMANDS[name]
     module = importlib.import_module(f"suspkit.cli.{module_name}")
@@ -34,7 +33,7 @@ def load_command(name: str) -> click.Command:
     return literal(typer.main.get_command(sub))
 
 
-def literal(command: click.Command) -> click.Command:
+def literal(command: TyperCommand) -> TyperCommand:
     """The command with its help texts shown as written (rich markup escaped) and
     each default stated once: an option whose help says its default does not
     also get Typer's ``[default: ...]``."""
@@ -69,20 +68,20 @@ for _cls in (TyperOption, TyperArgument):
 class LazyGroup(TyperGroup):
     """The root group: lists every command from the table, loads one on use."""
 
-    def list_commands(self, ctx: click.Context) -> list[str]:
+    def list_commands(self, ctx) -> list[str]:
         return list(COMMANDS)
 
-    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+    def get_command(self, ctx, cmd_name: str) -> TyperCommand | None:
         if cmd_name not in COMMANDS:
             return None
         if getattr(ctx, "_suspkit_listing", False):
-            return click.Command(cmd_name, help=COMMANDS[cmd_name][1])
+            return TyperCommand(cmd_name, help=COMMANDS[cmd_name][1])
         if cmd_name not in self.commands:
             self.commands[cmd_name] = load_command(cmd_name)
         return self.commands[cmd_name]
 
 
-    def format_help(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+    def format_help(self, ctx, formatter) -> None:
         """The root's help: only the summaries are needed, no module is loaded."""
         ctx._suspkit_listing = True      # type: ignore[attr-defined]
         try:

@@ -11,6 +11,9 @@ from __future__ import annotations
 
 import sys
 
+CTRL_C = 130
+"""The exit code of a run stopped by Ctrl-C (128 + SIGINT), as shells use."""
+
 
 def main() -> None:
     """Entry point: run the app. A user error (bad file, bad value, unknown
@@ -39,7 +42,7 @@ def main() -> None:
 
 def _aborted() -> None:
     print("aborted", file=sys.stderr)
-    sys.exit(130)
+    sys.exit(CTRL_C)
 
 
 def _report_warnings(caught: list) -> None:
@@ -71,6 +74,8 @@ def _run() -> int:
             sys.exit(2)
         prefix = f"{ctx.command_path}: " if ctx is not None else ""
         _fail(prefix + err.format_message(), getattr(err, "exit_code", 2))
+    if code == CTRL_C:        # Typer turns a Ctrl-C inside a command into this code, silently
+        _aborted()
     strict.flush()
     return code if isinstance(code, int) else 0
 

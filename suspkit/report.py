@@ -128,8 +128,6 @@ def sweep_figure(table: SweepTable) -> Figure:
     value (at most MAX_GRID_CURVES). One legend for the figure. A quantity with
     no finite value (an instant center at infinity throughout) keeps its panel
     with a note."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
 
     x = _x_axis(table)
     groups = [(title, found) for title, quantities in PANEL_GROUPS

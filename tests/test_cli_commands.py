@@ -1,0 +1,95 @@
+"""The console script's command table: what ``suspkit --help`` lists without
+importing a command module, and that it matches the commands themselves."""
+
+from __future__ import annotations
+
+import importlib
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+import typer
+from typer.core import TyperCommand
+
+from suspkit.cli.app import load_command
+from suspkit.cli.commands import COMMANDS
+
+MAIN = "import sys; from suspkit.cli.main import main; sys.argv[0] = 'suspkit'; main()"
+
+
+@pytest.mark.parametrize("name", COMMANDS)
+def test_the_table_names_each_commands_module_and_summary(name):
+    module_name, summary = COMMANDS[name]
+    module = importlib.import_module(f"suspkit.cli.{module_name}")
+    app = typer.Typer()
+    module.register(app)
+    (info,) = app.registered_commands
+    assert info.name == name
+    first_paragraph = " ".join(info.callback.__doc__.split("\n\n")[0].split())
+    assert first_paragraph.startswith(summary.rstrip("."))
+    command = load_command(name)
+    assert isinstance(command, TyperCommand) and command.name == name
+
+
+def test_help_lists_every_command_and_loads_none():
+    code = ("import sys, io, contextlib\n"
+            "from suspkit.cli.main import main\n"
+            "sys.argv = ['suspkit', '--help']\n"
+            "out = io.StringIO()\n"
+            "with contextlib.redirect_stdout(out):\n"
+            "    try:\n        main()\n    except SystemExit:\n        pass\n"
+            "loaded = sorted(m for m in sys.modules if m.startswith('suspkit.cli.')"
+            " and m.endswith('_cmd'))\n"
+            "heavy = sorted({'numba', 'scipy', 'matplotlib', 'pinocchio', 'dask'}"
+            " & set(sys.modules))\n"
+            "print(loaded, heavy)\n"
+            "print(out.getvalue())\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=True, env=dict(os.environ, COLUMNS="100"))
+    first, _, listing = done.stdout.partition("\n")
+    assert first == "[] []"
+    for name, (_, summary) in COMMANDS.items():
+        assert f" {name} " in listing
+        assert summary.split()[0] in listing
+
+
+def test_help_texts_show_table_names_and_no_flag_types(capsys):
+    from cli_run import run_cli
+
+    result = run_cli(capsys, "kc", "--help")
+    assert result.code == 0
+    assert "[bushings]" in result.stdout
+    assert "<bool>" not in result.stdout
+    result = run_cli(capsys, "loads", "--help")
+    assert "[cases.NAME]" in result.stdout
+    assert "<bool>" not in result.stdout
+    assert "out/<file" in result.stdout
+    assert result.stdout.count("-50:50") == 1          # the default said once
+
+
+def test_version(capsys):
+    from cli_run import run_cli
+
+    result = run_cli(capsys, "--version")
+    assert result.code == 0
+    assert result.stdout.startswith("suspkit ")
+
+
+@pytest.mark.parametrize("delay_s", [0.4, 0.8])
+def test_ctrl_c_during_start_up_is_one_line_and_exit_130(delay_s):
+    """SIGINT while the command's modules are still loading (the sweep command
+    imports the solver stack): one line on stderr, exit 130, no traceback."""
+    process = subprocess.Popen(
+        [sys.executable, "-c", MAIN, "sweep", "hardpoints/ecoprt_front.toml", "--format",
+         "csv", "--out", os.devnull], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+        text=True, cwd=os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    time.sleep(delay_s)
+    process.send_signal(signal.SIGINT)
+    out, err = process.communicate(timeout=120)
+    if process.returncode == 0:
+        pytest.skip("the command finished before the signal")
+    assert process.returncode == 130, err
+    assert err.strip().splitlines() == ["aborted"], err
