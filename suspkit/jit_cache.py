@@ -18,6 +18,8 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
+import sys
+import time
 from pathlib import Path
 
 import numba
@@ -60,3 +62,39 @@ CACHE_DIR = cache_dir()
 ENABLED = CACHE_DIR is not None
 if ENABLED:
     numba.config.CACHE_DIR = str(CACHE_DIR)
+
+
+class CompileNote:
+    """A context to run the first call of some compiled code in: where no cache
+    holds that code yet, it says so on stderr before (what, about how long,
+    where it is kept) and after (how long it took), once. A marker file in the
+    cache folder (named after ``what``) records a finished compile; the folder
+    is keyed by the jitted sources (:func:`sources_key`), so a change of code
+    says it again."""
+
+    def __init__(self, what: str, seconds: float, cache_dir: Path | None = None):
+        self.what, self.seconds = what, seconds
+        folder = CACHE_DIR if cache_dir is None else cache_dir
+        self.marker = (None if folder is None
+                       else folder / (what.replace(" ", "-") + ".compiled"))
+        self.pending = self.marker is None or not self.marker.exists()
+        self.started = 0.0
+
+    def __enter__(self):
+        if self.pending:
+            where = ("no writable cache folder: compiled on every run" if self.marker is None
+                     else f"cached in {self.marker.parent}")
+            print(f"suspkit: compiling {self.what} once (about {self.seconds:.0f} s; {where})",
+                  file=sys.stderr, flush=True)
+            self.started = time.perf_counter()
+        return self
+
+    def __exit__(self, kind, value, traceback):
+        if self.pending and kind is None:
+            self.pending = False
+            print(f"suspkit: {self.what} compiled in {time.perf_counter() - self.started:.0f} s",
+                  file=sys.stderr, flush=True)
+            if self.marker is not None:
+                with contextlib.suppress(OSError):
+                    self.marker.write_text("compiled\n")
+        return False

@@ -113,3 +113,59 @@ def test_cache_folder_follows_the_environment(tmp_path):
     blocked = tmp_path / "file"
     blocked.write_text("")
     assert cache_dir({"NUMBA_CACHE_DIR": str(blocked)}) is None
+
+
+def test_first_compile_note_once_per_cache_folder(tmp_path, capsys):
+    """The note says what is compiled and where it is kept, once; a finished
+    compile leaves a marker so that the next process says nothing; a failed
+    call leaves none."""
+    from suspkit.jit_cache import CompileNote
+
+    with pytest.raises(RuntimeError), CompileNote("the test kernels", 3, tmp_path):
+        raise RuntimeError("compile failed")
+    assert "compiling the test kernels once (about 3 s; cached in" in capsys.readouterr().err
+    note = CompileNote("the test kernels", 3, tmp_path)
+    with note:
+        pass
+    with note:
+        pass
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 2 and err[1].startswith("suspkit: the test kernels compiled in ")
+    with CompileNote("the test kernels", 3, tmp_path):
+        pass
+    assert capsys.readouterr().err == ""
+
+
+def _sweep_fresh(tmp_path: Path, *options: str) -> subprocess.CompletedProcess:
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("NUMBA_", "SUSPKIT_"))}
+    env["NUMBA_CACHE_DIR"] = str(tmp_path / "numba")
+    code = ("import sys; from suspkit.cli.main import main; sys.argv[0] = 'suspkit'; main()")
+    return subprocess.run(
+        [sys.executable, "-c", code, "sweep", str(ROOT / "hardpoints" / "ecoprt_front.toml"),
+         "--format", "csv", "--out", str(tmp_path / "out"), *options],
+        env=env, capture_output=True, text=True, timeout=900)
+
+
+def test_first_sweep_on_an_empty_cache_compiles_nothing(tmp_path):
+    """The first run on a fresh install: a 51-state sweep runs the interpreted
+    kernel (no compile, nothing cached, no note) and writes the same table as
+    the compiled kernel (tests/test_golden.py holds it)."""
+    done = _sweep_fresh(tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert done.stderr == ""
+    assert not (tmp_path / "numba").exists() or not any((tmp_path / "numba").rglob("*.nbi"))
+
+
+@pytest.mark.slow
+def test_first_large_sweep_on_an_empty_cache_says_what_it_compiles(tmp_path):
+    """A sweep above the interpreted threshold compiles the kernels: one line
+    before (what, about how long, where), one after, cached; the next run says
+    nothing."""
+    done = _sweep_fresh(tmp_path, "--steps", "401")
+    assert done.returncode == 0, done.stderr
+    lines = done.stderr.splitlines()
+    assert lines[0].startswith("suspkit: compiling the kinematics kernels once (about ")
+    assert lines[1].startswith("suspkit: the kinematics kernels compiled in ")
+    assert any((tmp_path / "numba").rglob("*.nbi"))
+    again = _sweep_fresh(tmp_path, "--steps", "401", "--force")
+    assert again.returncode == 0 and again.stderr == "", again.stderr

@@ -25,8 +25,6 @@ from __future__ import annotations
 import contextlib
 import inspect
 import os
-import sys
-import time
 import types
 
 from suspkit.linkage import kernel as _source
@@ -95,36 +93,5 @@ def compiled() -> types.SimpleNamespace:
             namespace[name] = numba.njit(cache=jit_cache.ENABLED)(clone)
         _compiled = types.SimpleNamespace(**{k: v for k, v in namespace.items()
                                              if not k.startswith("__")})
-        _compiled.first_use = _first_use_note(jit_cache.CACHE_DIR)
+        _compiled.first_use = jit_cache.CompileNote("the kinematics kernels", COMPILE_SECONDS)
     return _compiled
-
-
-class _first_use_note:
-    """Says, once, that the kernels are being compiled where no cache holds them
-    (a marker file beside numba's cache records a finished compile)."""
-
-    def __init__(self, cache_dir):
-        self.marker = None if cache_dir is None else cache_dir / "kinematics-kernel.ready"
-        self.pending = self.marker is None or not self.marker.exists()
-        self.started = 0.0
-
-    def __enter__(self):
-        if self.pending:
-            where = ("no writable cache folder: compiled on every run" if self.marker is None
-                     else f"cached in {self.marker.parent}")
-            print(f"suspkit: compiling the kinematics kernels once (about {COMPILE_SECONDS} s; "
-                  f"{where})", file=sys.stderr, flush=True)
-            self.started = time.perf_counter()
-        return self
-
-    def __exit__(self, kind, value, traceback):
-        if self.pending and kind is None:
-            self.pending = False
-            print(f"suspkit: kinematics kernels compiled in "
-                  f"{time.perf_counter() - self.started:.0f} s", file=sys.stderr, flush=True)
-            if self.marker is not None:
-                try:
-                    self.marker.write_text("compiled\n")
-                except OSError:
-                    pass
-        return False
