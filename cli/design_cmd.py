@@ -89,13 +89,20 @@ def parse_targets(items: list[str]) -> dict[str, float | str]:
     return check_targets(targets, source="--target")
 
 
+ROUND_OFF = 1e-9
+"""A computed value this small (in its unit) is round-off of an exact zero (the
+roll steer of a symmetric unsteered axle, -2e-14 deg/deg): shown as 0."""
+
+
 def _format(value) -> str:
+    """A cell's text: numbers to 6 significant figures, round-off shown as 0,
+    flags as yes / no, absent as -."""
     if value is None:
         return "-"
     if isinstance(value, bool):
         return "yes" if value else "no"
     if isinstance(value, float):
-        return f"{value:.6g}"
+        return "0" if abs(value) < ROUND_OFF else f"{value:.6g}"
     if isinstance(value, tuple):
         return ", ".join(_format(v) for v in value)
     return str(value)
@@ -108,13 +115,19 @@ def _cell(quantity: Quantity | None) -> tuple[str, str]:
     return escape(_format(quantity.value)), f"[{style}]{escape(quantity.source)}[/]"
 
 
+def _quantity(key: str) -> str:
+    """The registry's words for a quantity (its label; the JSON keeps the name)."""
+    return escape(field(key).label)
+
+
 def _axle_table(title: str, front_section: Section, rear_section: Section) -> Table:
     front, rear = front_section.quantities(), rear_section.quantities()
     table = Table(title=escape(title))
     for col in ("quantity", "unit", "front", "source", "rear", "source"):
-        table.add_column(col, justify="right" if col in ("front", "rear") else "left")
+        table.add_column(col, justify="right" if col in ("front", "rear") else "left",
+                         overflow="fold")
     for key in dict.fromkeys([*front, *rear]):
-        table.add_row(escape(key), field(key).unit, *_cell(front.get(key)),
+        table.add_row(_quantity(key), field(key).unit, *_cell(front.get(key)),
                       *_cell(rear.get(key)))
     return table
 
@@ -122,9 +135,9 @@ def _axle_table(title: str, front_section: Section, rear_section: Section) -> Ta
 def _vehicle_table(title: str, section: Section) -> Table:
     table = Table(title=escape(title))
     for col in ("quantity", "unit", "value", "source"):
-        table.add_column(col, justify="right" if col == "value" else "left")
+        table.add_column(col, justify="right" if col == "value" else "left", overflow="fold")
     for key, quantity in section.quantities().items():
-        table.add_row(escape(key), field(key).unit, *_cell(quantity))
+        table.add_row(_quantity(key), field(key).unit, *_cell(quantity))
     return table
 
 

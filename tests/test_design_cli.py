@@ -2,6 +2,7 @@
 line on stderr for bad input."""
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -112,3 +113,17 @@ def test_console_script_exits_2_with_one_line(tmp_path):
         assert run.returncode == 2
         assert run.stderr.startswith("error: ") and run.stderr.count("\n") == 1
         assert "Traceback" not in run.stderr
+
+
+def test_table_at_80_columns_truncates_nothing_and_shows_round_off_as_zero():
+    """Every quantity's label appears whole (folded, never cut with an ellipsis)
+    and a round-off value such as the rear's -2e-14 deg/deg roll steer reads 0."""
+    done = subprocess.run([sys.executable, "-c", RUN, "design", str(ECOPRT)],
+                          capture_output=True, text=True, cwd=ROOT, timeout=300,
+                          env={**os.environ, "COLUMNS": "80"})
+    assert done.returncode == 0, done.stderr
+    assert "…" not in done.stdout
+    assert "e-1" not in done.stdout
+    assert max(len(line) for line in done.stdout.splitlines()) <= 80
+    row = next(line for line in done.stdout.splitlines() if line.startswith("│ roll steer"))
+    assert row.split("│")[5].strip() == "0"
