@@ -385,3 +385,10 @@ def test_save_as_keeps_the_overwrite_policy(tmp_path):
     write_corner(corner, edited, option="Save as")
     write_corner(corner.with_points(uca_outer=[-20.0, 318.0, 285.5]), edited, option="Save as")
     assert load_corner(edited).points["uca_outer"][0] == pytest.approx(-20.0)
+
+
+def test_the_first_readout_shows_no_nan_update_time():
+    from suspkit.web.app import update_text
+
+    assert update_text(float("nan")) == ""
+    assert update_text(12.34) == "; update 12.3 ms"

@@ -10,6 +10,7 @@ picture and shows the solver's message in the GUI.
 
 from __future__ import annotations
 
+import math
 import threading
 import time
 from dataclasses import dataclass, replace
@@ -240,7 +241,7 @@ class Viewer:
             f"lateral {s.readouts['roll_center_lateral_mm']:+.1f} mm"
             for m, s in zip(self.axles, self.states, strict=True))
         timing = (f"state: travel {s0.travel_mm:+.1f} mm, roll {s0.roll_deg:+.2f} deg, "
-                  f"rack {s0.rack_mm:+.1f} mm; update {self.last_update_ms:.1f} ms")
+                  f"rack {s0.rack_mm:+.1f} mm" + update_text(self.last_update_ms))
         self.readouts.content = "\n".join(rows) + "\n\n" + rc + "  \n" + timing
         self._refresh_plot()
 
@@ -454,3 +455,9 @@ class Viewer:
     def stop(self) -> None:
         self.play_checkbox.value = False
         self.server.stop()
+
+
+def update_text(update_ms: float) -> str:
+    """The readout's timing: the last update's time, nothing before the first
+    (the opening state is solved before any slider moved)."""
+    return f"; update {update_ms:.1f} ms" if math.isfinite(update_ms) else ""
