@@ -33,11 +33,11 @@ def register(app: typer.Typer) -> None:
 
 
 def design_command(
-    vehicle: Path = typer.Argument(..., help="Vehicle TOML file."),
+    vehicle: Path = typer.Argument(..., metavar="VEHICLE", help="Vehicle TOML file."),
     json_output: bool = typer.Option(False, "--json", help="Print one JSON object."),
     target: list[str] = typer.Option(
         None, "--target", metavar="KEY=VALUE",
-        help="A sizing target over the file's \\[targets], e.g. roll_gradient_deg_per_g=6.5 "
+        help="A sizing target over the file's [targets], e.g. roll_gradient_deg_per_g=6.5 "
              f"(keys: {', '.join(sorted(TARGET_KEYS))}). Repeatable."),
     strict: bool = strict_option(),
     out: Path | None = typer.Option(None, "--out", metavar="FILE",

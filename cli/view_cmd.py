@@ -93,17 +93,20 @@ def _vehicle_cases(file: Path) -> dict:
 
 
 def view(
-    file: Path = typer.Argument(..., help="Hardpoint (corner) or vehicle TOML file."),
-    host: str = typer.Option("127.0.0.1", "--host",
+    file: Path = typer.Argument(..., metavar="FILE",
+                                help="Hardpoint (corner) or vehicle TOML file."),
+    host: str = typer.Option("127.0.0.1", "--host", metavar="ADDRESS",
                              help="Address to serve on (0.0.0.0 exposes it to the network)."),
-    port: str = typer.Option("8080", "--port", help="TCP port."),
-    bump: str = typer.Option(DEFAULT_BUMP, "--bump",
+    port: str = typer.Option("8080", "--port", metavar="PORT", help="TCP port."),
+    bump: str = typer.Option(DEFAULT_BUMP, "--bump", metavar="MIN:MAX",
                              help="Travel slider and sweep range MIN:MAX, mm."),
-    steps: str = typer.Option(str(DEFAULT_STEPS), "--steps", help="States in the sweep."),
-    export: Path | None = typer.Option(None, "--export",
+    steps: str = typer.Option(str(DEFAULT_STEPS), "--steps", metavar="N",
+                              help="States in the sweep."),
+    export: Path | None = typer.Option(None, "--export", metavar="FILE",
                                        help="Write NAME.html (sweep playback) or NAME.glb "
                                             "(one pose) instead of serving."),
-    travel: str = typer.Option("0", "--travel", help="Pose of a .glb export: travel mm."),
+    travel: str = typer.Option("0", "--travel", metavar="MM",
+                               help="Pose of a .glb export: travel mm."),
     force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Open the 3-D viewer in the browser, or export it."""
