@@ -16,7 +16,7 @@ from importlib.metadata import PackageNotFoundError, version
 import typer
 from typer.core import TyperArgument, TyperCommand, TyperGroup, TyperOption
 
-from suspkit.cli.commands import COMMANDS
+from suspkit.cli.commands import COMMANDS, SMALL_JOBS
 
 MARKUP = "rich"
 """Typer's help mode: rich panels; every help text is escaped (:func:`literal`),
@@ -24,8 +24,13 @@ so it shows as written."""
 
 
 def load_command(name: str) -> TyperCommand:
-    """The Click command ``name``, built from its module's ``register``."""
+    """The Click command ``name``, built from its module's ``register`` (a small
+    job's command also picks the interpreted kinematics kernel)."""
     module_name, _ = COMMANDS[name]
+    if name in SMALL_JOBS:
+        from suspkit.linkage import backend
+
+        backend.expect_states(1)
     module = importlib.import_module(f"suspkit.cli.{module_name}")
     sub = typer.Typer(rich_markup_mode=MARKUP, add_completion=False,
                       pretty_exceptions_enable=False)

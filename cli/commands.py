@@ -27,3 +27,9 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "kc": ("kc_cmd",
            "Compliance steer and camber, wheel-center compliance over a bump sweep."),
 }
+
+SMALL_JOBS = frozenset({"validate", "design", "view", "loads", "kc", "compare", "adjust"})
+"""Commands that solve a handful of kinematic states (a design point, a few
+sweeps, one state per slider move): they run the kinematics kernel
+interpreted (:mod:`suspkit.linkage.backend`), so nothing waits for numba to
+compile or load. ``sweep`` announces its own state count."""

@@ -46,9 +46,6 @@ def design_command(
 ) -> None:
     """Ride, roll, load transfer, rollover and understeer of a vehicle file."""
     import suspkit as sk  # the chain (scipy, the solver) loads when the command runs
-    from suspkit.linkage import backend
-
-    backend.expect_states(1)        # a few states: interpreted kernel, nothing to compile
 
     if out is not None:
         check_output_file(out, option="--out", force=force, inputs=(vehicle,))

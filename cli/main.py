@@ -53,6 +53,17 @@ def _report_warnings(caught: list) -> None:
 
 
 def _run() -> int:
+    """One command; the kernel choice it announced ends with it (a script or a
+    test that runs several commands in one process starts each afresh)."""
+    try:
+        return _command()
+    finally:
+        backend = sys.modules.get("suspkit.linkage.backend")
+        if backend is not None:
+            backend.expect_states(None)
+
+
+def _command() -> int:
     import typer
 
     from suspkit.cli import strict

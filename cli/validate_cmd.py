@@ -39,9 +39,6 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
     """Check a hardpoint or vehicle file and print a summary."""
     data = read_toml(file)
     console = Console()
-    from suspkit.linkage import backend
-
-    backend.expect_states(1)        # a few states: interpreted kernel, nothing to compile
     if data.get("model") == TRUCK_MODEL:          # seed 004's truck: its own file layout
         from suspkit.hydropneumatic.truck import truck_from_dict  # loads numba
 

@@ -93,3 +93,19 @@ def test_ctrl_c_during_start_up_is_one_line_and_exit_130(delay_s):
         pytest.skip("the command finished before the signal")
     assert process.returncode == 130, err
     assert err.strip().splitlines() == ["aborted"], err
+
+
+def test_a_commands_kernel_choice_ends_with_it(capsys, tmp_path):
+    """A small job runs the interpreted kernel; the next solve of the same
+    process (a script, a study) is compiled again."""
+    from cli_run import run_cli
+
+    from suspkit.linkage import backend
+
+    result = run_cli(capsys, "validate", "hardpoints/ecoprt_front.toml")
+    assert result.code == 0, result.output
+    assert backend._expected is None
+    result = run_cli(capsys, "sweep", "hardpoints/ecoprt_front.toml", "--format", "csv",
+                     "--out", tmp_path)
+    assert result.code == 0, result.output
+    assert backend._expected is None
