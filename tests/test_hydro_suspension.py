@@ -117,9 +117,11 @@ def test_bad_hydro_suspension_names_the_key(edit, message):
 
 
 def test_design_command_prints_the_mode_rates(capsys, monkeypatch):
-    monkeypatch.setenv("COLUMNS", "200")          # names untruncated in the table
+    from suspkit.fields import field
+
+    monkeypatch.setenv("COLUMNS", "200")          # labels on one line in the table
     for path in ("ghike_shim.toml", "ghike_shim_hydro.toml"):
         result = run_cli(capsys, "design", ROOT / path)
         assert result.code == 0, result.output
         for key in MODES:
-            assert f"mode_{key}" in result.stdout
+            assert f"│ {field(f'mode_{key}').label} " in result.stdout
