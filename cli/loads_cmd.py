@@ -60,14 +60,26 @@ def resolve(file: Path, vehicle_file: Path | None, axle: str | None):
     if vehicle_file is None:
         return corner, None, axle
     vehicle = load_vehicle(vehicle_file)
-    return corner, vehicle, axle or _axle_of(vehicle, file)
+    if axle is None:
+        return corner, vehicle, _axle_of(vehicle, file)
+    named = vehicle.axle(axle).corner
+    if named is not None and not _same_file(named.source, file):
+        raise SuspkitInputError(
+            f"not the {axle} corner of {vehicle.source} (that is {named.source}): give that "
+            f"corner, or {vehicle.source} alone with --axle {axle}", source=str(file),
+            key="--axle")
+    return corner, vehicle, axle
+
+
+def _same_file(a: str | Path, b: str | Path) -> bool:
+    return Path(a).resolve() == Path(b).resolve()
 
 
 def _axle_of(vehicle: Vehicle, file: Path) -> str:
     """The vehicle's axle whose corner file is ``file``."""
     for name in ("front", "rear"):
         corner = vehicle.axle(name).corner
-        if corner is not None and Path(corner.source).resolve() == file.resolve():
+        if corner is not None and _same_file(corner.source, file):
             return name
     raise SuspkitInputError("names neither axle's corner file: give --axle front|rear",
                             source=vehicle.source, key="--axle")

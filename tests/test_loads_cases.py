@@ -250,3 +250,248 @@ def test_default_run_leaves_out_the_cases_that_lift_the_axle(capsys, tmp_path):
     asked = run_cli(capsys, "loads", "hardpoints/ecoprt.toml", "--axle", "rear", "--case",
                     "braking", "--out", tmp_path / "p")
     assert asked.code == 2 and "the axle lifts" in asked.stderr
+
+
+def _cases_file(tmp_path, text: str):
+    path = tmp_path / "cases.toml"
+    path.write_text(text)
+    return path
+
+
+def _upright_free_body(state, load_N, to_chassis: bool) -> dict:
+    """Independent statics of the seed-002 front (SLA, coilover on the lower
+    arm): the upright's six equations and each arm's moment about its pivot
+    axis, eight unknowns (lower and upper ball joint forces on the upright,
+    tie-rod and spring tension). The tire force acts at the contact point; a
+    half shaft (``to_chassis``) takes the spin-axis part of its moment about
+    the wheel center off the upright."""
+    p = state.points_mm
+    axis = state.spin_axis / np.linalg.norm(state.spin_axis)
+    force = np.asarray(load_N, dtype=float)
+    moment = np.cross(p["contact"] - p["wheel_center"], force)     # N mm about the center
+    if to_chassis:
+        moment = moment - (moment @ axis) * axis
+
+    def unit(a, b):                       # from point a toward point b
+        d = p[b] - p[a]
+        return d / np.linalg.norm(d)
+
+    u_tie = unit("tie_rod_outer", "tie_rod_inner")       # tension pulls the upright inward
+    u_spring = unit("spring_outer", "spring_inner")      # tension pulls the arm toward the body
+    A = np.zeros((8, 8))
+    b = np.zeros(8)
+    wc = p["wheel_center"]
+    for k, (point, direction) in enumerate(
+            [("lca_outer", e) for e in np.eye(3)] + [("uca_outer", e) for e in np.eye(3)]
+            + [("tie_rod_outer", u_tie)]):
+        A[:3, k] = direction
+        A[3:6, k] = np.cross(p[point] - wc, direction)
+    b[:3], b[3:6] = -force, -moment
+    lower = unit("lca_front", "lca_rear")
+    for k in range(3):                   # the arm receives minus the upright's joint force
+        A[6, k] = -lower @ np.cross(p["lca_outer"] - p["lca_front"], np.eye(3)[k])
+    A[6, 7] = lower @ np.cross(p["spring_outer"] - p["lca_front"], u_spring)
+    upper = unit("uca_front", "uca_rear")
+    for k in range(3):
+        A[7, 3 + k] = -upper @ np.cross(p["uca_outer"] - p["uca_front"], np.eye(3)[k])
+    x = np.linalg.solve(A, b)
+    return {"lca_outer": x[:3], "uca_outer": x[3:6], "tie_rod_N": x[6], "spring_N": x[7],
+            "spin_Nm": float(np.cross(p["contact"] - wc, force) @ axis) / 1000.0}
+
+
+@pytest.mark.parametrize(("keys", "to_chassis"), [
+    ('drive_torque_on = "chassis"\n', True),
+    ('drive_torque_on = "upright"\n', False),
+    ("", True),                                     # the documented default: a half shaft
+])
+def test_explicit_drive_torque_on_acts(keys, to_chassis, capsys, tmp_path):
+    """Issue 20: seed-002 front at -30 mm, Fx 1200 N, Fz 2500 N driven through
+    a half shaft: tie rod 939.4 N and the upper ball joint's x force -924 N on
+    the upright (not 730.6 N / +814 N with the torque on the upright), each
+    checked against an independent free body."""
+    path = _cases_file(tmp_path, f"[cases.drive]\nfx_N = 1200.0\nfz_N = 2500.0\n{keys}")
+    result = run_cli(capsys, "loads", "hardpoints/ecoprt_front.toml", "--cases", path,
+                     "--case", "drive", "--bump=-30:30", "--steps", "3", "--out", tmp_path / "o")
+    assert result.code == 0, result.output
+    row = json.loads((tmp_path / "o" / "drive.json").read_text())["rows"][0]
+    assert row["travel_mm"] == -30.0
+    state = Linkage(load_corner("hardpoints/ecoprt_front.toml")).solve_path(-30.0)[0]
+    ref = _upright_free_body(state, [1200.0, 0.0, 2500.0], to_chassis)
+    assert row["tie_rod_N"] == pytest.approx(ref["tie_rod_N"], rel=1e-9)
+    assert row["spring_N"] == pytest.approx(ref["spring_N"], rel=1e-9)
+    for point in ("lca_outer", "uca_outer"):
+        got = [row[f"upright_{point}_{a}_N"] for a in "xyz"]
+        np.testing.assert_allclose(got, ref[point], rtol=1e-9, atol=1e-9 * 2500.0)
+    assert row["spin_torque_to_chassis_Nm"] == pytest.approx(ref["spin_Nm"] if to_chassis
+                                                             else 0.0, abs=1e-12)
+    if to_chassis:        # the issue's numbers, to its digits
+        assert round(row["tie_rod_N"], 1) == 939.4 and round(row["upright_uca_outer_x_N"]) == -924
+    else:
+        assert round(row["tie_rod_N"], 1) == 730.6 and round(row["upright_uca_outer_x_N"]) == 814
+
+
+@pytest.mark.parametrize(("text", "fx", "to_chassis", "to_upright"), [
+    ('fx_N = -900.0\nbrake_torque_on = "chassis"\n', -900.0, 1.0, 0.0),
+    ('fx_N = -900.0\n', -900.0, 0.0, 1.0),                  # outboard brake by default
+    ('fx_N = -900.0\nlongitudinal_at = "center"\n', -900.0, 0.0, 0.0),
+    ('fx_N = 900.0\ndrive_torque_on = "upright"\n', 900.0, 0.0, 1.0),
+])
+def test_explicit_torque_keys_and_force_point(text, fx, to_chassis, to_upright, tmp_path):
+    cases = load_cases(_cases_file(tmp_path, f"[cases.x]\nfz_N = 2000.0\n{text}"))
+    load = case_load(cases["x"], None).load
+    assert (load.fx_N, load.spin_torque_to_chassis, load.spin_torque_to_upright) == \
+        (fx, to_chassis, to_upright)
+
+
+def test_aligning_moment_is_mz(ecoprt, tmp_path):
+    """``aligning_moment_Nm`` is ``mz_Nm`` under its long name, in either kind of case."""
+    _, front = ecoprt
+    cases = load_cases(_cases_file(
+        tmp_path, "[cases.a]\nfz_N = 2000.0\naligning_moment_Nm = 35.0\n"
+                  "[cases.b]\nfz_N = 2000.0\nmz_Nm = 35.0\n"
+                  "[cases.c]\nlateral_g = -0.5\naligning_moment_Nm = -20.0\n"))
+    assert case_load(cases["a"], None).load.mz_Nm == 35.0
+    assert case_load(cases["a"], None).load == case_load(cases["b"], None).load
+    assert case_load(cases["c"], front).load.mz_Nm == -20.0
+
+
+def test_g_case_torque_keys_act(ecoprt, tmp_path):
+    """Seed 002 brakes on both axles and drives the rear."""
+    vehicle, front = ecoprt
+    rear = AxleLoading.of(vehicle, "rear")
+    cases = load_cases(_cases_file(
+        tmp_path, '[cases.braking]\nbrake_torque_on = "chassis"\n'
+                  '[cases.acceleration]\ndrive_torque_on = "upright"\n'))
+    braking = case_load(cases["braking"], front).load
+    assert (braking.spin_torque_to_chassis, braking.spin_torque_to_upright) == (1.0, 0.0)
+    drive = case_load(cases["acceleration"], rear).load
+    assert drive.fx_N > 0.0
+    assert (drive.spin_torque_to_chassis, drive.spin_torque_to_upright) == (0.0, 1.0)
+    default = case_load(BUILTIN["acceleration"], rear).load
+    assert (default.spin_torque_to_chassis, default.spin_torque_to_upright) == (1.0, 0.0)
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ('[cases.x]\nfz_N = 1.0\nfx_N = -5.0\ndrive_torque_on = "upright"\n',
+     "cases.x.drive_torque_on: does not apply: the case brakes"),
+    ('[cases.x]\nfz_N = 1.0\nfx_N = 5.0\nbrake_torque_on = "chassis"\n',
+     "cases.x.brake_torque_on: does not apply: the case drives"),
+    ('[cases.x]\nfz_N = 1.0\nbrake_torque_on = "chassis"\n',
+     "cases.x.brake_torque_on: does not apply: the case has no longitudinal force"),
+    ('[cases.x]\nfz_N = 1.0\nlongitudinal_at = "center"\n',
+     "cases.x.longitudinal_at: does not apply"),
+    ('[cases.x]\nfz_N = 1.0\nfx_N = -5.0\nlongitudinal_at = "center"\n'
+     'brake_torque_on = "upright"\n', "cases.x.brake_torque_on: does not apply: longitudinal_at"),
+    ('[cases.x]\nfz_N = 1.0\nlateral_g = 1.0\n', "cases.x.lateral_g: does not apply to explicit"),
+    ('[cases.pothole]\nbrake_torque_on = "chassis"\n', "cases.pothole.brake_torque_on"),
+    ('[cases.acceleration]\nbrake_torque_on = "chassis"\n',
+     "cases.acceleration.brake_torque_on: does not apply: the case drives"),
+    ('[cases.static]\ndrive_torque_on = "upright"\n', "cases.static.drive_torque_on"),
+    ('[cases.x]\nfz_N = 1.0\nmz_Nm = 2.0\naligning_moment_Nm = 2.0\n',
+     "cases.x.aligning_moment_Nm: is mz_Nm under another name"),
+    ('[cases.x]\nlateral_g = 0.5\nfy_N = 3.0\n', "cases.x.fz_N: missing"),
+])
+def test_keys_that_cannot_act_are_errors(text, message, capsys, tmp_path):
+    path = _cases_file(tmp_path, text)
+    result = run_cli(capsys, "loads", "hardpoints/ecoprt_front.toml", "--vehicle",
+                     "hardpoints/ecoprt.toml", "--cases", path, "--out", tmp_path / "o")
+    assert result.code == 2, result.output
+    assert message in result.stderr and str(path) in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "o").exists()
+
+
+def test_spin_torque_to_chassis_is_reported(ecoprt, capsys, tmp_path):
+    """The acceleration case drives through half shafts: the chassis reacts the
+    contact force's moment about the spin axis; braking on outboard brakes
+    puts none on the chassis. CSV and JSON carry the column."""
+    result = run_cli(capsys, "loads", "hardpoints/ecoprt.toml", "--axle", "rear", "--case",
+                     "acceleration", "--case", "braking_cornering", "--steps", "2",
+                     "--out", tmp_path)
+    assert result.code == 0, result.output
+    corner = load_corner("hardpoints/ecoprt_rear.toml")
+    motion = Linkage(corner).solve_path(np.array([-50.0, 50.0]))
+    for i, row in enumerate(json.loads((tmp_path / "acceleration.json").read_text())["rows"]):
+        p = motion.points_mm
+        arm = p["contact"][i] - p["wheel_center"][i]
+        spin = np.cross(arm, [row["fx_N"], row["fy_N"], row["fz_N"]]) @ motion.spin_axis[i]
+        assert row["spin_torque_to_chassis_Nm"] == pytest.approx(spin / 1000.0, rel=1e-12)
+        assert row["spin_torque_to_chassis_Nm"] < 0.0     # driving: the shaft pushes forward
+    header = (tmp_path / "braking_cornering.csv").read_text().splitlines()[0].split(",")
+    rows = json.loads((tmp_path / "braking_cornering.json").read_text())["rows"]
+    assert "spin_torque_to_chassis_Nm" in header
+    assert all(r["spin_torque_to_chassis_Nm"] == 0.0 for r in rows)
+
+
+def test_rear_axle_rigid_columns_have_no_empty_cells(capsys, tmp_path):
+    """The unsteered rear has no rack: no rack_force_N column (it was one
+    empty cell per state); every other rigid cell is a number."""
+    result = run_cli(capsys, "loads", "hardpoints/ecoprt.toml", "--axle", "rear", "--case",
+                     "static", "--steps", "3", "--out", tmp_path)
+    assert result.code == 0, result.output
+    lines = (tmp_path / "static.csv").read_text().splitlines()
+    header = lines[0].split(",")
+    assert "rack_force_N" not in header and len(lines) == 4
+    for line in lines[1:]:
+        cells = line.split(",")
+        assert len(cells) == len(header) and all(c not in ("", "nan") for c in cells), line
+    rows = json.loads((tmp_path / "static.json").read_text())["rows"]
+    assert all(v is not None for r in rows for v in r.values())
+    front = run_cli(capsys, "loads", "hardpoints/ecoprt.toml", "--case", "static", "--steps",
+                    "3", "--out", tmp_path / "f")
+    assert front.code == 0
+    rows = json.loads((tmp_path / "f" / "static.json").read_text())["rows"]
+    assert all(isinstance(r["rack_force_N"], float) for r in rows)
+
+
+@pytest.mark.parametrize(("name", "message"), [
+    ("../victim", "a case name names its files"),
+    ("a/b", "a case name names its files"),
+    ("", "a case name names its files"),
+    (".hidden", "a case name names its files"),
+    ("x" * 65, "at most 64 characters"),
+    ("envelope", "is the name of the command's own output"),
+    ("Report", "is the name of the command's own output"),
+    ("Bump", "differs from case 'bump' only in letter case"),
+])
+def test_unsafe_case_names_are_refused(name, message, capsys, tmp_path):
+    """A case name is a file name in --out: nothing outside it, no clash with
+    the envelope or another case, no traceback, nothing written."""
+    path = tmp_path / "cases.toml"
+    path.write_text(f'[cases.{json.dumps(name)}]\nfz_N = 2000.0\n')
+    out = tmp_path / "run" / "o"
+    result = run_cli(capsys, "loads", "hardpoints/ecoprt_front.toml", "--cases", path,
+                     "--out", out)
+    assert result.code == 2, result.output
+    assert message in result.stderr and str(path) in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "run").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cases.toml"]
+
+
+def test_safe_case_names_write_their_files(capsys, tmp_path):
+    path = tmp_path / "cases.toml"
+    path.write_text('[cases.kerb-strike_2]\nfz_N = 2000.0\n[cases.Envelope2]\nfz_N = 1.0\n')
+    result = run_cli(capsys, "loads", "hardpoints/ecoprt_front.toml", "--cases", path,
+                     "--steps", "2", "--out", tmp_path / "o")
+    assert result.code == 0, result.output
+    names = {p.name for p in (tmp_path / "o").iterdir()}
+    assert {"kerb-strike_2.csv", "Envelope2.json", "envelope.csv", "report.html"} <= names
+
+
+@pytest.mark.parametrize("command", ["loads", "kc"])
+def test_corner_that_is_not_the_named_axles_is_refused(command, capsys, tmp_path):
+    """Issue 21: the front corner with --axle rear got the rear axle's loads
+    and spring (Fz 1125 N instead of 1375 N): an error naming both."""
+    result = run_cli(capsys, command, "hardpoints/ecoprt_front.toml", "--vehicle",
+                     "hardpoints/ecoprt.toml", "--axle", "rear", "--out", tmp_path / "o")
+    assert result.code == 2, result.output
+    line = result.stderr.strip()
+    assert len(line.splitlines()) == 1
+    assert line.startswith("error: hardpoints/ecoprt_front.toml: --axle: not the rear corner "
+                           "of hardpoints/ecoprt.toml")
+    assert "ecoprt_rear.toml" in line and not (tmp_path / "o").exists()
+    ok = run_cli(capsys, command, "hardpoints/ecoprt_rear.toml", "--vehicle",
+                 "hardpoints/ecoprt.toml", "--axle", "rear", "--steps", "2",
+                 "--out", tmp_path / "r")
+    assert ok.code == 0, ok.output

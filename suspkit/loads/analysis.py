@@ -7,7 +7,10 @@ load (``fx_N fy_N fz_N mz_Nm``), each member's axial force ``<member>_N``
 (+ = tension), each upright joint's force on the upright
 ``upright_<point>_{x,y,z}_N`` and magnitude ``upright_<point>_N``, each chassis
 pickup's force on the chassis ``chassis_<point>_{x,y,z}_N`` / ``chassis_<point>_N``,
-``rack_force_N``, ``arb_torque_Nm``, ``spring_motion_ratio`` and (with a
+``rack_force_N`` (a steered corner only: an unsteered one has no rack),
+``arb_torque_Nm``, ``spin_torque_to_chassis_Nm`` (the wheel's spin torque the
+chassis reacts, a drive shaft or inboard brake, N m about the outboard spin
+axis), ``spring_motion_ratio`` and (with a
 vehicle) ``wheel_rate_N_per_m`` = spring rate x MR^2 at that travel. A
 corner with ``[bushings]`` adds the compliant equilibrium's force on the
 chassis at each pickup, ``bushed_<point>_{x,y,z}_N`` / ``bushed_<point>_N``
@@ -131,9 +134,10 @@ def case_table(case: LoadCase, results: list[CornerLoads], mr: np.ndarray,
         cols[f"{name}_N"] = [r.members_N[name] for r in results]
     for prefix, attr in (("upright", "upright_joints"), ("chassis", "chassis_pickups")):
         _force_columns(cols, prefix, getattr(results[0], attr), results, attr)
-    cols["rack_force_N"] = [np.nan if r.rack_force_N is None else r.rack_force_N
-                            for r in results]
+    if results[0].rack_force_N is not None:
+        cols["rack_force_N"] = [r.rack_force_N for r in results]
     cols["arb_torque_Nm"] = [r.load.arb_torque_Nm for r in results]
+    cols["spin_torque_to_chassis_Nm"] = [r.spin_torque_to_chassis_Nm for r in results]
     cols["spring_motion_ratio"] = mr
     if spring_rate is not None:
         cols["wheel_rate_N_per_m"] = spring_rate * mr**2
