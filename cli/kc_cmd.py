@@ -1,6 +1,8 @@
 """``suspkit kc FILE``: compliance (K&C) of a corner with its ``[bushings]``
 over a bump sweep, in sweep's file layout: ``DIR/kc.csv``, ``kc.json``
-(``{"meta", "rows"}``), ``kc.png`` and ``report.html``."""
+(``{"meta", "rows"}``), the 6x6 compliance matrices at the contact point and
+the wheel center per state ``kc_matrix.csv`` / ``kc_matrix.json``
+(:mod:`suspkit.loads.kc`), ``kc.png`` and ``report.html``."""
 
 from __future__ import annotations
 
@@ -9,12 +11,13 @@ from pathlib import Path
 import numpy as np
 import typer
 
+from suspkit.cli import strict
 from suspkit.cli.loads_cmd import print_notes, resolve
 from suspkit.cli.options import DEFAULT_BUMP, DEFAULT_STEPS, parse_range, parse_steps
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.loads.cases import AxleLoading, case_load, load_cases
-from suspkit.loads.kc import KC_COLUMNS, kc_sweep
+from suspkit.loads.kc import KC_COLUMNS, kc_sweep, kc_warnings, require_bushings
 from suspkit.loads.report import kc_figure, kc_report_html
 from suspkit.report import figure_png
 
@@ -45,6 +48,7 @@ def kc(
 ) -> None:
     """Compliance steer and camber, wheel-center compliance over a bump sweep."""
     corner, veh, axle_name = resolve(file, vehicle, axle)
+    require_bushings(corner)
     loaded = None
     if case is not None:
         cases = load_cases(cases_file)
@@ -57,14 +61,18 @@ def kc(
     travel = np.linspace(*parse_range(bump, "--bump", "mm"), n)
     folder = OutputFolder(out or Path("out") / f"{file.stem}_kc", run="kc", force=force)
     with folder as stage:
-        table = kc_sweep(corner, travel, loaded)
+        sweep = kc_sweep(corner, travel, loaded)
+        table = sweep.table
         table.write_csv(stage / "kc.csv")
         table.write_json(stage / "kc.json")
+        matrix_meta = {k: table.meta[k] for k in ("file", "corner", "type")}
+        sweep.matrices.write_csv(stage / "kc_matrix.csv")
+        sweep.matrices.write_json(stage / "kc_matrix.json", matrix_meta)
         png = figure_png(kc_figure(table))
         (stage / "kc.png").write_bytes(png)
         (stage / "report.html").write_text(kc_report_html(table, png), encoding="utf-8")
-    print(f"{corner.name} ({corner.type}, {file}): {n} states"
-          + ("  (no [bushings]: rigid, every compliance is 0)" if table.meta["rigid"] else ""))
+    strict.report(kc_warnings(table), strict=False)
+    print(f"{corner.name} ({corner.type}, {file}): {n} states")
     print_notes(f"case {case}", table.meta.get("notes", []))
     i0 = int(np.argmin(np.abs(table["travel_mm"])))
     print(f"at travel {table['travel_mm'][i0]:+g} mm" + (f" (about {case}: second column)"
@@ -78,5 +86,6 @@ def kc(
                   f"{table[f'{key}_loaded_deg'][i0]:+.4f} (first order "
                   f"{table[f'{key}_loaded_linear_deg'][i0]:+.4f})")
     print("wrote:")
-    for name in ("kc.csv", "kc.json", "kc.png", "report.html"):
+    for name in ("kc.csv", "kc.json", "kc_matrix.csv", "kc_matrix.json", "kc.png",
+                 "report.html"):
         print(f"  {folder.path / name}")

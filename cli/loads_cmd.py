@@ -17,12 +17,14 @@ import typer
 from suspkit.cli.options import DEFAULT_BUMP, parse_range, parse_steps
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, OutputFolder
-from suspkit.hardpoints import corner_from_dict, read_toml
+from suspkit.hardpoints import Corner, corner_from_dict, read_toml
 from suspkit.loads import report
 from suspkit.loads.analysis import LoadsAnalysis, analyze
 from suspkit.loads.cases import AxleLoading, case_load, load_cases
 from suspkit.loads.results import AXIAL_SPLITS
+from suspkit.plausibility import WHEELBASE_TOLERANCE
 from suspkit.report import figure_png
+from suspkit.units import MM_PER_M
 from suspkit.vehicle import Vehicle, is_vehicle_table, load_vehicle, vehicle_from_dict
 
 DEFAULT_LOAD_STEPS = 11
@@ -60,19 +62,42 @@ def resolve(file: Path, vehicle_file: Path | None, axle: str | None):
     if vehicle_file is None:
         return corner, None, axle
     vehicle = load_vehicle(vehicle_file)
-    if axle is None:
-        return corner, vehicle, _axle_of(vehicle, file)
-    named = vehicle.axle(axle).corner
-    if named is not None and not _same_file(named.source, file):
-        raise SuspkitInputError(
-            f"not the {axle} corner of {vehicle.source} (that is {named.source}): give that "
-            f"corner, or {vehicle.source} alone with --axle {axle}", source=str(file),
-            key="--axle")
+    axle = axle or _axle_of(vehicle, file)
+    _check_stand_in(corner, file, vehicle, axle)
     return corner, vehicle, axle
 
 
 def _same_file(a: str | Path, b: str | Path) -> bool:
     return Path(a).resolve() == Path(b).resolve()
+
+
+def _check_stand_in(corner: Corner, file: Path, vehicle: Vehicle, axle: str) -> None:
+    """A corner file run for an axle of ``vehicle`` whose own corner is another
+    file (a variant of it: bushed, modified) must sit at that axle: its wheel
+    center's x within the wheelbase tolerance (:data:`WHEELBASE_TOLERANCE`) of
+    the axle corner's (or, without one, a wheelbase from the other axle's);
+    else it is another axle's corner and gets the wrong loads and spring."""
+    named = vehicle.axle(axle).corner
+    other = vehicle.axle("rear" if axle == "front" else "front").corner
+    wheelbase = vehicle.wheelbase_m * MM_PER_M
+    if named is not None:
+        if _same_file(named.source, file):
+            return
+        expected = float(named.wheel_center_mm[0])
+        where = f"its {axle} corner {named.source}"
+    elif other is not None:
+        expected = float(other.wheel_center_mm[0]) + (wheelbase if axle == "front"
+                                                      else -wheelbase)
+        where = f"a wheelbase from its corner {other.source}"
+    else:
+        return
+    x = float(corner.wheel_center_mm[0])
+    allowed = max(WHEELBASE_TOLERANCE[0] * wheelbase, WHEELBASE_TOLERANCE[1])
+    if abs(x - expected) > allowed:
+        raise SuspkitInputError(
+            f"its wheel center (x = {x:g} mm) is not at the {axle} axle of {vehicle.source} "
+            f"(x = {expected:g} mm, {where}): another axle's corner? give the {axle} corner",
+            source=str(file), key="--axle")
 
 
 def _axle_of(vehicle: Vehicle, file: Path) -> str:

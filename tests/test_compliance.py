@@ -222,13 +222,122 @@ def test_kc_command_writes_the_sweep_layout(capsys, tmp_path):
     assert row["loaded_steer_per_aligning_deg_per_kNm"] != row["steer_per_aligning_deg_per_kNm"]
 
 
-def test_kc_of_a_rigid_corner_says_so(capsys, tmp_path):
-    result = run_cli(capsys, "kc", "hardpoints/ecoprt_front.toml", "--steps", "3",
-                     "--out", tmp_path / "kc")
-    assert result.code == 0 and "rigid" in result.stdout
-    result = run_cli(capsys, "kc", "hardpoints/ecoprt_front.toml", "--case", "nope",
+def test_kc_of_a_rigid_corner_is_an_error(capsys, tmp_path):
+    """A corner without [bushings] has no compliance: one line naming the file
+    and the shipped bushed example, exit 2, nothing written (it printed -0
+    compliances and exited 0)."""
+    for args in (["hardpoints/ecoprt_front.toml"], ["hardpoints/ecoprt.toml", "--axle", "rear"]):
+        result = run_cli(capsys, "kc", *args, "--steps", "3", "--out", tmp_path / "kc")
+        assert result.code == 2, result.output
+        line = result.stderr.strip()
+        assert len(line.splitlines()) == 1 and "bushings: no [bushings] table" in line
+        assert "ecoprt_front_bushed.toml" in line and not (tmp_path / "kc").exists()
+    result = run_cli(capsys, "kc", "hardpoints/ecoprt_front_bushed.toml", "--case", "nope",
                      "--out", tmp_path / "kc2")
     assert result.code == 2 and "unknown case 'nope'" in result.stderr
+
+
+def test_shipped_bushed_example_is_the_seed_corner_with_bushings(capsys, tmp_path):
+    """hardpoints/ecoprt_front_bushed.toml: the seed-002 front's kinematics
+    exactly, its K&C within the plausible bounds (no warning)."""
+    from suspkit.hardpoints import load_corner
+
+    bushed = load_corner("hardpoints/ecoprt_front_bushed.toml")
+    plain = load_corner("hardpoints/ecoprt_front.toml")
+    assert set(bushed.points) == set(plain.points)
+    assert all(np.array_equal(bushed.points[k], plain.points[k]) for k in plain.points)
+    result = run_cli(capsys, "kc", "hardpoints/ecoprt_front_bushed.toml", "--steps", "5",
+                     "--out", tmp_path / "kc")
+    assert result.code == 0, result.output
+    assert "warning" not in result.stderr and "-0 " not in result.stdout
+
+
+def test_kc_warns_of_implausibly_soft_bushings(capsys, tmp_path):
+    """Bushings of 1e-9 N/mm gave 4.5e11 deg/kN without a word: one warning
+    line naming the file, the value, the travel and the bound; exit 0."""
+    from suspkit.loads.kc import WARN_KC
+
+    path = tmp_path / "soft.toml"
+    path.write_text(open("hardpoints/ecoprt_front.toml").read() + "\n[bushings]\n" + "".join(
+        f"{p} = {{ radial_N_per_mm = 1e-9, axial_N_per_mm = 1e-9 }}\n"
+        for p in ("lca_front", "lca_rear", "uca_front", "uca_rear")))
+    result = run_cli(capsys, "kc", path, "--steps", "3", "--out", tmp_path / "kc")
+    assert result.code == 0, result.output
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"warning: {path}: bushings: ")
+    bound = f"beyond {WARN_KC['mm_per_kN']:g} mm/kN" in lines[0] or \
+        f"beyond {WARN_KC['deg_per_kN']:g} deg/kN" in lines[0] or \
+        f"beyond {WARN_KC['deg_per_kNm']:g} deg/kNm" in lines[0]
+    assert bound and "e+" in lines[0]
+
+
+def _read_matrices(folder):
+    import csv
+    import json
+
+    data = json.loads((folder / "kc_matrix.json").read_text())
+    with (folder / "kc_matrix.csv").open() as fh:
+        rows = list(csv.DictReader(fh))
+    return data, rows
+
+
+def test_kc_writes_the_compliance_matrices(capsys, tmp_path):
+    """kc_matrix.json / .csv: per state the 6x6 at the contact point and at
+    the wheel center, read back: symmetric (Maxwell-Betti, mm with kN and mrad
+    with kN m), CSV equal to JSON, the kc.csv columns read from the matrix,
+    the wheel-center matrix the contact one moved along the upright, its
+    vertical row and column zero (the rig holds the wheel center's height)."""
+    import json
+
+    from suspkit.loads.kc import MATRIX_LOADS, MATRIX_RESPONSES
+
+    out = tmp_path / "kc"
+    result = run_cli(capsys, "kc", "hardpoints/ecoprt_front_bushed.toml", "--bump=-40:40",
+                     "--steps", "5", "--out", out)
+    assert result.code == 0, result.output
+    data, csv_rows = _read_matrices(out)
+    table = json.loads((out / "kc.json").read_text())["rows"]
+    meta = data["meta"]
+    assert meta["rows"] == list(MATRIX_RESPONSES) and meta["columns"] == list(MATRIX_LOADS)
+    assert "ISO 8855" in meta["frame"] and "mrad" in meta["units"] and "kN m" in meta["units"]
+    assert len(data["states"]) == len(table) == 5 and len(csv_rows) == 5 * 2 * 6
+    for state, row in zip(data["states"], table, strict=True):
+        assert state["travel_mm"] == row["travel_mm"]
+        G = np.array(state["contact"]["matrix"])
+        W = np.array(state["wheel_center"]["matrix"])
+        for M in (G, W):
+            assert M.shape == (6, 6)
+            np.testing.assert_allclose(M, M.T, rtol=0, atol=1e-9 * np.abs(M).max())
+        for point, M in (("contact", G), ("wheel_center", W)):
+            lines = [r for r in csv_rows if float(r["travel_mm"]) == state["travel_mm"]
+                     and r["point"] == point]
+            assert [r["response"] for r in lines] == list(MATRIX_RESPONSES)
+            np.testing.assert_array_equal(
+                [[float(r[f"per_{load}"]) for load in MATRIX_LOADS] for r in lines], M)
+        # the kc.csv columns from the matrix: rotations (mrad/kN) -> camber and toe
+        spin = np.array(state["spin_axis"])[None, :]
+        for load, k in (("lateral", 1), ("longitudinal", 0)):
+            camber, toe = metrics.camber_toe_rates_deg_per_mm(spin, G[3:, k][None, :] / 1e3, 1.0)
+            assert row[f"steer_per_{load}_deg_per_kN"] == pytest.approx(-toe[0], rel=1e-9)
+            assert row[f"camber_per_{load}_deg_per_kN"] == pytest.approx(camber[0], rel=1e-9)
+        _, toe = metrics.camber_toe_rates_deg_per_mm(spin, G[3:, 5][None, :] / 1e3, 1.0)
+        assert row["steer_per_aligning_deg_per_kNm"] == pytest.approx(-toe[0], rel=1e-9)
+        r = np.array(state["wheel_center"]["position_mm"]) - np.array(
+            state["contact"]["position_mm"])
+        moved = G[:3] + np.cross(G[3:].T / 1e3, r).T       # wheel center per load at contact
+        assert row["wheel_center_lateral_mm_per_kN"] == pytest.approx(moved[1, 1], rel=1e-9)
+        assert row["wheel_center_longitudinal_mm_per_kN"] == pytest.approx(moved[0, 0],
+                                                                           rel=1e-9)
+        # a unit load at the wheel center: the same as its force plus r x force at the contact
+        for k in range(3):
+            force = np.eye(3)[k]
+            wrench = np.concatenate([force, np.cross(r, force) / 1e3])     # kN, kN m
+            response = G @ wrench
+            at_center = response[:3] + np.cross(response[3:] / 1e3, r)
+            np.testing.assert_allclose(W[:3, k], at_center, rtol=1e-9,
+                                       atol=1e-9 * np.abs(W).max())
+        assert np.abs(W[2]).max() <= 1e-9 * np.abs(W).max()
+        assert np.abs(W[:, 2]).max() <= 1e-9 * np.abs(W).max()
 
 
 def test_design_chain_takes_the_compliance_steer(tmp_path):

@@ -482,16 +482,28 @@ def test_safe_case_names_write_their_files(capsys, tmp_path):
 @pytest.mark.parametrize("command", ["loads", "kc"])
 def test_corner_that_is_not_the_named_axles_is_refused(command, capsys, tmp_path):
     """Issue 21: the front corner with --axle rear got the rear axle's loads
-    and spring (Fz 1125 N instead of 1375 N): an error naming both."""
-    result = run_cli(capsys, command, "hardpoints/ecoprt_front.toml", "--vehicle",
-                     "hardpoints/ecoprt.toml", "--axle", "rear", "--out", tmp_path / "o")
-    assert result.code == 2, result.output
-    line = result.stderr.strip()
-    assert len(line.splitlines()) == 1
-    assert line.startswith("error: hardpoints/ecoprt_front.toml: --axle: not the rear corner "
-                           "of hardpoints/ecoprt.toml")
-    assert "ecoprt_rear.toml" in line and not (tmp_path / "o").exists()
-    ok = run_cli(capsys, command, "hardpoints/ecoprt_rear.toml", "--vehicle",
-                 "hardpoints/ecoprt.toml", "--axle", "rear", "--steps", "2",
-                 "--out", tmp_path / "r")
+    and spring (Fz 1125 N instead of 1375 N): an error naming both corners
+    and the vehicle. A variant of the axle's corner (the bushed front) stands
+    in for it."""
+    for corner in ("hardpoints/ecoprt_front.toml", "hardpoints/ecoprt_front_bushed.toml"):
+        result = run_cli(capsys, command, corner, "--vehicle", "hardpoints/ecoprt.toml",
+                         "--axle", "rear", "--out", tmp_path / "o")
+        assert result.code == 2, result.output
+        line = result.stderr.strip()
+        assert len(line.splitlines()) == 1
+        assert line.startswith(f"error: {corner}: --axle: its wheel center (x = 0 mm) is not "
+                               "at the rear axle of hardpoints/ecoprt.toml (x = -1778 mm")
+        assert "ecoprt_rear.toml" in line and not (tmp_path / "o").exists()
+    ok = run_cli(capsys, command, "hardpoints/ecoprt_front_bushed.toml", "--vehicle",
+                 "hardpoints/ecoprt.toml", "--axle", "front", "--case", "static", "--steps",
+                 "2", "--out", tmp_path / "f")
     assert ok.code == 0, ok.output
+    if command == "loads":
+        ok = run_cli(capsys, command, "hardpoints/ecoprt_rear.toml", "--vehicle",
+                     "hardpoints/ecoprt.toml", "--axle", "rear", "--steps", "2",
+                     "--out", tmp_path / "r")
+        assert ok.code == 0, ok.output
+        rows = json.loads((tmp_path / "r" / "static.json").read_text())["rows"]
+        assert rows[0]["fz_N"] == pytest.approx(
+            case_load(BUILTIN["static"], AxleLoading.of(load_vehicle("hardpoints/ecoprt.toml"),
+                                                        "rear")).load.fz_N)
