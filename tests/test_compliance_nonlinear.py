@@ -360,3 +360,50 @@ def test_the_compliant_equilibrium_balances_its_forces(name, rate, axial, fx, fy
     scale = max(np.abs(load.force_N).max(), abs(pre.spring_N), 1.0)
     assert np.abs(total).max() < 1e-7 * scale
     assert result.residual < 1e-6 * scale * 1000.0
+
+
+DOC_BUSHINGS = {       # the [bushings] example of docs/loads.md
+    "lca_front": {"radial_N_per_mm": 5000.0, "axial_N_per_mm": 1200.0},
+    "lca_rear": {"radial_N_per_mm": 3000.0, "axial_N_per_mm": 800.0,
+                 "torsional_Nm_per_deg": 0.5},
+    "uca_front": {"radial_N_per_mm": 4000.0, "axial_N_per_mm": 1000.0},
+    "uca_rear": {"radial_N_per_mm": 4000.0, "axial_N_per_mm": 1000.0},
+    "tie_rod_N_per_mm": 30000.0, "steering_N_per_mm": 10000.0}
+
+
+def _rig_force(scale: float, torsional: bool, load: WheelLoad) -> float:
+    import tomllib
+
+    from suspkit.hardpoints import corner_from_dict
+
+    data = tomllib.loads(open("hardpoints/ecoprt_front.toml").read())
+    data["bushings"] = {
+        k: ({kk: vv * scale for kk, vv in v.items() if torsional or "torsional" not in kk}
+            if isinstance(v, dict) else v * scale) for k, v in DOC_BUSHINGS.items()}
+    corner = corner_from_dict(data, source="doc")
+    linkage = Linkage(corner)
+    state = linkage.solve_path(0.0)[0]
+    _, pre = preloads(linkage, state, load)
+    return compliant_loads(corner, state, corner.extra["compliances"], load, pre).rig_force_N
+
+
+def test_rig_force_in_the_rigid_limit():
+    """Every rate x 10, 100, 1000 (the rigid limit): without torsional or
+    conical rates the rig's force falls as 1 / rate; with the docs example's
+    torsional rate on lca_rear it levels off (the torsional spring, stiffened
+    with the rest, holds part of the load that the spring's rigid-statics
+    force balances alone, and the rig takes it back). docs/loads.md states
+    the limit for the seed-002 front's static wheel load."""
+    from suspkit.loads.cases import BUILTIN, AxleLoading, case_load
+    from suspkit.vehicle import load_vehicle
+
+    load = case_load(BUILTIN["static"],
+                     AxleLoading.of(load_vehicle("hardpoints/ecoprt.toml"), "front")).load
+    free = [_rig_force(s, False, load) for s in (10.0, 100.0, 1000.0)]
+    assert free[0] / free[1] == pytest.approx(10.0, rel=1e-2)
+    assert free[1] / free[2] == pytest.approx(10.0, rel=1e-2)
+    held = [_rig_force(s, True, load) for s in (100.0, 1000.0, 10000.0)]
+    assert abs(held[2] - held[1]) < 0.01 * abs(held[2])
+    assert abs(held[2]) > 100.0 * abs(free[2])
+    docs = " ".join(open("docs/loads.md").read().split())
+    assert f"levels off at {held[2]:.3f} N" in docs

@@ -18,7 +18,10 @@ Under a load case the spring and the anti-roll bar's drop link carry the
 forces the rigid statics gives them at that state and load (constant-tension
 elements along their current lines, scaled with the load), so the tire load
 flows through the linkage and the bushings as on the car and the rig's
-reaction is zero in the rigid limit; the bar's lever is taken as fixed. The
+reaction is small: it vanishes in the rigid limit (all rates x k, k large)
+only without torsional and conical bushing rates; with them it levels off
+(the torsional springs hold part of what the spring's force balances
+alone). The bar's lever is taken as fixed. The
 K&C coefficients are the rig's incremental ones: the tangent at zero load,
 where spring and bar carry nothing (the travel is held). The compliance
 matrix at the contact patch is symmetric (Maxwell-Betti).
