@@ -70,7 +70,8 @@ def kc(
         sweep.matrices.write_json(stage / "kc_matrix.json", matrix_meta)
         png = figure_png(kc_figure(table))
         (stage / "kc.png").write_bytes(png)
-        (stage / "report.html").write_text(kc_report_html(table, png), encoding="utf-8")
+        links = ["kc.csv", "kc.json", "kc_matrix.csv", "kc_matrix.json"]
+        (stage / "report.html").write_text(kc_report_html(table, png, links), encoding="utf-8")
     strict.report(kc_warnings(table), strict=False)
     print(f"{corner.name} ({corner.type}, {file}): {n} states")
     print_notes(f"case {case}", table.meta.get("notes", []))

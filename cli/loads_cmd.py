@@ -127,22 +127,26 @@ def write_outputs(analysis: LoadsAnalysis, out: Path) -> list[Path]:
     """Per case CSV/JSON and PNG, envelope.csv/json and report.html, into the
     folder ``out`` (a run's staging folder, :class:`suspkit.files.OutputFolder`)."""
     written: list[Path] = []
-    figures = []
-    i0 = int(np.argmin(np.abs(analysis.motion.travel_mm)))
-    state = analysis.motion[i0]
+    png = figure_png(report.envelope_figure(analysis))
+    (out / "envelope.png").write_bytes(png)
+    written.append(out / "envelope.png")
+    figures = [("Member forces over travel, all cases", png)]
     for result in analysis.cases:
         table = result.table
         for suffix, write in (("csv", table.write_csv), ("json", table.write_json)):
             write(out / f"{table.name}.{suffix}")
             written.append(out / f"{table.name}.{suffix}")
+        i = report.peak_state(result)
+        state = analysis.motion[i]
         title = (f"{analysis.corner.name}: {result.case.name} ({result.case.summary()}), "
-                 f"travel {state.travel_mm:+g} mm")
-        fig = report.corner_figure(result.states[i0], state.points_mm, title, state.spin_axis,
+                 f"travel {state.travel_mm:+g} mm (its largest member force)")
+        fig = report.corner_figure(result.states[i], state.points_mm, title, state.spin_axis,
                                    analysis.corner.wheel_radius_mm)
         png = figure_png(fig)
         (out / f"{table.name}.png").write_bytes(png)
         written.append(out / f"{table.name}.png")
-        figures.append((f"{result.case.name} at {state.travel_mm:+g} mm", png))
+        figures.append((f"{result.case.name} at {state.travel_mm:+g} mm "
+                        "(its largest member force)", png))
     rows = report.envelope_rows(analysis)
     columns = list(rows[0]) if rows else []
     lines = [",".join(columns)] + [

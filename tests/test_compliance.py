@@ -366,3 +366,38 @@ def test_design_chain_takes_the_compliance_steer(tmp_path):
                                      source="v", base_dir=Path("hardpoints")), size=False)
     assert rigid.vehicle["understeer_lateral_force_compliance_deg_per_g"].value == 0.0
     assert any("lateral-force compliance" in n for n in rigid.notes)
+
+
+def test_kc_report_style(capsys, tmp_path):
+    """Issue 18: the kc page leaked ``rigid False`` and ``notes []``, titled
+    its panels with raw column names and had no y labels: now the registry's
+    labels, units and signs, the sweep page's style, a fixed figure layout."""
+    import re
+
+    from suspkit.fields import field
+    from suspkit.loads.kc import KC_COLUMNS, kc_sweep
+    from suspkit.loads.report import kc_figure
+
+    out = tmp_path / "kc"
+    result = run_cli(capsys, "kc", "hardpoints/ecoprt_front_bushed.toml", "--steps", "3",
+                     "--out", out)
+    assert result.code == 0, result.output
+    page = (out / "report.html").read_text()
+    text = re.sub(r"<[^>]+>", " ", re.sub(r"base64,[^\"]+", "", page))
+    for leak in ("rigid", "notes", "[]", "False", "_deg_per_kN"):
+        assert leak not in text, leak
+    for name in KC_COLUMNS:
+        f = field(name)
+        assert f.label != name.replace("_", " ") and f.unit in ("deg/kN", "deg/kN m", "mm/kN")
+        assert f"<td>{f.label}</td>" in page and f"<td>{f.unit}</td>" in page
+    assert "At travel +0 mm" in page and 'href="kc_matrix.json"' in page
+    from suspkit.hardpoints import load_corner
+
+    fig = kc_figure(kc_sweep(load_corner("hardpoints/ecoprt_front_bushed.toml"),
+                             np.array([-10.0, 0.0, 10.0])).table)
+    assert fig.get_layout_engine() is None
+    panels = [ax for ax in fig.axes if ax.get_visible()]
+    assert [ax.get_title() for ax in panels] == [field(n).label for n in KC_COLUMNS]
+    assert all(ax.get_ylabel() == f"[{field(n).unit}]" for ax, n in zip(panels, KC_COLUMNS,
+                                                                        strict=True))
+    assert all(ax.get_xlabel() == "wheel travel [mm]" for ax in panels)

@@ -507,3 +507,40 @@ def test_corner_that_is_not_the_named_axles_is_refused(command, capsys, tmp_path
         assert rows[0]["fz_N"] == pytest.approx(
             case_load(BUILTIN["static"], AxleLoading.of(load_vehicle("hardpoints/ecoprt.toml"),
                                                         "rear")).load.fz_N)
+
+
+def test_loads_figures_draw_every_state(ecoprt, capsys, tmp_path):
+    """Issue 18: the loads pictures showed the 0 mm state only, though the
+    envelope peaks at +-50 mm: envelope.png draws every member over travel
+    for every case with the envelope marked, and each case's picture is the
+    state of its largest member force; fixed layouts (no layout engine)."""
+    from suspkit.fields import field
+    from suspkit.loads.report import corner_figure, envelope_figure, peak_state
+
+    result = run_cli(capsys, "loads", "hardpoints/ecoprt_front.toml", "--vehicle",
+                     "hardpoints/ecoprt.toml", "--case", "static", "--case",
+                     "braking_cornering", "--out", tmp_path / "o")
+    assert result.code == 0, result.output
+    page = (tmp_path / "o" / "report.html").read_text()
+    assert (tmp_path / "o" / "envelope.png").read_bytes()[:4] == b"\x89PNG"
+    assert "Member forces over travel" in page and "braking_cornering at +50 mm" in page
+    vehicle, _ = ecoprt
+    analysis = analyze(vehicle.front.corner, [BUILTIN["static"], BUILTIN["braking_cornering"]],
+                       np.linspace(-50.0, 50.0, 11), vehicle=vehicle, axle="front")
+    fig = envelope_figure(analysis)
+    assert fig.get_layout_engine() is None
+    panels = [ax for ax in fig.axes if ax.get_visible()]
+    assert [ax.get_title() for ax in panels] == [field("tie_rod_N").label,
+                                                 field("spring_N").label]
+    tie = panels[0]
+    assert len(tie.get_lines()) == 2 + 2 + 1          # two cases, two markers, the zero line
+    env = next(e for e in analysis.envelope if e.member == "tie_rod")
+    xs = {float(line.get_xdata()[0]) for line in tie.get_lines() if len(line.get_xdata()) == 1}
+    assert xs == {env.tension.travel_mm, env.compression.travel_mm}
+    assert np.array_equal(tie.get_lines()[0].get_xdata(), np.linspace(-50.0, 50.0, 11))
+    result = analysis.cases[1]
+    i = peak_state(result)
+    biggest = max(abs(v) for s in result.states for v in s.members_N.values())
+    assert max(abs(v) for v in result.states[i].members_N.values()) == biggest
+    state = analysis.motion[i]
+    assert corner_figure(result.states[i], state.points_mm, "t").get_layout_engine() is None

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from suspkit.fields import register
 from suspkit.hardpoints import Corner
 from suspkit.linkage import Linkage, Motion
 from suspkit.loads.bushings import compliances_of
@@ -42,6 +43,12 @@ from suspkit.loads.results import CornerLoads
 from suspkit.loads.statics import Statics
 from suspkit.table import SweepTable
 from suspkit.vehicle import Vehicle
+
+# the member-force columns' words and units (suspkit.fields)
+for _member, _label in (("tie_rod", "tie-rod force"), ("rod", "push/pull-rod force"),
+                        ("arb_link", "bar drop-link force"), ("spring", "spring force"),
+                        ("damper", "damper force")):
+    register(f"{_member}_N", _label, "N", "+ = tension")
 
 
 @dataclass(frozen=True, eq=False)

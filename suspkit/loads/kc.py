@@ -41,6 +41,7 @@ import numpy as np
 
 from suspkit import metrics
 from suspkit.errors import SuspkitInputError
+from suspkit.fields import register
 from suspkit.hardpoints import Corner
 from suspkit.linkage import Linkage, Motion
 from suspkit.loads.bushings import Compliances, compliances_of
@@ -59,6 +60,27 @@ from suspkit.plausibility import PlausibilityWarning
 from suspkit.table import SweepTable
 
 KC_COLUMNS = [f.name for f in fields(KandC) if f.name not in ("travel_mm", "matrix")]
+# the K&C columns' words and units (suspkit.fields): per unit load at the contact point
+for _args in (
+    ("steer_per_lateral_deg_per_kN", "steer per lateral force", "deg/kN",
+     "+ = steer left per kN of Fy (+ = to the left)"),
+    ("steer_per_longitudinal_deg_per_kN", "steer per longitudinal force", "deg/kN",
+     "+ = steer left per kN of Fx (+ = forward)"),
+    ("steer_per_aligning_deg_per_kNm", "steer per aligning moment", "deg/kN m",
+     "+ = steer left per kN m of Mz (+ about +z)"),
+    ("camber_per_lateral_deg_per_kN", "camber per lateral force", "deg/kN",
+     "- = top in, per kN of Fy"),
+    ("camber_per_longitudinal_deg_per_kN", "camber per longitudinal force", "deg/kN",
+     "- = top in, per kN of Fx"),
+    ("wheel_center_lateral_mm_per_kN", "wheel-center lateral compliance", "mm/kN",
+     "y motion per kN of Fy"),
+    ("wheel_center_longitudinal_mm_per_kN", "wheel-center longitudinal compliance", "mm/kN",
+     "x motion per kN of Fx"),
+    ("camber_loaded_deg", "camber under the case", "deg", "- = top in; kinematic + compliant"),
+    ("toe_loaded_deg", "toe under the case", "deg", "+ = toe-in; kinematic + compliant"),
+    ("rig_force_N", "rig force", "N", "+ = up on the wheel center"),
+):
+    register(*_args)
 #: The compliance matrix's rows (responses) and columns (loads), module doc.
 MATRIX_RESPONSES = ("dx_mm", "dy_mm", "dz_mm", "rx_mrad", "ry_mrad", "rz_mrad")
 MATRIX_LOADS = ("fx_kN", "fy_kN", "fz_kN", "mx_kNm", "my_kNm", "mz_kNm")

@@ -10,10 +10,12 @@ import html
 import numpy as np
 from matplotlib.figure import Figure
 
+from suspkit.fields import Field, field
 from suspkit.loads.analysis import LoadsAnalysis
 from suspkit.loads.kc import KC_COLUMNS
 from suspkit.loads.results import MEMBER_ENDS, CornerLoads
-from suspkit.report import data_files_html, png_img_html
+from suspkit.report import SummaryRow, data_files_html, png_img_html
+from suspkit.report import report_html as sweep_style_html
 from suspkit.table import SweepTable
 
 TENSION, COMPRESSION, STRUCTURE, TIRE = "#c0392b", "#2471a3", "#7f8c8d", "#27ae60"
@@ -86,60 +88,120 @@ def corner_figure(loads: CornerLoads, points_mm: dict[str, np.ndarray], title: s
     fig.suptitle(f"{title}\nmembers: red tension, blue compression (width ~ force); "
                  f"arrows: force on the chassis and the tire force, "
                  f"{1.0 / scale:.1f} N per mm of drawing", fontsize=9)
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.1, top=0.84, wspace=0.2)
     return fig
+
+
+def _panel(ax, quantity: Field, x: Field) -> None:
+    """Title, y label and unit of one panel from the field registry."""
+    ax.set_title(quantity.label, fontsize=8)
+    ax.set_ylabel(f"[{quantity.unit or '-'}]", fontsize=7)
+    ax.set_xlabel(f"{x.label} [{x.unit}]", fontsize=7)
+    ax.grid(True, lw=0.3)
+    ax.tick_params(labelsize=7)
+
+
+def _grid(n: int, ncols: int, width: float, height: float, title: str):
+    """A figure of n panels in rows of ``ncols``, laid out once by fixed
+    margins (no layout engine: drawing it costs no re-layout)."""
+    rows = max(1, (n + ncols - 1) // ncols)
+    fig = Figure(figsize=(width * ncols, height * rows + 0.7), dpi=100)
+    axes = np.atleast_1d(fig.subplots(rows, ncols)).ravel()
+    top = 1.0 - 0.55 / (height * rows + 0.7)
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.5 / (height * rows + 0.7) + 0.02,
+                        top=top, wspace=0.35, hspace=0.75)
+    fig.suptitle(title, fontsize=10)
+    for ax in axes[n:]:
+        ax.set_visible(False)
+    return fig, axes
 
 
 def kc_figure(table: SweepTable) -> Figure:
     """One panel per K&C column of a :func:`~suspkit.loads.kc.kc_sweep` table
     against wheel travel (with the values about the loaded state), and the
-    kinematic + compliant camber and toe curves when the table has a load case."""
+    kinematic + compliant camber and toe curves when the table has a load
+    case; titles, labels and units from the field registry."""
     names = list(KC_COLUMNS)
     loaded = "toe_loaded_deg" in table
-    n = len(names) + (2 if loaded else 0)
-    rows = (n + 2) // 3
-    fig = Figure(figsize=(12, 2.6 * rows), dpi=100)
-    axes = fig.subplots(rows, 3).ravel()
-    x = table["travel_mm"]
-    for ax, name in zip(axes, names, strict=False):
-        ax.plot(x, table[name], label="at zero load")
-        if f"loaded_{name}" in table:
-            ax.plot(x, table[f"loaded_{name}"], label=f"about {table.meta['case']}")
-            ax.legend(fontsize=7)
-        ax.set_title(name, fontsize=8)
+    case = table.meta.get("case")
+    panels = [(field(n), [(n, "at zero load")] + ([(f"loaded_{n}", f"about {case}")]
+                                                  if f"loaded_{n}" in table else []))
+              for n in names]
     if loaded:
-        for ax, (kin, load) in zip(axes[len(names):], (("camber_deg", "camber_loaded_deg"),
-                                                        ("toe_deg", "toe_loaded_deg")),
-                                   strict=False):
-            ax.plot(x, table[kin], label="kinematic")
-            ax.plot(x, table[load], label=f"+ compliance ({table.meta['case']})")
-            ax.set_title(kin, fontsize=8)
-            ax.legend(fontsize=7)
-    for ax in axes:
-        ax.grid(True, lw=0.3)
-        ax.tick_params(labelsize=7)
-    for ax in axes[n:]:
-        ax.set_visible(False)
-    fig.supxlabel("wheel travel [mm]", fontsize=9)
-    fig.tight_layout()
+        panels += [(field(kin), [(kin, "kinematic"), (load, f"+ compliance ({case})")])
+                   for kin, load in (("camber_deg", "camber_loaded_deg"),
+                                     ("toe_deg", "toe_loaded_deg"))]
+    fig, axes = _grid(len(panels), 3, 4.0, 2.4,
+                      f"{table.meta.get('corner', '')}: compliance (K&C), per unit load at "
+                      "the contact point")
+    x = field("travel_mm")
+    for ax, (quantity, curves) in zip(axes, panels, strict=False):
+        for column, label in curves:
+            ax.plot(table[x.column], table[column], label=label, lw=1.3)
+        if len(curves) > 1:
+            ax.legend(fontsize=6)
+        _panel(ax, quantity, x)
     return fig
 
 
-def kc_report_html(table: SweepTable, png: bytes) -> str:
-    """The K&C report page: the table's meta, the values at the state nearest
-    design, and the figure embedded (no external files)."""
-    esc = html.escape
+def envelope_figure(analysis: LoadsAnalysis) -> Figure:
+    """Each member's axial force against wheel travel, one curve per case,
+    with its envelope's max tension and max compression marked: every state
+    of the run (the corner pictures show one)."""
+    members = [e for e in analysis.envelope if e.tension or e.compression]
+    fig, axes = _grid(max(len(members), 1), min(max(len(members), 1), 3), 4.2, 2.8,
+                      f"{analysis.corner.name}: member forces over travel, all cases "
+                      "(markers: the envelope)")
+    x = field("travel_mm")
+    for ax, env in zip(axes, members, strict=False):
+        column = f"{env.member}_N"
+        for result in analysis.cases:
+            ax.plot(result.table[x.column], result.table[column], lw=1.1,
+                    label=result.case.name)
+        for ext, marker in ((env.tension, "^"), (env.compression, "v")):
+            if ext is not None:
+                ax.plot(ext.travel_mm, ext.value_N, marker, color="black", ms=6)
+                right = ext.travel_mm > float(np.mean(result.table[x.column]))
+                ax.annotate(f"{ext.value_N:.0f} ({ext.case})", (ext.travel_mm, ext.value_N),
+                            fontsize=6, xytext=(-4 if right else 4, 3),
+                            textcoords="offset points", ha="right" if right else "left")
+        ax.axhline(0.0, color="#999", lw=0.5)
+        _panel(ax, field(column), x)
+    if members:
+        axes[0].legend(fontsize=6, ncol=2)
+    return fig
+
+
+def peak_state(result) -> int:
+    """The state of a case where its largest member force (magnitude) is."""
+    forces = np.array([[abs(v) for v in s.members_N.values()] for s in result.states])
+    return int(np.unravel_index(np.argmax(forces), forces.shape)[0]) if forces.size else 0
+
+
+def kc_report_html(table: SweepTable, png: bytes, links: list[str]) -> str:
+    """The K&C report page in the sweep's style (:func:`suspkit.report.report_html`):
+    the table's inputs and conventions, the values at the state nearest
+    design with their labels, units and signs from the field registry, the
+    figure embedded and the data files."""
     i0 = int(np.argmin(np.abs(table["travel_mm"])))
-    rows = "".join(f"<tr><td>{esc(k)}</td><td>{table[k][i0]:.5g}</td></tr>"
-                   for k in KC_COLUMNS)
-    meta = "".join(f"<tr><th>{esc(str(k))}</th><td>{esc(str(v))}</td></tr>"
-                   for k, v in table.meta.items())
-    return ("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
-            f"<title>{esc(table.meta['corner'])}: K&amp;C</title></head><body>"
-            f"<h1>{esc(table.meta['corner'])}: compliance (K&amp;C)</h1><table>{meta}</table>"
-            f"<h2>At travel {table['travel_mm'][i0]:+g} mm</h2><table>{rows}</table>"
-            + png_img_html(png, "K&C curves") +
-            "<p><a href=\"kc.csv\">kc.csv</a> <a href=\"kc.json\">kc.json</a></p></body></html>")
+    meta = {k: v for k, v in table.meta.items() if k in KC_META and v not in (None, "")}
+    if table.meta.get("notes"):
+        meta["states without a compliant equilibrium"] = (
+            f"{len(table.meta['notes'])}; first at {table.meta['notes'][0]}")
+    summary = [SummaryRow(f.label, f"{table[f.column][i0]:.4g}", f.unit, f.note)
+               for f in map(field, KC_COLUMNS)]
+    title = f"{table.meta['corner']}: compliance (K&C)"
+    page = sweep_style_html(title=title, meta=meta, summary=summary, figures=[(table, png)],
+                            links=links)
+    # the sweep page's headings, named for K&C
+    return page.replace("<h2>Design point</h2>",
+                        f"<h2>At travel {table['travel_mm'][i0]:+g} mm</h2>", 1).replace(
+        "<h2>Kc sweep", "<h2>K&amp;C over travel", 1)
+
+
+#: The kc table's meta shown on its page, in order.
+KC_META = ("file", "corner", "type", "frame", "units", "signs", "support", "case",
+           "magnitudes")
 
 
 def envelope_rows(analysis: LoadsAnalysis) -> list[dict]:
