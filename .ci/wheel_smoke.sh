@@ -20,7 +20,7 @@ run validate ecoprt.toml
 run design ecoprt.toml --out design.json
 run sweep ecoprt_front.toml --out sweep
 run loads ecoprt_front.toml --vehicle ecoprt.toml --out loads
-# KC_SMOKE
+run kc ecoprt_front_bushed.toml --out kc
 run simulate ghike_shim.toml --maneuver ramp-steer --out sim14
 run simulate heavy_truck.toml --maneuver sine-slalom --steer-deg 2 --model heavy-6dof-m2 --out heavy
 run simulate hydropneumatic_truck.toml --maneuver steady-turn --out hydro
