@@ -204,6 +204,84 @@ def _exchange(a: Path, b: Path) -> bool:
     return done == 0
 
 
+def _missing_folders(path: Path, folders: list[Path]) -> list[Path]:
+    """The ``folders`` (``path`` or its parents, innermost first) that do not
+    exist yet, up to the first that does; one that is a file is an error."""
+    missing = []
+    for folder in folders:
+        if folder.exists() or folder.is_symlink():
+            if not folder.is_dir():
+                raise _fail(path, f"cannot write: {folder} is a file")
+            break
+        missing.append(folder)
+    return missing
+
+
+def _make_folders(path: Path, folders: list[Path]) -> list[Path]:
+    """Make the missing ``folders`` (outermost first); the ones made."""
+    made = []
+    for folder in reversed(_missing_folders(path, folders)):
+        folder.mkdir()
+        made.append(folder)
+    return made
+
+
+def _remove_folders(made: list[Path]) -> None:
+    """Remove folders :func:`_make_folders` made, innermost first, if empty."""
+    for folder in reversed(made):
+        with contextlib.suppress(OSError):
+            folder.rmdir()
+
+
+class OutputFiles:
+    """A run's output files written one by one into the folder ``path``, which
+    must exist while the run works (a study keeps its live store in it):
+    :meth:`check` applies the overwrite policy to every name the run may write
+    before any work (nothing is created), :meth:`make` makes the folder and its
+    missing parents, :meth:`write` writes one file atomically and records it in
+    the folder's manifest, :meth:`discard` removes the folders :meth:`make` made
+    when the run leaves nothing in them."""
+
+    def __init__(self, path: Path, names: tuple[str, ...], *, option: str = "--out",
+                 force: bool = False, inputs: tuple[Path, ...] = ()):
+        self.path = Path(path)
+        self.names = names
+        self.option = option
+        self.force = force
+        self.inputs = inputs
+        self._created: list[Path] = []
+
+    def check(self) -> None:
+        path = self.path
+        if path.exists() or path.is_symlink():
+            if not path.is_dir():
+                raise _fail(path, f"exists and is not a folder: {self.option} names a folder")
+            for name in self.names:
+                check_output_file(path / name, option=self.option, force=self.force,
+                                  inputs=self.inputs)
+            return
+        missing = _missing_folders(path, [path, *path.parents])
+        parent = (missing[-1] if missing else path).parent
+        if not os.access(parent, os.W_OK | os.X_OK):
+            raise _fail(path, f"cannot write: the folder {parent} is not writable")
+
+    def make(self) -> None:
+        try:
+            self._created += _make_folders(self.path, [self.path, *self.path.parents])
+        except OSError as err:
+            raise _os_error(self.path, err) from None
+
+    def write(self, name: str, data: bytes | str) -> Path:
+        if name not in self.names:
+            raise ValueError(f"{name} is not one of this run's outputs")
+        return write_output_file(self.path / name, data, option=self.option, force=self.force,
+                                 inputs=self.inputs)
+
+    def discard(self) -> None:
+        _remove_folders(self._created)
+        self._created = []
+
+
 class OutputFolder:
     """A run's set of output files, written as one: ``with OutputFolder(out, ...) as
     stage:`` write every file into ``stage``; on a clean exit the set replaces the
@@ -266,21 +344,10 @@ class OutputFolder:
             self._swap = False
 
     def _make_parents(self) -> None:
-        missing = []
-        for parent in self.path.parents:
-            if parent.exists() or parent.is_symlink():
-                if not parent.is_dir():
-                    raise _fail(self.path, f"cannot write: {parent} is a file")
-                break
-            missing.append(parent)
-        for parent in reversed(missing):
-            parent.mkdir()
-            self._created.append(parent)
+        self._created += _make_folders(self.path, list(self.path.parents))
 
     def _remove_created(self) -> None:
-        for parent in reversed(self._created):
-            with contextlib.suppress(OSError):
-                parent.rmdir()
+        _remove_folders(self._created)
 
     def __exit__(self, kind, error, trace) -> None:
         try:

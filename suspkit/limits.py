@@ -15,6 +15,13 @@ from suspkit.errors import SuspkitInputError
 
 #: sweep: states over all requested sweeps (a grid counts steps^2); ``--max-states``.
 MAX_STATES = 250_000
+#: study: evaluations a study file asks for (optimize: starts x the
+#: least-squares budget of each start; tolerance: samples, twice with a nudge;
+#: doe: samples, Saltelli's N (d + 2)); about 2-20 ms each; ``--max-evaluations``.
+MAX_STUDY_EVALUATIONS = 50_000
+#: sensitivity: states over the requested sweeps (about 11 ms and 55 kB of
+#: derivatives each); ``--max-states``.
+MAX_SENSITIVITY_STATES = 2_001
 #: simulate --vary: variants in a batch; ``--max-batch``.
 MAX_BATCH = 2_000
 #: simulate: the fastest wheel-hop mode (wheel and tire rates and the bar against
@@ -27,13 +34,14 @@ BATCH_STEP_S = 5e-3
 STABLE_LAMBDA_H = 2.5
 
 
-def check_cap(value: float, cap: float, *, what: str, key: str, option: str) -> None:
+def check_cap(value: float, cap: float, *, what: str, key: str, option: str,
+              source: str | None = None) -> None:
     """Raise unless ``value`` <= ``cap``: ``what`` describes the value (a sentence
-    fragment with the number), ``key`` the option that asked for it, ``option`` the
-    flag that raises the cap."""
+    fragment with the number), ``key`` the option (or, with ``source``, the file's
+    key) that asked for it, ``option`` the flag that raises the cap."""
     if value > cap:
         raise SuspkitInputError(f"{what}, over the cap of {cap:g} (raise it with {option})",
-                                key=key)
+                                source=source, key=key)
 
 
 def parse_cap(text: str | None, default: float, option: str, *, integer: bool = True) -> float:

@@ -34,6 +34,7 @@ from suspkit.study.store import Store
 START_STRIDE = 1_000_000      # optimize: index = start * START_STRIDE + evaluation
 NUDGE_BASE = 10 ** 9          # tolerance: the nudged nominal's samples from here
 FINAL = START_STRIDE - 1      # the start's result
+OPTIMIZE_BUDGET = 60          # least-squares evaluations per start, at most
 Z95 = 1.959963984540054
 
 
@@ -150,12 +151,30 @@ def optimize_start(study: Study, start: tuple[int, list[float]]) -> list[Evaluat
     fit = least_squares(lambda x: at(x).residual, np.asarray(x0, float),
                         jac=lambda x: at(x).jacobian, bounds=(study.lower, study.upper),
                         method="trf", x_scale="jac", ftol=1e-14, xtol=1e-14, gtol=1e-14,
-                        max_nfev=60)
+                        max_nfev=OPTIMIZE_BUDGET)
     final = at(fit.x)
     result = Evaluation(number * START_STRIDE + FINAL, final.x, final.status,
                         final.message or f"least_squares: {fit.message}", final.residual,
                         final.values)
     return [*history, result]
+
+
+def planned_evaluations(study: Study) -> tuple[int, str, str]:
+    """(the most evaluations the study can take, the file key that sets it, what
+    it is): optimize starts x :data:`OPTIMIZE_BUDGET`, tolerance samples (twice
+    with a nudge), doe samples (Saltelli-Sobol: N (d + 2))."""
+    if study.mode == "optimize":
+        return (study.starts * OPTIMIZE_BUDGET, "optimize.starts",
+                f"{study.starts} starts of up to {OPTIMIZE_BUDGET} evaluations")
+    if study.mode == "tolerance":
+        n = study.samples * (2 if study.nudge else 1)
+        return n, "tolerance.samples", f"{study.samples} samples" + (
+            " about two nominals (nudge)" if study.nudge else "")
+    if study.doe_method == "sobol":
+        d = len(study.variables)
+        return (study.samples * (d + 2), "doe.samples",
+                f"Saltelli-Sobol of {study.samples} x ({d} variables + 2)")
+    return study.samples, "doe.samples", f"{study.samples} samples"
 
 
 def _batches(items: list, size: int) -> list[list]:

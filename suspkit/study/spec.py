@@ -152,6 +152,28 @@ def _pair(read: Reader, table: dict, key: str, prefix: str, default=None) -> tup
     return low, high
 
 
+def _whole(read: Reader, table: dict, key: str, prefix: str, default: int,
+           bounds: tuple[int, int]) -> int:
+    """A whole number within ``bounds`` (``default`` when absent); 3.7 is an error,
+    not 3."""
+    value = read.number(table, key, prefix, required=False, default=default, bounds=bounds)
+    if value != int(value):
+        read.fail(f"{prefix}.{key}", f"must be a whole number, got {value:g}")
+    return int(value)
+
+
+def _unique_names(read: Reader, variables: list[Variable], declared: int) -> None:
+    """Two variables of one name are an error (history.csv names columns by them)."""
+    seen: dict[str, int] = {}
+    for i, v in enumerate(variables):
+        if v.name in seen:
+            where = (f"variable[{i}].name" if i < declared
+                     else "tolerance.preset")
+            read.fail(where, f"{v.name!r} names another variable (variable[{seen[v.name]}]): "
+                      "give each variable its own name")
+        seen[v.name] = i
+
+
 def _array_of_tables(read: Reader, data: dict, key: str) -> list[dict]:
     value = data.get(key, [])
     if not isinstance(value, list) or not all(isinstance(t, dict) for t in value):
@@ -275,8 +297,7 @@ def load_study(path: str | Path) -> Study:
     sweep_table = read.table(data, "sweep", required=False)
     read.keys(sweep_table, ("bump_mm", "steps", "roll_deg", "rack_mm"), "sweep")
     bump = _pair(read, sweep_table, "bump_mm", "sweep", [-50.0, 50.0])
-    steps = int(read.number(sweep_table, "steps", "sweep", required=False, default=11,
-                            bounds=(2, 401)))
+    steps = _whole(read, sweep_table, "steps", "sweep", 11, (2, 401))
     travel = np.linspace(*bump, steps)
     sweep_inputs = {"bump": travel,
                     "roll": np.linspace(*_pair(read, sweep_table, "roll_deg", "sweep",
@@ -293,6 +314,7 @@ def load_study(path: str | Path) -> Study:
     read.keys(sections["doe"], ("method", "samples", "seed"), "doe")
     variables = [_variable(read, corner, table, f"variable[{i}]")
                  for i, table in enumerate(_array_of_tables(read, data, "variable"))]
+    declared = len(variables)
     if "preset" in sections["tolerance"]:
         preset = read.choice(sections["tolerance"], "preset", PRESETS_MM, "tolerance",
                              what="preset")
@@ -304,6 +326,7 @@ def load_study(path: str | Path) -> Study:
         read.fail("tolerance.nudge", f"must be true or false, got {nudge!r}")
     if not variables:
         read.fail("variable", "needs at least one [[variable]] (or a [tolerance] preset)")
+    _unique_names(read, variables, declared)
 
     columns: dict[str, list[str]] = {}
     references: dict[tuple[str, str], dict] = {}
@@ -372,11 +395,10 @@ def load_study(path: str | Path) -> Study:
                                  read.positive(table, "min_mm", prefix)))
 
     own = sections[mode]
-    starts = int(read.number(sections["optimize"], "starts", "optimize", required=False,
-                             default=4, bounds=(1, 10000)))
-    samples = int(read.number(own, "samples", mode, required=False,
-                              default=256 if mode == "tolerance" else 64, bounds=(2, 10 ** 6)))
-    seed = int(read.number(own, "seed", mode, required=False, default=0, bounds=(0, 2 ** 31)))
+    starts = _whole(read, sections["optimize"], "starts", "optimize", 4, (1, 10000))
+    samples = _whole(read, own, "samples", mode, 256 if mode == "tolerance" else 64,
+                     (2, 10 ** 6))
+    seed = _whole(read, own, "seed", mode, 0, (0, 2 ** 31))
     method = read.choice(sections["doe"], "method", ("lhs", "sobol"), "doe", default="lhs",
                          what="method")
     return Study(name=read.string(data, "name", default=path.stem), source=source,

@@ -2,14 +2,17 @@
 per finished evaluation written as it arrives, so a killed worker or a killed
 study loses nothing and a resumed study continues from what is stored.
 
-Table ``evaluations``: index (primary key), status, message, cost, x,
-residual and values (JSON). Table ``meta``: the study's fingerprint, so a
-store is never resumed by a different study.
+Table ``evaluations``: ``index`` (primary key), ``status``, ``message``,
+``cost``, ``x``, ``residual`` and ``values`` (JSON lists), the names of
+``history.csv`` and ``history.parquet`` (a store of an older suspkit, with
+``idx`` / ``vals``, is renamed on opening). Table ``meta``: the study's
+fingerprint, so a store is never resumed by a different study.
 """
 
 from __future__ import annotations
 
 import csv
+import io
 import json
 import sqlite3
 from pathlib import Path
@@ -38,16 +41,21 @@ class Store:
         self.path = Path(path)
         existed = self.path.exists()
         if existed and not resume:
-            raise SuspkitInputError("holds a study already: pass --resume to continue it, or "
-                                    "choose another --out", source=str(self.path))
+            raise SuspkitInputError("holds a study already: pass --resume to continue it, "
+                                    "--force to start it over, or choose another --out",
+                                    source=str(self.path))
         try:
             self.db = sqlite3.connect(self.path)
             self.db.execute("PRAGMA journal_mode=WAL")
             self.db.execute("PRAGMA synchronous=NORMAL")
             self.db.execute("CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT)")
             self.db.execute(
-                "CREATE TABLE IF NOT EXISTS evaluations (idx INTEGER PRIMARY KEY, status TEXT, "
-                "message TEXT, cost REAL, x TEXT, residual TEXT, vals TEXT)")
+                'CREATE TABLE IF NOT EXISTS evaluations ("index" INTEGER PRIMARY KEY, '
+                'status TEXT, message TEXT, cost REAL, x TEXT, residual TEXT, "values" TEXT)')
+            columns = {r[1] for r in self.db.execute("PRAGMA table_info(evaluations)")}
+            for old, new in (("idx", "index"), ("vals", "values")):
+                if old in columns:
+                    self.db.execute(f'ALTER TABLE evaluations RENAME COLUMN {old} TO "{new}"')
             row = self.db.execute("SELECT value FROM meta WHERE key='fingerprint'").fetchone()
         except sqlite3.DatabaseError as err:
             raise SuspkitInputError(f"not a study store ({err})", source=str(self.path)) from None
@@ -55,8 +63,16 @@ class Store:
             self.db.execute("INSERT INTO meta VALUES ('fingerprint', ?)", (fingerprint,))
             self.db.commit()
         elif row[0] != fingerprint:
-            raise SuspkitInputError("holds another study (its file or corner changed): choose "
-                                    "another --out", source=str(self.path))
+            self.db.close()
+            raise SuspkitInputError("holds another study (its file or corner changed): "
+                                    "--force starts this one over, or choose another --out",
+                                    source=str(self.path))
+
+    @staticmethod
+    def remove(path: Path) -> None:
+        """Delete a store and its WAL side files."""
+        for name in (path.name, f"{path.name}-wal", f"{path.name}-shm", f"{path.name}-journal"):
+            Path(path.parent / name).unlink(missing_ok=True)
 
     def close(self) -> None:
         self.db.close()
@@ -71,13 +87,13 @@ class Store:
                                 rows)
 
     def indices(self) -> set[int]:
-        return {r[0] for r in self.db.execute("SELECT idx FROM evaluations")}
+        return {r[0] for r in self.db.execute('SELECT "index" FROM evaluations')}
 
     def evaluations(self) -> list[Evaluation]:
         """Every stored evaluation, by index."""
         out = []
         for idx, status, message, _, x, residual, vals in self.db.execute(
-                "SELECT * FROM evaluations ORDER BY idx"):
+                'SELECT * FROM evaluations ORDER BY "index"'):
             out.append(Evaluation(idx, np.array(json.loads(x)), status, message,
                                   np.array(json.loads(residual)),
                                   tuple(np.array(v) for v in json.loads(vals))))
@@ -104,12 +120,12 @@ class Store:
         pq.write_table(pa.table(columns), sink)
         return sink.getvalue().to_pybytes()
 
-    def export_csv(self, path: Path, variable_names: list[str]) -> None:
-        """The evaluation history as CSV: index, status, cost, variables, message."""
-        with open(path, "w", newline="", encoding="utf-8") as handle:
-            writer = csv.writer(handle)
-            writer.writerow(["index", "status", "cost", *variable_names, "message"])
-            for e in self.evaluations():
-                cost = "" if e.status != "ok" else f"{e.cost:.10g}"
-                writer.writerow([e.index, e.status, cost, *(f"{v:.10g}" for v in e.x),
-                                 e.message])
+    def export_csv(self, variable_names: list[str]) -> str:
+        """The evaluation history as CSV text: index, status, cost, variables, message."""
+        handle = io.StringIO(newline="")
+        writer = csv.writer(handle)
+        writer.writerow(["index", "status", "cost", *variable_names, "message"])
+        for e in self.evaluations():
+            cost = "" if e.status != "ok" else f"{e.cost:.10g}"
+            writer.writerow([e.index, e.status, cost, *(f"{v:.10g}" for v in e.x), e.message])
+        return handle.getvalue()

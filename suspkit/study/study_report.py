@@ -1,7 +1,13 @@
 """Outputs of a finished study: the best design as a hardpoint file, a
 before/after figure (targeted curves of the start and the best design, target
 bands shaded), the moved points in mm, whether the variables are
-identifiable, and a text summary per mode."""
+identifiable, a text summary per mode that says whether the targets are met,
+and the report page.
+
+Targets met (the exit code, ``suspkit study``: 0 met, 3 not met): optimize and
+doe: a feasible candidate exists and the best one is within every target's
+tolerance at every state; tolerance: a feasible sample exists (the yield is
+the answer, whatever its value)."""
 
 from __future__ import annotations
 
@@ -9,7 +15,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from suspkit.hardpoints import corner_to_dict
-from suspkit.report import figure_png
+from suspkit.report import figure_png, page_html, png_img_html
 from suspkit.study.evaluate import candidate, evaluate
 from suspkit.study.runner import StudyResult
 from suspkit.study.spec import Study
@@ -69,6 +75,27 @@ def before_after_png(study: Study, result: StudyResult) -> bytes:
     return figure_png(fig)
 
 
+def targets_met(study: Study, result: StudyResult) -> bool:
+    """Whether the study's answer meets its targets (module docstring)."""
+    if result.mode == "tolerance":
+        return result.evaluations > result.infeasible
+    return result.best is not None and not _missed(study, result.best)
+
+
+def _missed(study: Study, best) -> list[str]:
+    """The columns of the targets the evaluation ``best`` misses."""
+    return [t.column for t, v in zip(study.targets, best.values, strict=True)
+            if not np.all(np.abs(v - t.values) <= t.tolerance)]
+
+
+def _state(study: Study, t, i: int) -> str:
+    """Where state ``i`` of target ``t`` is: " at travel +20 mm" ('' for a scalar)."""
+    if t.kind != "curve":
+        return ""
+    name, unit = INPUTS[t.sweep]
+    return f" at {name.rsplit('_', 1)[0]} {study.inputs(t.sweep)[t.states[i]]:+g} {unit}"
+
+
 def summary_lines(study: Study, result: StudyResult) -> list[str]:
     lines = [f"{study.name}: {study.mode}, {len(study.variables)} variables, "
              f"{result.evaluations} evaluations ({result.infeasible} infeasible)"]
@@ -76,16 +103,18 @@ def summary_lines(study: Study, result: StudyResult) -> list[str]:
         lo, hi = result.yield_ci
         lines.append(f"yield {100 * result.yield_fraction:.1f} % (95 % CI {100 * lo:.1f}.."
                      f"{100 * hi:.1f} %)")
+        if result.evaluations == result.infeasible:
+            lines.append("no feasible sample: targets not met")
         for t, mc, lin, share in zip(study.targets, result.mc_variance, result.linear_variance,
                                      result.attribution, strict=True):
             i = int(np.argmax(lin))
             top = int(np.argmax(share[i]))
-            name, unit = INPUTS[t.sweep]
-            where = (f" (at {name} {study.inputs(t.sweep)[t.states[i]]:+g} {unit})"
-                     if t.kind == "curve" else "")
-            lines.append(f"  {t.column}: std MC {np.sqrt(mc[i]):.4g}, linearised "
-                         f"{np.sqrt(lin[i]):.4g}{where}; "
-                         f"{100 * share[i, top]:.0f} % from {study.variables[top].name}")
+            sampled = (f"std MC {np.sqrt(mc[i]):.4g}" if np.isfinite(mc[i])
+                       else "std MC - (fewer than 2 feasible samples)")
+            source = (f"{100 * share[i, top]:.0f} % from {study.variables[top].name}"
+                      if lin[i] > 0 else "no variable moves it")
+            lines.append(f"  {t.column}: {sampled}, linearised {np.sqrt(lin[i]):.4g}"
+                         f"{_state(study, t, i)}; {source}")
         if result.nudge is not None:
             n = result.nudge
             lo, hi = n.yield_ci
@@ -98,12 +127,17 @@ def summary_lines(study: Study, result: StudyResult) -> list[str]:
                     lines.append(f"  nudge {v.name}: {value:+.4f} {v.unit}")
         return lines
     if result.best is None:
-        lines.append("no feasible candidate")
+        lines.append("no feasible candidate: targets not met")
         return lines
     lines.append(f"best cost {result.best.cost:.6g} at index {result.best.index}")
     for t, v in zip(study.targets, result.best.values, strict=True):
-        lines.append(f"  {t.column}: max |error| {np.max(np.abs(v - t.values)):.4g} "
-                     f"(tolerance {t.tolerance:g})")
+        error = np.abs(v - t.values)
+        i = int(np.argmax(error))
+        lines.append(f"  {t.column}: max |error| {error[i]:.4g}{_state(study, t, i)} "
+                     f"(tolerance {t.tolerance:g}){'' if error[i] <= t.tolerance else ': not met'}")
+    missed = _missed(study, result.best)
+    lines.append("targets met" if not missed else
+                 f"targets not met: {', '.join(missed)} outside the tolerance")
     for point, d in moved_points(study, result.best.x).items():
         lines.append(f"  moved {point}: [{d[0]:+.3f}, {d[1]:+.3f}, {d[2]:+.3f}] mm")
     if result.mode == "optimize":
@@ -119,3 +153,17 @@ def summary_lines(study: Study, result: StudyResult) -> list[str]:
                                                                     found["S1"], strict=True))
             lines.append(f"  {output}: {text}")
     return lines
+
+
+def report_html(study: Study, result: StudyResult, lines: list[str],
+                figures: dict[str, bytes], links: list[str]) -> str:
+    """The study's report page: the summary, the figures, the data files."""
+    import html
+
+    meta = {"study": study.source, "corner": study.corner.source, "mode": study.mode,
+            "variables": len(study.variables), "targets": len(study.targets),
+            "targets met": "yes" if targets_met(study, result) else "no"}
+    body = ["<h2>Summary</h2><pre>" + html.escape("\n".join(lines)) + "</pre>"]
+    body += [f"<h2>{html.escape(name)}</h2>{png_img_html(png, name)}"
+             for name, png in figures.items()]
+    return page_html(f"{study.name}: {study.mode} study", meta, body, links)
