@@ -186,6 +186,9 @@ def _run_and_write(spec, store, executor, batch_size: int, outputs: OutputFiles,
     print("wrote:")
     for path in written:
         print(f"  {path}")
+    warning = study_report.doe_sample_warning(spec)
+    if warning is not None:
+        print(f"warning: {spec.source}: {warning}", file=sys.stderr)
     return study_report.targets_met(spec, result)
 
 

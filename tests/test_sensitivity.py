@@ -156,10 +156,56 @@ def test_sensitivity_cli_writes_tables_and_figures(capsys, tmp_path):
     assert "deg/m per mm" in result.stdout
     names = sorted(p.name for p in tmp_path.iterdir() if not p.name.startswith("."))
     assert names == ["bump_heatmap.png", "bump_ranked.csv", "bump_sensitivities.csv",
-                     "bump_tornado_camber_gain_deg_per_mm.png"]
+                     "bump_tornado_camber_gain_deg_per_mm.png", "report.html"]
     lines = (tmp_path / "bump_sensitivities.csv").read_text().splitlines()
     sens = bump_sensitivity(load_corner(HP / "ecoprt_front.toml"), np.linspace(-30, 30, 5))
     assert len(lines) == 1 + sens.derivative.size
+    page = (tmp_path / "report.html").read_text()
+    assert page.count("<img") == 2 and 'href="bump_sensitivities.csv"' in page
+    assert "camber gain is moved most by" in page
+
+
+def test_sensitivity_cells_without_a_value_are_documented_nulls(capsys, tmp_path):
+    """The EcoPRT's steer sweep has no Ackermann straight ahead, its bump sweep
+    no side-view swing arm at +45 mm: those cells are empty with the reason,
+    every other cell a finite number."""
+    import csv
+
+    from cli_run import run_cli
+
+    result = run_cli(capsys, "sensitivity", HP / "ecoprt.toml", "--steer=-20:20",
+                     "--bump=-45:45", "--steps", "7", "--out", tmp_path)
+    assert result.code == 0, result.output
+    nulls = {}
+    for kind in ("bump", "steer"):
+        with open(tmp_path / f"{kind}_sensitivities.csv", newline="") as handle:
+            for row in csv.DictReader(handle):
+                if row["note"]:
+                    assert row["value"] == "" and row["derivative"] == ""
+                    nulls[kind, row["column"], row["input"]] = row["note"]
+                else:
+                    assert np.isfinite(float(row["value"])) and np.isfinite(
+                        float(row["derivative"]))
+    assert nulls
+    for (kind, column, x), note in nulls.items():
+        if column.startswith("ackermann"):
+            assert kind == "steer" and float(x) == 0.0 and "straight ahead" in note
+        else:
+            assert "instant center at infinity" in note
+
+
+def test_sensitivity_states_are_capped(capsys, tmp_path):
+    from cli_run import run_cli
+
+    result = run_cli(capsys, "sensitivity", HP / "ecoprt_front.toml", "--steps", "10001",
+                     "--out", tmp_path / "o")
+    assert result.code == 2 and len(result.stderr.strip().splitlines()) == 1
+    assert ("--steps: 1 sweep(s) of 10001 states are 10001 states, over the cap of 2001 "
+            "(raise it with --max-states)") in result.stderr
+    assert not (tmp_path / "o").exists()
+    raised = run_cli(capsys, "sensitivity", HP / "ecoprt_front.toml", "--steps", "3",
+                     "--steer=-5:5", "--max-states", "5", "--out", tmp_path / "o")
+    assert raised.code == 2 and "2 sweep(s) of 3 states are 6 states" in raised.stderr
 
 
 @pytest.mark.parametrize("options, message", [

@@ -31,14 +31,33 @@ def key_columns(sens: Sensitivity) -> list[str]:
     return present or list(sens.columns)
 
 
+#: the note of a cell with no value or no derivative (written empty)
+NO_VALUE = {"ackermann": "no value: Ackermann is 0/0 straight ahead",
+            "": "no value: an instant center at infinity (the swing arm through infinity)"}
+NO_DERIVATIVE = "no derivative at this state"
+
+
+def null_note(column: str, value: float, derivative: float) -> str:
+    """Why a cell of the long table is empty ('' when both numbers are finite)."""
+    if not np.isfinite(value):
+        return NO_VALUE["ackermann" if column.startswith("ackermann") else ""]
+    return "" if np.isfinite(derivative) else NO_DERIVATIVE
+
+
 def derivative_rows(sens: Sensitivity) -> list[list]:
-    """Long table: input, column, parameter, value of the column, derivative."""
+    """Long table: input, column, parameter, value of the column, derivative,
+    note; where the column has no value (Ackermann straight ahead, an instant
+    center at infinity) value and derivative are empty (null) and the note
+    says why."""
     rows = []
     for i, x in enumerate(sens.inputs):
         for k, col in enumerate(sens.columns):
+            value = float(sens.values[i, k])
             for j, par in enumerate(sens.parameters.names):
-                rows.append([float(x), col, par, float(sens.values[i, k]),
-                             float(sens.derivative[i, k, j])])
+                d = float(sens.derivative[i, k, j])
+                note = null_note(col, value, d)
+                rows.append([float(x), col, par, value if np.isfinite(value) else "",
+                             d if note == "" else "", note])
     return rows
 
 
@@ -129,8 +148,8 @@ def write_report(sens: Sensitivity, folder: Path, metric: str, at: float = 0.0) 
     ``at``), in ``folder``."""
     columns = key_columns(sens)
     files = {
-        "sensitivities.csv": csv_text(["input", "column", "parameter", "value", "derivative"],
-                                      derivative_rows(sens)).encode(),
+        "sensitivities.csv": csv_text(["input", "column", "parameter", "value", "derivative",
+                                       "note"], derivative_rows(sens)).encode(),
         "ranked.csv": csv_text(["column", "rank", "parameter", "derivative", "unit",
                                 sens.input_name], ranked_rows(sens, columns)).encode(),
         "heatmap.png": heatmap_png(sens, columns),
@@ -142,3 +161,21 @@ def write_report(sens: Sensitivity, folder: Path, metric: str, at: float = 0.0) 
         path.write_bytes(data)
         written.append(path)
     return written
+
+
+def report_html(title: str, meta: dict, results: list[Sensitivity], folder: Path,
+                lines: list[str], links: list[str]) -> str:
+    """The sensitivity report page: the console summary and each sweep's heat
+    map and tornado plot (read back from ``folder``), the data files linked."""
+    import html
+
+    from suspkit.report import page_html, png_img_html
+
+    body = ["<h2>Summary</h2><pre>" + html.escape("\n".join(lines)) + "</pre>"]
+    for sens in results:
+        body.append(f"<h2>{html.escape(sens.sweep.capitalize())} sweep "
+                    f"<span class=\"meta\">({len(sens.inputs)} states, "
+                    f"{len(sens.parameters.names)} parameters)</span></h2>")
+        for png in sorted(folder.glob(f"{sens.sweep}_*.png")):
+            body.append(png_img_html(png.read_bytes(), png.stem))
+    return page_html(title, meta, body, links)

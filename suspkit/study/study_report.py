@@ -23,6 +23,21 @@ from suspkit.study.sweeps import INPUTS, columns_of
 from suspkit.toml_writer import format_hardpoint_toml
 
 IDENTIFIABLE_RATIO = 1e-6     # smallest / largest singular value of the scaled Jacobian
+#: doe: fewer samples than max(this, DOE_SAMPLES_PER_VARIABLE x variables) give
+#: indices too rough to rank the variables (RBD-FAST's harmonics, Sobol's
+#: estimators): the summary and stderr say so
+DOE_MIN_SAMPLES = 32
+DOE_SAMPLES_PER_VARIABLE = 8
+
+
+def doe_sample_warning(study: Study) -> str | None:
+    """The sample-size warning of a doe study with too few samples (None otherwise)."""
+    needed = max(DOE_MIN_SAMPLES, DOE_SAMPLES_PER_VARIABLE * len(study.variables))
+    if study.mode != "doe" or study.samples >= needed:
+        return None
+    return (f"doe.samples: global indices from {study.samples} samples are rough (noise of "
+            f"the order of the indices themselves): use at least {needed} for "
+            f"{len(study.variables)} variables")
 
 
 def best_file_text(study: Study, result: StudyResult) -> str:
@@ -145,6 +160,9 @@ def summary_lines(study: Study, result: StudyResult) -> list[str]:
         lines.append(f"variables {'identifiable' if ok else 'NOT identifiable'} from the "
                      f"targets (Jacobian singular values {singular[-1]:.3g}..{singular[0]:.3g})")
     if result.indices:
+        warning = doe_sample_warning(study)
+        if warning is not None:
+            lines.append(f"warning: {warning}")
         for output, found in result.indices.items():
             if found is None:
                 lines.append(f"  {output}: no global indices (infeasible samples)")
