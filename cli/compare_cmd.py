@@ -16,6 +16,8 @@ from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.study import compare as cmp
 from suspkit.study.sensitivity_report import csv_text
 
+FILES = ("compare.png", "differences.csv", "report.html")
+
 
 def register(app: typer.Typer) -> None:
     app.command("compare")(compare)
@@ -50,13 +52,14 @@ def compare(
         png = cmp.overlay_png(names, tables)
         (stage / "compare.png").write_bytes(png)
         (stage / "differences.csv").write_text(csv_text(cmp.header(names), rows))
-        (stage / "compare.html").write_text(
-            cmp.compare_html(names, [str(f) for f in files], rows, png), encoding="utf-8")
+        (stage / "report.html").write_text(
+            cmp.compare_html(names, [str(f) for f in files], rows, png, list(FILES[:2])),
+            encoding="utf-8")
     print(f"compared {len(corners)} corners over travel {travel[0]:g}..{travel[-1]:g} mm")
     for row in rows:
         if row[0] in ("camber_deg", "toe_deg", "roll_center_height_mm"):
             diffs = ", ".join(f"{d:+.4f}" for d in row[2 + len(corners):])
             print(f"  {row[0]:<24} at {row[1]:+g} mm: differences to the first {diffs}")
     print("wrote:")
-    for name in ("compare.png", "compare.html", "differences.csv"):
+    for name in FILES:
         print(f"  {folder.path / name}")

@@ -295,6 +295,10 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
         points=points, attach=attach, extra=_extra(read, data, points, steered, kind),
     )
     _check_geometry(corner)
+    if corner.extra["adjusters"]:
+        from suspkit.study.adjusters import read_adjusters  # light: no solver
+
+        read_adjusters(corner)      # an unknown kind or place is an error at load
     return corner
 
 

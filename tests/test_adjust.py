@@ -159,3 +159,20 @@ def test_adjust_cli_errors_are_one_line(options, message, capsys):
     result = run_cli(capsys, "adjust", HP / "ecoprt_front.toml", *options)
     assert result.code == 2, result.output
     assert message in result.stderr and len(result.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("table, message", [
+    ('kind = "glue"\nat = "uca_outer"', "adjusters.bad.kind: unknown adjuster kind 'glue'"),
+    ('kind = "shim"\nat = "tie_rod"', "adjusters.bad.at: unknown place 'tie_rod' for a shim"),
+    ('kind = "shim"\nat = "lca"\nspeed = 3', "adjusters.bad.speed: unknown key"),
+])
+def test_a_bad_adjuster_in_the_file_fails_validation(table, message, capsys, tmp_path):
+    path = tmp_path / "bad_adjuster.toml"
+    path.write_text((HP / "ecoprt_front.toml").read_text() + f"\n[adjusters.bad]\n{table}\n")
+    for command in ("validate", "sweep"):
+        result = run_cli(capsys, command, path, *(("--out", tmp_path / "o") if command ==
+                                                  "sweep" else ()))
+        assert result.code == 2, result.output
+        assert f"{path}: {message}" in result.stderr
+        assert len(result.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "o").exists()

@@ -30,9 +30,24 @@ def test_compare_cli_writes_png_html_and_table(capsys, tmp_path):
                      HP / "ecoprt.toml", "--axle", "rear", "--steps", "5", "--out", tmp_path)
     assert result.code == 0, result.output
     names = sorted(p.name for p in tmp_path.iterdir() if not p.name.startswith("."))
-    assert names == ["compare.html", "compare.png", "differences.csv"]
-    page = (tmp_path / "compare.html").read_text()
+    assert names == ["compare.png", "differences.csv", "report.html"]
+    page = (tmp_path / "report.html").read_text()
     assert "data:image/png;base64," in page and "camber_deg" in page
+    assert 'href="differences.csv"' in page and "<style>" in page
+
+
+def test_compare_figure_is_narrow_and_clips_a_swing_arm_at_infinity():
+    """The EcoPRT rear's front-view swing arm passes through infinity inside
+    +-50 mm: its panel keeps the bulk readable; the figure is under 1000 px."""
+    corners = [load_corner(HP / n) for n in ("ecoprt_front.toml", "ecoprt_rear.toml")]
+    tables = compare.sweeps(corners, np.linspace(-50.0, 50.0, 51))
+    fvsa = np.concatenate([t["fvsa_mm"] for t in tables])
+    fig = compare.overlay_figure(["front", "rear"], tables)
+    width, _ = fig.get_size_inches() * fig.dpi
+    assert width <= 1000
+    ax = next(a for a in fig.axes if a.get_title() == "fvsa_mm")
+    low, high = ax.get_ylim()
+    assert np.nanmax(np.abs(fvsa)) > 10 * max(abs(low), abs(high))   # a spike, clipped
 
 
 def test_compare_needs_two_files(capsys, tmp_path):

@@ -37,6 +37,14 @@ from suspkit.hardpoints import Corner
 from suspkit.jet import Jet
 from suspkit.linkage.solver import Linkage
 from suspkit.linkage.topology import CHASSIS, build_topology
+from suspkit.study.adjusters import (  # noqa: F401 (re-exported: the adjust API)
+    ADJUSTER_KEYS,
+    DEFAULT_RANGE_MM,
+    KINDS,
+    Adjuster,
+    check_adjuster,
+    read_adjusters,
+)
 from suspkit.study.implicit import (
     Modification,
     Parameters,
@@ -46,37 +54,10 @@ from suspkit.study.implicit import (
 )
 from suspkit.study.sensitivity import bump_sensitivity
 from suspkit.sweep import bump_sweep
-from suspkit.validation import Reader
 
-KINDS = {
-    "shim": ("uca_outer", "lca_outer", "uca", "lca"),
-    "length": ("tie_rod", "rod"),
-    "mount": ("strut_top",),
-    "ride_height": ("spring",),
-}
-DEFAULT_RANGE_MM = (-30.0, 30.0)
-ADJUSTER_KEYS = ("kind", "at", "direction", "pitch_mm", "range_mm")
 TOLERANCE = 1e-10            # target residual (column units)
 NEWTON_TOLERANCE_MM = 1e-12  # re-assembly closure
 MAX_ITERATIONS = 40
-
-
-@dataclass(frozen=True)
-class Adjuster:
-    """One setup adjuster (see the module docstring); ``direction`` a unit
-    vector in the left corner's frame (shim, mount), ``range_mm`` the values
-    it can take."""
-
-    name: str
-    kind: str
-    at: str
-    direction: tuple[float, float, float] = (0.0, 1.0, 0.0)
-    pitch_mm: float | None = None
-    range_mm: tuple[float, float] = DEFAULT_RANGE_MM
-
-    def turns(self, value_mm: float) -> float | None:
-        """Thread turns for ``value_mm`` (None without a pitch)."""
-        return None if self.pitch_mm is None else value_mm / self.pitch_mm
 
 
 @dataclass(frozen=True)
@@ -104,57 +85,6 @@ class AdjustResult:
     iterations: int
     linear_mm: np.ndarray
     linear_achieved: np.ndarray | None
-
-
-def check_adjuster(corner: Corner, adjuster: Adjuster, source: str | None = None,
-                   key: str | None = None) -> Adjuster:
-    """Raise an input error when the adjuster does not fit the corner."""
-    where = {"source": source or corner.source, "key": key or f"adjusters.{adjuster.name}"}
-    if adjuster.kind not in KINDS:
-        raise SuspkitInputError(f"unknown adjuster kind {adjuster.kind!r} "
-                                f"(one of {', '.join(KINDS)})", **where)
-    if adjuster.at not in KINDS[adjuster.kind]:
-        raise SuspkitInputError(f"a {adjuster.kind} adjuster acts at one of "
-                                f"{', '.join(KINDS[adjuster.kind])}, got {adjuster.at!r}", **where)
-    needs = {"uca_outer": corner.has_upper_arm, "uca": corner.has_upper_arm,
-             "rod": corner.has_rocker, "strut_top": corner.type == "macpherson"}
-    if not needs.get(adjuster.at, True):
-        raise SuspkitInputError(f"a {corner.type} corner has no {adjuster.at}", **where)
-    low, high = adjuster.range_mm
-    if not low < high:
-        raise SuspkitInputError(f"range_mm must be [min, max] with min < max, got "
-                                f"[{low:g}, {high:g}]", **where)
-    return adjuster
-
-
-def read_adjusters(corner: Corner) -> tuple[Adjuster, ...]:
-    """The ``[adjusters.NAME]`` tables of the corner's file, checked."""
-    tables = corner.extra.get("adjusters", {})
-    read = Reader(corner.source)
-    adjusters = []
-    for name, table in tables.items():
-        prefix = f"adjusters.{name}"
-        table = read.table(tables, name)
-        read.keys(table, ADJUSTER_KEYS, prefix, required=("kind", "at"))
-        kind = read.choice(table, "kind", KINDS, prefix, what="adjuster kind")
-        at = read.choice(table, "at", KINDS[kind], prefix, what="place",
-                         detail=f" for a {kind} adjuster")
-        direction = (0.0, 1.0, 0.0)
-        if "direction" in table:
-            d = np.array(read.vector(table["direction"], f"{prefix}.direction"))
-            if not np.linalg.norm(d) > 0:
-                read.fail(f"{prefix}.direction", "must not be zero")
-            direction = tuple(d / np.linalg.norm(d))
-        pitch = read.positive(table, "pitch_mm", prefix, required=False)
-        limits = DEFAULT_RANGE_MM
-        if "range_mm" in table:
-            value = table["range_mm"]
-            if not isinstance(value, list) or len(value) != 2:
-                read.fail(f"{prefix}.range_mm", "must be [min, max] in mm")
-            limits = tuple(read.value_number(v, f"{prefix}.range_mm") for v in value)
-        adjusters.append(check_adjuster(corner, Adjuster(name, kind, at, direction, pitch,
-                                                         limits), key=prefix))
-    return tuple(adjusters)
 
 
 def check_targets(corner: Corner, targets) -> None:

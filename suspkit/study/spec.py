@@ -34,7 +34,7 @@ import numpy as np
 from suspkit.hardpoints import Corner, load_corner, read_toml
 from suspkit.study.design_targets import design_outputs, exact_outputs, with_corner
 from suspkit.study.load_targets import PEAKS, LoadOutput
-from suspkit.study.sweeps import columns_of, target_columns
+from suspkit.study.sweeps import INPUTS, columns_of, fixed_at_design, target_columns
 from suspkit.validation import Reader
 from suspkit.vehicle import AXLES, Vehicle, load_vehicle
 
@@ -139,7 +139,9 @@ class Study:
         return np.array([v.bounds[1] for v in self.variables])
 
 
-def _pair(read: Reader, table: dict, key: str, prefix: str, default=None) -> tuple[float, float]:
+def _pair(read: Reader, table: dict, key: str, prefix: str, default=None, *,
+          single: bool = False) -> tuple[float, float]:
+    """``[min, max]`` with min < max (``single``: min <= max, [s, s] is one state)."""
     value = table.get(key, default)
     full = f"{prefix}.{key}"
     if value is None:
@@ -147,8 +149,9 @@ def _pair(read: Reader, table: dict, key: str, prefix: str, default=None) -> tup
     if not isinstance(value, list) or len(value) != 2:
         read.fail(full, "must be [min, max]")
     low, high = (read.value_number(v, full) for v in value)
-    if not low < high:
-        read.fail(full, f"bounds reversed or empty: min {low:g} must be less than max {high:g}")
+    if low > high or (low == high and not single):
+        what = "at most" if single else "less than"
+        read.fail(full, f"bounds reversed or empty: min {low:g} must be {what} max {high:g}")
     return low, high
 
 
@@ -329,6 +332,7 @@ def load_study(path: str | Path) -> Study:
     _unique_names(read, variables, declared)
 
     columns: dict[str, list[str]] = {}
+    fixed: dict[str, set[str]] = {}
     references: dict[tuple[str, str], dict] = {}
     targets = []
     for i, table in enumerate(_array_of_tables(read, data, "target")):
@@ -357,6 +361,15 @@ def load_study(path: str | Path) -> Study:
                       f"{', '.join(f'{v:g}' for v in inputs[empty])} "
                       f"{key.rsplit('_', 1)[1]} of the file's corner (an instant center at "
                       "infinity, Ackermann near straight ahead): keep the range off it")
+        if np.all(np.abs(inputs[states]) < 1e-9):
+            if kind not in fixed:
+                fixed[kind] = fixed_at_design(kind, corner, wheelbase)
+            if column in fixed[kind]:
+                name, unit = INPUTS[kind]
+                read.fail(f"{prefix}.{RANGE_KEYS[kind]}", f"{column} at {name.rsplit('_', 1)[0]} "
+                          f"0 {unit} (design) is fixed by construction (the file's static "
+                          "value; no hardpoint moves it), so the target would always pass or "
+                          "never: give states off design, or set the value in the corner file")
         if ("value" in table) == ("reference" in table):
             read.fail(f"{prefix}.value", "give one of value / reference")
         if "value" in table:
@@ -428,13 +441,17 @@ def _range_states(read: Reader, table: dict, prefix: str, key: str, inputs: np.n
     """A target's range ``key`` (travel_mm, roll_deg, rack_mm; default the
     whole sweep) and the sweep states inside it."""
     unit = key.rsplit("_", 1)[1]
-    lo, hi = _pair(read, table, key, prefix, [float(inputs[0]), float(inputs[-1])])
+    lo, hi = _pair(read, table, key, prefix, [float(inputs[0]), float(inputs[-1])],
+                   single=True)
     if lo < inputs[0] - 1e-9 or hi > inputs[-1] + 1e-9:
         read.fail(f"{prefix}.{key}", f"range {lo:g}..{hi:g} {unit} is outside the sweep "
                   f"{inputs[0]:g}..{inputs[-1]:g} {unit}")
     states = np.flatnonzero((inputs >= lo - 1e-9) & (inputs <= hi + 1e-9))
     if not states.size:
-        read.fail(f"{prefix}.{key}", "holds no sweep state: widen it or add steps")
+        near = inputs[np.argsort(np.abs(inputs - 0.5 * (lo + hi)))[:2]]
+        read.fail(f"{prefix}.{key}", f"holds no sweep state ({lo:g}..{hi:g} {unit} falls between "
+                  f"the states {min(near):g} and {max(near):g} {unit}): widen it, add steps, "
+                  "or give a curve table")
     return (lo, hi), states
 
 

@@ -15,7 +15,15 @@ import numpy as np
 from suspkit import sweep
 from suspkit.hardpoints import Corner
 from suspkit.linkage.axle import Axle
-from suspkit.study.sensitivity import NOT_DIFFERENTIATED, roll_sensitivity, steer_sensitivity
+from suspkit.study.sensitivity import (
+    NOT_DIFFERENTIATED,
+    bump_sensitivity,
+    roll_sensitivity,
+    steer_sensitivity,
+)
+
+#: |d column / d coordinate| below which no hardpoint moves a column (column units per mm)
+FIXED_TOLERANCE = 1e-9
 
 #: sweep -> (its input column, unit)
 INPUTS = {"bump": ("travel_mm", "mm"), "roll": ("roll_deg", "deg"), "steer": ("rack_mm", "mm")}
@@ -55,3 +63,17 @@ def candidate_rows(kind: str, axle: Axle, inputs: np.ndarray, wheelbase_mm: floa
         return sweep._roll_columns(axle, axle.solve_heave_roll(0.0, inputs)), None
     motion = axle.solve(np.zeros(len(inputs)), rack_mm=inputs)
     return sweep.steer_columns(axle.left_corner, axle.right_corner, motion, wheelbase_mm), None
+
+
+def fixed_at_design(kind: str, corner: Corner, wheelbase_mm: float | None) -> set[str]:
+    """The columns of the ``kind`` sweep that no hardpoint coordinate moves at
+    its design state (travel, roll or rack 0): by construction the file's
+    static camber and toe, the zero changes (half-track, wheelbase, rocker),
+    the roll center's lateral position of a symmetric axle, ... (their exact
+    derivatives by every coordinate vanish there)."""
+    x = np.array([0.0, 1.0])          # a second state: the steer sweep is not mirrored
+    sens = (bump_sensitivity(corner, x) if kind == "bump" else roll_sensitivity(corner, x)
+            if kind == "roll" else steer_sensitivity(corner, x, 0.0, wheelbase_mm))
+    points = [j for j, n in enumerate(sens.parameters.names) if n.startswith("points.")]
+    d = np.nan_to_num(np.abs(sens.derivative[0][:, points]))
+    return {c for k, c in enumerate(sens.columns) if np.all(d[k] <= FIXED_TOLERANCE)}
