@@ -31,11 +31,12 @@ from pathlib import Path
 
 import numpy as np
 
+from suspkit.files import read_text
 from suspkit.hardpoints import Corner, load_corner, read_toml
 from suspkit.study.design_targets import design_outputs, exact_outputs, with_corner
 from suspkit.study.load_targets import PEAKS, LoadOutput
 from suspkit.study.sweeps import INPUTS, columns_of, fixed_at_design, target_columns
-from suspkit.validation import Reader
+from suspkit.validation import Reader, join_key
 from suspkit.vehicle import AXLES, Vehicle, load_vehicle
 
 MODES = ("optimize", "tolerance", "doe")
@@ -71,8 +72,9 @@ class Variable:
 @dataclass(frozen=True)
 class TargetCurve:
     """Column values wanted at the sweep states within ``travel_mm`` (a
-    constant or a reference corner's curve, ``values`` per state) with a
-    tolerance (column units) and a weight."""
+    constant, a reference corner's curve, or a measured curve interpolated
+    linearly onto the states; ``values`` per state) with a tolerance (column
+    units) and a weight."""
 
     column: str
     travel_mm: tuple[float, float]
@@ -343,8 +345,17 @@ def load_study(path: str | Path) -> Study:
         if "load" in table:
             targets.append(_load_target(read, table, prefix, vehicle, axle, corner, travel))
             continue
-        read.keys(table, ("column", *RANGE_KEYS.values(), "value", "reference", "tolerance",
-                          "weight"), prefix, required=("column",))
+        read.keys(table, ("column", *RANGE_KEYS.values(), "value", "reference", "curve",
+                          "tolerance", "weight"), prefix, required=("column",))
+        curve = None
+        if "curve" in table:
+            curve = read_curve(read, table["curve"], f"{prefix}.curve", path.parent)
+            given = [k for k in RANGE_KEYS.values() if k in table]
+            if given and given[0] != curve[0]:
+                read.fail(f"{prefix}.{given[0]}", f"the curve is over {curve[0]}: give its "
+                          f"range as {curve[0]}")
+            if not given:         # the range: the curve's span, within the sweep
+                table = {**table, curve[0]: _span_in(curve[1], sweep_inputs, curve[0])}
         kind = _target_sweep(read, table, prefix, sweep_inputs)
         inputs = sweep_inputs[kind]
         if kind not in columns:
@@ -370,9 +381,15 @@ def load_study(path: str | Path) -> Study:
                           f"0 {unit} (design) is fixed by construction (the file's static "
                           "value; no hardpoint moves it), so the target would always pass or "
                           "never: give states off design, or set the value in the corner file")
-        if ("value" in table) == ("reference" in table):
-            read.fail(f"{prefix}.value", "give one of value / reference")
-        if "value" in table:
+        if sum(k in table for k in ("value", "reference", "curve")) != 1:
+            read.fail(f"{prefix}.value", "give one of value / reference / curve")
+        if curve is not None:
+            x = inputs[states]
+            if x[0] < curve[1][0] - 1e-9 or x[-1] > curve[1][-1] + 1e-9:
+                read.fail(f"{prefix}.{RANGE_KEYS[kind]}", f"range {lo:g}..{hi:g} reaches beyond "
+                          f"the curve's {curve[1][0]:g}..{curve[1][-1]:g} (no extrapolation)")
+            values = np.interp(x, curve[1], curve[2])
+        elif "value" in table:
             values = np.full(states.size, read.number(table, "value", prefix))
         else:
             ref = read.string(table, "reference", prefix)
@@ -420,6 +437,91 @@ def load_study(path: str | Path) -> Study:
                  starts=starts, samples=samples, seed=seed, doe_method=method,
                  vehicle=vehicle, axle=axle, nudge=nudge and mode == "tolerance",
                  roll_deg=sweep_inputs["roll"], rack_mm=sweep_inputs.get("steer"))
+
+
+CURVE_INPUTS = tuple(RANGE_KEYS.values())
+MAX_CURVE_POINTS = 100_000
+
+
+def _span_in(x: np.ndarray, inputs: dict, key: str) -> list[float]:
+    """A curve's span clipped to its sweep (the default range of a curve target)."""
+    kind = next(k for k, v in RANGE_KEYS.items() if v == key)
+    if kind not in inputs:
+        return [float(x[0]), float(x[-1])]       # named by _target_sweep
+    sweep = inputs[kind]
+    low, high = max(float(x[0]), float(sweep[0])), min(float(x[-1]), float(sweep[-1]))
+    return [low, high] if low <= high else [float(x[0]), float(x[-1])]   # outside: named
+
+
+def read_curve(read: Reader, value, key: str, base: Path
+               ) -> tuple[str, np.ndarray, np.ndarray]:
+    """A curve target's measured curve: (input key, inputs, values). ``value``
+    is an inline table ``{travel_mm = [...], value = [...]}`` (or ``roll_deg``
+    / ``rack_mm``), or a file relative to the study: ``.toml`` holding those
+    two arrays, or ``.csv`` with a header ``travel_mm,<anything>`` (or
+    roll_deg / rack_mm) and one (input, value) row per point. Inputs finite
+    and strictly increasing, at least two points; values finite."""
+    if isinstance(value, str):
+        file = base / value
+        if file.suffix.lower() == ".csv":
+            return _csv_curve(file)
+        if file.suffix.lower() != ".toml":
+            read.fail(key, f"a curve file is .csv or .toml, got {value!r}")
+        return _table_curve(Reader(str(file)), read_toml(file), "")
+    if not isinstance(value, dict):
+        read.fail(key, "must be a file name (.csv, .toml) or a table "
+                  "{travel_mm = [...], value = [...]}")
+    return _table_curve(read, value, key)
+
+
+def _table_curve(read: Reader, table: dict, prefix: str) -> tuple[str, np.ndarray, np.ndarray]:
+    given = [k for k in CURVE_INPUTS if k in table]
+    read.keys(table, (*CURVE_INPUTS, "value"), prefix, required=("value",))
+    if len(given) != 1:
+        read.fail(join_key(prefix, "travel_mm"), "give one of travel_mm / roll_deg / rack_mm "
+                  "(the curve's inputs)")
+    arrays = []
+    for k in (given[0], "value"):
+        data = table[k]
+        if not isinstance(data, list) or not 2 <= len(data) <= MAX_CURVE_POINTS:
+            read.fail(join_key(prefix, k), f"must be a list of 2 to {MAX_CURVE_POINTS} numbers")
+        arrays.append(np.array([read.value_number(v, join_key(prefix, k)) for v in data]))
+    if arrays[0].size != arrays[1].size:
+        read.fail(join_key(prefix, "value"), f"holds {arrays[1].size} values for "
+                  f"{arrays[0].size} {given[0]} points")
+    _increasing(read, arrays[0], join_key(prefix, given[0]))
+    return given[0], arrays[0], arrays[1]
+
+
+def _csv_curve(file: Path) -> tuple[str, np.ndarray, np.ndarray]:
+    import csv
+
+    read = Reader(str(file))
+    rows = [r for r in csv.reader(read_text(file, expected="a CSV curve").splitlines())
+            if r and any(c.strip() for c in r)]
+    if not rows or len(rows[0]) != 2 or rows[0][0].strip() not in CURVE_INPUTS:
+        read.fail("header", "must be two columns, the first travel_mm, roll_deg or rack_mm "
+                  "(e.g. travel_mm,toe_deg)")
+    if not 2 < len(rows) <= MAX_CURVE_POINTS + 1:
+        read.fail("rows", f"needs 2 to {MAX_CURVE_POINTS} rows of (input, value)")
+    points = []
+    for n, row in enumerate(rows[1:], start=2):
+        if len(row) != 2:
+            read.fail(f"row {n}", f"must be two numbers, got {len(row)} cells")
+        try:
+            numbers = [float(c) for c in row]
+        except ValueError:
+            read.fail(f"row {n}", f"not a number: {row!r}")
+        points.append([read.value_number(v, f"row {n}") for v in numbers])
+    x, y = np.array(points).T
+    _increasing(read, x, rows[0][0].strip())
+    return rows[0][0].strip(), x, y
+
+
+def _increasing(read: Reader, x: np.ndarray, key: str) -> None:
+    if np.any(np.diff(x) <= 0):
+        i = int(np.flatnonzero(np.diff(x) <= 0)[0])
+        read.fail(key, f"must increase strictly: {x[i]:g} then {x[i + 1]:g}")
 
 
 def _target_sweep(read: Reader, table: dict, prefix: str, inputs: dict) -> str:

@@ -63,30 +63,46 @@ def identifiability(study: Study, x: np.ndarray) -> tuple[bool, np.ndarray]:
     return bool(singular[-1] > IDENTIFIABLE_RATIO * singular[0]), singular
 
 
+#: before/after figure: panels per row and the size of one (in)
+PANELS_PER_ROW = 3
+PANEL_IN = (3.4, 2.7)
+
+
 def before_after_png(study: Study, result: StudyResult) -> bytes:
-    curves = [t for t in study.targets if t.kind == "curve"]   # design targets: summary
+    """One panel per targeted column (of each sweep): the start's and the best
+    design's curves, every target on it as markers with its tolerance as error
+    bars (design and load targets are in the summary)."""
+    curves = [t for t in study.targets if t.kind == "curve"]
+    panels = list(dict.fromkeys((t.sweep, t.column) for t in curves))
     best = candidate(study, result.best.x)
     sweeps = {kind: [columns_of(kind, c, study.inputs(kind), study.wheelbase_mm)
                      for c in (study.corner, best)] for kind in {t.sweep for t in curves}}
-    n = max(len(curves), 1)
-    fig = Figure(figsize=(4.2 * n, 3.6), layout="constrained")
-    if not curves:
+    ncols = min(PANELS_PER_ROW, max(len(panels), 1))
+    nrows = max(1, -(-len(panels) // PANELS_PER_ROW))
+    fig = Figure(figsize=(PANEL_IN[0] * ncols, PANEL_IN[1] * nrows), dpi=100)
+    if not panels:
         fig.add_subplot(1, 1, 1).set_title("no curve targets", fontsize=9)
-    for k, t in enumerate(curves):
-        ax = fig.add_subplot(1, n, k + 1)
-        inputs = study.inputs(t.sweep)
-        before, after = sweeps[t.sweep]
-        x = inputs[t.states]
-        ax.fill_between(x, t.values - t.tolerance, t.values + t.tolerance, color="tab:green",
-                        alpha=0.25, label="target band")
-        ax.plot(x, t.values, "g--", lw=1, label="target")
-        ax.plot(inputs, before[t.column], color="0.5", label="start")
-        ax.plot(inputs, after[t.column], color="tab:blue", label="best")
-        ax.set_xlabel(INPUTS[t.sweep][0])
-        ax.set_title(t.column, fontsize=9)
+    for k, (kind, column) in enumerate(panels):
+        ax = fig.add_subplot(nrows, ncols, k + 1)
+        inputs = study.inputs(kind)
+        before, after = sweeps[kind]
+        ax.plot(inputs, before[column], color="0.5", lw=1.2, label="start")
+        ax.plot(inputs, after[column], color="tab:blue", lw=1.2, label="best")
+        for t in curves:
+            if (t.sweep, t.column) == (kind, column):
+                ax.errorbar(inputs[t.states], t.values, yerr=t.tolerance, fmt="o", ms=3,
+                            color="tab:green", ecolor="tab:green", elinewidth=0.8, capsize=2,
+                            label="target +- tolerance")
+        ax.set_xlabel(f"{INPUTS[kind][0]}", fontsize=8)
+        ax.set_title(column, fontsize=9)
+        ax.tick_params(labelsize=7)
         ax.grid(alpha=0.3)
-    if curves:
-        fig.axes[0].legend(fontsize=7)
+    if panels:
+        handles, labels = fig.axes[0].get_legend_handles_labels()
+        unique = dict(zip(labels, handles, strict=True))
+        fig.axes[0].legend(unique.values(), unique.keys(), fontsize=7)
+    fig.subplots_adjust(left=0.09, right=0.98, top=1 - 0.35 / (PANEL_IN[1] * nrows),
+                        bottom=0.5 / (PANEL_IN[1] * nrows), wspace=0.35, hspace=0.6)
     return figure_png(fig)
 
 
