@@ -108,9 +108,10 @@ def study(
                                 source=str(store_path))
     sources = [spec.corner.source] + ([spec.vehicle.source] if spec.vehicle else [])
     key_of_study = fingerprint(file, *sources)
+    shape = (len(spec.variables), tuple(t.states.size for t in spec.targets))
     store = None
     if store_path.exists() and (resume or not force):
-        store = Store(store_path, key_of_study, resume)     # refuses another study
+        store = Store(store_path, key_of_study, resume, shape)     # refuses another study
     with ExitStack() as stack:
         executor, name = _executor(stack, scheduler, n_workers)
         print(f"study {spec.name}: {spec.mode}, up to {planned} evaluations, {name}")
@@ -118,7 +119,7 @@ def study(
             if store is None:
                 outputs.make()
                 Store.remove(store_path)        # --force: the stored study started over
-                store = Store(store_path, key_of_study, resume=False)
+                store = Store(store_path, key_of_study, resume=False, shape=shape)
                 fresh = True
             else:
                 fresh = False

@@ -141,3 +141,33 @@ def test_fixed_columns_are_those_no_hardpoint_moves(tmp_path):
     from suspkit.study.spec import load_study
     study = load_study(path)
     assert study.targets[0].states.tolist() == [2]
+
+
+def test_doe_with_too_few_samples_for_rbd_fast_says_so(capsys, tmp_path):
+    body = 'mode = "doe"\n' + CURVES.format(steps=3, tc=0.01, tr=1.0) + "[doe]\nsamples = 4\n"
+    path = write_study(tmp_path, body, variables=VARIABLES[:2], bounds=5.0)
+    result = run_cli(capsys, "study", path, "--out", tmp_path / "out")
+    assert result.code in (0, 3) and "Traceback" not in result.output, result.output
+    assert "no global indices (too few samples (4) for the estimator)" in result.stdout
+
+
+@pytest.mark.parametrize("damage, message", [
+    ("UPDATE evaluations SET x = 'oops' WHERE \"index\" = 0", "row 0 is damaged"),
+    ("UPDATE evaluations SET \"values\" = '[[1.0]]' WHERE \"index\" = 0", "row 0 is damaged "
+                                                                          "(sizes differ"),
+    ("UPDATE evaluations SET status = 'great' WHERE \"index\" = 1", "row 1 is damaged"),
+])
+def test_a_damaged_store_is_one_line_on_resume(damage, message, capsys, tmp_path):
+    body = ('mode = "tolerance"\n' + CURVES.format(steps=3, tc=0.05, tr=1.0)
+            + "[tolerance]\nsamples = 8\n")
+    path = write_study(tmp_path, body, variables=VARIABLES[:2], corner="original.toml")
+    out = tmp_path / "out"
+    assert run_cli(capsys, "study", path, "--out", out).code == 0
+    with sqlite3.connect(out / "study.sqlite") as db:
+        db.execute(damage)
+    db.close()
+    result = run_cli(capsys, "study", path, "--out", out, "--resume")
+    assert result.code == 2 and len(result.stderr.strip().splitlines()) == 1, result.output
+    assert f"{out / 'study.sqlite'}: {message}" in result.stderr
+    assert "--force starts the study over" in result.stderr
+    assert run_cli(capsys, "study", path, "--out", out, "--force").code == 0

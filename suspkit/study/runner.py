@@ -90,7 +90,7 @@ class StudyResult:
     linear_variance: tuple[np.ndarray, ...] = ()
     attribution: tuple[np.ndarray, ...] = ()      # per target: (states, variables) shares
     nudge: Nudge | None = None                     # tolerance with nudge = true
-    indices: dict | None = None                    # doe: SALib indices per output
+    indices: dict | None = None     # doe: per output SALib's {"S1", "ST"}, or why none (str)
 
 
 def _scaled_sobol(study: Study, n: int, seed: int) -> np.ndarray:
@@ -344,15 +344,27 @@ def _doe_result(study: Study, store: Store, samples: np.ndarray) -> StudyResult:
     indices = {}
     for name, y in _doe_outputs(study, evals).items():
         if not np.all(np.isfinite(y)):
-            indices[name] = None       # infeasible samples: no global indices
+            indices[name] = "infeasible samples"
             continue
-        if study.doe_method == "lhs":
-            harmonics = max(1, min(10, len(y) // 8))
-            found = rbd_fast.analyze(problem, samples, y, M=harmonics, seed=study.seed)
-            indices[name] = {"S1": np.asarray(found["S1"])}
-        else:
-            found = sobol_analyze.analyze(problem, y, calc_second_order=False, seed=study.seed)
-            indices[name] = {"S1": np.asarray(found["S1"]), "ST": np.asarray(found["ST"])}
+        if np.ptp(y) <= 1e-12 * max(1.0, float(np.max(np.abs(y)))):
+            indices[name] = "the output does not vary over the samples"
+            continue
+        try:
+            with np.errstate(all="ignore"):
+                if study.doe_method == "lhs":
+                    harmonics = max(1, min(10, len(y) // 8))
+                    found = rbd_fast.analyze(problem, samples, y, M=harmonics, seed=study.seed)
+                    found = {"S1": np.asarray(found["S1"])}
+                else:
+                    found = sobol_analyze.analyze(problem, y, calc_second_order=False,
+                                                  seed=study.seed)
+                    found = {"S1": np.asarray(found["S1"]), "ST": np.asarray(found["ST"])}
+        except (ZeroDivisionError, ValueError, IndexError, np.linalg.LinAlgError):
+            found = None
+        if found is None or not all(np.all(np.isfinite(v)) for v in found.values()):
+            indices[name] = f"too few samples ({len(y)}) for the estimator"
+            continue
+        indices[name] = found
     ok = [e for e in evals if e.status == "ok"]
     best = min(ok, key=lambda e: (e.cost, e.index)) if ok else None
     return StudyResult("doe", len(evals), len(evals) - len(ok), best=best, indices=indices)

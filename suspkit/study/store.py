@@ -23,6 +23,14 @@ from suspkit.errors import SuspkitInputError
 from suspkit.study.evaluate import Evaluation
 
 
+def _floats(data) -> np.ndarray:
+    """A 1-D float array from a stored JSON list (anything else: ValueError)."""
+    if not isinstance(data, list) or not all(
+            isinstance(v, int | float) and not isinstance(v, bool) for v in data):
+        raise ValueError("not a list of numbers")
+    return np.array(data, dtype=float)
+
+
 def parquet_modules():
     """(pyarrow, pyarrow.parquet), or the one-line error naming the package."""
     try:
@@ -37,8 +45,12 @@ def parquet_modules():
 class Store:
     """Evaluations of one study in ``path`` (created when missing)."""
 
-    def __init__(self, path: Path, fingerprint: str, resume: bool):
+    def __init__(self, path: Path, fingerprint: str, resume: bool,
+                 shape: tuple[int, tuple[int, ...]] | None = None):
+        """``shape`` (variables, states per target), when given, is what every
+        stored row must hold (a store damaged on disk is refused, not read)."""
         self.path = Path(path)
+        self.shape = shape
         existed = self.path.exists()
         if existed and not resume:
             raise SuspkitInputError("holds a study already: pass --resume to continue it, "
@@ -57,7 +69,10 @@ class Store:
                 if old in columns:
                     self.db.execute(f'ALTER TABLE evaluations RENAME COLUMN {old} TO "{new}"')
             row = self.db.execute("SELECT value FROM meta WHERE key='fingerprint'").fetchone()
+            if existed and self.db.execute("PRAGMA quick_check").fetchone()[0] != "ok":
+                raise sqlite3.DatabaseError("damaged: the integrity check fails")
         except sqlite3.DatabaseError as err:
+            self.db.close()
             raise SuspkitInputError(f"not a study store ({err})", source=str(self.path)) from None
         if row is None:
             self.db.execute("INSERT INTO meta VALUES ('fingerprint', ?)", (fingerprint,))
@@ -86,18 +101,41 @@ class Store:
             self.db.executemany("INSERT OR REPLACE INTO evaluations VALUES (?,?,?,?,?,?,?)",
                                 rows)
 
+    def _rows(self, query: str) -> list[tuple]:
+        """The rows of ``query``; a store damaged on disk is one input error."""
+        try:
+            return self.db.execute(query).fetchall()
+        except sqlite3.Error as err:
+            raise SuspkitInputError(f"not a readable study store ({err}): --force starts the "
+                                    "study over", source=str(self.path)) from None
+
     def indices(self) -> set[int]:
-        return {r[0] for r in self.db.execute('SELECT "index" FROM evaluations')}
+        return {r[0] for r in self._rows('SELECT "index" FROM evaluations')}
 
     def evaluations(self) -> list[Evaluation]:
         """Every stored evaluation, by index."""
-        out = []
-        for idx, status, message, _, x, residual, vals in self.db.execute(
-                'SELECT * FROM evaluations ORDER BY "index"'):
-            out.append(Evaluation(idx, np.array(json.loads(x)), status, message,
-                                  np.array(json.loads(residual)),
-                                  tuple(np.array(v) for v in json.loads(vals))))
-        return out
+        return [self._evaluation(row)
+                for row in self._rows('SELECT * FROM evaluations ORDER BY "index"')]
+
+    def _evaluation(self, row: tuple) -> Evaluation:
+        idx, status, message, _, x, residual, vals = row
+        try:
+            if not isinstance(idx, int) or status not in ("ok", "infeasible") or not isinstance(
+                    message, str):
+                raise ValueError("index, status or message")
+            e = Evaluation(idx, _floats(json.loads(x)), status, message,
+                           _floats(json.loads(residual)),
+                           tuple(_floats(v) for v in json.loads(vals)))
+            if self.shape is not None:
+                n, states = self.shape
+                sizes = tuple(v.size for v in e.values)
+                if e.x.size != n or e.residual.size != sum(states) or (
+                        sizes != states and not (status == "infeasible" and not sizes)):
+                    raise ValueError("sizes differ from the study's")
+        except (TypeError, ValueError) as err:
+            raise SuspkitInputError(f"row {idx!r} is damaged ({err}): --force starts the study "
+                                    "over", source=str(self.path)) from None
+        return e
 
     def export_parquet(self, variable_names: list[str]) -> bytes:
         """The evaluation history as Parquet bytes: index, status, cost (null

@@ -180,8 +180,8 @@ def summary_lines(study: Study, result: StudyResult) -> list[str]:
         if warning is not None:
             lines.append(f"warning: {warning}")
         for output, found in result.indices.items():
-            if found is None:
-                lines.append(f"  {output}: no global indices (infeasible samples)")
+            if isinstance(found, str):
+                lines.append(f"  {output}: no global indices ({found})")
                 continue
             text = ", ".join(f"{v.name} S1 {s:.2f}" for v, s in zip(study.variables,
                                                                     found["S1"], strict=True))
