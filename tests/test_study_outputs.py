@@ -184,3 +184,20 @@ def test_study_sizes_are_capped(body, key, value, capsys, tmp_path):
     assert f"{path}: {key}: " in result.stderr and f"up to {value} evaluations" in result.stderr
     assert "over the cap of 50000 (raise it with --max-evaluations)" in result.stderr
     assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("options, message", [
+    (("--batch", "0"), "--batch: must be at least 1, got 0"),
+    (("--batch", "x"), "--batch: expected a whole number of evaluations per task, got 'x'"),
+    (("--workers", "-1"), "--workers: must be at least 0, got -1"),
+    (("--max-evaluations", "0"), "--max-evaluations: must be > 0"),
+])
+def test_bad_study_options_name_the_option(options, message, capsys, tmp_path):
+    result = run_cli(capsys, "study", tolerance_study(tmp_path), "--out", tmp_path / "out",
+                     *options)
+    assert result.code == 2 and one_line(result), result.output
+    assert message in result.stderr and "--steps" not in result.stderr
+    assert not (tmp_path / "out").exists()
+    ok = run_cli(capsys, "study", tolerance_study(tmp_path), "--out", tmp_path / "out",
+                 "--batch", "1")
+    assert ok.code == 0, ok.output
