@@ -100,7 +100,9 @@ def study(
         require_extra(("SALib.sample.sobol", "SALib.analyze.rbd_fast", "SALib.analyze.sobol"),
                       'mode = "doe"', key="mode", source=str(file))
     folder = out or Path("out") / file.stem
-    outputs = OutputFiles(folder, OUTPUTS, force=force, inputs=(file,))
+    names = tuple(n for n in OUTPUTS if (parquet or n != "history.parquet") and (
+        spec.mode != "tolerance" or n not in ("best.toml", "before_after.png")))
+    outputs = OutputFiles(folder, names, force=force, inputs=(file,))
     outputs.check()                 # a refused folder: nothing created, no work done
     store_path = folder / "study.sqlite"
     if store_path.is_dir() or (store_path.exists() and not store_path.is_file()):
@@ -168,20 +170,20 @@ def _run_and_write(spec, store, executor, batch_size: int, outputs: OutputFiles,
         result = run_study(spec, store, executor, batch_size,
                            lambda done, total: bar.update(task, completed=done, total=total))
     names = [v.name for v in spec.variables]
-    written = [store.path, outputs.write("history.csv", store.export_csv(names))]
+    files = {"history.csv": store.export_csv(names)}      # every file built, then written
     if parquet:
-        written.append(outputs.write("history.parquet", store.export_parquet(names)))
+        files["history.parquet"] = store.export_parquet(names)
     store.close()
     figures = {}
     if result.best is not None and spec.mode != "tolerance":
-        written.append(outputs.write("best.toml", study_report.best_file_text(spec, result)))
-        figures["before_after.png"] = study_report.before_after_png(spec, result)
-        written.append(outputs.write("before_after.png", figures["before_after.png"]))
+        files["best.toml"] = study_report.best_file_text(spec, result)
+        figures["before_after.png"] = files["before_after.png"] = (
+            study_report.before_after_png(spec, result))
     lines = study_report.summary_lines(spec, result)
-    written.append(outputs.write("summary.txt", "\n".join(lines) + "\n"))
-    html = study_report.report_html(spec, result, lines, figures,
-                                    [p.name for p in written] + ["report.html"])
-    written.append(outputs.write("report.html", html))
+    files["summary.txt"] = "\n".join(lines) + "\n"
+    files["report.html"] = study_report.report_html(
+        spec, result, lines, figures, [store.path.name, *files])
+    written = [store.path] + [outputs.write(name, data) for name, data in files.items()]
     for line in lines:
         print(line)
     print("wrote:")
