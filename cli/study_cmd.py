@@ -117,17 +117,16 @@ def study(
     with ExitStack() as stack:
         executor, name = _executor(stack, scheduler, n_workers)
         print(f"study {spec.name}: {spec.mode}, up to {planned} evaluations, {name}")
+        fresh = store is None
         try:
-            if store is None:
+            if fresh:
                 outputs.make()
                 Store.remove(store_path)        # --force: the stored study started over
                 store = Store(store_path, key_of_study, resume=False, shape=shape)
-                fresh = True
-            else:
-                fresh = False
             met = _run_and_write(spec, store, executor, batch_size, outputs, parquet)
         except KeyboardInterrupt:
-            if store is None:
+            if store is None:           # before the new store existed
+                Store.remove(store_path)
                 outputs.discard()
                 raise
             done = len(store.indices())
@@ -138,9 +137,9 @@ def study(
         except BaseException:
             if store is not None:
                 store.close()
-                if fresh:               # a failed new study leaves no output set
-                    Store.remove(store_path)
-                    outputs.discard()
+            if fresh:                   # a failed new study leaves no output set
+                Store.remove(store_path)
+                outputs.discard()
             raise
     if not met:
         raise typer.Exit(EXIT_NOT_MET)
