@@ -34,6 +34,10 @@ BATCH_STEP_S = 5e-3
 STABLE_LAMBDA_H = 2.5
 
 
+#: the largest count a cap option takes (a larger one is this: no cap at all)
+MAX_CAP = 10 ** 18
+
+
 def check_cap(value: float, cap: float, *, what: str, key: str, option: str,
               source: str | None = None) -> None:
     """Raise unless ``value`` <= ``cap``: ``what`` describes the value (a sentence
@@ -53,6 +57,8 @@ def parse_cap(text: str | None, default: float, option: str, *, integer: bool = 
     except ValueError:
         kind = "a whole number" if integer else "a number"
         raise SuspkitInputError(f"expected {kind}, got {text!r}", key=option) from None
+    if integer:
+        value = min(value, MAX_CAP)       # a 400-digit cap is no cap, not an OverflowError
     if not math.isfinite(value) or value <= 0:
         raise SuspkitInputError(f"must be > 0, got {text!r}", key=option)
     return value

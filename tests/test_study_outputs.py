@@ -9,7 +9,7 @@ import sys
 
 import pytest
 from cli_run import run_cli
-from test_study import CURVES, VARIABLES, write_study
+from test_study import CURVES, HP, VARIABLES, write_study
 
 from suspkit.errors import SuspkitInputError
 
@@ -201,3 +201,12 @@ def test_bad_study_options_name_the_option(options, message, capsys, tmp_path):
     ok = run_cli(capsys, "study", tolerance_study(tmp_path), "--out", tmp_path / "out",
                  "--batch", "1")
     assert ok.code == 0, ok.output
+
+
+def test_a_400_digit_cap_is_no_cap_not_an_overflow(capsys, tmp_path):
+    result = run_cli(capsys, "study", tolerance_study(tmp_path), "--out", tmp_path / "out",
+                     "--max-evaluations", "9" * 400)
+    assert result.code == 0, result.output
+    huge = run_cli(capsys, "sensitivity", HP / "ecoprt_front.toml", "--steps", "3",
+                   "--max-states", "9" * 400, "--out", tmp_path / "s")
+    assert huge.code == 0, huge.output
