@@ -34,6 +34,7 @@ from suspkit.study.store import Store
 START_STRIDE = 1_000_000      # optimize: index = start * START_STRIDE + evaluation
 NUDGE_BASE = 10 ** 9          # tolerance: the nudged nominal's samples from here
 FINAL = START_STRIDE - 1      # the start's result
+OPTIMIZE_BUDGET = 60          # least-squares evaluations per start, at most
 Z95 = 1.959963984540054
 
 
@@ -89,7 +90,7 @@ class StudyResult:
     linear_variance: tuple[np.ndarray, ...] = ()
     attribution: tuple[np.ndarray, ...] = ()      # per target: (states, variables) shares
     nudge: Nudge | None = None                     # tolerance with nudge = true
-    indices: dict | None = None                    # doe: SALib indices per output
+    indices: dict | None = None     # doe: per output SALib's {"S1", "ST"}, or why none (str)
 
 
 def _scaled_sobol(study: Study, n: int, seed: int) -> np.ndarray:
@@ -150,12 +151,30 @@ def optimize_start(study: Study, start: tuple[int, list[float]]) -> list[Evaluat
     fit = least_squares(lambda x: at(x).residual, np.asarray(x0, float),
                         jac=lambda x: at(x).jacobian, bounds=(study.lower, study.upper),
                         method="trf", x_scale="jac", ftol=1e-14, xtol=1e-14, gtol=1e-14,
-                        max_nfev=60)
+                        max_nfev=OPTIMIZE_BUDGET)
     final = at(fit.x)
     result = Evaluation(number * START_STRIDE + FINAL, final.x, final.status,
                         final.message or f"least_squares: {fit.message}", final.residual,
                         final.values)
     return [*history, result]
+
+
+def planned_evaluations(study: Study) -> tuple[int, str, str]:
+    """(the most evaluations the study can take, the file key that sets it, what
+    it is): optimize starts x :data:`OPTIMIZE_BUDGET`, tolerance samples (twice
+    with a nudge), doe samples (Saltelli-Sobol: N (d + 2))."""
+    if study.mode == "optimize":
+        return (study.starts * OPTIMIZE_BUDGET, "optimize.starts",
+                f"{study.starts} starts of up to {OPTIMIZE_BUDGET} evaluations")
+    if study.mode == "tolerance":
+        n = study.samples * (2 if study.nudge else 1)
+        return n, "tolerance.samples", f"{study.samples} samples" + (
+            " about two nominals (nudge)" if study.nudge else "")
+    if study.doe_method == "sobol":
+        d = len(study.variables)
+        return (study.samples * (d + 2), "doe.samples",
+                f"Saltelli-Sobol of {study.samples} x ({d} variables + 2)")
+    return study.samples, "doe.samples", f"{study.samples} samples"
 
 
 def _batches(items: list, size: int) -> list[list]:
@@ -325,15 +344,27 @@ def _doe_result(study: Study, store: Store, samples: np.ndarray) -> StudyResult:
     indices = {}
     for name, y in _doe_outputs(study, evals).items():
         if not np.all(np.isfinite(y)):
-            indices[name] = None       # infeasible samples: no global indices
+            indices[name] = "infeasible samples"
             continue
-        if study.doe_method == "lhs":
-            harmonics = max(1, min(10, len(y) // 8))
-            found = rbd_fast.analyze(problem, samples, y, M=harmonics, seed=study.seed)
-            indices[name] = {"S1": np.asarray(found["S1"])}
-        else:
-            found = sobol_analyze.analyze(problem, y, calc_second_order=False, seed=study.seed)
-            indices[name] = {"S1": np.asarray(found["S1"]), "ST": np.asarray(found["ST"])}
+        if np.ptp(y) <= 1e-12 * max(1.0, float(np.max(np.abs(y)))):
+            indices[name] = "the output does not vary over the samples"
+            continue
+        try:
+            with np.errstate(all="ignore"):
+                if study.doe_method == "lhs":
+                    harmonics = max(1, min(10, len(y) // 8))
+                    found = rbd_fast.analyze(problem, samples, y, M=harmonics, seed=study.seed)
+                    found = {"S1": np.asarray(found["S1"])}
+                else:
+                    found = sobol_analyze.analyze(problem, y, calc_second_order=False,
+                                                  seed=study.seed)
+                    found = {"S1": np.asarray(found["S1"]), "ST": np.asarray(found["ST"])}
+        except (ZeroDivisionError, ValueError, IndexError, np.linalg.LinAlgError):
+            found = None
+        if found is None or not all(np.all(np.isfinite(v)) for v in found.values()):
+            indices[name] = f"too few samples ({len(y)}) for the estimator"
+            continue
+        indices[name] = found
     ok = [e for e in evals if e.status == "ok"]
     best = min(ok, key=lambda e: (e.cost, e.index)) if ok else None
     return StudyResult("doe", len(evals), len(evals) - len(ok), best=best, indices=indices)

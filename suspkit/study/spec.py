@@ -31,11 +31,12 @@ from pathlib import Path
 
 import numpy as np
 
+from suspkit.files import read_text
 from suspkit.hardpoints import Corner, load_corner, read_toml
 from suspkit.study.design_targets import design_outputs, exact_outputs, with_corner
 from suspkit.study.load_targets import PEAKS, LoadOutput
-from suspkit.study.sweeps import columns_of, target_columns
-from suspkit.validation import Reader
+from suspkit.study.sweeps import INPUTS, columns_of, fixed_at_design, target_columns
+from suspkit.validation import Reader, join_key
 from suspkit.vehicle import AXLES, Vehicle, load_vehicle
 
 MODES = ("optimize", "tolerance", "doe")
@@ -71,8 +72,9 @@ class Variable:
 @dataclass(frozen=True)
 class TargetCurve:
     """Column values wanted at the sweep states within ``travel_mm`` (a
-    constant or a reference corner's curve, ``values`` per state) with a
-    tolerance (column units) and a weight."""
+    constant, a reference corner's curve, or a measured curve interpolated
+    linearly onto the states; ``values`` per state) with a tolerance (column
+    units) and a weight."""
 
     column: str
     travel_mm: tuple[float, float]
@@ -139,7 +141,9 @@ class Study:
         return np.array([v.bounds[1] for v in self.variables])
 
 
-def _pair(read: Reader, table: dict, key: str, prefix: str, default=None) -> tuple[float, float]:
+def _pair(read: Reader, table: dict, key: str, prefix: str, default=None, *,
+          single: bool = False) -> tuple[float, float]:
+    """``[min, max]`` with min < max (``single``: min <= max, [s, s] is one state)."""
     value = table.get(key, default)
     full = f"{prefix}.{key}"
     if value is None:
@@ -147,9 +151,32 @@ def _pair(read: Reader, table: dict, key: str, prefix: str, default=None) -> tup
     if not isinstance(value, list) or len(value) != 2:
         read.fail(full, "must be [min, max]")
     low, high = (read.value_number(v, full) for v in value)
-    if not low < high:
-        read.fail(full, f"bounds reversed or empty: min {low:g} must be less than max {high:g}")
+    if low > high or (low == high and not single):
+        what = "at most" if single else "less than"
+        read.fail(full, f"bounds reversed or empty: min {low:g} must be {what} max {high:g}")
     return low, high
+
+
+def _whole(read: Reader, table: dict, key: str, prefix: str, default: int,
+           bounds: tuple[int, int]) -> int:
+    """A whole number within ``bounds`` (``default`` when absent); 3.7 is an error,
+    not 3."""
+    value = read.number(table, key, prefix, required=False, default=default, bounds=bounds)
+    if value != int(value):
+        read.fail(f"{prefix}.{key}", f"must be a whole number, got {value:g}")
+    return int(value)
+
+
+def _unique_names(read: Reader, variables: list[Variable], declared: int) -> None:
+    """Two variables of one name are an error (history.csv names columns by them)."""
+    seen: dict[str, int] = {}
+    for i, v in enumerate(variables):
+        if v.name in seen:
+            where = (f"variable[{i}].name" if i < declared
+                     else "tolerance.preset")
+            read.fail(where, f"{v.name!r} names another variable (variable[{seen[v.name]}]): "
+                      "give each variable its own name")
+        seen[v.name] = i
 
 
 def _array_of_tables(read: Reader, data: dict, key: str) -> list[dict]:
@@ -275,8 +302,7 @@ def load_study(path: str | Path) -> Study:
     sweep_table = read.table(data, "sweep", required=False)
     read.keys(sweep_table, ("bump_mm", "steps", "roll_deg", "rack_mm"), "sweep")
     bump = _pair(read, sweep_table, "bump_mm", "sweep", [-50.0, 50.0])
-    steps = int(read.number(sweep_table, "steps", "sweep", required=False, default=11,
-                            bounds=(2, 401)))
+    steps = _whole(read, sweep_table, "steps", "sweep", 11, (2, 401))
     travel = np.linspace(*bump, steps)
     sweep_inputs = {"bump": travel,
                     "roll": np.linspace(*_pair(read, sweep_table, "roll_deg", "sweep",
@@ -293,6 +319,7 @@ def load_study(path: str | Path) -> Study:
     read.keys(sections["doe"], ("method", "samples", "seed"), "doe")
     variables = [_variable(read, corner, table, f"variable[{i}]")
                  for i, table in enumerate(_array_of_tables(read, data, "variable"))]
+    declared = len(variables)
     if "preset" in sections["tolerance"]:
         preset = read.choice(sections["tolerance"], "preset", PRESETS_MM, "tolerance",
                              what="preset")
@@ -304,8 +331,10 @@ def load_study(path: str | Path) -> Study:
         read.fail("tolerance.nudge", f"must be true or false, got {nudge!r}")
     if not variables:
         read.fail("variable", "needs at least one [[variable]] (or a [tolerance] preset)")
+    _unique_names(read, variables, declared)
 
     columns: dict[str, list[str]] = {}
+    fixed: dict[str, set[str]] = {}
     references: dict[tuple[str, str], dict] = {}
     targets = []
     for i, table in enumerate(_array_of_tables(read, data, "target")):
@@ -316,8 +345,17 @@ def load_study(path: str | Path) -> Study:
         if "load" in table:
             targets.append(_load_target(read, table, prefix, vehicle, axle, corner, travel))
             continue
-        read.keys(table, ("column", *RANGE_KEYS.values(), "value", "reference", "tolerance",
-                          "weight"), prefix, required=("column",))
+        read.keys(table, ("column", *RANGE_KEYS.values(), "value", "reference", "curve",
+                          "tolerance", "weight"), prefix, required=("column",))
+        curve = None
+        if "curve" in table:
+            curve = read_curve(read, table["curve"], f"{prefix}.curve", path.parent)
+            given = [k for k in RANGE_KEYS.values() if k in table]
+            if given and given[0] != curve[0]:
+                read.fail(f"{prefix}.{given[0]}", f"the curve is over {curve[0]}: give its "
+                          f"range as {curve[0]}")
+            if not given:         # the range: the curve's span, within the sweep
+                table = {**table, curve[0]: _span_in(curve[1], sweep_inputs, curve[0])}
         kind = _target_sweep(read, table, prefix, sweep_inputs)
         inputs = sweep_inputs[kind]
         if kind not in columns:
@@ -334,9 +372,24 @@ def load_study(path: str | Path) -> Study:
                       f"{', '.join(f'{v:g}' for v in inputs[empty])} "
                       f"{key.rsplit('_', 1)[1]} of the file's corner (an instant center at "
                       "infinity, Ackermann near straight ahead): keep the range off it")
-        if ("value" in table) == ("reference" in table):
-            read.fail(f"{prefix}.value", "give one of value / reference")
-        if "value" in table:
+        if np.all(np.abs(inputs[states]) < 1e-9):
+            if kind not in fixed:
+                fixed[kind] = fixed_at_design(kind, corner, wheelbase)
+            if column in fixed[kind]:
+                name, unit = INPUTS[kind]
+                read.fail(f"{prefix}.{RANGE_KEYS[kind]}", f"{column} at {name.rsplit('_', 1)[0]} "
+                          f"0 {unit} (design) is fixed by construction (the file's static "
+                          "value; no hardpoint moves it), so the target would always pass or "
+                          "never: give states off design, or set the value in the corner file")
+        if sum(k in table for k in ("value", "reference", "curve")) != 1:
+            read.fail(f"{prefix}.value", "give one of value / reference / curve")
+        if curve is not None:
+            x = inputs[states]
+            if x[0] < curve[1][0] - 1e-9 or x[-1] > curve[1][-1] + 1e-9:
+                read.fail(f"{prefix}.{RANGE_KEYS[kind]}", f"range {lo:g}..{hi:g} reaches beyond "
+                          f"the curve's {curve[1][0]:g}..{curve[1][-1]:g} (no extrapolation)")
+            values = np.interp(x, curve[1], curve[2])
+        elif "value" in table:
             values = np.full(states.size, read.number(table, "value", prefix))
         else:
             ref = read.string(table, "reference", prefix)
@@ -372,11 +425,10 @@ def load_study(path: str | Path) -> Study:
                                  read.positive(table, "min_mm", prefix)))
 
     own = sections[mode]
-    starts = int(read.number(sections["optimize"], "starts", "optimize", required=False,
-                             default=4, bounds=(1, 10000)))
-    samples = int(read.number(own, "samples", mode, required=False,
-                              default=256 if mode == "tolerance" else 64, bounds=(2, 10 ** 6)))
-    seed = int(read.number(own, "seed", mode, required=False, default=0, bounds=(0, 2 ** 31)))
+    starts = _whole(read, sections["optimize"], "starts", "optimize", 4, (1, 10000))
+    samples = _whole(read, own, "samples", mode, 256 if mode == "tolerance" else 64,
+                     (2, 10 ** 6))
+    seed = _whole(read, own, "seed", mode, 0, (0, 2 ** 31))
     method = read.choice(sections["doe"], "method", ("lhs", "sobol"), "doe", default="lhs",
                          what="method")
     return Study(name=read.string(data, "name", default=path.stem), source=source,
@@ -385,6 +437,91 @@ def load_study(path: str | Path) -> Study:
                  starts=starts, samples=samples, seed=seed, doe_method=method,
                  vehicle=vehicle, axle=axle, nudge=nudge and mode == "tolerance",
                  roll_deg=sweep_inputs["roll"], rack_mm=sweep_inputs.get("steer"))
+
+
+CURVE_INPUTS = tuple(RANGE_KEYS.values())
+MAX_CURVE_POINTS = 100_000
+
+
+def _span_in(x: np.ndarray, inputs: dict, key: str) -> list[float]:
+    """A curve's span clipped to its sweep (the default range of a curve target)."""
+    kind = next(k for k, v in RANGE_KEYS.items() if v == key)
+    if kind not in inputs:
+        return [float(x[0]), float(x[-1])]       # named by _target_sweep
+    sweep = inputs[kind]
+    low, high = max(float(x[0]), float(sweep[0])), min(float(x[-1]), float(sweep[-1]))
+    return [low, high] if low <= high else [float(x[0]), float(x[-1])]   # outside: named
+
+
+def read_curve(read: Reader, value, key: str, base: Path
+               ) -> tuple[str, np.ndarray, np.ndarray]:
+    """A curve target's measured curve: (input key, inputs, values). ``value``
+    is an inline table ``{travel_mm = [...], value = [...]}`` (or ``roll_deg``
+    / ``rack_mm``), or a file relative to the study: ``.toml`` holding those
+    two arrays, or ``.csv`` with a header ``travel_mm,<anything>`` (or
+    roll_deg / rack_mm) and one (input, value) row per point. Inputs finite
+    and strictly increasing, at least two points; values finite."""
+    if isinstance(value, str):
+        file = base / value
+        if file.suffix.lower() == ".csv":
+            return _csv_curve(file)
+        if file.suffix.lower() != ".toml":
+            read.fail(key, f"a curve file is .csv or .toml, got {value!r}")
+        return _table_curve(Reader(str(file)), read_toml(file), "")
+    if not isinstance(value, dict):
+        read.fail(key, "must be a file name (.csv, .toml) or a table "
+                  "{travel_mm = [...], value = [...]}")
+    return _table_curve(read, value, key)
+
+
+def _table_curve(read: Reader, table: dict, prefix: str) -> tuple[str, np.ndarray, np.ndarray]:
+    given = [k for k in CURVE_INPUTS if k in table]
+    read.keys(table, (*CURVE_INPUTS, "value"), prefix, required=("value",))
+    if len(given) != 1:
+        read.fail(join_key(prefix, "travel_mm"), "give one of travel_mm / roll_deg / rack_mm "
+                  "(the curve's inputs)")
+    arrays = []
+    for k in (given[0], "value"):
+        data = table[k]
+        if not isinstance(data, list) or not 2 <= len(data) <= MAX_CURVE_POINTS:
+            read.fail(join_key(prefix, k), f"must be a list of 2 to {MAX_CURVE_POINTS} numbers")
+        arrays.append(np.array([read.value_number(v, join_key(prefix, k)) for v in data]))
+    if arrays[0].size != arrays[1].size:
+        read.fail(join_key(prefix, "value"), f"holds {arrays[1].size} values for "
+                  f"{arrays[0].size} {given[0]} points")
+    _increasing(read, arrays[0], join_key(prefix, given[0]))
+    return given[0], arrays[0], arrays[1]
+
+
+def _csv_curve(file: Path) -> tuple[str, np.ndarray, np.ndarray]:
+    import csv
+
+    read = Reader(str(file))
+    rows = [r for r in csv.reader(read_text(file, expected="a CSV curve").splitlines())
+            if r and any(c.strip() for c in r)]
+    if not rows or len(rows[0]) != 2 or rows[0][0].strip() not in CURVE_INPUTS:
+        read.fail("header", "must be two columns, the first travel_mm, roll_deg or rack_mm "
+                  "(e.g. travel_mm,toe_deg)")
+    if not 2 < len(rows) <= MAX_CURVE_POINTS + 1:
+        read.fail("rows", f"needs 2 to {MAX_CURVE_POINTS} rows of (input, value)")
+    points = []
+    for n, row in enumerate(rows[1:], start=2):
+        if len(row) != 2:
+            read.fail(f"row {n}", f"must be two numbers, got {len(row)} cells")
+        try:
+            numbers = [float(c) for c in row]
+        except ValueError:
+            read.fail(f"row {n}", f"not a number: {row!r}")
+        points.append([read.value_number(v, f"row {n}") for v in numbers])
+    x, y = np.array(points).T
+    _increasing(read, x, rows[0][0].strip())
+    return rows[0][0].strip(), x, y
+
+
+def _increasing(read: Reader, x: np.ndarray, key: str) -> None:
+    if np.any(np.diff(x) <= 0):
+        i = int(np.flatnonzero(np.diff(x) <= 0)[0])
+        read.fail(key, f"must increase strictly: {x[i]:g} then {x[i + 1]:g}")
 
 
 def _target_sweep(read: Reader, table: dict, prefix: str, inputs: dict) -> str:
@@ -406,13 +543,17 @@ def _range_states(read: Reader, table: dict, prefix: str, key: str, inputs: np.n
     """A target's range ``key`` (travel_mm, roll_deg, rack_mm; default the
     whole sweep) and the sweep states inside it."""
     unit = key.rsplit("_", 1)[1]
-    lo, hi = _pair(read, table, key, prefix, [float(inputs[0]), float(inputs[-1])])
+    lo, hi = _pair(read, table, key, prefix, [float(inputs[0]), float(inputs[-1])],
+                   single=True)
     if lo < inputs[0] - 1e-9 or hi > inputs[-1] + 1e-9:
         read.fail(f"{prefix}.{key}", f"range {lo:g}..{hi:g} {unit} is outside the sweep "
                   f"{inputs[0]:g}..{inputs[-1]:g} {unit}")
     states = np.flatnonzero((inputs >= lo - 1e-9) & (inputs <= hi + 1e-9))
     if not states.size:
-        read.fail(f"{prefix}.{key}", "holds no sweep state: widen it or add steps")
+        near = inputs[np.argsort(np.abs(inputs - 0.5 * (lo + hi)))[:2]]
+        read.fail(f"{prefix}.{key}", f"holds no sweep state ({lo:g}..{hi:g} {unit} falls between "
+                  f"the states {min(near):g} and {max(near):g} {unit}): widen it, add steps, "
+                  "or give a curve table")
     return (lo, hi), states
 
 
