@@ -41,7 +41,9 @@ travel_mm = [-20, 20]
 value = -1.0
 tolerance = 0.05
 TOML
-run study study.toml --out study
+# exit 3 is a study that ran and did not meet its target: the install works either way
+echo "+ suspkit study study.toml --out study"
+"$sk" study study.toml --out study > "$work/last.log" 2>&1 || [ $? -eq 3 ] || { cat "$work/last.log"; exit 1; }
 "$work/venv/bin/python" - <<'PY'
 import importlib, pkgutil, suspkit
 names = [m.name for m in pkgutil.walk_packages(suspkit.__path__, "suspkit.")]

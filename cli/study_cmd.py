@@ -59,7 +59,7 @@ def require_extra(modules: tuple[str, ...], what: str, *, key: str,
 
 
 def study(
-    file: Path = typer.Argument(..., metavar="STUDY.toml", help="Study file."),
+    file: Path = typer.Argument(..., metavar="STUDY", help="Study TOML file."),
     out: Path | None = typer.Option(None, "--out", metavar="DIR",
                                     help="Output folder (default out/<study stem>)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the study stored in --out."),
