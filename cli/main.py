@@ -86,7 +86,7 @@ def _command() -> int:
         prefix = f"{ctx.command_path}: " if ctx is not None else ""
         _fail(prefix + err.format_message(), getattr(err, "exit_code", 2))
     if code == CTRL_C:        # Typer turns a Ctrl-C inside a command into this code, silently
-        _aborted()
+        _aborted()            # (a command that reports its own stop calls sys.exit(130))
     strict.flush()
     return code if isinstance(code, int) else 0
 

@@ -133,7 +133,7 @@ def study(
             store.close()
             print(f"interrupted: {done} evaluations kept in {store_path}; continue with: "
                   f"suspkit study {file} --out {folder} --resume", file=sys.stderr)
-            raise typer.Exit(EXIT_INTERRUPTED) from None
+            sys.exit(EXIT_INTERRUPTED)      # its own line said it: no second "aborted"
         except BaseException:
             if store is not None:
                 store.close()
