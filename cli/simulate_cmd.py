@@ -1,6 +1,7 @@
 """``suspkit simulate VEHICLE --maneuver NAME [options] [--out DIR]``: run the vehicle
 file's model (:mod:`suspkit.models`; the 14-DOF model by default, ``--model`` to choose)
-and write timeseries.csv, summary.json and PNG plots.
+and write timeseries.csv, summary.json, PNG plots and report.html into ``--out``
+(default ``out/<file stem>_simulate``).
 
 ``--vary FIELD=START:STOP:N`` runs a batch of N parameter variants with the
 compiled fixed-step integrator and writes batch_summary.csv instead (FIELD is a
@@ -48,8 +49,9 @@ def simulate_command(
     maneuver: str = typer.Option(..., "--maneuver", "-m", help="step-steer, ramp-steer, "
                                  "j-turn, fishhook, sine-with-dwell, double-lane-change, "
                                  "slalom, constant-radius, braking-in-turn, split-mu, "
-                                 "rough-road, straight; heavy-6dof: sine-slalom, "
-                                 "crosswind"),
+                                 "rough-road, straight; heavy-6dof models also "
+                                 "sine-slalom, crosswind; hydropneumatic-14dof: "
+                                 "braking-in-turn, split-mu, steady-turn, ride"),
     speed_kmh: float = typer.Option(None, help="Initial / held speed, km/h."),
     steer_deg: float = typer.Option(None, help="Steer amplitude at the road wheel, deg "
                                     "(+ = left)."),
@@ -63,14 +65,18 @@ def simulate_command(
                                     help="Hold the speed with the wheel torques, or coast."),
     mu: float = typer.Option(1.0, help="Road friction scale on every tire."),
     variant: str = typer.Option("1", help=f"Model variant: {VARIANT_HELP}."),
-    gyroscopic: bool = typer.Option(False, help="Add the gyroscopic terms to eqs 28-30."),
-    relaxation: bool = typer.Option(False, help="Tire relaxation (relaxation_length_mm)."),
+    gyroscopic: bool = typer.Option(False, help="Add the wheels' gyroscopic moments to the body's "
+                                    "roll, pitch and yaw equations."),
+    relaxation: bool = typer.Option(False, help="Tire relaxation: the slip builds up over the "
+                                    "tire's relaxation length."),
     kinematics_table: bool = typer.Option(False, help="Camber, toe and RC height from "
                                           "the corners' bump sweeps."),
-    tire_camber: bool = typer.Option(False, help="Inclination to the road enters the MF."),
+    tire_camber: bool = typer.Option(False, help="The wheel's inclination to the road enters the "
+                                     "tire model (Magic Formula)."),
     vary: str = typer.Option(None, help="Batch: FIELD=START:STOP:N "
                              "(fixed-step exponential RK4, 5 ms)."),
-    out: Path = typer.Option(Path("simulate_out"), help="Output directory."),
+    out: Path | None = typer.Option(None, "--out", metavar="DIR",
+                                    help="Output folder (default out/<file stem>_simulate)."),
     strict: bool = strict_option(),
     force: bool = typer.Option(False, "--force", help=FORCE_HELP),
     max_batch: str = typer.Option(None, "--max-batch", metavar="N",
@@ -80,14 +86,17 @@ def simulate_command(
                                         f"(default {MAX_HOP_HZ:g} Hz)."),
     circuit: str = typer.Option(None, help="hydropneumatic-14dof: circuit configuration "
                                 "(U1, U1bar, C1, C2, C3, C1r, roll-plane, pitch-plane)."),
-    model: str = typer.Option(None, help="Model (overrides the file's model = ...): "
+    model: str = typer.Option(None, help="Model, instead of the file's own: "
                               "ghike-shim-14dof, heavy-6dof-m1, heavy-6dof-m2, "
-                              "heavy-6dof-m2-literal."),
+                              "heavy-6dof-m2-literal, hydropneumatic-14dof."),
 ) -> None:
-    """Simulate a manoeuvre with the vehicle file's model (default: the 14-DOF model of
-    seed 000 built from the design chain; ``model = "..."`` or ``--model``)."""
+    """Simulate a manoeuvre with the vehicle file's model: by default the 14-DOF roll
+    model built from the design chain; a model key in the file or --model picks
+    another."""
     import suspkit as sk  # the design chain and numba load when the command runs
     from suspkit import models
+
+    out = out or default_out(vehicle_file)
 
     entry = models.resolve_file(vehicle_file, model)
     vehicle = entry.read(vehicle_file)
@@ -108,7 +117,7 @@ def simulate_command(
         changed = {k: v for k, v in fourteen_dof.items() if v != defaults[k]}
         if circuit is not None:
             changed["configuration"] = circuit
-        _run_other_model(entry, vehicle, maneuver, given, mu, changed, out, force)
+        _run_other_model(entry, vehicle, maneuver, given, mu, changed, out, force, strict)
         return
     if circuit is not None:
         raise SuspkitInputError("applies to the hydropneumatic-14dof model only (a vehicle "
@@ -141,11 +150,18 @@ def simulate_command(
         _print_summary(console, summary, out)
 
 
+def default_out(vehicle_file: Path) -> Path:
+    """``out/<file stem>_simulate``: the commands' ``out/<stem>_<command>`` layout
+    (loads, kc, sensitivity), apart from a sweep's ``out/<stem>``."""
+    return Path("out") / f"{vehicle_file.stem}_simulate"
+
+
 #: Keys of the manoeuvre builders' errors -> the options that set them.
 OPTION_OF_KEY = {"speed_kmh": "--speed-kmh", "duration_s": "--duration-s",
                  "rate_deg_s": "--rate-deg-s", "radius_m": "--radius-m", "decel_g": "--decel-g",
                  "road_class": "--road-class", "mu": "--mu", "maneuver": "--maneuver",
-                 "steer": "--steer-deg / --hand-wheel-deg",
+                 "steer": "--steer-deg / --hand-wheel-deg", "steer_deg": "--steer-deg",
+                 "configuration": "--circuit",
                  "steering.ratio": "--steer-deg (the vehicle file has no [steering] ratio)"}
 
 
@@ -174,9 +190,11 @@ def _named_option(err: SuspkitInputError) -> SuspkitInputError:
 
 
 def _run_other_model(entry, vehicle, maneuver: str, given: dict, mu: float, options: dict,
-                     out: Path, force: bool) -> None:
+                     out: Path, force: bool, strict: bool) -> None:
     """One run of a registered model other than the 14-DOF one (its runner builds the
-    manoeuvre: errors name the option as for the 14-DOF model)."""
+    manoeuvre: errors name the option as for the 14-DOF model); the run's warnings
+    (``result.meta["warnings"]``, e.g. a tire set outside its data) are reported as
+    plausibility warnings (``--strict``: an error, nothing written)."""
     console = Console(stderr=True)
     inputs = {k: v for k, v in given.items() if v is not None}
     with OutputFolder(out, run="simulate", force=force) as stage:
@@ -185,6 +203,7 @@ def _run_other_model(entry, vehicle, maneuver: str, given: dict, mu: float, opti
                 result = entry.run(vehicle, maneuver, inputs, mu=mu, options=options)
             except SuspkitInputError as err:
                 raise _named_option(err) from None
+        report_warnings(result.meta.get("warnings", []), strict)
         summary = _write_run(result, entry.name, stage)
     _print_summary(console, summary, out)
 
@@ -197,7 +216,7 @@ def _write_run(result, model: str, stage: Path) -> dict:
     summary.update(model=model, notes=result.meta["notes"],
                    tire_source=result.meta["tire_source"])
     (stage / "summary.json").write_text(json.dumps(summary, indent=1, allow_nan=False))
-    result.plot(stage)
+    result.report(stage / "report.html", summary)       # and the plots beside it
     return summary
 
 
@@ -206,7 +225,8 @@ def _print_summary(console: Console, summary: dict, out: Path) -> None:
         value = summary[key]
         text = f"{value:.4g}" if isinstance(value, float) else str(value)
         console.print(f"{key:24s} {text}", markup=False)
-    console.print(f"written to {out}/ (timeseries.csv, summary.json, *.png)", markup=False)
+    console.print(f"written to {out}/ (timeseries.csv, summary.json, *.png, report.html)",
+                  markup=False)
 
 
 @dataclass(frozen=True)

@@ -15,9 +15,9 @@ import typer
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-from suspkit.cli.options import parse_steps
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, write_output_file
+from suspkit.limits import parse_cap
 from suspkit.study import study_report
 from suspkit.study.runner import DaskExecutor, LocalExecutor, run_study
 from suspkit.study.spec import load_study
@@ -55,7 +55,7 @@ def study(
     if parquet:
         parquet_modules()          # a missing pyarrow is named before any work
     spec = load_study(file)
-    batch_size = parse_steps(batch)
+    batch_size = int(parse_cap(batch, 50, "--batch"))     # evaluations per task, >= 1
     n_workers = _workers(workers)
     folder = out or Path("out") / file.stem
     if folder.exists() and not folder.is_dir():

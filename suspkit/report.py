@@ -391,3 +391,18 @@ def report_html(*, title: str, meta: dict, summary: Sequence[SummaryRow],
     parts += data_files_html(links)
     parts.append("</body></html>")
     return "\n".join(parts)
+
+
+def simple_page_html(title: str, meta: dict, sections: Sequence[str]) -> str:
+    """A self-contained page in the reports' one style: title, meta block and the
+    given HTML ``sections`` (already escaped), e.g. ``png_img_html`` figures and
+    ``data_files_html``."""
+    esc = html.escape
+    parts = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
+             f"<title>{esc(title)}</title><style>{_CSS}</style></head><body>",
+             f"<h1>{esc(title)}</h1>", '<table class="meta">']
+    parts += [f"<tr><th>{esc(str(k))}</th><td>{esc(str(v))}</td></tr>" for k, v in meta.items()]
+    parts.append("</table>")
+    parts += list(sections)
+    parts.append("</body></html>")
+    return "\n".join(parts)

@@ -317,6 +317,20 @@ def is_vehicle_table(data: dict) -> bool:
         "wheelbase_mm" in data or isinstance(data.get("front"), dict) or "model" in data)
 
 
+def own_layout_note(model) -> str | None:
+    """For a ``model`` (a file's top-level key) registered with a file layout of its own
+    (:mod:`suspkit.models`, e.g. the seed-004 truck), the one line saying that the
+    vehicle reader does not read such a file and which commands do; None otherwise."""
+    from suspkit import models
+
+    entry = models.REGISTRY.get(model) if isinstance(model, str) else None
+    if entry is None or entry.loader == models.VEHICLE_LOADER:
+        return None
+    return (f"a {model} file has the model's own layout, not a vehicle file's "
+            f"(design, loads and the viewer read vehicle files): `suspkit validate` "
+            f"checks it, `suspkit simulate` runs it")
+
+
 def load_vehicle(path: str | Path) -> Vehicle:
     """Read and validate a vehicle TOML file (corner paths relative to it)."""
     path = Path(path)
@@ -327,6 +341,9 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
                       base_dir: Path | None = None) -> Vehicle:
     """Validate a parsed vehicle table and build a :class:`Vehicle`."""
     reader = Reader(source, RANGES)
+    own = own_layout_note(data.get("model"))
+    if own is not None:
+        reader.fail("model", own)
     reader.keys(data, _TOP_KEYS, "")
     wheelbase_m = reader.positive(data, "wheelbase_mm", "") * 1e-3
     axle_tables = {axle: reader.table(data, axle, "") for axle in AXLES}

@@ -415,3 +415,69 @@ def test_fuzz_thousand(capsys, case, corner, vehicle, mutations, corner_mutation
         fuzz_simulate(capsys, maneuver, duration, sim_options)
     else:
         fuzz_validate_like_simulate(capsys, mutations)
+
+
+# ---- the hydro-pneumatic file keys ------------------------------------------------------
+# The [circuit] table of the seed-004 truck and of a vehicle file on struts: its keys set
+# to hostile values (odd types, zero, negative, tiny, huge), including keys the shipped
+# files leave at their defaults; validate, design (the vehicle file) and a short
+# simulate (the truck) must each exit 0 or 2 with one line, never a traceback.
+HYDRO_FILES = ("hydropneumatic_truck", "ghike_shim_hydro")
+HYDRO_KEYS = tuple(("circuit", key) for key in (
+    "configuration", "gas_volume_m3", "polytropic_index", "ambient_pressure_Pa",
+    "discharge_coefficient", "oil_density_kg_m3", "line_laminar_Pa_s_per_m3",
+    "line_turbulent_Pa_s2_per_m6", "front_arb_Nm_per_rad", "rear_arb_Nm_per_rad")) + tuple(
+    ("circuit", strut, key) for strut in ("front_strut", "rear_strut")
+    for key in ("bore_m", "rod_m", "damping_N_s_per_m", "orifice_area_m2", "check_area_m2"))
+HYDRO_VALUES = st.one_of(
+    ODD_VALUES,
+    st.sampled_from([0.0, -1.0, 1e-12, 1e-6, 1e-4, 1e-3, 0.02, 0.5, 0.7, 1.0, 1.4, 2.0, 860.0,
+                     1e3, 1e7, 1e12, -1e7, 101325.0, "U1", "U1bar", "C1r", "C3",
+                     "roll-plane", "pitch-plane", "x"]),
+    st.floats(-1e6, 1e6))
+HYDRO_EDITS = st.lists(st.tuples(st.integers(0, len(HYDRO_KEYS) - 1), HYDRO_VALUES),
+                       min_size=1, max_size=3)
+
+
+def fuzz_hydro(capsys, name: str, edits, command: str):
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        text = (HARDPOINTS / f"{name}.toml").read_text()     # neither file has corners
+        tree = tomllib.loads(text)
+        for index, value in edits:
+            *parents, key = HYDRO_KEYS[index]
+            table = tree
+            for part in parents:
+                table = table.setdefault(part, {})
+            table[key] = value
+        path = _write(folder / "vehicle.toml", tomli_w.dumps(tree))
+        if command == "validate" or (command == "design" and name != "ghike_shim_hydro"):
+            _run(capsys, "validate", path)
+        elif command == "design":
+            result = _run(capsys, "design", path, "--json")
+            if result.code == 0:
+                _strict_json(result.stdout)
+        else:
+            out = folder / "out"
+            maneuver = "steady-turn" if name == "hydropneumatic_truck" else "straight"
+            result = _run(capsys, "simulate", path, "-m", maneuver, "--duration-s=0.05",
+                          "--out", out, out=out)
+            if result.code == 0:                  # no NaN series: every cell a number
+                rows = (out / "timeseries.csv").read_text().splitlines()
+                assert all("" not in row.split(",") for row in rows[1:]), \
+                    f"{edits}: empty cells in timeseries.csv"
+
+
+@settings(max_examples=40, **FUZZ_SETTINGS)
+@given(name=st.sampled_from(HYDRO_FILES), edits=HYDRO_EDITS,
+       command=st.sampled_from(["validate", "design", "simulate"]))
+def test_fuzz_hydropneumatic_keys(capsys, name, edits, command):
+    fuzz_hydro(capsys, name, edits, command)
+
+
+@pytest.mark.slow
+@settings(max_examples=1000, **FUZZ_SETTINGS)
+@given(name=st.sampled_from(HYDRO_FILES), edits=HYDRO_EDITS,
+       command=st.sampled_from(["validate", "design", "simulate"]))
+def test_fuzz_hydropneumatic_keys_thousand(capsys, name, edits, command):
+    fuzz_hydro(capsys, name, edits, command)

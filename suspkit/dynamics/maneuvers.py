@@ -27,6 +27,8 @@ from suspkit.units import M_S_PER_KMH
 from suspkit.validation import check_number
 
 ROAD_WHEEL_LIMIT_DEG = 45.0   # largest road-wheel steer amplitude accepted
+SPEED_RANGE_KMH = (5.0, 250.0)   # a manoeuvre's speed (km/h; the README's range)
+MAX_DURATION_S = 600.0           # the README's cap on a manoeuvre's simulated time
 STEP_RISE_S = 0.2          # step steer: rise time of the ramp to the step (ISO 7401 range)
 # Driver paths are tables, linearly interpolated: each vertex is a kink in the steer the
 # driver computes, and an adaptive solver shortens its steps at every kink. At 25 mm the
@@ -96,9 +98,7 @@ class Steering:
         else:
             hand = default_hand_wheel_deg if hand_wheel_deg is None else hand_wheel_deg
             value = hand / self.ratio()
-        check_number(value, key="steer", low=-ROAD_WHEEL_LIMIT_DEG, high=ROAD_WHEEL_LIMIT_DEG,
-                     unit=" deg at the road wheel")
-        return math.radians(value)
+        return math.radians(check_road_wheel_deg(value))
 
     def ratio(self) -> float:
         if self.steering_ratio is None or not math.isfinite(self.steering_ratio):
@@ -127,17 +127,38 @@ def _table(times, **columns) -> tuple[np.ndarray, np.ndarray]:
     return t, sched
 
 
-def _speed(speed_kmh: float) -> float:
-    return check_number(speed_kmh, key="speed_kmh", low=5.0, high=250.0,
+def check_speed_kmh(speed_kmh: float) -> float:
+    """A manoeuvre's speed (km/h, :data:`SPEED_RANGE_KMH`) checked, in m/s."""
+    low, high = SPEED_RANGE_KMH
+    return check_number(speed_kmh, key="speed_kmh", low=low, high=high,
                         unit=" km/h") * M_S_PER_KMH
+
+
+def check_speed_m_s(speed_m_s: float) -> float:
+    """A speed given in m/s (the seed-004 builders) checked against the same range."""
+    low, high = SPEED_RANGE_KMH
+    return check_number(speed_m_s, key="speed_m_s", low=low * M_S_PER_KMH,
+                        high=high * M_S_PER_KMH, unit=" m/s")
+
+
+def check_duration_s(value: float) -> float:
+    """A manoeuvre's simulated time (s): > 0 and at most :data:`MAX_DURATION_S`."""
+    return check_number(value, key="duration_s", low=0.0, high=MAX_DURATION_S, positive=True,
+                        unit=" s")
+
+
+def check_road_wheel_deg(value: float, key: str = "steer") -> float:
+    """A road-wheel steer amplitude (deg) within +-:data:`ROAD_WHEEL_LIMIT_DEG`."""
+    return check_number(value, key=key, low=-ROAD_WHEEL_LIMIT_DEG, high=ROAD_WHEEL_LIMIT_DEG,
+                        unit=" deg at the road wheel")
+
+
+_speed = check_speed_kmh
+_duration = check_duration_s
 
 
 def _held(speed: float, hold: bool) -> float:
     return speed if hold else math.nan
-
-
-def _duration(value: float) -> float:
-    return check_number(value, key="duration_s", low=0.0, high=600.0, positive=True, unit=" s")
 
 
 def step_steer(steering: Steering, *, speed_kmh=50.0, steer_deg=None, hand_wheel_deg=None,

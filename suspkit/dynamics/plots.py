@@ -1,4 +1,5 @@
-"""PNG plots of a simulation: roll, lateral acceleration, yaw rate, tire loads."""
+"""PNG plots of a simulation (roll, lateral acceleration, yaw rate, tire loads, and
+a model's own) and its ``report.html``."""
 
 from __future__ import annotations
 
@@ -8,6 +9,12 @@ from matplotlib.figure import Figure
 
 from suspkit.dynamics.model import CORNERS
 from suspkit.dynamics.results import SimulationResult
+
+#: The summary entries the report's table shows, in order (``summary()`` keys).
+REPORT_KEYS = ("duration_s", "max_roll_deg", "steady_roll_deg", "steady_lateral_accel_g",
+               "steady_yaw_rate_deg_s", "max_lateral_accel_g", "max_yaw_rate_deg_s",
+               "min_longitudinal_accel_g", "first_lift_off_s", "first_lift_off_wheel",
+               "rollover", "rollover_s")
 
 PLOTS = {
     "roll.png": (("roll_deg",), "roll angle (deg, + = left side up)"),
@@ -45,3 +52,27 @@ def write_plots(result: SimulationResult, out_dir: Path) -> list[Path]:
         fig.savefig(path)
         written.append(path)
     return written
+
+
+def report_html(result: SimulationResult, summary: dict, plots: list[Path],
+                data_files: list[str]) -> str:
+    """The run's ``report.html`` in the reports' one style (:mod:`suspkit.report`): the
+    run's meta, the summary's headline numbers, every plot embedded, the data files."""
+    import html
+
+    from suspkit.report import data_files_html, png_img_html, simple_page_html
+
+    meta = {k: result.meta[k] for k in ("vehicle", "description", "solver", "frame")
+            if k in result.meta}
+    meta["model"] = summary.get("model", "")
+    rows = ["<h2>Summary</h2><table><tr><th>quantity</th><th>value</th></tr>"]
+    for key in REPORT_KEYS:
+        value = summary.get(key)
+        text = f"{value:.4g}" if isinstance(value, float) else str(value)
+        rows.append(f'<tr><td>{html.escape(key)}</td><td class="num">{html.escape(text)}'
+                    "</td></tr>")
+    rows.append("</table>")
+    figures = [f"<h2>{html.escape(path.stem.replace('_', ' '))}</h2>"
+               + png_img_html(path.read_bytes(), path.stem) for path in plots]
+    title = f"{result.meta['vehicle']}: {result.meta['description']}"
+    return simple_page_html(title, meta, [*rows, *figures, *data_files_html(data_files)])

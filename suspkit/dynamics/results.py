@@ -5,7 +5,8 @@ in frame 1 (``u_m_s`` ...), rates in deg/s, cardan angles in deg (ISO: roll > 0
 = left side up), CG accelerations in g in the yawed road frame (gravity
 excluded), per-wheel (``fl fr rl rr``) travel (+ bump), tire forces in tire
 axes, slip angle (ISO) and ratio, wheel speed and torque, the link jacking
-force of eq. (22), the steer at the road wheel and the hand wheel.
+force of eq. (22), the steer at the road wheel and the hand wheel (the hand wheel
+only for a vehicle with a steering ratio: without one the column is left out).
 """
 
 from __future__ import annotations
@@ -44,6 +45,10 @@ class SimulationResult:
         taken (the heavy-vehicle model's: at the ground point below the vehicle's CG)."""
         columns = {"time_s": np.asarray(time_s)}
         columns.update({name: signals[:, k] for k, name in enumerate(signal_names)})
+        if getattr(params, "steering_ratio", None) is None:
+            # no [steering] ratio in the file: no hand-wheel angle (a column of NaN
+            # would be a column of empty cells)
+            columns.pop("hand_wheel_deg", None)
         meta = {"vehicle": params.name, "maneuver": maneuver.name,
                 "description": maneuver.description, "settings": maneuver.settings,
                 "model": dict(options.__dict__), "solver": solver,
@@ -68,6 +73,18 @@ class SimulationResult:
                 summary[key] = self.meta[key]
         Path(path).write_text(json.dumps(summary, indent=1, allow_nan=False))
         return Path(path)
+
+    def report(self, path: str | Path, summary: dict | None = None,
+               data_files: tuple[str, ...] = ("timeseries.csv", "summary.json")) -> Path:
+        """``report.html`` at ``path``: the run's meta, headline numbers and the plots
+        (drawn into the same folder), linking ``data_files``."""
+        from suspkit.dynamics.plots import report_html
+
+        path = Path(path)
+        plots = self.plot(path.parent)
+        page = report_html(self, summary or self.summary(), plots, list(data_files))
+        path.write_text(page, encoding="utf-8")
+        return path
 
     def plot(self, out_dir: str | Path) -> list[Path]:
         """The PNG plots (roll, lateral acceleration, yaw rate, tire loads) in ``out_dir``."""

@@ -24,7 +24,7 @@ import numpy as np
 from suspkit.dynamics.tire import N_MF, magic_formula_vector
 from suspkit.dynamics.tire_coefficients import DYNAMICS_TIRE_KEYS
 from suspkit.errors import SuspkitInputError
-from suspkit.heavy.tire import TRUCK_MAGIC_FORMULA, TRUCK_SOURCE
+from suspkit.heavy.tire import TRUCK_LOAD_RANGE_N, TRUCK_MAGIC_FORMULA, TRUCK_SOURCE
 from suspkit.units import G_M_S2
 
 FORMS = ("M1", "M2")
@@ -349,8 +349,36 @@ def heavy_params_from_vehicle(vehicle) -> HeavyParams:
         meta={"source": vehicle.source, "notes": notes,
               "tire_source": {"front": front.magic_formula_source,
                               "rear": rear.magic_formula_source}})
+    outside = tire_data_warning(params, vehicle.source)
+    if outside is not None:
+        notes.append(outside.message)
+        params.meta["warnings"] = [outside]
     a_c, a_h_gap = params.consistency()
     if abs(a_c) > 1e-6 * params.total_mass_kg or abs(a_h_gap) > 1e-6 * params.total_mass_kg:
         notes.append(f"inconsistent CG geometry: A_c = {a_c:.4g} kg m, "
                      f"M h - (M_s h_p + M_u h_u) = {a_h_gap:.4g} kg m")
     return params
+
+
+def tire_data_warning(params: HeavyParams, source: str):
+    """One :class:`suspkit.plausibility.PlausibilityWarning` when an axle runs the
+    shipped truck tire set (no ``[axle.tire.magic_formula]`` of its own) at a static
+    wheel load outside the loads its data covers (:data:`TRUCK_LOAD_RANGE_N`); None
+    when every such axle is inside."""
+    from suspkit.plausibility import PlausibilityWarning
+
+    low, high = TRUCK_LOAD_RANGE_N
+    weight = params.total_mass_kg * G_M_S2 / params.wheelbase_m
+    loads = {"front": 0.5 * weight * params.cg_to_rear_axle_m,
+             "rear": 0.5 * weight * params.cg_to_front_axle_m}
+    out = [name for name in ("front", "rear")
+           if getattr(params, name).magic_formula_source == TRUCK_SOURCE
+           and not low <= loads[name] <= high]
+    if not out:
+        return None
+    at = ", ".join(f"{name} {loads[name] / 1e3:.3g} kN" for name in out)
+    return PlausibilityWarning(
+        source, f"{out[0]}.tire.magic_formula",
+        f"the heavy model's truck tire set (data {low / 1e3:g}-{high / 1e3:g} kN per wheel) "
+        f"runs outside its data at static wheel loads of {at}; give the axle's own "
+        f"[{out[0]}.tire.magic_formula] for a vehicle of this weight")

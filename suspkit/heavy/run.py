@@ -24,4 +24,5 @@ def run_vehicle(vehicle, maneuver: str, inputs: dict, *, mu: float = 1.0,
     result.meta["description"] = f"{man.description}, {form}"
     result.meta["notes"] = params.meta["notes"]
     result.meta["tire_source"] = params.meta["tire_source"]
+    result.meta["warnings"] = params.meta.get("warnings", [])
     return result

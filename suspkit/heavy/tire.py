@@ -40,6 +40,8 @@ TRUCK_MAGIC_FORMULA: dict[str, float] = {
     "RBX1": 10.0, "RBX2": 6.0, "RCX1": 1.0, "REX1": 0.0,
     "RBY1": 0.0, "RBY2": 0.0, "RBY3": 0.0, "RCY1": 0.0, "REY1": 0.0,
 }
+#: The wheel loads (N) the tire set's data covers (the .tir file's FZMIN..FZMAX).
+TRUCK_LOAD_RANGE_N = (8900.0, 42200.0)
 TRUCK_SOURCE = ("Goodyear G275 MSA 335/65R22.5 95 psi, MF-Tyre 5.0 file "
                 "335_65R22_5_G275MSA_95psi.tir (Calspan tests, 2010) as shipped by Project "
                 "Chrono (data/vehicle/feda/tires), mapped to the MF 5.2 subset "

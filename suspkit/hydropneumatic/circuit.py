@@ -30,6 +30,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from suspkit.errors import SuspkitInputError
+from suspkit.validation import check_number
 
 CORNERS = ("fl", "fr", "rl", "rr")
 FL, FR, RL, RR = range(4)
@@ -47,6 +48,42 @@ TOPOLOGIES: dict[str, tuple[tuple[int, ...], tuple[int, ...]]] = {
 # where the damping valves sit (module docstring); "hybrid": port valves on the front
 # struts, line valves sized for the rear struts' damping (the C3 reading, docs)
 VALVE_PLACEMENTS = ("piston", "line", "port", "hybrid")
+
+#: The physical ranges of the circuit's settings, the one place they are stated: the
+#: file key under ``[circuit]`` -> (low, high) inclusive, in the key's unit. Read at
+#: load time (:func:`suspkit.hydropneumatic.suspension.read_circuit`) and checked again
+#: by :func:`build_circuit` for a circuit built in Python. Ambient pressure 0 takes the
+#: gauge pressures as the gas law's (the spec's reference numbers); a negative one
+#: makes the gas law's absolute pressure, and so the rates, negative.
+CIRCUIT_RANGES: dict[str, tuple[float, float]] = {
+    "gas_volume_m3": (1e-6, 1.0),                  # 1 cm^3 .. 1000 l per circuit
+    "polytropic_index": (1.0, 1.67),               # isothermal .. adiabatic monatomic gas
+    "ambient_pressure_Pa": (0.0, 2e5),
+    "discharge_coefficient": (0.1, 1.0),           # 0 would be a closed orifice
+    "oil_density_kg_m3": (500.0, 2000.0),
+    "line_laminar_Pa_s_per_m3": (0.0, 1e13),
+    "line_turbulent_Pa_s2_per_m6": (0.0, 1e17),
+}
+#: The strut table's ranges (``[circuit.front_strut]`` / ``rear_strut``), as above.
+STRUT_RANGES: dict[str, tuple[float, float]] = {
+    "bore_m": (0.005, 1.0),
+    "rod_m": (0.001, 1.0),
+    "damping_N_s_per_m": (0.0, 1e9),
+    "orifice_area_m2": (0.0, 0.1),
+    "check_area_m2": (0.0, 0.1),
+}
+#: Least strut stroke (m) that a circuit's gas may take up: a circuit's gas volume over
+#: the sum of its chamber areas (the stroke of all its struts together that would
+#: compress the gas to nothing) below this makes the gas law's pressure run away
+#: within a few millimetres of travel (NaN time series).
+MIN_GAS_STROKE_M = 0.02
+
+
+def check_setting(name: str, value, source: str | None = None) -> float:
+    """``value`` of the ``[circuit]`` key ``name`` checked against :data:`CIRCUIT_RANGES`
+    (the error names the file ``source`` and ``circuit.NAME``)."""
+    low, high = CIRCUIT_RANGES[name]
+    return check_number(value, source=source, key=f"circuit.{name}", low=low, high=high)
 
 
 @dataclass(frozen=True)
@@ -165,6 +202,22 @@ def incidence_matrix(struts: tuple[Strut, ...], topology: str | tuple) -> np.nda
     return b
 
 
+def check_gas_stroke(incidence_m2: np.ndarray, gas_volume_m3, source: str | None = None
+                     ) -> None:
+    """Refuse a circuit whose gas (m^3, one per circuit or one for all) is used up by
+    less than :data:`MIN_GAS_STROKE_M` of strut stroke: gas volume over the sum of the
+    circuit's chamber areas (|B| column sums, m^2)."""
+    b = np.asarray(incidence_m2)
+    volume = np.broadcast_to(np.asarray(gas_volume_m3, dtype=float), (b.shape[1],))
+    stroke = volume / np.abs(b).sum(axis=0)
+    if np.any(stroke < MIN_GAS_STROKE_M):
+        c = int(np.argmin(stroke))
+        raise SuspkitInputError(
+            f"{volume[c]:g} m^3 of gas in circuit {c} is used up by {stroke[c] * 1e3:.3g} mm "
+            f"of strut stroke (gas volume / its chambers' areas); needs at least "
+            f"{MIN_GAS_STROKE_M * 1e3:g} mm", source=source, key="circuit.gas_volume_m3")
+
+
 def static_pressures_Pa(incidence_m2: np.ndarray, loads_N: np.ndarray, *,
                         source: str = "<circuit>") -> np.ndarray:
     """Circuit pressures p0 (Pa, gauge) that carry the static strut loads: B p0 = F.
@@ -260,15 +313,19 @@ def build_circuit(name: str, struts: tuple[Strut, ...], loads_N, *, topology="un
         if not s.damping_N_s_per_m >= 0.0:
             raise SuspkitInputError("strut damping must be >= 0", source=source,
                                     key="circuit.struts")
-    if not 1.0 <= polytropic_index <= 1.67:
-        raise SuspkitInputError(f"polytropic index {polytropic_index} is outside 1..1.67",
-                                source=source, key="circuit.polytropic_index")
+    settings = {"polytropic_index": polytropic_index, "ambient_pressure_Pa": ambient_pressure_Pa,
+                "discharge_coefficient": discharge_coefficient,
+                "oil_density_kg_m3": oil_density_kg_m3,
+                "line_laminar_Pa_s_per_m3": line_laminar_Pa_s_per_m3,
+                "line_turbulent_Pa_s2_per_m6": line_turbulent_Pa_s2_per_m6}
+    for key, value in settings.items():
+        check_setting(key, value, source)
     b = incidence_matrix(struts, topology)
     p0 = static_pressures_Pa(b, np.asarray(loads_N, dtype=float), source=source)
     volume = np.broadcast_to(np.asarray(gas_volume_m3, dtype=float), (b.shape[1],)).copy()
-    if np.any(volume <= 0.0):
-        raise SuspkitInputError("gas volumes must be > 0", source=source,
-                                key="circuit.gas_volume_m3")
+    for v in volume:
+        check_setting("gas_volume_m3", float(v), source)
+    check_gas_stroke(b, volume, source)
     rows, laws = _valve_set(struts, b, valves, cd=discharge_coefficient, rho=oil_density_kg_m3,
                             line_laminar=line_laminar_Pa_s_per_m3,
                             line_turbulent=line_turbulent_Pa_s2_per_m6, source=source)
@@ -299,12 +356,21 @@ def configuration(name: str, front: Strut, rear: Strut, loads_N, **circuit) -> C
     1.2 with the bore kept (thinner rod), re-solves p0 and keeps the gas volumes
     (spec 4.6 default). U1bar's bars are not part of the circuit (see
     :func:`suspkit.hydropneumatic.modes.u1bar_bars`)."""
+    struts, topology, valves = configuration_layout(name, front, rear, circuit.get("source"))
+    circuit.setdefault("topology", topology)
+    circuit.setdefault("valves", valves)
+    return build_circuit(name, struts, loads_N, **circuit)
+
+
+def configuration_layout(name: str, front: Strut, rear: Strut, source: str | None = None
+                         ) -> tuple[tuple[Strut, ...], str, str]:
+    """(the four struts fl fr rl rr, topology, valve placement) of configuration
+    ``name`` (C1r: the front annulus scaled, see :func:`configuration`)."""
     if name not in CONFIGURATIONS:
         raise SuspkitInputError(f"unknown configuration {name!r} (known: "
-                                f"{', '.join(CONFIGURATIONS)})", key="circuit.configuration")
+                                f"{', '.join(CONFIGURATIONS)})", source=source,
+                                key="circuit.configuration")
     topology, valves = CONFIGURATIONS[name]
     if name == "C1r":
         front = replace(front, annulus_area_m2=front.annulus_area_m2 * C1R_ANNULUS_SCALE)
-    circuit.setdefault("topology", topology)
-    circuit.setdefault("valves", valves)
-    return build_circuit(name, (front, front, rear, rear), loads_N, **circuit)
+    return (front, front, rear, rear), topology, valves

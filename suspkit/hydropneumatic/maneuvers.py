@@ -16,9 +16,19 @@ import math
 import numpy as np
 from scipy.signal import butter, sosfiltfilt
 
-from suspkit.dynamics.maneuvers import Maneuver, _table, iso8608_profile
+from suspkit.dynamics.maneuvers import (
+    MAX_DURATION_S,
+    Maneuver,
+    _table,
+    check_duration_s,
+    check_road_wheel_deg,
+    check_speed_kmh,
+    check_speed_m_s,
+    iso8608_profile,
+)
 from suspkit.errors import SuspkitInputError
 from suspkit.hydropneumatic.truck import TruckParams
+from suspkit.validation import check_number
 
 HIGH_PASS_HZ = 0.3            # seed 004 3.3: road profiles high-passed at 0.3 Hz
 ROAD_CLASSES = {"smooth": "A", "medium-rough": "B", "rough": "C"}   # assumption (spec 7.5)
@@ -52,6 +62,13 @@ def _axle_torques(truck: TruckParams, decel_g: float) -> np.ndarray:
 
 def _braking(name, truck, *, speed_m_s, steer_deg, decel_g, mu, t_brake_s, brake_s,
              duration_s, description) -> Maneuver:
+    check_speed_m_s(speed_m_s)
+    check_road_wheel_deg(steer_deg, "steer_deg")
+    check_duration_s(duration_s)
+    for key, value in (("t_brake_s", t_brake_s), ("brake_s", brake_s)):
+        check_number(value, key=key, low=0.0, high=MAX_DURATION_S, unit=" s")
+    for value in np.atleast_1d(mu):
+        check_number(float(value), key="mu", low=0.05, high=2.0)
     times = np.unique(np.concatenate([
         [0.0, 0.2, 0.2 + STEER_RAMP_S], t_brake_s + np.linspace(0.0, brake_s, 161),
         [duration_s]]))
@@ -90,8 +107,10 @@ def steady_turn(truck: TruckParams, *, speed_m_s=12.0, steer_deg=-4.0, duration_
                 hold_speed=True) -> Maneuver:
     """Seed 004 7.1 (Fig. 6): constant road-wheel steer (ramped in over 0.5 s), the
     speed held by the rear drive torque (or coasting, as the seed's model)."""
-    delta = math.radians(steer_deg)
-    t, s = _table([0.0, 0.2, 0.2 + STEER_RAMP_S, duration_s], steer=[0.0, 0.0, delta, delta],
+    check_speed_m_s(speed_m_s)
+    delta = math.radians(check_road_wheel_deg(steer_deg, "steer_deg"))
+    t, s = _table([0.0, 0.2, 0.2 + STEER_RAMP_S, check_duration_s(duration_s)],
+                  steer=[0.0, 0.0, delta, delta],
                   speed=speed_m_s if hold_speed else math.nan)
     return Maneuver("steady_turn", duration_s, speed_m_s, t, s, max_step_s=0.01,
                     description=f"steady turn {steer_deg:g} deg at {speed_m_s:g} m/s",
@@ -119,8 +138,8 @@ def ride(truck: TruckParams, *, road="smooth", speed_kmh=50.0, duration_s=10.0,
     """Seed 004 7.5 (Figs 13-16, Table 2): straight run at held ``speed_kmh`` over
     :func:`ride_road` with the front track's spacing (the rear tires see the front
     tracks (l_f + l_r) / u later)."""
-    v = speed_kmh / 3.6
-    t, s = _table([0.0, duration_s], speed=v)
+    v = check_speed_kmh(speed_kmh)
+    t, s = _table([0.0, check_duration_s(duration_s)], speed=v)
     lead = truck.cg_to_front_axle_m + 5.0
     return Maneuver("rough_road", duration_s, v, t, s,
                     road=ride_road(road, speed_kmh, v * duration_s + lead + 20.0,

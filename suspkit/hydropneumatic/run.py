@@ -6,10 +6,11 @@ from __future__ import annotations
 from dataclasses import fields
 from pathlib import Path
 
-from suspkit.dynamics.maneuvers import with_friction
+from suspkit.dynamics.maneuvers import check_speed_kmh, with_friction
 from suspkit.dynamics.results import SimulationResult
 from suspkit.errors import SuspkitInputError
 from suspkit.hydropneumatic import maneuvers as hm
+from suspkit.hydropneumatic.circuit import CONFIGURATIONS
 from suspkit.hydropneumatic.simulate import HydroOptions, simulate, simulate_fixed
 from suspkit.hydropneumatic.truck import TruckParams, load_truck
 
@@ -32,7 +33,10 @@ def run(truck: TruckParams | str | Path, maneuver: str, inputs: dict | None = No
         raise SuspkitInputError(f"unknown option(s) {sorted(unknown)} (known: "
                                 f"{', '.join(OPTIONS)})", key="model")
     config = options.pop("configuration", None)
-    if config:
+    if config is not None:
+        if config not in CONFIGURATIONS:
+            raise SuspkitInputError(f"unknown circuit configuration {config!r} (known: "
+                                    f"{', '.join(CONFIGURATIONS)})", key="configuration")
         truck = truck.with_configuration(config)
         truck.build_circuit()
     key = maneuver.replace("_", "-").lower()
@@ -44,7 +48,7 @@ def run(truck: TruckParams | str | Path, maneuver: str, inputs: dict | None = No
                                 key="maneuver")
     given = {k: v for k, v in (inputs or {}).items() if v is not None}
     if key != "ride" and "speed_kmh" in given:
-        given["speed_m_s"] = given.pop("speed_kmh") / 3.6
+        given["speed_m_s"] = check_speed_kmh(given.pop("speed_kmh"))
     if key == "ride" and "road_class" in given:
         given["road"] = given.pop("road_class")
     try:

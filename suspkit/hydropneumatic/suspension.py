@@ -8,7 +8,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from suspkit.hydropneumatic.circuit import CONFIGURATIONS, Circuit, Strut, configuration
+from suspkit.hydropneumatic.circuit import (
+    CIRCUIT_RANGES,
+    CONFIGURATIONS,
+    STRUT_RANGES,
+    Circuit,
+    Strut,
+    check_gas_stroke,
+    configuration,
+    configuration_layout,
+    incidence_matrix,
+)
 from suspkit.hydropneumatic.modes import (
     ModeRates,
     StrutLayout,
@@ -87,19 +97,26 @@ def read_circuit(read: Reader, data: dict
         where = f"circuit.{axle}_strut"
         table = read.table(circuit, f"{axle}_strut", "circuit")
         read.keys(table, _STRUT_KEYS, where, required=_STRUT_KEYS[:3])
-        bore, rod = read.positive(table, "bore_m", where), read.positive(table, "rod_m", where)
+        bore = read.number(table, "bore_m", where, bounds=STRUT_RANGES["bore_m"])
+        rod = read.number(table, "rod_m", where, bounds=STRUT_RANGES["rod_m"])
         if not rod < bore:
             read.fail(where, "needs rod_m < bore_m")
-        valve = {k: read.number(table, k, where, bounds=(0.0, 1.0))
+        valve = {k: read.number(table, k, where, bounds=STRUT_RANGES[k])
                  for k in _STRUT_KEYS[3:] if k in table}
         struts[axle] = Strut.from_diameters(
-            bore, rod, read.number(table, "damping_N_s_per_m", where, bounds=(0.0, 1e9)), **valve)
-    settings = {k: read.number(circuit, k, "circuit") for k in _SETTINGS[1:] if k in circuit}
+            bore, rod, read.number(table, "damping_N_s_per_m", where,
+                                   bounds=STRUT_RANGES["damping_N_s_per_m"]), **valve)
+    settings = {k: read.number(circuit, k, "circuit", bounds=CIRCUIT_RANGES[k])
+                for k in _SETTINGS[1:] if k in circuit}
     settings["configuration"] = read.choice(circuit, "configuration", CONFIGURATIONS, "circuit",
                                             default="C1", what="configuration")
     bars = tuple(read.number(circuit, k, "circuit", required=False, bounds=(0.0, 1e9))
                  for k in _BARS)
-    return CircuitSettings(**settings), struts, bars
+    settings = CircuitSettings(**settings)
+    four, topology, _ = configuration_layout(settings.configuration, struts["front"],
+                                             struts["rear"], read.source)
+    check_gas_stroke(incidence_matrix(four, topology), settings.gas_volume_m3, read.source)
+    return settings, struts, bars
 
 
 def read_suspension(read: Reader, data: dict) -> StrutSuspension | None:

@@ -69,6 +69,7 @@ class TruckParams:
     rear_arb_Nm_per_rad: float | None = None
     magic_formula: dict = field(default_factory=lambda: dict(FIXTURE_MAGIC_FORMULA))
     gravity_m_s2: float = G_M_S2
+    source: str = "<truck>"          # the file it was read from (errors name it)
 
     @property
     def wheelbase_m(self) -> float:
@@ -95,7 +96,7 @@ class TruckParams:
     def build_circuit(self, name: str | None = None) -> Circuit:
         """The :class:`Circuit` of configuration ``name`` (default: the file's)."""
         return self.circuit.build(self.front_strut, self.rear_strut,
-                                  self.static_strut_loads_N(), name, self.name)
+                                  self.static_strut_loads_N(), name, self.source)
 
     def bars_Nm_per_rad(self) -> tuple[float, float]:
         """(front, rear) anti-roll bar stiffness: the file's, or for U1bar without them
@@ -150,7 +151,7 @@ def truck_from_dict(data: dict, source: str = "<truck>") -> TruckParams:
     name = read.string(data, "name", default=Path(source).stem)
     truck = TruckParams(name=name, front_strut=struts["front"], rear_strut=struts["rear"],
                         circuit=settings, magic_formula=mf, front_arb_Nm_per_rad=bars[0],
-                        rear_arb_Nm_per_rad=bars[1], **values)
+                        rear_arb_Nm_per_rad=bars[1], source=source, **values)
     truck.build_circuit()       # pressures positive, valves realisable: fail at load time
     return truck
 
