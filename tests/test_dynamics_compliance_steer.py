@@ -110,3 +110,29 @@ def test_bushed_corner_gives_the_coefficient_and_the_design_chain_term(tmp_path)
     term = design(vehicle, size=False).vehicle[
         "understeer_lateral_force_compliance_deg_per_g"].value
     assert term > 0.0 and shift == pytest.approx(term, rel=0.02)
+
+
+def test_file_compliance_steer_reaches_the_design_and_the_model_alike(tmp_path):
+    """`compliance_steer_deg_per_kN = -0.5` under [front] changed the 14-DOF model but
+    not `suspkit design` (understeer 0.1204 deg/g, compliance term 0): both now take
+    the design result's compliance steer, and the design's understeer gradient moves by
+    the shift the model shows at 0.05 g."""
+    text = open("hardpoints/ecoprt.toml").read()
+    for corner in ("ecoprt_front.toml", "ecoprt_rear.toml"):
+        text = text.replace(f'"{corner}"', f'"{(Path("hardpoints") / corner).resolve()}"')
+    path = tmp_path / "ecoprt.toml"
+    path.write_text(text.replace("[front]\n", "[front]\ncompliance_steer_deg_per_kN = -0.5\n",
+                                 1))
+    vehicle = load_vehicle(path)
+    with_key, without = design(vehicle, size=False), design(ECOPRT, size=False)
+    term = with_key.vehicle["understeer_lateral_force_compliance_deg_per_g"].value
+    # E_f W_f: 0.5e-3 deg/N / 2 x 2750 N (the front axle's static load)
+    assert term == pytest.approx(0.5e-3 / 2.0 * 2750.0, rel=1e-3)
+    gradient = [d.vehicle["understeer_gradient_deg_per_g"].value for d in (with_key, without)]
+    assert gradient[0] - gradient[1] == pytest.approx(term, rel=1e-12)
+    params = params_from_vehicle(vehicle)
+    assert params.front.compliance_steer_rad_per_N == pytest.approx(math.radians(-0.5) / 1e3,
+                                                                    rel=1e-12)
+    shift = _understeer_deg_per_g(params) - _understeer_deg_per_g(PARAMS)
+    assert shift == pytest.approx(gradient[0] - gradient[1], rel=0.02)
+    assert "compliance steer" not in with_key.vehicle.understeer.notes[0]

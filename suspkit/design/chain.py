@@ -475,12 +475,17 @@ def rollover(vehicle: Vehicle, springs: dict[str, AxleSprings], rolled: Roll,
 
 def understeer(vehicle: Vehicle, springs: dict[str, AxleSprings], rolled: Roll) -> Understeer:
     """The understeer gradient and its terms, characteristic and critical speed."""
+    from suspkit.loads.steer import axle_compliance_steer
+
     tires = {a: vehicle.axle(a).tire for a in AXLES}
+    compliance = {a: axle_compliance_steer(vehicle.axle(a)) for a in AXLES}
+    carried = (compliance["front"], compliance["rear"])
     if any(t.cornering_stiffness_N_per_rad is None for t in tires.values()):
         return Understeer(
             understeer_gradient_deg_per_g=Quantity(None),
             characteristic_speed_m_per_s=Quantity(None), critical_speed_m_per_s=Quantity(None),
-            notes=("no cornering_stiffness_N_per_deg for both tires: no understeer gradient",))
+            notes=("no cornering_stiffness_N_per_deg for both tires: no understeer gradient",),
+            compliance_steer=carried)
     per_deg = {a: {k: 2.0 * math.radians(getattr(t, f"{k}_N_per_rad") or 0.0)
                    for k in ("cornering_stiffness", "camber_stiffness")}
                for a, t in tires.items()}
@@ -490,10 +495,8 @@ def understeer(vehicle: Vehicle, springs: dict[str, AxleSprings], rolled: Roll) 
     steering = vehicle.steering_stiffness_Nm_per_rad
     trail = _front_trail_m(vehicle, kin["front"], per_deg["front"]["cornering_stiffness"],
                            aligning["front"])
-    from suspkit.loads.kc import compliance_steer_deg_per_N
-
-    compliance = {a: compliance_steer_deg_per_N(
-        vehicle.axle(a).corner, aligning[a] / per_deg[a]["cornering_stiffness"]) for a in AXLES}
+    away = {a: None if compliance[a] is None else compliance[a].away_deg_per_N(
+        aligning[a] / per_deg[a]["cornering_stiffness"]) for a in AXLES}
     terms = us.understeer_terms(
         springs["front"].static_axle_load_N.value, springs["rear"].static_axle_load_N.value,
         vehicle.mass.cg_to_front_axle_m, vehicle.wheelbase_m - vehicle.mass.cg_to_front_axle_m,
@@ -510,8 +513,8 @@ def understeer(vehicle: Vehicle, springs: dict[str, AxleSprings], rolled: Roll) 
         rear_roll_camber_deg_per_deg=-kin["rear"].roll_camber_deg_per_deg,
         steering_stiffness_Nm_per_deg=None if steering is None else math.radians(steering),
         front_trail_m=trail,
-        front_compliance_steer_deg_per_N=compliance["front"] or 0.0,
-        rear_compliance_steer_deg_per_N=compliance["rear"] or 0.0,
+        front_compliance_steer_deg_per_N=away["front"] or 0.0,
+        rear_compliance_steer_deg_per_N=away["rear"] or 0.0,
     )
     gradient = terms.total_deg_per_g
     left_out = ["tire load sensitivity"]
@@ -525,7 +528,8 @@ def understeer(vehicle: Vehicle, springs: dict[str, AxleSprings], rolled: Roll) 
         characteristic_speed_m_per_s=Quantity(
             us.characteristic_speed_m_per_s(gradient, vehicle.wheelbase_m)),
         critical_speed_m_per_s=Quantity(us.critical_speed_m_per_s(gradient, vehicle.wheelbase_m)),
-        notes=("understeer gradient leaves out: " + ", ".join(left_out),))
+        notes=("understeer gradient leaves out: " + ", ".join(left_out),),
+        compliance_steer=carried)
 
 
 def _front_trail_m(vehicle: Vehicle, front: Kinematics, cornering_N_per_deg: float,

@@ -174,6 +174,9 @@ class Understeer(Section):
     characteristic_speed_m_per_s: Quantity = spec("characteristic speed", default=None)
     critical_speed_m_per_s: Quantity = spec("critical speed", default=None)
     notes: tuple[str, ...] = hidden(())
+    # (front, rear) suspkit.loads.steer.ComplianceSteer or None: the lateral-force
+    # compliance steer the terms above took, which the 14-DOF model takes too
+    compliance_steer: tuple = hidden((None, None))
 
 
 @registered

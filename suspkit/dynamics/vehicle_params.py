@@ -103,7 +103,8 @@ def params_from_design(result: VehicleDesign) -> VehicleParams:
             magic_formula={**DEFAULT_MAGIC_FORMULA, **table},
             magic_formula_source=source,
             drive_share=axle.drive_share, brake_share=axle.brake_share,
-            compliance_steer_rad_per_N=_compliance_steer_rad_per_N(axle),
+            compliance_steer_rad_per_N=_compliance_steer_rad_per_N(
+                axle, result.vehicle.understeer.compliance_steer[0 if name == "front" else 1]),
             **_stops(axle.stops))
 
     front, rear = axle_params("front"), axle_params("rear")
@@ -118,26 +119,19 @@ def params_from_design(result: VehicleDesign) -> VehicleParams:
                               "rear": rear.magic_formula_source}})
 
 
-def _compliance_steer_rad_per_N(axle) -> float:
+def _compliance_steer_rad_per_N(axle, compliance) -> float:
     """An axle's lateral-force compliance steer per wheel (rad/N, ISO: steer + left per
-    N of Fy + left): the file's ``compliance_steer_deg_per_kN`` and
-    ``compliance_steer_deg_per_kNm`` (per kN m of aligning moment Mz, the model's Mz
-    taken as -pneumatic trail x Fy, the trail the file tire's aligning over cornering
-    stiffness), else from its corner's [bushings] at design as the design chain's
-    understeer term takes them (:func:`suspkit.loads.kc.compliance_steer_deg_per_N`),
-    else 0."""
-    from suspkit.loads.kc import compliance_steer_deg_per_N
-
+    N of Fy + left) from the design's :class:`suspkit.loads.steer.ComplianceSteer`
+    (the file's ``compliance_steer_deg_per_kN`` / ``_deg_per_kNm``, else the corner's
+    [bushings]; None: 0), the aligning moment taken as -pneumatic trail x Fy, the
+    trail the file tire's aligning over cornering stiffness."""
+    if compliance is None:
+        return 0.0
     tire = axle.tire
     trail = 0.0
     if tire.cornering_stiffness_N_per_rad:
         trail = (tire.aligning_stiffness_Nm_per_rad or 0.0) / tire.cornering_stiffness_N_per_rad
-    force, moment = axle.compliance_steer_deg_per_kN, axle.compliance_steer_deg_per_kNm
-    if force is not None or moment is not None:
-        per_kN = (force or 0.0) - (moment or 0.0) * trail
-        return float(np.radians(per_kN)) / 1000.0
-    away = compliance_steer_deg_per_N(axle.corner, trail)   # per N of the axle's force
-    return 0.0 if away is None else float(np.radians(-2.0 * away))
+    return float(np.radians(compliance.wheel_deg_per_N(trail)))
 
 
 def _stops(stops: dict[str, float]) -> dict[str, float]:

@@ -104,19 +104,3 @@ def _loaded_columns(linkage: Linkage, motion: Motion, comp: Compliances, case: C
     cols["rig_force_N"] = column(states, lambda s: s.rig_force_N)
     cols["newton_iterations"] = column(states, lambda s: s.iterations)
     return cols, notes
-
-
-def compliance_steer_deg_per_N(corner: Corner | None, pneumatic_trail_m: float) -> float | None:
-    """Lateral-force compliance steer of an axle for the understeer gradient:
-    steer away from the turn (deg) per N of the axle's lateral force, from the
-    corner's bushings at design (None without a corner or bushings). Each
-    wheel steers by s Fy + s_Mz Mz with Mz = -t_p Fy (t_p the pneumatic trail;
-    the mechanical trail is in s, the force acting at the contact point); the
-    axle's force is 2 Fy; both wheels have the same coefficients by symmetry."""
-    if corner is None or compliances_of(corner).rigid:
-        return None
-    state = Linkage(corner).solve_path(0.0)[0]
-    kc = kc_at(corner, state, compliances_of(corner))
-    per_wheel = (kc.steer_per_lateral_deg_per_kN
-                 - kc.steer_per_aligning_deg_per_kNm * pneumatic_trail_m) / 1000.0
-    return -per_wheel / 2.0
