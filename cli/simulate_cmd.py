@@ -265,25 +265,21 @@ def _parse_vary(spec: str, max_batch: float) -> tuple[str, str | None, str, np.n
     check_cap(n, max_batch, what=f"{spec!r}: a batch of {n} variants", key="--vary",
               option="--max-batch")
     axle, _, name = field.strip().rpartition(".")
-    if axle not in ("", "front", "rear"):
-        raise SuspkitInputError(f"{field!r}: use FIELD or front.FIELD / rear.FIELD",
-                                key="--vary")
     return field.strip(), axle or None, name, np.linspace(start, stop, n)
 
 
 def _batch_spec(params, vary: str, max_batch: float, source: Path) -> BatchSpec:
     """The checked batch: every variant's parameters are valid (named by the vehicle
-    file and ``--vary``) before anything runs or prints."""
+    file and ``--vary``) before anything runs or prints; the field is checked where
+    ``Simulation.run_batch`` checks it (:func:`suspkit.dynamics.simulation.vary_params`)."""
     from suspkit.dynamics.params import pack
+    from suspkit.dynamics.simulation import vary_params
 
     field, axle, name, values = _parse_vary(vary, max_batch)
-    target = getattr(params, axle) if axle else params
-    if (not hasattr(target, name) or name in ("name", "meta", "magic_formula",
-                                              "magic_formula_source")):
-        raise SuspkitInputError(f"no numeric field {name!r}", source=str(source),
-                                key="--vary")
-    variants = (params.with_values(**{axle: {name: values}}) if axle
-                else params.with_values(**{name: values}))
+    try:
+        variants = vary_params(params, field, values)
+    except SuspkitInputError as err:
+        raise SuspkitInputError(err.message, source=str(source), key="--vary") from None
     try:
         pack(variants)
     except SuspkitInputError as err:

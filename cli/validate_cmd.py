@@ -72,7 +72,7 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
 def truck_table(truck) -> Table:
     """Masses, circuit, static pressures and mode rates of a hydro-pneumatic truck
     (:class:`suspkit.hydropneumatic.truck.TruckParams`)."""
-    from suspkit.hydropneumatic.modes import circuit_mode_rates
+    from suspkit.struts.modes import circuit_mode_rates
 
     circuit = truck.build_circuit()
     modes = circuit_mode_rates(circuit, truck.layout(), *truck.bars_Nm_per_rad())

@@ -21,11 +21,11 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from suspkit.dynamics.tire_coefficients import check_magic_formula
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import PLAUSIBLE_RADIUS_MM, Corner, load_corner, read_toml
-from suspkit.hydropneumatic.suspension import StrutSuspension, read_suspension
 from suspkit.plausibility import check_vehicle_corners
+from suspkit.struts.suspension import StrutSuspension, read_suspension
+from suspkit.tire_coefficients import check_magic_formula
 from suspkit.units import M_PER_MM, PA_PER_GPA
 from suspkit.validation import Reader
 

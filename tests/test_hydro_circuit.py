@@ -13,14 +13,14 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from suspkit.errors import SuspkitInputError
-from suspkit.hydropneumatic.circuit import (
+from suspkit.hydropneumatic.truck import load_truck
+from suspkit.struts.circuit import (
     CONFIGURATIONS,
     Strut,
     build_circuit,
     static_pressures_Pa,
 )
-from suspkit.hydropneumatic.modes import circuit_mode_rates, spring_mode_rates, u1bar_bars
-from suspkit.hydropneumatic.truck import load_truck
+from suspkit.struts.modes import circuit_mode_rates, spring_mode_rates, u1bar_bars
 
 TRUCK = load_truck(Path(__file__).parents[1] / "hardpoints" / "hydropneumatic_truck.toml")
 LOADS = TRUCK.static_strut_loads_N()

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from suspkit.errors import SuspkitInputError
-from suspkit.hydropneumatic.circuit import CIRCUIT_RANGES, MIN_GAS_STROKE_M, build_circuit
 from suspkit.hydropneumatic.truck import load_truck
+from suspkit.struts.circuit import CIRCUIT_RANGES, MIN_GAS_STROKE_M, build_circuit
 from suspkit.vehicle import load_vehicle
 from tests.cli_run import run_cli
 
@@ -77,7 +77,7 @@ def test_a_vehicle_file_circuit_error_names_the_file_key_not_a_calculator_argume
 
 
 def test_every_range_is_checked_for_a_circuit_built_in_python():
-    from suspkit.hydropneumatic.circuit import Strut
+    from suspkit.struts.circuit import Strut
 
     strut = Strut.from_diameters(0.1, 0.08, 12000.0)
     loads = np.full(4, 3.0e4)

@@ -13,7 +13,6 @@ from suspkit.dynamics.maneuvers import Maneuver, _table
 from suspkit.errors import SuspkitInputError
 from suspkit.hydropneumatic import maneuvers as hm
 from suspkit.hydropneumatic import model as mdl
-from suspkit.hydropneumatic.circuit import CONFIGURATIONS
 from suspkit.hydropneumatic.simulate import (
     HydroOptions,
     derivative,
@@ -22,6 +21,7 @@ from suspkit.hydropneumatic.simulate import (
     simulate_fixed,
 )
 from suspkit.hydropneumatic.truck import load_truck, truck_from_dict
+from suspkit.struts.circuit import CONFIGURATIONS
 
 FILE = Path(__file__).parents[1] / "hardpoints" / "hydropneumatic_truck.toml"
 TRUCK = load_truck(FILE)

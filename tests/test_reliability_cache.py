@@ -94,7 +94,7 @@ def test_cache_key_changes_with_any_jitted_module(tmp_path):
     """Editing any module that uses numba moves the cache to a fresh folder (numba
     alone would keep a function compiled with the old version of another file's
     inlined callee); editing other modules does not."""
-    from suspkit.dynamics.jit_cache import sources_key
+    from suspkit.jit_cache import sources_key
 
     (tmp_path / "a.py").write_text("from numba import njit\n")
     (tmp_path / "b.py").write_text("x = 1\n")
@@ -106,7 +106,7 @@ def test_cache_key_changes_with_any_jitted_module(tmp_path):
 
 
 def test_cache_folder_follows_the_environment(tmp_path):
-    from suspkit.dynamics.jit_cache import cache_dir
+    from suspkit.jit_cache import cache_dir
 
     assert cache_dir({"XDG_CACHE_HOME": str(tmp_path)}).parent == tmp_path / "suspkit" / "numba"
     assert cache_dir({"NUMBA_CACHE_DIR": str(tmp_path / "nb")}).parent == tmp_path / "nb"

@@ -47,9 +47,9 @@ from suspkit.design.results import (
 )
 from suspkit.errors import SuspkitInputError
 from suspkit.fields import COMPUTED, FILE, KINEMATICS, STRUTS, Quantity
-from suspkit.hydropneumatic.modes import StrutLayout, spring_mode_rates
-from suspkit.hydropneumatic.suspension import StrutSetup, strut_setup
 from suspkit.point import DesignPoint
+from suspkit.struts.modes import StrutLayout, spring_mode_rates
+from suspkit.struts.suspension import StrutSetup, strut_setup
 from suspkit.units import G_M_S2, M_PER_MM, MM_PER_M
 from suspkit.vehicle import AXLES, KINEMATIC_KEYS, Axle, Kinematics, Vehicle
 

@@ -20,7 +20,7 @@ from suspkit.fields import Quantity, Section, hidden, registered, spec
 from suspkit.vehicle import Kinematics, Vehicle
 
 if TYPE_CHECKING:
-    from suspkit.hydropneumatic.suspension import StrutSetup
+    from suspkit.struts.suspension import StrutSetup
 
 
 @registered

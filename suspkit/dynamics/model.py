@@ -41,7 +41,7 @@ from suspkit.dynamics.rigid_body import (
 )
 from suspkit.dynamics.tire import JIT, tire_forces
 from suspkit.errors import SuspkitInputError
-from suspkit.hydropneumatic.network import wheel_force
+from suspkit.struts.network import wheel_force
 
 # ---- state layout ----------------------------------------------------------------------
 U, V, W, WX, WY, WZ, PHI, THETA, PSI, XPOS, YPOS = range(11)
@@ -156,6 +156,21 @@ def _interp_row(t, grid, table, out):
 
 
 @njit(**JIT)
+def bracket(table, s):
+    """The row ``lo`` with ``table[lo, 0] <= s < table[lo + 1, 0]`` (binary search on
+    the ascending first column; ``s`` strictly inside it): the one table search of the
+    models' tabulated inputs (kinematics tables, road profiles)."""
+    lo, hi = 0, table.shape[0] - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if table[mid, 0] <= s:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+@njit(**JIT)
 def _interp_table(s, table, col):
     """``np.interp(s, table[:, 0], table[:, col])`` (held at the ends) without the
     column views (each an atomic reference count in the hot loop)."""
@@ -164,13 +179,8 @@ def _interp_table(s, table, col):
         return table[0, col]
     if s >= table[n - 1, 0]:
         return table[n - 1, col]
-    lo, hi = 0, n - 1
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if table[mid, 0] <= s:
-            lo = mid
-        else:
-            hi = mid
+    lo = bracket(table, s)
+    hi = lo + 1
     f = (s - table[lo, 0]) / (table[hi, 0] - table[lo, 0])
     return table[lo, col] + f * (table[hi, col] - table[lo, col])
 

@@ -14,9 +14,9 @@ import numpy as np
 
 from suspkit.dynamics.tire import DEFAULT_MAGIC_FORMULA, DEFAULT_SOURCE, N_MF, magic_formula_vector
 from suspkit.errors import SuspkitInputError
-from suspkit.hydropneumatic.network import BLOCK_SIZE as STRUT_BLOCK_SIZE
-from suspkit.hydropneumatic.network import pack_struts
-from suspkit.hydropneumatic.suspension import StrutSetup
+from suspkit.struts.network import BLOCK_SIZE as STRUT_BLOCK_SIZE
+from suspkit.struts.network import pack_struts
+from suspkit.struts.suspension import StrutSetup
 from suspkit.units import G_M_S2
 
 

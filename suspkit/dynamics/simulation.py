@@ -61,15 +61,7 @@ class Simulation:
         ``front.arb_roll_stiffness_Nm_per_rad``), all with the compiled fixed-step
         integrator (:func:`~suspkit.dynamics.integrate.simulate_batch`)."""
         values = np.asarray(values, dtype=float)
-        axle, _, name = field.rpartition(".")
-        if axle not in ("", "front", "rear"):
-            raise SuspkitInputError(f"{field!r}: use FIELD or front.FIELD / rear.FIELD",
-                                    key="vary")
-        target = getattr(self.params, axle) if axle else self.params
-        if not hasattr(target, name) or name in ("name", "meta", "magic_formula"):
-            raise SuspkitInputError(f"no numeric field {name!r}", key="vary")
-        variant = (self.params.with_values(**{axle: {name: values}}) if axle
-                   else self.params.with_values(**{name: values}))
+        variant = vary_params(self.params, field, values)
         batch = simulate_batch(variant, self.maneuver, self.options, kin=self.kinematics,
                                **solver)
         return [self._tagged(batch.run(k, self.params, self.maneuver, self.options))
@@ -79,3 +71,28 @@ class Simulation:
         result.meta["notes"] = self.params.meta["notes"]
         result.meta["tire_source"] = self.params.meta["tire_source"]
         return result
+
+
+def vary_params(params: VehicleParams, field: str, values) -> VehicleParams:
+    """``params`` with the field ``field`` (``NAME`` of the body, ``front.NAME`` /
+    ``rear.NAME`` of an axle) set to the (N,) ``values``: the one check of a batch's
+    field (``Simulation.run_batch``, ``suspkit simulate --vary``). Only a field that
+    holds a number varies (not the name, the notes, the tire tables or the struts);
+    otherwise :class:`SuspkitInputError` with key ``vary``."""
+    axle, _, name = field.strip().rpartition(".")
+    if axle not in ("", "front", "rear"):
+        raise SuspkitInputError(f"{field!r}: use FIELD or front.FIELD / rear.FIELD",
+                                key="vary")
+    target = getattr(params, axle) if axle else params
+    value = getattr(target, name, None) if name in _field_names(target) else None
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise SuspkitInputError(f"no numeric field {name!r}", key="vary")
+    values = np.asarray(values, dtype=float)
+    return (params.with_values(**{axle: {name: values}}) if axle
+            else params.with_values(**{name: values}))
+
+
+def _field_names(obj) -> set[str]:
+    from dataclasses import fields
+
+    return {f.name for f in fields(obj)}

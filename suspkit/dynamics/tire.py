@@ -35,20 +35,12 @@ import math
 import numpy as np
 from numba import njit
 
-from suspkit.dynamics import jit_cache
-from suspkit.dynamics.tire_coefficients import DEFAULT_MAGIC_FORMULA as DEFAULT_MAGIC_FORMULA
-from suspkit.dynamics.tire_coefficients import DEFAULT_SOURCE as DEFAULT_SOURCE
-from suspkit.dynamics.tire_coefficients import MF_KEYS
-from suspkit.dynamics.tire_coefficients import magic_formula_vector as magic_formula_vector
-
-# LLVM fast-math flags for the compiled model: reassociation and fast approximations,
-# but NaN and infinity kept (NaN marks "speed free" and missing events).
-FAST_MATH = {"nsz", "arcp", "contract", "afn", "reassoc"}
-# Options of every compiled function of the model: cached on disk in the user's cache
-# (suspkit.dynamics.jit_cache, no cache where none is writable), fast-math as above, and
-# numpy's error model (a float division by zero gives inf/NaN instead of a Python
-# exception: no zero test before every division, which lets LLVM vectorise the loops).
-JIT = {"cache": jit_cache.ENABLED, "fastmath": FAST_MATH, "error_model": "numpy"}
+from suspkit.jit_cache import FAST_MATH as FAST_MATH
+from suspkit.jit_cache import JIT as JIT
+from suspkit.tire_coefficients import DEFAULT_MAGIC_FORMULA as DEFAULT_MAGIC_FORMULA
+from suspkit.tire_coefficients import DEFAULT_SOURCE as DEFAULT_SOURCE
+from suspkit.tire_coefficients import MF_KEYS
+from suspkit.tire_coefficients import magic_formula_vector as magic_formula_vector
 
 N_MF = len(MF_KEYS)
 _I = {k: i for i, k in enumerate(MF_KEYS)}

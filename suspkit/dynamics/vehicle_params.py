@@ -24,13 +24,13 @@ import numpy as np
 
 from suspkit.design.results import VehicleDesign
 from suspkit.dynamics.params import AxleParams, VehicleParams
-from suspkit.dynamics.tire_coefficients import (
+from suspkit.errors import SuspkitInputError
+from suspkit.fields import FILE
+from suspkit.tire_coefficients import (
     DEFAULT_MAGIC_FORMULA,
     DEFAULT_SOURCE,
     DYNAMICS_TIRE_KEYS,
 )
-from suspkit.errors import SuspkitInputError
-from suspkit.fields import FILE
 from suspkit.units import G_M_S2, M_PER_MM
 
 SWEEP_TRAVEL_MM = np.linspace(-80.0, 80.0, 33)
@@ -71,7 +71,7 @@ def params_from_design(result: VehicleDesign) -> VehicleParams:
         springs = result.axle(name).springs
         unsprung = mass.unsprung_front_kg if name == "front" else mass.unsprung_rear_kg
         table = dict(axle.tire.magic_formula or {})
-        # checked when the file was read (suspkit.dynamics.tire_coefficients)
+        # checked when the file was read (suspkit.tire_coefficients)
         extra = {k: table.pop(k) for k in list(table) if k in DYNAMICS_TIRE_KEYS}
         wheel_load = corner_sprung_N[name] + unsprung * G_M_S2
         k_t = axle.tire.vertical_rate_N_per_m

@@ -22,9 +22,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from suspkit.dynamics.tire import N_MF, magic_formula_vector
-from suspkit.dynamics.tire_coefficients import DYNAMICS_TIRE_KEYS
 from suspkit.errors import SuspkitInputError
 from suspkit.heavy.tire import TRUCK_LOAD_RANGE_N, TRUCK_MAGIC_FORMULA, TRUCK_SOURCE
+from suspkit.tire_coefficients import DYNAMICS_TIRE_KEYS
 from suspkit.units import G_M_S2
 
 FORMS = ("M1", "M2")

@@ -29,10 +29,11 @@ from suspkit.dynamics.model import (
     STEER_COL,
     V_LOW_M_S,
     _interp_row,
+    bracket,
 )
 from suspkit.dynamics.tire import JIT, N_MF, magic_formula_vector, tire_forces
-from suspkit.hydropneumatic.circuit import CORNERS, Circuit
 from suspkit.hydropneumatic.truck import TruckParams
+from suspkit.struts.circuit import CORNERS, Circuit
 
 # ---- state layout --------------------------------------------------------------------
 U, V, W, P, Q, R, TH, PH, PS, Z, XP, YP = range(12)
@@ -121,13 +122,8 @@ def _road(road, s):
     n = road.shape[0]
     if n < 2 or s <= road[0, 0] or s >= road[n - 1, 0]:
         return 0.0, 0.0, 0.0, 0.0
-    lo, hi = 0, n - 1
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if road[mid, 0] <= s:
-            lo = mid
-        else:
-            hi = mid
+    lo = bracket(road, s)
+    hi = lo + 1
     ds = road[hi, 0] - road[lo, 0]
     f = (s - road[lo, 0]) / ds
     sl = (road[hi, 1] - road[lo, 1]) / ds

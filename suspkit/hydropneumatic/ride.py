@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from suspkit.dynamics.results import SimulationResult
-from suspkit.hydropneumatic.circuit import CORNERS
+from suspkit.struts.circuit import CORNERS
 from suspkit.units import G_M_S2
 
 SKIP_S = 2.0           # start-up transient left out of the statistics

@@ -10,9 +10,9 @@ from suspkit.dynamics.maneuvers import check_speed_kmh, with_friction
 from suspkit.dynamics.results import SimulationResult
 from suspkit.errors import SuspkitInputError
 from suspkit.hydropneumatic import maneuvers as hm
-from suspkit.hydropneumatic.circuit import CONFIGURATIONS
 from suspkit.hydropneumatic.simulate import HydroOptions, simulate, simulate_fixed
 from suspkit.hydropneumatic.truck import TruckParams, load_truck
+from suspkit.struts.circuit import CONFIGURATIONS
 
 MANEUVERS = tuple(hm.BUILDERS)
 OPTIONS = {"configuration": None, **{f.name: f.default for f in fields(HydroOptions)}}

@@ -18,9 +18,9 @@ from suspkit.dynamics.tire import DEFAULT_MAGIC_FORMULA, magic_formula_vector
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import read_toml
 from suspkit.hydropneumatic import MODEL_NAME
-from suspkit.hydropneumatic.circuit import Circuit, Strut
-from suspkit.hydropneumatic.modes import StrutLayout, circuit_mode_rates, u1bar_bars
-from suspkit.hydropneumatic.suspension import CircuitSettings, read_circuit
+from suspkit.struts.circuit import Circuit, Strut
+from suspkit.struts.modes import StrutLayout, circuit_mode_rates, u1bar_bars
+from suspkit.struts.suspension import CircuitSettings, read_circuit
 from suspkit.units import G_M_S2
 from suspkit.validation import Reader
 

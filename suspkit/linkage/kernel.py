@@ -22,7 +22,7 @@ import math
 import numpy as np
 from numba import njit
 
-from suspkit.dynamics import jit_cache
+from suspkit import jit_cache
 
 REVOLUTE, PRISMATIC, SPHERICAL, UNIVERSAL = 0, 1, 2, 3
 KINDS = {"revolute": REVOLUTE, "prismatic": PRISMATIC, "spherical": SPHERICAL,

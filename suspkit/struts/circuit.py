@@ -51,7 +51,7 @@ VALVE_PLACEMENTS = ("piston", "line", "port", "hybrid")
 
 #: The physical ranges of the circuit's settings, the one place they are stated: the
 #: file key under ``[circuit]`` -> (low, high) inclusive, in the key's unit. Read at
-#: load time (:func:`suspkit.hydropneumatic.suspension.read_circuit`) and checked again
+#: load time (:func:`suspkit.struts.suspension.read_circuit`) and checked again
 #: by :func:`build_circuit` for a circuit built in Python. Ambient pressure 0 takes the
 #: gauge pressures as the gas law's (the spec's reference numbers); a negative one
 #: makes the gas law's absolute pressure, and so the rates, negative.
@@ -355,7 +355,7 @@ def configuration(name: str, front: Strut, rear: Strut, loads_N, **circuit) -> C
     pitch-plane) of identical front and rear struts; C1r scales the front annulus by
     1.2 with the bore kept (thinner rod), re-solves p0 and keeps the gas volumes
     (spec 4.6 default). U1bar's bars are not part of the circuit (see
-    :func:`suspkit.hydropneumatic.modes.u1bar_bars`)."""
+    :func:`suspkit.struts.modes.u1bar_bars`)."""
     struts, topology, valves = configuration_layout(name, front, rear, circuit.get("source"))
     circuit.setdefault("topology", topology)
     circuit.setdefault("valves", valves)

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from suspkit.hydropneumatic.circuit import (
+from suspkit.struts.circuit import (
     CIRCUIT_RANGES,
     CONFIGURATIONS,
     STRUT_RANGES,
@@ -19,7 +19,7 @@ from suspkit.hydropneumatic.circuit import (
     configuration_layout,
     incidence_matrix,
 )
-from suspkit.hydropneumatic.modes import (
+from suspkit.struts.modes import (
     ModeRates,
     StrutLayout,
     mode_rates_from_matrices,

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from suspkit.hydropneumatic.circuit import Circuit
+from suspkit.struts.circuit import Circuit
 
 
 @dataclass(frozen=True)

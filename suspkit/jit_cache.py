@@ -1,5 +1,7 @@
-"""Where numba caches the compiled dynamics code; imported before any function is
-compiled (:data:`suspkit.dynamics.tire.JIT` reads :data:`ENABLED`).
+"""Where numba caches the compiled code, and the options every compiled function of
+suspkit takes (:data:`JIT`, which reads :data:`ENABLED`); imported before any function
+is compiled. A module of its own below every package that compiles (the kinematics
+kernel, the struts, the vehicle models).
 
 The cache lives in a per-user folder, never beside the sources (which a system
 or shared install cannot write): ``$NUMBA_CACHE_DIR`` when set, else
@@ -22,7 +24,7 @@ from pathlib import Path
 
 import numba
 
-PACKAGE_DIR = Path(__file__).resolve().parents[1]
+PACKAGE_DIR = Path(__file__).resolve().parent
 
 
 def sources_key(package_dir: Path = PACKAGE_DIR) -> str:
@@ -73,3 +75,12 @@ CACHE_DIR = cache_dir()
 ENABLED = CACHE_DIR is not None
 if ENABLED:
     numba.config.CACHE_DIR = str(CACHE_DIR)
+
+# LLVM fast-math flags for the compiled model: reassociation and fast approximations,
+# but NaN and infinity kept (NaN marks "speed free" and missing events).
+FAST_MATH = {"nsz", "arcp", "contract", "afn", "reassoc"}
+# Options of every compiled function of the model: cached on disk in the user's cache
+# (this module, no cache where none is writable), fast-math as above, and
+# numpy's error model (a float division by zero gives inf/NaN instead of a Python
+# exception: no zero test before every division, which lets LLVM vectorise the loops).
+JIT = {"cache": ENABLED, "fastmath": FAST_MATH, "error_model": "numpy"}

@@ -13,9 +13,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from suspkit.dynamics.tire import JIT
 from suspkit.errors import SuspkitInputError
-from suspkit.hydropneumatic.suspension import StrutSetup
+from suspkit.jit_cache import JIT
+from suspkit.struts.suspension import StrutSetup
 
 MAX_CIRCUITS = 4
 MAX_VALVES = 12
