@@ -374,13 +374,8 @@ def report_html(*, title: str, meta: dict, summary: Sequence[SummaryRow],
     """A self-contained HTML page: meta block, design-point summary table and
     one section per sweep with its PNG embedded as base64 (no external files)."""
     esc = html.escape
-    parts = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
-             f"<title>{esc(title)}</title><style>{_CSS}</style></head><body>",
-             f"<h1>{esc(title)}</h1>", '<table class="meta">']
-    parts += [f"<tr><th>{esc(str(k))}</th><td>{esc(str(v))}</td></tr>" for k, v in meta.items()]
-    parts.append("</table>")
-    parts.append("<h2>Design point</h2><table><tr><th>quantity</th><th>value</th>"
-                 "<th>unit</th><th>convention / note</th></tr>")
+    parts = ["<h2>Design point</h2><table><tr><th>quantity</th><th>value</th>"
+             "<th>unit</th><th>convention / note</th></tr>"]
     parts += [f"<tr><td>{esc(r.quantity)}</td><td class=\"num\">{esc(r.value)}</td>"
               f"<td>{esc(r.unit)}</td><td>{esc(r.note)}</td></tr>" for r in summary]
     parts.append("</table>")
@@ -389,8 +384,7 @@ def report_html(*, title: str, meta: dict, summary: Sequence[SummaryRow],
                      f"<span class=\"meta\">({len(table)} states)</span></h2>")
         parts.append(png_img_html(png, f"{table.name} sweep plots"))
     parts += data_files_html(links)
-    parts.append("</body></html>")
-    return "\n".join(parts)
+    return simple_page_html(title, meta, parts)
 
 
 def simple_page_html(title: str, meta: dict, sections: Sequence[str]) -> str:
