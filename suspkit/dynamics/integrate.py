@@ -35,28 +35,34 @@ from suspkit.dynamics.tire import JIT
 
 @njit(inline="always", **JIT)
 def _derivative(t, x, p, opt, sched_t, sched, ctrl, path, road, kin, dx, sig, want_sig,
-                want_spin_jac, inp, zroad, work, mass6, rhs6):
-    """Inputs at (t, x) into ``inp``/``zroad``, then the model's derivative into ``dx``."""
+                want_spin_jac, inp, zroad, work, mass6, rhs6, flags):
+    """Inputs at (t, x) into ``inp``/``zroad``, then the model's derivative into ``dx``.
+    The two wants reach the model as run-time values (through ``flags``), not as the
+    constants the callers write: numba would compile the whole model once per
+    combination of constants (about 18 s each on a cold cache)."""
     mdl.evaluate_inputs(t, x, p, sched_t, sched, ctrl, path, road, inp, zroad)
-    mdl.vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, want_sig, want_spin_jac, work, mass6,
+    flags[0] = want_sig
+    flags[1] = want_spin_jac
+    mdl.vehicle_rhs(x, p, opt, inp, zroad, kin, dx, sig, flags[0], flags[1], work, mass6,
                     rhs6)
 
 
 @njit(**JIT)
 def _scratch():
-    """(sig, inp, zroad, work, mass6, rhs6): the scratch arrays of :func:`_derivative`,
-    allocated once per caller and reused for every evaluation."""
+    """(sig, inp, zroad, work, mass6, rhs6, flags): the scratch arrays of
+    :func:`_derivative`, allocated once per caller and reused for every evaluation."""
     return (np.empty(mdl.N_SIG), np.empty(mdl.N_INPUT), np.empty(4),
-            np.empty((mdl.N_WORK_ROWS, 4)), np.empty((6, 6)), np.empty(6))
+            np.empty((mdl.N_WORK_ROWS, 4)), np.empty((6, 6)), np.empty(6),
+            np.zeros(2, dtype=np.bool_))
 
 
 @njit(**JIT)
 def rhs_single(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
     """dx/dt of one vehicle (for solve_ivp)."""
     dx = np.empty(mdl.NX)
-    sig, inp, zroad, work, mass6, rhs6 = _scratch()
+    sig, inp, zroad, work, mass6, rhs6, flags = _scratch()
     _derivative(t, x, p, opt, sched_t, sched, ctrl, path, road, kin, dx, sig, False, False,
-                inp, zroad, work, mass6, rhs6)
+                inp, zroad, work, mass6, rhs6, flags)
     return dx
 
 
@@ -65,18 +71,18 @@ def jacobian_single(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
     """d(dx/dt)/dx (NX, NX) of one vehicle by forward differences, all in compiled code
     (one call from solve_ivp's implicit methods instead of NX + 1)."""
     n = mdl.NX
-    sig, inp, zroad, work, mass6, rhs6 = _scratch()
+    sig, inp, zroad, work, mass6, rhs6, flags = _scratch()
     f0 = np.empty(n)
     f1 = np.empty(n)
     _derivative(t, x, p, opt, sched_t, sched, ctrl, path, road, kin, f0, sig, False, False,
-                inp, zroad, work, mass6, rhs6)
+                inp, zroad, work, mass6, rhs6, flags)
     jac = np.empty((n, n))
     xp = x.copy()
     for j in range(n):
         h = 1.5e-8 * max(1.0, abs(x[j]))          # ~ sqrt(machine epsilon)
         xp[j] = x[j] + h
         _derivative(t, xp, p, opt, sched_t, sched, ctrl, path, road, kin, f1, sig, False,
-                    False, inp, zroad, work, mass6, rhs6)
+                    False, inp, zroad, work, mass6, rhs6, flags)
         xp[j] = x[j]
         for i in range(n):
             jac[i, j] = (f1[i] - f0[i]) / h
@@ -88,10 +94,10 @@ def signals_at(times, states, p, opt, sched_t, sched, ctrl, path, road, kin):
     """The output signals (K, N_SIG) of one vehicle at the K (time, state) rows."""
     out = np.empty((times.shape[0], mdl.N_SIG))
     dx = np.empty(mdl.NX)
-    sig, inp, zroad, work, mass6, rhs6 = _scratch()
+    sig, inp, zroad, work, mass6, rhs6, flags = _scratch()
     for k in range(times.shape[0]):
         _derivative(times[k], states[k], p, opt, sched_t, sched, ctrl, path, road, kin, dx,
-                    sig, True, False, inp, zroad, work, mass6, rhs6)
+                    sig, True, False, inp, zroad, work, mass6, rhs6, flags)
         out[k] = sig
     return out
 
@@ -319,7 +325,7 @@ def _etdrk4_batch(x0, p, opt, grid, table, ctrl, path, road, kin, dt, n_steps, r
         c1 = np.full(mdl.NX, dt / 6.0)
         c2 = np.full(mdl.NX, dt / 3.0)
         c3 = np.full(mdl.NX, dt / 6.0)
-        sig, inp, zroad, work, mass6, rhs6 = _scratch()
+        sig, inp, zroad, work, mass6, rhs6, flags = _scratch()
         events[k, :] = np.nan
         flat = road.shape[0] <= 1
         t = 0.0
@@ -327,7 +333,7 @@ def _etdrk4_batch(x0, p, opt, grid, table, ctrl, path, road, kin, dt, n_steps, r
         for step in range(n_steps + 1):
             record = step % record_every == 0
             _derivative(t, x, pk, opt, grid, table, ctrl, path, road, kin, k1, sig, record, True,
-                        inp, zroad, work, mass6, rhs6)
+                        inp, zroad, work, mass6, rhs6, flags)
             if record:
                 out[k, rec, :] = sig
                 rec += 1
@@ -341,17 +347,17 @@ def _etdrk4_batch(x0, p, opt, grid, table, ctrl, path, road, kin, dt, n_steps, r
                 k1[j] -= lam[j] * x[j]
                 xa[j] = e_half[j] * x[j] + q[j] * k1[j]
             _derivative(t + 0.5 * dt, xa, pk, opt, grid, table, ctrl, path, road, kin, k2, sig,
-                        False, False, inp, zroad, work, mass6, rhs6)
+                        False, False, inp, zroad, work, mass6, rhs6, flags)
             for j in range(mdl.NX):
                 k2[j] -= lam[j] * xa[j]
                 xb[j] = e_half[j] * x[j] + q[j] * k2[j]
             _derivative(t + 0.5 * dt, xb, pk, opt, grid, table, ctrl, path, road, kin, k3, sig,
-                        False, False, inp, zroad, work, mass6, rhs6)
+                        False, False, inp, zroad, work, mass6, rhs6, flags)
             for j in range(mdl.NX):
                 k3[j] -= lam[j] * xb[j]
                 xc[j] = e_half[j] * xa[j] + q[j] * (2.0 * k3[j] - k1[j])
             _derivative(t + dt, xc, pk, opt, grid, table, ctrl, path, road, kin, k4, sig, False,
-                        False, inp, zroad, work, mass6, rhs6)
+                        False, inp, zroad, work, mass6, rhs6, flags)
             for j in range(mdl.NX):
                 k4[j] -= lam[j] * xc[j]
                 x[j] = (e_full[j] * x[j] + c1[j] * k1[j] + c2[j] * (k2[j] + k3[j])
