@@ -118,3 +118,15 @@ def test_truck_api_speed_in_m_s_is_range_checked():
     for builder in (hm.braking_in_turn, hm.steady_turn):
         with pytest.raises(SuspkitInputError, match="speed_m_s: must be between"):
             builder(truck, speed_m_s=0.0)
+
+
+@pytest.mark.parametrize("key", ["orifice_area_m2", "check_area_m2"])
+def test_a_vanishing_valve_area_is_refused_not_a_division_by_zero(tmp_path, key):
+    # found by the slow fuzz: 1e-300 m^2 made rho / (2 (C_d A)^2) divide by zero
+    text = open(TRUCK).read().replace("[circuit.rear_strut]\n",
+                                      f"[circuit.rear_strut]\n{key} = 1e-300\n")
+    path = tmp_path / "truck.toml"
+    path.write_text(text)
+    with pytest.raises(SuspkitInputError,
+                       match=rf"{re.escape(str(path))}: circuit\.rear_strut\.{key}: must be 0"):
+        load_truck(path)

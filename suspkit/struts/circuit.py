@@ -72,11 +72,23 @@ STRUT_RANGES: dict[str, tuple[float, float]] = {
     "orifice_area_m2": (0.0, 0.1),
     "check_area_m2": (0.0, 0.1),
 }
+#: Least orifice or check-valve area (m^2) other than 0 (none): 0.01 mm^2; a smaller one
+#: makes rho / (2 (C_d A)^2) overflow.
+MIN_VALVE_AREA_M2 = 1e-8
 #: Least strut stroke (m) that a circuit's gas may take up: a circuit's gas volume over
 #: the sum of its chamber areas (the stroke of all its struts together that would
 #: compress the gas to nothing) below this makes the gas law's pressure run away
 #: within a few millimetres of travel (NaN time series).
 MIN_GAS_STROKE_M = 0.02
+
+
+def check_valve_area(area_m2: float, source: str | None, key: str) -> float:
+    """An orifice or check-valve area (m^2): 0 (none) or at least
+    :data:`MIN_VALVE_AREA_M2`."""
+    if 0.0 < area_m2 < MIN_VALVE_AREA_M2:
+        raise SuspkitInputError(f"must be 0 (none) or at least {MIN_VALVE_AREA_M2:g} m^2, "
+                                f"got {area_m2:g}", source=source, key=key)
+    return area_m2
 
 
 def check_setting(name: str, value, source: str | None = None) -> float:
@@ -313,6 +325,8 @@ def build_circuit(name: str, struts: tuple[Strut, ...], loads_N, *, topology="un
         if not s.damping_N_s_per_m >= 0.0:
             raise SuspkitInputError("strut damping must be >= 0", source=source,
                                     key="circuit.struts")
+        for area in (s.orifice_area_m2, s.check_area_m2):
+            check_valve_area(area, source, "circuit.struts")
     settings = {"polytropic_index": polytropic_index, "ambient_pressure_Pa": ambient_pressure_Pa,
                 "discharge_coefficient": discharge_coefficient,
                 "oil_density_kg_m3": oil_density_kg_m3,

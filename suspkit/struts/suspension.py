@@ -15,6 +15,7 @@ from suspkit.struts.circuit import (
     Circuit,
     Strut,
     check_gas_stroke,
+    check_valve_area,
     configuration,
     configuration_layout,
     incidence_matrix,
@@ -101,7 +102,8 @@ def read_circuit(read: Reader, data: dict
         rod = read.number(table, "rod_m", where, bounds=STRUT_RANGES["rod_m"])
         if not rod < bore:
             read.fail(where, "needs rod_m < bore_m")
-        valve = {k: read.number(table, k, where, bounds=STRUT_RANGES[k])
+        valve = {k: check_valve_area(read.number(table, k, where, bounds=STRUT_RANGES[k]),
+                                     read.source, f"{where}.{k}")
                  for k in _STRUT_KEYS[3:] if k in table}
         struts[axle] = Strut.from_diameters(
             bore, rod, read.number(table, "damping_N_s_per_m", where,
