@@ -439,8 +439,8 @@ robust_limits = _robust_limits
 
 def page_html(title: str, meta: dict, body: Sequence[str], links: Sequence[str] = ()) -> str:
     """A self-contained HTML page in the reports' one style: the title, a meta
-    block, the ``body`` parts (HTML; figures through :func:`png_img_html`) and
-    the data files (:func:`data_files_html`)."""
+    block, the ``body`` parts (HTML, already escaped; figures through
+    :func:`png_img_html`) and the data files (:func:`data_files_html`)."""
     esc = html.escape
     parts = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
              f"<title>{esc(title)}</title><style>{_CSS}</style></head><body>",
