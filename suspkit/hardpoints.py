@@ -296,7 +296,7 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
     )
     _check_geometry(corner)
     if corner.extra["adjusters"]:
-        from suspkit.study.adjusters import read_adjusters  # light: no solver
+        from suspkit.adjusters import read_adjusters  # light: no solver
 
         read_adjusters(corner)      # an unknown kind or place is an error at load
     return corner

@@ -32,12 +32,7 @@ import numpy as np
 import pinocchio as pin
 
 from suspkit import metrics
-from suspkit.errors import LinkageLockupError, SuspkitInputError
-from suspkit.hardpoints import Corner
-from suspkit.jet import Jet
-from suspkit.linkage.solver import Linkage
-from suspkit.linkage.topology import CHASSIS, build_topology
-from suspkit.study.adjusters import (  # noqa: F401 (re-exported: the adjust API)
+from suspkit.adjusters import (  # noqa: F401 (re-exported: the adjust API)
     ADJUSTER_KEYS,
     DEFAULT_RANGE_MM,
     KINDS,
@@ -45,6 +40,11 @@ from suspkit.study.adjusters import (  # noqa: F401 (re-exported: the adjust API
     check_adjuster,
     read_adjusters,
 )
+from suspkit.errors import LinkageLockupError, SuspkitInputError
+from suspkit.hardpoints import Corner
+from suspkit.jet import Jet
+from suspkit.linkage.solver import Linkage
+from suspkit.linkage.topology import CHASSIS, build_topology
 from suspkit.study.implicit import (
     Modification,
     Parameters,
