@@ -141,7 +141,8 @@ def simulate_command(
             rows = _batch(sim, spec, console)
             _write_batch(rows, stage / "batch_summary.csv")
         else:
-            with console.status(f"simulating {sim.maneuver.description}"):
+            with compile_note(entry.name), \
+                    console.status(f"simulating {sim.maneuver.description}"):
                 result = sim.run()
             summary = _write_run(result, entry.name, stage)
     if spec is not None:
@@ -198,7 +199,7 @@ def _run_other_model(entry, vehicle, maneuver: str, given: dict, mu: float, opti
     console = Console(stderr=True)
     inputs = {k: v for k, v in given.items() if v is not None}
     with OutputFolder(out, run="simulate", force=force) as stage:
-        with console.status(f"simulating {maneuver} ({entry.name})"):
+        with compile_note(entry.name), console.status(f"simulating {maneuver} ({entry.name})"):
             try:
                 result = entry.run(vehicle, maneuver, inputs, mu=mu, options=options)
             except SuspkitInputError as err:
@@ -288,13 +289,26 @@ def _batch_spec(params, vary: str, max_batch: float, source: Path) -> BatchSpec:
     return BatchSpec(field, axle, name, values, variants)
 
 
+COMPILE_S = 30
+"""About how long a model's first compile takes on 2 cores (the 14-DOF model's
+single run measured 27 s of compile in 30 s; the numba cache keeps it)."""
+
+
+def compile_note(model: str):
+    """The one-time compile note of a model's compiled code (suspkit.jit_cache)."""
+    from suspkit.jit_cache import CompileNote
+
+    return CompileNote(f"the {model} model", COMPILE_S)
+
+
 def _batch(sim, spec: BatchSpec, console: Console) -> list[dict]:
     from suspkit.dynamics.model import N_SIG
 
     records = int(sim.maneuver.duration_s / 0.01) + 2
     chunk_size = max(1, min(BATCH_CHUNK, BATCH_MEMORY_BYTES // (records * N_SIG * 8)))
     rows = []
-    with Progress(console=console, transient=True) as progress:
+    with compile_note("14-DOF batch"), \
+            Progress(console=console, transient=True) as progress:
         task = progress.add_task(f"batch of {spec.values.size}", total=spec.values.size)
         for start in range(0, spec.values.size, chunk_size):
             chunk = spec.values[start:start + chunk_size]
