@@ -45,7 +45,7 @@ def register(app: typer.Typer) -> None:
 
 
 def simulate_command(
-    vehicle_file: Path = typer.Argument(..., help="Vehicle TOML file."),
+    vehicle_file: Path = typer.Argument(..., metavar="VEHICLE", help="Vehicle TOML file."),
     maneuver: str = typer.Option(..., "--maneuver", "-m", help="step-steer, ramp-steer, "
                                  "j-turn, fishhook, sine-with-dwell, double-lane-change, "
                                  "slalom, constant-radius, braking-in-turn, split-mu, "
