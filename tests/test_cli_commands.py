@@ -8,7 +8,7 @@ import os
 import signal
 import subprocess
 import sys
-import time
+from pathlib import Path
 
 import pytest
 import typer
@@ -17,7 +17,7 @@ from typer.core import TyperCommand
 from suspkit.cli.app import load_command
 from suspkit.cli.commands import COMMANDS
 
-MAIN = "import sys; from suspkit.cli.main import main; sys.argv[0] = 'suspkit'; main()"
+ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.mark.parametrize("name", COMMANDS)
@@ -78,21 +78,35 @@ def test_version(capsys):
     assert result.stdout.startswith("suspkit ")
 
 
-@pytest.mark.parametrize("delay_s", [0.4, 0.8])
-def test_ctrl_c_during_start_up_is_one_line_and_exit_130(delay_s):
-    """SIGINT while the command's modules are still loading (the sweep command
-    imports the solver stack): one line on stderr, exit 130, no traceback."""
+SLOW_START = """
+import importlib.abc, sys, time
+class SlowLinkage(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path, target=None):
+        if name == "suspkit.linkage":          # the solver stack: start-up's long part
+            print("loading", flush=True)
+            time.sleep(60)
+        return None
+sys.meta_path.insert(0, SlowLinkage())
+sys.argv[0] = "suspkit"
+from suspkit.cli.main import main
+main()
+"""
+
+
+def test_ctrl_c_during_start_up_is_one_line_and_exit_130(tmp_path):
+    """SIGINT while the command's modules are still loading (held there by an
+    import hook, so the signal lands in start-up on any machine): one line on
+    stderr, exit 130, no traceback."""
     process = subprocess.Popen(
-        [sys.executable, "-c", MAIN, "sweep", "hardpoints/ecoprt_front.toml", "--format",
-         "csv", "--out", os.devnull], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-        text=True, cwd=os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    time.sleep(delay_s)
+        [sys.executable, "-c", SLOW_START, "sweep", str(ROOT / "hardpoints" / "ecoprt_front.toml"),
+         "--format", "csv", "--out", str(tmp_path / "out")],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert process.stdout.readline().strip() == "loading"
     process.send_signal(signal.SIGINT)
-    out, err = process.communicate(timeout=120)
-    if process.returncode == 0:
-        pytest.skip("the command finished before the signal")
+    _, err = process.communicate(timeout=120)
     assert process.returncode == 130, err
     assert err.strip().splitlines() == ["aborted"], err
+    assert not (tmp_path / "out").exists()
 
 
 def test_a_commands_kernel_choice_ends_with_it(capsys, tmp_path):
@@ -102,10 +116,10 @@ def test_a_commands_kernel_choice_ends_with_it(capsys, tmp_path):
 
     from suspkit.linkage import backend
 
-    result = run_cli(capsys, "validate", "hardpoints/ecoprt_front.toml")
+    result = run_cli(capsys, "validate", ROOT / "hardpoints" / "ecoprt_front.toml")
     assert result.code == 0, result.output
     assert backend._expected is None
-    result = run_cli(capsys, "sweep", "hardpoints/ecoprt_front.toml", "--format", "csv",
+    result = run_cli(capsys, "sweep", ROOT / "hardpoints" / "ecoprt_front.toml", "--format", "csv",
                      "--out", tmp_path)
     assert result.code == 0, result.output
     assert backend._expected is None
