@@ -219,6 +219,10 @@ def _executor(stack: ExitStack, scheduler: str | None, n_workers: int):
     return DaskExecutor(client), where
 
 
+SCHEDULER_TIMEOUT = "10s"
+"""How long a study waits for its ``--scheduler`` to answer before the one-line error."""
+
+
 @contextmanager
 def _client(scheduler: str | None, n_workers: int):
     """A Dask client: to ``scheduler``, or to a LocalCluster of ``n_workers``
@@ -227,7 +231,7 @@ def _client(scheduler: str | None, n_workers: int):
 
     if scheduler is not None:
         try:
-            client = Client(scheduler, timeout="10s")
+            client = Client(scheduler, timeout=SCHEDULER_TIMEOUT)
         except (OSError, ValueError, TypeError) as err:
             raise SuspkitInputError(f"cannot reach the scheduler ({err})",
                                     key="--scheduler") from None

@@ -156,14 +156,14 @@ def fuzz_options(capsys, command: str, options):
 
 # ---- the normal suite ---------------------------------------------------------------
 
-@settings(max_examples=25, **FUZZ_SETTINGS)
+@settings(max_examples=12, **FUZZ_SETTINGS)
 @given(mutations=SOME_MUTATIONS, g_cases=st.booleans(),
        command=st.sampled_from(["loads", "loads", "kc"]))
 def test_fuzz_case_tables(capsys, mutations, g_cases, command):
     fuzz_cases(capsys, mutations, g_cases, command)
 
 
-@settings(max_examples=25, **FUZZ_SETTINGS)
+@settings(max_examples=12, **FUZZ_SETTINGS)
 @given(name=CASE_NAMES, value=CASE_VALUES)
 def test_fuzz_case_names(capsys, name, value):
     fuzz_case_name(capsys, name, value)

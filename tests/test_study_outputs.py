@@ -101,8 +101,12 @@ def test_ctrl_c_stops_cleanly_keeps_the_store_and_resumes(capsys, tmp_path, monk
     assert (out / "history.csv").read_text() == (tmp_path / "full" / "history.csv").read_text()
 
 
-def test_unreachable_scheduler_leaves_nothing_and_a_retry_is_not_refused(capsys, tmp_path):
+def test_unreachable_scheduler_leaves_nothing_and_a_retry_is_not_refused(capsys, tmp_path,
+                                                                        monkeypatch):
     pytest.importorskip("distributed")
+    from suspkit.cli import study_cmd
+
+    monkeypatch.setattr(study_cmd, "SCHEDULER_TIMEOUT", "2s")
     path = tolerance_study(tmp_path)
     out = tmp_path / "deep" / "out"
     for _ in range(2):
