@@ -3,9 +3,10 @@
 The root group knows each command's name and summary from
 :data:`suspkit.cli.commands.COMMANDS`; a command's module is imported when it
 is invoked (or asked for its own ``--help``), never for the command list. Help
-texts are shown as written: rich markup is off for every command, so that
-``[bushings]`` or ``[cases.NAME]`` in a help text stays visible, and a flag
-shows no ``<bool>`` type.
+texts are shown as written: every command's help is escaped for rich
+(:func:`literal`), so that ``[bushings]`` or ``[cases.NAME]`` stays visible, and
+a flag shows no ``<bool>`` type (Typer's parameter classes are patched here for
+that one display method, this process only).
 """
 
 from __future__ import annotations
@@ -84,7 +85,6 @@ class LazyGroup(TyperGroup):
         if cmd_name not in self.commands:
             self.commands[cmd_name] = load_command(cmd_name)
         return self.commands[cmd_name]
-
 
     def format_help(self, ctx, formatter) -> None:
         """The root's help: only the summaries are needed, no module is loaded."""

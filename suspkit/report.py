@@ -238,7 +238,7 @@ def _draw_quantity(ax, table, x, quantity, columns, curves) -> dict[str, object]
     values = np.concatenate([table[n] for n in names])
     if _is_static(values):
         ax.ticklabel_format(axis="y", useOffset=False)
-    elif (limits := _robust_limits(values)) is not None:
+    elif (limits := robust_limits(values)) is not None:
         ax.set_ylim(*limits)
         ax.text(0.02, 0.02, "axis clipped: value runs off toward infinity", fontsize=6,
                 color="0.4", transform=ax.transAxes)
@@ -267,7 +267,7 @@ def through_infinity(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarr
     return np.insert(np.asarray(x, dtype=float), gaps, np.nan), np.insert(y, gaps, np.nan)
 
 
-def _robust_limits(values: np.ndarray) -> tuple[float, float] | None:
+def robust_limits(values: np.ndarray) -> tuple[float, float] | None:
     """Y limits that keep the bulk of the curve readable when a few values run
     off toward infinity (a swing arm as its instant center passes through
     infinity); None when the full range is fine."""
@@ -431,10 +431,6 @@ def report_html(*, title: str, meta: dict, summary: Sequence[SummaryRow],
                      f"<span class=\"meta\">({len(table)} states)</span></h2>")
         parts.append(png_img_html(png, f"{table.name} sweep plots"))
     return page_html(title, meta, parts, links)
-
-
-#: the y limits of a curve that runs off toward infinity (the compare and study figures)
-robust_limits = _robust_limits
 
 
 def page_html(title: str, meta: dict, body: Sequence[str], links: Sequence[str] = ()) -> str:

@@ -145,8 +145,8 @@ def test_axis_is_clipped_when_a_swing_arm_runs_off_to_infinity():
 @settings(max_examples=50, deadline=None)
 @given(st.floats(-1e3, 1e3), st.floats(1e-3, 1e3))
 def test_smooth_monotone_curves_are_never_clipped(offset, slope):
-    assert report._robust_limits(offset + slope * TRAVEL) is None
-    assert report._robust_limits(offset + slope * TRAVEL**3) is None
+    assert report.robust_limits(offset + slope * TRAVEL) is None
+    assert report.robust_limits(offset + slope * TRAVEL**3) is None
 
 
 def test_png_is_a_real_image_of_the_figure_size():

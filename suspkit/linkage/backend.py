@@ -39,9 +39,16 @@ COMPILE_SECONDS = 35
 
 _expected: int | None = None
 _compiled: types.SimpleNamespace | None = None
-_interpreted = types.SimpleNamespace(**{k: v for k, v in vars(_source).items()
-                                        if not k.startswith("__")},
-                                     first_use=contextlib.nullcontext())
+
+
+def _namespace(names: dict, first_use) -> types.SimpleNamespace:
+    """A kernel implementation: the module's public names from ``names`` and the
+    context its first call runs in."""
+    return types.SimpleNamespace(**{k: v for k, v in names.items() if not k.startswith("__")},
+                                 first_use=first_use)
+
+
+_interpreted = _namespace(vars(_source), contextlib.nullcontext())
 
 
 def mode(environ=os.environ) -> str:
@@ -91,7 +98,6 @@ def compiled() -> types.SimpleNamespace:
             clone.__qualname__, clone.__module__ = f.__qualname__, f.__module__
             clone.__doc__ = f.__doc__
             namespace[name] = numba.njit(cache=jit_cache.ENABLED)(clone)
-        _compiled = types.SimpleNamespace(**{k: v for k, v in namespace.items()
-                                             if not k.startswith("__")})
-        _compiled.first_use = jit_cache.CompileNote("the kinematics kernels", COMPILE_SECONDS)
+        _compiled = _namespace(namespace,
+                               jit_cache.CompileNote("the kinematics kernels", COMPILE_SECONDS))
     return _compiled
