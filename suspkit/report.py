@@ -144,6 +144,7 @@ def sweep_figure(table: SweepTable) -> Figure:
             legend.update(_draw_quantity(ax, table, x, quantity, columns, curves))
         for ax in row[len(found):]:
             ax.set_visible(False)
+    bottom_only_x_labels(cells)
     if any(legend):
         fig.legend(list(legend.values()), list(legend), loc="lower center",
                    ncol=min(len(legend), 8), fontsize=9, frameon=False)
@@ -212,9 +213,9 @@ def _draw_quantity(ax, table, x, quantity, columns, curves) -> dict[str, object]
     ax.tick_params(labelsize=7)
     ax.locator_params(nbins=5)          # fewer tick labels: most of a panel's drawing time
     ax.grid(True, alpha=0.3)
+    ax.set_xlim(float(np.min(xs)), float(np.max(xs)))    # the same on every panel
     names = [name for _, name in columns]
     if not _has_values(table, names):
-        ax.set_xlim(float(np.min(xs)), float(np.max(xs)))
         ax.set_yticks([])
         ax.text(0.5, 0.5, "no finite value\n(instant center at infinity)", ha="center",
                 va="center", transform=ax.transAxes, fontsize=8, color="0.4")
@@ -243,6 +244,17 @@ def _draw_quantity(ax, table, x, quantity, columns, curves) -> dict[str, object]
         ax.text(0.02, 0.02, "axis clipped: value runs off toward infinity", fontsize=6,
                 color="0.4", transform=ax.transAxes)
     return legend
+
+
+def bottom_only_x_labels(cells: Sequence[Sequence]) -> None:
+    """Keep the x label and tick labels on the lowest visible panel of each
+    column only (every panel of a sweep figure shares the sweep's x axis, and
+    the repeated labels were most of the figure's text to draw)."""
+    for column in zip(*cells, strict=True):
+        visible = [ax for ax in column if ax.get_visible()]
+        for ax in visible[:-1]:
+            ax.set_xlabel("")
+            ax.tick_params(labelbottom=False)
 
 
 def through_infinity(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -284,10 +296,13 @@ def _figure_title(table: SweepTable) -> str:
     return f"{corner} - {table.name} sweep".strip(" -")
 
 
+PNG_COMPRESS_LEVEL = 1   # zlib level: 1 writes a sweep figure ~0.4 s faster than 6, ~1.4x the bytes
+
+
 def figure_png(fig: Figure) -> bytes:
     """PNG bytes of a figure (Agg)."""
     buffer = io.BytesIO()
-    fig.savefig(buffer, format="png")
+    fig.savefig(buffer, format="png", pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
     return buffer.getvalue()
 
 

@@ -75,7 +75,31 @@ def test_every_axis_names_its_unit_and_sign_convention():
     assert "spring MR [-]\n(-dL/ds, + = compresses in bump)" in ylabels
     for ax in _axes(fig):
         assert re.search(r"\[[^\]]+\]\n\(.+\)", ax.get_ylabel()), ax.get_ylabel()
+    for ax in _column_bottoms(fig):
         assert ax.get_xlabel() == "wheel travel [mm]\n(+ = bump, both wheels)"
+
+
+def _column_bottoms(fig):
+    """The lowest visible panel of each column: the one that names the shared x axis."""
+    bottoms = {}
+    for ax in _axes(fig):
+        spec = ax.get_subplotspec()
+        col, row = spec.colspan.start, spec.rowspan.start
+        if col not in bottoms or row > bottoms[col].get_subplotspec().rowspan.start:
+            bottoms[col] = ax
+    return list(bottoms.values())
+
+
+def test_panels_of_a_column_share_the_x_axis_and_only_the_bottom_one_labels_it():
+    fig = report.sweep_figure(bump_table())
+    fig.canvas.draw()
+    bottoms = _column_bottoms(fig)
+    assert len(bottoms) < len(_axes(fig))         # several rows: some panels are not bottoms
+    for ax in _axes(fig):
+        assert ax.get_xlim() == bottoms[0].get_xlim()
+        labelled = any(t.get_visible() and t.get_text() for t in ax.get_xticklabels())
+        assert labelled == (ax in bottoms), ax.get_ylabel()
+        assert bool(ax.get_xlabel()) == (ax in bottoms)
 
 
 def test_one_panel_per_metric_group_and_no_column_dropped():
@@ -108,7 +132,7 @@ def test_two_sided_sweep_draws_both_wheels_and_one_legend():
     np.testing.assert_allclose(camber.get_lines()[1].get_ydata(), -0.3 * np.linspace(-3, 3, 13))
     (legend,) = fig.legends
     assert [t.get_text() for t in legend.get_texts()] == ["left wheel", "right wheel"]
-    assert _axis(fig, "wheel travel").get_xlabel().startswith("body roll [deg]")
+    assert all(ax.get_xlabel().startswith("body roll [deg]") for ax in _column_bottoms(fig))
     assert len(_axis(fig, "roll-center height").get_lines()) == 1
 
 
