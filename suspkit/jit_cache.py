@@ -65,9 +65,12 @@ ENABLED = CACHE_DIR is not None
 if ENABLED:
     numba.config.CACHE_DIR = str(CACHE_DIR)
 
-# LLVM fast-math flags for the compiled model: reassociation and fast approximations,
-# but NaN and infinity kept (NaN marks "speed free" and missing events).
-FAST_MATH = {"nsz", "arcp", "contract", "afn", "reassoc"}
+# LLVM fast-math flags for the compiled model: fused multiply-add, reciprocals and fast
+# approximations, but NaN and infinity kept (NaN marks "speed free" and missing events)
+# and no reassociation: with it, code compiled in this process and the same code loaded
+# from the cache rounded differently (one ulp in two derivatives), which the adaptive
+# integrator carried to 1e-3 of a tire force between a first and a second run.
+FAST_MATH = {"nsz", "arcp", "contract", "afn"}
 # Options of every compiled function of the model: cached on disk in the user's cache
 # (this module, no cache where none is writable), fast-math as above, and
 # numpy's error model (a float division by zero gives inf/NaN instead of a Python

@@ -54,11 +54,17 @@ def sandbox():
     shutil.rmtree(base)
 
 
-def _simulate(sandbox: Path, *, home_writable: bool):
+def _simulate(sandbox: Path, *, home_writable: bool, out: str = "run"):
+    """``suspkit simulate`` (2 s of a step steer) as an unprivileged user from the
+    read-only install, its HOME writable or not; (process, home, work folder)."""
     prefix, as_nobody = unprivileged(sandbox)
-    site = _read_only_install(sandbox)
-    home = _world_dir(sandbox / "home", writable=home_writable, owner=as_nobody)
-    work = _world_dir(sandbox / "work", writable=True, owner=as_nobody)
+    site = sandbox / "site"
+    if not site.exists():
+        _read_only_install(sandbox)
+    home, work = sandbox / "home", sandbox / "work"
+    if not home.exists():
+        _world_dir(home, writable=home_writable, owner=as_nobody)
+        _world_dir(work, writable=True, owner=as_nobody)
     shutil.copy(VEHICLE, work / VEHICLE.name)
     env = {k: v for k, v in os.environ.items()
            if not k.startswith(("NUMBA_", "XDG_", "PYTHON"))}
@@ -66,7 +72,7 @@ def _simulate(sandbox: Path, *, home_writable: bool):
     code = "import sys; from suspkit.cli.main import main; sys.argv[0] = 'suspkit'; main()"
     done = subprocess.run(
         [*prefix, sys.executable, "-c", code, "simulate", VEHICLE.name, "-m", "step-steer",
-         "--duration-s", "0.2", "--out", "run"],
+         "--duration-s", "2", "--out", out],
         cwd=work, env=env, capture_output=True, text=True, timeout=600)
     assert not any(site.rglob("*.nbi")), "numba cached beside the read-only sources"
     return done, home, work
@@ -81,13 +87,20 @@ def test_simulate_without_any_writable_cache_folder(sandbox):
     assert not any(home.iterdir())
 
 
-@pytest.mark.slow
-def test_simulate_caches_in_the_user_cache_folder(sandbox):
-    """HOME writable: the compiled code lands in ~/.cache/suspkit/numba/<key>."""
-    done, home, work = _simulate(sandbox, home_writable=True)
-    assert done.returncode == 0, done.stderr
+def test_simulate_caches_in_the_user_cache_folder_and_the_cache_gives_the_same_numbers(sandbox):
+    """HOME writable: the compiled code lands in ~/.cache/suspkit/numba/<key>, and a
+    second run, which loads it, gives the first run's time series to the last digit
+    (LLVM's reassociation flag made freshly compiled and cached code round
+    differently; the adaptive integrator carried that to 1e-3 of a tire force)."""
+    first, home, work = _simulate(sandbox, home_writable=True, out="first")
+    assert first.returncode == 0, first.stderr
     cached = list((home / ".cache" / "suspkit" / "numba").rglob("*.nbi"))
     assert cached, sorted(str(p) for p in home.rglob("*"))
+    again, _, _ = _simulate(sandbox, home_writable=True, out="again")
+    assert again.returncode == 0, again.stderr
+    assert "compiling" in first.stderr and "compiling" not in again.stderr
+    assert (work / "again" / "timeseries.csv").read_bytes() == \
+        (work / "first" / "timeseries.csv").read_bytes()
 
 
 def test_cache_key_changes_with_any_jitted_module(tmp_path):
