@@ -1,14 +1,27 @@
-"""Independent reference kinematics in plain numpy/scipy, to check the Pinocchio path.
+"""Independent reference kinematics in natural coordinates, to check the Pinocchio path.
 
-Written separately from :mod:`suspkit.linkage`, sharing with it only the
-type descriptions (:mod:`suspkit.suspension_types`: which points sit on which
-body, the steering axis), never its solving path: the arms and the rocker are
-parametrised by their rotation angles about their pivot axes, the upright by a
-rotation vector about its lower ball joint, and the remaining loop closures
-(upper ball joint or strut line, tie rod, wheel-center height) are solved with
-``scipy.optimize.root``. The push/pull-rod rocker and the anti-roll-bar lever
-are then placed in closed form (intersection of a sphere about the rod's outer
-end with the circle a rocker point sweeps about its axis).
+Written separately from :mod:`suspkit.linkage` and :mod:`suspkit.suspension_types`:
+a corner is turned into a :class:`~suspkit.natural.Mechanism` (every moving
+point an unknown, rigid bodies as distances and fixed combinations of three
+basis points, ball joints as shared points, hinges as two shared points, a
+strut as a point on a line, two-force links as distances, the wheel-center
+height and the rack as drivers) by this module's own small table
+(:data:`TYPES`), keyed by ``corner.type`` and reading only ``Corner.points``,
+``attach``, ``steered``, ``side`` and the wheel fields. Every type is then
+solved the same way (:class:`~suspkit.natural.NaturalModel`: Newton with the
+exact Jacobian, continuation along the path).
+
+Conventions read from the hardpoint schema, not from the main path: a link
+that carries a spring, damper or bar end (multilink) is a body whose spin
+about its own axis is fixed by a universal joint at its inner end, cross axis
+``unit(d x ref)`` on the chassis and ``d x cross`` on the link (d the link's
+unit direction inner -> outer, ref = z unless |d_z| >= 0.9, then x); the bar's
+lever turns about the line through ``arb_pivot`` parallel to y.
+
+The steering axis (:func:`steering_axis`) is the zero-pitch line nearest the
+body z axis among the motions of the wheel carrier relative to the body that
+the guides allow with the steering link removed: the null space of the
+constraint Jacobian without the tie-rod row.
 
 Frame ISO 8855 (x forward, y left, z up), lengths in mm, the corner as given
 (left, or ``Corner.mirrored()``). Inputs: ``travel_mm`` = wheel-center z minus
@@ -20,232 +33,295 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
-from scipy.optimize import root
 from scipy.spatial.transform import Rotation
 
 from suspkit.errors import LinkageLockupError, SuspkitInputError
 from suspkit.hardpoints import Corner
+from suspkit.natural import (
+    Body,
+    Driver,
+    Link,
+    Mechanism,
+    NaturalModel,
+    NotReached,
+    OnLine,
+    Slider,
+    Universal,
+    on_line_normals,
+    twist,
+    zero_pitch_axes,
+)
 
-MAX_STEP_MM = 5.0          # continuation sub-step of travel and rack
-MIN_STEP_MM = 0.01         # smallest sub-step tried before reporting a lock-up
-CONVERGED_MM = 1e-9        # largest closure residual accepted from the root finder
-LINK_ENDS = ("spring_outer", "damper_outer", "rod_outer", "arb_link_outer")
 Y_AXIS = np.array([0.0, 1.0, 0.0])
+Z_AXIS = (0.0, 0.0, 1.0)
 AT_INFINITY_RAD_PER_MM = 1e-9  # |w| below this: IC beyond ~1e9 mm, reported as NaN
+SPIN_TIP_MM = 100.0            # the virtual point on the spin axis, out from the wheel center
+LINK_ENDS = ("spring_outer", "damper_outer", "rod_outer", "arb_link_outer")
+WHEEL, TIP = "wheel_center", "~spin_tip"
+_MULTILINK_LINKS = ("upper_front_link", "upper_rear_link", "lower_front_link",
+                    "lower_rear_link", "tie_rod")
+_TOE_LINK = ("toe_hinge_lower", "toe_hinge_upper", "tie_rod_inner", "tie_rod_outer")
 
 
 @dataclass(frozen=True)
-class _Circle:
-    """A point rotating about a fixed axis: center, in-plane basis u, v (u = radius vector)."""
+class TypeDescription:
+    """One corner type as data: ``bodies`` (name, points, chassis pivot pair or
+    None), two-force ``links`` (name, inner, outer; the one named ``tie_rod`` is
+    the steering link), ``on_lines`` (name, point, body, origin), the body that
+    carries the wheel, where a link end sits when ``attach`` does not say, and
+    the ``chassis`` points among the bodies' and links' points (pivots, inner
+    link ends; ``tie_rod_inner`` moves to the rack when steered)."""
 
-    center: np.ndarray
-    u: np.ndarray
-    v: np.ndarray
-
-    @classmethod
-    def about(cls, point: np.ndarray, axis_point: np.ndarray, axis_unit: np.ndarray) -> _Circle:
-        center = axis_point + np.dot(point - axis_point, axis_unit) * axis_unit
-        u = point - center
-        return cls(center, u, np.cross(axis_unit, u))
-
-    def angle_at_distance(self, target: np.ndarray, length_mm: float,
-                          near_rad: float) -> float | None:
-        """Angle where the circle point is ``length_mm`` from ``target``, nearest ``near_rad``.
-
-        Solves A cos t + B sin t = C; None when the sphere misses the circle
-        (the link would have to stretch: lock-up).
-        """
-        w = self.center - target
-        a = 2.0 * np.dot(self.u, w)
-        b = 2.0 * np.dot(self.v, w)
-        c = length_mm**2 - np.dot(w, w) - np.dot(self.u, self.u)
-        h = math.hypot(a, b)
-        if h == 0.0 or abs(c) > h:
-            return None
-        base, half = math.atan2(b, a), math.acos(c / h)
-        steps = [math.remainder(base + sign * half - near_rad, 2 * math.pi) for sign in (1, -1)]
-        return near_rad + min(steps, key=abs)
+    bodies: tuple
+    links: tuple
+    wheel_body: str
+    attach: dict
+    chassis: tuple
+    on_lines: tuple = ()
 
 
-def _unit(v: np.ndarray) -> np.ndarray:
-    return v / np.linalg.norm(v)
+_LOWER_ARM = ("lca", ("lca_front", "lca_rear", "lca_outer"), ("lca_front", "lca_rear"))
+_UPPER_ARM = ("uca", ("uca_front", "uca_rear", "uca_outer"), ("uca_front", "uca_rear"))
+_ROCKER = ("rocker", ("rocker_pivot", "rocker_axis", "rod_inner"), ("rocker_pivot", "rocker_axis"))
+_TIE_ROD = ("tie_rod", "tie_rod_inner", "tie_rod_outer")
+_WISHBONE_UPRIGHT = ("upright", ("lca_outer", "uca_outer", "tie_rod_outer"), None)
+_WISHBONE_CHASSIS = _LOWER_ARM[2] + _UPPER_ARM[2] + ("tie_rod_inner",)
 
 
-def _rotation_matrix(rotvec: np.ndarray) -> np.ndarray:
-    """Rodrigues' formula, exact to round-off at small angles."""
-    theta2 = float(np.dot(rotvec, rotvec))
-    skew = np.array([[0.0, -rotvec[2], rotvec[1]],
-                     [rotvec[2], 0.0, -rotvec[0]],
-                     [-rotvec[1], rotvec[0], 0.0]])
-    if theta2 < 1e-12:
-        a, b = 1.0 - theta2 / 6.0, 0.5 - theta2 / 24.0
-    else:
-        theta = math.sqrt(theta2)
-        a, b = math.sin(theta) / theta, (1.0 - math.cos(theta)) / theta2
-    return np.eye(3) + a * skew + b * (skew @ skew)
+def _wishbone(rocker: bool, attach: dict) -> TypeDescription:
+    return TypeDescription(
+        bodies=(_LOWER_ARM, _UPPER_ARM, _WISHBONE_UPRIGHT) + ((_ROCKER,) if rocker else ()),
+        links=(_TIE_ROD,) + ((("rod", "rod_outer", "rod_inner"),) if rocker else ()),
+        wheel_body="upright", attach=attach,
+        chassis=_WISHBONE_CHASSIS + (_ROCKER[2] if rocker else ()))
 
 
-def _rotate_about(points: np.ndarray, axis_point: np.ndarray, axis_unit: np.ndarray,
-                  angle_rad: float) -> np.ndarray:
-    return (points - axis_point) @ _rotation_matrix(axis_unit * angle_rad).T + axis_point
+#: every corner type this reference knows, by ``corner.type``
+TYPES = {
+    "double_wishbone": _wishbone(False, {"spring_outer": "lca", "arb_link_outer": "lca"}),
+    "pushrod": _wishbone(True, {"spring_outer": "rocker", "rod_outer": "lca",
+                                "arb_link_outer": "rocker"}),
+    "pullrod": _wishbone(True, {"spring_outer": "rocker", "rod_outer": "uca",
+                                "arb_link_outer": "rocker"}),
+    "macpherson": TypeDescription(
+        bodies=(_LOWER_ARM, ("upright", ("lca_outer", "strut_lower", "tie_rod_outer"), None)),
+        links=(_TIE_ROD,), wheel_body="upright",
+        attach={"spring_outer": "upright", "arb_link_outer": "lca"},
+        chassis=_LOWER_ARM[2] + ("tie_rod_inner", "strut_top"),
+        on_lines=(("strut", "strut_top", "upright", "strut_lower"),)),
+    "multilink": TypeDescription(
+        bodies=(("upright", tuple(f"{n}_outer" for n in _MULTILINK_LINKS), None),),
+        links=tuple((n, f"{n}_inner", f"{n}_outer") for n in _MULTILINK_LINKS),
+        wheel_body="upright", attach={"spring_outer": "lower_rear_link"},
+        chassis=tuple(f"{n}_inner" for n in _MULTILINK_LINKS)),
+    "trailing_arm": TypeDescription(
+        bodies=(("arm", ("arm_pivot_inner", "arm_pivot_outer"),
+                 ("arm_pivot_inner", "arm_pivot_outer")),),
+        links=(), wheel_body="arm", attach={"spring_outer": "arm"},
+        chassis=("arm_pivot_inner", "arm_pivot_outer")),
+}
 
 
-class ReferenceCorner:
-    """The reference solver for one corner (left, or its mirror)."""
+def _with_toe_link(desc: TypeDescription) -> TypeDescription:
+    """A trailing arm with its toe link: the upright hinged to the arm about
+    toe_hinge_lower -> toe_hinge_upper, its toe set by the tie rod."""
+    (arm, points, pivot), = desc.bodies
+    return TypeDescription(
+        bodies=((arm, points + _TOE_LINK[:2], pivot),
+                ("upright", ("toe_hinge_lower", "toe_hinge_upper", "tie_rod_outer"), None)),
+        links=(_TIE_ROD,), wheel_body="upright", attach=desc.attach,
+        chassis=desc.chassis + ("tie_rod_inner",))
+
+
+def _link_cross_axes(inner: np.ndarray, outer: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The universal joint's chassis axis and link axis at a link's inner end."""
+    d = (outer - inner) / np.linalg.norm(outer - inner)
+    ref = np.array([0.0, 0.0, 1.0]) if abs(d[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    cross = np.cross(d, ref)
+    cross /= np.linalg.norm(cross)
+    return cross, np.cross(d, cross)
+
+
+@dataclass(frozen=True)
+class CornerMechanism:
+    """A corner's mechanism and what the reference reads from it: the
+    ``wheel_body`` (carries the wheel center), the ``steering`` link's name
+    (None without one), ``rocker`` (pivot, axis point, rocker point) and
+    ``arb`` (pivot, lever point) where present, ``bodies`` (body of each
+    attached end, for the statics) and the compiled ``model``."""
+
+    mechanism: Mechanism
+    model: NaturalModel
+    wheel_body: str
+    steering: str | None
+    rocker: tuple[str, str, str] | None
+    arb: tuple[str, str] | None
+    attach: dict
+
+
+def _fail(corner: Corner, key: str, problem: str):
+    raise SuspkitInputError(problem, source=corner.source, key=key)
+
+
+def describe(corner: Corner, load_frames: bool = False) -> CornerMechanism:
+    """The natural-coordinate mechanism of ``corner`` (either side) from
+    :data:`TYPES`; drivers: 0 = travel (wheel-center z), 1 = rack (+y).
+    ``load_frames`` adds to the wheel body and the bar's lever four virtual
+    points (origin + 100 mm along x, y, z) that carry applied moments."""
+    return _describe(_CornerKey(corner), load_frames)
+
+
+class _CornerKey:
+    """A corner hashed by its geometry, so the compiled mechanism is reused."""
 
     def __init__(self, corner: Corner):
         self.corner = corner
-        p = {k: np.asarray(v, dtype=float) for k, v in corner.points.items()}
-        self.design = p
-        self.wheel_center0 = np.asarray(corner.wheel_center_mm, dtype=float)
-        self.spin_axis0 = corner.spin_axis_design()
-        self.lbj0 = p["lca_outer"]
-        self.lca_axis = _unit(p["lca_rear"] - p["lca_front"])
-        self.has_uca = corner.has_upper_arm
-        if self.has_uca:
-            self.uca_axis = _unit(p["uca_rear"] - p["uca_front"])
-        else:
-            self.strut_dir0 = _unit(p["strut_top"] - p["strut_lower"])
-            normal = np.cross(self.strut_dir0, [1.0, 0.0, 0.0])
-            if np.linalg.norm(normal) < 0.1:
-                normal = np.cross(self.strut_dir0, Y_AXIS)
-            self.strut_n1 = _unit(normal)
-            self.strut_n2 = np.cross(self.strut_dir0, self.strut_n1)
-        self.tie_rod_mm = np.linalg.norm(p["tie_rod_outer"] - p["tie_rod_inner"])
-        self.body_of = point_bodies(corner)
-        if corner.has_rocker:
-            self.rocker_unit = _unit(p["rocker_axis"] - p["rocker_pivot"])
-            self.rocker_circle = _Circle.about(p["rod_inner"], p["rocker_pivot"], self.rocker_unit)
-            self.rod_mm = np.linalg.norm(p["rod_inner"] - p["rod_outer"])
-        if corner.has_arb:
-            self.arb_circle = _Circle.about(p["arb_link_inner"], p["arb_pivot"], Y_AXIS)
-            self.arb_link_mm = np.linalg.norm(p["arb_link_inner"] - p["arb_link_outer"])
+        pts = tuple(sorted((k, tuple(np.asarray(v, dtype=float))) for k, v in
+                           corner.points.items()))
+        self.key = (corner.type, corner.side, corner.steered, pts,
+                    tuple(sorted(corner.attach.items())), tuple(corner.wheel_center_mm),
+                    corner.static_camber_deg, corner.static_toe_deg, corner.source)
 
-    # -- main loop: arms and upright -------------------------------------------------
-    def _upright_rotation(self, x: np.ndarray) -> np.ndarray:
-        start = 2 if self.has_uca else 1
-        return _rotation_matrix(x[start:start + 3])
+    def __hash__(self):
+        return hash(self.key)
 
-    def _lbj(self, x: np.ndarray) -> np.ndarray:
-        return _rotate_about(self.lbj0, self.design["lca_front"], self.lca_axis, x[0])
-
-    def _closure(self, x: np.ndarray, travel_mm: float, rack_mm: float) -> np.ndarray:
-        p = self.design
-        rot = self._upright_rotation(x)
-        lbj = self._lbj(x)
-
-        def on_upright(name):
-            return (p[name] - self.lbj0) @ rot.T + lbj
-
-        rack_end = p["tie_rod_inner"] + (rack_mm if self.corner.steered else 0.0) * Y_AXIS
-        tie_rod = np.linalg.norm(on_upright("tie_rod_outer") - rack_end) - self.tie_rod_mm
-        wheel = (self.wheel_center0 - self.lbj0) @ rot.T + lbj
-        height = wheel[2] - self.wheel_center0[2] - travel_mm
-        if self.has_uca:
-            ubj = _rotate_about(p["uca_outer"], p["uca_front"], self.uca_axis, x[1])
-            joint = on_upright("uca_outer") - ubj
-        else:
-            offset = p["strut_top"] - on_upright("strut_lower")
-            joint = np.array([offset @ (rot @ self.strut_n1), offset @ (rot @ self.strut_n2)])
-        return np.concatenate([joint, [tie_rod, height]])
-
-    def _solve_main(self, x0: np.ndarray, travel_mm: float, rack_mm: float) -> np.ndarray:
-        sol = root(self._closure, x0, args=(travel_mm, rack_mm), jac=self._jacobian,
-                   method="hybr", options={"xtol": 1e-15})
-        x = sol.x
-        for _ in range(3):                      # Newton polish with a central-difference Jacobian
-            f = self._closure(x, travel_mm, rack_mm)
-            if np.max(np.abs(f)) < 1e-12:
-                break
-            x = x - np.linalg.lstsq(self._jacobian(x, travel_mm, rack_mm), f, rcond=None)[0]
-        return x
-
-    def _jacobian(self, x: np.ndarray, travel_mm: float, rack_mm: float) -> np.ndarray:
-        """Central differences with an absolute step (MINPACK's relative step fails at x ~ 0)."""
-        step = 1e-7
-        cols = []
-        for i in range(len(x)):
-            dx = np.zeros_like(x)
-            dx[i] = step
-            cols.append((self._closure(x + dx, travel_mm, rack_mm)
-                         - self._closure(x - dx, travel_mm, rack_mm)) / (2 * step))
-        return np.array(cols).T
-
-    # -- one state -------------------------------------------------------------------
-    def state(self, x: np.ndarray, angles: dict[str, float], rack_mm: float) -> dict:
-        """Positions of every hardpoint, wheel center, contact point and spin axis."""
-        p = self.design
-        rot = self._upright_rotation(x)
-        lbj = self._lbj(x)
-        transforms = {
-            "chassis": lambda q: q,
-            "rack": lambda q: q + (rack_mm if self.corner.steered else 0.0) * Y_AXIS,
-            "lca": lambda q: _rotate_about(q, p["lca_front"], self.lca_axis, x[0]),
-            "upright": lambda q: (q - self.lbj0) @ rot.T + lbj,
-        }
-        if self.has_uca:
-            transforms["uca"] = lambda q: _rotate_about(q, p["uca_front"], self.uca_axis, x[1])
-        if self.corner.has_rocker:
-            transforms["rocker"] = lambda q: _rotate_about(
-                q, p["rocker_pivot"], self.rocker_unit, angles["rocker"])
-        if self.corner.has_arb:
-            transforms["arb"] = lambda q: _rotate_about(q, p["arb_pivot"], Y_AXIS, angles["arb"])
-        out = {name: transforms[body](p[name]) for name, body in self.body_of.items()}
-        out["lca_outer"] = lbj
-        out["wheel_center"] = transforms["upright"](self.wheel_center0)
-        spin = rot @ self.spin_axis0
-        out["spin_axis"] = spin
-        out["contact"] = contact_point(out["wheel_center"], spin, self.corner.wheel_radius_mm)
-        return out
-
-    def _place_link(self, out: dict, circle: _Circle, far_end: str, length_mm: float,
-                    near_rad: float, what: str, travel_mm: float, rack_mm: float) -> float:
-        angle = circle.angle_at_distance(out[far_end], length_mm, near_rad)
-        if angle is None:
-            raise LinkageLockupError(
-                f"{what} cannot reach at travel {travel_mm:.3f} mm, rack {rack_mm:.3f} mm "
-                "(link fully stretched: lock-up)", source=self.corner.source,
-                travel_mm=travel_mm, rack_mm=rack_mm)
-        return angle
-
-    def solve_one(self, x0: np.ndarray, angles0: dict[str, float], travel_mm: float,
-                  rack_mm: float) -> tuple[np.ndarray, dict[str, float], dict]:
-        """One state from a nearby one: (arm and upright coordinates ``x``, rad;
-        rocker / bar angles from design, rad; :meth:`state` points, mm).
-        Raises :class:`LinkageLockupError` when the loop does not close."""
-        x = self._solve_main(x0, travel_mm, rack_mm)
-        residual = np.max(np.abs(self._closure(x, travel_mm, rack_mm)))
-        if not residual < CONVERGED_MM:
-            raise LinkageLockupError(
-                f"reference solver did not converge at travel {travel_mm:.3f} mm, rack "
-                f"{rack_mm:.3f} mm (residual {residual:.2e} mm: lock-up or out of reach)",
-                source=self.corner.source, travel_mm=travel_mm, rack_mm=rack_mm)
-        angles = dict(angles0)
-        out = self.state(x, angles, rack_mm)
-        if self.corner.has_rocker:
-            angles["rocker"] = self._place_link(out, self.rocker_circle, "rod_outer", self.rod_mm,
-                                                angles0["rocker"], "push/pull rod", travel_mm,
-                                                rack_mm)
-        if self.corner.has_arb:
-            if self.body_of["arb_link_outer"] == "rocker":
-                out = self.state(x, angles, rack_mm)
-            angles["arb"] = self._place_link(out, self.arb_circle, "arb_link_outer",
-                                             self.arb_link_mm, angles0["arb"],
-                                             "anti-roll-bar link", travel_mm, rack_mm)
-        return x, angles, self.state(x, angles, rack_mm)
-
-    def initial(self) -> tuple[np.ndarray, dict[str, float]]:
-        return np.zeros(5 if self.has_uca else 4), {"rocker": 0.0, "arb": 0.0}
+    def __eq__(self, other):
+        return self.key == other.key
 
 
+@lru_cache(maxsize=64)
+def _describe(key: _CornerKey, load_frames: bool) -> CornerMechanism:
+    corner = key.corner
+    if corner.type not in TYPES:
+        _fail(corner, "type", f"the reference solver has no description of {corner.type!r}")
+    desc = TYPES[corner.type]
+    p = {k: np.asarray(v, dtype=float) for k, v in corner.points.items()}
+    toe = [n for n in _TOE_LINK if n in p]
+    if corner.type == "trailing_arm":
+        if toe and len(toe) != len(_TOE_LINK):
+            missing = next(n for n in _TOE_LINK if n not in p)
+            _fail(corner, f"points.{missing}", "missing point (a toe link needs "
+                  + ", ".join(_TOE_LINK) + ")")
+        if toe:
+            desc = _with_toe_link(desc)
+        elif corner.steered:
+            _fail(corner, "steered", "a trailing arm without a toe link cannot be steered")
+    for name in {n for _b, pts, _pv in desc.bodies for n in pts} | {
+            n for _l, a, b in desc.links for n in (a, b)}:
+        if name not in p:
+            _fail(corner, f"points.{name}", f"missing point (required for a {corner.type} "
+                  "corner)")
+    for end, source in (("damper_inner", "spring_inner"), ("damper_outer", "spring_outer")):
+        p.setdefault(end, p[source].copy())
+    design = dict(p)
+    design[WHEEL] = np.asarray(corner.wheel_center_mm, dtype=float)
+    design[TIP] = design[WHEEL] + SPIN_TIP_MM * corner.spin_axis_design()
+    bodies = {name: list(points) for name, points, _pivot in desc.bodies}
+    pivots = {name: pivot for name, _points, pivot in desc.bodies}
+    bodies[desc.wheel_body] += [WHEEL, TIP]
+    links = {name: (a, b) for name, a, b in desc.links}
+    universals = []
+    attach = {}
+    spring_body = corner.attach.get("spring_outer", desc.attach["spring_outer"])
+    defaults = {"spring_outer": spring_body, "damper_outer": spring_body,
+                "arb_link_outer": desc.attach.get("arb_link_outer", spring_body),
+                "rod_outer": desc.attach.get("rod_outer")}
+    for end in LINK_ENDS:
+        if end not in p or (end == "rod_outer" and "rocker" not in bodies):
+            continue
+        body = corner.attach.get(end, defaults[end])
+        attach[end] = body
+        if body in links and body not in bodies:      # a link carrying an end: an arm body
+            inner, outer = links.pop(body)
+            cross, spin = _link_cross_axes(p[inner], p[outer])
+            design[f"~{body}~cross"] = p[inner] + 100.0 * cross
+            design[f"~{body}~spin"] = p[inner] + 100.0 * spin
+            bodies[body] = [inner, outer, f"~{body}~spin"]
+            pivots[body] = None
+            universals.append(Universal(f"{body}~universal", body, inner, f"~{body}~cross",
+                                        f"~{body}~spin"))
+        if body not in bodies:
+            _fail(corner, f"attach.{end}", f"no body {body!r} on a {corner.type} corner")
+        bodies[body].append(end)
+    on_lines = [OnLine(*spec) for spec in desc.on_lines]
+    for joint in on_lines:
+        normals = on_line_normals(design, joint)
+        design.update(normals)
+        bodies[joint.body] += list(normals)
+    arb = None
+    if "arb_link_outer" in p:
+        arb = ("arb_pivot", "arb_link_inner")
+        design["~arb~axis"] = p["arb_pivot"] + 100.0 * Y_AXIS
+        bodies["arb"] = ["arb_pivot", "~arb~axis", "arb_link_inner"]
+        pivots["arb"] = None
+        links["arb_link"] = ("arb_link_outer", "arb_link_inner")
+    if load_frames:
+        for body, origin in ((desc.wheel_body, WHEEL), ("arb", "arb_link_inner")):
+            if body in bodies:
+                for k, offset in enumerate(np.eye(4, 3, -1) * 100.0):
+                    design[f"~{body}~load{k}"] = design[origin] + offset
+                    bodies[body].append(f"~{body}~load{k}")
+    rack = ("tie_rod_inner",) if corner.steered else ()
+    moving = {n for pts in bodies.values() for n in pts} | {n for ab in links.values() for n in ab}
+    chassis = set(desc.chassis) | {"arb_pivot", "~arb~axis"}
+    ground = {n for n in design if n not in moving or n in chassis} - set(rack)
+    mech = Mechanism(
+        design=design, ground=frozenset(ground),
+        bodies=tuple(Body(name, tuple(pts), pivots.get(name)) for name, pts in bodies.items()),
+        links=tuple(Link(name, a, b, steering=name == "tie_rod")
+                    for name, (a, b) in links.items()),
+        on_lines=tuple(on_lines), universals=tuple(universals),
+        drivers=(Driver("travel", WHEEL, Z_AXIS, 0),),
+        sliders=(Slider("rack", rack, tuple(Y_AXIS), 1),) if rack else (), n_drivers=2)
+    try:
+        model = NaturalModel(mech)
+    except ValueError as err:
+        _fail(corner, "points", str(err))
+    rocker = ("rocker_pivot", "rocker_axis", "rod_inner") if "rocker" in bodies else None
+    return CornerMechanism(mech, model, desc.wheel_body, "tie_rod" if "tie_rod" in links
+                           else None, rocker, arb, attach)
+
+
+# -- solving ------------------------------------------------------------------------------------
 def contact_point(wheel_center: np.ndarray, spin_axis: np.ndarray, radius_mm: float) -> np.ndarray:
     """Lowest point of the rim circle (radius ``radius_mm`` about the wheel center, in the
     wheel plane, i.e. perpendicular to the spin axis)."""
     down = np.array([0.0, 0.0, -1.0])
     in_plane = down - np.dot(down, spin_axis) * spin_axis
-    return wheel_center + radius_mm * _unit(in_plane)
+    return wheel_center + radius_mm * in_plane / np.linalg.norm(in_plane)
+
+
+def _angle_about(p0: np.ndarray, p: np.ndarray, center: np.ndarray, axis: np.ndarray) -> float:
+    """Signed rotation (rad, right-handed about unit ``axis``) taking p0 to p about ``center``."""
+    r0, r = p0 - center, p - center
+    r0 = r0 - (r0 @ axis) * axis
+    r = r - (r @ axis) * axis
+    return math.atan2(float(np.cross(r0, r) @ axis), float(r0 @ r))
+
+
+def _state(cm: CornerMechanism, corner: Corner, X: np.ndarray) -> dict:
+    """The reference's output of one state: every hardpoint, the wheel center,
+    contact point, spin axis and the rocker / bar angles (deg)."""
+    model = cm.model
+    out = {name: X[model.index[name]].copy() for name in corner.points}
+    out[WHEEL] = X[model.index[WHEEL]].copy()
+    spin = (X[model.index[TIP]] - out[WHEEL]) / SPIN_TIP_MM
+    out["spin_axis"] = spin / np.linalg.norm(spin)
+    out["contact"] = contact_point(out[WHEEL], out["spin_axis"], corner.wheel_radius_mm)
+    design = model.mech.design
+    if cm.rocker:
+        pivot, axis_point, point = cm.rocker
+        axis = design[axis_point] - design[pivot]
+        out["rocker_deg"] = corner.y_sign * math.degrees(_angle_about(
+            design[point], out[point], design[pivot], axis / np.linalg.norm(axis)))
+    if cm.arb:
+        pivot, point = cm.arb
+        out["arb_deg"] = math.degrees(_angle_about(design[point], out[point], design[pivot],
+                                                   Y_AXIS))
+    return out
 
 
 def solve_reference(corner: Corner, travel_mm, rack_mm=0.0) -> dict:
@@ -266,174 +342,23 @@ def solve_reference(corner: Corner, travel_mm, rack_mm=0.0) -> dict:
     if not corner.steered and np.any(rack != 0.0):
         raise SuspkitInputError("rack travel given for a corner with a fixed toe link",
                                 source=corner.source, key="rack_mm")
-    ref = ReferenceCorner(corner)
-    x, angles = ref.initial()
-    last = np.zeros(2)
+    cm = describe(corner)
+    targets = np.stack([travel, rack], axis=1)
     states = []
-    for target in np.stack([travel, rack], axis=1):
-        x, angles, out = _continue(ref, x, angles, last, target)
-        last = target
-        out["rocker_deg"] = corner.y_sign * math.degrees(angles["rocker"])
-        out["arb_deg"] = math.degrees(angles["arb"])
-        states.append(out)
+    try:
+        for q, values in zip(cm.model.walk(targets), targets, strict=False):
+            states.append(_state(cm, corner, cm.model.positions(q, values)))
+    except NotReached as err:
+        t, r = err.values
+        raise LinkageLockupError(
+            f"reference solver did not converge at travel {t:.3f} mm, rack {r:.3f} mm "
+            f"(residual {err.residual:.2e} mm: lock-up or out of reach)",
+            source=corner.source, travel_mm=float(t), rack_mm=float(r)) from None
     result = {k: np.array([st[k] for st in states]) for k in states[0]}
-    if not corner.has_rocker:
-        del result["rocker_deg"]
-    if not corner.has_arb:
-        del result["arb_deg"]
     result["residual_mm"] = np.array([
         closure_residual_mm(corner, st, t, r) for st, t, r in zip(states, travel, rack,
                                                                  strict=True)])
     return result
-
-
-def point_bodies(corner: Corner) -> dict[str, str]:
-    """Which body carries each hardpoint: chassis, rack, lca, uca, upright, rocker, arb."""
-    kind = corner.kind
-    body = {name: "chassis" for name in kind.chassis_points}
-    body["tie_rod_inner"] = "rack" if corner.steered else "chassis"
-    body.update({name: "upright" for name in kind.upright_points})
-    body["rod_inner"] = "rocker"
-    body["arb_link_inner"] = "arb"
-    body.update({name: corner.attach.get(name, "upright") for name in LINK_ENDS})
-    return {k: v for k, v in body.items() if k in corner.points}
-
-
-def _continue(ref: ReferenceCorner, x: np.ndarray, angles: dict, start: np.ndarray,
-              target: np.ndarray):
-    """Walk from (travel, rack) ``start`` to ``target`` in steps of at most
-    MAX_STEP_MM, halving a step that fails down to MIN_STEP_MM, so a lock-up is
-    reported within MIN_STEP_MM of where the linkage stops."""
-    here, step = start.astype(float), MAX_STEP_MM
-    out = None
-    while out is None or np.any(here != target):
-        gap = target - here
-        reach = np.max(np.abs(gap))
-        nxt = target if reach <= step else here + gap * (step / reach)
-        try:
-            x, angles, out = ref.solve_one(x, angles, float(nxt[0]), float(nxt[1]))
-        except LinkageLockupError:
-            if step <= MIN_STEP_MM:
-                raise
-            step /= 2.0
-            continue
-        here = nxt
-    return x, angles, out
-
-
-def rigid_bodies(corner: Corner) -> dict[str, list[str]]:
-    """Names of the points on each rigid body (fixed points of its pivots included)."""
-    members: dict[str, list[str]] = {}
-    for name, body in point_bodies(corner).items():
-        members.setdefault(body, []).append(name)
-    pivots = {"lca": ["lca_front", "lca_rear"], "uca": ["uca_front", "uca_rear"],
-              "rocker": ["rocker_pivot", "rocker_axis"], "arb": ["arb_pivot"]}
-    for body, names in pivots.items():
-        if body in members:
-            members[body] += names
-    members.setdefault("lca", []).append("lca_outer")
-    if corner.has_upper_arm:
-        members.setdefault("uca", []).append("uca_outer")
-    members["upright"].append("wheel_center")
-    members.pop("chassis", None)
-    members.pop("rack", None)
-    return members
-
-
-def closure_residual_mm(corner: Corner, points: dict, travel_mm: float, rack_mm: float) -> float:
-    """Largest violation (mm) of every constraint of the corner at a solved state.
-
-    ``points`` holds every hardpoint plus ``wheel_center`` and ``spin_axis`` (any
-    solver's output). Checks: fixed chassis points; rack end moved by rack_mm
-    along y; all pairwise distances inside each rigid body (arms with their
-    pivots, upright, rocker, bar lever) against design; tie rod, push/pull rod and
-    ARB link lengths; the ARB lever turning about y; strut_top on the upright's
-    strut axis (McPherson); spin axis carried by the upright (as a point 100 mm
-    out); wheel-center height equal to design + travel.
-    """
-    design = dict(corner.points)
-    design["wheel_center"] = corner.wheel_center_mm
-    design["spin_tip"] = corner.wheel_center_mm + 100.0 * corner.spin_axis_design()
-    now = dict(points)
-    now["spin_tip"] = np.asarray(points["wheel_center"]) + 100.0 * np.asarray(points["spin_axis"])
-    errors = [abs(now["wheel_center"][2] - design["wheel_center"][2] - travel_mm)]
-    rack = rack_mm if corner.steered else 0.0
-    errors.append(np.max(np.abs(now["tie_rod_inner"] - design["tie_rod_inner"] - rack * Y_AXIS)))
-    for name in corner.kind.chassis_points:
-        if name in design:
-            errors.append(np.max(np.abs(now[name] - design[name])))
-    bodies = rigid_bodies(corner)
-    bodies["upright"].append("spin_tip")
-    for names in bodies.values():
-        for i, a in enumerate(names):
-            for b in names[i + 1:]:
-                errors.append(abs(np.linalg.norm(now[a] - now[b])
-                                  - np.linalg.norm(design[a] - design[b])))
-    links = [("tie_rod_inner", "tie_rod_outer")]
-    if corner.has_rocker:
-        links.append(("rod_inner", "rod_outer"))
-    if corner.has_arb:
-        links.append(("arb_link_inner", "arb_link_outer"))
-        errors.append(abs(now["arb_link_inner"][1] - design["arb_link_inner"][1]))
-    for a, b in links:
-        errors.append(abs(np.linalg.norm(now[a] - now[b]) - np.linalg.norm(design[a] - design[b])))
-    if not corner.has_upper_arm:
-        errors.append(_strut_line_error(design, now))
-    return float(max(errors))
-
-
-def _strut_line_error(design: dict, now: dict) -> float:
-    """Distance (mm) of strut_top from the upright's strut axis through strut_lower."""
-    names = ["lca_outer", "tie_rod_outer", "strut_lower", "wheel_center"]
-    a = np.array([design[n] for n in names])
-    b = np.array([now[n] for n in names])
-    rot, _ = Rotation.align_vectors(b - b.mean(axis=0), a - a.mean(axis=0))
-    direction = rot.apply(_unit(design["strut_top"] - design["strut_lower"]))
-    offset = now["strut_top"] - now["strut_lower"]
-    return float(np.linalg.norm(offset - np.dot(offset, direction) * direction))
-
-
-def reference_metrics(corner: Corner, solution: dict) -> dict[str, np.ndarray]:
-    """Wheel-geometry metrics of solved states, written from interface.md sections 1 and 3.
-
-    Angles in deg, lengths in mm, body frame. Steering axis: lower ball joint to
-    upper ball joint (strut top for McPherson). The ground plane is the
-    horizontal plane through each state's contact point.
-    """
-    side = corner.y_sign
-    spin = solution["spin_axis"]
-    contact = solution["contact"]
-    wheel = solution["wheel_center"]
-    bottom, top = corner.kind.steering_axis
-    lower, upper = solution[bottom], solution[top]
-    k = upper - lower
-
-    def axis_at_height(z):
-        return lower + k * ((z - lower[:, 2]) / k[:, 2])[:, None]
-
-    ground = axis_at_height(contact[:, 2])
-    at_wheel = axis_at_height(wheel[:, 2])
-    contact0 = contact_point(corner.wheel_center_mm, corner.spin_axis_design(),
-                             corner.wheel_radius_mm)
-    columns = {
-        "camber_deg": np.degrees(np.arcsin(-spin[:, 2])),
-        "toe_deg": np.degrees(np.arctan2(spin[:, 0], side * spin[:, 1])),
-        "caster_deg": np.degrees(np.arctan2(-k[:, 0], k[:, 2])),
-        "kpi_deg": np.degrees(np.arctan2(-side * k[:, 1], k[:, 2])),
-        "scrub_radius_mm": side * (contact[:, 1] - ground[:, 1]),
-        "mechanical_trail_mm": ground[:, 0] - contact[:, 0],
-        "kingpin_offset_wheel_mm": side * (wheel[:, 1] - at_wheel[:, 1]),
-        "half_track_change_mm": side * (contact[:, 1] - contact0[1]),
-        "wheelbase_change_mm": contact[:, 0] - contact0[0],
-        "spring_length_mm": np.linalg.norm(solution["spring_outer"] - solution["spring_inner"],
-                                           axis=1),
-        "damper_length_mm": np.linalg.norm(solution["damper_outer"] - solution["damper_inner"],
-                                           axis=1),
-    }
-    for key in ("rocker_deg", "arb_deg"):
-        if key in solution:
-            columns[key] = solution[key]
-    return columns
 
 
 def solve_reference_grid(corner: Corner, travel_mm, rack_mm) -> dict:
@@ -453,6 +378,149 @@ def solve_reference_grid(corner: Corner, travel_mm, rack_mm) -> dict:
     return grid
 
 
+# -- reading a state of any solver --------------------------------------------------------------
+def _coordinates(cm: CornerMechanism, points: dict, travel_mm: float = 0.0,
+                 rack_mm: float = 0.0) -> np.ndarray:
+    """Every point of the mechanism (virtual ones included) at a state given
+    by its hardpoints, ``wheel_center`` and ``spin_axis``."""
+    given = {k: np.asarray(v, dtype=float) for k, v in points.items() if k in cm.model.index}
+    given[TIP] = (np.asarray(points[WHEEL], dtype=float)
+                  + SPIN_TIP_MM * np.asarray(points["spin_axis"], dtype=float))
+    return cm.model.coordinates(given, [travel_mm, rack_mm])
+
+
+def closure_residual_mm(corner: Corner, points: dict, travel_mm: float, rack_mm: float) -> float:
+    """Largest violation (mm) of every constraint of the corner at a solved state.
+
+    ``points`` holds every hardpoint plus ``wheel_center`` and ``spin_axis`` (any
+    solver's output). Checks every row of the corner's mechanism (rigid bodies
+    with the spin axis as a point 100 mm out, links, the strut line, the
+    universal joints, the wheel-center height equal to design + travel) with its
+    virtual points placed by a rigid fit of their bodies, the chassis points
+    fixed and the rack end moved by ``rack_mm`` along y.
+    """
+    cm = describe(corner)
+    model = cm.model
+    rack = rack_mm if corner.steered else 0.0
+    X = _coordinates(cm, points, travel_mm, rack)
+    rows, _ = model.residual_jacobian(X, [travel_mm, rack], jacobian=False)
+    errors = [float(np.max(np.abs(rows)))]
+    expected = model.positions(model.X0[model.unknown].ravel(), [travel_mm, rack])
+    for name in model.given:
+        if name in points:
+            errors.append(float(np.max(np.abs(np.asarray(points[name])
+                                              - expected[model.index[name]]))))
+    return max(errors)
+
+
+def point_bodies(corner: Corner) -> dict[str, str]:
+    """Which body carries each hardpoint: chassis, rack, the wheel body
+    (upright, or arm) for a point it shares, else the moving body that holds it
+    (lca, uca, rocker, arb, a multilink link carrying an end)."""
+    cm = describe(corner)
+    mech = cm.mechanism
+    out = {}
+    for name in corner.points:
+        holders = [b.name for b in mech.bodies if name in b.points]
+        if name in mech.ground:
+            out[name] = "chassis"
+        elif any(name in s.points for s in mech.sliders):
+            out[name] = "rack"
+        elif cm.wheel_body in holders:
+            out[name] = cm.wheel_body
+        elif holders:
+            out[name] = holders[0]
+        else:
+            out[name] = "chassis"
+    return out
+
+
+def rigid_bodies(corner: Corner) -> dict[str, list[str]]:
+    """Names of the points on each moving rigid body (fixed points of its
+    pivots included; the wheel body also holds ``wheel_center``)."""
+    cm = describe(corner)
+    return {b.name: [n for n in b.points if not n.startswith("~")]
+            for b in cm.mechanism.bodies}
+
+
+# -- metrics ------------------------------------------------------------------------------------
+def steering_axis(corner: Corner, points: dict) -> tuple[np.ndarray, np.ndarray]:
+    """The steering axis at a state (points of any solver, with ``spin_axis``):
+    (a point on it, unit direction with z > 0), mm; NaN where the wheel body
+    has no steering freedom (a trailing arm without toe link).
+
+    The instantaneous pure-rotation axis of the wheel body relative to the
+    chassis among the motions allowed with the steering link removed (the
+    null space of the constraint Jacobian without its row): of the two
+    zero-pitch lines of that 2-system, the one nearest the body z axis.
+    """
+    cm = describe(corner)
+    model = cm.model
+    nan = (np.full(3, np.nan), np.full(3, np.nan))
+    if cm.steering is None:
+        return nan
+    X = _coordinates(cm, points)
+    motions = model.null_space(X, [0.0, 0.0], drop={cm.steering})
+    if motions.shape[1] != 2:
+        return nan
+    carrier = [k for k, n in enumerate(model.unknown_names)
+               if n in cm.mechanism.body(cm.wheel_body).points]
+    where = X[model.unknown[carrier]]
+    twists = [twist(where, m.reshape(-1, 3)[carrier]) for m in motions.T]
+    axes = zero_pitch_axes(*twists)
+    if not axes:
+        return nan
+    point, direction = max(axes, key=lambda a: abs(a[1][2]))
+    return point, direction if direction[2] > 0 else -direction
+
+
+def reference_metrics(corner: Corner, solution: dict) -> dict[str, np.ndarray]:
+    """Wheel-geometry metrics of solved states, written from interface.md sections 1 and 3.
+
+    Angles in deg, lengths in mm, body frame. Steering axis: :func:`steering_axis`
+    (for ball joints the line through them, for a strut lower ball joint -> strut
+    top), NaN columns where there is none. The ground plane is the horizontal
+    plane through each state's contact point.
+    """
+    side = corner.y_sign
+    spin = solution["spin_axis"]
+    contact = solution["contact"]
+    wheel = solution["wheel_center"]
+    names = [k for k in solution if np.ndim(solution[k]) == 2]
+    axes = [steering_axis(corner, {k: solution[k][i] for k in names})
+            for i in range(len(spin))]
+    lower = np.array([a[0] for a in axes])
+    k = np.array([a[1] for a in axes])
+
+    def axis_at_height(z):
+        return lower + k * ((z - lower[:, 2]) / k[:, 2])[:, None]
+
+    ground = axis_at_height(contact[:, 2])
+    at_wheel = axis_at_height(wheel[:, 2])
+    contact0 = contact_point(corner.wheel_center_mm, corner.spin_axis_design(),
+                             corner.wheel_radius_mm)
+    damper = [solution.get(n, solution[s]) for n, s in (("damper_outer", "spring_outer"),
+                                                        ("damper_inner", "spring_inner"))]
+    columns = {
+        "camber_deg": np.degrees(np.arcsin(-spin[:, 2])),
+        "toe_deg": np.degrees(np.arctan2(spin[:, 0], side * spin[:, 1])),
+        "caster_deg": np.degrees(np.arctan2(-k[:, 0], k[:, 2])),
+        "kpi_deg": np.degrees(np.arctan2(-side * k[:, 1], k[:, 2])),
+        "scrub_radius_mm": side * (contact[:, 1] - ground[:, 1]),
+        "mechanical_trail_mm": ground[:, 0] - contact[:, 0],
+        "kingpin_offset_wheel_mm": side * (wheel[:, 1] - at_wheel[:, 1]),
+        "half_track_change_mm": side * (contact[:, 1] - contact0[1]),
+        "wheelbase_change_mm": contact[:, 0] - contact0[0],
+        "spring_length_mm": np.linalg.norm(solution["spring_outer"] - solution["spring_inner"],
+                                           axis=1),
+        "damper_length_mm": np.linalg.norm(damper[0] - damper[1], axis=1),
+    }
+    for key in ("rocker_deg", "arb_deg"):
+        if key in solution:
+            columns[key] = solution[key]
+    return columns
+
+
 def upright_motion_fd(corner: Corner, travel_mm, rack_mm=0.0, step_mm: float = 1e-3) -> dict:
     """Instantaneous upright motion per mm of travel by central differences of
     the reference solution (at fixed rack): ``v`` (N, 3) velocity of the
@@ -463,12 +531,14 @@ def upright_motion_fd(corner: Corner, travel_mm, rack_mm=0.0, step_mm: float = 1
     path = solve_reference(corner, np.repeat(travel, 3) + np.tile([-step_mm, 0.0, step_mm],
                                                                    len(travel)),
                            np.repeat(rack, 3))
-    names = [*corner.kind.upright_points, "wheel_center"]
+    cm = describe(corner)
+    names = [n for n in cm.mechanism.body(cm.wheel_body).points
+             if n in corner.points and n not in cm.mechanism.ground] + [WHEEL]
     body = np.stack([path[n] for n in names], axis=1).reshape(len(travel), 3, len(names), 3)
-    body = np.concatenate([body, (path["wheel_center"] + 100.0 * path["spin_axis"]).reshape(
+    body = np.concatenate([body, (path[WHEEL] + SPIN_TIP_MM * path["spin_axis"]).reshape(
         len(travel), 3, 1, 3)], axis=2)
     contact = path["contact"].reshape(len(travel), 3, 3)
-    wheel = path["wheel_center"].reshape(len(travel), 3, 3)
+    wheel = path[WHEEL].reshape(len(travel), 3, 3)
     v = np.zeros((len(travel), 3))
     w = np.zeros((len(travel), 3))
     for i in range(len(travel)):
@@ -505,7 +575,7 @@ def roll_center(contact_left, ic_left, contact_right, ic_right) -> tuple[np.ndar
     for i in range(len(cl)):
         a, _ = np.linalg.solve(np.column_stack([dl[i], -dr[i]]), cr[i] - cl[i])
         point = cl[i] + a * dl[i]
-        along = _unit(cl[i] - cr[i])
+        along = (cl[i] - cr[i]) / np.linalg.norm(cl[i] - cr[i])
         up = np.array([-along[1], along[0]])
         rel = point - (cl[i] + cr[i]) / 2
         heights.append(rel @ up)
