@@ -211,6 +211,7 @@ class NaturalModel:
         self.columns = (3 * self.unknown[:, None] + np.arange(3)).ravel()
         dot, comb, owners_dot, owners_comb = [], [], [], []
         self.basis = {}
+        self._built: list[set] = []
         for body in mech.bodies:
             self._body_rows(body, dot, comb, owners_dot, owners_comb)
         for link in mech.links:
@@ -266,12 +267,15 @@ class NaturalModel:
         for x, y in ((0, 1), (0, 2), (1, 2)):
             if basis[x] in self.given and basis[y] in self.given:
                 continue
+            if any(basis[x] in done and basis[y] in done for done in self._built):
+                continue                  # a hinge: that distance is held by the other body
             dot.append(self._distance(basis[x], basis[y]))
             owners_dot.append(body.name)
         for name in names:
             if name not in basis and name not in self.given:
                 comb.append(self._combination(name, basis))
                 owners_comb.append(body.name)
+        self._built.append(set(names))
 
     def _on_line_rows(self, joint: OnLine, dot, owners_dot) -> None:
         t, o = self.index[joint.point], self.index[joint.origin]

@@ -61,6 +61,7 @@ AT_INFINITY_RAD_PER_MM = 1e-9  # |w| below this: IC beyond ~1e9 mm, reported as 
 SPIN_TIP_MM = 100.0            # the virtual point on the spin axis, out from the wheel center
 LINK_ENDS = ("spring_outer", "damper_outer", "rod_outer", "arb_link_outer")
 WHEEL, TIP = "wheel_center", "~spin_tip"
+_DAMPER_DEFAULTS = (("damper_inner", "spring_inner"), ("damper_outer", "spring_outer"))
 _MULTILINK_LINKS = ("upper_front_link", "upper_rear_link", "lower_front_link",
                     "lower_rear_link", "tie_rod")
 _TOE_LINK = ("toe_hinge_lower", "toe_hinge_upper", "tie_rod_inner", "tie_rod_outer")
@@ -214,7 +215,7 @@ def _describe(key: _CornerKey, load_frames: bool) -> CornerMechanism:
         if name not in p:
             _fail(corner, f"points.{name}", f"missing point (required for a {corner.type} "
                   "corner)")
-    for end, source in (("damper_inner", "spring_inner"), ("damper_outer", "spring_outer")):
+    for end, source in _DAMPER_DEFAULTS:
         p.setdefault(end, p[source].copy())
     design = dict(p)
     design[WHEEL] = np.asarray(corner.wheel_center_mm, dtype=float)
@@ -280,6 +281,11 @@ def _describe(key: _CornerKey, load_frames: bool) -> CornerMechanism:
         model = NaturalModel(mech)
     except ValueError as err:
         _fail(corner, "points", str(err))
+    _, J = model.residual_jacobian(model.X0, [0.0, 0.0])
+    sv = np.linalg.svd(J[:, model.columns], compute_uv=False)
+    if len(model.columns) != model.n_rows or sv[-1] < 1e-9 * sv[0]:
+        _fail(corner, "points", f"the {corner.type} mechanism is not determined at design: "
+              "its guides leave the wheel free or hold it twice (singular Jacobian)")
     rocker = ("rocker_pivot", "rocker_axis", "rod_inner") if "rocker" in bodies else None
     return CornerMechanism(mech, model, desc.wheel_body, "tie_rod" if "tie_rod" in links
                            else None, rocker, arb, attach)
@@ -384,6 +390,8 @@ def _coordinates(cm: CornerMechanism, points: dict, travel_mm: float = 0.0,
     """Every point of the mechanism (virtual ones included) at a state given
     by its hardpoints, ``wheel_center`` and ``spin_axis``."""
     given = {k: np.asarray(v, dtype=float) for k, v in points.items() if k in cm.model.index}
+    for end, source in _DAMPER_DEFAULTS:
+        given.setdefault(end, given[source])
     given[TIP] = (np.asarray(points[WHEEL], dtype=float)
                   + SPIN_TIP_MM * np.asarray(points["spin_axis"], dtype=float))
     return cm.model.coordinates(given, [travel_mm, rack_mm])
@@ -499,8 +507,7 @@ def reference_metrics(corner: Corner, solution: dict) -> dict[str, np.ndarray]:
     at_wheel = axis_at_height(wheel[:, 2])
     contact0 = contact_point(corner.wheel_center_mm, corner.spin_axis_design(),
                              corner.wheel_radius_mm)
-    damper = [solution.get(n, solution[s]) for n, s in (("damper_outer", "spring_outer"),
-                                                        ("damper_inner", "spring_inner"))]
+    damper = [solution.get(n, solution[s]) for n, s in _DAMPER_DEFAULTS]
     columns = {
         "camber_deg": np.degrees(np.arcsin(-spin[:, 2])),
         "toe_deg": np.degrees(np.arctan2(spin[:, 0], side * spin[:, 1])),
@@ -513,7 +520,7 @@ def reference_metrics(corner: Corner, solution: dict) -> dict[str, np.ndarray]:
         "wheelbase_change_mm": contact[:, 0] - contact0[0],
         "spring_length_mm": np.linalg.norm(solution["spring_outer"] - solution["spring_inner"],
                                            axis=1),
-        "damper_length_mm": np.linalg.norm(damper[0] - damper[1], axis=1),
+        "damper_length_mm": np.linalg.norm(damper[1] - damper[0], axis=1),
     }
     for key in ("rocker_deg", "arb_deg"):
         if key in solution:
