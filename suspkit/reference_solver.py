@@ -385,7 +385,7 @@ def solve_reference_grid(corner: Corner, travel_mm, rack_mm) -> dict:
 
 
 # -- reading a state of any solver --------------------------------------------------------------
-def _coordinates(cm: CornerMechanism, points: dict, travel_mm: float = 0.0,
+def coordinates(cm: CornerMechanism, points: dict, travel_mm: float = 0.0,
                  rack_mm: float = 0.0) -> np.ndarray:
     """Every point of the mechanism (virtual ones included) at a state given
     by its hardpoints, ``wheel_center`` and ``spin_axis``."""
@@ -410,7 +410,7 @@ def closure_residual_mm(corner: Corner, points: dict, travel_mm: float, rack_mm:
     cm = describe(corner)
     model = cm.model
     rack = rack_mm if corner.steered else 0.0
-    X = _coordinates(cm, points, travel_mm, rack)
+    X = coordinates(cm, points, travel_mm, rack)
     rows, _ = model.residual_jacobian(X, [travel_mm, rack], jacobian=False)
     errors = [float(np.max(np.abs(rows)))]
     expected = model.positions(model.X0[model.unknown].ravel(), [travel_mm, rack])
@@ -467,7 +467,7 @@ def steering_axis(corner: Corner, points: dict) -> tuple[np.ndarray, np.ndarray]
     nan = (np.full(3, np.nan), np.full(3, np.nan))
     if cm.steering is None:
         return nan
-    X = _coordinates(cm, points)
+    X = coordinates(cm, points)
     motions = model.null_space(X, [0.0, 0.0], drop={cm.steering})
     if motions.shape[1] != 2:
         return nan
