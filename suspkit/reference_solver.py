@@ -397,6 +397,27 @@ def coordinates(cm: CornerMechanism, points: dict, travel_mm: float = 0.0,
     return cm.model.coordinates(given, [travel_mm, rack_mm])
 
 
+def travel_motion(corner: Corner, points: dict, travel_mm: float, rack_mm: float = 0.0
+                  ) -> tuple[dict, dict]:
+    """The exact first-order motion per mm of travel (rack held) at a state of
+    any solver (hardpoints, ``wheel_center``, ``spin_axis``): (velocity (3,)
+    mm/mm of every hardpoint and of ``wheel_center``, angular velocity (3,)
+    rad/mm of every moving body), from the tangent of the reference's rows."""
+    cm = describe(corner)
+    model = cm.model
+    rack = rack_mm if corner.steered else 0.0
+    X = coordinates(cm, points, travel_mm, rack)
+    tangent = model.tangent(X[model.unknown].ravel(), [travel_mm, rack])
+    v = np.zeros_like(X)
+    v[model.unknown] = tangent[:, 0].reshape(-1, 3)
+    velocity = {n: v[model.index[n]] for n in [*corner.points, WHEEL] if n in model.index}
+    omega = {}
+    for body in cm.mechanism.bodies:
+        idx = [model.index[n] for n in body.points]
+        omega[body.name] = twist(X[idx], v[idx])[0]
+    return velocity, omega
+
+
 def closure_residual_mm(corner: Corner, points: dict, travel_mm: float, rack_mm: float) -> float:
     """Largest violation (mm) of every constraint of the corner at a solved state.
 

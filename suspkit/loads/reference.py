@@ -97,7 +97,7 @@ def reference_loads(corner: Corner, state: State, load: WheelLoad, share: float 
     zero = np.zeros(3)
 
     def jf(point: str, f: np.ndarray, m: np.ndarray = zero) -> JointForce:
-        return JointForce(point, np.asarray(p[point], dtype=float).copy(), f, m / 1000.0)
+        return JointForce(point, X[model.index[point]].copy(), f, m / 1000.0)
 
     wheel = set(mech.body(cm.wheel_body).points)
     given = model.given
@@ -126,6 +126,8 @@ def reference_loads(corner: Corner, state: State, load: WheelLoad, share: float 
                 for i in real:
                     add(side, model.names[i], forces[i])
     for end in DAMPER:                          # the damper carries no force, but is listed
+        if end not in p:
+            continue
         if end in given:
             add(chassis, end, zero)
         elif end in wheel:
