@@ -453,16 +453,18 @@ class NaturalModel:
                     break
         return X
 
-    def null_space(self, X: np.ndarray, values, drop: set[str]) -> np.ndarray:
-        """Motions of the unknowns (3 n_unknown, k) allowed by every row except
-        the drivers and the row groups in ``drop``: the right singular vectors
-        with singular value below 1e-9 of the largest."""
+    def free_motions(self, X: np.ndarray, values, release: set[str]) -> np.ndarray:
+        """Motions of the unknowns (3 n_unknown, k) that keep every row except
+        the drivers and the row groups in ``release`` satisfied (to first
+        order): the responses to a unit change of each of those rows, from
+        the square Jacobian of the whole mechanism (so they span that null
+        space exactly where the mechanism is not locked)."""
         _, J = self.residual_jacobian(X, values)
-        keep = [i for i, o in enumerate(self.owner)
-                if o not in drop and i < self.n_dot + 3 * self.n_comb]
-        _, sv, vt = np.linalg.svd(J[np.ix_(keep, self.columns)])
-        sv = np.concatenate([sv, np.zeros(len(self.columns) - len(sv))])
-        return vt[sv < 1e-9 * sv[0]].T
+        start = self.n_dot + 3 * self.n_comb
+        free = [i for i, o in enumerate(self.owner) if o in release or i >= start]
+        unit = np.zeros((self.n_rows, len(free)))
+        unit[free, np.arange(len(free))] = 1.0
+        return np.linalg.solve(J[:, self.columns], unit)
 
 
 def _fit_rotation(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, bool]:
@@ -491,11 +493,10 @@ def on_line_normals(design: dict, joint: OnLine) -> dict:
 def twist(points: np.ndarray, velocities: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Rigid motion (omega, v at the origin) best fitting point velocities
     ``v_i = v + omega x p_i`` (least squares; (k, 3) arrays)."""
-    A = np.zeros((3 * len(points), 6))
-    for n, p in enumerate(points):
-        A[3 * n:3 * n + 3, :3] = -_skew(p[None])[0]      # omega x p = -[p]x omega
-        A[3 * n:3 * n + 3, 3:] = np.eye(3)
-    sol = np.linalg.lstsq(A, velocities.ravel(), rcond=None)[0]
+    A = np.zeros((len(points), 3, 6))
+    A[:, :, :3] = -_skew(points)                   # omega x p = -[p]x omega
+    A[:, :, 3:] = np.eye(3)
+    sol = np.linalg.lstsq(A.reshape(-1, 6), velocities.ravel(), rcond=None)[0]
     return sol[:3], sol[3:]
 
 

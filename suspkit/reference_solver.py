@@ -480,18 +480,23 @@ def steering_axis(corner: Corner, points: dict) -> tuple[np.ndarray, np.ndarray]
 
     The instantaneous pure-rotation axis of the wheel body relative to the
     chassis among the motions allowed with the steering link removed (the
-    null space of the constraint Jacobian without its row): of the two
+    null space of the constraint Jacobian without its row and the travel
+    driver, spanned by the responses to a unit change of either): of the two
     zero-pitch lines of that 2-system, the one nearest the body z axis.
     """
-    cm = describe(corner)
+    return _steering_axis(describe(corner), points)
+
+
+def _steering_axis(cm: CornerMechanism, points: dict) -> tuple[np.ndarray, np.ndarray]:
     model = cm.model
     nan = (np.full(3, np.nan), np.full(3, np.nan))
     if cm.steering is None:
         return nan
     X = coordinates(cm, points)
-    motions = model.null_space(X, [0.0, 0.0], drop={cm.steering})
-    if motions.shape[1] != 2:
-        return nan
+    try:
+        motions = model.free_motions(X, [0.0, 0.0], release={cm.steering})
+    except np.linalg.LinAlgError:
+        return nan                               # a locked state has no instantaneous axis
     carrier = [k for k, n in enumerate(model.unknown_names)
                if n in cm.mechanism.body(cm.wheel_body).points]
     where = X[model.unknown[carrier]]
@@ -516,8 +521,8 @@ def reference_metrics(corner: Corner, solution: dict) -> dict[str, np.ndarray]:
     contact = solution["contact"]
     wheel = solution["wheel_center"]
     names = [k for k in solution if np.ndim(solution[k]) == 2]
-    axes = [steering_axis(corner, {k: solution[k][i] for k in names})
-            for i in range(len(spin))]
+    cm = describe(corner)
+    axes = [_steering_axis(cm, {k: solution[k][i] for k in names}) for i in range(len(spin))]
     lower = np.array([a[0] for a in axes])
     k = np.array([a[1] for a in axes])
 
