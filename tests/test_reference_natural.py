@@ -14,6 +14,8 @@ closed forms.
 - A solid axle on two lower trailing links, an upper link and a Panhard rod,
   driven by both wheel-center heights: its roll center is where the rod
   crosses the axle's center plane (1e-9 mm).
+- ``[attach]`` variants the shipped files do not use agree with the main
+  path (points 1e-6 mm, statics 1e-9 of the load).
 """
 
 import math
@@ -24,6 +26,10 @@ import pytest
 
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner, load_corner
+from suspkit.linkage import Linkage
+from suspkit.loads.load import WheelLoad
+from suspkit.loads.reference import reference_loads
+from suspkit.loads.statics import Statics
 from suspkit.natural import Body, Driver, Link, Mechanism, NaturalModel, twist
 from suspkit.reference_solver import (
     closure_residual_mm,
@@ -304,3 +310,31 @@ def test_solid_axle_roll_center_is_the_panhard_crossing(chassis_z, axle_z):
     z_at_center = a[1] + (b[1] - a[1]) * (0.0 - a[0]) / (b[0] - a[0])
     assert ic_y == pytest.approx(0.0, abs=TOL_MM)
     assert ic_z == pytest.approx(z_at_center, abs=TOL_MM)
+
+
+@pytest.mark.parametrize(("name", "attach"), [
+    ("pushrod_fsae", {"rod_outer": "upright", "arb_link_outer": "lca"}),
+    ("pullrod_fsae", {"rod_outer": "lca", "spring_outer": "rocker"}),
+    ("ecoprt_front", {"spring_outer": "upright", "damper_outer": "uca"}),
+    ("macpherson_hatchback", {"spring_outer": "lca", "damper_outer": "lca"}),
+])
+def test_attach_variants_agree_with_the_main_path(name, attach):
+    base = load_corner(f"hardpoints/{name}.toml")
+    corner = replace(base, attach={**base.attach, **attach})
+    travel = np.linspace(-25.0, 25.0, 5)
+    rack = np.linspace(-8.0, 8.0, 5) if corner.steered else 0.0
+    linkage = Linkage(corner)
+    motion = linkage.solve_path(travel, rack)
+    reference = solve_reference(corner, travel, rack)
+    load = WheelLoad(fx_N=-1500.0, fy_N=2500.0, fz_N=3500.0, mz_Nm=30.0, arb_torque_Nm=20.0)
+    statics = Statics(linkage)
+    for i, state in enumerate(motion):
+        for point, value in state.points_mm.items():
+            np.testing.assert_allclose(value, reference[point][i], rtol=0, atol=1e-6,
+                                       err_msg=point)
+        mine, theirs = statics.solve(state, load), reference_loads(corner, state, load)
+        for member, force in mine.members_N.items():
+            assert theirs.members_N[member] == pytest.approx(force, abs=1e-9 * 3500.0), member
+        for point, jf in mine.upright_joints.items():
+            np.testing.assert_allclose(theirs.upright_joints[point].force_N, jf.force_N,
+                                       rtol=0, atol=1e-9 * 3500.0, err_msg=point)
