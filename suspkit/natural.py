@@ -37,7 +37,6 @@ mm); driver values in mm. Nothing here knows a suspension type.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -310,35 +309,45 @@ class NaturalModel:
 
     def residual_jacobian(self, X: np.ndarray, values, jacobian: bool = True):
         """Rows (n_rows,) mm and their Jacobian (n_rows, 3 n) with respect to
-        every point's coordinates (chassis and slider points included)."""
+        every point's coordinates (chassis and slider points included). ``X``
+        may carry leading state axes (S, n, 3) with ``values`` (S, n_drivers):
+        then (S, n_rows) and (S, n_rows, 3 n)."""
+        X = np.asarray(X, dtype=float)
         values = np.asarray(values, dtype=float)
+        single = X.ndim == 2
+        if single:
+            X, values = X[None], values[None]
         i, j, k, l = self.dot_idx.T
         c, s = self.dot[:, 4], self.dot[:, 5]
-        e1, e2 = X[i] - X[j], X[k] - X[l]
-        r_dot = ((e1 * e2).sum(axis=1) - c) / s
+        e1, e2 = X[:, i] - X[:, j], X[:, k] - X[:, l]
+        r_dot = ((e1 * e2).sum(axis=-1) - c) / s
         d, a, b, cc = self.comb_idx.T
         alpha, beta, gamma = (col[:, None] for col in self.comb_coef.T)
-        u, v = X[b] - X[a], X[cc] - X[a]
-        uxv = u[:, _C1] * v[:, _C2] - u[:, _C2] * v[:, _C1]
-        r_comb = (X[d] - X[a] - alpha * u - beta * v - gamma * uxv).ravel()
-        r_drv = ((X[self.drv_idx] * self.drv_axis).sum(axis=1) - self.drv_design
-                 - values[self.drv_k])
-        r = np.concatenate([r_dot, r_comb, r_drv])
+        u, v = X[:, b] - X[:, a], X[:, cc] - X[:, a]
+        uxv = u[..., _C1] * v[..., _C2] - u[..., _C2] * v[..., _C1]
+        r_comb = (X[:, d] - X[:, a] - alpha * u - beta * v - gamma * uxv).reshape(len(X), -1)
+        r_drv = ((X[:, self.drv_idx] * self.drv_axis).sum(axis=-1) - self.drv_design
+                 - values[:, self.drv_k])
+        r = np.concatenate([r_dot, r_comb, r_drv], axis=1)
         if not jacobian:
-            return r, None
+            return (r[0] if single else r), None
         g1, g2 = e2 / s[:, None], e1 / s[:, None]
-        parts = [g1.ravel(), -g1.ravel(), g2.ravel(), -g2.ravel()]
+        n_states = len(X)
+        parts = [g1, -g1, g2, -g2]
         if self.n_comb:
-            eye = np.eye(3)[None]
+            eye = np.eye(3)
             sv, su = _skew(v), _skew(u)
             g = gamma[:, :, None]
-            parts += [np.broadcast_to(eye, sv.shape).ravel(),
-                      ((alpha + beta - 1.0)[:, :, None] * eye - g * (sv - su)).ravel(),
-                      (-alpha[:, :, None] * eye + g * sv).ravel(),
-                      (-beta[:, :, None] * eye - g * su).ravel()]
-        parts.append(self.drv_axis.ravel())
-        J = np.bincount(self._flat, weights=np.concatenate(parts), minlength=self._size)
-        return r, J.reshape(self.n_rows, -1)
+            parts += [np.broadcast_to(eye, sv.shape),
+                      (alpha + beta - 1.0)[:, :, None] * eye - g * (sv - su),
+                      -alpha[:, :, None] * eye + g * sv,
+                      -beta[:, :, None] * eye - g * su]
+        parts.append(np.broadcast_to(self.drv_axis, (n_states,) + self.drv_axis.shape))
+        weights = np.concatenate([part.reshape(n_states, -1) for part in parts], axis=1)
+        flat = (self._flat + self._size * np.arange(n_states)[:, None]).ravel()
+        J = np.bincount(flat, weights=weights.ravel(), minlength=self._size * n_states)
+        J = J.reshape(n_states, self.n_rows, -1)
+        return (r[0], J[0]) if single else (r, J)
 
     def driver_jacobian(self, J: np.ndarray) -> np.ndarray:
         """d(rows)/d(driver values) (n_rows, n_drivers) at fixed unknowns."""
@@ -422,14 +431,19 @@ class NaturalModel:
 
     # -- reconstruction from another solver's points --------------------------------------------
     def coordinates(self, points: dict, values) -> np.ndarray:
-        """The full position array from a state's real points (any solver):
-        each virtual point placed by the best rigid fit (Kabsch) of its body's
-        other points from design to now, then the virtual points of bodies whose
-        other points are collinear solved from the rows (Gauss-Newton)."""
-        X = (self.X0.ravel() + self.slide_flat @ np.asarray(values, dtype=float)).reshape(-1, 3)
+        """The full position array from states' real points (any solver):
+        ``points`` name -> (3,) or (S, 3), ``values`` (n_drivers,) or (S,
+        n_drivers); (n, 3) or (S, n, 3). Each virtual point is placed by the
+        best rigid fit (Kabsch) of its body's other points from design to now;
+        the virtual points of bodies whose other points are collinear are then
+        solved from the rows (Gauss-Newton)."""
+        values = np.asarray(values, dtype=float)
+        single = values.ndim == 1
+        values = np.atleast_2d(values)
+        X = (self.X0.ravel()[None] + values @ self.slide_flat.T).reshape(len(values), -1, 3)
         for name, p in points.items():
             if name in self.index:
-                X[self.index[name]] = p
+                X[:, self.index[name]] = p
         loose = []
         for body in self.mech.bodies:
             virtual = [p for p in body.points
@@ -437,44 +451,50 @@ class NaturalModel:
             if not virtual:
                 continue
             known = [self.index[p] for p in body.points if p not in virtual]
-            rot, ok = _fit_rotation(self.X0[known], X[known])
-            c0, c1 = self.X0[known].mean(axis=0), X[known].mean(axis=0)
-            for p in virtual:
-                X[self.index[p]] = (self.X0[self.index[p]] - c0) @ rot.T + c1
+            rot, ok = _fit_rotation(self.X0[known], X[:, known])
+            c0, c1 = self.X0[known].mean(axis=0), X[:, known].mean(axis=1)
+            placed = np.einsum("vk,sjk->svj", self.X0[[self.index[p] for p in virtual]] - c0, rot)
+            X[:, [self.index[p] for p in virtual]] = placed + c1[:, None]
             if not ok:
                 loose += [self.index[p] for p in virtual]
         if loose:
             cols = (3 * np.array(loose)[:, None] + np.arange(3)).ravel()
-            for _ in range(8):
-                r, J = self.residual_jacobian(X, values)
-                step = np.linalg.lstsq(J[:, cols], r, rcond=None)[0]
-                X.reshape(-1)[cols] -= step
-                if np.max(np.abs(step)) < 1e-13:
-                    break
-        return X
+            for state, vals in zip(X, values, strict=True):
+                for _ in range(8):
+                    r, J = self.residual_jacobian(state, vals)
+                    step = np.linalg.lstsq(J[:, cols], r, rcond=None)[0]
+                    state.reshape(-1)[cols] -= step
+                    if np.max(np.abs(step)) < 1e-13:
+                        break
+        return X[0] if single else X
 
     def free_motions(self, X: np.ndarray, values, release: set[str]) -> np.ndarray:
-        """Motions of the unknowns (3 n_unknown, k) that keep every row except
-        the drivers and the row groups in ``release`` satisfied (to first
-        order): the responses to a unit change of each of those rows, from
-        the square Jacobian of the whole mechanism (so they span that null
-        space exactly where the mechanism is not locked)."""
+        """Motions of the unknowns (3 n_unknown, k), or (S, 3 n_unknown, k) for
+        states (S, n, 3), that keep every row except the drivers and the row
+        groups in ``release`` satisfied (to first order): the responses to a
+        unit change of each of those rows, from the square Jacobian of the
+        whole mechanism (so they span that null space exactly where the
+        mechanism is not locked; a locked state raises LinAlgError)."""
         _, J = self.residual_jacobian(X, values)
         start = self.n_dot + 3 * self.n_comb
         free = [i for i, o in enumerate(self.owner) if o in release or i >= start]
         unit = np.zeros((self.n_rows, len(free)))
         unit[free, np.arange(len(free))] = 1.0
-        return np.linalg.solve(J[:, self.columns], unit)
+        return np.linalg.solve(J[..., self.columns], unit)
 
 
 def _fit_rotation(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, bool]:
-    """Rotation R with (a - mean a) R^T ~ (b - mean b) (Kabsch, proper), and whether
-    the points span a plane (else the rotation about their line is arbitrary)."""
-    a0, b0 = a - a.mean(axis=0), b - b.mean(axis=0)
-    u, sv, vt = np.linalg.svd(b0.T @ a0)
-    sign = np.sign(np.linalg.det(u @ vt)) or 1.0
-    rot = u @ np.diag([1.0, 1.0, sign]) @ vt
-    return rot, bool(len(sv) > 1 and sv[1] > 1e-9 * max(sv[0], 1e-300))
+    """Rotations R (S, 3, 3) with (a - mean a) R^T ~ (b_s - mean b_s) (Kabsch,
+    proper) for points a (k, 3) and b (S, k, 3), and whether the points span
+    a plane (else the rotation about their line is arbitrary)."""
+    a0 = a - a.mean(axis=0)
+    b0 = b - b.mean(axis=1, keepdims=True)
+    u, sv, vt = np.linalg.svd(np.einsum("ski,kj->sij", b0, a0))
+    sign = np.where(np.linalg.det(u @ vt) < 0.0, -1.0, 1.0)
+    fix = np.ones((len(b), 3))
+    fix[:, 2] = sign
+    rot = (u * fix[:, None, :]) @ vt
+    return rot, bool(np.all(sv[:, 1] > 1e-9 * np.maximum(sv[:, 0], 1e-300)))
 
 
 def on_line_normals(design: dict, joint: OnLine) -> dict:
@@ -492,32 +512,39 @@ def on_line_normals(design: dict, joint: OnLine) -> dict:
 
 def twist(points: np.ndarray, velocities: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Rigid motion (omega, v at the origin) best fitting point velocities
-    ``v_i = v + omega x p_i`` (least squares; (k, 3) arrays)."""
-    A = np.zeros((len(points), 3, 6))
-    A[:, :, :3] = -_skew(points)                   # omega x p = -[p]x omega
-    A[:, :, 3:] = np.eye(3)
-    sol = np.linalg.lstsq(A.reshape(-1, 6), velocities.ravel(), rcond=None)[0]
-    return sol[:3], sol[3:]
+    ``v_i = v + omega x p_i`` (least squares; (k, 3) arrays, or (S, k, 3) for
+    S states: then (S, 3) each)."""
+    single = points.ndim == 2
+    if single:
+        points, velocities = points[None], velocities[None]
+    A = np.zeros(points.shape[:2] + (3, 6))
+    A[..., :3] = -_skew(points)                    # omega x p = -[p]x omega
+    A[..., 3:] = np.eye(3)
+    A = A.reshape(len(points), -1, 6)
+    At = np.swapaxes(A, 1, 2)
+    sol = np.linalg.solve(At @ A, (At @ velocities.reshape(len(points), -1, 1)))[..., 0]
+    return (sol[0, :3], sol[0, 3:]) if single else (sol[:, :3], sol[:, 3:])
 
 
-def zero_pitch_axes(t1: tuple, t2: tuple) -> list[tuple[np.ndarray, np.ndarray]]:
+def zero_pitch_axes(t1: tuple, t2: tuple) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The pure rotations (zero pitch, omega != 0) in the span of two twists
-    (omega, v at the origin): [(point on the axis nearest the origin, unit
-    direction)], none where the span holds no real zero-pitch line."""
+    (omega, v at the origin), for S states ((S, 3) arrays): (points on the
+    axes nearest the origin (S, 2, 3), unit directions (S, 2, 3), valid
+    (S, 2)); a state whose span holds no real zero-pitch line, or a candidate
+    that is a translation, is not valid."""
     (w1, v1), (w2, v2) = t1, t2
-    a, c = float(w1 @ v1), float(w2 @ v2)
-    b = 0.5 * float(w1 @ v2 + w2 @ v1)
-    radius = math.hypot(0.5 * (a - c), b)
-    if radius == 0.0 or abs(0.5 * (a + c)) > radius:
-        return []
-    phi = math.atan2(b, 0.5 * (a - c))
-    half = math.acos(max(-1.0, min(1.0, -0.5 * (a + c) / radius)))
-    out = []
-    for angle in (0.5 * (phi + half), 0.5 * (phi - half)):
-        w = math.cos(angle) * w1 + math.sin(angle) * w2
-        v = math.cos(angle) * v1 + math.sin(angle) * v2
-        size = float(np.linalg.norm(w))
-        if size < 1e-12 * max(np.linalg.norm(v), 1e-300):
-            continue                                     # a translation, not a line
-        out.append((np.cross(w, v) / size**2, w / size))
-    return out
+    a, c = (w1 * v1).sum(-1), (w2 * v2).sum(-1)
+    b = 0.5 * ((w1 * v2).sum(-1) + (w2 * v1).sum(-1))
+    radius = np.hypot(0.5 * (a - c), b)
+    real = (radius > 0.0) & (np.abs(0.5 * (a + c)) <= radius)
+    phi = np.arctan2(b, 0.5 * (a - c))
+    half = np.arccos(np.clip(-0.5 * (a + c) / np.where(real, radius, 1.0), -1.0, 1.0))
+    angle = 0.5 * (phi[:, None] + np.array([1.0, -1.0]) * half[:, None])      # (S, 2)
+    cos, sin = np.cos(angle)[..., None], np.sin(angle)[..., None]
+    w = cos * w1[:, None] + sin * w2[:, None]
+    v = cos * v1[:, None] + sin * v2[:, None]
+    size = np.linalg.norm(w, axis=-1)
+    valid = real[:, None] & (size > 1e-12 * np.maximum(np.linalg.norm(v, axis=-1), 1e-300))
+    safe = np.where(valid, size, 1.0)[..., None]
+    wxv = w[..., _C1] * v[..., _C2] - w[..., _C2] * v[..., _C1]
+    return wxv / safe**2, w / safe, valid

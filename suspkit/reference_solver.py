@@ -32,6 +32,7 @@ end (``tie_rod_inner``) along +y, steered corners only.
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -172,7 +173,16 @@ def describe(corner: Corner, load_frames: bool = False) -> CornerMechanism:
     :data:`TYPES`; drivers: 0 = travel (wheel-center z), 1 = rack (+y).
     ``load_frames`` adds to the wheel body and the bar's lever four virtual
     points (origin + 100 mm along x, y, z) that carry applied moments."""
-    return _describe(_CornerKey(corner), load_frames)
+    held = _KEYS.get(id(corner))
+    if held is None or held[0]() is not corner:
+        if len(_KEYS) > 256:
+            _KEYS.clear()
+        held = (weakref.ref(corner), _CornerKey(corner))
+        _KEYS[id(corner)] = held
+    return _describe(held[1], load_frames)
+
+
+_KEYS: dict = {}     # id(corner) -> (weak reference, key): the key built once per corner
 
 
 class _CornerKey:
@@ -361,9 +371,7 @@ def solve_reference(corner: Corner, travel_mm, rack_mm=0.0) -> dict:
             f"(residual {err.residual:.2e} mm: lock-up or out of reach)",
             source=corner.source, travel_mm=float(t), rack_mm=float(r)) from None
     result = {k: np.array([st[k] for st in states]) for k in states[0]}
-    result["residual_mm"] = np.array([
-        closure_residual_mm(corner, st, t, r) for st, t, r in zip(states, travel, rack,
-                                                                 strict=True)])
+    result["residual_mm"] = closure_residual_mm(corner, result, travel, rack)
     return result
 
 
@@ -385,16 +393,18 @@ def solve_reference_grid(corner: Corner, travel_mm, rack_mm) -> dict:
 
 
 # -- reading a state of any solver --------------------------------------------------------------
-def coordinates(cm: CornerMechanism, points: dict, travel_mm: float = 0.0,
-                 rack_mm: float = 0.0) -> np.ndarray:
-    """Every point of the mechanism (virtual ones included) at a state given
-    by its hardpoints, ``wheel_center`` and ``spin_axis``."""
+def coordinates(cm: CornerMechanism, points: dict, travel_mm=0.0, rack_mm=0.0) -> np.ndarray:
+    """Every point of the mechanism (virtual ones included, (n, 3) mm) at a
+    state given by its hardpoints, ``wheel_center`` and ``spin_axis``; with
+    (S, 3) points and (S,) travel and rack, (S, n, 3) for S states."""
     given = {k: np.asarray(v, dtype=float) for k, v in points.items() if k in cm.model.index}
     for end, source in _DAMPER_DEFAULTS:
         given.setdefault(end, given[source])
     given[TIP] = (np.asarray(points[WHEEL], dtype=float)
                   + SPIN_TIP_MM * np.asarray(points["spin_axis"], dtype=float))
-    return cm.model.coordinates(given, [travel_mm, rack_mm])
+    values = np.stack(np.broadcast_arrays(np.asarray(travel_mm, dtype=float),
+                                          np.asarray(rack_mm, dtype=float)), axis=-1)
+    return cm.model.coordinates(given, values)
 
 
 def travel_motion(corner: Corner, points: dict, travel_mm: float, rack_mm: float = 0.0
@@ -418,28 +428,34 @@ def travel_motion(corner: Corner, points: dict, travel_mm: float, rack_mm: float
     return velocity, omega
 
 
-def closure_residual_mm(corner: Corner, points: dict, travel_mm: float, rack_mm: float) -> float:
+def closure_residual_mm(corner: Corner, points: dict, travel_mm, rack_mm):
     """Largest violation (mm) of every constraint of the corner at a solved state.
 
     ``points`` holds every hardpoint plus ``wheel_center`` and ``spin_axis`` (any
-    solver's output). Checks every row of the corner's mechanism (rigid bodies
-    with the spin axis as a point 100 mm out, links, the strut line, the
-    universal joints, the wheel-center height equal to design + travel) with its
-    virtual points placed by a rigid fit of their bodies, the chassis points
-    fixed and the rack end moved by ``rack_mm`` along y.
+    solver's output; (S, 3) arrays with (S,) travel and rack give (S,)). Checks
+    every row of the corner's mechanism (rigid bodies with the spin axis as a
+    point 100 mm out, links, the strut line, the universal joints, the
+    wheel-center height equal to design + travel) with its virtual points
+    placed by a rigid fit of their bodies, the chassis points fixed and the
+    rack end moved by ``rack_mm`` along y.
     """
     cm = describe(corner)
     model = cm.model
-    rack = rack_mm if corner.steered else 0.0
-    X = coordinates(cm, points, travel_mm, rack)
-    rows, _ = model.residual_jacobian(X, [travel_mm, rack], jacobian=False)
-    errors = [float(np.max(np.abs(rows)))]
-    expected = model.positions(model.X0[model.unknown].ravel(), [travel_mm, rack])
+    travel = np.asarray(travel_mm, dtype=float)
+    rack = np.asarray(rack_mm, dtype=float) * (1.0 if corner.steered else 0.0)
+    travel, rack = np.broadcast_arrays(travel, rack)
+    values = np.stack([travel, rack], axis=-1)
+    X = coordinates(cm, points, travel, rack)
+    rows, _ = model.residual_jacobian(X, values, jacobian=False)
+    errors = [np.max(np.abs(rows), axis=-1)]
+    expected = (model.X0.ravel() + values @ model.slide_flat.T).reshape(values.shape[:-1]
+                                                                        + (-1, 3))
     for name in model.given:
         if name in points:
-            errors.append(float(np.max(np.abs(np.asarray(points[name])
-                                              - expected[model.index[name]]))))
-    return max(errors)
+            errors.append(np.max(np.abs(np.asarray(points[name])
+                                        - expected[..., model.index[name], :]), axis=-1))
+    worst = np.max(np.stack(errors), axis=0)
+    return float(worst) if worst.ndim == 0 else worst
 
 
 def point_bodies(corner: Corner) -> dict[str, str]:
@@ -476,7 +492,8 @@ def rigid_bodies(corner: Corner) -> dict[str, list[str]]:
 def steering_axis(corner: Corner, points: dict) -> tuple[np.ndarray, np.ndarray]:
     """The steering axis at a state (points of any solver, with ``spin_axis``):
     (a point on it, unit direction with z > 0), mm; NaN where the wheel body
-    has no steering freedom (a trailing arm without toe link).
+    has no steering freedom (a trailing arm without toe link). Points may be
+    (S, 3) arrays of S states: then (S, 3) each.
 
     The instantaneous pure-rotation axis of the wheel body relative to the
     chassis among the motions allowed with the steering link removed (the
@@ -484,28 +501,32 @@ def steering_axis(corner: Corner, points: dict) -> tuple[np.ndarray, np.ndarray]
     driver, spanned by the responses to a unit change of either): of the two
     zero-pitch lines of that 2-system, the one nearest the body z axis.
     """
-    return _steering_axis(describe(corner), points)
-
-
-def _steering_axis(cm: CornerMechanism, points: dict) -> tuple[np.ndarray, np.ndarray]:
+    cm = describe(corner)
     model = cm.model
-    nan = (np.full(3, np.nan), np.full(3, np.nan))
+    many = np.ndim(points[WHEEL]) == 2
+    n_states = len(points[WHEEL]) if many else 1
+    nan = np.full((n_states, 3), np.nan)
     if cm.steering is None:
-        return nan
-    X = coordinates(cm, points)
+        return (nan, nan) if many else (nan[0], nan[0])
+    X = coordinates(cm, points, np.zeros(n_states), np.zeros(n_states))
     try:
-        motions = model.free_motions(X, [0.0, 0.0], release={cm.steering})
+        motions = model.free_motions(X, np.zeros((n_states, 2)), release={cm.steering})
     except np.linalg.LinAlgError:
-        return nan                               # a locked state has no instantaneous axis
+        return (nan, nan) if many else (nan[0], nan[0])   # locked: no instantaneous axis
     carrier = [k for k, n in enumerate(model.unknown_names)
                if n in cm.mechanism.body(cm.wheel_body).points]
-    where = X[model.unknown[carrier]]
-    twists = [twist(where, m.reshape(-1, 3)[carrier]) for m in motions.T]
-    axes = zero_pitch_axes(*twists)
-    if not axes:
-        return nan
-    point, direction = max(axes, key=lambda a: abs(a[1][2]))
-    return point, direction if direction[2] > 0 else -direction
+    where = X[:, model.unknown[carrier]]
+    velocity = motions.reshape(n_states, -1, 3, motions.shape[-1])[:, carrier]
+    twists = [twist(where, velocity[..., m]) for m in range(2)]
+    point, direction, valid = zero_pitch_axes(*twists)
+    upright = np.where(valid, np.abs(direction[..., 2]), -1.0)
+    pick = np.argmax(upright, axis=1)
+    rows = np.arange(n_states)
+    point, direction = point[rows, pick], direction[rows, pick]
+    direction = direction * np.where(direction[:, 2] < 0.0, -1.0, 1.0)[:, None]
+    ok = valid[rows, pick][:, None]
+    point, direction = np.where(ok, point, np.nan), np.where(ok, direction, np.nan)
+    return (point, direction) if many else (point[0], direction[0])
 
 
 def reference_metrics(corner: Corner, solution: dict) -> dict[str, np.ndarray]:
@@ -520,11 +541,7 @@ def reference_metrics(corner: Corner, solution: dict) -> dict[str, np.ndarray]:
     spin = solution["spin_axis"]
     contact = solution["contact"]
     wheel = solution["wheel_center"]
-    names = [k for k in solution if np.ndim(solution[k]) == 2]
-    cm = describe(corner)
-    axes = [_steering_axis(cm, {k: solution[k][i] for k in names}) for i in range(len(spin))]
-    lower = np.array([a[0] for a in axes])
-    k = np.array([a[1] for a in axes])
+    lower, k = steering_axis(corner, {n: v for n, v in solution.items() if np.ndim(v) == 2})
 
     def axis_at_height(z):
         return lower + k * ((z - lower[:, 2]) / k[:, 2])[:, None]
