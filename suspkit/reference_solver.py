@@ -73,9 +73,11 @@ class TypeDescription:
     """One corner type as data: ``bodies`` (name, points, chassis pivot pair or
     None), two-force ``links`` (name, inner, outer; the one named ``tie_rod`` is
     the steering link), ``on_lines`` (name, point, body, origin), the body that
-    carries the wheel, where a link end sits when ``attach`` does not say, and
+    carries the wheel, where a link end sits when ``attach`` does not say,
     the ``chassis`` points among the bodies' and links' points (pivots, inner
-    link ends; ``tie_rod_inner`` moves to the rack when steered)."""
+    link ends; ``tie_rod_inner`` moves to the rack when steered), and
+    ``toe_link``: the optional toe link of :func:`_with_toe_link` (all its
+    points or none)."""
 
     bodies: tuple
     links: tuple
@@ -83,6 +85,7 @@ class TypeDescription:
     attach: dict
     chassis: tuple
     on_lines: tuple = ()
+    toe_link: bool = False
 
 
 _LOWER_ARM = ("lca", ("lca_front", "lca_rear", "lca_outer"), ("lca_front", "lca_rear"))
@@ -122,8 +125,8 @@ TYPES = {
     "trailing_arm": TypeDescription(
         bodies=(("arm", ("arm_pivot_inner", "arm_pivot_outer"),
                  ("arm_pivot_inner", "arm_pivot_outer")),),
-        links=(), wheel_body="arm", attach={"spring_outer": "arm"},
-        chassis=("arm_pivot_inner", "arm_pivot_outer")),
+        links=(), wheel_body="arm", attach={"spring_outer": "arm", "arb_link_outer": "arm"},
+        chassis=("arm_pivot_inner", "arm_pivot_outer"), toe_link=True),
 }
 
 
@@ -135,7 +138,7 @@ def _with_toe_link(desc: TypeDescription) -> TypeDescription:
         bodies=((arm, points + _TOE_LINK[:2], pivot),
                 ("upright", ("toe_hinge_lower", "toe_hinge_upper", "tie_rod_outer"), None)),
         links=(_TIE_ROD,), wheel_body="upright", attach=desc.attach,
-        chassis=desc.chassis + ("tie_rod_inner",))
+        chassis=desc.chassis + ("tie_rod_inner",), toe_link=False)
 
 
 def _link_cross_axes(inner: np.ndarray, outer: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -152,8 +155,8 @@ class CornerMechanism:
     """A corner's mechanism and what the reference reads from it: the
     ``wheel_body`` (carries the wheel center), the ``steering`` link's name
     (None without one), ``rocker`` (pivot, axis point, rocker point) and
-    ``arb`` (pivot, lever point) where present, ``bodies`` (body of each
-    attached end, for the statics) and the compiled ``model``."""
+    ``arb`` (pivot, lever point) where present, ``attach`` (the body of each
+    link end) and the compiled ``model``."""
 
     mechanism: Mechanism
     model: NaturalModel
@@ -211,7 +214,7 @@ def _describe(key: _CornerKey, load_frames: bool) -> CornerMechanism:
     desc = TYPES[corner.type]
     p = {k: np.asarray(v, dtype=float) for k, v in corner.points.items()}
     toe = [n for n in _TOE_LINK if n in p]
-    if corner.type == "trailing_arm":
+    if desc.toe_link:
         if toe and len(toe) != len(_TOE_LINK):
             missing = next(n for n in _TOE_LINK if n not in p)
             _fail(corner, f"points.{missing}", "missing point (a toe link needs "
@@ -245,6 +248,8 @@ def _describe(key: _CornerKey, load_frames: bool) -> CornerMechanism:
             continue
         body = corner.attach.get(end, defaults[end])
         attach[end] = body
+        if body == "tie_rod":
+            _fail(corner, f"attach.{end}", "the steering link cannot carry a link end")
         if body in links and body not in bodies:      # a link carrying an end: an arm body
             inner, outer = links.pop(body)
             cross, spin = _link_cross_axes(p[inner], p[outer])

@@ -146,6 +146,13 @@ def test_virtual_kingpin_through_the_virtual_ball_joints():
                                                      abs=TOL_DEG)
 
 
+def test_spring_on_the_tie_rod_is_an_input_error():
+    corner, _, _ = virtual_kingpin_front()
+    with pytest.raises(SuspkitInputError) as err:
+        solve_reference(replace(corner, attach={"spring_outer": "tie_rod"}), [0.0])
+    assert err.value.key == "attach.spring_outer"
+
+
 def test_dependent_links_are_an_input_error():
     corner, _, _ = virtual_kingpin_front()
     p = corner.points

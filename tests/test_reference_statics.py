@@ -3,8 +3,8 @@ path does not have yet, against virtual work and closed forms.
 
 - Virtual work along the reference's exact travel tangent (rack held): the
   tire wrench and the bar torque do the work the spring's multiplier does
-  (1e-9 relative), for a virtual-kingpin multilink (spring on a link) and a
-  semi-trailing arm with toe link.
+  (1e-9 relative), for a virtual-kingpin multilink (spring on a link, the bar
+  on another) and a semi-trailing arm with toe link or with a bar.
 - A multilink whose links meet in pairs at the double wishbone's ball joints
   carries the double wishbone's ball-joint forces in its link pairs, its
   spring and tie-rod forces (1e-9 relative).
@@ -41,15 +41,31 @@ def states_of(corner, travel, rack=0.0):
             for i, (t, r) in enumerate(zip(travel, rack, strict=True))]
 
 
+def with_bar(corner, body: str | None):
+    """The corner with an anti-roll bar: its drop link from ``body`` (None: the
+    type's default) up to a lever turning about a line parallel to y."""
+    outer = corner.points["spring_outer"] + np.array([40.0, -30.0, 10.0])
+    points = {**corner.points, "arb_link_outer": outer,
+              "arb_link_inner": outer + np.array([-10.0, -20.0, 150.0]),
+              "arb_pivot": outer + np.array([-190.0, -20.0, 150.0])}
+    attach = dict(corner.attach)
+    if body is not None:
+        attach["arb_link_outer"] = body
+    return replace(corner, points=points, attach=attach)
+
+
 @pytest.mark.parametrize("build", [
     lambda: virtual_kingpin_front()[0],
+    lambda: with_bar(virtual_kingpin_front()[0], "lower_front_link"),
     lambda: trailing_arm([60.0, 320.0, 300.0], [-90.0, 690.0, 350.0], toe_link=True,
                          steered=True),
+    lambda: with_bar(trailing_arm([60.0, 320.0, 300.0], [-90.0, 690.0, 350.0]), None),
 ])
 def test_virtual_work_of_the_multipliers(build):
     left = build()
     for corner in (left, left.mirrored()):
-        for state in states_of(corner, [-30.0, 0.0, 40.0], [4.0, 0.0, -6.0]):
+        rack = [4.0, 0.0, -6.0] if corner.steered else 0.0
+        for state in states_of(corner, [-30.0, 0.0, 40.0], rack):
             loads = reference_loads(corner, state, LOAD)
             assert loads.residual_N < 1e-9 * 4200.0
             p = state.points_mm
@@ -60,6 +76,8 @@ def test_virtual_work_of_the_multipliers(build):
                                               state.spin_axis)
             at_contact = velocity["wheel_center"] + np.cross(w, p["contact"] - p["wheel_center"])
             power = force @ at_contact + moment @ w
+            if "arb" in omega:
+                power += 1000.0 * LOAD.arb_torque_Nm * corner.y_sign * omega["arb"][1]
             u = p["spring_outer"] - p["spring_inner"]
             u /= np.linalg.norm(u)
             spring_power = loads.spring_force_N * (u @ (velocity["spring_outer"]
