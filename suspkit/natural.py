@@ -37,7 +37,7 @@ mm); driver values in mm. Nothing here knows a suspension type.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import lu_factor, lu_solve
@@ -132,7 +132,6 @@ class Mechanism:
     drivers: tuple[Driver, ...] = ()
     sliders: tuple[Slider, ...] = ()
     n_drivers: int = 1
-    names: dict = field(default_factory=dict)   # free-form labels (driver names for errors)
 
     def body(self, name: str) -> Body:
         return next(b for b in self.bodies if b.name == name)

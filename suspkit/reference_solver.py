@@ -302,8 +302,8 @@ def _describe(key: _CornerKey, load_frames: bool) -> CornerMechanism:
         _fail(corner, "points", f"the {corner.type} mechanism is not determined at design: "
               "its guides leave the wheel free or hold it twice (singular Jacobian)")
     rocker = ("rocker_pivot", "rocker_axis", "rod_inner") if "rocker" in bodies else None
-    return CornerMechanism(mech, model, desc.wheel_body, "tie_rod" if "tie_rod" in links
-                           else None, rocker, arb, attach)
+    steering = next((link.name for link in mech.links if link.steering), None)
+    return CornerMechanism(mech, model, desc.wheel_body, steering, rocker, arb, attach)
 
 
 # -- solving ------------------------------------------------------------------------------------
