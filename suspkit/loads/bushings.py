@@ -54,6 +54,11 @@ class Compliances:
     steering_N_per_mm: float | None = None
     rod_N_per_mm: float | None = None
 
+    def link_N_per_mm(self, link: str) -> float | None:
+        """The axial stiffness (N/mm) of the two-force link ``link`` (a body
+        of the topology); None = rigid."""
+        return {"tie_rod": self.tie_rod_N_per_mm, "rod": self.rod_N_per_mm}.get(link)
+
     @property
     def rigid(self) -> bool:
         return not self.bushings and self.tie_rod_N_per_mm is None \

@@ -42,16 +42,13 @@ from suspkit import metrics
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import Corner
 from suspkit.linkage import State
-from suspkit.linkage.topology import CHASSIS, build_topology
+from suspkit.linkage.topology import CHASSIS, RACK_AXIS
 from suspkit.loads.bushings import Bushing, Compliances
 from suspkit.loads.elastic import Affine, Bilinear, Distance, ElasticModel, Equilibrium, cross_rows
 from suspkit.loads.load import WheelLoad, upright_wrench
-from suspkit.loads.results import MEMBER_ENDS, CornerLoads, JointForce, MemberForces
+from suspkit.loads.mechanism import Mechanism
+from suspkit.loads.results import CornerLoads, JointForce, MemberForces
 from suspkit.vector import cross
-
-#: Pinocchio bodies of the kinematics -> bodies of the elastic model (the
-#: McPherson strut's top mount is the strut; the bar's lever is held)
-_BODY = {"strut_mount": "strut", "arb_arm": CHASSIS}
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -104,37 +101,73 @@ class Preloads:
     arb_link_N: float = 0.0
 
 
-def point_bodies(corner: Corner) -> dict[str, str]:
+#: the element of the rack's travel (held by the steering system)
+STEERING = "steering"
+
+
+def _elastic_body(mech: Mechanism, body: str) -> str:
+    """The body of the elastic model a kinematic body is: itself, or the
+    chassis for the anti-roll bar's lever (held: the bar's lever is fixed)."""
+    return CHASSIS if body == mech.topology.arb_body else body
+
+
+def point_bodies(corner: Corner, mech: Mechanism | None = None) -> dict[str, str]:
     """Each point of ``corner`` -> the body of the elastic model it sits on
     (or the chassis)."""
-    return {name: _BODY.get(body, body) for name, body in
-            build_topology(corner).point_body.items()}
+    mech = Mechanism.of(corner) if mech is None else mech
+    return {name: _elastic_body(mech, body) for name, body in mech.body_of.items()}
+
+
+def _origins(mech: Mechanism, p: dict) -> dict[str, np.ndarray]:
+    """The elastic bodies and their reference origins (mm): the upright's at
+    the wheel center; an arm hinged on the chassis that meets the upright at
+    the centroid of its pivots and those ball joints; any other body at its
+    joint."""
+    meets = {}
+    for spec in mech.topology.joints:
+        if spec.body == "upright" and spec.parent != CHASSIS:
+            meets.setdefault(spec.parent, []).append(mech.joint_point(spec))
+    for _, point, _ in mech.upright_balls:
+        lp = next(lp for lp in mech.topology.loops if lp.point == point)
+        meets.setdefault(lp.body_a if lp.body_b == "upright" else lp.body_b, []).append(point)
+    hinges = {m.body: m.points for m in mech.mounts if m.kind == "hinge" and m.side == "chassis"}
+    origins = {}
+    for spec in mech.topology.joints:
+        body = spec.body
+        if body in mech.link_of or _elastic_body(mech, body) == CHASSIS:
+            continue
+        if body == "upright":
+            origins[body] = p["wheel_center"]
+        elif body in hinges and meets.get(body):
+            at = [*hinges[body], *meets[body]]
+            total = p[at[0]]
+            for name in at[1:]:
+                total = total + p[name]
+            origins[body] = total / float(len(at))
+        else:
+            origins[body] = spec.origin_mm if mech.joint_point(spec) is None \
+                else p[mech.joint_point(spec)]
+    return origins
 
 
 def corner_model(corner: Corner, state: State, comp: Compliances,
                  load: WheelLoad | None = None, preloads: Preloads = Preloads(),
-                 bodies: dict[str, str] | None = None) -> tuple[ElasticModel, dict[str, int]]:
-    """The elastic model of ``corner`` at ``state`` (module doc), with
-    ``load`` at the contact point when given; and its handles on the
-    upright's ``contact`` and ``wheel_center``. ``bodies``:
-    :func:`point_bodies` of the corner, when the caller has it."""
+                 bodies: dict[str, str] | None = None, mech: Mechanism | None = None,
+                 ) -> tuple[ElasticModel, dict[str, int]]:
+    """The elastic model of ``corner`` at ``state`` (module doc), from the
+    corner's one :class:`~suspkit.linkage.topology.Topology` (through
+    :class:`~suspkit.loads.mechanism.Mechanism`): each joint kinematic, or
+    bushed where ``comp`` gives a bushing at its point; with ``load`` at the
+    contact point when given; and its handles on the upright's ``contact``
+    and ``wheel_center``. ``bodies``: :func:`point_bodies` of the corner,
+    when the caller has it."""
+    mech = Mechanism.of(corner) if mech is None else mech
+    top = mech.topology
     p = state.points_mm
-    strut = corner.type == "macpherson"
-    origins = {"lca": (p["lca_front"] + p["lca_rear"] + p["lca_outer"]) / 3.0,
-               "upright": p["wheel_center"]}
-    if strut:
-        origins["strut"] = p["strut_top"]
-    else:
-        origins["uca"] = (p["uca_front"] + p["uca_rear"] + p["uca_outer"]) / 3.0
-    if corner.steered:
-        origins["rack"] = p["tie_rod_inner"]
-    if corner.has_rocker:
-        origins["rocker"] = p["rocker_pivot"]
-    model = ElasticModel(origins)
+    model = ElasticModel(_origins(mech, p))
     b = comp.bushings
     handles = {name: model.point("upright", p[name]) for name in ("contact", "wheel_center")}
-
-    bodies = point_bodies(corner) if bodies is None else bodies
+    bodies = point_bodies(corner, mech) if bodies is None else bodies
 
     def hinge(body: str, first: str, second: str) -> None:
         axis = _unit(p[first] - p[second])
@@ -143,50 +176,38 @@ def corner_model(corner: Corner, state: State, comp: Compliances,
         add_bushing(model, body, second, p[second], axis, b.get(second),
                     rigid_axial=not both_rigid)
 
-    def ball(point: str, arm: str) -> None:
-        model.add(f"ball:{point}", _pinned(model.point(arm, p[point]),
-                                           model.point("upright", p[point])))
+    def ball(point: str, body_a: str, body_b: str) -> None:
+        model.add(f"ball:{point}", _pinned(model.point(body_a, p[point]),
+                                           model.point(body_b, p[point])))
 
-    def member(name: str, stiffness: float | None = None, tension: float | None = None) -> None:
-        """A two-force member between its :data:`MEMBER_ENDS`: a rigid or
-        elastic link, or (``tension``) a constant-tension force element."""
-        ends = [model.point(bodies[x], p[x]) for x in MEMBER_ENDS[name]]
+    def member(name: str, ends: tuple[str, str], stiffness: float | None = None,
+               tension: float | None = None) -> None:
+        """A two-force member between ``ends``: a rigid or elastic link, or
+        (``tension``) a constant-tension force element."""
+        handles_ = [model.point(bodies[x], p[x]) for x in ends]
         if tension is None:
-            model.add(f"member:{name}", Distance(*ends), stiffness)
+            model.add(f"member:{name}", Distance(*handles_), stiffness)
         else:
-            model.add(f"member:{name}", Distance(*ends), 0.0, preload=tension)
+            model.add(f"member:{name}", Distance(*handles_), 0.0, preload=tension)
 
-    hinge("lca", "lca_front", "lca_rear")
-    ball("lca_outer", "lca")
-    if strut:
-        axis = _unit(p["strut_top"] - p["strut_lower"])
-        add_bushing(model, "strut", "strut_top", p["strut_top"], axis, b.get("strut_top"))
-        # the strut slides in the upright: no sideways motion, no relative rotation
-        normals = [model.direction("strut", n) for n in _normals(axis)]
-        on_upright = model.point("upright", p["strut_lower"])
-        on_strut = model.point("strut", p["strut_lower"])
-        select = np.zeros((2, 2, 3, 3))
-        select[0, 0], select[1, 1] = np.eye(3), np.eye(3)
-        model.add("slide:strut_lower", Bilinear(
-            [(normals[r], on_upright, select[r]) for r in range(2)]
-            + [(normals[r], on_strut, -select[r]) for r in range(2)], rows=2))
-        model.add("lock:strut", Bilinear(
-            [cross_rows(s, u, 0.5) for s, u in zip(model.basis("strut"), model.basis("upright"),
-                                                   strict=True)], rows=3))
-    else:
-        hinge("uca", "uca_front", "uca_rear")
-        ball("uca_outer", "uca")
-    member("tie_rod", comp.tie_rod_N_per_mm)
-    if corner.steered:
-        # the rack's guide (rigid), its travel held by the steering system
-        h = model.point("rack", p["tie_rod_inner"])
-        model.add("rack:guide", Affine([h], np.array([[[1.0, 0.0, 0.0]], [[0.0, 0.0, 1.0]]])))
-        model.add("rack~lock", model.rotation_rows("rack", np.eye(3)))
-        model.add("rack:steering", Affine([h], np.array([[[0.0, 1.0, 0.0]]])),
-                  comp.steering_N_per_mm)
-    if corner.has_rocker:
-        hinge("rocker", "rocker_pivot", "rocker_axis")
-        member("rod", comp.rod_N_per_mm)
+    slides = {spec.parent: spec for spec in top.joints if spec.kind == "prismatic"}
+    loops = {lp.point: lp for lp in top.loops}
+    held_links = []
+    for spec in _build_order(top):
+        link = mech.link_of.get(spec.body)
+        if link is not None:
+            if CHASSIS == _elastic_body(mech, link.other) != link.other:
+                held_links.append(link)          # on the held bar lever: a force element
+            else:
+                member(link.body, link.ends, comp.link_N_per_mm(link.body))
+            continue
+        if _elastic_body(mech, spec.body) == CHASSIS:
+            continue
+        _joint(model, mech, spec, p, b, hinge, ball, slides, comp)
+        for point in [lp.point for lp in top.loops if spec.body == lp.body_a
+                      and lp.body_b not in mech.link_of]:
+            lp = loops[point]
+            ball(point, lp.body_a, lp.body_b)
     # the rig holds the wheel center's height
     model.add("rig", Affine([handles["wheel_center"]], np.array([[[0.0, 0.0, 1.0]]])))
     if load is not None:
@@ -194,10 +215,65 @@ def corner_model(corner: Corner, state: State, comp: Compliances,
                                           state.spin_axis)
         model.load("load", "upright", force, p["contact"], moment)
         if preloads.spring_N:
-            member("spring", tension=preloads.spring_N)
-        if preloads.arb_link_N and corner.has_arb:
-            member("arb_link", tension=preloads.arb_link_N)
+            member("spring", mech.members["spring"], tension=preloads.spring_N)
+        for link in held_links:
+            if preloads.arb_link_N:
+                member(link.body, link.ends, tension=preloads.arb_link_N)
     return model, handles
+
+
+def _build_order(top) -> list:
+    """The topology's joints with the upright's right after its parent's
+    (the elements' order: the joints on one arm together)."""
+    joints = [spec for spec in top.joints if spec.body != "upright"]
+    upright = next(spec for spec in top.joints if spec.body == "upright")
+    at = next((i + 1 for i, spec in enumerate(joints) if spec.body == upright.parent), 0)
+    return joints[:at] + [upright] + joints[at:]
+
+
+def _joint(model: ElasticModel, mech: Mechanism, spec, p: dict, b: dict, hinge, ball,
+           slides: dict, comp: Compliances) -> None:
+    """The elements of one tree joint of the topology (not a link's): a hinge
+    or bearing, a ball, a slide; to the chassis through its bushings."""
+    body, parent = spec.body, spec.parent
+    mount = next((m for m in mech.mounts if m.body == body), None)
+    point = mech.joint_point(spec)
+    if spec.kind == "revolute" and mount is not None and mount.kind == "hinge" \
+            and parent == CHASSIS:
+        hinge(body, *mount.points)
+    elif spec.kind == "spherical" and parent == CHASSIS:
+        slide = slides.get(body)        # a strut's top mount: the strut axis at the state
+        axis = _unit(p[point] - p[mech.joint_point(slide)]) if slide is not None \
+            else np.array([0.0, 0.0, 1.0])
+        add_bushing(model, body, point, p[point], axis, b.get(point))
+    elif spec.kind == "spherical":
+        ball(point, parent, body)
+    elif spec.kind == "prismatic" and parent == CHASSIS:
+        # a guide (rigid), its travel held by what drives it (the steering system)
+        axis = spec.axes[0]
+        h = model.point(body, p[point])
+        model.add(f"pivot:{point}:guide", Affine([h], _normals(axis)[:, None, :]))
+        model.add(f"pivot:{point}~lock", model.rotation_rows(body, np.eye(3)))
+        model.add(f"pivot:{point}:{STEERING}", Affine([h], axis[None, None, :]),
+                  comp.steering_N_per_mm if body == mech.topology.rack_body else None)
+    elif spec.kind == "prismatic":
+        # the child slides on its parent: no sideways motion, no relative rotation
+        top = mech.point_at(spec.origin_mm, None, (parent, CHASSIS))
+        axis = _unit(p[top] - p[point]) if top is not None else _unit(spec.axes[0])
+        normals = [model.direction(parent, n) for n in _normals(axis)]
+        on_child = model.point(body, p[point])
+        on_parent = model.point(parent, p[point])
+        select = np.zeros((2, 2, 3, 3))
+        select[0, 0], select[1, 1] = np.eye(3), np.eye(3)
+        model.add(f"slide:{point}", Bilinear(
+            [(normals[r], on_child, select[r]) for r in range(2)]
+            + [(normals[r], on_parent, -select[r]) for r in range(2)], rows=2))
+        model.add(f"lock:{parent}", Bilinear(
+            [cross_rows(s, u, 0.5) for s, u in zip(model.basis(parent), model.basis(body),
+                                                   strict=True)], rows=3))
+    else:
+        raise SuspkitInputError(f"the compliant model has no {spec.kind} joint of {body} "
+                                f"on {parent}", source=mech.corner.source)
 
 
 @dataclass(frozen=True)
@@ -302,8 +378,9 @@ def _angles(corner: Corner, spin: np.ndarray) -> tuple[float, float]:
 def compliant_loads(corner: Corner, state: State, comp: Compliances, load: WheelLoad,
                     preloads: Preloads = Preloads()) -> CompliantLoads:
     """The compliant equilibrium of ``state`` under ``load`` (module doc)."""
-    bodies = point_bodies(corner)
-    model, handles = corner_model(corner, state, comp, load, preloads, bodies)
+    mech = Mechanism.of(corner)
+    bodies = point_bodies(corner, mech)
+    model, handles = corner_model(corner, state, comp, load, preloads, bodies, mech)
     eq = model.solve()
     up = model.bodies.index("upright")
     R = eq.rotations[up]
@@ -324,7 +401,7 @@ def compliant_loads(corner: Corner, state: State, comp: Compliances, load: Wheel
         camber_linear_deg=camber_lin, toe_linear_deg=toe_lin,
         contact_displacement_mm=contact - state.points_mm["contact"],
         upright_rotation_deg=np.degrees(rot), points_mm=_moved_points(bodies, model, eq, state),
-        spin_axis=R @ spin, **_forces(model, eq, handles, state), kc=kc,
+        spin_axis=R @ spin, **_forces(model, eq, handles, state, mech), kc=kc,
         iterations=eq.iterations, residual=eq.residual)
 
 
@@ -379,7 +456,8 @@ def column(states: list, value) -> list[float]:
     return [math.nan if s is None else value(s) for s in states]
 
 
-def _forces(model: ElasticModel, eq: Equilibrium, handles: dict[str, int], state: State) -> dict:
+def _forces(model: ElasticModel, eq: Equilibrium, handles: dict[str, int], state: State,
+            mech: Mechanism) -> dict:
     """Member, joint and pickup forces of a solved model (see :class:`CompliantLoads`)."""
     p = state.points_mm
     members, joints, pickups = {}, {}, {}
@@ -393,20 +471,20 @@ def _forces(model: ElasticModel, eq: Equilibrium, handles: dict[str, int], state
         kind, _, point = e.name.partition(":")
         if not point or "~" in point:          # loads, the rig, rotational rows
             continue
-        point = point.split(":")[0]
+        point, _, role = point.partition(":")
         on = model.forces_on_handles(e, eq)     # the element's force on each body
         bodies = {h: model.handle_body(h) for h in on}
         if kind == "member":
             members[point] = float(eq.forces[e.name][0])
-            for h, end in zip(e.measure.handles, MEMBER_ENDS[point], strict=True):
+            for h, end in zip(e.measure.handles, mech.members[point], strict=True):
                 if bodies[h] in ("upright", CHASSIS):
                     add(joints if bodies[h] == "upright" else pickups, end, on[h])
-        elif kind in ("pivot", "rack"):       # body to chassis: the chassis gets the opposite
+        elif kind == "pivot":                 # body to chassis: the chassis gets the opposite
             for f in on.values():
-                add(pickups, "tie_rod_inner" if kind == "rack" else point, -f)
-                if point == "steering":
-                    rack = float(f[1])
-        else:                                 # ball joints, the strut's slide
+                add(pickups, point, -f)
+                if role == STEERING:
+                    rack = float(f @ RACK_AXIS)
+        else:                                 # ball joints, slides
             for h, f in on.items():
                 if bodies[h] == "upright" and model.is_point(h):
                     add(joints, point, f)

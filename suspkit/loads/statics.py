@@ -30,17 +30,11 @@ from suspkit.errors import SuspkitInputError
 from suspkit.linkage import Linkage, State
 from suspkit.linkage.topology import CHASSIS
 from suspkit.loads.load import WheelLoad, upright_wrench
-from suspkit.loads.results import (
-    AXIAL_SPLITS,
-    MEMBER_ENDS,
-    PIVOTS,
-    CornerLoads,
-    JointForce,
-    member_end_forces,
-)
+from suspkit.loads.mechanism import mechanism_of, pickup_forces, split_pivots
+from suspkit.loads.results import AXIAL_SPLITS, CornerLoads, JointForce
 from suspkit.vector import cross
 
-_LINK_BODIES = ("tie_rod", "rod", "arb_link")
+__all__ = ["Statics", "axial_share", "split_pivots"]
 
 
 def axial_share(split: str | float) -> float:
@@ -55,18 +49,6 @@ def axial_share(split: str | float) -> float:
     if not 0.0 <= share <= 1.0:
         raise SuspkitInputError(f"axial split must be a fraction 0..1, got {split!r}")
     return share
-
-
-def split_pivots(force_N: np.ndarray, moment_Nmm: np.ndarray, first_mm: np.ndarray,
-                 second_mm: np.ndarray, share: float) -> tuple[np.ndarray, np.ndarray]:
-    """Forces at two pivots on one axis carrying a wrench (force, moment about
-    ``second_mm``; the moment along the axis must be ~0): the moment normal
-    to the axis becomes a couple of forces normal to it, the axial force is
-    shared ``share`` / ``1 - share``."""
-    d = first_mm - second_mm
-    e = d / np.linalg.norm(d)
-    first = cross(moment_Nmm, d) / float(d @ d) + share * float(force_N @ e) * e
-    return first, force_N - first
 
 
 def _skew(p: np.ndarray) -> np.ndarray:
@@ -98,11 +80,9 @@ class Statics:
                        if top.rack_body is not None else None)
         self.arb_v = (model.idx_vs[self.jid[top.arb_body]]
                       if top.arb_body is not None else None)
-        self.parent = {spec.body: spec.parent for spec in top.joints}
-        self.members = [m for m in MEMBER_ENDS if all(p in linkage.corner.points
-                                                      for p in MEMBER_ENDS[m])]
-        if "rod" in self.members and not linkage.corner.has_rocker:
-            self.members.remove("rod")
+        self.mechanism = mechanism_of(linkage)
+        #: the two-force members (links, spring, damper; + = tension)
+        self.members = list(self.mechanism.members)
 
     # -- Jacobians at the state set by _kinematics -------------------------
     def _point_jacobian(self, body: str, p: np.ndarray) -> np.ndarray:
@@ -194,58 +174,21 @@ class Statics:
 
     def _collect(self, state: State, lam, tension, joints):
         """Member, upright-joint and chassis-pickup forces from the closure
-        forces and the joint wrenches."""
-        pts, top = state.points_mm, self.topology
-        corner = self.linkage.corner
-        zero = np.zeros(3)
-
-        def jf(point: str, force: np.ndarray, moment_Nmm: np.ndarray = zero) -> JointForce:
-            return JointForce(point, pts[point].copy(), force, moment_Nmm / 1000.0)
-
+        forces and the joint wrenches (:func:`~suspkit.loads.mechanism.pickup_forces`)."""
+        pts, mech = state.points_mm, self.mechanism
         members: dict[str, float] = {}
-        loop_force = {loop.point: (loop.body_a, loop.body_b, lam[k])
-                      for k, loop in enumerate(top.loops)}
         for name in self.members:
-            a, b = MEMBER_ENDS[name]
-            if name == "spring":
-                members[name] = tension
-            elif name == "damper":
-                members[name] = 0.0     # no velocity, no damper force
-            else:
-                # closure force on the link at its loop end b, from the body there
-                u = (pts[b] - pts[a]) / np.linalg.norm(pts[b] - pts[a])
-                members[name] = float(loop_force[b][2] @ u)
-        upright, chassis = member_end_forces(members, pts, self.body_of)
-        # ball joints between the upright and an arm (loops, or the upright's own joint)
-        for point, (body_a, body_b, f) in loop_force.items():
-            if body_b == "upright" and body_a not in _LINK_BODIES:
-                upright[point] = jf(point, -f)
-        parent = self.parent["upright"]
-        f_up, m_up, p_up = joints["upright"]
-        if corner.type == "macpherson":
-            p = pts["strut_lower"]
-            upright["strut_lower"] = jf("strut_lower", f_up, m_up + cross(p_up - p, f_up))
-            f_m, _, _ = joints[parent]
-            chassis["strut_top"] = jf("strut_top", -f_m)
-        else:
-            upright["lca_outer"] = jf("lca_outer", f_up)
-        for body, (first, second) in PIVOTS.items():
-            if body not in joints:
+            link = mech.link_of.get(name)
+            if link is None:           # a force element: the spring, the damper at rest
+                members[name] = tension if name == "spring" else 0.0
                 continue
-            f, m, p = joints[body]
-            m_second = m + cross(p - pts[second], f)
-            f1, f2 = split_pivots(f, m_second, pts[first], pts[second], self.share)
-            chassis[first] = jf(first, -f1)
-            chassis[second] = jf(second, -f2)
-        if top.rack_body is not None:
-            f, m, p = joints[top.rack_body]
-            pr = pts["tie_rod_inner"]
-            chassis["tie_rod_inner"] = jf("tie_rod_inner", -f, -(m + cross(p - pr, f)))
-        if top.arb_body is not None:
-            f, m, p = joints[top.arb_body]
-            pa = pts["arb_pivot"]
-            m = m + cross(p - pa, f)
-            axis = np.array([0.0, corner.y_sign, 0.0])
-            m = m - (m @ axis) * axis          # the bar's torque goes to the other side
-            chassis["arb_pivot"] = jf("arb_pivot", -f, -m)
-        return members, upright, chassis
+            members[name] = float(mech.link_force(link, pts, lam, joints))
+        upright, chassis = pickup_forces(mech, pts, members, list(lam), joints, self.share)
+
+        def jf(forces: dict) -> dict[str, JointForce]:
+            return {point: JointForce(point, pts[point].copy(), np.asarray(f, dtype=float),
+                                      np.asarray(m, dtype=float) / 1000.0)
+                    for point, (f, m) in forces.items()}
+
+        return members, jf(upright), jf(chassis)
+

@@ -26,8 +26,7 @@ from suspkit.linkage.motion import Motion
 from suspkit.linkage.solver import Linkage
 from suspkit.linkage.topology import build_topology
 from suspkit.loads.load import WheelLoad
-from suspkit.loads.results import MEMBER_ENDS, PIVOTS
-from suspkit.loads.statics import _LINK_BODIES as LINK_BODIES
+from suspkit.loads.mechanism import mechanism_of, pickup_forces
 from suspkit.study.implicit import (
     JetCorner,
     _velocity,
@@ -116,25 +115,25 @@ def force_columns(linkage: Linkage, corner: JetCorner, motion: Motion, jet_motio
     n_loop = 3 * len(topology.loops)
     lam = [unknowns[:, 3 * k:3 * k + 3] for k in range(len(topology.loops))]
     tension = unknowns[:, n_loop]
+    mech = mechanism_of(linkage)
+    wrench = _joint_wrenches(topology, bodies, nv, pts, lam, tension, u_spring[::nv], force,
+                             moment)
     members = {}
-    at_point = {loop.point: k for k, loop in enumerate(topology.loops)}
     for name in member_names:
-        a, b = MEMBER_ENDS[name]
-        if name == "spring":
+        link = mech.link_of.get(name)
+        if link is not None:
+            members[name] = mech.link_force(link, pts, lam, wrench)
+        elif name == "spring":
             members[name] = tension
-        elif name == "damper":
+        else:                               # the damper at rest
             members[name] = Jet(np.zeros(n_states), np.zeros((n_states, n)))
-        else:
-            members[name] = np.sum(lam[at_point[b]] * _unit(pts[b] - pts[a]), axis=1)
     columns = {f"{name}_N": value for name, value in members.items()}
     if rack_v is not None:
         columns["rack_force_N"] = unknowns[:, n_loop + 1]
-    applied = {loop.point: lam[k] for k, loop in enumerate(topology.loops)}
-    wrench = _joint_wrenches(linkage, topology, bodies, nv, pts, applied, tension, u_spring[::nv],
-                             force, moment)
-    upright, chassis = _pickups(linkage, topology, pts, members, lam, wrench, share)
+    upright, chassis = pickup_forces(mech, pts, members, lam, wrench, share)
     for prefix, joints in (("upright", upright), ("chassis", chassis)):
         for point, f in joints.items():
+            f = f[0]
             for k, axis_name in enumerate("xyz"):
                 columns[f"{prefix}_{point}_{axis_name}_N"] = f[:, k]
             columns[f"{prefix}_{point}_N"] = _magnitude(f)
@@ -148,11 +147,7 @@ def _magnitude(f: Jet) -> Jet:
     return Jet(size, np.einsum("ni,nip->np", f.v, f.d) / safe[:, None])
 
 
-def _unit(v: Jet) -> Jet:
-    return v / np.linalg.norm(v, axis=1)[:, None]
-
-
-def _joint_wrenches(linkage, topology, bodies, nv, pts, lam, tension, u_spring, force, moment):
+def _joint_wrenches(topology, bodies, nv, pts, lam, tension, u_spring, force, moment):
     """Body -> (force N (N, 3), moment N mm about the joint origin (N, 3),
     the origin (N, 3)) of the wrench of each body's parent on it through its
     joint: minus the applied wrenches of the body and everything it carries
@@ -166,9 +161,9 @@ def _joint_wrenches(linkage, topology, bodies, nv, pts, lam, tension, u_spring, 
 
     apply("upright", force, pts["contact"])
     applied["upright"][1] = applied["upright"][1] + moment
-    for loop in topology.loops:
-        apply(loop.body_a, lam[loop.point], pts[loop.point])
-        apply(loop.body_b, -lam[loop.point], pts[loop.point])
+    for k, loop in enumerate(topology.loops):
+        apply(loop.body_a, lam[k], pts[loop.point])
+        apply(loop.body_b, -lam[k], pts[loop.point])
     apply(topology.point_body["spring_outer"], -tension[:, None] * u_spring,
           pts["spring_outer"])
     carried = {}
@@ -189,42 +184,3 @@ def _joint_wrenches(linkage, topology, bodies, nv, pts, lam, tension, u_spring, 
 def _parent(topology, body: str) -> str:
     """The body a joint's body hangs on."""
     return next(spec.parent for spec in topology.joints if spec.body == body)
-
-
-def _pickups(linkage, topology, pts, members, lam, wrench, share):
-    """(upright joints, chassis pickups): point -> force (N, 3) on the upright
-    / on the chassis, by :meth:`suspkit.loads.statics.Statics._collect`'s
-    rules on the Jet forces."""
-    corner = linkage.corner
-    upright, chassis = {}, {}
-    for name, value in members.items():
-        a, b = MEMBER_ENDS[name]
-        u = _unit(pts[b] - pts[a])
-        for end, sign in ((a, 1.0), (b, -1.0)):
-            where = {"upright": upright, "chassis": chassis}.get(topology.point_body[end])
-            if where is not None:
-                where[end] = sign * value[:, None] * u
-    for k, loop in enumerate(topology.loops):
-        if loop.body_b == "upright" and loop.body_a not in LINK_BODIES:
-            upright[loop.point] = -lam[k]
-    f_up = wrench["upright"][0]
-    if corner.type == "macpherson":
-        upright["strut_lower"] = f_up
-        chassis["strut_top"] = -wrench[_parent(topology, "upright")][0]
-    else:
-        upright["lca_outer"] = f_up
-    for body, (first, second) in PIVOTS.items():
-        if body not in wrench:
-            continue
-        f, m, p = wrench[body]
-        m_second = m + np.cross(p - pts[second], f)
-        d = pts[first] - pts[second]
-        e = _unit(d)
-        f1 = (np.cross(m_second, d) / np.sum(d * d, axis=1)[:, None]
-              + share * np.sum(f * e, axis=1)[:, None] * e)
-        chassis[first], chassis[second] = -f1, -(f - f1)
-    if topology.rack_body is not None:
-        chassis["tie_rod_inner"] = -wrench[topology.rack_body][0]
-    if topology.arb_body is not None:
-        chassis["arb_pivot"] = -wrench[topology.arb_body][0]
-    return upright, chassis

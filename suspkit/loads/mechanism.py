@@ -1,0 +1,333 @@
+"""How the load analyses read a corner's mechanism: the two-force links, the
+force elements and the mounts of its :class:`~suspkit.linkage.topology.Topology`,
+each named by the hardpoints it sits at.
+
+One Topology (:func:`~suspkit.linkage.topology.build_topology`) describes the
+corner; the rigid statics (:mod:`suspkit.loads.statics`), its Jet derivative
+(:mod:`suspkit.study.statics_jet`), the elastic model
+(:mod:`suspkit.loads.compliance`) and the adjusters read it through this
+module, never through a type name or a fixed point name. From the Topology:
+
+- a *two-force link* is a body jointed to its parent by a universal joint
+  (its spin about its own axis removed) whose only other connection is one
+  ball joint (a loop closure or a child's spherical joint) and which carries
+  no other point; its ends are the hardpoints at the joint (``inner``, on the
+  parent) and at the ball (``outer``). A link that also carries a spring,
+  damper or bar end is an arm body, not a two-force link.
+- a joint's hardpoint is the point at the joint's location (its origin; for
+  a slide or a hinge, a point on its axis) on the parent or the child. Where
+  points coincide, a link's end is the one named after the link
+  (``<link>_inner`` / ``_outer``, ``rod_outer``: the templates' naming), and
+  points that end a force element (spring, damper, link) give way to the
+  others for a mount (a McPherson's ``spring_inner`` defaults to
+  ``strut_top``; a toe link may start at an arm's pivot).
+- a *mount* is how a tree joint's wrench is reported: a hinge to the chassis
+  with two chassis points on its axis (``hinge``: the moment normal to the
+  axis as a couple, the axial force shared), a ball (``ball``: force only), a
+  bearing with one point (``bearing``: the moment about the axis goes to what
+  drives it, e.g. the anti-roll bar), or a wrench at a point (``wrench``).
+
+Frame ISO 8855, left or right corner as given, mm.
+"""
+
+from __future__ import annotations
+
+import weakref
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from suspkit.linkage.topology import CHASSIS, Topology, build_topology
+
+#: distance (mm) within which a hardpoint is at a joint's location
+AT_MM = 1e-9
+#: the force elements between two hardpoints that are not links (+ = tension)
+FORCE_ELEMENTS = {"spring": ("spring_inner", "spring_outer"),
+                  "damper": ("damper_inner", "damper_outer")}
+#: reporting order of the chassis mounts (stable within a rank: joint order)
+_RANK = {"ball": 0, "hinge": 1, "wrench": 2, "bearing": 3}
+#: Mechanism.of's corners (id -> (weak reference, mechanism))
+_BUILT: dict[int, tuple] = {}
+
+
+@dataclass(frozen=True)
+class Link:
+    """A two-force link (module doc): ``body`` jointed at ``inner`` to
+    ``parent``, its ball end ``outer`` on ``other``; ``loop`` the index of
+    the loop closure at ``outer`` (None when ``other`` hangs on it)."""
+
+    body: str
+    parent: str
+    other: str
+    inner: str
+    outer: str
+    loop: int | None
+
+    @property
+    def ends(self) -> tuple[str, str]:
+        """(inner, outer): a member's two ends, + = tension pulls them together."""
+        return self.inner, self.outer
+
+
+@dataclass(frozen=True)
+class Mount:
+    """How the wrench of ``body``'s joint is reported (module doc): ``kind``
+    ``hinge`` | ``ball`` | ``bearing`` | ``wrench``, at ``points`` (two for a
+    hinge, the first taking the axial share), on ``side`` (``chassis``: the
+    force on the chassis; ``upright``: the force on the upright), ``axis``
+    the joint's unit axis (hinge, bearing), ``parent`` the joint's parent."""
+
+    body: str
+    parent: str
+    kind: str
+    points: tuple[str, ...]
+    side: str
+    axis: np.ndarray | None = None
+
+
+def _on_line(p: np.ndarray, origin: np.ndarray, axis: np.ndarray | None) -> bool:
+    d = p - origin
+    if axis is None:
+        return float(np.linalg.norm(d)) < AT_MM
+    return float(np.linalg.norm(d - (d @ axis) * axis)) < AT_MM * max(1.0, float(
+        np.linalg.norm(d)))
+
+
+class Mechanism:
+    """The loads' reading of ``topology`` built for ``corner`` (module doc).
+
+    ``point_order``: the order of the corner's points that picks a hinge's
+    first pivot (default the type's point list: ``lca_front`` before
+    ``lca_rear``, ``rocker_pivot`` before ``rocker_axis``)."""
+
+    def __init__(self, corner, topology: Topology | None = None):
+        self.corner = corner
+        self.topology = top = topology if topology is not None else build_topology(corner)
+        self.points = corner.points
+        self.body_of = top.point_body
+        self.parent = {spec.body: spec.parent for spec in top.joints}
+        kind = corner.kind
+        order = [*kind.required_points, *kind.optional_points]
+        self._rank = {name: i for i, name in enumerate(order)}
+
+    @classmethod
+    def of(cls, corner) -> Mechanism:
+        """The mechanism of ``corner`` (its own topology), kept while the
+        corner lives: the elastic model of each state reads the same one."""
+        held = _BUILT.get(id(corner))
+        if held is not None and held[0]() is corner:
+            return held[1]
+        mech = cls(corner)
+        if len(_BUILT) > 64:
+            _BUILT.clear()
+        _BUILT[id(corner)] = (weakref.ref(corner), mech)
+        return mech
+
+    # -- links and members ---------------------------------------------------
+    @cached_property
+    def links(self) -> tuple[Link, ...]:
+        """The two-force links, in joint order."""
+        top, out = self.topology, []
+        carried = set(self.body_of.values())
+        for spec in top.joints:
+            if spec.kind != "universal" or spec.body in carried:
+                continue
+            loops = [(k, lp) for k, lp in enumerate(top.loops)
+                     if spec.body in (lp.body_a, lp.body_b)]
+            children = [s for s in top.joints if s.parent == spec.body]
+            if len(loops) + len(children) != 1:
+                continue
+            inner = self.point_at(spec.origin_mm, None, (spec.parent,), ends_last=False,
+                                   prefer=spec.body)
+            if loops:
+                k, lp = loops[0]
+                other = lp.body_b if lp.body_a == spec.body else lp.body_a
+                out.append(Link(spec.body, spec.parent, other, inner, lp.point, k))
+            else:
+                child = children[0]
+                outer = self.point_at(child.origin_mm, None, (child.body,), ends_last=False,
+                                       prefer=spec.body)
+                out.append(Link(spec.body, spec.parent, child.body, inner, outer, None))
+        return tuple(out)
+
+    @cached_property
+    def link_of(self) -> dict[str, Link]:
+        return {link.body: link for link in self.links}
+
+    @cached_property
+    def members(self) -> dict[str, tuple[str, str]]:
+        """Every two-force member -> its (first, second) end: the links, then
+        the spring and damper; + = tension."""
+        out = {link.body: link.ends for link in self.links}
+        for name, ends in FORCE_ELEMENTS.items():
+            if all(e in self.points for e in ends):
+                out[name] = ends
+        return out
+
+    @cached_property
+    def member_ends(self) -> set[str]:
+        return {p for ends in self.members.values() for p in ends}
+
+    # -- joints -------------------------------------------------------------
+    def point_at(self, origin: np.ndarray, axis: np.ndarray | None, bodies: tuple[str, ...],
+                  ends_last: bool = True, prefer: str | None = None) -> str | None:
+        """The hardpoint at ``origin`` (on the line along ``axis`` when given)
+        on one of ``bodies``: the one named after the body ``prefer``
+        (``<body>_...``) first, then, when ``ends_last``, those that end no
+        force element."""
+        found = [name for name, p in self.points.items()
+                 if self.body_of.get(name) in bodies and _on_line(p, origin, axis)]
+        if not found:
+            return None
+        found.sort(key=lambda n: (prefer is None or not n.startswith(prefer + "_"),
+                                  ends_last and n in self.member_ends))
+        return found[0]
+
+    def joint_point(self, spec) -> str | None:
+        """The hardpoint of a tree joint (module doc): at its origin on its
+        parent or its body, else (a slide) its body's point on its axis."""
+        at = self.point_at(spec.origin_mm, None, (spec.parent, spec.body))
+        if at is None and spec.kind == "prismatic":
+            at = self.point_at(spec.origin_mm, spec.axes[0], (spec.body,))
+        return at
+
+    def _hinge_points(self, spec, bodies: tuple[str, ...]) -> tuple[str, ...]:
+        axis = spec.axes[0]
+        found = [name for name, p in self.points.items()
+                 if self.body_of.get(name) in bodies and name not in self.member_ends
+                 and _on_line(p, spec.origin_mm, axis)]
+        found.sort(key=lambda n: self._rank.get(n, len(self._rank)))
+        return tuple(found[:2])
+
+    @cached_property
+    def mounts(self) -> tuple[Mount, ...]:
+        """The mounts (module doc): the chassis ones first (balls, hinges,
+        slides and other wrenches, bearings), then the upright's own joint."""
+        chassis, upright = [], []
+        for spec in self.topology.joints:
+            if spec.body in self.link_of:
+                continue
+            axis = spec.axes[0] if spec.kind in ("revolute", "prismatic") else None
+            if spec.parent == CHASSIS:
+                side, bodies = "chassis", (CHASSIS, spec.body)
+            elif spec.body == "upright":
+                side, bodies = "upright", ("upright", spec.parent)
+            else:
+                continue
+            if spec.kind == "revolute":
+                pts = self._hinge_points(spec, bodies)
+                kind = "hinge" if len(pts) == 2 else "bearing"
+                if kind == "bearing":
+                    pts = (self.point_at(spec.origin_mm, None, bodies),)
+            elif spec.kind == "spherical":
+                kind, pts = "ball", (self.joint_point(spec),)
+            else:
+                kind, pts = "wrench", (self.joint_point(spec),)
+            if None in pts:
+                continue
+            (chassis if side == "chassis" else upright).append(
+                Mount(spec.body, spec.parent, kind, pts, side, axis))
+        chassis.sort(key=lambda m: _RANK[m.kind])
+        return tuple(chassis + upright)
+
+    def link_force(self, link: Link, pts: dict, lam: list, wrench: dict):
+        """The axial force of ``link`` (+ = tension): the force on it at its
+        ball end (the loop's force, or the reaction of the body hanging on
+        it) along inner -> outer. Numbers, arrays (...) or Jets."""
+        if link.loop is not None:
+            sign = 1.0 if self.topology.loops[link.loop].body_a == link.body else -1.0
+            f = sign * lam[link.loop]
+        else:
+            f = -wrench[link.other][0]
+        return _dot(f, _unit(pts[link.outer] - pts[link.inner]))
+
+    @cached_property
+    def upright_balls(self) -> tuple[tuple[int, str, float], ...]:
+        """(loop index, point, sign) of the loop closures between the upright
+        and a body that is not a two-force link: the force on the upright is
+        sign x the loop's force."""
+        out = []
+        for k, lp in enumerate(self.topology.loops):
+            if "upright" not in (lp.body_a, lp.body_b):
+                continue
+            other = lp.body_a if lp.body_b == "upright" else lp.body_b
+            if other not in self.link_of:
+                out.append((k, lp.point, -1.0 if lp.body_b == "upright" else 1.0))
+        return tuple(out)
+
+
+# -- forces at the hardpoints (arrays (..., 3) or Jets) -------------------------------
+def _dot(a, b):
+    return np.sum(a * b, axis=-1)
+
+
+def _column(x):
+    """x[..., None] of a number, an array or a Jet."""
+    return x[..., None] if getattr(x, "ndim", 0) else np.asarray(x)[..., None]
+
+
+def _unit(v):
+    return v / np.linalg.norm(v, axis=-1)[..., None]
+
+
+def split_pivots(force_N, moment_Nmm, first_mm, second_mm, share: float):
+    """Forces at two pivots on one axis carrying a wrench (force, moment about
+    ``second_mm``; the moment along the axis must be ~0): the moment normal
+    to the axis becomes a couple of forces normal to it, the axial force is
+    shared ``share`` / ``1 - share``. Arrays (..., 3) or Jets; N, N mm, mm."""
+    d = first_mm - second_mm
+    e = _unit(d)
+    first = (np.cross(moment_Nmm, d) / _dot(d, d)[..., None]
+             + share * _dot(force_N, e)[..., None] * e)
+    return first, force_N - first
+
+
+def pickup_forces(mech: Mechanism, pts: dict, members: dict, lam: list, wrench: dict,
+                  share: float) -> tuple[dict, dict]:
+    """(upright joints, chassis pickups): point -> (force N, moment N mm about
+    the point) on the upright / on the chassis, from the members' axial
+    forces (``members``, + = tension), the loop closures' forces ``lam`` (on
+    the loop's first body, from its second) and the joint wrenches
+    ``wrench`` (body -> (force, moment about the joint origin, origin): of the
+    parent on the body). The first pivot of a hinge takes ``share`` of its
+    axial force. Vectors (..., 3), numbers or Jets; ISO frame."""
+    upright, chassis = {}, {}
+    for name, value in members.items():
+        a, b = mech.members[name]
+        u = _unit(pts[b] - pts[a])
+        for end, sign in ((a, 1.0), (b, -1.0)):
+            where = {"upright": upright, CHASSIS: chassis}.get(mech.body_of.get(end))
+            if where is not None:
+                f = sign * _column(value) * u
+                where[end] = (f, f * 0.0)
+    for k, point, sign in mech.upright_balls:
+        upright[point] = (sign * lam[k], lam[k] * 0.0)
+    for m in mech.mounts:
+        f, mo, p = wrench[m.body]
+        side = chassis if m.side == "chassis" else upright
+        sign = -1.0 if m.side == "chassis" else 1.0
+        at = m.points[0]
+        if m.kind == "hinge":
+            first, second = m.points
+            m_second = mo + np.cross(p - pts[second], f)
+            f1, f2 = split_pivots(f, m_second, pts[first], pts[second], share)
+            side[first], side[second] = (sign * f1, f1 * 0.0), (sign * f2, f2 * 0.0)
+        elif m.kind == "ball":
+            side[at] = (sign * f, f * 0.0)
+        else:
+            moment = mo + np.cross(p - pts[at], f)
+            if m.kind == "bearing":
+                moment = moment - _dot(moment, m.axis)[..., None] * m.axis
+            side[at] = (sign * f, sign * moment)
+    return upright, chassis
+
+
+def mechanism_of(linkage) -> Mechanism:
+    """The :class:`Mechanism` of a :class:`~suspkit.linkage.Linkage` (its own
+    topology), built once per linkage."""
+    mech = getattr(linkage, "_loads_mechanism", None)
+    if mech is None or mech.topology is not linkage.topology:
+        mech = Mechanism(linkage.corner, linkage.topology)
+        linkage._loads_mechanism = mech
+    return mech
