@@ -24,14 +24,18 @@ KINDS = {
     "ride_height": ("spring",),
 }
 DEFAULT_RANGE_MM = (-30.0, 30.0)
-ADJUSTER_KEYS = ("kind", "at", "direction", "pitch_mm", "range_mm")
+ADJUSTER_KEYS = ("kind", "at", "direction", "pitch_mm", "range_mm", "end")
+#: the end of a two-force link a ``length`` adjuster moves along the link
+LINK_ENDS = ("outer", "inner")
 
 
 @dataclass(frozen=True)
 class Adjuster:
     """One setup adjuster (see the module docstring); ``direction`` a unit
     vector in the left corner's frame (shim, mount), ``range_mm`` the values
-    it can take."""
+    it can take; ``end`` (length): ``outer`` (default) lengthens the link
+    at its ball end, ``inner`` slides its inner pickup (a chassis bracket,
+    the rack end) along it, + = toward the outer end, its length kept."""
 
     name: str
     kind: str
@@ -39,6 +43,7 @@ class Adjuster:
     direction: tuple[float, float, float] = (0.0, 1.0, 0.0)
     pitch_mm: float | None = None
     range_mm: tuple[float, float] = DEFAULT_RANGE_MM
+    end: str = "outer"
 
     def turns(self, value_mm: float) -> float | None:
         """Thread turns for ``value_mm`` (None without a pitch)."""
@@ -52,11 +57,16 @@ def check_adjuster(corner: Corner, adjuster: Adjuster, source: str | None = None
     if adjuster.kind not in KINDS:
         raise SuspkitInputError(f"unknown adjuster kind {adjuster.kind!r} "
                                 f"(one of {', '.join(KINDS)})", **where)
-    if adjuster.at not in KINDS[adjuster.kind]:
+    if adjuster.kind == "length" and is_link_name(corner, adjuster.at):
+        pass
+    elif adjuster.at not in KINDS[adjuster.kind]:
         raise SuspkitInputError(f"a {adjuster.kind} adjuster acts at one of "
                                 f"{', '.join(KINDS[adjuster.kind])}, got {adjuster.at!r}", **where)
-    needs = {"uca_outer": corner.has_upper_arm, "uca": corner.has_upper_arm,
-             "rod": corner.has_rocker, "strut_top": corner.type == "macpherson"}
+    needs = {"uca_outer": "uca_outer" in corner.points, "uca": "uca_outer" in corner.points,
+             "rod": corner.has_rocker, "strut_top": "strut_top" in corner.points}
+    if adjuster.end not in LINK_ENDS or (adjuster.end != "outer" and adjuster.kind != "length"):
+        raise SuspkitInputError(f"end must be one of {', '.join(LINK_ENDS)} (length adjusters "
+                                f"only), got {adjuster.end!r}", **where)
     if not needs.get(adjuster.at, True):
         raise SuspkitInputError(f"a {corner.type} corner has no {adjuster.at}", **where)
     low, high = adjuster.range_mm
@@ -64,6 +74,13 @@ def check_adjuster(corner: Corner, adjuster: Adjuster, source: str | None = None
         raise SuspkitInputError(f"range_mm must be [min, max] with min < max, got "
                                 f"[{low:g}, {high:g}]", **where)
     return adjuster
+
+
+def is_link_name(corner: Corner, at: str) -> bool:
+    """Whether ``at`` names a two-force link by the templates' point naming
+    (``<link>_inner`` and ``<link>_outer`` both points of the corner); the
+    adjust solve checks it against the corner's topology."""
+    return f"{at}_inner" in corner.points and f"{at}_outer" in corner.points
 
 
 def read_adjusters(corner: Corner) -> tuple[Adjuster, ...]:
@@ -76,8 +93,12 @@ def read_adjusters(corner: Corner) -> tuple[Adjuster, ...]:
         table = read.table(tables, name)
         read.keys(table, ADJUSTER_KEYS, prefix, required=("kind", "at"))
         kind = read.choice(table, "kind", KINDS, prefix, what="adjuster kind")
-        at = read.choice(table, "at", KINDS[kind], prefix, what="place",
-                         detail=f" for a {kind} adjuster")
+        if kind == "length" and is_link_name(corner, str(table["at"])):
+            at = str(table["at"])
+        else:
+            at = read.choice(table, "at", KINDS[kind], prefix, what="place",
+                             detail=f" for a {kind} adjuster")
+        end = read.choice(table, "end", LINK_ENDS, prefix, default="outer", what="link end")
         direction = (0.0, 1.0, 0.0)
         if "direction" in table:
             d = np.array(read.vector(table["direction"], f"{prefix}.direction"))
@@ -92,5 +113,5 @@ def read_adjusters(corner: Corner) -> tuple[Adjuster, ...]:
                 read.fail(f"{prefix}.range_mm", "must be [min, max] in mm")
             limits = tuple(read.value_number(v, f"{prefix}.range_mm") for v in value)
         adjusters.append(check_adjuster(corner, Adjuster(name, kind, at, direction, pitch,
-                                                         limits), key=prefix))
+                                                         limits, end), key=prefix))
     return tuple(adjusters)

@@ -22,7 +22,7 @@ may be 0: free). Units: N/mm and N m/deg.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from suspkit.validation import Reader
 
@@ -47,21 +47,28 @@ class Bushing:
 @dataclass(frozen=True)
 class Compliances:
     """A corner's bushings (point -> :class:`Bushing`) and link axial
-    stiffnesses (N/mm; None = rigid)."""
+    stiffnesses (N/mm; None = rigid): the tie rod's, the steering system's
+    (the rack along its axis), the push/pull rod's, and
+    ``link_rates_N_per_mm`` (two-force link body -> N/mm) for any link of
+    the corner's topology (a multilink's links)."""
 
     bushings: dict[str, Bushing]
     tie_rod_N_per_mm: float | None = None
     steering_N_per_mm: float | None = None
     rod_N_per_mm: float | None = None
+    link_rates_N_per_mm: dict[str, float] = field(default_factory=dict)
 
     def link_N_per_mm(self, link: str) -> float | None:
         """The axial stiffness (N/mm) of the two-force link ``link`` (a body
         of the topology); None = rigid."""
+        if link in self.link_rates_N_per_mm:
+            return self.link_rates_N_per_mm[link]
         return {"tie_rod": self.tie_rod_N_per_mm, "rod": self.rod_N_per_mm}.get(link)
 
     @property
     def rigid(self) -> bool:
-        return not self.bushings and self.tie_rod_N_per_mm is None \
+        return not self.bushings and not self.link_rates_N_per_mm \
+            and self.tie_rod_N_per_mm is None \
             and self.steering_N_per_mm is None and self.rod_N_per_mm is None
 
 

@@ -201,8 +201,8 @@ def corner_model(corner: Corner, state: State, comp: Compliances,
             else:
                 member(link.body, link.ends, comp.link_N_per_mm(link.body))
             continue
-        if _elastic_body(mech, spec.body) == CHASSIS:
-            continue
+        if _elastic_body(mech, spec.body) == CHASSIS or spec.parent in mech.link_of:
+            continue                             # held, or hanging on a link (its member)
         _joint(model, mech, spec, p, b, hinge, ball, slides, comp)
         for point in [lp.point for lp in top.loops if spec.body == lp.body_a
                       and lp.body_b not in mech.link_of]:

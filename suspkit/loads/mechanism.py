@@ -206,8 +206,8 @@ class Mechanism:
         slides and other wrenches, bearings), then the upright's own joint."""
         chassis, upright = [], []
         for spec in self.topology.joints:
-            if spec.body in self.link_of:
-                continue
+            if spec.body in self.link_of or spec.parent in self.link_of:
+                continue                     # a link's ends are its member's
             axis = spec.axes[0] if spec.kind in ("revolute", "prismatic") else None
             if spec.parent == CHASSIS:
                 side, bodies = "chassis", (CHASSIS, spec.body)

@@ -5,7 +5,11 @@ An adjuster changes the corner's assembly by one number (mm):
 - ``shim`` at a ball joint (``uca_outer``, ``lca_outer``: the joint moved on
   its arm) or at an arm's pivots (``uca``, ``lca``: the arm and both pivots
   moved on the chassis), along ``direction`` (default outboard, +y);
-- ``length`` of a two-force link (``tie_rod``, ``rod``), + = longer; with a
+- ``length`` of a two-force link (``tie_rod``, ``rod``, any link of the
+  corner's topology), + = longer at its outer (ball) end; with ``end =
+  "inner"`` the link keeps its length and its inner pickup slides along it
+  by the value (+ = toward the outer end: a slotted or eccentric bracket,
+  the same push on the outer end); with a
   thread ``pitch_mm`` also reported as turns;
 - ``mount``: the strut top (``strut_top``) moved on the chassis along
   ``direction`` (default outboard);
@@ -44,7 +48,8 @@ from suspkit.errors import LinkageLockupError, SuspkitInputError
 from suspkit.hardpoints import Corner
 from suspkit.jet import Jet
 from suspkit.linkage.solver import Linkage
-from suspkit.linkage.topology import CHASSIS, build_topology
+from suspkit.linkage.topology import CHASSIS
+from suspkit.loads.mechanism import Link, Mechanism
 from suspkit.study.implicit import (
     Modification,
     Parameters,
@@ -99,13 +104,18 @@ def check_targets(corner: Corner, targets) -> None:
 
 def default_adjuster(corner: Corner, column: str) -> Adjuster | None:
     """The adjuster a target on ``column`` uses when the file declares none:
-    camber by a shim at the upper ball joint (a strut's top mount laterally),
-    toe by the tie-rod length."""
+    camber by a shim at the upper ball joint of the steering axis (a
+    strut's top mount laterally), toe by the tie-rod length; None where the
+    corner has neither."""
+    mech = Mechanism.of(corner)
+    top = corner.kind.steering_axis[1]       # the steering axis's upper end
     if column.startswith("camber"):
-        if corner.type == "macpherson":
-            return Adjuster("strut_top_lateral", "mount", "strut_top")
-        return Adjuster("upper_ball_joint_shim", "shim", "uca_outer")
-    if column.startswith("toe"):
+        if top in loop_points(mech):
+            return Adjuster("upper_ball_joint_shim", "shim", top)
+        if any(top in m.points for m in mech.mounts if m.side == "chassis"):
+            return Adjuster(f"{top}_lateral", "mount", top)
+        return None
+    if column.startswith("toe") and "tie_rod" in mech.link_of:
         return Adjuster("tie_rod_length", "length", "tie_rod")
     return None
 
@@ -118,37 +128,80 @@ class _Pose:
     rack_mm: np.ndarray
 
 
+def _link(mech: Mechanism, adj: Adjuster) -> Link:
+    """The two-force link a length adjuster acts on (an input error if the
+    corner's topology has none of that name)."""
+    link = mech.link_of.get(adj.at)
+    if link is None:
+        raise SuspkitInputError(f"a length adjuster acts on a two-force link (one of "
+                                f"{', '.join(mech.link_of)}), got {adj.at!r}",
+                                source=mech.corner.source, key=f"adjusters.{adj.name}")
+    return link
+
+
 def _modification(corner: Corner, adjusters, values):
-    """(Modification, chassis point moves, body lift) for adjuster ``values``
-    (numbers or Jets)."""
+    """(Modification, point moves (mm, design frame of each point's body),
+    body lift) for adjuster ``values`` (numbers or Jets), from the corner's
+    topology (:class:`~suspkit.loads.mechanism.Mechanism`)."""
     p = corner.points
     loop_offsets, joint_offsets, moves = {}, {}, {}
     lift = 0.0
-    chassis = build_topology(corner).point_body
+    mech = Mechanism.of(corner)
+    chassis = mech.body_of
+
+    def add(where: dict, key: str, offset) -> None:
+        where[key] = where.get(key, 0.0) + offset
+
     for k, adj in enumerate(adjusters):
         a = values[k]
         u = np.array(adj.direction)
         if adj.kind == "ride_height":
             lift = lift + a
         elif adj.kind == "length":
-            inner, outer = (("tie_rod_inner", "tie_rod_outer") if adj.at == "tie_rod"
-                            else ("rod_outer", "rod_inner"))
-            d = p[outer] - p[inner]
-            loop_offsets[outer] = loop_offsets.get(outer, 0.0) + d / np.linalg.norm(d) * a
-        elif adj.at in ("uca_outer",):
-            loop_offsets["uca_outer"] = loop_offsets.get("uca_outer", 0.0) + u * a
-        elif adj.at == "lca_outer":
-            joint_offsets["upright"] = joint_offsets.get("upright", 0.0) + u * a
-        else:  # arm pivots or the strut top: a chassis-side joint moved
-            body = {"uca": "uca", "lca": "lca", "strut_top": "strut_mount"}[adj.at]
-            joint_offsets[body] = joint_offsets.get(body, 0.0) + u * a
-            anchors = ((f"{adj.at}_front", f"{adj.at}_rear") if adj.at in ("uca", "lca")
-                       else ("strut_top",))
+            link = _link(mech, adj)
+            d = p[link.outer] - p[link.inner]
+            along = d / np.linalg.norm(d) * a
+            if adj.end == "inner":         # the inner pickup slides along the link
+                add(joint_offsets, link.body, along)
+                add(moves, link.inner, along)
+            elif link.loop is None:        # the body hanging on the link: its joint moves
+                add(joint_offsets, link.other, along)
+            else:
+                add(loop_offsets, link.outer, along)
+        elif adj.at in loop_points(mech):
+            add(loop_offsets, adj.at, u * a)          # a ball joint moved on its arm
+        elif adj.at in upright_joint_points(mech):
+            add(joint_offsets, "upright", u * a)      # the upright's joint on its parent
+        else:  # arm pivots or a chassis mount: a chassis-side joint moved
+            body, anchors = _chassis_joint(mech, adj.at)
+            add(joint_offsets, body, u * a)
             for name in p:   # chassis points at the moved joint (a strut's spring seat)
                 if chassis[name] == CHASSIS and any(
                         np.linalg.norm(p[name] - p[anchor]) < 1e-9 for anchor in anchors):
-                    moves[name] = moves.get(name, 0.0) + u * a
+                    add(moves, name, u * a)
     return Modification(loop_offsets, joint_offsets), moves, lift
+
+
+def loop_points(mech: Mechanism) -> set[str]:
+    """The ball joints a shim moves on the first body of their loop closure
+    (an arm's ball joint on the upright; not a link's)."""
+    return {point for _, point, _ in mech.upright_balls}
+
+
+def upright_joint_points(mech: Mechanism) -> set[str]:
+    """The point of the upright's own joint on its parent (a lower ball joint)."""
+    return {m.points[0] for m in mech.mounts if m.side == "upright" and m.kind == "ball"}
+
+
+def _chassis_joint(mech: Mechanism, at: str) -> tuple[str, tuple[str, ...]]:
+    """(body, its chassis points) of the chassis joint a shim or mount
+    adjuster names: an arm by its body name (``lca``) or a mount by its point
+    (``strut_top``)."""
+    for m in mech.mounts:
+        if m.side == "chassis" and (m.body == at or at in m.points):
+            return m.body, m.points
+    raise SuspkitInputError(f"{at!r} is no arm or chassis mount of this corner",
+                            source=mech.corner.source)
 
 
 def _real(x):
@@ -244,7 +297,7 @@ def _parameters(left: Corner, linkage: Linkage, bodies, moves, lift, m: int) -> 
         if body == CHASSIS:
             x = Jet(p0, np.zeros((3, m))) + moves.get(name, 0.0)
         else:
-            x = body_point(bodies[body], p0)[0]
+            x = body_point(bodies[body], p0 + moves.get(name, 0.0))[0]
         parts.append(x + up * lift)
     upright = bodies["upright"]
     wc = body_point(upright, left.wheel_center_mm)[0] + up * lift

@@ -1,0 +1,181 @@
+"""The loads, K&C, Jet statics and adjusters read the corner's one Topology,
+not a type name or a point name: the conformance checks of
+tests/conformance_loads.py on every shipped corner, on the spring moved onto
+the upright (an ``[attach]`` variant) and on a hand-built five-link upright
+(five two-force links, no arm, no ``lca_outer``), which the type-name code
+could not analyse; link-length adjusters on any link, at either end."""
+
+import tomllib
+
+import numpy as np
+import pytest
+from conformance_loads import (
+    check_compliance_symmetry,
+    check_force_derivatives,
+    check_link_adjuster,
+    check_sensitivities,
+    check_statics,
+)
+
+from suspkit.hardpoints import corner_from_dict, load_corner
+from suspkit.linkage import topology as topology_module
+from suspkit.linkage.topology import CHASSIS, JointSpec, LoopSpec, Topology, _link_axes
+from suspkit.loads.mechanism import Mechanism
+
+SHIPPED = ["ecoprt_front", "ecoprt_rear", "macpherson_hatchback", "pushrod_fsae",
+           "pullrod_fsae", "sla_upper_spring"]
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_statics_conform(name):
+    check_statics(load_corner(f"hardpoints/{name}.toml"))
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_compliance_is_symmetric(name):
+    check_compliance_symmetry(load_corner(f"hardpoints/{name}.toml"))
+
+
+@pytest.mark.parametrize("name", ["ecoprt_rear", "pushrod_fsae"])
+def test_shipped_force_derivatives_conform(name):
+    check_force_derivatives(load_corner(f"hardpoints/{name}.toml"))
+
+
+def test_shipped_sensitivities_conform():
+    check_sensitivities(load_corner("hardpoints/macpherson_hatchback.toml"))
+
+
+def spring_on_upright():
+    data = tomllib.loads(open("hardpoints/ecoprt_front.toml").read())
+    data.setdefault("attach", {})["spring_outer"] = "upright"
+    data["points"]["spring_outer"] = data["points"]["tie_rod_outer"][:2] + [200.0]
+    return corner_from_dict(data, source="spring_on_upright")
+
+
+def test_spring_on_the_upright_conforms():
+    corner = spring_on_upright()
+    assert Mechanism(corner).body_of["spring_outer"] == "upright"
+    check_statics(corner)
+    check_compliance_symmetry(corner)
+    check_force_derivatives(corner, index=(2, 20))
+
+
+@pytest.mark.parametrize(("name", "link", "column"), [
+    ("ecoprt_front", "tie_rod", "toe_deg"), ("pushrod_fsae", "rod", "spring_length_mm")])
+@pytest.mark.parametrize("end", ["outer", "inner"])
+def test_link_length_adjusters_recover_a_perturbed_length(name, link, column, end):
+    check_link_adjuster(load_corner(f"hardpoints/{name}.toml"), link, column=column, end=end)
+
+
+def test_the_inner_end_slides_the_pickup_and_keeps_the_length():
+    """end = outer: the link is longer by the value, its inner pickup stays;
+    end = inner: the inner pickup slides along the link by the value, its
+    length stays; either pushes the upright's end the same way (same toe)."""
+    from suspkit.study.adjust import Adjuster, adjusted_corner
+
+    corner = load_corner("hardpoints/ecoprt_rear.toml")     # toe link on the chassis
+    p = corner.points
+    length0 = np.linalg.norm(p["tie_rod_outer"] - p["tie_rod_inner"])
+    moved = {end: adjusted_corner(corner, [Adjuster("t", "length", "tie_rod", end=end)],
+                                  [1.5])[0] for end in ("inner", "outer")}
+    for end, c in moved.items():
+        q = c.points
+        length = np.linalg.norm(q["tie_rod_outer"] - q["tie_rod_inner"])
+        slid = np.linalg.norm(q["tie_rod_inner"] - p["tie_rod_inner"])
+        assert length == pytest.approx(length0 + (1.5 if end == "outer" else 0.0), abs=1e-9)
+        assert slid == pytest.approx(1.5 if end == "inner" else 0.0, abs=1e-9)
+    assert abs(moved["inner"].static_toe_deg) > 0.05
+    assert moved["inner"].static_toe_deg == pytest.approx(moved["outer"].static_toe_deg,
+                                                          rel=0.05)
+
+
+# -- a five-link upright, built by hand through the linkage's topology types ---------------
+LINKS = {   # link: (inner on the chassis, outer on the upright), mm, left corner
+    "upper_front_link": ([-1580.0, 300.0, 330.0], [-1600.0, 560.0, 360.0]),
+    "upper_rear_link": ([-1760.0, 320.0, 320.0], [-1640.0, 565.0, 355.0]),
+    "lower_front_link": ([-1500.0, 250.0, 150.0], [-1590.0, 610.0, 140.0]),
+    "lower_rear_link": ([-1800.0, 260.0, 140.0], [-1680.0, 615.0, 135.0]),
+    "tie_rod": ([-1850.0, 300.0, 220.0], [-1760.0, 600.0, 220.0]),
+}
+
+
+def five_link_corner():
+    """A corner whose points are the five links' ends and a spring on the
+    upright (a double-wishbone file's wheel, its points replaced)."""
+    from dataclasses import replace
+    base = load_corner("hardpoints/ecoprt_rear.toml")
+    points = {f"{k}_{end}": np.array(v[i]) for k, v in LINKS.items()
+              for i, end in enumerate(("inner", "outer"))}
+    points.update(spring_inner=np.array([-1640.0, 380.0, 520.0]),
+                  spring_outer=np.array([-1640.0, 560.0, 200.0]))
+    points["damper_inner"], points["damper_outer"] = points["spring_inner"], points["spring_outer"]
+    return replace(base, name="five-link", points=points,
+                   wheel_center_mm=np.array([-1640.0, 660.0, 250.0]), steered=False,
+                   attach={"spring_outer": "upright", "damper_outer": "upright"})
+
+
+def five_link_topology(corner) -> Topology:
+    """The upright on a ball joint at the lower rear link's outer end, the
+    other four links closed on it by ball joints: 4 x 2 + 2 + 3 = 13
+    freedoms, 12 loop rows and the travel driver."""
+    p = corner.points
+    joints, loops = [], []
+    for link in LINKS:
+        inner, outer = p[f"{link}_inner"], p[f"{link}_outer"]
+        joints.append(JointSpec(link, CHASSIS, "universal", inner, _link_axes(inner, outer)))
+    joints.append(JointSpec("upright", "lower_rear_link", "spherical", p["lower_rear_link_outer"]))
+    for link in LINKS:
+        if link != "lower_rear_link":
+            loops.append(LoopSpec(f"{link}_outer", link, "upright", p[f"{link}_outer"]))
+    bodies = {name: ("upright" if name.endswith("_outer") else CHASSIS) for name in p}
+    return Topology(joints=joints, loops=loops, point_body=bodies)
+
+
+@pytest.fixture
+def five_link(monkeypatch):
+    """The five-link topology for that corner, everywhere a topology is built."""
+    import suspkit.linkage.solver as solver
+    import suspkit.loads.mechanism as mechanism
+    import suspkit.study.implicit as implicit
+    import suspkit.study.statics_jet as statics_jet
+
+    original = topology_module.build_topology
+    corner = five_link_corner()
+
+    def build(c):
+        return five_link_topology(c) if "lower_rear_link_outer" in c.points else original(c)
+
+    for module in (solver, mechanism, implicit, statics_jet):
+        monkeypatch.setattr(module, "build_topology", build)
+    monkeypatch.setattr(type(corner), "kind", property(lambda self: _FiveLinkKind()))
+    return corner
+
+
+class _FiveLinkKind:
+    """The hand-built corner's point order (the type table has no five-link yet)."""
+
+    required_points = tuple(f"{k}_{e}" for k in LINKS for e in ("inner", "outer"))
+    optional_points = ()
+
+
+def test_five_link_mechanism_reads_the_topology(five_link):
+    mech = Mechanism(five_link)
+    assert {link.body for link in mech.links} == set(LINKS)
+    by_body = mech.link_of
+    assert by_body["lower_rear_link"].loop is None            # the upright hangs on it
+    assert by_body["upper_front_link"].ends == ("upper_front_link_inner",
+                                                "upper_front_link_outer")
+    assert mech.mounts == ()                                  # no arm, no mount: links only
+
+
+def test_five_link_statics_conform(five_link):
+    """The force in each of the five links, every pickup, virtual work."""
+    check_statics(five_link)
+
+
+def test_five_link_compliance_is_symmetric(five_link):
+    check_compliance_symmetry(five_link)
+
+
+def test_five_link_force_derivatives_conform(five_link):
+    check_force_derivatives(five_link, index=(0, 7, 13))
