@@ -39,6 +39,7 @@ from functools import cached_property
 import numpy as np
 
 from suspkit.linkage.topology import CHASSIS, Topology, build_topology
+from suspkit.vector import cross
 
 #: distance (mm) within which a hardpoint is at a joint's location
 AT_MM = 1e-9
@@ -259,7 +260,17 @@ class Mechanism:
 
 # -- forces at the hardpoints (arrays (..., 3) or Jets) -------------------------------
 def _dot(a, b):
+    if type(a) is np.ndarray and a.ndim == 1:
+        return a @ b
     return np.sum(a * b, axis=-1)
+
+
+def _cross(a, b):
+    """a x b: the plain cross product of two (3,) arrays, numpy's for
+    batches and Jets."""
+    if type(a) is np.ndarray and type(b) is np.ndarray and a.ndim == b.ndim == 1:
+        return cross(a, b)
+    return np.cross(a, b)
 
 
 def _column(x):
@@ -268,6 +279,8 @@ def _column(x):
 
 
 def _unit(v):
+    if type(v) is np.ndarray and v.ndim == 1:
+        return v / float(np.sqrt(v @ v))
     return v / np.linalg.norm(v, axis=-1)[..., None]
 
 
@@ -278,7 +291,7 @@ def split_pivots(force_N, moment_Nmm, first_mm, second_mm, share: float):
     shared ``share`` / ``1 - share``. Arrays (..., 3) or Jets; N, N mm, mm."""
     d = first_mm - second_mm
     e = _unit(d)
-    first = (np.cross(moment_Nmm, d) / _dot(d, d)[..., None]
+    first = (_cross(moment_Nmm, d) / _dot(d, d)[..., None]
              + share * _dot(force_N, e)[..., None] * e)
     return first, force_N - first
 
@@ -310,13 +323,13 @@ def pickup_forces(mech: Mechanism, pts: dict, members: dict, lam: list, wrench: 
         at = m.points[0]
         if m.kind == "hinge":
             first, second = m.points
-            m_second = mo + np.cross(p - pts[second], f)
+            m_second = mo + _cross(p - pts[second], f)
             f1, f2 = split_pivots(f, m_second, pts[first], pts[second], share)
             side[first], side[second] = (sign * f1, f1 * 0.0), (sign * f2, f2 * 0.0)
         elif m.kind == "ball":
             side[at] = (sign * f, f * 0.0)
         else:
-            moment = mo + np.cross(p - pts[at], f)
+            moment = mo + _cross(p - pts[at], f)
             if m.kind == "bearing":
                 moment = moment - _dot(moment, m.axis)[..., None] * m.axis
             side[at] = (sign * f, sign * moment)
