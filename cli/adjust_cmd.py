@@ -10,6 +10,7 @@ from pathlib import Path
 import tomli_w
 import typer
 
+from suspkit.adjusters import adjuster_tables
 from suspkit.cli.options import parse_number
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, check_output_file, write_output_file
@@ -111,8 +112,7 @@ def adjust(
             f"{a.name} ({a.kind} at {a.at}) {v:+.6f} mm"
             for a, v in zip(result.adjusters, result.values_mm, strict=True)]
         text = format_hardpoint_toml(data, header)
-        tables = corner.extra.get("adjusters")
-        if tables:
-            text += "\n" + tomli_w.dumps({"adjusters": tables})
+        if corner.adjusters:
+            text += "\n" + tomli_w.dumps({"adjusters": adjuster_tables(corner.adjusters)})
         write_output_file(out, text, option="--out", force=force, inputs=(file,))
         print(f"wrote: {out}")

@@ -1,7 +1,8 @@
 """The ``[adjusters.NAME]`` tables of a hardpoint file: the adjuster kinds,
 where each acts, and the table reader that checks them (at load, by
 :func:`suspkit.hardpoints.corner_from_dict`, so ``validate`` refuses an
-unknown kind). Light: no solver imports. Frame: the left corner file's (ISO,
+unknown kind); the corner holds them typed (``corner.adjusters``). Light:
+below :mod:`suspkit.hardpoints`, no solver imports. Frame: the left corner file's (ISO,
 mm); ``direction`` a unit vector, default outboard +y."""
 
 from __future__ import annotations
@@ -45,6 +46,19 @@ class Adjuster:
     range_mm: tuple[float, float] = DEFAULT_RANGE_MM
     end: str = "outer"
 
+    def to_table(self) -> dict:
+        """The ``[adjusters.NAME]`` table of this adjuster (its file form)."""
+        table = {"kind": self.kind, "at": self.at}
+        if self.direction != (0.0, 1.0, 0.0):
+            table["direction"] = [float(c) for c in self.direction]
+        if self.pitch_mm is not None:
+            table["pitch_mm"] = float(self.pitch_mm)
+        if tuple(self.range_mm) != DEFAULT_RANGE_MM:
+            table["range_mm"] = [float(v) for v in self.range_mm]
+        if self.end != "outer":
+            table["end"] = self.end
+        return table
+
     def turns(self, value_mm: float) -> float | None:
         """Thread turns for ``value_mm`` (None without a pitch)."""
         return None if self.pitch_mm is None else value_mm / self.pitch_mm
@@ -83,9 +97,20 @@ def is_link_name(corner: Corner, at: str) -> bool:
     return f"{at}_inner" in corner.points and f"{at}_outer" in corner.points
 
 
+def adjuster_tables(adjusters) -> dict[str, dict]:
+    """name -> ``[adjusters.NAME]`` table of each adjuster (the file form)."""
+    return {a.name: a.to_table() for a in adjusters}
+
+
 def read_adjusters(corner: Corner) -> tuple[Adjuster, ...]:
-    """The ``[adjusters.NAME]`` tables of the corner's file, checked."""
-    tables = corner.extra.get("adjusters", {})
+    """The corner's adjusters (its file's ``[adjusters.NAME]`` tables,
+    checked when it was read)."""
+    return tuple(corner.adjusters)
+
+
+def read_adjuster_tables(corner: Corner, tables: dict) -> tuple[Adjuster, ...]:
+    """The ``[adjusters.NAME]`` tables of the corner's file, checked against
+    the corner (by :func:`suspkit.hardpoints.corner_from_dict`)."""
     read = Reader(corner.source)
     adjusters = []
     for name, table in tables.items():

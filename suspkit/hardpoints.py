@@ -11,11 +11,13 @@ from __future__ import annotations
 import math
 import re
 import tomllib
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
+from suspkit.adjusters import Adjuster, adjuster_tables, read_adjuster_tables
+from suspkit.compliances import Compliances, read_compliances
 from suspkit.errors import SuspkitInputError
 from suspkit.files import read_text, write_output_file
 from suspkit.plausibility import check_corner
@@ -79,6 +81,9 @@ class Corner:
     ``points`` maps hardpoint names (spec section 2) to (3,) arrays; optional
     damper points are filled from the spring's when absent. ``attach`` maps each
     moving link end to the body it is on. ``side`` is "left" or "right".
+    ``compliances``: the ``[bushings]`` table (:mod:`suspkit.compliances`;
+    None = none given, rigid); ``adjusters``: the ``[adjusters.NAME]``
+    tables (:mod:`suspkit.adjusters`), checked against the corner.
     """
 
     name: str
@@ -93,7 +98,18 @@ class Corner:
     points: dict[str, np.ndarray]
     attach: dict[str, str]
     side: str = "left"
-    extra: dict = field(default_factory=dict)
+    compliances: Compliances | None = None
+    adjusters: tuple[Adjuster, ...] = ()
+
+    @property
+    def extra(self) -> dict:
+        """The typed ``compliances`` and ``adjusters`` as the mapping older
+        callers read (``"compliances"`` only when the file has
+        ``[bushings]``; ``"adjusters"`` as their file tables)."""
+        out: dict = {"adjusters": adjuster_tables(self.adjusters)}
+        if self.compliances is not None:
+            out["compliances"] = self.compliances
+        return out
 
     @property
     def has_arb(self) -> bool:
@@ -288,33 +304,23 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
         read.fail("attach.rod_outer", "the rod's outer end must be on lca, uca or upright")
 
     read.string(data, "notes")
+    kind_ = SUSPENSION_TYPES[kind]
+    compliances = None
+    if "bushings" in data:
+        compliances = read_compliances(read, read.table(data, "bushings"), points,
+                                       steered=steered, has_rocker=kind_.rocker,
+                                       chassis_points=kind_.chassis_points)
     corner = Corner(
         name=read.string(data, "name", default=Path(source).stem), type=kind, source=source,
         steered=steered, wheel_center_mm=center, wheel_radius_mm=radius, wheel_width_mm=width,
         static_camber_deg=angles["static_camber_deg"], static_toe_deg=angles["static_toe_deg"],
-        points=points, attach=attach, extra=_extra(read, data, points, steered, kind),
+        points=points, attach=attach, compliances=compliances,
     )
     _check_geometry(corner)
-    if corner.extra["adjusters"]:
-        from suspkit.adjusters import read_adjusters  # light: no solver
-
-        read_adjusters(corner)      # an unknown kind or place is an error at load
+    tables = read.table(data, "adjusters", required=False)
+    if tables:        # an unknown kind or place is an error at load
+        corner = replace(corner, adjusters=read_adjuster_tables(corner, tables))
     return corner
-
-
-def _extra(read: Reader, data: dict, points: dict, steered: bool, kind: str) -> dict:
-    """The optional ``[bushings]`` table, validated (suspkit.loads.bushings),
-    and the optional ``[adjusters]`` tables as given (checked by
-    suspkit.study.adjust.read_adjusters)."""
-    extra = {"adjusters": read.table(data, "adjusters", required=False)}
-    if "bushings" not in data:
-        return extra
-    from suspkit.loads.bushings import read_compliances
-
-    extra["compliances"] = read_compliances(
-        read, read.table(data, "bushings"), points, steered=steered,
-        has_rocker=kind in ("pushrod", "pullrod"))
-    return extra
 
 
 def _point(read: Reader, value, units: str, key: str) -> np.ndarray:

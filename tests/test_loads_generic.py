@@ -179,3 +179,20 @@ def test_five_link_compliance_is_symmetric(five_link):
 
 def test_five_link_force_derivatives_conform(five_link):
     check_force_derivatives(five_link, index=(0, 7, 13))
+
+
+def test_five_link_loads_figure_draws_every_link(five_link):
+    """The loads drawing finds each link's ends by the templates' naming."""
+    from conformance_loads import LOAD
+
+    from suspkit.linkage import Linkage
+    from suspkit.loads.report import corner_figure
+    from suspkit.loads.statics import Statics
+
+    linkage = Linkage(five_link)
+    state = linkage.solve_path(np.array([0.0]))[0]
+    loads = Statics(linkage).solve(state, LOAD)
+    assert set(LINKS) <= set(loads.members_N)
+    fig = corner_figure(loads, state.points_mm, "five-link")
+    lines = sum(len(ax.lines) for ax in fig.axes)
+    assert lines >= 2 * len(loads.members_N)

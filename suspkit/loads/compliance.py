@@ -166,6 +166,7 @@ def corner_model(corner: Corner, state: State, comp: Compliances,
     p = state.points_mm
     model = ElasticModel(_origins(mech, p))
     b = comp.bushings
+    _check_places(mech, b)
     handles = {name: model.point("upright", p[name]) for name in ("contact", "wheel_center")}
     bodies = point_bodies(corner, mech) if bodies is None else bodies
 
@@ -199,7 +200,7 @@ def corner_model(corner: Corner, state: State, comp: Compliances,
             if CHASSIS == _elastic_body(mech, link.other) != link.other:
                 held_links.append(link)          # on the held bar lever: a force element
             else:
-                member(link.body, link.ends, comp.link_N_per_mm(link.body))
+                member(link.body, link.ends, link_rate(comp, link))
             continue
         if _elastic_body(mech, spec.body) == CHASSIS or spec.parent in mech.link_of:
             continue                             # held, or hanging on a link (its member)
@@ -220,6 +221,32 @@ def corner_model(corner: Corner, state: State, comp: Compliances,
             if preloads.arb_link_N:
                 member(link.body, link.ends, tension=preloads.arb_link_N)
     return model, handles
+
+
+def _check_places(mech: Mechanism, bushings: dict) -> None:
+    """Every bushing sits at a chassis mount or a two-force link's end of
+    the corner's mechanism (one-line input error otherwise)."""
+    places = {q for m in mech.mounts if m.side == "chassis" and m.kind in ("hinge", "ball")
+              for q in m.points} | {e for link in mech.links for e in link.ends}
+    for key in bushings:
+        if key not in places:
+            raise SuspkitInputError(
+                f"is no chassis pivot, top mount or link end of this corner's mechanism "
+                f"(bushings go on {', '.join(sorted(places))})",
+                source=mech.corner.source, key=f"bushings.{key}")
+
+
+def link_rate(comp: Compliances, link) -> float | None:
+    """The axial stiffness (N/mm) of a two-force link with its end bushings:
+    the link's own rate and the axial rates of bushings at its ends in series
+    (a two-force link passes only its axial force, so only they act); None =
+    rigid."""
+    rates = [comp.link_N_per_mm(link.body)] + [
+        comp.bushings[end].axial_N_per_mm for end in link.ends if end in comp.bushings]
+    rates = [k for k in rates if k is not None]
+    if not rates:
+        return None
+    return rates[0] if len(rates) == 1 else 1.0 / sum(1.0 / k for k in rates)
 
 
 def _build_order(top) -> list:
@@ -258,7 +285,7 @@ def _joint(model: ElasticModel, mech: Mechanism, spec, p: dict, b: dict, hinge, 
                   comp.steering_N_per_mm if body == mech.topology.rack_body else None)
     elif spec.kind == "prismatic":
         # the child slides on its parent: no sideways motion, no relative rotation
-        top = mech.point_at(spec.origin_mm, None, (parent, CHASSIS))
+        top = mech.parent_point(spec)
         axis = _unit(p[top] - p[point]) if top is not None else _unit(spec.axes[0])
         normals = [model.direction(parent, n) for n in _normals(axis)]
         on_child = model.point(body, p[point])

@@ -39,6 +39,7 @@ from functools import cached_property
 import numpy as np
 
 from suspkit.linkage.topology import CHASSIS, Topology, build_topology
+from suspkit.loads.results import MEMBER_ENDS
 from suspkit.vector import cross
 
 #: distance (mm) within which a hardpoint is at a joint's location
@@ -98,9 +99,9 @@ def _on_line(p: np.ndarray, origin: np.ndarray, axis: np.ndarray | None) -> bool
 class Mechanism:
     """The loads' reading of ``topology`` built for ``corner`` (module doc).
 
-    ``point_order``: the order of the corner's points that picks a hinge's
-    first pivot (default the type's point list: ``lca_front`` before
-    ``lca_rear``, ``rocker_pivot`` before ``rocker_axis``)."""
+    A hinge's first pivot (the axial share's) is the one its type lists
+    first (``lca_front`` before ``lca_rear``, ``rocker_pivot`` before
+    ``rocker_axis``), else the one its file lists first."""
 
     def __init__(self, corner, topology: Topology | None = None):
         self.corner = corner
@@ -109,8 +110,12 @@ class Mechanism:
         self.body_of = top.point_body
         self.parent = {spec.body: spec.parent for spec in top.joints}
         kind = corner.kind
-        order = [*kind.required_points, *kind.optional_points]
-        self._rank = {name: i for i, name in enumerate(order)}
+        order = [*getattr(kind, "required_points", ()), *getattr(kind, "optional_points", ()),
+                 *corner.points]
+        self._rank: dict[str, int] = {}
+        for name in order:                   # the type's order, then the file's
+            self._rank.setdefault(name, len(self._rank))
+        self._joint_points: dict[tuple[str, str], str | None] = {}
 
     @classmethod
     def of(cls, corner) -> Mechanism:
@@ -188,10 +193,22 @@ class Mechanism:
     def joint_point(self, spec) -> str | None:
         """The hardpoint of a tree joint (module doc): at its origin on its
         parent or its body, else (a slide) its body's point on its axis."""
-        at = self.point_at(spec.origin_mm, None, (spec.parent, spec.body))
-        if at is None and spec.kind == "prismatic":
-            at = self.point_at(spec.origin_mm, spec.axes[0], (spec.body,))
-        return at
+        key = (spec.body, spec.parent)
+        if key not in self._joint_points:
+            at = self.point_at(spec.origin_mm, None, (spec.parent, spec.body))
+            if at is None and spec.kind == "prismatic":
+                at = self.point_at(spec.origin_mm, spec.axes[0], (spec.body,))
+            self._joint_points[key] = at
+        return self._joint_points[key]
+
+    def parent_point(self, spec) -> str | None:
+        """The hardpoint at a joint's origin on its parent or the chassis (a
+        slide's top: a strut's top mount), None when there is none."""
+        key = ("parent", spec.body)
+        if key not in self._joint_points:
+            self._joint_points[key] = self.point_at(spec.origin_mm, None,
+                                                    (spec.parent, CHASSIS))
+        return self._joint_points[key]
 
     def _hinge_points(self, spec, bodies: tuple[str, ...]) -> tuple[str, ...]:
         axis = spec.axes[0]
@@ -334,6 +351,14 @@ def pickup_forces(mech: Mechanism, pts: dict, members: dict, lam: list, wrench: 
                 moment = moment - _dot(moment, m.axis)[..., None] * m.axis
             side[at] = (sign * f, sign * moment)
     return upright, chassis
+
+
+def member_ends(name: str) -> tuple[str, str]:
+    """The two end points of a member named in a result's ``members_N``
+    without its mechanism at hand (a drawing): the shipped links' and force
+    elements' (:data:`suspkit.loads.results.MEMBER_ENDS`), else the
+    templates' naming ``<link>_inner`` / ``<link>_outer``."""
+    return MEMBER_ENDS.get(name) or (f"{name}_inner", f"{name}_outer")
 
 
 def mechanism_of(linkage) -> Mechanism:

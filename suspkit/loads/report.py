@@ -13,7 +13,8 @@ from matplotlib.figure import Figure
 from suspkit.fields import Field, field
 from suspkit.loads.analysis import LoadsAnalysis
 from suspkit.loads.kc import KC_COLUMNS
-from suspkit.loads.results import MEMBER_ENDS, CornerLoads
+from suspkit.loads.mechanism import member_ends
+from suspkit.loads.results import CornerLoads
 from suspkit.report import SummaryRow, data_files_html, png_img_html
 from suspkit.report import report_html as sweep_style_html
 from suspkit.table import SweepTable
@@ -62,7 +63,7 @@ def corner_figure(loads: CornerLoads, points_mm: dict[str, np.ndarray], title: s
                 pa, pb = points_mm[a], points_mm[b]
                 ax.plot([pa[i], pb[i]], [pa[j], pb[j]], color=STRUCTURE, lw=1.5, zorder=1)
         for member, value in loads.members_N.items():
-            a, b = MEMBER_ENDS[member]
+            a, b = member_ends(member)
             pa, pb = points_mm[a], points_mm[b]
             color = TENSION if value > 0 else COMPRESSION
             ax.plot([pa[i], pb[i]], [pa[j], pb[j]], color=color if value else STRUCTURE,

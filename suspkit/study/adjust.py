@@ -108,7 +108,8 @@ def default_adjuster(corner: Corner, column: str) -> Adjuster | None:
     strut's top mount laterally), toe by the tie-rod length; None where the
     corner has neither."""
     mech = Mechanism.of(corner)
-    top = corner.kind.steering_axis[1]       # the steering axis's upper end
+    axis = getattr(corner.kind, "steering_axis", None)
+    top = axis[1] if axis else None           # the steering axis's upper end (physical)
     if column.startswith("camber"):
         if top in loop_points(mech):
             return Adjuster("upper_ball_joint_shim", "shim", top)

@@ -199,7 +199,7 @@ def forward(linkage: Linkage, corner: Corner, q: np.ndarray, dv, tangent,
             r_q = np.einsum("nij,njk->nik", parent.rotation, _quat_matrix(q[:, iq:iq + 4]))
             rotation = np.einsum("nij,njk->nik", r_q, np.eye(3) + _skew(dv[:, iv:iv + 3]))
             omega_j = _rot(r_q, tangent[:, iv:iv + 3])
-        else:  # universal
+        elif spec.kind == "universal":
             a1, a2 = spec.axes
             r1 = _rotation(a1, q[:, iq] + dv[:, iv])
             r2 = _rotation(a2, q[:, iq + 1] + dv[:, iv + 1])
@@ -207,6 +207,9 @@ def forward(linkage: Linkage, corner: Corner, q: np.ndarray, dv, tangent,
             rate = (a1 * tangent[:, iv][:, None]
                     + _rot(r1, a2) * tangent[:, iv + 1][:, None])
             omega_j = _rot(parent.rotation, rate)
+        else:
+            raise NotImplementedError(f"the Jet kinematics have no {spec.kind!r} joint "
+                                      f"({spec.body} on {spec.parent})")
         if omega_j is None:
             omega, v0 = parent.omega, parent.v0 + v_slide
         else:
