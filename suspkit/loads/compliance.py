@@ -114,39 +114,88 @@ def _elastic_body(mech: Mechanism, body: str) -> str:
 def point_bodies(corner: Corner, mech: Mechanism | None = None) -> dict[str, str]:
     """Each point of ``corner`` -> the body of the elastic model it sits on
     (or the chassis)."""
-    mech = Mechanism.of(corner) if mech is None else mech
-    return {name: _elastic_body(mech, body) for name, body in mech.body_of.items()}
+    return dict(_plan(Mechanism.of(corner) if mech is None else mech).bodies)
 
 
-def _origins(mech: Mechanism, p: dict) -> dict[str, np.ndarray]:
-    """The elastic bodies and their reference origins (mm): the upright's at
-    the wheel center; an arm hinged on the chassis that meets the upright at
-    the centroid of its pivots and those ball joints; any other body at its
-    joint."""
-    meets = {}
-    for spec in mech.topology.joints:
+@dataclass(frozen=True)
+class _Plan:
+    """What the elastic model of a mechanism is made of, read once from its
+    topology: ``origins`` (body, rule, points: the upright at the wheel
+    center, an arm at the centroid of ``points``, another body at its joint's
+    point or ``origin``), the build ``steps`` (``member`` / ``held`` link,
+    ``joint`` spec, ``ball`` loop), the ``places`` a bushing may take and the
+    elastic body of each point."""
+
+    origins: tuple
+    steps: tuple
+    places: frozenset
+    bodies: dict
+
+
+def _plan(mech: Mechanism) -> _Plan:
+    plan = getattr(mech, "_elastic_plan", None)
+    if plan is not None:
+        return plan
+    top = mech.topology
+    meets: dict[str, list[str]] = {}
+    for spec in top.joints:
         if spec.body == "upright" and spec.parent != CHASSIS:
             meets.setdefault(spec.parent, []).append(mech.joint_point(spec))
-    for _, point, _ in mech.upright_balls:
-        lp = next(lp for lp in mech.topology.loops if lp.point == point)
+    for k, point, _ in mech.upright_balls:
+        lp = top.loops[k]
         meets.setdefault(lp.body_a if lp.body_b == "upright" else lp.body_b, []).append(point)
     hinges = {m.body: m.points for m in mech.mounts if m.kind == "hinge" and m.side == "chassis"}
-    origins = {}
-    for spec in mech.topology.joints:
+    origins = []
+    for spec in top.joints:
         body = spec.body
         if body in mech.link_of or _elastic_body(mech, body) == CHASSIS:
             continue
         if body == "upright":
-            origins[body] = p["wheel_center"]
+            origins.append((body, "point", ("wheel_center",)))
         elif body in hinges and meets.get(body):
-            at = [*hinges[body], *meets[body]]
+            origins.append((body, "mean", (*hinges[body], *meets[body])))
+        elif mech.joint_point(spec) is not None:
+            origins.append((body, "point", (mech.joint_point(spec),)))
+        else:
+            origins.append((body, "origin", spec.origin_mm))
+    slides = {spec.parent: spec for spec in top.joints if spec.kind == "prismatic"}
+    steps = []
+    for spec in _build_order(top):
+        link = mech.link_of.get(spec.body)
+        if link is not None:
+            held = CHASSIS == _elastic_body(mech, link.other) != link.other
+            steps.append(("held" if held else "member", link))   # held: on the bar's lever
+            continue
+        if _elastic_body(mech, spec.body) == CHASSIS or spec.parent in mech.link_of:
+            continue                             # held, or hanging on a link (its member)
+        mount = next((m for m in mech.mounts if m.body == spec.body), None)
+        steps.append(("joint", (spec, mount, mech.joint_point(spec), slides.get(spec.body))))
+        for lp in top.loops:
+            if spec.body == lp.body_a and lp.body_b not in mech.link_of:
+                steps.append(("ball", lp))
+    places = frozenset({q for m in mech.mounts if m.side == "chassis"
+                        and m.kind in ("hinge", "ball") for q in m.points}
+                       | {e for link in mech.links for e in link.ends})
+    bodies = {name: _elastic_body(mech, body) for name, body in mech.body_of.items()}
+    plan = _Plan(tuple(origins), tuple(steps), places, bodies)
+    mech._elastic_plan = plan
+    return plan
+
+
+def _origins(plan: _Plan, p: dict) -> dict[str, np.ndarray]:
+    """The elastic bodies and their reference origins (mm) at the state's
+    points ``p`` (:class:`_Plan`)."""
+    origins = {}
+    for body, rule, at in plan.origins:
+        if rule == "origin":
+            origins[body] = at
+        elif rule == "point":
+            origins[body] = p[at[0]]
+        else:
             total = p[at[0]]
             for name in at[1:]:
                 total = total + p[name]
             origins[body] = total / float(len(at))
-        else:
-            origins[body] = spec.origin_mm if mech.joint_point(spec) is None \
-                else p[mech.joint_point(spec)]
     return origins
 
 
@@ -162,13 +211,13 @@ def corner_model(corner: Corner, state: State, comp: Compliances,
     and ``wheel_center``. ``bodies``: :func:`point_bodies` of the corner,
     when the caller has it."""
     mech = Mechanism.of(corner) if mech is None else mech
-    top = mech.topology
+    plan = _plan(mech)
     p = state.points_mm
-    model = ElasticModel(_origins(mech, p))
+    model = ElasticModel(_origins(plan, p))
     b = comp.bushings
-    _check_places(mech, b)
+    _check_places(mech, plan, b)
     handles = {name: model.point("upright", p[name]) for name in ("contact", "wheel_center")}
-    bodies = point_bodies(corner, mech) if bodies is None else bodies
+    bodies = plan.bodies if bodies is None else bodies
 
     def hinge(body: str, first: str, second: str) -> None:
         axis = _unit(p[first] - p[second])
@@ -191,24 +240,13 @@ def corner_model(corner: Corner, state: State, comp: Compliances,
         else:
             model.add(f"member:{name}", Distance(*handles_), 0.0, preload=tension)
 
-    slides = {spec.parent: spec for spec in top.joints if spec.kind == "prismatic"}
-    loops = {lp.point: lp for lp in top.loops}
-    held_links = []
-    for spec in _build_order(top):
-        link = mech.link_of.get(spec.body)
-        if link is not None:
-            if CHASSIS == _elastic_body(mech, link.other) != link.other:
-                held_links.append(link)          # on the held bar lever: a force element
-            else:
-                member(link.body, link.ends, link_rate(comp, link))
-            continue
-        if _elastic_body(mech, spec.body) == CHASSIS or spec.parent in mech.link_of:
-            continue                             # held, or hanging on a link (its member)
-        _joint(model, mech, spec, p, b, hinge, ball, slides, comp)
-        for point in [lp.point for lp in top.loops if spec.body == lp.body_a
-                      and lp.body_b not in mech.link_of]:
-            lp = loops[point]
-            ball(point, lp.body_a, lp.body_b)
+    for step, what in plan.steps:
+        if step == "member":
+            member(what.body, what.ends, link_rate(comp, what))
+        elif step == "joint":
+            _joint(model, mech, what, p, b, hinge, ball, comp)
+        elif step == "ball":
+            ball(what.point, what.body_a, what.body_b)
     # the rig holds the wheel center's height
     model.add("rig", Affine([handles["wheel_center"]], np.array([[[0.0, 0.0, 1.0]]])))
     if load is not None:
@@ -217,22 +255,21 @@ def corner_model(corner: Corner, state: State, comp: Compliances,
         model.load("load", "upright", force, p["contact"], moment)
         if preloads.spring_N:
             member("spring", mech.members["spring"], tension=preloads.spring_N)
-        for link in held_links:
-            if preloads.arb_link_N:
-                member(link.body, link.ends, tension=preloads.arb_link_N)
+        if preloads.arb_link_N:
+            for step, link in plan.steps:
+                if step == "held":
+                    member(link.body, link.ends, tension=preloads.arb_link_N)
     return model, handles
 
 
-def _check_places(mech: Mechanism, bushings: dict) -> None:
+def _check_places(mech: Mechanism, plan: _Plan, bushings: dict) -> None:
     """Every bushing sits at a chassis mount or a two-force link's end of
     the corner's mechanism (one-line input error otherwise)."""
-    places = {q for m in mech.mounts if m.side == "chassis" and m.kind in ("hinge", "ball")
-              for q in m.points} | {e for link in mech.links for e in link.ends}
     for key in bushings:
-        if key not in places:
+        if key not in plan.places:
             raise SuspkitInputError(
                 f"is no chassis pivot, top mount or link end of this corner's mechanism "
-                f"(bushings go on {', '.join(sorted(places))})",
+                f"(bushings go on {', '.join(sorted(plan.places))})",
                 source=mech.corner.source, key=f"bushings.{key}")
 
 
@@ -258,18 +295,18 @@ def _build_order(top) -> list:
     return joints[:at] + [upright] + joints[at:]
 
 
-def _joint(model: ElasticModel, mech: Mechanism, spec, p: dict, b: dict, hinge, ball,
-           slides: dict, comp: Compliances) -> None:
-    """The elements of one tree joint of the topology (not a link's): a hinge
-    or bearing, a ball, a slide; to the chassis through its bushings."""
+def _joint(model: ElasticModel, mech: Mechanism, step: tuple, p: dict, b: dict, hinge, ball,
+           comp: Compliances) -> None:
+    """The elements of one tree joint of the topology (not a link's): a hinge,
+    a ball, a slide; to the chassis through its bushings. ``step``: (joint
+    spec, its mount, its point, the slide below it)."""
+    spec, mount, point, slide = step
     body, parent = spec.body, spec.parent
-    mount = next((m for m in mech.mounts if m.body == body), None)
-    point = mech.joint_point(spec)
     if spec.kind == "revolute" and mount is not None and mount.kind == "hinge" \
             and parent == CHASSIS:
         hinge(body, *mount.points)
     elif spec.kind == "spherical" and parent == CHASSIS:
-        slide = slides.get(body)        # a strut's top mount: the strut axis at the state
+        # a strut's top mount: the strut axis at the state
         axis = _unit(p[point] - p[mech.joint_point(slide)]) if slide is not None \
             else np.array([0.0, 0.0, 1.0])
         add_bushing(model, body, point, p[point], axis, b.get(point))

@@ -291,8 +291,8 @@ def _cross(a, b):
 
 
 def _column(x):
-    """x[..., None] of a number, an array or a Jet."""
-    return x[..., None] if getattr(x, "ndim", 0) else np.asarray(x)[..., None]
+    """x[..., None] of an array or a Jet (N,) (a number as it is: it broadcasts)."""
+    return x[..., None] if getattr(x, "ndim", 0) else x
 
 
 def _unit(v):
@@ -308,8 +308,8 @@ def split_pivots(force_N, moment_Nmm, first_mm, second_mm, share: float):
     shared ``share`` / ``1 - share``. Arrays (..., 3) or Jets; N, N mm, mm."""
     d = first_mm - second_mm
     e = _unit(d)
-    first = (_cross(moment_Nmm, d) / _dot(d, d)[..., None]
-             + share * _dot(force_N, e)[..., None] * e)
+    first = (_cross(moment_Nmm, d) / _column(_dot(d, d))
+             + share * _column(_dot(force_N, e)) * e)
     return first, force_N - first
 
 
@@ -323,16 +323,18 @@ def pickup_forces(mech: Mechanism, pts: dict, members: dict, lam: list, wrench: 
     parent on the body). The first pivot of a hinge takes ``share`` of its
     axial force. Vectors (..., 3), numbers or Jets; ISO frame."""
     upright, chassis = {}, {}
+    sides = {"upright": upright, CHASSIS: chassis}
+    zero = lam[0] * 0.0 if lam else 0.0 * pts["wheel_center"]
     for name, value in members.items():
         a, b = mech.members[name]
-        u = _unit(pts[b] - pts[a])
+        u = None
         for end, sign in ((a, 1.0), (b, -1.0)):
-            where = {"upright": upright, CHASSIS: chassis}.get(mech.body_of.get(end))
+            where = sides.get(mech.body_of.get(end))
             if where is not None:
-                f = sign * _column(value) * u
-                where[end] = (f, f * 0.0)
+                u = _unit(pts[b] - pts[a]) if u is None else u
+                where[end] = (sign * _column(value) * u, zero)
     for k, point, sign in mech.upright_balls:
-        upright[point] = (sign * lam[k], lam[k] * 0.0)
+        upright[point] = (sign * lam[k], zero)
     for m in mech.mounts:
         f, mo, p = wrench[m.body]
         side = chassis if m.side == "chassis" else upright
@@ -342,13 +344,13 @@ def pickup_forces(mech: Mechanism, pts: dict, members: dict, lam: list, wrench: 
             first, second = m.points
             m_second = mo + _cross(p - pts[second], f)
             f1, f2 = split_pivots(f, m_second, pts[first], pts[second], share)
-            side[first], side[second] = (sign * f1, f1 * 0.0), (sign * f2, f2 * 0.0)
+            side[first], side[second] = (sign * f1, zero), (sign * f2, zero)
         elif m.kind == "ball":
-            side[at] = (sign * f, f * 0.0)
+            side[at] = (sign * f, zero)
         else:
             moment = mo + _cross(p - pts[at], f)
             if m.kind == "bearing":
-                moment = moment - _dot(moment, m.axis)[..., None] * m.axis
+                moment = moment - _column(_dot(moment, m.axis)) * m.axis
             side[at] = (sign * f, sign * moment)
     return upright, chassis
 

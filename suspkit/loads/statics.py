@@ -186,8 +186,7 @@ class Statics:
         upright, chassis = pickup_forces(mech, pts, members, list(lam), joints, self.share)
 
         def jf(forces: dict) -> dict[str, JointForce]:
-            return {point: JointForce(point, pts[point].copy(), np.asarray(f, dtype=float),
-                                      np.asarray(m, dtype=float) / 1000.0)
+            return {point: JointForce(point, pts[point].copy(), f, m / 1000.0)
                     for point, (f, m) in forces.items()}
 
         return members, jf(upright), jf(chassis)
