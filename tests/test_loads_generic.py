@@ -196,3 +196,22 @@ def test_five_link_loads_figure_draws_every_link(five_link):
     fig = corner_figure(loads, state.points_mm, "five-link")
     lines = sum(len(ax.lines) for ax in fig.axes)
     assert lines >= 2 * len(loads.members_N)
+
+
+def test_jet_kinematics_refuse_a_joint_kind_they_do_not_know(monkeypatch):
+    """A joint kind the Jet forward kinematics do not mirror is named, not
+    silently taken for a universal joint."""
+    from dataclasses import replace
+
+    import suspkit.study.implicit as implicit
+    from suspkit.linkage import Linkage
+
+    corner = load_corner("hardpoints/ecoprt_front.toml")
+    linkage = Linkage(corner)
+    motion = linkage.solve_path(np.array([0.0]))
+    top = topology_module.build_topology(corner)
+    odd = replace(top, joints=[replace(j, kind="cylindrical") if j.body == "tie_rod" else j
+                               for j in top.joints])
+    monkeypatch.setattr(implicit, "build_topology", lambda c: odd)
+    with pytest.raises(NotImplementedError, match="no 'cylindrical' joint"):
+        implicit.jet_motion(linkage, motion, implicit.jet_corner(corner))
