@@ -43,7 +43,9 @@ MAX_RATE = 1e9
 
 @dataclass(frozen=True)
 class Bushing:
-    """One chassis-mount bushing in its pivot-axis frame (N/mm, N m/deg)."""
+    """One bushing (N/mm, N m/deg): at a chassis mount in its pivot-axis
+    frame, at a two-force link's end in the link's (only the axial rate acts
+    there; module doc)."""
 
     radial_N_per_mm: float
     axial_N_per_mm: float
