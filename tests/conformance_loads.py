@@ -79,10 +79,14 @@ def check_statics(corner, travel=TRAVEL, load: WheelLoad = LOAD) -> None:
 
 
 def uniform_compliances(corner, radial=4000.0, axial=900.0, link=25000.0) -> Compliances:
-    """Bushings of the given rates at every chassis hinge and ball mount of
-    the corner's mechanism, every two-force link elastic (``link`` N/mm)."""
+    """Bushings of the given rates at every chassis mount of the corner's
+    mechanism (hinges, balls, arms on a universal joint; not the rack's
+    guide or the bar's held lever), every two-force link elastic (``link``
+    N/mm)."""
     mech = mechanism_of(Linkage(corner))
-    points = [q for m in mech.mounts if m.side == "chassis" and m.kind in ("hinge", "ball")
+    top = mech.topology
+    points = [q for m in mech.mounts if m.side == "chassis" and (
+              m.kind in ("hinge", "ball") or m.body not in (top.rack_body, top.arb_body))
               for q in m.points]
     return Compliances({q: Bushing(radial, axial, 0.5, 2.0) for q in points},
                        link_rates_N_per_mm={link_.body: link for link_ in mech.links},

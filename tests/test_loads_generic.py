@@ -114,7 +114,7 @@ def five_link_corner():
                    attach={"spring_outer": "upright", "damper_outer": "upright"})
 
 
-def five_link_topology(corner) -> Topology:
+def five_link_topology(corner, spring_link: str | None = None) -> Topology:
     """The upright on a ball joint at the lower rear link's outer end, the
     other four links closed on it by ball joints: 4 x 2 + 2 + 3 = 13
     freedoms, 12 loop rows and the travel driver."""
@@ -128,6 +128,8 @@ def five_link_topology(corner) -> Topology:
         if link != "lower_rear_link":
             loops.append(LoopSpec(f"{link}_outer", link, "upright", p[f"{link}_outer"]))
     bodies = {name: ("upright" if name.endswith("_outer") else CHASSIS) for name in p}
+    if spring_link is not None:          # the spring on a link: that link is an arm
+        bodies["spring_outer"] = bodies["damper_outer"] = spring_link
     return Topology(joints=joints, loops=loops, point_body=bodies)
 
 
@@ -143,7 +145,12 @@ def five_link(monkeypatch):
     corner = five_link_corner()
 
     def build(c):
-        return five_link_topology(c) if "lower_rear_link_outer" in c.points else original(c)
+        if "lower_rear_link_outer" in c.points:
+            return five_link_topology(c, c.attach.get("spring_outer")
+                                      if c.attach.get("spring_outer") in LINKS else None)
+        if "arm_pivot_inner" in c.points:
+            return trailing_arm_topology(c)
+        return original(c)
 
     for module in (solver, mechanism, implicit, statics_jet):
         monkeypatch.setattr(module, "build_topology", build)
@@ -215,3 +222,95 @@ def test_jet_kinematics_refuse_a_joint_kind_they_do_not_know(monkeypatch):
     monkeypatch.setattr(implicit, "build_topology", lambda c: odd)
     with pytest.raises(NotImplementedError, match="no 'cylindrical' joint"):
         implicit.jet_motion(linkage, motion, implicit.jet_corner(corner))
+
+
+def test_five_link_with_the_spring_on_a_link(five_link):
+    """A link that carries the spring is an arm (universal joint, spin held):
+    four two-force links, the arm's inner pickup a wrench; statics, K&C and
+    Jet forces conform."""
+    from dataclasses import replace
+
+    p = dict(five_link.points)
+    inner, outer = p["lower_front_link_inner"], p["lower_front_link_outer"]
+    p["spring_outer"] = p["damper_outer"] = inner + 0.7 * (outer - inner)
+    corner = replace(five_link, points=p, attach={"spring_outer": "lower_front_link",
+                                                  "damper_outer": "lower_front_link"})
+    mech = Mechanism(corner)
+    assert "lower_front_link" not in mech.link_of and len(mech.links) == 4
+    assert any(m.body == "lower_front_link" and m.side == "chassis" for m in mech.mounts)
+    check_statics(corner)
+    check_compliance_symmetry(corner)
+    check_force_derivatives(corner, index=(0, 7))
+
+
+# -- a trailing arm with a toe link, built by hand ------------------------------------
+def trailing_arm_corner():
+    """An arm on two chassis pivots (semi-trailing: the axis swept and
+    inclined), the upright hinged to it about a toe-hinge line, a toe link
+    from the chassis to the upright, the spring on the arm."""
+    from dataclasses import replace
+    base = load_corner("hardpoints/ecoprt_rear.toml")
+    points = {name: np.array(v) for name, v in {
+        "arm_pivot_inner": [-1300.0, 200.0, 260.0], "arm_pivot_outer": [-1350.0, 480.0, 250.0],
+        "toe_hinge_lower": [-1600.0, 600.0, 150.0], "toe_hinge_upper": [-1610.0, 595.0, 350.0],
+        "tie_rod_inner": [-1750.0, 350.0, 250.0], "tie_rod_outer": [-1760.0, 610.0, 260.0],
+        "spring_inner": [-1580.0, 450.0, 560.0], "spring_outer": [-1580.0, 500.0, 180.0],
+    }.items()}
+    points["damper_inner"], points["damper_outer"] = points["spring_inner"], points["spring_outer"]
+    return replace(base, name="trailing arm", points=points, steered=False,
+                   wheel_center_mm=np.array([-1640.0, 700.0, 280.0]),
+                   attach={"spring_outer": "arm", "damper_outer": "arm"})
+
+
+def trailing_arm_topology(corner) -> Topology:
+    """arm: revolute on the chassis (1); upright: revolute on the arm about
+    the toe hinge (1); toe link: universal on the chassis (2); its ball at
+    the upright (3 rows) and the travel driver: 4 = 4."""
+    p = corner.points
+    axis = (p["arm_pivot_outer"] - p["arm_pivot_inner"])
+    hinge = (p["toe_hinge_upper"] - p["toe_hinge_lower"])
+    joints = [
+        JointSpec("arm", CHASSIS, "revolute", p["arm_pivot_inner"],
+                  (axis / np.linalg.norm(axis),)),
+        JointSpec("upright", "arm", "revolute", p["toe_hinge_lower"],
+                  (hinge / np.linalg.norm(hinge),)),
+        JointSpec("tie_rod", CHASSIS, "universal", p["tie_rod_inner"],
+                  _link_axes(p["tie_rod_inner"], p["tie_rod_outer"])),
+    ]
+    loops = [LoopSpec("tie_rod_outer", "tie_rod", "upright", p["tie_rod_outer"])]
+    bodies = {name: CHASSIS for name in p}
+    bodies.update(toe_hinge_lower="arm", toe_hinge_upper="arm", spring_outer="arm",
+                  damper_outer="arm", tie_rod_outer="upright")
+    return Topology(joints=joints, loops=loops, point_body=bodies)
+
+
+@pytest.fixture
+def trailing_arm(five_link, monkeypatch):
+    """The trailing-arm topology for its corner (the five-link fixture's
+    builder serves both)."""
+    corner = trailing_arm_corner()
+    monkeypatch.setattr(type(corner), "kind", property(lambda self: _NoKind()))
+    return corner
+
+
+class _NoKind:
+    """A hand-built corner without a type table entry: the file's point order."""
+
+    required_points = ()
+    optional_points = ()
+
+
+def test_trailing_arm_mechanism_reads_the_topology(trailing_arm):
+    mech = Mechanism(trailing_arm)
+    assert [link.body for link in mech.links] == ["tie_rod"]
+    kinds = {(m.body, m.side): (m.kind, m.points) for m in mech.mounts}
+    assert kinds[("arm", "chassis")] == ("hinge", ("arm_pivot_inner", "arm_pivot_outer"))
+    assert kinds[("upright", "upright")] == ("hinge", ("toe_hinge_lower", "toe_hinge_upper"))
+
+
+def test_trailing_arm_statics_and_compliance_conform(trailing_arm):
+    """Both pivot bushings of the arm and the toe link's rate; the upright
+    hinged on the arm in the elastic model."""
+    check_statics(trailing_arm)
+    check_compliance_symmetry(trailing_arm)
+    check_force_derivatives(trailing_arm, index=(1, 4))

@@ -174,7 +174,7 @@ def _plan(mech: Mechanism) -> _Plan:
             if spec.body == lp.body_a and lp.body_b not in mech.link_of:
                 steps.append(("ball", lp))
     places = frozenset({q for m in mech.mounts if m.side == "chassis"
-                        and m.kind in ("hinge", "ball") for q in m.points}
+                        and _elastic_body(mech, m.body) != CHASSIS for q in m.points}
                        | {e for link in mech.links for e in link.ends})
     bodies = {name: _elastic_body(mech, body) for name, body in mech.body_of.items()}
     plan = _Plan(tuple(origins), tuple(steps), places, bodies)
@@ -312,6 +312,24 @@ def _joint(model: ElasticModel, mech: Mechanism, step: tuple, p: dict, b: dict, 
         add_bushing(model, body, point, p[point], axis, b.get(point))
     elif spec.kind == "spherical":
         ball(point, parent, body)
+    elif spec.kind == "revolute" and mount is not None and mount.kind == "hinge":
+        # a hinge between two moving bodies (an upright on a trailing arm): the
+        # first point pinned, the second held on the axis (rigid)
+        first, second = mount.points
+        axis = _unit(p[first] - p[second])
+        ball(first, parent, body)
+        rows = _normals(axis)
+        A = np.zeros((2, 2, 3))
+        A[:, 0], A[:, 1] = rows, -rows
+        model.add(f"ball:{second}", Affine([model.point(parent, p[second]),
+                                            model.point(body, p[second])], A))
+    elif spec.kind == "universal" and parent == CHASSIS:
+        # an arm that is a link carrying a spring, damper or bar end: its inner
+        # end a ball (or bushing, in the link's frame), its spin about the link
+        # held (the universal joint)
+        axis = _unit(p[mech.far_point(spec)] - p[point])
+        add_bushing(model, body, point, p[point], axis, b.get(point))
+        model.add(f"pivot:{point}~spin", model.rotation_rows(body, axis))
     elif spec.kind == "prismatic" and parent == CHASSIS:
         # a guide (rigid), its travel held by what drives it (the steering system)
         axis = spec.axes[0]

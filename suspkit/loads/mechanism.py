@@ -201,6 +201,16 @@ class Mechanism:
             self._joint_points[key] = at
         return self._joint_points[key]
 
+    def far_point(self, spec) -> str | None:
+        """The hardpoint where the body of joint ``spec`` meets another body
+        away from its joint: a loop closure's point or a child's joint point
+        (the outer end of an arm that is a link)."""
+        for lp in self.topology.loops:
+            if spec.body in (lp.body_a, lp.body_b):
+                return lp.point
+        child = next((s for s in self.topology.joints if s.parent == spec.body), None)
+        return None if child is None else self.joint_point(child)
+
     def parent_point(self, spec) -> str | None:
         """The hardpoint at a joint's origin on its parent or the chassis (a
         slide's top: a strut's top mount), None when there is none."""
