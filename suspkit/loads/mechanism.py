@@ -172,6 +172,17 @@ class Mechanism:
         return out
 
     @cached_property
+    def member_sides(self) -> dict[str, tuple[tuple[str, str | None], ...]]:
+        """member -> ((end, side), (end, side)): ``upright`` or ``chassis``
+        where the end is on one of them, else None."""
+        def side(end: str) -> str | None:
+            body = self.body_of.get(end)
+            return body if body in ("upright", CHASSIS) else None
+
+        return {name: tuple((end, side(end)) for end in ends)
+                for name, ends in self.members.items()}
+
+    @cached_property
     def member_ends(self) -> set[str]:
         return {p for ends in self.members.values() for p in ends}
 
@@ -336,13 +347,14 @@ def pickup_forces(mech: Mechanism, pts: dict, members: dict, lam: list, wrench: 
     sides = {"upright": upright, CHASSIS: chassis}
     zero = lam[0] * 0.0 if lam else 0.0 * pts["wheel_center"]
     for name, value in members.items():
-        a, b = mech.members[name]
-        u = None
-        for end, sign in ((a, 1.0), (b, -1.0)):
-            where = sides.get(mech.body_of.get(end))
-            if where is not None:
-                u = _unit(pts[b] - pts[a]) if u is None else u
-                where[end] = (sign * _column(value) * u, zero)
+        (a, side_a), (b, side_b) = mech.member_sides[name]
+        if side_a is None and side_b is None:
+            continue
+        along = _column(value) * _unit(pts[b] - pts[a])
+        if side_a is not None:
+            sides[side_a][a] = (along, zero)
+        if side_b is not None:
+            sides[side_b][b] = (-along, zero)
     for k, point, sign in mech.upright_balls:
         upright[point] = (sign * lam[k], zero)
     for m in mech.mounts:

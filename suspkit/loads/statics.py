@@ -83,6 +83,7 @@ class Statics:
         self.mechanism = mechanism_of(linkage)
         #: the two-force members (links, spring, damper; + = tension)
         self.members = list(self.mechanism.members)
+        self._member_links = [(m, self.mechanism.link_of.get(m)) for m in self.members]
 
     # -- Jacobians at the state set by _kinematics -------------------------
     def _point_jacobian(self, body: str, p: np.ndarray) -> np.ndarray:
@@ -177,12 +178,11 @@ class Statics:
         forces and the joint wrenches (:func:`~suspkit.loads.mechanism.pickup_forces`)."""
         pts, mech = state.points_mm, self.mechanism
         members: dict[str, float] = {}
-        for name in self.members:
-            link = mech.link_of.get(name)
+        for name, link in self._member_links:
             if link is None:           # a force element: the spring, the damper at rest
                 members[name] = tension if name == "spring" else 0.0
-                continue
-            members[name] = float(mech.link_force(link, pts, lam, joints))
+            else:
+                members[name] = float(mech.link_force(link, pts, lam, joints))
         upright, chassis = pickup_forces(mech, pts, members, list(lam), joints, self.share)
 
         def jf(forces: dict) -> dict[str, JointForce]:
