@@ -4,12 +4,14 @@ statics' forces to scale."""
 
 import numpy as np
 import pytest
+from test_conformance import corner_files
 
 from suspkit.hardpoints import load_corner
 from suspkit.linkage import Linkage
 from suspkit.loads.arrows import force_arrows
 from suspkit.loads.cases import vehicle_case_loads
 from suspkit.loads.load import WheelLoad
+from suspkit.loads.results import member_ends
 from suspkit.loads.statics import Statics
 from suspkit.vehicle import load_vehicle
 
@@ -28,6 +30,23 @@ def test_force_arrows_are_the_forces_to_scale():
     rod = arrows.names.index("rod.0")
     assert tuple(arrows.colors[rod]) == (36, 113, 163)        # the push rod is compressed
     assert "damper.0" not in arrows.names                     # carries nothing
+
+
+@pytest.mark.parametrize("path", corner_files(), ids=lambda p: p.stem)
+def test_every_member_of_every_shipped_corner_is_drawn_between_its_ends(path):
+    """Members are found by name for any template (a multilink's links are
+    ``<link>_inner`` / ``<link>_outer``), not from a table of the first types."""
+    corner = load_corner(path)
+    linkage = Linkage(corner)
+    state = linkage.solve_path(5.0)[0]
+    loads = Statics(linkage).solve(state, WheelLoad(fx_N=-800.0, fy_N=1500.0, fz_N=3000.0))
+    arrows = force_arrows(loads, state.points_mm, 0.05)
+    drawn = {name for name, value in loads.members_N.items() if value != 0.0}
+    assert drawn and drawn <= {n.rsplit(".", 1)[0] for n in arrows.names}
+    for name in drawn:
+        a, b = member_ends(name)
+        segment = arrows.segments_mm[arrows.names.index(f"{name}.0")]
+        np.testing.assert_allclose(segment, [state.points_mm[a], state.points_mm[b]])
 
 
 @pytest.fixture

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from suspkit.loads.results import MEMBER_ENDS, MemberForces
+from suspkit.loads.results import MemberForces, member_ends
 
 TENSION_RGB = (192, 57, 43)
 COMPRESSION_RGB = (36, 113, 163)
@@ -60,7 +60,7 @@ def force_arrows(loads: MemberForces, points_mm: dict[str, np.ndarray],
     for member, value in loads.members_N.items():
         if value == 0.0:
             continue
-        a, b = MEMBER_ENDS[member]
+        a, b = member_ends(member)
         add(member, [np.array([points_mm[a], points_mm[b]])],
             TENSION_RGB if value > 0.0 else COMPRESSION_RGB)
     for point, jf in loads.chassis_pickups.items():

@@ -39,7 +39,6 @@ from functools import cached_property
 import numpy as np
 
 from suspkit.linkage.topology import CHASSIS, Topology, build_topology
-from suspkit.loads.results import MEMBER_ENDS
 from suspkit.vector import cross
 
 #: distance (mm) within which a hardpoint is at a joint's location
@@ -375,14 +374,6 @@ def pickup_forces(mech: Mechanism, pts: dict, members: dict, lam: list, wrench: 
                 moment = moment - _column(_dot(moment, m.axis)) * m.axis
             side[at] = (sign * f, sign * moment)
     return upright, chassis
-
-
-def member_ends(name: str) -> tuple[str, str]:
-    """The two end points of a member named in a result's ``members_N``
-    without its mechanism at hand (a drawing): the shipped links' and force
-    elements' (:data:`suspkit.loads.results.MEMBER_ENDS`), else the
-    templates' naming ``<link>_inner`` / ``<link>_outer``."""
-    return MEMBER_ENDS.get(name) or (f"{name}_inner", f"{name}_outer")
 
 
 def mechanism_of(linkage) -> Mechanism:

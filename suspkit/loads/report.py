@@ -13,8 +13,7 @@ from matplotlib.figure import Figure
 from suspkit.fields import Field, field
 from suspkit.loads.analysis import LoadsAnalysis
 from suspkit.loads.kc import KC_COLUMNS
-from suspkit.loads.mechanism import member_ends
-from suspkit.loads.results import CornerLoads
+from suspkit.loads.results import CornerLoads, member_ends
 from suspkit.report import SummaryRow, data_files_html, png_img_html
 from suspkit.report import report_html as sweep_style_html
 from suspkit.table import SweepTable

@@ -51,6 +51,14 @@ class JointForce:
         return float(np.linalg.norm(self.force_N))
 
 
+def member_ends(name: str) -> tuple[str, str]:
+    """The two end points of a member named in a result's ``members_N``
+    without its mechanism at hand (a drawing): the shipped links' and force
+    elements' (:data:`MEMBER_ENDS`), else the templates' naming
+    ``<link>_inner`` / ``<link>_outer`` (a multilink's links)."""
+    return MEMBER_ENDS.get(name) or (f"{name}_inner", f"{name}_outer")
+
+
 def member_end_forces(members_N: dict[str, float], points_mm: dict[str, np.ndarray],
                       body_of: dict[str, str]) -> tuple[dict, dict]:
     """(upright joints, chassis pickups): the force of each member (+ = tension,
@@ -59,7 +67,7 @@ def member_end_forces(members_N: dict[str, float], points_mm: dict[str, np.ndarr
     upright: dict[str, JointForce] = {}
     chassis: dict[str, JointForce] = {}
     for name, tension in members_N.items():
-        a, b = MEMBER_ENDS[name]
+        a, b = member_ends(name)
         u = points_mm[b] - points_mm[a]
         u = u / np.linalg.norm(u)
         for end, sign in ((a, 1.0), (b, -1.0)):
