@@ -20,9 +20,10 @@ from suspkit.errors import SuspkitInputError
 from suspkit.files import read_text, write_output_file
 from suspkit.plausibility import check_corner
 from suspkit.suspension_types import (
-    ARB_POINTS,
     ATTACH_KEYS,
+    ATTACH_PREFIX,
     COMMON_OPTIONAL_POINTS,
+    RACK_POINTS,
     SUSPENSION_TYPES,
     SuspensionType,
 )
@@ -34,35 +35,9 @@ UNIT_TO_MM = {"mm": 1.0, "m": 1000.0, "in": 25.4}
 # The per-type schema, read from the one description of each type.
 REQUIRED_POINTS = {name: t.required_points for name, t in SUSPENSION_TYPES.items()}
 OPTIONAL_POINTS = COMMON_OPTIONAL_POINTS
-# the importer's name for the strut's own optional points (spring ends)
-MACPHERSON_OPTIONAL = tuple(p for p in SUSPENSION_TYPES["macpherson"].optional_points
-                            if p not in OPTIONAL_POINTS)
 BODIES = {name: t.attach_bodies for name, t in SUSPENSION_TYPES.items()}
 DEFAULT_ATTACH = {name: dict(t.default_attach) for name, t in SUSPENSION_TYPES.items()}
 
-# Pairs of points that must be distinct: (a, b, what they form).
-DISTINCT_PAIRS = (
-    ("lca_front", "lca_rear", "lower arm pivot axis"),
-    ("uca_front", "uca_rear", "upper arm pivot axis"),
-    ("lca_outer", "uca_outer", "steering axis (ball joints)"),
-    ("lca_outer", "strut_top", "steering axis (strut top to ball joint)"),
-    ("tie_rod_inner", "tie_rod_outer", "tie rod"),
-    ("spring_inner", "spring_outer", "spring"),
-    ("damper_inner", "damper_outer", "damper"),
-    ("strut_top", "strut_lower", "strut axis"),
-    ("rod_inner", "rod_outer", "push/pull rod"),
-    ("rocker_pivot", "rocker_axis", "rocker pivot axis"),
-    ("arb_link_inner", "arb_link_outer", "anti-roll-bar link"),
-    ("arb_pivot", "arb_link_inner", "anti-roll-bar lever arm"),
-)
-# (point, axis point a, axis point b, what): a point that must lie off an axis.
-OFF_AXIS = (
-    ("lca_outer", "lca_front", "lca_rear", "lower arm"),
-    ("uca_outer", "uca_front", "uca_rear", "upper arm"),
-    ("rod_inner", "rocker_pivot", "rocker_axis", "rocker arm to the rod"),
-    ("tie_rod_outer", "lca_outer", "uca_outer", "steering arm (steering is unconstrained)"),
-    ("tie_rod_outer", "lca_outer", "strut_top", "steering arm (steering is unconstrained)"),
-)
 MIN_LENGTH_MM = 0.01
 MAX_COORDINATE_MM = 1e5        # |coordinate| limit of the number check (100 m)
 MAX_WIDTH_MM = 2000.0
@@ -265,11 +240,12 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
         if key not in raw_points:
             read.fail(f"points.{key}", f"missing point (required for a {kind} corner)")
     points = {k: _point(read, v, units, f"points.{k}") for k, v in raw_points.items()}
-    arb_given = [k for k in ARB_POINTS if k in points]
-    if arb_given and len(arb_given) != len(ARB_POINTS):
-        missing = [k for k in ARB_POINTS if k not in points]
-        read.fail(f"points.{missing[0]}", "missing point (an anti-roll-bar link needs "
-                  "arb_link_outer, arb_link_inner and arb_pivot)")
+    template = SUSPENSION_TYPES[kind]
+    for group, what in template.groups:
+        given = [k for k in group if k in points]
+        if given and len(given) != len(group):
+            missing = [k for k in group if k not in points]
+            read.fail(f"points.{missing[0]}", f"missing point ({what})")
     for point, source_point in SUSPENSION_TYPES[kind].point_defaults:
         points.setdefault(point, points[source_point].copy())
 
@@ -279,13 +255,27 @@ def corner_from_dict(data: dict, *, source: str = "<dict>") -> Corner:
     for key in raw_attach:
         attach[key] = read.choice(raw_attach, key, BODIES[kind], "attach", what="body",
                                   detail=f" for a {kind} corner")
+    for key, body in attach.items():      # a default "attach:<end>" follows that end
+        if body.startswith(ATTACH_PREFIX):
+            attach[key] = attach[body[len(ATTACH_PREFIX):]]
     attach.setdefault("damper_outer", attach["spring_outer"])
-    if not SUSPENSION_TYPES[kind].rocker:
-        attach.pop("rod_outer", None)
-    if not arb_given:
-        attach.pop("arb_link_outer", None)
-    if attach.get("rod_outer") == "rocker":
-        read.fail("attach.rod_outer", "the rod's outer end must be on lca, uca or upright")
+    if steered and not all(k in points for k in RACK_POINTS):
+        read.fail("steered", f"a steered {kind} corner needs its steering link "
+                  f"({', '.join(RACK_POINTS)} ...): give it, or steered = false")
+    built = template.built_bodies(points, steered)
+    carried = {end for end, _ in template.carried}
+    for key in list(attach):
+        if key not in points or key not in carried:
+            attach.pop(key)       # an end this corner does not have (no bar, no rod)
+        elif attach[key] not in built:
+            read.fail(f"attach.{key}", f"{attach[key]!r} is not a body of this {kind} corner "
+                      f"(its bodies: {', '.join(b for b in BODIES[kind] if b in built)})")
+    for link in template.links:       # a link jointed to the body it closes on is no link
+        end = link.parent[len(ATTACH_PREFIX):]
+        if link.parent.startswith(ATTACH_PREFIX) and attach.get(end) == link.closes_on:
+            others = [b for b in BODIES[kind] if b != link.closes_on and b in built]
+            read.fail(f"attach.{end}", f"the {link.body}'s outer end must be on "
+                      f"{', '.join(others[:-1])} or {others[-1]}")
 
     read.string(data, "notes")
     corner = Corner(
@@ -313,7 +303,7 @@ def _extra(read: Reader, data: dict, points: dict, steered: bool, kind: str) -> 
 
     extra["compliances"] = read_compliances(
         read, read.table(data, "bushings"), points, steered=steered,
-        has_rocker=kind in ("pushrod", "pullrod"))
+        has_rocker=SUSPENSION_TYPES[kind].rocker)
     return extra
 
 
@@ -328,12 +318,13 @@ def _check_geometry(corner: Corner) -> None:
     be a corner (:func:`suspkit.plausibility.check_corner`)."""
     check_corner(corner)
     pts = corner.points
-    for a, b, what in DISTINCT_PAIRS:
+    kind = corner.kind
+    for a, b, what in kind.distinct:
         if a in pts and b in pts and np.linalg.norm(pts[a] - pts[b]) < MIN_LENGTH_MM:
             raise SuspkitInputError(
                 f"coincides with {b}: the {what} has zero length",
                 source=corner.source, key=f"points.{a}")
-    for p, a, b, what in OFF_AXIS:
+    for p, a, b, what in kind.off_axis:
         if p in pts and a in pts and b in pts:
             axis = pts[b] - pts[a]
             arm = np.linalg.norm(np.cross(pts[p] - pts[a], axis)) / np.linalg.norm(axis)

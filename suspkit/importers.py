@@ -37,9 +37,6 @@ import numpy as np
 from suspkit.errors import SuspkitInputError
 from suspkit.files import read_text
 from suspkit.hardpoints import (
-    MACPHERSON_OPTIONAL,
-    OPTIONAL_POINTS,
-    REQUIRED_POINTS,
     SUSPENSION_TYPES,
     UNIT_TO_MM,
     corner_from_dict,
@@ -345,8 +342,7 @@ def _read_csv_points(text: str, scale: float, fail) -> dict[str, np.ndarray]:
     """``name,x,y,z`` rows -> points (mm). Every row that is not blank or a ``#``
     comment has exactly four fields and three plain numbers; the first row may be
     a header of four non-numeric fields."""
-    known = set().union(*REQUIRED_POINTS.values(), OPTIONAL_POINTS, MACPHERSON_OPTIONAL,
-                        WHEEL_NAMES)
+    known = set().union(*(_known(t) for t in SUSPENSION_TYPES.values()), WHEEL_NAMES)
     named: dict[str, np.ndarray] = {}
     try:
         rows = list(csv.reader(io.StringIO(text)))
@@ -385,48 +381,64 @@ def _read_csv_points(text: str, scale: float, fail) -> dict[str, np.ndarray]:
 
 # -- shared ------------------------------------------------------------------
 
+def _known(template) -> set[str]:
+    """Every hardpoint name a template takes."""
+    return set(template.required_points) | set(template.optional_points)
+
+
+def _infer_type(points: dict[str, np.ndarray], text: str) -> tuple[str, list[str]]:
+    """The template the points fit: every required point given and no point it
+    does not take; among several, the one whose words the SHARK TYPE ``text``
+    holds, else the one whose ``import_rule`` the points meet. Where none fits,
+    the one with the most required points given, the first in the table among
+    equals (its validation then names the missing one). Damper ends stand for
+    missing spring ends (the table takes the spring on the damper axis)."""
+    given = set(points) - set(WHEEL_NAMES)
+    given |= {f"spring_{end}" for end in ("inner", "outer") if f"damper_{end}" in given}
+    fits = [t for t in SUSPENSION_TYPES.values()
+            if set(t.required_points) <= given and given <= _known(t)]
+    if len(fits) > 1:
+        named = [t for t in fits if t.import_rule is not None and t.import_rule[3] in text]
+        if named:
+            return named[-1].name, []
+        for t in fits:
+            above, how, below, _, note = t.import_rule or (None, None, None, None, None)
+            if above is not None and (points[above][2] > points[below][2]) == (how == "above"):
+                return t.name, [note]
+    if fits:
+        return fits[0].name, []
+    best = max(SUSPENSION_TYPES.values(), key=lambda t: len(set(t.required_points) & given))
+    return best.name, []
+
+
 def _infer_type_and_attach(points: dict[str, np.ndarray], type_text: str,
                            kind: str | None = None) -> tuple[str, dict[str, str], list[str]]:
     """Suspension type and ``[attach]`` bodies from the points present, with the
-    SHARK TYPE text ("damper to upper wishbone", "pull rod") taking precedence."""
-    notes: list[str] = []
+    SHARK TYPE text ("damper to upper wishbone", "pull rod") taking precedence:
+    the template's ``import_rule`` and ``import_nearest`` (an end put on the
+    nearest of its bodies, or on the one the text names)."""
     text = type_text.lower()
-    rocker = all(k in points for k in ("rod_outer", "rod_inner", "rocker_pivot", "rocker_axis"))
+    notes: list[str] = []
     if kind is None:
-        if "strut_top" in points:
-            kind = "macpherson"
-        elif rocker:
-            if "pull" in text or "push" in text:
-                kind = "pullrod" if "pull" in text else "pushrod"
-            else:
-                up = points["rod_inner"][2] > points["rod_outer"][2]
-                kind = "pushrod" if up else "pullrod"
-                notes.append(f"Type {kind}: the rod runs {'up' if up else 'down'} to the rocker.")
-        else:
-            kind = "double_wishbone"
+        kind, notes = _infer_type(points, text)
+    template = SUSPENSION_TYPES[kind]
     attach: dict[str, str] = {}
-    arms = [a for a in ("lca", "uca") if all(f"{a}_{e}" in points for e in ("front", "rear",
-                                                                             "outer"))]
-    if kind == "double_wishbone" and len(arms) == 2 and "spring_outer" in points:
-        if "lower wishbone" in text or "upper wishbone" in text:
-            body = "uca" if "upper wishbone" in text else "lca"
+    for end, bodies, also, note, words in template.import_nearest:
+        triangles = {body: tuple(dict.fromkeys(p for seg in template.body_members[body]
+                                               for p in seg)) for body in bodies}
+        if end not in points or not all(p in points for tri in triangles.values()
+                                        for p in tri):
+            continue
+        said = [body for body in bodies if words.get(body, "\0") in text]
+        if said:
+            body = said[-1]
         else:
-            body = _nearest_arm(points["spring_outer"], points)
-            notes.append(f"Spring/damper lower end put on the {body} (nearest arm).")
-        attach["spring_outer"] = body
-        attach["damper_outer"] = body
-    if kind in ("pushrod", "pullrod") and len(arms) == 2 and "rod_outer" in points:
-        body = _nearest_arm(points["rod_outer"], points)
-        attach["rod_outer"] = body
-        notes.append(f"Rod outer end put on the {body} (nearest arm).")
+            body = min(bodies, key=lambda b: _triangle_distance(
+                points[end], *(points[p] for p in triangles[b])))
+            notes.append(note.format(body=body))
+        for key in (end, *also):
+            attach[key] = body
     return kind, attach, notes
-
-
-def _nearest_arm(point: np.ndarray, points: dict[str, np.ndarray]) -> str:
-    distances = {arm: _triangle_distance(point, *(points[f"{arm}_{e}"] for e in
-                                                  ("front", "rear", "outer")))
-                 for arm in ("lca", "uca")}
-    return min(distances, key=distances.get)
 
 
 def _triangle_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> float:
@@ -470,15 +482,13 @@ def _corner_table(points: dict[str, np.ndarray], *, kind: str, attach: dict[str,
         toe_deg = math.degrees(math.atan2(axis[0], axis[1]))
     else:
         notes.append("No wheel spindle point: static camber and toe set to 0.")
-    if kind != "macpherson":
-        for end in ("inner", "outer"):
+    for end in ("inner", "outer"):
+        if f"spring_{end}" in SUSPENSION_TYPES[kind].required_points:
             if f"spring_{end}" not in points and f"damper_{end}" in points:
                 points[f"spring_{end}"] = points[f"damper_{end}"]
                 if end == "outer":
                     notes.append("No spring points: the spring taken on the damper axis.")
-    allowed = set(REQUIRED_POINTS[kind]) | set(OPTIONAL_POINTS)
-    if kind == "macpherson":
-        allowed |= set(MACPHERSON_OPTIONAL)
+    allowed = _known(SUSPENSION_TYPES[kind])
     hardpoints = {k: _rounded(v) for k, v in points.items() if k in allowed}
     data = {
         "name": name,

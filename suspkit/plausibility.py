@@ -38,7 +38,6 @@ if TYPE_CHECKING:
     from suspkit.point import DesignPoint
 
 MAX_HALF_TRACK_MM = 3000.0
-MAX_STRUT_TILT_DEG = 45.0
 WARN_KPI_DEG = 25.0
 WARN_CASTER_DEG = 20.0
 WARN_MOTION_RATIO = 3.0
@@ -47,9 +46,6 @@ WARN_ROLL_CENTER_MM = 1000.0
 WHEELBASE_TOLERANCE = (0.02, 20.0)
 TIRE_RADIUS_TOLERANCE = (0.05, 10.0)
 
-# The arms: (outer joint, chassis pivots).
-ARMS = (("lca_outer", ("lca_front", "lca_rear")), ("uca_outer", ("uca_front", "uca_rear")))
-UPRIGHT_POINTS = ("lca_outer", "uca_outer", "tie_rod_outer", "strut_lower")
 
 
 @dataclass(frozen=True)
@@ -75,7 +71,10 @@ def check_corner(corner: Corner) -> None:
     if center_y > MAX_HALF_TRACK_MM:
         _fail(corner, "wheel.center", f"half-track {center_y:g} mm is beyond "
               f"{MAX_HALF_TRACK_MM:g} mm: check the units")
-    moving = [*UPRIGHT_POINTS, *(k for k, body in corner.attach.items() if body == "upright")]
+    kind = corner.kind
+    wheel = kind.wheel_body(corner.points, corner.steered)
+    moving = [*(k for k, body in kind.carried if body == wheel),
+              *(k for k, body in corner.attach.items() if body == wheel)]
     for key in dict.fromkeys(moving):
         if key in pts and pts[key][1] <= 0.0:
             _fail(corner, f"points.{key}", f"y = {pts[key][1]:g} mm is on the wrong side of "
@@ -87,18 +86,20 @@ def check_corner(corner: Corner) -> None:
             _fail(corner, f"points.{key}", f"z = {p[2]:g} mm is more than the tire radius "
                   f"({corner.wheel_radius_mm:g} mm) below the ground: check the units and "
                   "the frame (z = 0 on the ground)")
-    for outer, pivots in ARMS:
+    pts["wheel_center"] = corner.wheel_center_mm * np.array([1.0, corner.y_sign, 1.0])
+    for outer, pivots in kind.outboard_of:
         if outer in pts and all(k in pts for k in pivots):
             inner_y = min(pts[k][1] for k in pivots)
             if pts[outer][1] < inner_y:
-                _fail(corner, f"points.{outer}", f"y = {pts[outer][1]:g} mm is inboard of "
+                key = "wheel.center" if outer == "wheel_center" else f"points.{outer}"
+                _fail(corner, key, f"y = {pts[outer][1]:g} mm is inboard of "
                       f"the arm's chassis pivots ({' and '.join(pivots)}, y >= {inner_y:g} mm)")
-    if corner.type == "macpherson":
-        axis = pts["strut_top"] - pts["strut_lower"]
+    for bottom, top, limit, name, what in kind.max_tilt_deg:
+        axis = pts[top] - pts[bottom]
         tilt = math.degrees(math.acos(min(1.0, abs(axis[2]) / np.linalg.norm(axis))))
-        if tilt > MAX_STRUT_TILT_DEG:
-            _fail(corner, "points.strut_top", f"the strut axis is {tilt:.1f} deg from vertical "
-                  f"(more than {MAX_STRUT_TILT_DEG:g} deg): not a McPherson strut")
+        if tilt > limit:
+            _fail(corner, f"points.{top}", f"the {name} is {tilt:.1f} deg from vertical "
+                  f"(more than {limit:g} deg): {what}")
 
 
 def corner_warnings(corner: Corner, point: DesignPoint, *, source: str | None = None,

@@ -31,12 +31,12 @@ def wheel_columns(motion: Motion, corner: Corner) -> dict[str, np.ndarray]:
     pts, vel = motion.points_mm, motion.velocity_per_travel
     y_sign = motion.y_sign
     camber, toe = metrics.camber_toe_deg(motion.spin_axis, y_sign)
-    bottom, top = corner.kind.steering_axis
+    bottom, top = steering_axis_line(motion, corner)
     camber_gain, toe_rate = metrics.camber_toe_rates_deg_per_mm(
         motion.spin_axis, motion.omega_per_travel["upright"], y_sign)
     cols = {"camber_deg": camber, "toe_deg": toe, "camber_gain_deg_per_mm": camber_gain,
             "bump_steer_deg_per_m": 1000.0 * toe_rate}
-    cols.update(metrics.steering_axis_metrics(pts[bottom], pts[top], pts["contact"],
+    cols.update(metrics.steering_axis_metrics(bottom, top, pts["contact"],
                                               pts["wheel_center"], y_sign))
     contact0 = _design_contact(corner)
     cols["half_track_change_mm"] = y_sign * (pts["contact"][:, 1] - contact0[1])
@@ -51,11 +51,12 @@ def wheel_columns(motion: Motion, corner: Corner) -> dict[str, np.ndarray]:
             vel[f"{link}_inner"], vel[f"{link}_outer"])
         cols[f"{link}_length_mm"] = length
         cols[f"{link}_motion_ratio"] = ratio
-    cols["spring_motion_ratio_lbj"] = cols["spring_motion_ratio"] / vel["lca_outer"][:, 2]
-    if corner.has_rocker:
-        # right-handed about rocker_pivot -> rocker_axis on the left corner; the right
-        # corner reports its mirror image, so both read the same in parallel bump
-        cols["rocker_deg"] = y_sign * np.degrees(motion.joint_angle_rad["rocker"])
+    cols["spring_motion_ratio_lbj"] = (cols["spring_motion_ratio"]
+                                       / vel[corner.kind.lbj_point][:, 2])
+    for column, body in corner.kind.angle_columns:
+        # right-handed about the joint's axis on the left corner; the right corner
+        # reports its mirror image, so both read the same in parallel bump
+        cols[column] = y_sign * np.degrees(motion.joint_angle_rad[body])
     if corner.has_arb:
         lever = pts["arb_link_inner"] - pts["arb_pivot"]
         lever_mm = np.hypot(lever[:, 0], lever[:, 2])
@@ -67,6 +68,27 @@ def wheel_columns(motion: Motion, corner: Corner) -> dict[str, np.ndarray]:
         cols["arb_motion_ratio"] = rate * lever_mm
     cols["closure_residual_mm"] = motion.residual_mm
     return cols
+
+
+def steering_axis_line(motion: Motion, corner: Corner) -> tuple[np.ndarray, np.ndarray]:
+    """Two points (N, 3) mm, lower then upper, on the steering axis of each state:
+    the solved motion's (:func:`suspkit.linkage.motion.steering_axes`, the
+    twist definition, one point 1 m above the other along the axis); for a
+    motion without one (of Jets) the template's physical kingpin points, which
+    it equals (tests/test_steering_axis.py); NaN where there is none (a
+    trailing arm without toe link)."""
+    axis = motion.steering_axis_mm
+    if axis is not None:
+        point, direction = axis
+        return point, point + _AXIS_SPAN_MM * direction
+    if corner.kind.kingpin is not None:
+        bottom, top = corner.kind.kingpin
+        return motion.points_mm[bottom], motion.points_mm[top]
+    nan = np.full((len(motion.travel_mm), 3), np.nan)
+    return nan, nan
+
+
+_AXIS_SPAN_MM = 1000.0
 
 
 def _design_contact(corner: Corner) -> np.ndarray:
@@ -128,24 +150,26 @@ def bump_columns(left_corner: Corner, motion: AxleMotion) -> dict[str, np.ndarra
 
 def _plane_construction_rc_height(corner: Corner, motion: Motion) -> np.ndarray:
     """Roll-center height of a symmetric bump state by the textbook drawing: the
-    front-view IC where the arm planes (pivot axis + ball joint) cut the
-    contact point's transverse plane; for a strut, the plane through the top
-    mount normal to the strut axis replaces the upper arm. Named as such in the
-    table (``roll_center_height_planes_mm``); the kinematic one is the reference."""
+    front-view IC where the template's two link planes (``roll_planes``: an
+    arm's pivot axis + ball joint, or for a strut the plane through the top
+    mount normal to the strut axis) cut the contact point's transverse plane.
+    Named as such in the table (``roll_center_height_planes_mm``); the kinematic
+    one is the reference. NaN for a template without the drawing."""
     pts = motion.points_mm
+    contact = pts["contact"]
+    if corner.kind.roll_planes is None:
+        return np.full(len(contact), np.nan)
 
-    def arm_plane(front: str, rear: str, ball: str) -> tuple[np.ndarray, np.ndarray]:
+    def plane(points: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
+        if len(points) == 2:                  # normal to bottom -> top, through top
+            bottom, top = points
+            axis = pts[top] - pts[bottom]
+            return axis / norm(axis, axis=1, keepdims=True), pts[top]
+        front, rear, ball = points
         normal = cross(pts[front] - pts[rear], pts[ball] - pts[rear])
         return normal / norm(normal, axis=1, keepdims=True), pts[rear]
 
-    lower = arm_plane("lca_front", "lca_rear", "lca_outer")
-    if corner.kind.guide == "strut":
-        bottom, top = corner.kind.upper_plane
-        axis = pts[top] - pts[bottom]
-        upper = axis / norm(axis, axis=1, keepdims=True), pts[top]
-    else:
-        upper = arm_plane(*corner.kind.upper_plane)
-    contact = pts["contact"]
+    lower, upper = (plane(p.points) for p in corner.kind.roll_planes)
     ic = metrics.plane_construction_ic_mm([lower, upper], contact[:, 0])
     # traces parallel: the IC is at infinity along them, the line runs their way
     trace = np.stack([-lower[0][:, 2], lower[0][:, 1]], axis=1)

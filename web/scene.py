@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from suspkit.suspension_types import RACK_POINTS
+from suspkit.suspension_types import RACK_POINTS, Joint
 from suspkit.web.geometry import line_at_height
 
 ARM = (66, 126, 204)
@@ -111,9 +111,14 @@ class DesignState:
     points_mm: dict
     spin_axis: np.ndarray
     closure_residual_mm: float = 0.0
+    steering_axis_mm: tuple[np.ndarray, np.ndarray] | None = None
 
     @classmethod
     def of(cls, corner) -> DesignState:
+        """The file's points; the steering axis from the linkage at design (its
+        twist definition, :func:`suspkit.linkage.motion.steering_axes`)."""
+        from suspkit.linkage import build_linkage
+
         axis = corner.spin_axis_design()
         center = np.asarray(corner.wheel_center_mm, dtype=float)
         down = np.array([0.0, 0.0, -1.0])
@@ -121,7 +126,8 @@ class DesignState:
         contact = center + corner.wheel_radius_mm * in_plane / np.linalg.norm(in_plane)
         points = {k: np.asarray(v, dtype=float) for k, v in corner.points.items()}
         points.update(wheel_center=center, contact=contact)
-        return cls(points_mm=points, spin_axis=axis)
+        steering = build_linkage(corner).solve_path(0.0)[0].steering_axis_mm
+        return cls(points_mm=points, spin_axis=axis, steering_axis_mm=steering)
 
 
 def _segments(rows) -> Segments:
@@ -164,11 +170,20 @@ def _nan3() -> np.ndarray:
     return np.full(3, np.nan)
 
 
-def steering_axis_points(corner, pts: dict) -> tuple[np.ndarray, np.ndarray]:
-    """(lower, upper) points of the steering axis (the type's ``steering_axis``:
-    lower ball joint to upper ball joint or strut top mount)."""
-    lower, upper = corner.kind.steering_axis
-    return pts[lower], pts[upper]
+def steering_axis_top(corner, state) -> np.ndarray:
+    """The drawn upper end of the steering axis (the state's
+    ``steering_axis_mm``, its twist definition): the axis' point at the height
+    of the top of the tire; NaN where there is none (a trailing arm without a
+    toe link)."""
+    if state.steering_axis_mm is None:
+        return _nan3()
+    point, direction = state.steering_axis_mm
+    height = state.points_mm["wheel_center"][2] + corner.wheel_radius_mm
+    return point + direction * ((height - point[2]) / direction[2])
+
+
+def _design(corner, name: str) -> np.ndarray:
+    return corner.wheel_center_mm if name == "wheel_center" else corner.points[name]
 
 
 def corner_scene(corner, state, prefix: str, ic_mm: np.ndarray | None = None,
@@ -190,8 +205,10 @@ def corner_scene(corner, state, prefix: str, ic_mm: np.ndarray | None = None,
             tube, color = ROLE_STYLE[member.role]
             tubes.append((member.name, pts[member.start], pts[member.end],
                           TUBE_RADIUS_MM[tube], color))
-    for a, b in kind.upright_outline:
-        tubes.append((f"upright_{a}_{b}", pts[a], pts[b], TUBE_RADIUS_MM["upright"], UPRIGHT))
+    for a, b in kind.upright_outline:     # where present and not one point (links met)
+        if a in pts and b in pts and not np.array_equal(_design(corner, a), _design(corner, b)):
+            tubes.append((f"upright_{a}_{b}", pts[a], pts[b], TUBE_RADIUS_MM["upright"],
+                          UPRIGHT))
     for point, body in sorted(corner.attach.items()):
         end = _bracket_end(kind, pts, point, body) if point in pts else None
         if end is not None and np.linalg.norm(end - pts[point]) > _ON_MEMBER_MM:
@@ -226,8 +243,10 @@ def corner_scene(corner, state, prefix: str, ic_mm: np.ndarray | None = None,
     contact = pts["contact"]
     tubes.append(("contact_patch", contact - [0.0, 0.0, PATCH_THICKNESS_MM], contact,
                   0.6 * corner.wheel_width_mm, PATCH))
-    lower, upper = steering_axis_points(corner, pts)
-    ground = line_at_height(lower, upper, contact[2])
+    upper = steering_axis_top(corner, state)
+    ground = None
+    if state.steering_axis_mm is not None and np.all(np.isfinite(upper)):
+        ground = line_at_height(state.steering_axis_mm[0], upper, contact[2])
     ground = _nan3() if ground is None else ground
     ic = _nan3() if ic_mm is None else np.asarray(ic_mm, dtype=float)
     rc = _nan3() if rc_mm is None else np.asarray(rc_mm, dtype=float)
@@ -239,11 +258,10 @@ def corner_scene(corner, state, prefix: str, ic_mm: np.ndarray | None = None,
         ("contact_ic", contact, ic, 0.0, IC_LINE),
         ("ic_rc", ic, rc, 0.0, RC_COLOR),
     ]
-    for a, b, label in (("lca_front", "lca_rear", "lca_axis"),
-                        ("uca_front", "uca_rear", "uca_axis"),
-                        ("rocker_pivot", "rocker_axis", "rocker_axis")):
-        if a in pts and b in pts:
-            lines.append((label, pts[a], pts[b], 0.0, PIVOT_AXIS))
+    for joint in kind.active(corner.points, corner.steered):  # the hinges' axes
+        if isinstance(joint, Joint) and joint.kind == "revolute" and len(joint.axis) == 2:
+            a, b = joint.axis
+            lines.append((f"{joint.body}_axis", pts[a], pts[b], 0.0, PIVOT_AXIS))
     markers = [
         ("contact", contact, MARKER_RADIUS_MM, (20, 20, 20)),
         ("steering_axis_ground", ground, 0.6 * MARKER_RADIUS_MM, STEER_AXIS),

@@ -6,7 +6,10 @@ q and its exact tangents dq/d(travel), dq/d(rack), the world position of every
 hardpoint (mm), its velocity per mm of wheel travel and per mm of rack (mm/mm),
 the angular velocity of each moving body per mm of travel and of rack (rad/mm),
 the wheel spin axis, the contact point, the revolute joint angles, the closure
-residual and the Newton iterations. ISO vehicle frame, body fixed, mm.
+residual and the Newton iterations, and the steering axis (computed on first
+use from the states' Jacobians, :func:`steering_axes`). ISO vehicle frame,
+body fixed, mm. The key ``"upright"`` of the angular-velocity dictionaries is
+the wheel-carrying body (the arm of a trailing arm without a toe link).
 
 A motion is also a warm start: ``Linkage.solve_path(..., start=motion)``
 continues from its last state with the predictor history it ended with, and
@@ -16,12 +19,13 @@ continues from its last state with the predictor history it ended with, and
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields, replace
+from functools import cached_property
 
 import numpy as np
 
 from suspkit.linkage import backend
 from suspkit.linkage.topology import CHASSIS
-from suspkit.vector import norm
+from suspkit.vector import cross, norm
 
 #: (x, y, z) -> (x, -y, z) for positions and velocities (a polar vector).
 _MIRROR = np.array([1.0, -1.0, 1.0])
@@ -44,6 +48,119 @@ class Continuation:
     step_taken: tuple[float, float] = (0.0, 0.0)
 
 
+#: the length (mm) that scales a twist's linear part to its angular part's size
+_TWIST_SCALE_MM = 1000.0
+#: a singular value below this fraction of the largest is zero (rank decisions)
+_RANK_TOLERANCE = 1e-9
+
+
+@dataclass(frozen=True, eq=False)
+class SteeringSystem:
+    """What the steering axis of N states is computed from: the world joint
+    Jacobian ``jacobian`` (N, 6, nv; linear rows first: velocity at the world
+    origin, mm per unit q), the guide loops (every loop closure but the
+    steering link's) as ``loop_masks`` (L, nv: +1 on the joints moving the
+    loop's first body, -1 on those moving its second, 0 where both or none)
+    and ``loop_points`` (L, N, 3) mm, and ``wheel_mask`` (nv,) the joints moving
+    the wheel-carrying body. ``has_steering_link`` False: no steering axis
+    (NaN). ``flip`` (3,) mirrors the result (a mirrored motion)."""
+
+    jacobian: np.ndarray
+    loop_masks: np.ndarray
+    loop_points: np.ndarray
+    wheel_mask: np.ndarray
+    has_steering_link: bool
+    flip: np.ndarray = field(default_factory=lambda: np.ones(3))
+
+
+def steering_axes(system: SteeringSystem) -> tuple[np.ndarray, np.ndarray]:
+    """The steering axis of each state: (point, unit direction) (N, 3) each, ISO
+    frame, mm; the point is the axis' point nearest the world origin, the
+    direction points up (+z). NaN where there is none.
+
+    Definition (docs/architecture.md, "Steering axis"): with the steering link
+    (tie rod / toe link) removed, the upright may move, relative to the body,
+    with the twists of a 2-system (the image under the upright's Jacobian of
+    the null space of the guide loops' constraint rows). Its zero-pitch members
+    are (in general) two lines; the steering axis is the one whose direction is
+    nearest the body z axis (the other is the bump rotation). Where every member
+    has zero pitch (two intersecting lines) it is the line of the pencil nearest
+    z. For ball joints this is the line through them, for a McPherson the line
+    lower ball joint -> strut top, for links meeting in pairs the line through
+    the two virtual ball joints.
+    """
+    jac = system.jacobian
+    n, _, nv = jac.shape
+    if not system.has_steering_link:
+        nan = np.full((n, 3), np.nan)
+        return nan, nan.copy()
+    rows = []
+    for mask, x in zip(system.loop_masks, system.loop_points, strict=True):
+        lin, ang = jac[:, :3, :] * mask, jac[:, 3:, :] * mask
+        rows.append(lin + np.cross(ang, x[:, :, None], axisa=1, axisb=1, axisc=1))
+    wheel = jac * system.wheel_mask
+    if rows:
+        constraint = np.concatenate(rows, axis=1)
+        _, sv, vh = np.linalg.svd(constraint)
+        rank = constraint.shape[1]
+        null = np.swapaxes(vh[:, rank:, :], 1, 2)        # (N, nv, k)
+        twists = wheel @ null                              # (N, 6, k)
+    else:
+        twists = wheel
+    scaled = twists.copy()
+    scaled[:, :3] /= _TWIST_SCALE_MM
+    u, sv, _ = np.linalg.svd(scaled, full_matrices=False)
+    basis = u[:, :, :2].copy()                             # (N, 6, 2) scaled twists
+    v1, w1 = basis[:, :3, 0], basis[:, 3:, 0]
+    v2, w2 = basis[:, :3, 1], basis[:, 3:, 1]
+
+    def dot(a, b):
+        return np.einsum("ni,ni->n", a, b)
+
+    # pitch form of a cos(t) + b sin(t): q11 c^2 + 2 q12 c s + q22 s^2 = 0
+    q11, q22 = dot(w1, v1), dot(w2, v2)
+    q12 = 0.5 * (dot(w1, v2) + dot(w2, v1))
+    mean, half = 0.5 * (q11 + q22), 0.5 * (q11 - q22)
+    radius = np.hypot(half, q12)
+    phi = np.arctan2(q12, half)
+    scale = np.abs(q11) + np.abs(q22) + 2.0 * np.abs(q12) + 1e-300
+    pencil = radius <= _RANK_TOLERANCE * scale          # every member has zero pitch
+    with np.errstate(invalid="ignore"):
+        spread = np.arccos(np.clip(-mean / np.where(pencil, 1.0, radius), -1.0, 1.0))
+    real = pencil | (np.abs(mean) <= radius * (1.0 + 1e-12))
+    candidates = []
+    for sign in (1.0, -1.0):
+        t = 0.5 * (phi + sign * spread)
+        candidates.append((np.cos(t), np.sin(t)))
+    # the pencil: the member nearest z maximises w_z^2 / |w|^2, a = G^-1 (w1z, w2z)
+    gram = np.stack([np.stack([dot(w1, w1), dot(w1, w2)], -1),
+                     np.stack([dot(w1, w2), dot(w2, w2)], -1)], -2)
+    wz = np.stack([w1[:, 2], w2[:, 2]], -1)
+    best = np.linalg.solve(gram + 1e-300 * np.eye(2), wz[:, :, None])[:, :, 0]
+    candidates.append((best[:, 0], best[:, 1]))
+
+    def line(a, b):
+        w = a[:, None] * w1 + b[:, None] * w2
+        v = (a[:, None] * v1 + b[:, None] * v2) * _TWIST_SCALE_MM
+        ww = dot(w, w)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            direction = w / np.sqrt(ww)[:, None]
+            point = cross(w, v) / ww[:, None]
+        return point, direction
+
+    lines = [line(a, b) for a, b in candidates]
+    upness = [np.abs(d[:, 2]) for _, d in lines]
+    pick_second = upness[1] > upness[0]
+    point = np.where(pick_second[:, None], lines[1][0], lines[0][0])
+    direction = np.where(pick_second[:, None], lines[1][1], lines[0][1])
+    point = np.where(pencil[:, None], lines[2][0], point)
+    direction = np.where(pencil[:, None], lines[2][1], direction)
+    direction = direction * np.where(direction[:, 2:3] < 0.0, -1.0, 1.0)
+    point[~real] = np.nan
+    direction[~real] = np.nan
+    return point * system.flip, direction * system.flip
+
+
 @dataclass(frozen=True, eq=False)
 class State:
     """One solved state of a corner: positions (mm) of every hardpoint plus
@@ -51,7 +168,8 @@ class State:
     bodies' angular velocities per mm of travel (rad/mm), the unit outboard
     spin axis and the closure residual (mm). ``q`` / ``tangent`` are the
     configuration and its exact tangent (None for a mirrored state, which no
-    linkage solved)."""
+    linkage solved). ``steering_axis_mm``: (point, unit upward direction) of
+    the steering axis (:func:`steering_axes`), None where not computed."""
 
     travel_mm: float
     rack_mm: float
@@ -62,6 +180,7 @@ class State:
     closure_residual_mm: float
     q: np.ndarray | None = None
     tangent: np.ndarray | None = None
+    steering_axis_mm: tuple[np.ndarray, np.ndarray] | None = None
 
     @property
     def continuation(self) -> Continuation | None:
@@ -75,7 +194,9 @@ class State:
 class Motion:
     """Arrays over N solved states of one corner (ISO frame, mm, rad); see the
     module docstring. ``q`` (N, nq) and ``tangent`` (N, nv, 2) are None and
-    ``continuation`` is None for a mirrored motion (:meth:`mirrored`)."""
+    ``continuation`` is None for a mirrored motion (:meth:`mirrored`).
+    ``steering``: what :attr:`steering_axis_mm` is computed from (None for a
+    motion built elsewhere, e.g. of Jets: no steering axis)."""
 
     travel_mm: np.ndarray
     rack_mm: np.ndarray
@@ -97,6 +218,13 @@ class Motion:
     #: (2, M, N, 3), angular velocities per travel and rack (2, B, N, 3); None
     #: when the dictionaries hold separate arrays
     stacked: tuple[np.ndarray, np.ndarray, np.ndarray] | None = field(default=None, repr=False)
+    steering: SteeringSystem | None = field(default=None, repr=False)
+
+    @cached_property
+    def steering_axis_mm(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """(point, unit upward direction) (N, 3) of the steering axis of each
+        state (:func:`steering_axes`), None without a :attr:`steering` system."""
+        return None if self.steering is None else steering_axes(self.steering)
 
     def __len__(self) -> int:
         return len(self.travel_mm)
@@ -110,7 +238,9 @@ class Motion:
             omega_per_travel={k: v[i].copy() for k, v in self.omega_per_travel.items()},
             spin_axis=self.spin_axis[i].copy(), closure_residual_mm=float(self.residual_mm[i]),
             q=None if self.q is None else self.q[i].copy(),
-            tangent=None if self.tangent is None else self.tangent[i].copy())
+            tangent=None if self.tangent is None else self.tangent[i].copy(),
+            steering_axis_mm=None if self.steering is None else tuple(
+                a[i].copy() for a in self.steering_axis_mm))
 
     def __iter__(self):
         return (self[i] for i in range(len(self)))
@@ -142,7 +272,9 @@ class Motion:
             self, points_mm=points, velocity_per_travel=vel_t, velocity_per_rack=vel_r,
             omega_per_travel=omega_t, omega_per_rack=omega_r, spin_axis=self.spin_axis * _MIRROR,
             joint_angle_rad={k: -v for k, v in self.joint_angle_rad.items()},
-            y_sign=-self.y_sign, q=None, tangent=None, continuation=None, stacked=stacked)
+            y_sign=-self.y_sign, q=None, tangent=None, continuation=None, stacked=stacked,
+            steering=None if self.steering is None else replace(
+                self.steering, flip=self.steering.flip * _MIRROR))
 
 
 def concatenate(motions: list[Motion]) -> Motion:
@@ -156,6 +288,10 @@ def concatenate(motions: list[Motion]) -> Motion:
             joined[f.name] = values[-1]
         elif f.name == "stacked":
             joined[f.name] = None
+        elif f.name == "steering":
+            joined[f.name] = None if any(v is None for v in values) else replace(
+                first, jacobian=np.concatenate([v.jacobian for v in values]),
+                loop_points=np.concatenate([v.loop_points for v in values], axis=1))
         elif isinstance(first, dict):
             joined[f.name] = {k: np.concatenate([v[k] for v in values]) for k in first}
         elif isinstance(first, np.ndarray):
@@ -172,8 +308,10 @@ class PointLayout:
     bodies (B, one past the last, for the chassis), ``local_mm`` (M, 3) each
     point relative to its body's joint origin at design (a chassis point: the
     point itself), ``support`` (B, nv) 1.0 where a joint moves the body,
-    ``upright`` the upright's index and ``revolute`` (body, q index) of the
-    revolute joints."""
+    ``upright`` the wheel-carrying body's index, ``revolute`` (body, q index)
+    of the revolute joints, and for the steering axis the guide loops
+    (``guide_loops`` their points, ``loop_masks`` (L, nv)), ``wheel_mask`` (nv,)
+    and ``has_steering_link`` (:class:`SteeringSystem`)."""
 
     names: tuple[str, ...]
     body: np.ndarray
@@ -181,6 +319,10 @@ class PointLayout:
     support: np.ndarray
     upright: int
     revolute: tuple[tuple[str, int], ...]
+    guide_loops: tuple[str, ...] = ()
+    loop_masks: np.ndarray | None = None
+    wheel_mask: np.ndarray | None = None
+    has_steering_link: bool = False
 
 
 def point_layout(linkage, previous: PointLayout | None = None) -> PointLayout:
@@ -189,17 +331,26 @@ def point_layout(linkage, previous: PointLayout | None = None) -> PointLayout:
     ``previous`` layout of the same structure only the local offsets are new."""
     corner, pl, bodies = linkage.corner, linkage.pin, linkage.bodies
     if previous is None:
+        topology = linkage.topology
+        wheel = topology.wheel_body
         names = (*corner.points, "wheel_center")
-        carriers = [linkage.point_body(name) for name in corner.points] + ["upright"]
+        carriers = [linkage.point_body(name) for name in corner.points] + [wheel]
         index = {body: k for k, body in enumerate(bodies)}
         index[CHASSIS] = len(bodies)
         model = pl.model
+        guides = [lp for lp in topology.loops if lp.point != topology.steering_loop]
+        masks = np.array([pl.support_mask[lp.body_a].astype(float)
+                          - pl.support_mask[lp.body_b] for lp in guides]).reshape(
+            len(guides), model.nv)
         previous = PointLayout(
             names=names, body=np.array([index[body] for body in carriers]), local_mm=None,
             support=np.array([pl.support_mask[body] for body in bodies], dtype=float),
-            upright=index["upright"],
+            upright=index[wheel],
             revolute=tuple((spec.body, model.idx_qs[pl.joint_id[spec.body]])
-                           for spec in linkage.topology.joints if spec.kind == "revolute"))
+                           for spec in topology.joints if spec.kind == "revolute"),
+            guide_loops=tuple(lp.point for lp in guides), loop_masks=masks,
+            wheel_mask=pl.support_mask[wheel].astype(float),
+            has_steering_link=topology.steering_loop is not None)
     origin = np.array([*(pl.origin_mm[body] for body in bodies), pl.origin_mm[CHASSIS]],
                       dtype=float)
     positions = [corner.points[name] for name in previous.names[:-1]]
@@ -242,14 +393,24 @@ def evaluate_motion(linkage, travel: np.ndarray, rack: np.ndarray, q: np.ndarray
     kernel.point_velocity(twists, up, contact, contact_velocity)
     vel_t["contact"], vel_r["contact"] = contact_velocity
     omega = np.ascontiguousarray(twists[..., 3:])     # (2, B, N, 3)
+    omega_t = dict(zip(linkage.bodies, omega[0], strict=True))
+    omega_r = dict(zip(linkage.bodies, omega[1], strict=True))
+    wheel = linkage.topology.wheel_body
+    omega_t.setdefault("upright", omega_t[wheel])     # the wheel carrier's common name
+    omega_r.setdefault("upright", omega_r[wheel])
+    steering = SteeringSystem(
+        jacobian=jacobian, loop_masks=layout.loop_masks,
+        loop_points=np.array([points[name] for name in layout.guide_loops]).reshape(
+            len(layout.guide_loops), n, 3),
+        wheel_mask=layout.wheel_mask, has_steering_link=layout.has_steering_link)
     return Motion(
         travel_mm=travel, rack_mm=rack, points_mm=points,
         velocity_per_travel=vel_t, velocity_per_rack=vel_r,
-        omega_per_travel=dict(zip(linkage.bodies, omega[0], strict=True)),
-        omega_per_rack=dict(zip(linkage.bodies, omega[1], strict=True)),
+        omega_per_travel=omega_t, omega_per_rack=omega_r,
         spin_axis=spin, joint_angle_rad={body: q[:, i].copy() for body, i in layout.revolute},
         residual_mm=residual, iterations=iterations, y_sign=corner.y_sign, q=q,
-        tangent=tangent, continuation=continuation, stacked=(position, velocity, omega))
+        tangent=tangent, continuation=continuation, stacked=(position, velocity, omega),
+        steering=steering)
 
 
 def wheel_contact_point(center: np.ndarray, spin_axis: np.ndarray,

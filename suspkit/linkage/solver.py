@@ -65,7 +65,7 @@ class Linkage:
         model = self.pin.model
         self._model = model
         self.nv = model.nv
-        carriers = set(self.topology.point_body.values()) | {"upright"}
+        carriers = set(self.topology.point_body.values()) | {self.topology.wheel_body}
         # moving bodies that carry a hardpoint (two-force links carry none of their own)
         self.bodies = [spec.body for spec in self.topology.joints if spec.body in carriers]
         self._n_loop_rows = 3 * len(self.topology.loops)
@@ -95,7 +95,7 @@ class Linkage:
             as_int([model.nvs[j] for j in ids]))
         self._loop_bodies = (as_int([index[lp.body_a] for lp in loops]),
                              as_int([index[lp.body_b] for lp in loops]))
-        self._upright = index["upright"]
+        self._upright = index[self.topology.wheel_body]
         self._racks = (-1 if self._rack_q is None else self._rack_q,
                        -1 if self._rack_v is None else self._rack_v)
         self._body_rows = as_int([index[body] for body in self.bodies])
@@ -127,9 +127,9 @@ class Linkage:
         geometry = (
             np.array([spec.origin_mm - origin[spec.parent] for spec in joints]), axes,
             *self._loop_bodies,
-            np.array([lp.position_mm - origin[lp.body_a] for lp in loops]),
-            np.array([lp.position_mm - origin[lp.body_b] for lp in loops]),
-            self._upright, corner.wheel_center_mm - origin["upright"],
+            np.array([lp.position_mm - origin[lp.body_a] for lp in loops]).reshape(-1, 3),
+            np.array([lp.position_mm - origin[lp.body_b] for lp in loops]).reshape(-1, 3),
+            self._upright, corner.wheel_center_mm - origin[self.topology.wheel_body],
             float(corner.wheel_center_mm[2]), *self._racks)
         self._kernel = (*self._structure, *geometry)
         self.layout: PointLayout = point_layout(self, getattr(self, "layout", None))

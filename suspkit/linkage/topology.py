@@ -1,7 +1,8 @@
-"""Topology of each suspension type: which rigid bodies exist, how they are
-jointed to their parents, which loops close, and which body carries each
-hardpoint. Pure data built from a :class:`~suspkit.hardpoints.Corner`; the
-Pinocchio model is assembled from it in :mod:`suspkit.linkage.model`.
+"""Topology of a corner: which rigid bodies exist, how they are jointed to
+their parents, which loops close, and which body carries each hardpoint.
+Pure data, derived from the corner's template (:mod:`suspkit.suspension_types`,
+``corner.kind.elements``, walked in order) and its points; the Pinocchio
+model is assembled from it in :mod:`suspkit.linkage.model`.
 
 Every joint frame is placed at its design position with the identity rotation,
 so the neutral configuration of the model is the assembled design pose.
@@ -10,14 +11,26 @@ Lengths in mm, ISO vehicle frame.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from suspkit.hardpoints import Corner
+from suspkit.suspension_types import (
+    ATTACH_PREFIX,
+    BAR_AXIS_TOKEN,
+    CHASSIS,
+    RACK,
+    RACK_AXIS_TOKEN,
+    Joint,
+    Link,
+    Loop,
+)
 from suspkit.vector import cross, norm
 
-CHASSIS = "chassis"
+__all__ = ["CHASSIS", "RACK_AXIS", "JointSpec", "LoopSpec", "LinkSpec", "Topology",
+           "build_topology"]
+
 RACK_AXIS = np.array([0.0, 1.0, 0.0])  # rack_mm + = rack toward +y, both sides
 
 
@@ -45,14 +58,33 @@ class LoopSpec:
     position_mm: np.ndarray
 
 
+@dataclass(frozen=True)
+class LinkSpec:
+    """A two-force link of the corner: its body and its inner and outer points."""
+
+    body: str
+    inner: str
+    outer: str
+
+
 @dataclass
 class Topology:
+    """``joints`` (parents first), ``loops``, ``point_body`` (every hardpoint's
+    carrier, ``chassis`` for body-fixed ones), the rack, rocker and bar-arm
+    bodies (None where absent); added: ``links`` (the two-force links),
+    ``wheel_body`` (the body carrying the wheel), ``steering_loop`` (the loop
+    point of the steering link whose removal leaves the steering 2-system,
+    None without one)."""
+
     joints: list[JointSpec]
     loops: list[LoopSpec]
     point_body: dict[str, str]
     rack_body: str | None = None
     rocker_body: str | None = None
     arb_body: str | None = None
+    links: list[LinkSpec] = field(default_factory=list)
+    wheel_body: str = "upright"
+    steering_loop: str | None = None
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -68,87 +100,54 @@ def _link_axes(inner: np.ndarray, outer: np.ndarray) -> tuple[np.ndarray, np.nda
     return a1, cross(d, a1)
 
 
-def _upper_arm_guide(p: dict, joints: list, loop) -> None:
-    """Upright on a ball joint at the lower arm's outer end, closed by the
-    upper arm's ball joint."""
-    joints.append(_revolute(p, "uca", "uca_rear", "uca_front"))
-    joints.append(JointSpec("upright", "lca", "spherical", p["lca_outer"]))
-    loop("uca_outer", "uca", "upright")
-
-
-def _strut_guide(p: dict, joints: list, loop) -> None:
-    """Upright sliding along the strut axis below a spherical top mount, closed
-    by the lower arm's ball joint."""
-    strut_axis = _unit(p["strut_top"] - p["strut_lower"])
-    joints.append(JointSpec("strut_mount", CHASSIS, "spherical", p["strut_top"]))
-    joints.append(JointSpec("upright", "strut_mount", "prismatic", p["strut_top"],
-                            (strut_axis,)))
-    loop("lca_outer", "lca", "upright")
-
-
-#: how the upright is guided at its top (SuspensionType.guide) -> its joints and loop
-GUIDES = {"upper_arm": _upper_arm_guide, "strut": _strut_guide}
-
-
-def _revolute(p: dict, body: str, origin: str, toward: str) -> JointSpec:
-    """A body hinged to the chassis about the line ``origin`` -> ``toward``."""
-    return JointSpec(body, CHASSIS, "revolute", p[origin], (_unit(p[toward] - p[origin]),))
-
-
 def build_topology(corner: Corner) -> Topology:
     """Bodies, joints and loops of ``corner`` (any suspension type, either
-    side), from its type's description (:mod:`suspkit.suspension_types`)."""
+    side): the active elements of its template, in order."""
     kind = corner.kind
     p = corner.points
+    elements = kind.active(p, corner.steered)
+    built = {e.body for e in elements if not isinstance(e, Loop)}
+
+    def body(name: str) -> str:
+        """A template body reference resolved on this corner."""
+        if name.startswith(ATTACH_PREFIX):
+            name = corner.attach[name[len(ATTACH_PREFIX):]]
+        if name == RACK and RACK not in built:
+            return CHASSIS
+        return name
+
+    def axis(spec: tuple[str, ...]) -> np.ndarray:
+        if spec == (RACK_AXIS_TOKEN,):
+            return RACK_AXIS
+        if spec == (BAR_AXIS_TOKEN,):
+            return np.array([0.0, corner.y_sign, 0.0])
+        return _unit(p[spec[1]] - p[spec[0]])
+
     joints: list[JointSpec] = []
     loops: list[LoopSpec] = []
-    bodies: dict[str, str] = {}
+    links: list[LinkSpec] = []
+    steering_loop = None
+    for e in elements:
+        if isinstance(e, Joint):
+            axes = (axis(e.axis),) if e.axis else ()
+            joints.append(JointSpec(e.body, body(e.parent), e.kind, p[e.at], axes))
+        elif isinstance(e, Link):
+            joints.append(JointSpec(e.body, body(e.parent), "universal", p[e.inner],
+                                    _link_axes(p[e.inner], p[e.outer])))
+            links.append(LinkSpec(e.body, e.inner, e.outer))
+            if e.closes_on is not None:
+                loops.append(LoopSpec(e.outer, e.body, body(e.closes_on), p[e.outer]))
+                if e.body == kind.steering_link:
+                    steering_loop = e.outer
+        else:
+            loops.append(LoopSpec(e.point, body(e.body_a), body(e.body_b), p[e.point]))
 
-    def loop(point: str, body_a: str, body_b: str) -> None:
-        loops.append(LoopSpec(point, body_a, body_b, p[point]))
-
-    def two_force_link(body: str, parent: str, inner: str, outer: str) -> None:
-        """A rod jointed at ``inner`` to ``parent`` and closed by a ball joint at ``outer``."""
-        joints.append(JointSpec(body, parent, "universal", p[inner],
-                                _link_axes(p[inner], p[outer])))
-
-    joints.append(_revolute(p, "lca", "lca_rear", "lca_front"))
-    GUIDES[kind.guide](p, joints, loop)
-    for name in kind.upright_points:
-        bodies[name] = "upright"
-
-    rack_body = None
-    if corner.steered:
-        rack_body = "rack"
-        joints.append(JointSpec("rack", CHASSIS, "prismatic", p["tie_rod_inner"], (RACK_AXIS,)))
-        bodies["tie_rod_inner"] = "rack"
-    two_force_link("tie_rod", rack_body or CHASSIS, "tie_rod_inner", "tie_rod_outer")
-    loop("tie_rod_outer", "tie_rod", "upright")
-
-    rocker_body = None
-    if kind.rocker:
-        rocker_body = "rocker"
-        joints.append(_revolute(p, "rocker", "rocker_pivot", "rocker_axis"))
-        two_force_link("rod", corner.attach["rod_outer"], "rod_outer", "rod_inner")
-        loop("rod_inner", "rod", "rocker")
-        bodies["rod_outer"] = corner.attach["rod_outer"]
-        bodies["rod_inner"] = "rocker"
-
-    arb_body = None
-    if corner.has_arb:
-        arb_body = "arb_arm"
-        joints.append(JointSpec("arb_arm", CHASSIS, "revolute", p["arb_pivot"],
-                                (np.array([0.0, corner.y_sign, 0.0]),)))
-        two_force_link("arb_link", corner.attach["arb_link_outer"], "arb_link_outer",
-                       "arb_link_inner")
-        loop("arb_link_inner", "arb_link", "arb_arm")
-        bodies["arb_link_outer"] = corner.attach["arb_link_outer"]
-        bodies["arb_link_inner"] = "arb_arm"
-
-    for end in ("spring_outer", "damper_outer"):
-        bodies[end] = corner.attach[end]
+    bodies = {name: body(carrier) for name, carrier in kind.carried if name in p}
     for name in p:
         bodies.setdefault(name, CHASSIS)
     return Topology(joints=joints, loops=loops, point_body=bodies,
-                    rack_body=rack_body,
-                    rocker_body=rocker_body, arb_body=arb_body)
+                    rack_body=RACK if RACK in built else None,
+                    rocker_body="rocker" if "rocker" in built else None,
+                    arb_body="arb_arm" if "arb_arm" in built else None,
+                    links=links, wheel_body=kind.wheel_body(p, corner.steered),
+                    steering_loop=steering_loop)
