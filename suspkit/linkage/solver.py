@@ -43,6 +43,8 @@ MAX_STEP_MM = 5.0             # continuation step (travel or rack)
 MIN_STEP_MM = 1e-3            # below this a failing step is a lock-up
 HISTORY = 3                   # previous states the predictor may fit
 SINGULAR_RATIO = 1e-7         # det J / det J_design below this: singular (or sign flipped)
+_DEPENDENT = 1e-10            # singular values below this fraction of the largest: rank lost
+_NULL_SHARE = 1e-6            # a null vector's entries below this share of its largest: zero
 
 
 class Linkage:
@@ -157,7 +159,7 @@ class Linkage:
     def _check_design_assembles(self) -> np.ndarray:
         """The design pose closes and its Jacobian is regular; keeps det J_design
         and returns the design tangent."""
-        corner, code = self.corner, backend.kernel()
+        code = backend.kernel()
         with code.first_use:                 # the compile note, where one is due
             res = self._evaluate(self.pin.q_design, 0.0, 0.0, code)
             lu, piv = self._A.copy(), np.zeros(self.nv, dtype=np.int64)
@@ -166,16 +168,41 @@ class Linkage:
             if self._det0 != 0.0:
                 code.lu_solve_in_place(lu, piv, tangent)
         if self._det0 == 0.0 or not math.isfinite(self._det0) or res > 1e-6:
-            raise SuspkitInputError(
-                "geometry cannot assemble at design: the linkage is singular there "
-                "(parallel or collinear links, a ball joint on a pivot axis?)",
-                source=corner.source, key="points")
+            raise self._singular_error(
+                "(parallel or collinear links, a ball joint on a pivot axis?)")
         cond = float(np.linalg.cond(self._A, 1))      # 1-norm, as LAPACK's estimate was
         if not math.isfinite(cond) or cond > 1e12:
-            raise SuspkitInputError(
-                f"geometry cannot assemble at design: the linkage is singular there "
-                f"(condition number {cond:.2e})", source=corner.source, key="points")
+            raise self._singular_error(f"(condition number {cond:.2e})")
         return tangent
+
+    def _singular_error(self, why: str) -> SuspkitInputError:
+        """The error of a design Jacobian without full rank, naming what is
+        dependent: the loop closures (links) whose equations a left null vector
+        of the Jacobian combines (they hold one motion twice, so another is not
+        held)."""
+        corner, topology = self.corner, self.topology
+        message = "geometry cannot assemble at design: the linkage is singular there"
+        a = self._A
+        if not np.all(np.isfinite(a)):
+            return SuspkitInputError(f"{message} {why}", source=corner.source, key="points")
+        u, sv, _ = np.linalg.svd(a)
+        tol = _DEPENDENT * sv[0]
+        left = u[:, -1]
+        by_loop = [max(abs(left[3 * k:3 * k + 3])) for k in range(len(topology.loops))]
+        link_of = {link.outer: link.body for link in topology.links}
+        twice = [link_of.get(lp.point, lp.point) for lp, w in zip(topology.loops, by_loop,
+                                                                 strict=True)
+                 if w > _NULL_SHARE * max(by_loop + [1e-300])]
+        rank = int(np.sum(sv > tol))
+        if rank == self.nv or not twice:
+            return SuspkitInputError(f"{message} {why}", source=corner.source, key="points")
+        first = next(lp.point for lp in topology.loops if link_of.get(lp.point, lp.point)
+                     == twice[0])
+        wheel = topology.wheel_body
+        return SuspkitInputError(
+            f"{message}: the design Jacobian has rank {rank} of {self.nv}: "
+            f"{', '.join(twice)} are dependent (they hold one motion of the {wheel} twice "
+            f"and leave another not held) {why}", source=corner.source, key=f"points.{first}")
 
     def _evaluate(self, q: np.ndarray, travel_mm: float, rack_mm: float, code=None) -> float:
         """Fill ``self._A`` and ``self._minus_r`` (minus the residual) at q with the
