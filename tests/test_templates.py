@@ -223,3 +223,32 @@ def test_each_template_builds_its_own_bodies_and_links():
     assert ta.loops == [] and ta.steering_loop is None
     for kind in SUSPENSION_TYPES.values():      # every template names a wheel carrier
         assert set(kind.wheel_bodies) <= set(kind.bodies)
+
+
+@pytest.mark.parametrize("path", NEW, ids=[p.stem for p in NEW])
+def test_new_types_import_from_a_name_xyz_csv(path, tmp_path):
+    """A ``name,x,y,z`` CSV of the points (and the wheel center) imports as the
+    same corner: the type found from the point names alone."""
+    from suspkit.importers import import_csv
+
+    corner = load_corner(path)
+    rows = ["name,x,y,z", "wheel_center," + ",".join(repr(float(c)) for c in corner.wheel_center_mm)]
+    rows += [f"{name}," + ",".join(repr(float(c)) for c in p) for name, p in corner.points.items()]
+    imported = import_csv("\n".join(rows) + "\n", source="c.csv", steered=corner.steered,
+                          radius_mm=corner.wheel_radius_mm)
+    again = corner_from_dict(imported.data, source="c.csv")
+    assert again.type == corner.type
+    for name, p in corner.points.items():
+        np.testing.assert_allclose(again.points[name], p, atol=1e-6)
+
+
+@pytest.mark.parametrize("path", NEW, ids=[p.stem for p in NEW])
+def test_new_types_give_a_design_point(path):
+    from suspkit.sweep import design_point
+
+    corner = load_corner(path)
+    point = design_point(corner)
+    assert point.track_mm == pytest.approx(2.0 * corner.wheel_center_mm[1], rel=0.05)
+    assert math.isfinite(point.roll_center_height_mm)
+    assert math.isfinite(point.spring_motion_ratio) and point.spring_motion_ratio > 0
+    assert math.isnan(point.kpi_deg) == (corner.type == "trailing_arm")

@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 
 from suspkit.hardpoints import load_corner
 from suspkit.linkage.axle import contact_line_roll_deg
+from suspkit.linkage.topology import build_topology
 from suspkit.web import geometry
 from suspkit.web.model import AxleModel
 from suspkit.web.render import segment_poses, sphere_poses
@@ -108,7 +109,11 @@ def test_mirrored_corner_gives_the_mirror_image():
 
 @pytest.mark.parametrize("path", ["hardpoints/macpherson_hatchback.toml",
                                   "hardpoints/pushrod_fsae.toml", "hardpoints/pullrod_fsae.toml",
-                                  "hardpoints/ecoprt_rear.toml"])
+                                  "hardpoints/ecoprt_rear.toml",
+                                  "hardpoints/multilink_5link_rear.toml",
+                                  "hardpoints/multilink_virtual_kingpin_front.toml",
+                                  "hardpoints/multilink_virtual_lbj_front.toml",
+                                  "hardpoints/trailing_arm_e30.toml"])
 def test_every_suspension_type_draws_on_its_solved_points(path):
     corner = load_corner(path)
     model = AxleModel(corner, "axle")
@@ -131,6 +136,12 @@ def test_every_suspension_type_draws_on_its_solved_points(path):
     np.testing.assert_array_equal(scene.tubes.start_mm[i], state.left.points_mm[body_end])
     spring = scene.coils.names.index("axle/left/spring")
     np.testing.assert_array_equal(scene.coils.end_mm[spring], state.left.points_mm["spring_outer"])
+    for link in build_topology(corner).links:      # every two-force link drawn on its ends
+        member = next(m for m in corner.kind.members
+                      if (m.start, m.end) == (link.inner, link.outer))
+        i = scene.tubes.names.index(f"axle/left/{member.name}")
+        np.testing.assert_array_equal(scene.tubes.start_mm[i], state.left.points_mm[link.inner])
+        np.testing.assert_array_equal(scene.tubes.end_mm[i], state.left.points_mm[link.outer])
 
 
 def test_vehicle_file_gives_front_and_rear_axles():
