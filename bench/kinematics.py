@@ -13,6 +13,9 @@ same states (positions only) and its ratio to the Pinocchio solve is printed.
 The push-rod corner locks up inside the default grid: use
 ``--travel-max 30 --rack-max 20`` for it.
 
+``--no-reference`` leaves the reference solver out (a type it does not
+cover yet: multilink, trailing_arm).
+
 ``--against OLD_SOLVER.py`` (e.g. ``git show main:suspkit/linkage/solver.py >
 /tmp/old_solver.py``) also times that revision's ``Linkage.solve_path`` on the
 same states, interleaved with this one's, checks that both give bit-identical
@@ -23,6 +26,7 @@ from __future__ import annotations
 
 import argparse
 import importlib.util
+import math
 import time
 
 import numpy as np
@@ -85,6 +89,8 @@ def main() -> None:
     parser.add_argument("--rack-max", type=float, default=30.0,
                         help="grid rack -MAX..MAX mm (default 30)")
     parser.add_argument("--against", help="a solver.py of another revision to compare with")
+    parser.add_argument("--no-reference", action="store_true",
+                        help="leave the scipy reference solver out")
     args = parser.parse_args()
     corner = load_corner(args.corner)
 
@@ -98,15 +104,17 @@ def main() -> None:
         linkage.solve_path(t, r)
 
     rows = []
-    for name, t, r, sweep in (
-        ("bump 101", bump, 0.0, lambda: bump_sweep(corner, bump)),
-        ("grid 41x41", travel, rack, lambda: grid_sweep(corner, grid_travel, grid_rack)),
-    ):
+    cases = [("bump 101", bump, 0.0, lambda: bump_sweep(corner, bump))]
+    if corner.steered:                         # an unsteered corner has no rack to grid
+        cases.append(("grid 41x41", travel, rack,
+                      lambda: grid_sweep(corner, grid_travel, grid_rack)))
+    for name, t, r, sweep in cases:
         n = len(t)
         sides = 1 if name.startswith("bump") else 2
         t_pin = best_of(args.repeat, lambda t=t, r=r: pin_solve(t, r)) / n
         t_sweep = best_of(args.repeat, sweep) / (n * sides)
-        t_ref = best_of(1, lambda t=t, r=r: solve_reference(corner, t, r)) / n
+        t_ref = (math.nan if args.no_reference
+                 else best_of(1, lambda t=t, r=r: solve_reference(corner, t, r)) / n)
         rows.append((name, n, t_pin, t_sweep, t_ref))
 
     print(f"corner: {corner.name} ({corner.type}), CPU time, best of {args.repeat}")
@@ -119,7 +127,7 @@ def main() -> None:
     if args.against:
         old = load_solver(args.against)(corner)
         print(f"against {args.against} (interleaved, best of {args.repeat}):")
-        for name, t, r in (("bump 101", bump, 0.0), ("grid 41x41", travel, rack)):
+        for name, t, r, _ in cases:
             t_new, t_old = interleaved(args.repeat, lambda t=t, r=r: linkage.solve_path(t, r),
                                        lambda t=t, r=r: old.solve_path(t, r))
             same = same_motion(linkage.solve_path(t, r), old.solve_path(t, r))

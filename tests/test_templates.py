@@ -232,8 +232,11 @@ def test_new_types_import_from_a_name_xyz_csv(path, tmp_path):
     from suspkit.importers import import_csv
 
     corner = load_corner(path)
-    rows = ["name,x,y,z", "wheel_center," + ",".join(repr(float(c)) for c in corner.wheel_center_mm)]
-    rows += [f"{name}," + ",".join(repr(float(c)) for c in p) for name, p in corner.points.items()]
+    def row(name: str, p) -> str:
+        return f"{name}," + ",".join(repr(float(c)) for c in p)
+
+    rows = ["name,x,y,z", row("wheel_center", corner.wheel_center_mm)]
+    rows += [row(name, p) for name, p in corner.points.items()]
     imported = import_csv("\n".join(rows) + "\n", source="c.csv", steered=corner.steered,
                           radius_mm=corner.wheel_radius_mm)
     again = corner_from_dict(imported.data, source="c.csv")

@@ -50,27 +50,68 @@ class Continuation:
 
 #: the length (mm) that scales a twist's linear part to its angular part's size
 _TWIST_SCALE_MM = 1000.0
-#: a singular value below this fraction of the largest is zero (rank decisions)
+#: a quadratic form below this fraction of its size is zero (every member zero pitch)
 _RANK_TOLERANCE = 1e-9
+#: a twist of the scaled unit basis whose |w|^2 is below this is a translation
+_ROTATES = 1e-12
 
 
 @dataclass(frozen=True, eq=False)
 class SteeringSystem:
-    """What the steering axis of N states is computed from: the world joint
-    Jacobian ``jacobian`` (N, 6, nv; linear rows first: velocity at the world
-    origin, mm per unit q), the guide loops (every loop closure but the
-    steering link's) as ``loop_masks`` (L, nv: +1 on the joints moving the
-    loop's first body, -1 on those moving its second, 0 where both or none)
-    and ``loop_points`` (L, N, 3) mm, and ``wheel_mask`` (nv,) the joints moving
-    the wheel-carrying body. ``has_steering_link`` False: no steering axis
-    (NaN). ``flip`` (3,) mirrors the result (a mirrored motion)."""
+    """What the steering axis of N states is computed from. ``twists`` (2, N, 6):
+    the wheel carrier's twist per mm of travel and per mm of rack (linear part
+    first: the velocity of the point at the world origin, mm/mm; then the
+    angular velocity, rad/mm). A corner without a rack instead needs one linear
+    solve per state: ``jacobian`` (N, 6, nv) the world joint Jacobian, every
+    loop closure as ``loop_masks`` (L, nv: +1 on the joints moving the loop's
+    first body, -1 on those moving its second) and ``loop_points`` (L, N, 3)
+    mm, ``steering_loop`` the steering link's loop index, ``steering_inner``
+    (N, 3) its inner end, ``wheel_mask`` (nv,) the joints moving the wheel
+    carrier, ``wheel_center`` (N, 3) mm. ``has_steering_link`` False: no
+    steering axis (NaN). ``flip`` (3,) mirrors the result (a mirrored motion)."""
 
+    twists: np.ndarray
+    has_steering_link: bool
+    has_rack: bool
     jacobian: np.ndarray
     loop_masks: np.ndarray
     loop_points: np.ndarray
+    steering_loop: int
+    steering_inner: np.ndarray
     wheel_mask: np.ndarray
-    has_steering_link: bool
+    wheel_center: np.ndarray
     flip: np.ndarray = field(default_factory=lambda: np.ones(3))
+
+    @staticmethod
+    def joined(systems: list[SteeringSystem]) -> SteeringSystem:
+        """The systems of consecutive states of one linkage, as one."""
+        first = systems[0]
+        return replace(
+            first, twists=np.concatenate([s.twists for s in systems], axis=1),
+            jacobian=np.concatenate([s.jacobian for s in systems]),
+            loop_points=np.concatenate([s.loop_points for s in systems], axis=1),
+            steering_inner=np.concatenate([s.steering_inner for s in systems]),
+            wheel_center=np.concatenate([s.wheel_center for s in systems]))
+
+
+def _steering_link_twist(system: SteeringSystem) -> np.ndarray:
+    """The wheel carrier's twist (N, 6) when the steering link lengthens at
+    fixed travel: the square system (every loop, the travel driver) solved
+    with the steering loop's rows along the link."""
+    jac, wheel_mask = system.jacobian, system.wheel_mask
+    rows = []
+    for mask, x in zip(system.loop_masks, system.loop_points, strict=True):
+        lin, ang = jac[:, :3, :] * mask, jac[:, 3:, :] * mask
+        rows.append(lin + np.cross(ang, x[:, :, None], axisa=1, axisb=1, axisc=1))
+    c = system.wheel_center
+    travel = (jac[:, 2, :] + jac[:, 3, :] * c[:, 1:2] - jac[:, 4, :] * c[:, 0:1]) * wheel_mask
+    a = np.concatenate(rows + [travel[:, None, :]], axis=1)
+    rhs = np.zeros(a.shape[:2])
+    k = system.steering_loop
+    along = system.loop_points[k] - system.steering_inner
+    rhs[:, 3 * k:3 * k + 3] = along / norm(along, axis=1, keepdims=True)
+    dq = np.linalg.solve(a, rhs[:, :, None])
+    return ((jac * wheel_mask) @ dq)[:, :, 0]
 
 
 def steering_axes(system: SteeringSystem) -> tuple[np.ndarray, np.ndarray]:
@@ -78,39 +119,28 @@ def steering_axes(system: SteeringSystem) -> tuple[np.ndarray, np.ndarray]:
     frame, mm; the point is the axis' point nearest the world origin, the
     direction points up (+z). NaN where there is none.
 
-    Definition (docs/architecture.md, "Steering axis"): with the steering link
-    (tie rod / toe link) removed, the upright may move, relative to the body,
-    with the twists of a 2-system (the image under the upright's Jacobian of
-    the null space of the guide loops' constraint rows). Its zero-pitch members
-    are (in general) two lines; the steering axis is the one whose direction is
-    nearest the body z axis (the other is the bump rotation). Where every member
-    has zero pitch (two intersecting lines) it is the line of the pencil nearest
-    z. For ball joints this is the line through them, for a McPherson the line
-    lower ball joint -> strut top, for links meeting in pairs the line through
-    the two virtual ball joints.
+    Definition (docs/architecture.md, "The steering axis"): with the steering
+    link (tie rod / toe link) removed, the upright may move relative to the
+    body with the twists of a 2-system, spanned here by two exact tangents: its
+    twist per mm of travel and per mm of rack (or, without a rack, per mm of
+    steering-link length; both keep every other loop closed). Its zero-pitch
+    members are (in general) two lines; the steering axis is the one whose
+    direction is nearest the body z axis (the other is the bump rotation).
+    Where every member has zero pitch (two intersecting lines) it is the line
+    of the pencil nearest z; where the bump is a pure translation (parallel
+    equal arms) the members are parallel lines and the one taken is the axis of
+    the second tangent's twist. For ball joints this is the line through them,
+    for a McPherson the line lower ball joint -> strut top, for links meeting in
+    pairs the line through the two virtual ball joints.
     """
-    jac = system.jacobian
-    n, _, nv = jac.shape
+    n = system.twists.shape[1]
     if not system.has_steering_link:
         nan = np.full((n, 3), np.nan)
         return nan, nan.copy()
-    rows = []
-    for mask, x in zip(system.loop_masks, system.loop_points, strict=True):
-        lin, ang = jac[:, :3, :] * mask, jac[:, 3:, :] * mask
-        rows.append(lin + np.cross(ang, x[:, :, None], axisa=1, axisb=1, axisc=1))
-    wheel = jac * system.wheel_mask
-    if rows:
-        constraint = np.concatenate(rows, axis=1)
-        _, sv, vh = np.linalg.svd(constraint)
-        rank = constraint.shape[1]
-        null = np.swapaxes(vh[:, rank:, :], 1, 2)        # (N, nv, k)
-        twists = wheel @ null                              # (N, 6, k)
-    else:
-        twists = wheel
-    scaled = twists.copy()
-    scaled[:, :3] /= _TWIST_SCALE_MM
-    u, sv, _ = np.linalg.svd(scaled, full_matrices=False)
-    basis = u[:, :, :2].copy()                             # (N, 6, 2) scaled twists
+    second = system.twists[1] if system.has_rack else _steering_link_twist(system)
+    basis = np.stack([system.twists[0], second], axis=2).copy()     # (N, 6, 2)
+    basis[:, :3] /= _TWIST_SCALE_MM
+    basis /= norm(basis, axis=1, keepdims=True)
     v1, w1 = basis[:, :3, 0], basis[:, 3:, 0]
     v2, w2 = basis[:, :3, 1], basis[:, 3:, 1]
 
@@ -133,31 +163,37 @@ def steering_axes(system: SteeringSystem) -> tuple[np.ndarray, np.ndarray]:
         t = 0.5 * (phi + sign * spread)
         candidates.append((np.cos(t), np.sin(t)))
     # the pencil: the member nearest z maximises w_z^2 / |w|^2, a = G^-1 (w1z, w2z)
-    gram = np.stack([np.stack([dot(w1, w1), dot(w1, w2)], -1),
-                     np.stack([dot(w1, w2), dot(w2, w2)], -1)], -2)
-    wz = np.stack([w1[:, 2], w2[:, 2]], -1)
-    best = np.linalg.solve(gram + 1e-300 * np.eye(2), wz[:, :, None])[:, :, 0]
-    candidates.append((best[:, 0], best[:, 1]))
+    # (the scale of a does not matter: G's adjugate). Where the angular parts are
+    # parallel (a bump that is a pure translation: parallel equal arms) every member
+    # is parallel and the basis twist that rotates is taken
+    g11, g12, g22 = dot(w1, w1), dot(w1, w2), dot(w2, w2)
+    parallel = g11 * g22 - g12 ** 2 <= _RANK_TOLERANCE * g11 * g22 + 1e-300
+    first = g11 >= g22
+    candidates.append((np.where(parallel, first, g22 * w1[:, 2] - g12 * w2[:, 2]),
+                       np.where(parallel, ~first, g11 * w2[:, 2] - g12 * w1[:, 2])))
 
     def line(a, b):
+        """The axis of a w1 + b w2 and whether it rotates (else a translation)."""
         w = a[:, None] * w1 + b[:, None] * w2
         v = (a[:, None] * v1 + b[:, None] * v2) * _TWIST_SCALE_MM
         ww = dot(w, w)
+        rotates = ww > _ROTATES * (a * a + b * b)
         with np.errstate(divide="ignore", invalid="ignore"):
             direction = w / np.sqrt(ww)[:, None]
             point = cross(w, v) / ww[:, None]
-        return point, direction
+        return point, direction, rotates
 
     lines = [line(a, b) for a, b in candidates]
-    upness = [np.abs(d[:, 2]) for _, d in lines]
+    upness = [np.where(ok, np.abs(d[:, 2]), -1.0) for _, d, ok in lines]
     pick_second = upness[1] > upness[0]
     point = np.where(pick_second[:, None], lines[1][0], lines[0][0])
     direction = np.where(pick_second[:, None], lines[1][1], lines[0][1])
     point = np.where(pencil[:, None], lines[2][0], point)
     direction = np.where(pencil[:, None], lines[2][1], direction)
     direction = direction * np.where(direction[:, 2:3] < 0.0, -1.0, 1.0)
-    point[~real] = np.nan
-    direction[~real] = np.nan
+    found = np.where(pencil, lines[2][2], real & (np.maximum(upness[0], upness[1]) >= 0.0))
+    point[~found] = np.nan
+    direction[~found] = np.nan
     return point * system.flip, direction * system.flip
 
 
@@ -289,9 +325,8 @@ def concatenate(motions: list[Motion]) -> Motion:
         elif f.name == "stacked":
             joined[f.name] = None
         elif f.name == "steering":
-            joined[f.name] = None if any(v is None for v in values) else replace(
-                first, jacobian=np.concatenate([v.jacobian for v in values]),
-                loop_points=np.concatenate([v.loop_points for v in values], axis=1))
+            joined[f.name] = (None if any(v is None for v in values)
+                              else SteeringSystem.joined(values))
         elif isinstance(first, dict):
             joined[f.name] = {k: np.concatenate([v[k] for v in values]) for k in first}
         elif isinstance(first, np.ndarray):
@@ -309,9 +344,10 @@ class PointLayout:
     point relative to its body's joint origin at design (a chassis point: the
     point itself), ``support`` (B, nv) 1.0 where a joint moves the body,
     ``upright`` the wheel-carrying body's index, ``revolute`` (body, q index)
-    of the revolute joints, and for the steering axis the guide loops
-    (``guide_loops`` their points, ``loop_masks`` (L, nv)), ``wheel_mask`` (nv,)
-    and ``has_steering_link`` (:class:`SteeringSystem`)."""
+    of the revolute joints, and for the steering axis (:class:`SteeringSystem`)
+    the loops (``loops`` their points, ``loop_masks`` (L, nv)), ``wheel_mask``
+    (nv,), the steering link's loop index (``steering_loop``, -1: none) and inner
+    point, and whether a rack drives it."""
 
     names: tuple[str, ...]
     body: np.ndarray
@@ -319,10 +355,12 @@ class PointLayout:
     support: np.ndarray
     upright: int
     revolute: tuple[tuple[str, int], ...]
-    guide_loops: tuple[str, ...] = ()
+    loops: tuple[str, ...] = ()
     loop_masks: np.ndarray | None = None
     wheel_mask: np.ndarray | None = None
-    has_steering_link: bool = False
+    steering_loop: int = -1
+    steering_inner: str | None = None
+    has_rack: bool = False
 
 
 def point_layout(linkage, previous: PointLayout | None = None) -> PointLayout:
@@ -338,19 +376,23 @@ def point_layout(linkage, previous: PointLayout | None = None) -> PointLayout:
         index = {body: k for k, body in enumerate(bodies)}
         index[CHASSIS] = len(bodies)
         model = pl.model
-        guides = [lp for lp in topology.loops if lp.point != topology.steering_loop]
+        loops = topology.loops
         masks = np.array([pl.support_mask[lp.body_a].astype(float)
-                          - pl.support_mask[lp.body_b] for lp in guides]).reshape(
-            len(guides), model.nv)
+                          - pl.support_mask[lp.body_b] for lp in loops]).reshape(
+            len(loops), model.nv)
+        steering = [k for k, lp in enumerate(loops) if lp.point == topology.steering_loop]
+        inner = next((link.inner for link in topology.links
+                      if link.outer == topology.steering_loop), None)
         previous = PointLayout(
             names=names, body=np.array([index[body] for body in carriers]), local_mm=None,
             support=np.array([pl.support_mask[body] for body in bodies], dtype=float),
             upright=index[wheel],
             revolute=tuple((spec.body, model.idx_qs[pl.joint_id[spec.body]])
                            for spec in topology.joints if spec.kind == "revolute"),
-            guide_loops=tuple(lp.point for lp in guides), loop_masks=masks,
+            loops=tuple(lp.point for lp in loops), loop_masks=masks,
             wheel_mask=pl.support_mask[wheel].astype(float),
-            has_steering_link=topology.steering_loop is not None)
+            steering_loop=steering[0] if steering else -1, steering_inner=inner,
+            has_rack=topology.rack_body is not None)
     origin = np.array([*(pl.origin_mm[body] for body in bodies), pl.origin_mm[CHASSIS]],
                       dtype=float)
     positions = [corner.points[name] for name in previous.names[:-1]]
@@ -398,11 +440,15 @@ def evaluate_motion(linkage, travel: np.ndarray, rack: np.ndarray, q: np.ndarray
     wheel = linkage.topology.wheel_body
     omega_t.setdefault("upright", omega_t[wheel])     # the wheel carrier's common name
     omega_r.setdefault("upright", omega_r[wheel])
+    has_link = layout.steering_loop >= 0
     steering = SteeringSystem(
+        twists=twists[:, up], has_steering_link=has_link, has_rack=layout.has_rack,
         jacobian=jacobian, loop_masks=layout.loop_masks,
-        loop_points=np.array([points[name] for name in layout.guide_loops]).reshape(
-            len(layout.guide_loops), n, 3),
-        wheel_mask=layout.wheel_mask, has_steering_link=layout.has_steering_link)
+        loop_points=np.array([points[name] for name in layout.loops]).reshape(
+            len(layout.loops), n, 3),
+        steering_loop=layout.steering_loop,
+        steering_inner=points[layout.steering_inner] if has_link else np.zeros((n, 3)),
+        wheel_mask=layout.wheel_mask, wheel_center=points["wheel_center"])
     return Motion(
         travel_mm=travel, rack_mm=rack, points_mm=points,
         velocity_per_travel=vel_t, velocity_per_rack=vel_r,
