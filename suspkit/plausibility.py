@@ -6,9 +6,12 @@ Three kinds of check, with the thresholds below (stated in the README):
   moving point of the upright or an arm's outer joint on the wrong side of the
   centreline (chassis points, such as an anti-roll-bar pivot or a centre
   rocker, may sit at or across it); a point more than the tire radius below the
-  ground; a half-track beyond :data:`MAX_HALF_TRACK_MM`; an arm whose outer
-  joint lies inboard of both its chassis pivots; a McPherson strut axis more
-  than :data:`MAX_STRUT_TILT_DEG` from vertical.
+  ground; a half-track beyond :data:`MAX_HALF_TRACK_MM`; and the template's
+  own rules (:mod:`suspkit.suspension_types`): an arm's or link's outer joint
+  (or a trailing arm's wheel center) inboard of all its chassis pivots
+  (``outboard_of``), a line too far from vertical (``max_tilt_deg``: a
+  McPherson strut axis more than 45 deg). The moving points checked are those
+  the template puts on the wheel carrier, and the link ends attached to it.
 - :func:`corner_warnings` / :func:`vehicle_warnings` (after the design point is
   solved): the implausible, one :class:`PlausibilityWarning` each: KPI beyond
   :data:`WARN_KPI_DEG`, caster beyond :data:`WARN_CASTER_DEG`, a spring, damper

@@ -158,40 +158,40 @@ def steering_axes(system: SteeringSystem) -> tuple[np.ndarray, np.ndarray]:
     with np.errstate(invalid="ignore"):
         spread = np.arccos(np.clip(-mean / np.where(pencil, 1.0, radius), -1.0, 1.0))
     real = pencil | (np.abs(mean) <= radius * (1.0 + 1e-12))
-    candidates = []
-    for sign in (1.0, -1.0):
-        t = 0.5 * (phi + sign * spread)
-        candidates.append((np.cos(t), np.sin(t)))
-    # the pencil: the member nearest z maximises w_z^2 / |w|^2, a = G^-1 (w1z, w2z)
-    # (the scale of a does not matter: G's adjugate). Where the angular parts are
-    # parallel (a bump that is a pure translation: parallel equal arms) every member
-    # is parallel and the basis twist that rotates is taken
     g11, g12, g22 = dot(w1, w1), dot(w1, w2), dot(w2, w2)
-    parallel = g11 * g22 - g12 ** 2 <= _RANK_TOLERANCE * g11 * g22 + 1e-300
-    first = g11 >= g22
-    candidates.append((np.where(parallel, first, g22 * w1[:, 2] - g12 * w2[:, 2]),
-                       np.where(parallel, ~first, g11 * w2[:, 2] - g12 * w1[:, 2])))
 
-    def line(a, b):
-        """The axis of a w1 + b w2 and whether it rotates (else a translation)."""
-        w = a[:, None] * w1 + b[:, None] * w2
-        v = (a[:, None] * v1 + b[:, None] * v2) * _TWIST_SCALE_MM
-        ww = dot(w, w)
+    def upness(a, b):
+        """|w_z| / |w| of a w1 + b w2 (-1 for a translation: no axis)."""
+        ww = a * a * g11 + 2.0 * a * b * g12 + b * b * g22
+        wz = a * w1[:, 2] + b * w2[:, 2]
         rotates = ww > _ROTATES * (a * a + b * b)
         with np.errstate(divide="ignore", invalid="ignore"):
-            direction = w / np.sqrt(ww)[:, None]
-            point = cross(w, v) / ww[:, None]
-        return point, direction, rotates
+            return np.where(rotates, np.abs(wz) / np.sqrt(ww), -1.0)
 
-    lines = [line(a, b) for a, b in candidates]
-    upness = [np.where(ok, np.abs(d[:, 2]), -1.0) for _, d, ok in lines]
-    pick_second = upness[1] > upness[0]
-    point = np.where(pick_second[:, None], lines[1][0], lines[0][0])
-    direction = np.where(pick_second[:, None], lines[1][1], lines[0][1])
-    point = np.where(pencil[:, None], lines[2][0], point)
-    direction = np.where(pencil[:, None], lines[2][1], direction)
+    t_plus, t_minus = 0.5 * (phi + spread), 0.5 * (phi - spread)
+    up_plus = upness(np.cos(t_plus), np.sin(t_plus))
+    up_minus = upness(np.cos(t_minus), np.sin(t_minus))
+    t = np.where(up_minus > up_plus, t_minus, t_plus)
+    a, b = np.cos(t), np.sin(t)
+    found = real & (np.maximum(up_plus, up_minus) >= 0.0)
+    # the pencil: the member nearest z maximises w_z^2 / |w|^2, (a, b) = G^-1 (w1z, w2z)
+    # (the scale does not matter: G's adjugate). Where the angular parts are parallel
+    # (a bump that is a pure translation: parallel equal arms) every member is
+    # parallel and the basis twist that rotates is taken
+    if np.any(pencil):
+        parallel = g11 * g22 - g12 ** 2 <= _RANK_TOLERANCE * g11 * g22 + 1e-300
+        first = g11 >= g22
+        a_p = np.where(parallel, first, g22 * w1[:, 2] - g12 * w2[:, 2])
+        b_p = np.where(parallel, ~first, g11 * w2[:, 2] - g12 * w1[:, 2])
+        a, b = np.where(pencil, a_p, a), np.where(pencil, b_p, b)
+        found = np.where(pencil, upness(a, b) >= 0.0, found)
+    w = a[:, None] * w1 + b[:, None] * w2
+    v = (a[:, None] * v1 + b[:, None] * v2) * _TWIST_SCALE_MM
+    ww = dot(w, w)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        direction = w / np.sqrt(ww)[:, None]
+        point = cross(w, v) / ww[:, None]
     direction = direction * np.where(direction[:, 2:3] < 0.0, -1.0, 1.0)
-    found = np.where(pencil, lines[2][2], real & (np.maximum(upness[0], upness[1]) >= 0.0))
     point[~found] = np.nan
     direction[~found] = np.nan
     return point * system.flip, direction * system.flip
