@@ -16,7 +16,14 @@ from suspkit.linkage import Linkage, backend
 
 HP = Path(__file__).resolve().parent.parent / "hardpoints"
 FILES = ["ecoprt_front.toml", "ecoprt_rear.toml", "macpherson_hatchback.toml",
-         "pushrod_fsae.toml", "pullrod_fsae.toml", "sla_upper_spring.toml"]
+         "pushrod_fsae.toml", "pullrod_fsae.toml", "sla_upper_spring.toml",
+         "multilink_5link_rear.toml", "multilink_virtual_kingpin_front.toml",
+         "trailing_arm_e30.toml"]
+
+
+def _joint_jacobian(data, linkage: Linkage) -> np.ndarray:
+    """Pinocchio's world joint Jacobian as (6, nv) (a one-joint model gives (6,))."""
+    return np.asarray(data.J).reshape(6, linkage.nv)
 
 
 def _pinocchio_system(linkage: Linkage, q: np.ndarray, travel: float, rack: float):
@@ -30,13 +37,15 @@ def _pinocchio_system(linkage: Linkage, q: np.ndarray, travel: float, rack: floa
         cm.calc(model, data, cd)
         residual[3 * k:3 * k + 3] = cd.oMc1.translation - cd.oMc2.translation
     system = np.zeros((linkage.nv, linkage.nv))
-    system[:n_loop] = pin.getConstraintsJacobian(model, data, pl.constraint_models,
-                                                 pl.constraint_datas)
-    upright = data.oMi[pl.joint_id["upright"]]
-    wc = upright.act(linkage.corner.wheel_center_mm - pl.origin_mm["upright"])
+    if n_loop:                                     # a trailing arm may close no loop
+        system[:n_loop] = pin.getConstraintsJacobian(model, data, pl.constraint_models,
+                                                     pl.constraint_datas)
+    wheel = linkage.topology.wheel_body            # the upright, or a trailing arm
+    upright = data.oMi[pl.joint_id[wheel]]
+    wc = upright.act(linkage.corner.wheel_center_mm - pl.origin_mm[wheel])
     residual[n_loop] = wc[2] - linkage.corner.wheel_center_mm[2] - travel
     # z row of the wheel center's velocity: v + w x p over the upright's joints
-    J = data.J * pl.support_mask["upright"]
+    J = _joint_jacobian(data, linkage) * pl.support_mask[wheel]
     system[n_loop] = J[2] + wc[1] * J[3] - wc[0] * J[4]
     if linkage.topology.rack_body is not None:
         jid = pl.joint_id[linkage.topology.rack_body]
@@ -66,7 +75,7 @@ def test_kernel_equals_pinocchio(name, code):
             np.testing.assert_allclose(linkage._rotation[k], placement.rotation, atol=1e-14)
             np.testing.assert_allclose(linkage._translation[k], placement.translation,
                                        atol=1e-11)
-        np.testing.assert_allclose(linkage._jac, data.J, atol=1e-11)
+        np.testing.assert_allclose(linkage._jac, _joint_jacobian(data, linkage), atol=1e-11)
         np.testing.assert_allclose(linkage._A, system, atol=1e-11)
         np.testing.assert_allclose(-linkage._minus_r, residual, atol=1e-11)
         assert res2 == pytest.approx(residual @ residual, rel=1e-12, abs=1e-20)
@@ -79,16 +88,19 @@ def test_kernel_equals_pinocchio(name, code):
 
 @pytest.mark.parametrize("name", FILES)
 def test_interpreted_and_compiled_paths_agree(name, monkeypatch):
-    """The same code run both ways: every point of a bump (and steer) path within
-    1e-9 mm, the same Newton iterations."""
+    """The same code run both ways: every point of a bump (and steer) path and
+    its steering axis within 1e-9 mm, the same Newton iterations."""
     corner = load_corner(HP / name)
     travel = np.linspace(-45.0, 45.0, 7)
     rack = np.linspace(-10.0, 10.0, 7) if corner.steered else 0.0
-    motions = {}
+    motions, axes = {}, {}
     for mode in ("interpreted", "compiled"):
         monkeypatch.setenv("SUSPKIT_KERNEL", mode)
         motions[mode] = Linkage(corner).solve_path(travel, rack)
+        axes[mode] = motions[mode].steering_axis_mm      # computed in this mode
     a, b = motions["interpreted"], motions["compiled"]
+    for got, want in zip(axes["interpreted"], axes["compiled"], strict=True):
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-9)
     for point in a.points_mm:
         np.testing.assert_allclose(a.points_mm[point], b.points_mm[point], rtol=0, atol=1e-9,
                                    err_msg=point)

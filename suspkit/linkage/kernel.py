@@ -571,3 +571,96 @@ def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local
         residual_out[i] = res2
         iterations_out[i] = iterations
     return -1, 0
+
+
+TWIST_SCALE_MM = 1000.0   # a twist's linear part (mm/mm) over this is the angular's size
+PENCIL = 1e-9             # a pitch form below this share of its size: every member zero pitch
+ROTATES = 1e-12           # |w|^2 of a unit scaled twist below this: a translation
+
+
+def _up(a, b, g11, g12, g22, w1z, w2z):
+    """|w_z| / |w| of the twist a t1 + b t2 (Gram entries g of the angular
+    parts), -1.0 for a translation (no axis)."""
+    ww = a * a * g11 + 2.0 * a * b * g12 + b * b * g22
+    if not ww > ROTATES * (a * a + b * b):
+        return -1.0
+    return abs(a * w1z + b * w2z) / math.sqrt(ww)
+
+
+def _unit_scaled(t, out):
+    """``t`` (linear part first) with its linear part over TWIST_SCALE_MM, unit length."""
+    s = 0.0
+    for i in range(6):
+        out[i] = t[i] / TWIST_SCALE_MM if i < 3 else t[i]
+        s += out[i] * out[i]
+    s = math.sqrt(s)
+    for i in range(6):
+        out[i] /= s
+
+
+def zero_pitch_axis(first, second, flip, point, direction):
+    """The zero-pitch axis nearest z of the 2-system spanned by two twists per
+    state (``first``, ``second`` (N, 6): linear part first, the velocity of the
+    point at the world origin, mm/mm; then the angular velocity): ``point``
+    (N, 3) its point nearest the origin (mm), ``direction`` (N, 3) its unit
+    direction with +z, both times ``flip`` (3,); NaN where there is none.
+
+    The pitch w.v / w.w of a cos(t) t1 + sin(t) t2 vanishes where
+    q11 c^2 + 2 q12 c s + q22 s^2 = 0 (two roots, or none); of the two axes the
+    one with the larger |w_z| / |w| is taken. Where the form vanishes (every
+    member zero pitch: two intersecting lines) the member nearest z maximises
+    w_z^2 / |w|^2: (a, b) = G^-1 (w1z, w2z) with G the angular parts' Gram matrix;
+    where those are parallel (a bump that is a pure translation) the basis twist
+    that rotates is taken."""
+    b1 = np.empty(6)
+    b2 = np.empty(6)
+    for k in range(first.shape[0]):
+        _unit_scaled(first[k], b1)
+        _unit_scaled(second[k], b2)
+        q11 = b1[3] * b1[0] + b1[4] * b1[1] + b1[5] * b1[2]
+        q22 = b2[3] * b2[0] + b2[4] * b2[1] + b2[5] * b2[2]
+        q12 = 0.5 * (b1[3] * b2[0] + b1[4] * b2[1] + b1[5] * b2[2]
+                     + b2[3] * b1[0] + b2[4] * b1[1] + b2[5] * b1[2])
+        g11 = b1[3] * b1[3] + b1[4] * b1[4] + b1[5] * b1[5]
+        g22 = b2[3] * b2[3] + b2[4] * b2[4] + b2[5] * b2[5]
+        g12 = b1[3] * b2[3] + b1[4] * b2[4] + b1[5] * b2[5]
+        mean, half = 0.5 * (q11 + q22), 0.5 * (q11 - q22)
+        radius = math.hypot(half, q12)
+        found = True
+        if radius <= PENCIL * (abs(q11) + abs(q22) + 2.0 * abs(q12) + 1e-300):
+            if g11 * g22 - g12 * g12 <= PENCIL * g11 * g22 + 1e-300:
+                a, b = (1.0, 0.0) if g11 >= g22 else (0.0, 1.0)
+            else:
+                a, b = g22 * b1[5] - g12 * b2[5], g11 * b2[5] - g12 * b1[5]
+            found = _up(a, b, g11, g12, g22, b1[5], b2[5]) >= 0.0
+        elif abs(mean) > radius * (1.0 + 1e-12):
+            found = False
+            a = b = 0.0
+        else:
+            phi = math.atan2(q12, half)
+            spread = math.acos(min(1.0, max(-1.0, -mean / radius)))
+            t_plus, t_minus = 0.5 * (phi + spread), 0.5 * (phi - spread)
+            up_plus = _up(math.cos(t_plus), math.sin(t_plus), g11, g12, g22, b1[5], b2[5])
+            up_minus = _up(math.cos(t_minus), math.sin(t_minus), g11, g12, g22, b1[5], b2[5])
+            t = t_minus if up_minus > up_plus else t_plus
+            a, b = math.cos(t), math.sin(t)
+            found = max(up_plus, up_minus) >= 0.0
+        if not found:
+            for i in range(3):
+                point[k, i] = math.nan
+                direction[k, i] = math.nan
+            continue
+        wx, wy, wz = a * b1[3] + b * b2[3], a * b1[4] + b * b2[4], a * b1[5] + b * b2[5]
+        vx = (a * b1[0] + b * b2[0]) * TWIST_SCALE_MM
+        vy = (a * b1[1] + b * b2[1]) * TWIST_SCALE_MM
+        vz = (a * b1[2] + b * b2[2]) * TWIST_SCALE_MM
+        ww = wx * wx + wy * wy + wz * wz
+        up = 1.0 if wz >= 0.0 else -1.0
+        scale = up / math.sqrt(ww)
+        direction[k, 0], direction[k, 1], direction[k, 2] = wx * scale, wy * scale, wz * scale
+        point[k, 0] = (wy * vz - wz * vy) / ww
+        point[k, 1] = (wz * vx - wx * vz) / ww
+        point[k, 2] = (wx * vy - wy * vx) / ww
+        for i in range(3):
+            point[k, i] *= flip[i]
+            direction[k, i] *= flip[i]

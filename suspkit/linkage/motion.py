@@ -25,7 +25,7 @@ import numpy as np
 
 from suspkit.linkage import backend
 from suspkit.linkage.topology import CHASSIS
-from suspkit.vector import cross, norm
+from suspkit.vector import norm
 
 #: (x, y, z) -> (x, -y, z) for positions and velocities (a polar vector).
 _MIRROR = np.array([1.0, -1.0, 1.0])
@@ -46,14 +46,6 @@ class Continuation:
     tangent: np.ndarray
     history: tuple = ()
     step_taken: tuple[float, float] = (0.0, 0.0)
-
-
-#: the length (mm) that scales a twist's linear part to its angular part's size
-_TWIST_SCALE_MM = 1000.0
-#: a quadratic form below this fraction of its size is zero (every member zero pitch)
-_RANK_TOLERANCE = 1e-9
-#: a twist of the scaled unit basis whose |w|^2 is below this is a translation
-_ROTATES = 1e-12
 
 
 @dataclass(frozen=True, eq=False)
@@ -129,72 +121,21 @@ def steering_axes(system: SteeringSystem) -> tuple[np.ndarray, np.ndarray]:
     Where every member has zero pitch (two intersecting lines) it is the line
     of the pencil nearest z; where the bump is a pure translation (parallel
     equal arms) the members are parallel lines and the one taken is the axis of
-    the second tangent's twist. For ball joints this is the line through them,
-    for a McPherson the line lower ball joint -> strut top, for links meeting in
-    pairs the line through the two virtual ball joints.
+    the second tangent's twist (:func:`suspkit.linkage.kernel.zero_pitch_axis`,
+    compiled with the solver's kernel). For ball joints this is the line
+    through them, for a McPherson the line lower ball joint -> strut top, for
+    links meeting in pairs the line through the two virtual ball joints.
     """
     n = system.twists.shape[1]
     if not system.has_steering_link:
         nan = np.full((n, 3), np.nan)
         return nan, nan.copy()
     second = system.twists[1] if system.has_rack else _steering_link_twist(system)
-    basis = np.stack([system.twists[0], second], axis=2).copy()     # (N, 6, 2)
-    basis[:, :3] /= _TWIST_SCALE_MM
-    basis /= norm(basis, axis=1, keepdims=True)
-    v1, w1 = basis[:, :3, 0], basis[:, 3:, 0]
-    v2, w2 = basis[:, :3, 1], basis[:, 3:, 1]
-
-    def dot(a, b):
-        return np.einsum("ni,ni->n", a, b)
-
-    # pitch form of a cos(t) + b sin(t): q11 c^2 + 2 q12 c s + q22 s^2 = 0
-    q11, q22 = dot(w1, v1), dot(w2, v2)
-    q12 = 0.5 * (dot(w1, v2) + dot(w2, v1))
-    mean, half = 0.5 * (q11 + q22), 0.5 * (q11 - q22)
-    radius = np.hypot(half, q12)
-    phi = np.arctan2(q12, half)
-    scale = np.abs(q11) + np.abs(q22) + 2.0 * np.abs(q12) + 1e-300
-    pencil = radius <= _RANK_TOLERANCE * scale          # every member has zero pitch
-    with np.errstate(invalid="ignore"):
-        spread = np.arccos(np.clip(-mean / np.where(pencil, 1.0, radius), -1.0, 1.0))
-    real = pencil | (np.abs(mean) <= radius * (1.0 + 1e-12))
-    g11, g12, g22 = dot(w1, w1), dot(w1, w2), dot(w2, w2)
-
-    def upness(a, b):
-        """|w_z| / |w| of a w1 + b w2 (-1 for a translation: no axis)."""
-        ww = a * a * g11 + 2.0 * a * b * g12 + b * b * g22
-        wz = a * w1[:, 2] + b * w2[:, 2]
-        rotates = ww > _ROTATES * (a * a + b * b)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            return np.where(rotates, np.abs(wz) / np.sqrt(ww), -1.0)
-
-    t_plus, t_minus = 0.5 * (phi + spread), 0.5 * (phi - spread)
-    up_plus = upness(np.cos(t_plus), np.sin(t_plus))
-    up_minus = upness(np.cos(t_minus), np.sin(t_minus))
-    t = np.where(up_minus > up_plus, t_minus, t_plus)
-    a, b = np.cos(t), np.sin(t)
-    found = real & (np.maximum(up_plus, up_minus) >= 0.0)
-    # the pencil: the member nearest z maximises w_z^2 / |w|^2, (a, b) = G^-1 (w1z, w2z)
-    # (the scale does not matter: G's adjugate). Where the angular parts are parallel
-    # (a bump that is a pure translation: parallel equal arms) every member is
-    # parallel and the basis twist that rotates is taken
-    if np.any(pencil):
-        parallel = g11 * g22 - g12 ** 2 <= _RANK_TOLERANCE * g11 * g22 + 1e-300
-        first = g11 >= g22
-        a_p = np.where(parallel, first, g22 * w1[:, 2] - g12 * w2[:, 2])
-        b_p = np.where(parallel, ~first, g11 * w2[:, 2] - g12 * w1[:, 2])
-        a, b = np.where(pencil, a_p, a), np.where(pencil, b_p, b)
-        found = np.where(pencil, upness(a, b) >= 0.0, found)
-    w = a[:, None] * w1 + b[:, None] * w2
-    v = (a[:, None] * v1 + b[:, None] * v2) * _TWIST_SCALE_MM
-    ww = dot(w, w)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        direction = w / np.sqrt(ww)[:, None]
-        point = cross(w, v) / ww[:, None]
-    direction = direction * np.where(direction[:, 2:3] < 0.0, -1.0, 1.0)
-    point[~found] = np.nan
-    direction[~found] = np.nan
-    return point * system.flip, direction * system.flip
+    point, direction = np.empty((n, 3)), np.empty((n, 3))
+    backend.kernel().zero_pitch_axis(np.ascontiguousarray(system.twists[0]),
+                                     np.ascontiguousarray(second), system.flip, point,
+                                     direction)
+    return point, direction
 
 
 @dataclass(frozen=True, eq=False)
