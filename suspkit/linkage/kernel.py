@@ -664,3 +664,47 @@ def zero_pitch_axis(first, second, flip, point, direction):
         for i in range(3):
             point[k, i] *= flip[i]
             direction[k, i] *= flip[i]
+
+
+def steering_link_twist(jac, masks, loop_points, steering_loop, inner, wheel_mask,
+                        wheel_center, out):
+    """The wheel carrier's twist (N, 6; linear part first, at the world origin)
+    per mm of steering-link length at fixed travel, for a corner without a rack:
+    per state the square system (every loop closure's rows, from the world
+    joint Jacobian ``jac`` (N, 6, nv) with ``masks`` (L, nv) +1 / -1 on the joints
+    moving each loop's two bodies at ``loop_points`` (L, N, 3) mm, then the
+    travel driver's row at ``wheel_center`` (N, 3) over ``wheel_mask`` (nv,)),
+    solved with the steering loop's rows along the link from ``inner`` (N, 3)."""
+    n, _, nv = jac.shape
+    n_loops = masks.shape[0]
+    a = np.empty((nv, nv))
+    piv = np.zeros(nv, dtype=np.int64)
+    b = np.empty((nv, 1))
+    for k in range(n):
+        for lp in range(n_loops):
+            x0, x1, x2 = loop_points[lp, k, 0], loop_points[lp, k, 1], loop_points[lp, k, 2]
+            for j in range(nv):
+                m = masks[lp, j]
+                wx, wy, wz = jac[k, 3, j], jac[k, 4, j], jac[k, 5, j]
+                a[3 * lp, j] = m * (jac[k, 0, j] + wy * x2 - wz * x1)
+                a[3 * lp + 1, j] = m * (jac[k, 1, j] + wz * x0 - wx * x2)
+                a[3 * lp + 2, j] = m * (jac[k, 2, j] + wx * x1 - wy * x0)
+        c0, c1 = wheel_center[k, 0], wheel_center[k, 1]
+        for j in range(nv):
+            a[3 * n_loops, j] = wheel_mask[j] * (jac[k, 2, j] + jac[k, 3, j] * c1
+                                                 - jac[k, 4, j] * c0)
+        for j in range(nv):
+            b[j, 0] = 0.0
+        s = steering_loop
+        d0 = loop_points[s, k, 0] - inner[k, 0]
+        d1 = loop_points[s, k, 1] - inner[k, 1]
+        d2 = loop_points[s, k, 2] - inner[k, 2]
+        length = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+        b[3 * s, 0], b[3 * s + 1, 0], b[3 * s + 2, 0] = d0 / length, d1 / length, d2 / length
+        lu_in_place(a, piv)
+        lu_solve_in_place(a, piv, b)
+        for r in range(6):
+            t = 0.0
+            for j in range(nv):
+                t += wheel_mask[j] * jac[k, r, j] * b[j, 0]
+            out[k, r] = t

@@ -54,7 +54,8 @@ class SteeringSystem:
     the wheel carrier's twist per mm of travel and per mm of rack (linear part
     first: the velocity of the point at the world origin, mm/mm; then the
     angular velocity, rad/mm). A corner without a rack instead needs one linear
-    solve per state: ``jacobian`` (N, 6, nv) the world joint Jacobian, every
+    solve per state (:func:`suspkit.linkage.kernel.steering_link_twist`):
+    ``jacobian`` (N, 6, nv) the world joint Jacobian, every
     loop closure as ``loop_masks`` (L, nv: +1 on the joints moving the loop's
     first body, -1 on those moving its second) and ``loop_points`` (L, N, 3)
     mm, ``steering_loop`` the steering link's loop index, ``steering_inner``
@@ -86,26 +87,6 @@ class SteeringSystem:
             wheel_center=np.concatenate([s.wheel_center for s in systems]))
 
 
-def _steering_link_twist(system: SteeringSystem) -> np.ndarray:
-    """The wheel carrier's twist (N, 6) when the steering link lengthens at
-    fixed travel: the square system (every loop, the travel driver) solved
-    with the steering loop's rows along the link."""
-    jac, wheel_mask = system.jacobian, system.wheel_mask
-    rows = []
-    for mask, x in zip(system.loop_masks, system.loop_points, strict=True):
-        lin, ang = jac[:, :3, :] * mask, jac[:, 3:, :] * mask
-        rows.append(lin + np.cross(ang, x[:, :, None], axisa=1, axisb=1, axisc=1))
-    c = system.wheel_center
-    travel = (jac[:, 2, :] + jac[:, 3, :] * c[:, 1:2] - jac[:, 4, :] * c[:, 0:1]) * wheel_mask
-    a = np.concatenate(rows + [travel[:, None, :]], axis=1)
-    rhs = np.zeros(a.shape[:2])
-    k = system.steering_loop
-    along = system.loop_points[k] - system.steering_inner
-    rhs[:, 3 * k:3 * k + 3] = along / norm(along, axis=1, keepdims=True)
-    dq = np.linalg.solve(a, rhs[:, :, None])
-    return ((jac * wheel_mask) @ dq)[:, :, 0]
-
-
 def steering_axes(system: SteeringSystem) -> tuple[np.ndarray, np.ndarray]:
     """The steering axis of each state: (point, unit direction) (N, 3) each, ISO
     frame, mm; the point is the axis' point nearest the world origin, the
@@ -130,11 +111,17 @@ def steering_axes(system: SteeringSystem) -> tuple[np.ndarray, np.ndarray]:
     if not system.has_steering_link:
         nan = np.full((n, 3), np.nan)
         return nan, nan.copy()
-    second = system.twists[1] if system.has_rack else _steering_link_twist(system)
+    code = backend.kernel()
+    if system.has_rack:
+        second = system.twists[1]
+    else:
+        second = np.empty((n, 6))
+        code.steering_link_twist(system.jacobian, system.loop_masks, system.loop_points,
+                                 system.steering_loop, system.steering_inner,
+                                 system.wheel_mask, system.wheel_center, second)
     point, direction = np.empty((n, 3)), np.empty((n, 3))
-    backend.kernel().zero_pitch_axis(np.ascontiguousarray(system.twists[0]),
-                                     np.ascontiguousarray(second), system.flip, point,
-                                     direction)
+    code.zero_pitch_axis(np.ascontiguousarray(system.twists[0]), second, system.flip, point,
+                         direction)
     return point, direction
 
 
