@@ -6,7 +6,10 @@ q and its exact tangents dq/d(travel), dq/d(rack), the world position of every
 hardpoint (mm), its velocity per mm of wheel travel and per mm of rack (mm/mm),
 the angular velocity of each moving body per mm of travel and of rack (rad/mm),
 the wheel spin axis, the contact point, the revolute joint angles, the closure
-residual and the Newton iterations. ISO vehicle frame, body fixed, mm.
+residual and the Newton iterations, and the steering axis (computed on first
+use from the states' Jacobians, :func:`steering_axes`). ISO vehicle frame,
+body fixed, mm. The key ``"upright"`` of the angular-velocity dictionaries is
+the wheel-carrying body (the arm of a trailing arm without a toe link).
 
 A motion is also a warm start: ``Linkage.solve_path(..., start=motion)``
 continues from its last state with the predictor history it ended with, and
@@ -16,6 +19,7 @@ continues from its last state with the predictor history it ended with, and
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -45,13 +49,91 @@ class Continuation:
 
 
 @dataclass(frozen=True, eq=False)
+class SteeringSystem:
+    """What the steering axis of N states is computed from. ``twists`` (2, N, 6):
+    the wheel carrier's twist per mm of travel and per mm of rack (linear part
+    first: the velocity of the point at the world origin, mm/mm; then the
+    angular velocity, rad/mm). A corner without a rack instead needs one linear
+    solve per state (:func:`suspkit.linkage.kernel.steering_link_twist`):
+    ``jacobian`` (N, 6, nv) the world joint Jacobian, every
+    loop closure as ``loop_masks`` (L, nv: +1 on the joints moving the loop's
+    first body, -1 on those moving its second) and ``loop_points`` (L, N, 3)
+    mm, ``steering_loop`` the steering link's loop index, ``steering_inner``
+    (N, 3) its inner end, ``wheel_mask`` (nv,) the joints moving the wheel
+    carrier, ``wheel_center`` (N, 3) mm. ``has_steering_link`` False: no
+    steering axis (NaN). ``flip`` (3,) mirrors the result (a mirrored motion)."""
+
+    twists: np.ndarray
+    has_steering_link: bool
+    has_rack: bool
+    jacobian: np.ndarray
+    loop_masks: np.ndarray
+    loop_points: np.ndarray
+    steering_loop: int
+    steering_inner: np.ndarray
+    wheel_mask: np.ndarray
+    wheel_center: np.ndarray
+    flip: np.ndarray = field(default_factory=lambda: np.ones(3))
+
+    @staticmethod
+    def joined(systems: list[SteeringSystem]) -> SteeringSystem:
+        """The systems of consecutive states of one linkage, as one."""
+        first = systems[0]
+        return replace(
+            first, twists=np.concatenate([s.twists for s in systems], axis=1),
+            jacobian=np.concatenate([s.jacobian for s in systems]),
+            loop_points=np.concatenate([s.loop_points for s in systems], axis=1),
+            steering_inner=np.concatenate([s.steering_inner for s in systems]),
+            wheel_center=np.concatenate([s.wheel_center for s in systems]))
+
+
+def steering_axes(system: SteeringSystem) -> tuple[np.ndarray, np.ndarray]:
+    """The steering axis of each state: (point, unit direction) (N, 3) each, ISO
+    frame, mm; the point is the axis' point nearest the world origin, the
+    direction points up (+z). NaN where there is none.
+
+    Definition (docs/architecture.md, "The steering axis"): with the steering
+    link (tie rod / toe link) removed, the upright may move relative to the
+    body with the twists of a 2-system, spanned here by two exact tangents: its
+    twist per mm of travel and per mm of rack (or, without a rack, per mm of
+    steering-link length; both keep every other loop closed). Its zero-pitch
+    members are (in general) two lines; the steering axis is the one whose
+    direction is nearest the body z axis (the other is the bump rotation).
+    Where every member has zero pitch (two intersecting lines) it is the line
+    of the pencil nearest z; where the bump is a pure translation (parallel
+    equal arms) the members are parallel lines and the one taken is the axis of
+    the second tangent's twist (:func:`suspkit.linkage.kernel.zero_pitch_axis`,
+    compiled with the solver's kernel). For ball joints this is the line
+    through them, for a McPherson the line lower ball joint -> strut top, for
+    links meeting in pairs the line through the two virtual ball joints.
+    """
+    n = system.twists.shape[1]
+    if not system.has_steering_link:
+        nan = np.full((n, 3), np.nan)
+        return nan, nan.copy()
+    code = backend.kernel()
+    if system.has_rack:
+        second = system.twists[1]
+    else:
+        second = np.empty((n, 6))
+        code.steering_link_twist(system.jacobian, system.loop_masks, system.loop_points,
+                                 system.steering_loop, system.steering_inner,
+                                 system.wheel_mask, system.wheel_center, second)
+    point, direction = np.empty((n, 3)), np.empty((n, 3))
+    code.zero_pitch_axis(np.ascontiguousarray(system.twists[0]), second, system.flip, point,
+                         direction)
+    return point, direction
+
+
+@dataclass(frozen=True, eq=False)
 class State:
     """One solved state of a corner: positions (mm) of every hardpoint plus
     "wheel_center" and "contact", their velocities per mm of travel, the
     bodies' angular velocities per mm of travel (rad/mm), the unit outboard
     spin axis and the closure residual (mm). ``q`` / ``tangent`` are the
     configuration and its exact tangent (None for a mirrored state, which no
-    linkage solved)."""
+    linkage solved). ``steering_axis_mm``: (point, unit upward direction) of
+    the steering axis (:func:`steering_axes`), None where not computed."""
 
     travel_mm: float
     rack_mm: float
@@ -62,6 +144,7 @@ class State:
     closure_residual_mm: float
     q: np.ndarray | None = None
     tangent: np.ndarray | None = None
+    steering_axis_mm: tuple[np.ndarray, np.ndarray] | None = None
 
     @property
     def continuation(self) -> Continuation | None:
@@ -75,7 +158,9 @@ class State:
 class Motion:
     """Arrays over N solved states of one corner (ISO frame, mm, rad); see the
     module docstring. ``q`` (N, nq) and ``tangent`` (N, nv, 2) are None and
-    ``continuation`` is None for a mirrored motion (:meth:`mirrored`)."""
+    ``continuation`` is None for a mirrored motion (:meth:`mirrored`).
+    ``steering``: what :attr:`steering_axis_mm` is computed from (None for a
+    motion built elsewhere, e.g. of Jets: no steering axis)."""
 
     travel_mm: np.ndarray
     rack_mm: np.ndarray
@@ -97,6 +182,13 @@ class Motion:
     #: (2, M, N, 3), angular velocities per travel and rack (2, B, N, 3); None
     #: when the dictionaries hold separate arrays
     stacked: tuple[np.ndarray, np.ndarray, np.ndarray] | None = field(default=None, repr=False)
+    steering: SteeringSystem | None = field(default=None, repr=False)
+
+    @cached_property
+    def steering_axis_mm(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """(point, unit upward direction) (N, 3) of the steering axis of each
+        state (:func:`steering_axes`), None without a :attr:`steering` system."""
+        return None if self.steering is None else steering_axes(self.steering)
 
     def __len__(self) -> int:
         return len(self.travel_mm)
@@ -110,7 +202,9 @@ class Motion:
             omega_per_travel={k: v[i].copy() for k, v in self.omega_per_travel.items()},
             spin_axis=self.spin_axis[i].copy(), closure_residual_mm=float(self.residual_mm[i]),
             q=None if self.q is None else self.q[i].copy(),
-            tangent=None if self.tangent is None else self.tangent[i].copy())
+            tangent=None if self.tangent is None else self.tangent[i].copy(),
+            steering_axis_mm=None if self.steering is None else tuple(
+                a[i].copy() for a in self.steering_axis_mm))
 
     def __iter__(self):
         return (self[i] for i in range(len(self)))
@@ -142,7 +236,9 @@ class Motion:
             self, points_mm=points, velocity_per_travel=vel_t, velocity_per_rack=vel_r,
             omega_per_travel=omega_t, omega_per_rack=omega_r, spin_axis=self.spin_axis * _MIRROR,
             joint_angle_rad={k: -v for k, v in self.joint_angle_rad.items()},
-            y_sign=-self.y_sign, q=None, tangent=None, continuation=None, stacked=stacked)
+            y_sign=-self.y_sign, q=None, tangent=None, continuation=None, stacked=stacked,
+            steering=None if self.steering is None else replace(
+                self.steering, flip=self.steering.flip * _MIRROR))
 
 
 def concatenate(motions: list[Motion]) -> Motion:
@@ -156,6 +252,9 @@ def concatenate(motions: list[Motion]) -> Motion:
             joined[f.name] = values[-1]
         elif f.name == "stacked":
             joined[f.name] = None
+        elif f.name == "steering":
+            joined[f.name] = (None if any(v is None for v in values)
+                              else SteeringSystem.joined(values))
         elif isinstance(first, dict):
             joined[f.name] = {k: np.concatenate([v[k] for v in values]) for k in first}
         elif isinstance(first, np.ndarray):
@@ -172,8 +271,11 @@ class PointLayout:
     bodies (B, one past the last, for the chassis), ``local_mm`` (M, 3) each
     point relative to its body's joint origin at design (a chassis point: the
     point itself), ``support`` (B, nv) 1.0 where a joint moves the body,
-    ``upright`` the upright's index and ``revolute`` (body, q index) of the
-    revolute joints."""
+    ``upright`` the wheel-carrying body's index, ``revolute`` (body, q index)
+    of the revolute joints, and for the steering axis (:class:`SteeringSystem`)
+    the loops (``loops`` their points, ``loop_masks`` (L, nv)), ``wheel_mask``
+    (nv,), the steering link's loop index (``steering_loop``, -1: none) and inner
+    point, and whether a rack drives it."""
 
     names: tuple[str, ...]
     body: np.ndarray
@@ -181,6 +283,12 @@ class PointLayout:
     support: np.ndarray
     upright: int
     revolute: tuple[tuple[str, int], ...]
+    loops: tuple[str, ...] = ()
+    loop_masks: np.ndarray | None = None
+    wheel_mask: np.ndarray | None = None
+    steering_loop: int = -1
+    steering_inner: str | None = None
+    has_rack: bool = False
 
 
 def point_layout(linkage, previous: PointLayout | None = None) -> PointLayout:
@@ -189,17 +297,30 @@ def point_layout(linkage, previous: PointLayout | None = None) -> PointLayout:
     ``previous`` layout of the same structure only the local offsets are new."""
     corner, pl, bodies = linkage.corner, linkage.pin, linkage.bodies
     if previous is None:
+        topology = linkage.topology
+        wheel = topology.wheel_body
         names = (*corner.points, "wheel_center")
-        carriers = [linkage.point_body(name) for name in corner.points] + ["upright"]
+        carriers = [linkage.point_body(name) for name in corner.points] + [wheel]
         index = {body: k for k, body in enumerate(bodies)}
         index[CHASSIS] = len(bodies)
         model = pl.model
+        loops = topology.loops
+        masks = np.array([pl.support_mask[lp.body_a].astype(float)
+                          - pl.support_mask[lp.body_b] for lp in loops]).reshape(
+            len(loops), model.nv)
+        steering = [k for k, lp in enumerate(loops) if lp.point == topology.steering_loop]
+        inner = next((link.inner for link in topology.links
+                      if link.outer == topology.steering_loop), None)
         previous = PointLayout(
             names=names, body=np.array([index[body] for body in carriers]), local_mm=None,
             support=np.array([pl.support_mask[body] for body in bodies], dtype=float),
-            upright=index["upright"],
+            upright=index[wheel],
             revolute=tuple((spec.body, model.idx_qs[pl.joint_id[spec.body]])
-                           for spec in linkage.topology.joints if spec.kind == "revolute"))
+                           for spec in topology.joints if spec.kind == "revolute"),
+            loops=tuple(lp.point for lp in loops), loop_masks=masks,
+            wheel_mask=pl.support_mask[wheel].astype(float),
+            steering_loop=steering[0] if steering else -1, steering_inner=inner,
+            has_rack=topology.rack_body is not None)
     origin = np.array([*(pl.origin_mm[body] for body in bodies), pl.origin_mm[CHASSIS]],
                       dtype=float)
     positions = [corner.points[name] for name in previous.names[:-1]]
@@ -242,14 +363,28 @@ def evaluate_motion(linkage, travel: np.ndarray, rack: np.ndarray, q: np.ndarray
     kernel.point_velocity(twists, up, contact, contact_velocity)
     vel_t["contact"], vel_r["contact"] = contact_velocity
     omega = np.ascontiguousarray(twists[..., 3:])     # (2, B, N, 3)
+    omega_t = dict(zip(linkage.bodies, omega[0], strict=True))
+    omega_r = dict(zip(linkage.bodies, omega[1], strict=True))
+    wheel = linkage.topology.wheel_body
+    omega_t.setdefault("upright", omega_t[wheel])     # the wheel carrier's common name
+    omega_r.setdefault("upright", omega_r[wheel])
+    has_link = layout.steering_loop >= 0
+    steering = SteeringSystem(
+        twists=twists[:, up], has_steering_link=has_link, has_rack=layout.has_rack,
+        jacobian=jacobian, loop_masks=layout.loop_masks,
+        loop_points=np.array([points[name] for name in layout.loops]).reshape(
+            len(layout.loops), n, 3),
+        steering_loop=layout.steering_loop,
+        steering_inner=points[layout.steering_inner] if has_link else np.zeros((n, 3)),
+        wheel_mask=layout.wheel_mask, wheel_center=points["wheel_center"])
     return Motion(
         travel_mm=travel, rack_mm=rack, points_mm=points,
         velocity_per_travel=vel_t, velocity_per_rack=vel_r,
-        omega_per_travel=dict(zip(linkage.bodies, omega[0], strict=True)),
-        omega_per_rack=dict(zip(linkage.bodies, omega[1], strict=True)),
+        omega_per_travel=omega_t, omega_per_rack=omega_r,
         spin_axis=spin, joint_angle_rad={body: q[:, i].copy() for body, i in layout.revolute},
         residual_mm=residual, iterations=iterations, y_sign=corner.y_sign, q=q,
-        tangent=tangent, continuation=continuation, stacked=(position, velocity, omega))
+        tangent=tangent, continuation=continuation, stacked=(position, velocity, omega),
+        steering=steering)
 
 
 def wheel_contact_point(center: np.ndarray, spin_axis: np.ndarray,
