@@ -16,14 +16,14 @@ from conformance_loads import (
     check_sensitivities,
     check_statics,
 )
+from test_conformance import corner_files
 
 from suspkit.hardpoints import corner_from_dict, load_corner
 from suspkit.linkage import topology as topology_module
 from suspkit.linkage.topology import CHASSIS, JointSpec, LoopSpec, Topology, _link_axes
 from suspkit.loads.mechanism import Mechanism
 
-SHIPPED = ["ecoprt_front", "ecoprt_rear", "macpherson_hatchback", "pushrod_fsae",
-           "pullrod_fsae", "sla_upper_spring"]
+SHIPPED = [path.stem for path in corner_files()]   # every template's shipped examples
 
 
 @pytest.mark.parametrize("name", SHIPPED)
@@ -148,8 +148,6 @@ def five_link(monkeypatch):
         if "lower_rear_link_outer" in c.points:
             return five_link_topology(c, c.attach.get("spring_outer")
                                       if c.attach.get("spring_outer") in LINKS else None)
-        if "arm_pivot_inner" in c.points:
-            return trailing_arm_topology(c)
         return original(c)
 
     for module in (solver, mechanism, implicit, statics_jet):
@@ -243,61 +241,22 @@ def test_five_link_with_the_spring_on_a_link(five_link):
     check_force_derivatives(corner, index=(0, 7))
 
 
-# -- a trailing arm with a toe link, built by hand ------------------------------------
-def trailing_arm_corner():
+# -- a semi-trailing arm with a toe link (the trailing_arm template) ---------------------
+@pytest.fixture
+def trailing_arm():
     """An arm on two chassis pivots (semi-trailing: the axis swept and
     inclined), the upright hinged to it about a toe-hinge line, a toe link
     from the chassis to the upright, the spring on the arm."""
-    from dataclasses import replace
-    base = load_corner("hardpoints/ecoprt_rear.toml")
-    points = {name: np.array(v) for name, v in {
+    points = {
         "arm_pivot_inner": [-1300.0, 200.0, 260.0], "arm_pivot_outer": [-1350.0, 480.0, 250.0],
         "toe_hinge_lower": [-1600.0, 600.0, 150.0], "toe_hinge_upper": [-1610.0, 595.0, 350.0],
         "tie_rod_inner": [-1750.0, 350.0, 250.0], "tie_rod_outer": [-1760.0, 610.0, 260.0],
         "spring_inner": [-1580.0, 450.0, 560.0], "spring_outer": [-1580.0, 500.0, 180.0],
-    }.items()}
-    points["damper_inner"], points["damper_outer"] = points["spring_inner"], points["spring_outer"]
-    return replace(base, name="trailing arm", points=points, steered=False,
-                   wheel_center_mm=np.array([-1640.0, 700.0, 280.0]),
-                   attach={"spring_outer": "arm", "damper_outer": "arm"})
-
-
-def trailing_arm_topology(corner) -> Topology:
-    """arm: revolute on the chassis (1); upright: revolute on the arm about
-    the toe hinge (1); toe link: universal on the chassis (2); its ball at
-    the upright (3 rows) and the travel driver: 4 = 4."""
-    p = corner.points
-    axis = (p["arm_pivot_outer"] - p["arm_pivot_inner"])
-    hinge = (p["toe_hinge_upper"] - p["toe_hinge_lower"])
-    joints = [
-        JointSpec("arm", CHASSIS, "revolute", p["arm_pivot_inner"],
-                  (axis / np.linalg.norm(axis),)),
-        JointSpec("upright", "arm", "revolute", p["toe_hinge_lower"],
-                  (hinge / np.linalg.norm(hinge),)),
-        JointSpec("tie_rod", CHASSIS, "universal", p["tie_rod_inner"],
-                  _link_axes(p["tie_rod_inner"], p["tie_rod_outer"])),
-    ]
-    loops = [LoopSpec("tie_rod_outer", "tie_rod", "upright", p["tie_rod_outer"])]
-    bodies = {name: CHASSIS for name in p}
-    bodies.update(toe_hinge_lower="arm", toe_hinge_upper="arm", spring_outer="arm",
-                  damper_outer="arm", tie_rod_outer="upright")
-    return Topology(joints=joints, loops=loops, point_body=bodies)
-
-
-@pytest.fixture
-def trailing_arm(five_link, monkeypatch):
-    """The trailing-arm topology for its corner (the five-link fixture's
-    builder serves both)."""
-    corner = trailing_arm_corner()
-    monkeypatch.setattr(type(corner), "kind", property(lambda self: _NoKind()))
-    return corner
-
-
-class _NoKind:
-    """A hand-built corner without a type table entry: the file's point order."""
-
-    required_points = ()
-    optional_points = ()
+    }
+    return corner_from_dict({
+        "name": "trailing arm", "type": "trailing_arm", "units": "mm", "steered": False,
+        "wheel": {"center": [-1640.0, 700.0, 280.0], "radius": 280.0, "width": 180.0},
+        "points": points, "attach": {"spring_outer": "arm"}})
 
 
 def test_trailing_arm_mechanism_reads_the_topology(trailing_arm):

@@ -139,18 +139,18 @@ def _plan(mech: Mechanism) -> _Plan:
     top = mech.topology
     meets: dict[str, list[str]] = {}
     for spec in top.joints:
-        if spec.body == "upright" and spec.parent != CHASSIS:
+        if spec.body == mech.wheel and spec.parent != CHASSIS:
             meets.setdefault(spec.parent, []).append(mech.joint_point(spec))
     for k, point, _ in mech.upright_balls:
         lp = top.loops[k]
-        meets.setdefault(lp.body_a if lp.body_b == "upright" else lp.body_b, []).append(point)
+        meets.setdefault(lp.body_a if lp.body_b == mech.wheel else lp.body_b, []).append(point)
     hinges = {m.body: m.points for m in mech.mounts if m.kind == "hinge" and m.side == "chassis"}
     origins = []
     for spec in top.joints:
         body = spec.body
         if body in mech.link_of or _elastic_body(mech, body) == CHASSIS:
             continue
-        if body == "upright":
+        if body == mech.wheel:
             origins.append((body, "point", ("wheel_center",)))
         elif body in hinges and meets.get(body):
             origins.append((body, "mean", (*hinges[body], *meets[body])))
@@ -216,7 +216,7 @@ def corner_model(corner: Corner, state: State, comp: Compliances,
     model = ElasticModel(_origins(plan, p))
     b = comp.bushings
     _check_places(mech, plan, b)
-    handles = {name: model.point("upright", p[name]) for name in ("contact", "wheel_center")}
+    handles = {name: model.point(mech.wheel, p[name]) for name in ("contact", "wheel_center")}
     bodies = plan.bodies if bodies is None else bodies
 
     def hinge(body: str, first: str, second: str) -> None:
@@ -252,7 +252,7 @@ def corner_model(corner: Corner, state: State, comp: Compliances,
     if load is not None:
         force, moment, _ = upright_wrench(load, p["contact"], p["wheel_center"],
                                           state.spin_axis)
-        model.load("load", "upright", force, p["contact"], moment)
+        model.load("load", mech.wheel, force, p["contact"], moment)
         if preloads.spring_N:
             member("spring", mech.members["spring"], tension=preloads.spring_N)
         if preloads.arb_link_N:
@@ -287,12 +287,14 @@ def link_rate(comp: Compliances, link) -> float | None:
 
 
 def _build_order(top) -> list:
-    """The topology's joints with the upright's right after its parent's
+    """The topology's joints with the wheel body's right after its parent's
     (the elements' order: the joints on one arm together)."""
-    joints = [spec for spec in top.joints if spec.body != "upright"]
-    upright = next(spec for spec in top.joints if spec.body == "upright")
-    at = next((i + 1 for i, spec in enumerate(joints) if spec.body == upright.parent), 0)
-    return joints[:at] + [upright] + joints[at:]
+    joints = [spec for spec in top.joints if spec.body != top.wheel_body]
+    wheel = next((spec for spec in top.joints if spec.body == top.wheel_body), None)
+    if wheel is None:          # the wheel body hangs on a link (a multilink): no joint of its own
+        return joints
+    at = next((i + 1 for i, spec in enumerate(joints) if spec.body == wheel.parent), 0)
+    return joints[:at] + [wheel] + joints[at:]
 
 
 def _joint(model: ElasticModel, mech: Mechanism, step: tuple, p: dict, b: dict, hinge, ball,
@@ -380,7 +382,8 @@ def contact_compliance(corner: Corner, state: State, comp: Compliances) -> np.nd
     """(6, 6) compliance at the contact point (module doc): the tangent of
     the elastic model at zero load."""
     model, handles = corner_model(corner, state, comp)
-    P = np.vstack([model.point_map(handles["contact"]), model.rotation_map("upright")])
+    wheel = Mechanism.of(corner).wheel
+    P = np.vstack([model.point_map(handles["contact"]), model.rotation_map(wheel)])
     return P @ model.tangent_compliance(P.T)
 
 
@@ -464,14 +467,14 @@ def compliant_loads(corner: Corner, state: State, comp: Compliances, load: Wheel
     bodies = point_bodies(corner, mech)
     model, handles = corner_model(corner, state, comp, load, preloads, bodies, mech)
     eq = model.solve()
-    up = model.bodies.index("upright")
+    up = model.bodies.index(mech.wheel)
     R = eq.rotations[up]
     spin = state.spin_axis
     step = model.tangent_compliance()[6 * up + 3:6 * up + 6, 0]
     linear = spin + np.cross(step, spin)
     camber, toe = _angles(corner, R @ spin)
     camber_lin, toe_lin = _angles(corner, linear / np.linalg.norm(linear))
-    P = np.vstack([model.point_map(handles["contact"], eq), model.rotation_map("upright")])
+    P = np.vstack([model.point_map(handles["contact"], eq), model.rotation_map(mech.wheel)])
     contact = eq.handles_mm[handles["contact"]]
     kc = _kandc(corner, P @ model.compliance_at(eq, P.T), state.travel_mm, R @ spin, contact,
                 eq.handles_mm[handles["wheel_center"]])
@@ -482,18 +485,19 @@ def compliant_loads(corner: Corner, state: State, comp: Compliances, load: Wheel
         travel_mm=state.travel_mm, load=load, camber_deg=camber, toe_deg=toe,
         camber_linear_deg=camber_lin, toe_linear_deg=toe_lin,
         contact_displacement_mm=contact - state.points_mm["contact"],
-        upright_rotation_deg=np.degrees(rot), points_mm=_moved_points(bodies, model, eq, state),
+        upright_rotation_deg=np.degrees(rot),
+        points_mm=_moved_points(bodies, model, eq, state, mech.wheel),
         spin_axis=R @ spin, **_forces(model, eq, handles, state, mech), kc=kc,
         iterations=eq.iterations, residual=eq.residual)
 
 
 def _moved_points(bodies: dict[str, str], model: ElasticModel, eq: Equilibrium,
-                  state: State) -> dict[str, np.ndarray]:
+                  state: State, wheel: str) -> dict[str, np.ndarray]:
     """Every point of ``state`` carried by its body's compliant pose
-    (``wheel_center`` and ``contact`` are the upright's)."""
+    (``wheel_center`` and ``contact`` are the wheel body's)."""
     moved = {}
     for name, p in state.points_mm.items():
-        body = bodies.get(name, "upright")
+        body = bodies.get(name, wheel)
         if body == CHASSIS or body not in model.bodies:
             moved[name] = p.copy()
             continue
@@ -559,8 +563,8 @@ def _forces(model: ElasticModel, eq: Equilibrium, handles: dict[str, int], state
         if kind == "member":
             members[point] = float(eq.forces[e.name][0])
             for h, end in zip(e.measure.handles, mech.members[point], strict=True):
-                if bodies[h] in ("upright", CHASSIS):
-                    add(joints if bodies[h] == "upright" else pickups, end, on[h])
+                if bodies[h] in (mech.wheel, CHASSIS):
+                    add(joints if bodies[h] == mech.wheel else pickups, end, on[h])
         elif kind == "pivot":                 # body to chassis: the chassis gets the opposite
             for f in on.values():
                 add(pickups, point, -f)
@@ -568,7 +572,7 @@ def _forces(model: ElasticModel, eq: Equilibrium, handles: dict[str, int], state
                     rack = float(f @ RACK_AXIS)
         else:                                 # ball joints, slides
             for h, f in on.items():
-                if bodies[h] == "upright" and model.is_point(h):
+                if bodies[h] == mech.wheel and model.is_point(h):
                     add(joints, point, f)
     rig = next(e for e in model.elements if e.name == "rig")
     rig_force = model.forces_on_handles(rig, eq)[handles["wheel_center"]]

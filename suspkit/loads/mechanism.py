@@ -107,6 +107,8 @@ class Mechanism:
         self.topology = top = topology if topology is not None else build_topology(corner)
         self.points = corner.points
         self.body_of = top.point_body
+        #: the body that carries the wheel (results call its side "upright")
+        self.wheel = top.wheel_body
         self.parent = {spec.body: spec.parent for spec in top.joints}
         kind = corner.kind
         order = [*getattr(kind, "required_points", ()), *getattr(kind, "optional_points", ()),
@@ -176,7 +178,7 @@ class Mechanism:
         where the end is on one of them, else None."""
         def side(end: str) -> str | None:
             body = self.body_of.get(end)
-            return body if body in ("upright", CHASSIS) else None
+            return "upright" if body == self.wheel else body if body == CHASSIS else None
 
         return {name: tuple((end, side(end)) for end in ends)
                 for name, ends in self.members.items()}
@@ -249,8 +251,8 @@ class Mechanism:
             axis = spec.axes[0] if spec.kind in ("revolute", "prismatic") else None
             if spec.parent == CHASSIS:
                 side, bodies = "chassis", (CHASSIS, spec.body)
-            elif spec.body == "upright":
-                side, bodies = "upright", ("upright", spec.parent)
+            elif spec.body == self.wheel:
+                side, bodies = "upright", (self.wheel, spec.parent)
             else:
                 continue
             if spec.kind == "revolute":
@@ -287,11 +289,11 @@ class Mechanism:
         sign x the loop's force."""
         out = []
         for k, lp in enumerate(self.topology.loops):
-            if "upright" not in (lp.body_a, lp.body_b):
+            if self.wheel not in (lp.body_a, lp.body_b):
                 continue
-            other = lp.body_a if lp.body_b == "upright" else lp.body_b
+            other = lp.body_a if lp.body_b == self.wheel else lp.body_b
             if other not in self.link_of:
-                out.append((k, lp.point, -1.0 if lp.body_b == "upright" else 1.0))
+                out.append((k, lp.point, -1.0 if lp.body_b == self.wheel else 1.0))
         return tuple(out)
 
 

@@ -120,8 +120,9 @@ class Statics:
 
         force, moment, to_chassis = upright_wrench(load, pts["contact"], pts["wheel_center"],
                                                    state.spin_axis)
-        tau = (self._point_jacobian("upright", pts["contact"]).T @ force
-               + self._angular_jacobian("upright").T @ moment)
+        wheel = self.linkage.topology.wheel_body
+        tau = (self._point_jacobian(wheel, pts["contact"]).T @ force
+               + self._angular_jacobian(wheel).T @ moment)
         tau_act = np.zeros(self.nv)
         if self.arb_v is not None:
             tau_act[self.arb_v] = 1000.0 * load.arb_torque_Nm
@@ -139,8 +140,8 @@ class Statics:
                 wrench[body][0] += f
                 wrench[body][1] += cross(p, f)
 
-        apply("upright", force, pts["contact"])
-        wrench["upright"][1] += moment
+        apply(wheel, force, pts["contact"])
+        wrench[wheel][1] += moment
         for k, loop in enumerate(top.loops):
             apply(loop.body_a, lam[k], pts[loop.point])
             apply(loop.body_b, -lam[k], pts[loop.point])
