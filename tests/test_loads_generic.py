@@ -41,8 +41,14 @@ def test_shipped_force_derivatives_conform(name):
     check_force_derivatives(load_corner(f"hardpoints/{name}.toml"))
 
 
-def test_shipped_sensitivities_conform():
-    check_sensitivities(load_corner("hardpoints/macpherson_hatchback.toml"))
+@pytest.mark.parametrize("name", ["macpherson_hatchback", "trailing_arm_e30",
+                                  "multilink_5link_rear"])
+def test_shipped_sensitivities_conform(name):
+    """Exact sensitivities against re-solves, on a body named upright and on a
+    trailing arm whose arm carries the wheel. The step of the central
+    differences is 1e-3 mm: smaller steps are round-off bound on the five-link
+    (differences of 1e-10 deg/mm scattering with the step, not shrinking)."""
+    check_sensitivities(load_corner(f"hardpoints/{name}.toml"), h=1e-3)
 
 
 def spring_on_upright():

@@ -300,7 +300,7 @@ def _parameters(left: Corner, linkage: Linkage, bodies, moves, lift, m: int) -> 
         else:
             x = body_point(bodies[body], p0 + moves.get(name, 0.0))[0]
         parts.append(x + up * lift)
-    upright = bodies["upright"]
+    upright = bodies[topology.wheel_body]
     wc = body_point(upright, left.wheel_center_mm)[0] + up * lift
     spin = np.einsum("nij,j->ni", upright.rotation, left.spin_axis_design())
     camber, toe = metrics.camber_toe_deg(spin, left.y_sign)

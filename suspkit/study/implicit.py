@@ -245,7 +245,7 @@ def residual_rows(linkage: Linkage, corner: Corner, motion: Motion, dv, tangent,
         xa, xb = body_point(a, pa), body_point(b, loop.position_mm)
         rows.append(xa - xb)
         rates.append(_velocity(a, xa) - _velocity(b, xb))
-    upright = bodies["upright"]
+    upright = bodies[topology.wheel_body]
     wc = body_point(upright, corner.wheel_center_mm)
     rows.append((wc[:, 2] - corner.wheel_center_mm[2] - motion.travel_mm)[:, None])
     rates.append(_velocity(upright, wc)[:, 2:3])
@@ -316,14 +316,14 @@ def jet_motion(linkage: Linkage, motion: Motion, corner: JetCorner) -> Motion:
     named["wheel_center"] = corner.wheel_center_mm
     n = len(motion)
     for name, p0 in named.items():
-        body = "upright" if name == "wheel_center" else topology.point_body[name]
+        body = topology.wheel_body if name == "wheel_center" else topology.point_body[name]
         if body == CHASSIS:
             points[name] = np.broadcast_to(p0, (n, 3))
             velocity[name] = Jet(np.zeros((n, 3)), np.zeros((n, 3, n_params)))
             continue
         points[name] = body_point(bodies[body], p0)
         velocity[name] = _velocity(bodies[body], points[name])
-    upright = bodies["upright"]
+    upright = bodies[topology.wheel_body]
     spin = _rot(upright.rotation, corner.spin_axis_design())
     points["contact"] = wheel_contact_point(points["wheel_center"], spin, corner.wheel_radius_mm)
     velocity["contact"] = _velocity(upright, points["contact"])
@@ -333,9 +333,11 @@ def jet_motion(linkage: Linkage, motion: Motion, corner: JetCorner) -> Motion:
         if spec.kind == "revolute":
             jid = linkage.pin.joint_id[spec.body]
             angles[spec.body] = motion.q[:, model.idx_qs[jid]] + dv[:, model.idx_vs[jid]]
+    omega = {b: bodies[b].omega for b in linkage.bodies}
+    omega.setdefault("upright", omega[topology.wheel_body])   # the wheel carrier's common name
     return Motion(
         travel_mm=motion.travel_mm, rack_mm=motion.rack_mm, points_mm=points,
         velocity_per_travel=velocity, velocity_per_rack={},
-        omega_per_travel={b: bodies[b].omega for b in linkage.bodies},
+        omega_per_travel=omega,
         omega_per_rack={}, spin_axis=spin, joint_angle_rad=angles,
         residual_mm=motion.residual_mm, iterations=motion.iterations, y_sign=motion.y_sign)

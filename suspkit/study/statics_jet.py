@@ -101,8 +101,8 @@ def force_columns(linkage: Linkage, corner: JetCorner, motion: Motion, jet_motio
     spin = np.sum(np.cross(contact - center, force) * spin_axis, axis=1)
     moment = (np.stack([mz * 0.0, mz * 0.0, mz], axis=1)
               - ((1.0 - to_upright) * spin)[:, None] * spin_axis)
-    upright = bodies["upright"]
-    power = (np.sum(_rows(force, nv) * velocity("upright", _rows(contact, nv)), axis=1)
+    upright = bodies[topology.wheel_body]
+    power = (np.sum(_rows(force, nv) * velocity(topology.wheel_body, _rows(contact, nv)), axis=1)
              + np.sum(_rows(moment, nv) * upright.omega, axis=1))
     rhs_v, rhs_d = -power.v.reshape(n_states, nv), -power.d.reshape(n_states, nv, n)
     if topology.arb_body is not None:
@@ -159,8 +159,8 @@ def _joint_wrenches(topology, bodies, nv, pts, lam, tension, u_spring, force, mo
         if body in applied:
             applied[body] = [applied[body][0] + f, applied[body][1] + np.cross(at, f)]
 
-    apply("upright", force, pts["contact"])
-    applied["upright"][1] = applied["upright"][1] + moment
+    apply(topology.wheel_body, force, pts["contact"])
+    applied[topology.wheel_body][1] = applied[topology.wheel_body][1] + moment
     for k, loop in enumerate(topology.loops):
         apply(loop.body_a, lam[k], pts[loop.point])
         apply(loop.body_b, -lam[k], pts[loop.point])
