@@ -137,8 +137,10 @@ def check_force_derivatives(corner, index=(1, 4, 7), travel=TRAVEL, h=1e-4) -> N
 
 
 def check_sensitivities(corner, columns=("camber_deg", "toe_deg"), index=(0, 5),
-                        travel=(-10.0, 10.0), h=1.25e-4) -> None:
-    """Bump-sweep sensitivities vs central differences of re-solved sweeps."""
+                        travel=(-10.0, 10.0), h=1.25e-4, atol=0.0) -> None:
+    """Bump-sweep sensitivities vs central differences of re-solved sweeps:
+    1e-6 relative to the largest difference quotient, plus ``atol`` (the
+    round-off of the re-solves, per mm of the parameter)."""
     from suspkit import sweep
     from suspkit.study.sensitivity import bump_sensitivity
 
@@ -155,7 +157,7 @@ def check_sensitivities(corner, columns=("camber_deg", "toe_deg"), index=(0, 5),
         for c, name in enumerate(columns):
             exact = sens.derivative[:, sens.columns.index(name), i]
             scale = max(np.abs(fd[c]).max(), 1e-6)
-            assert np.abs(exact - fd[c]).max() <= 1e-6 * scale, (name, i, exact, fd[c])
+            assert np.abs(exact - fd[c]).max() <= 1e-6 * scale + atol, (name, i, exact, fd[c])
 
 
 def check_link_adjuster(corner, link: str, delta_mm=0.8, column="toe_deg", end="outer") -> None:

@@ -45,10 +45,10 @@ def test_shipped_force_derivatives_conform(name):
                                   "multilink_5link_rear"])
 def test_shipped_sensitivities_conform(name):
     """Exact sensitivities against re-solves, on a body named upright and on a
-    trailing arm whose arm carries the wheel. The step of the central
-    differences is 1e-3 mm: smaller steps are round-off bound on the five-link
-    (differences of 1e-10 deg/mm scattering with the step, not shrinking)."""
-    check_sensitivities(load_corner(f"hardpoints/{name}.toml"), h=1e-3)
+    trailing arm whose arm carries the wheel. The central differences (step
+    1e-3 mm) are round-off bound at ~1e-10 deg/mm on the five-link (they
+    scatter with the step instead of shrinking), hence 1e-9 absolute."""
+    check_sensitivities(load_corner(f"hardpoints/{name}.toml"), h=1e-3, atol=1e-9)
 
 
 def spring_on_upright():
