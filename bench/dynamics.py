@@ -115,8 +115,7 @@ def heavy(n_batch: int, dt_s: float) -> dict:
     """Real-time factors and fixed-step accuracy of the heavy-vehicle model, M1 and M2."""
     from dataclasses import replace
 
-    from suspkit.dynamics.maneuvers import Steering
-    from suspkit.heavy.maneuvers import sine_slalom
+    from suspkit.dynamics.maneuvers import Steering, sine_slalom
     from suspkit.heavy.params import heavy_params_from_vehicle
     from suspkit.heavy.simulate import HeavyOptions, simulate_heavy, simulate_heavy_batch
     from suspkit.vehicle import load_vehicle

@@ -55,7 +55,11 @@ def kc(
         if case not in cases:
             raise SuspkitInputError(f"unknown case {case!r} (one of {', '.join(cases)})",
                                     key="--case")
-        loading = AxleLoading.of(veh, axle_name) if veh is not None and axle_name else None
+        loading = None
+        if veh is not None and axle_name:
+            from suspkit.vehicle_design import design
+
+            loading = AxleLoading.of(veh, axle_name, design(veh, size=False).axle(axle_name))
         loaded = case_load(cases[case], loading, corner.source)
     n = DEFAULT_STEPS if steps is None else parse_steps(steps)
     travel = np.linspace(*parse_range(bump, "--bump", "mm"), n)

@@ -168,13 +168,12 @@ def write_outputs(analysis: LoadsAnalysis, out: Path) -> list[Path]:
     return written
 
 
-def _lifting_cases(names: list[str], cases: dict, vehicle: Vehicle | None,
-                   axle: str | None) -> list[str]:
+def _lifting_cases(names: list[str], cases: dict, design, axle: str | None) -> list[str]:
     """The default cases that lift this axle off the ground (left out of a run
-    that did not name them with --case)."""
-    if vehicle is None or axle is None:
+    that did not name them with --case); ``design``: the vehicle's design or None."""
+    if design is None or axle is None:
         return []
-    loading = AxleLoading.of(vehicle, axle)
+    loading = AxleLoading.of(design.inputs, axle, design.axle(axle))
     out = []
     for name in names:
         try:
@@ -218,14 +217,17 @@ def loads(
     if unknown:
         raise SuspkitInputError(f"unknown case {unknown[0]!r} (one of {', '.join(all_cases)})",
                                 key="--case")
-    lifted = [] if case else _lifting_cases(names, all_cases, veh, axle_name)
+    from suspkit.vehicle_design import design as vehicle_design
+
+    design = None if veh is None else vehicle_design(veh, size=False)   # once, for every case
+    lifted = [] if case else _lifting_cases(names, all_cases, design, axle_name)
     names = [n for n in names if n not in lifted]
     n = DEFAULT_LOAD_STEPS if steps is None else parse_steps(steps)
     travel = np.linspace(*parse_range(bump, "--bump", "mm"), n)
     split = parse_split(axial_split)
     folder = OutputFolder(out or Path("out") / f"{file.stem}_loads", run="loads", force=force)
     with folder as stage:
-        analysis = analyze(corner, [all_cases[k] for k in names], travel, vehicle=veh,
+        analysis = analyze(corner, [all_cases[k] for k in names], travel, design=design,
                            axle=axle_name, axial_split=split)
         written = write_outputs(analysis, stage)
     print(f"{corner.name} ({corner.type}, {file}), axle {axle_name or '-'}: "

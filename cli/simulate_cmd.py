@@ -49,9 +49,10 @@ def simulate_command(
     maneuver: str = typer.Option(..., "--maneuver", "-m", help="step-steer, ramp-steer, "
                                  "j-turn, fishhook, sine-with-dwell, double-lane-change, "
                                  "slalom, constant-radius, braking-in-turn, split-mu, "
-                                 "rough-road, straight; heavy-6dof models also "
-                                 "sine-slalom, crosswind; hydropneumatic-14dof: "
-                                 "braking-in-turn, split-mu, steady-turn, ride"),
+                                 "rough-road (not the heavy-6dof models), straight, "
+                                 "sine-slalom, crosswind (not the 14-DOF model); "
+                                 "hydropneumatic-14dof: braking-in-turn, split-mu, "
+                                 "steady-turn, ride"),
     speed_kmh: float = typer.Option(None, help="Initial / held speed, km/h."),
     steer_deg: float = typer.Option(None, help="Steer amplitude at the road wheel, deg "
                                     "(+ = left)."),
@@ -93,46 +94,31 @@ def simulate_command(
     """Simulate a manoeuvre with the vehicle file's model: by default the 14-DOF roll
     model built from the design chain; a model key in the file or --model picks
     another."""
-    import suspkit as sk  # the design chain and numba load when the command runs
-    from suspkit import models
+    from suspkit import models  # the models' code (numba) loads when the command runs
 
     out = out or default_out(vehicle_file)
-
-    entry = models.resolve_file(vehicle_file, model)
-    vehicle = entry.read(vehicle_file)
-    points = None
-    if entry.loader == models.VEHICLE_LOADER:       # a vehicle file (not a model's own)
-        points = sk.design_points(vehicle)          # the design chain's solve step, once
-        report_warnings(vehicle_warnings(vehicle, points), strict)
+    model_object = models.resolve_file(vehicle_file, model)
+    vehicle = model_object.read(vehicle_file)
     given = {"speed_kmh": speed_kmh, "steer_deg": steer_deg, "hand_wheel_deg": hand_wheel_deg,
              "rate_deg_s": rate_deg_s, "duration_s": duration_s, "radius_m": radius_m,
              "decel_g": decel_g, "road_class": road_class, "hold_speed": hold_speed}
-    if entry.name != models.DEFAULT_MODEL:
-        if vary:
-            raise SuspkitInputError(f"--vary runs the {models.DEFAULT_MODEL} model only",
-                                    key="--vary")
-        fourteen_dof = {"variant": variant, "gyroscopic": gyroscopic, "relaxation": relaxation,
-                        "kinematics_table": kinematics_table, "tire_camber": tire_camber}
-        defaults = models.get(models.DEFAULT_MODEL).options
-        changed = {k: v for k, v in fourteen_dof.items() if v != defaults[k]}
-        if circuit is not None:
-            changed["configuration"] = circuit
-        _run_other_model(entry, vehicle, maneuver, given, mu, changed, out, force, strict)
-        return
+    # the model options the command line sets: those away from their defaults (each
+    # model refuses the ones that do not apply to it)
+    options = {k: v for k, v in {"variant": variant, "gyroscopic": gyroscopic,
+                                 "relaxation": relaxation, "kinematics_table": kinematics_table,
+                                 "tire_camber": tire_camber}.items()
+               if v != models.get(models.DEFAULT_MODEL).options[k]}
     if circuit is not None:
-        raise SuspkitInputError("applies to the hydropneumatic-14dof model only (a vehicle "
-                                "file's struts are its [circuit] table)", key="--circuit")
-    sim = _simulation(vehicle, maneuver, given, mu, points, {
-        "variant": variant, "gyroscopic": gyroscopic, "relaxation": relaxation,
-        "kinematics_table": kinematics_table, "tire_camber": tire_camber})
+        options["configuration"] = circuit
+    sim = _simulation(model_object, vehicle, maneuver, given, mu, options, strict)
     hop_cap = parse_cap(max_hop_hz, MAX_HOP_HZ, "--max-hop-hz", integer=False)
+    spec = None
     if vary:
-        spec = _batch_spec(sim.params, vary, parse_cap(max_batch, MAX_BATCH, "--max-batch"),
+        spec = _batch_spec(sim, vary, parse_cap(max_batch, MAX_BATCH, "--max-batch"),
                            vehicle_file)
-        check_stiffness(spec.variants, max_hop_hz=hop_cap, batch=True, option="--max-hop-hz",
-                        source=str(vehicle_file))
-    else:
-        spec = None
+        check_stiffness(spec.variants.params, max_hop_hz=hop_cap, batch=True,
+                        option="--max-hop-hz", source=str(vehicle_file))
+    elif sim.design is not None:              # a model on the vehicle's design
         check_stiffness(sim.params, max_hop_hz=hop_cap, batch=False, option="--max-hop-hz",
                         source=str(vehicle_file))
     console = Console(stderr=True)
@@ -141,10 +127,11 @@ def simulate_command(
             rows = _batch(sim, spec, console)
             _write_batch(rows, stage / "batch_summary.csv")
         else:
-            with compile_note(entry.name), \
+            with compile_note(sim.model.name), \
                     console.status(f"simulating {sim.maneuver.description}"):
                 result = sim.run()
-            summary = _write_run(result, entry.name, stage)
+            report_warnings(result.meta.get("warnings", []), strict)
+            summary = _write_run(result, sim.model.name, stage)
     if spec is not None:
         console.print(f"{len(rows)} runs written to {out}/batch_summary.csv", markup=False)
     else:
@@ -162,23 +149,36 @@ OPTION_OF_KEY = {"speed_kmh": "--speed-kmh", "duration_s": "--duration-s",
                  "rate_deg_s": "--rate-deg-s", "radius_m": "--radius-m", "decel_g": "--decel-g",
                  "road_class": "--road-class", "mu": "--mu", "maneuver": "--maneuver",
                  "steer": "--steer-deg / --hand-wheel-deg", "steer_deg": "--steer-deg",
-                 "configuration": "--circuit",
+                 "configuration": "--circuit", "variant": "--variant",
+                 "gyroscopic": "--gyroscopic", "relaxation": "--relaxation",
+                 "kinematics_table": "--kinematics-table", "tire_camber": "--tire-camber",
                  "steering.ratio": "--steer-deg (the vehicle file has no [steering] ratio)"}
 
 
-def _simulation(vehicle, maneuver: str, given: dict, mu: float, points, options: dict):
-    """The public API's :class:`~suspkit.dynamics.simulation.Simulation` of the options
-    (``points``: the corners already solved); the manoeuvre's errors name the option
-    (``--speed-kmh``)."""
-    import suspkit as sk
+def _simulation(model, vehicle, maneuver: str, given: dict, mu: float, options: dict,
+                strict: bool):
+    """The one :class:`suspkit.simulation.Simulation` of the command's model, manoeuvre
+    and options; the plausibility warnings of a vehicle file's corners are reported
+    first (``--strict``: an error), the corners solved once for them and the design;
+    the manoeuvre's and the options' errors name the option (``--speed-kmh``)."""
+    from suspkit.simulation import Simulation
+    from suspkit.vehicle import Vehicle
 
-    design = sk.design(vehicle, size=False, points=points)
+    source = vehicle
+    if isinstance(vehicle, Vehicle):        # a vehicle file: the design chain's solve, once
+        from suspkit.design.kinematics import design_points
+        from suspkit.vehicle_design import design
+
+        points = design_points(vehicle)
+        report_warnings(vehicle_warnings(vehicle, points), strict)
+        if model.takes_design:
+            source = design(vehicle, size=False, points=points)
     try:
-        spec = sk.maneuvers.by_name(maneuver, **{k: v for k, v in given.items()
-                                                 if v is not None})
+        model_options = model.model_options(options)
+        spec = model.spec(maneuver, {k: v for k, v in given.items() if v is not None})
         if mu != 1.0:
             spec = spec.with_friction(mu)
-        return sk.Simulation(design, spec, **options)
+        return Simulation(source, spec, model_options, model=model)
     except SuspkitInputError as err:
         raise _named_option(err) from None
 
@@ -188,25 +188,6 @@ def _named_option(err: SuspkitInputError) -> SuspkitInputError:
     if err.source is None and err.key in OPTION_OF_KEY:
         return SuspkitInputError(err.message, key=OPTION_OF_KEY[err.key])
     return err
-
-
-def _run_other_model(entry, vehicle, maneuver: str, given: dict, mu: float, options: dict,
-                     out: Path, force: bool, strict: bool) -> None:
-    """One run of a registered model other than the 14-DOF one (its runner builds the
-    manoeuvre: errors name the option as for the 14-DOF model); the run's warnings
-    (``result.meta["warnings"]``, e.g. a tire set outside its data) are reported as
-    plausibility warnings (``--strict``: an error, nothing written)."""
-    console = Console(stderr=True)
-    inputs = {k: v for k, v in given.items() if v is not None}
-    with OutputFolder(out, run="simulate", force=force) as stage:
-        with compile_note(entry.name), console.status(f"simulating {maneuver} ({entry.name})"):
-            try:
-                result = entry.run(vehicle, maneuver, inputs, mu=mu, options=options)
-            except SuspkitInputError as err:
-                raise _named_option(err) from None
-        report_warnings(result.meta.get("warnings", []), strict)
-        summary = _write_run(result, entry.name, stage)
-    _print_summary(console, summary, out)
 
 
 def _write_run(result, model: str, stage: Path) -> dict:
@@ -239,7 +220,7 @@ class BatchSpec:
     axle: str | None
     name: str
     values: np.ndarray
-    variants: object          # VehicleParams with (N,) arrays
+    variants: object          # the model's setup, its parameter field (N,) arrays
 
 
 def _parse_vary(spec: str, max_batch: float) -> tuple[str, str | None, str, np.ndarray]:
@@ -269,23 +250,15 @@ def _parse_vary(spec: str, max_batch: float) -> tuple[str, str | None, str, np.n
     return field.strip(), axle or None, name, np.linspace(start, stop, n)
 
 
-def _batch_spec(params, vary: str, max_batch: float, source: Path) -> BatchSpec:
+def _batch_spec(sim, vary: str, max_batch: float, source: Path) -> BatchSpec:
     """The checked batch: every variant's parameters are valid (named by the vehicle
     file and ``--vary``) before anything runs or prints; the field is checked where
-    ``Simulation.run_batch`` checks it (:func:`suspkit.dynamics.simulation.vary_params`)."""
-    from suspkit.dynamics.params import pack
-    from suspkit.dynamics.simulation import vary_params
-
+    ``Simulation.run_batch`` checks it (the model's ``vary``)."""
     field, axle, name, values = _parse_vary(vary, max_batch)
     try:
-        variants = vary_params(params, field, values)
+        variants = sim.model.vary(sim.setup, field, values)
     except SuspkitInputError as err:
         raise SuspkitInputError(err.message, source=str(source), key="--vary") from None
-    try:
-        pack(variants)
-    except SuspkitInputError as err:
-        raise SuspkitInputError(f"{field}: {err.message}", source=str(source),
-                                key="--vary") from None
     return BatchSpec(field, axle, name, values, variants)
 
 
@@ -302,10 +275,9 @@ def compile_note(model: str):
 
 
 def _batch(sim, spec: BatchSpec, console: Console) -> list[dict]:
-    from suspkit.dynamics.model import N_SIG
-
+    n_signals = len(sim.model.signal_names(sim.setup))
     records = int(sim.maneuver.duration_s / 0.01) + 2
-    chunk_size = max(1, min(BATCH_CHUNK, BATCH_MEMORY_BYTES // (records * N_SIG * 8)))
+    chunk_size = max(1, min(BATCH_CHUNK, BATCH_MEMORY_BYTES // (records * n_signals * 8)))
     rows = []
     with compile_note("14-DOF batch"), \
             Progress(console=console, transient=True) as progress:

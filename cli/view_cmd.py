@@ -85,11 +85,13 @@ def _vehicle_cases(file: Path) -> dict:
     """The built-in load cases of a vehicle file for the viewer's selector ({}
     for a corner file, whose loads need a vehicle)."""
     from suspkit.loads.cases import vehicle_case_loads
+    from suspkit.vehicle_design import design
 
     data = read_toml(file)
     if not is_vehicle_table(data):
         return {}
-    return vehicle_case_loads(vehicle_from_dict(data, source=str(file), base_dir=file.parent))
+    vehicle = vehicle_from_dict(data, source=str(file), base_dir=file.parent)
+    return vehicle_case_loads(design(vehicle, size=False))
 
 
 def view(

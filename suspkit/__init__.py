@@ -16,6 +16,8 @@ suspkit`` stays fast)::
 from __future__ import annotations
 
 import importlib
+import sys
+import types
 
 # public name -> module that defines it
 _EXPORTS = {
@@ -27,15 +29,52 @@ _EXPORTS = {
     "VehicleDesign": "suspkit.design.results",
     "design_points": "suspkit.design.kinematics",
     "Quantity": "suspkit.fields", "field": "suspkit.fields",
-    "Simulation": "suspkit.dynamics.simulation",
+    "Simulation": "suspkit.simulation",
     "SimulationResult": "suspkit.dynamics.results",
     "ModelOptions": "suspkit.dynamics.model",
     "SuspkitInputError": "suspkit.errors",
 }
-# modules; ``design`` is the package suspkit.design, which called runs the chain
-_MODULES = {"maneuvers", "units", "fields", "design"}
+# modules
+_MODULES = {"maneuvers", "units", "fields", "models"}
 
-__all__ = sorted([*_EXPORTS, *_MODULES])
+__all__ = sorted([*_EXPORTS, *_MODULES, "design"])
+
+
+class _Design:
+    """``sk.design``: called, :func:`suspkit.vehicle_design.design` (the design chain
+    with the axles' compliance steer, the layer above ``suspkit.design`` and
+    ``suspkit.loads``); its attributes are the package ``suspkit.design``'s
+    (``sk.design.results`` ..., and ``import suspkit.design.chain as chain``)."""
+
+    def __init__(self, package: types.ModuleType):
+        self._package = package
+
+    def __call__(self, vehicle, targets=None, *, size=True, points=None):
+        from suspkit.vehicle_design import design
+
+        return design(vehicle, targets, size=size, points=points)
+
+    def __getattr__(self, name: str):
+        return getattr(self._package, name)
+
+    def __repr__(self) -> str:
+        return "<suspkit.design: call it for a vehicle's design>"
+
+
+class _Suspkit(types.ModuleType):
+    """The package whose ``design`` is :class:`_Design`, also once ``suspkit.design`` is
+    imported: the import system binds a subpackage on its parent, kept here."""
+
+    @property
+    def design(self) -> _Design:
+        package = self.__dict__.get("_design_package")
+        if package is None:
+            package = importlib.import_module("suspkit.design")
+        return _Design(self.__dict__.get("_design_package", package))
+
+    @design.setter
+    def design(self, package):
+        self.__dict__["_design_package"] = package
 
 
 def __getattr__(name: str):
@@ -48,3 +87,6 @@ def __getattr__(name: str):
 
 def __dir__() -> list[str]:
     return __all__
+
+
+sys.modules[__name__].__class__ = _Suspkit

@@ -317,14 +317,14 @@ def is_vehicle_table(data: dict) -> bool:
         "wheelbase_mm" in data or isinstance(data.get("front"), dict) or "model" in data)
 
 
-def own_layout_note(model) -> str | None:
-    """For a ``model`` (a file's top-level key) registered with a file layout of its own
-    (:mod:`suspkit.models`, e.g. the seed-004 truck), the one line saying that the
-    vehicle reader does not read such a file and which commands do; None otherwise."""
-    from suspkit import models
-
-    entry = models.REGISTRY.get(model) if isinstance(model, str) else None
-    if entry is None or entry.loader == models.VEHICLE_LOADER:
+def own_layout_note(data: dict) -> str | None:
+    """For a parsed file that names a dynamics ``model`` but has none of a vehicle
+    file's layout (no ``wheelbase_mm``, no ``[front]`` table: a model file of its own
+    layout, e.g. the seed-004 truck's), the one line saying that the vehicle reader does
+    not read it and which commands do; None otherwise."""
+    model = data.get("model")
+    if not isinstance(model, str) or "wheelbase_mm" in data \
+            or isinstance(data.get("front"), dict):
         return None
     return (f"a {model} file has the model's own layout, not a vehicle file's "
             f"(design, loads and the viewer read vehicle files): `suspkit validate` "
@@ -341,7 +341,7 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
                       base_dir: Path | None = None) -> Vehicle:
     """Validate a parsed vehicle table and build a :class:`Vehicle`."""
     reader = Reader(source, RANGES)
-    own = own_layout_note(data.get("model"))
+    own = own_layout_note(data)
     if own is not None:
         reader.fail("model", own)
     reader.keys(data, _TOP_KEYS, "")

@@ -63,8 +63,8 @@ def test_ecoprt_has_no_anti_geometry():
 
 
 def test_vehicle_file_anti_geometry():
-    from suspkit.design.chain import design
     from suspkit.vehicle import load_vehicle
+    from suspkit.vehicle_design import design
 
     anti = design(load_vehicle("hardpoints/ecoprt.toml")).vehicle.anti
     # 0.7 front braking x slope 0.00242 x L/h = 1778/620: 0.49 % (tie-rod effect only)

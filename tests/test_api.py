@@ -13,7 +13,6 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import suspkit as sk
-from suspkit.design.chain import design
 from suspkit.dynamics import model as mdl
 from suspkit.dynamics import params as P
 from suspkit.dynamics.integrate import simulate
@@ -24,6 +23,7 @@ from suspkit.dynamics.vehicle_params import (
     params_from_design,
     params_from_vehicle,
 )
+from suspkit.vehicle_design import design
 
 ECOPRT = sk.load_vehicle("hardpoints/ecoprt.toml")
 GHIKE = sk.load_vehicle("hardpoints/ghike_shim.toml")

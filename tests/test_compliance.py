@@ -344,8 +344,8 @@ def test_design_chain_takes_the_compliance_steer(tmp_path):
     """With a bushed front corner the understeer gradient's lateral-force
     compliance term is E_f W_f, E_f = -(steer per N of Fy)/2 at design (no
     aligning stiffness in the file), and the note no longer says it is left out."""
-    from suspkit.design.chain import design
     from suspkit.vehicle import vehicle_from_dict
+    from suspkit.vehicle_design import design
 
     corner = tmp_path / "front.toml"
     corner.write_text(open("hardpoints/ecoprt_front.toml").read() + BUSHED)

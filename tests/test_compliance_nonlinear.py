@@ -23,6 +23,7 @@ from suspkit.loads.compliance import Preloads, add_bushing, compliant_loads, cor
 from suspkit.loads.elastic import Distance, ElasticModel
 from suspkit.loads.load import WheelLoad
 from suspkit.loads.statics import Statics
+from suspkit.vehicle_design import design
 from tests.test_compliance import SHIPPED, links_for, with_bushings
 
 LOAD = WheelLoad(fx_N=-1750.0, fy_N=-4500.0, fz_N=4500.0, mz_Nm=-40.0,
@@ -250,7 +251,8 @@ def test_bushed_pickups_share_the_axial_force_by_stiffness():
                         "lca_rear": {"radial_N_per_mm": 1e8, "axial_N_per_mm": 1e6}}
     corner = corner_from_dict(data, source="x")
     table = analyze(corner, [load_cases()["braking_cornering"]], np.array([0.0]),
-                    vehicle=load_vehicle("hardpoints/ecoprt.toml"), axle="front").cases[0].table
+                    design=design(load_vehicle("hardpoints/ecoprt.toml"), size=False),
+                    axle="front").cases[0].table
     p = Linkage(corner).solve_path(0.0)[0].points_mm
     axis = (p["lca_front"] - p["lca_rear"]) / np.linalg.norm(p["lca_front"] - p["lca_rear"])
 
@@ -397,8 +399,9 @@ def test_rig_force_in_the_rigid_limit():
     from suspkit.loads.cases import BUILTIN, AxleLoading, case_load
     from suspkit.vehicle import load_vehicle
 
-    load = case_load(BUILTIN["static"],
-                     AxleLoading.of(load_vehicle("hardpoints/ecoprt.toml"), "front")).load
+    vehicle = load_vehicle("hardpoints/ecoprt.toml")
+    load = case_load(BUILTIN["static"], AxleLoading.of(
+        vehicle, "front", design(vehicle, size=False).axle("front"))).load
     free = [_rig_force(s, False, load) for s in (10.0, 100.0, 1000.0)]
     assert free[0] / free[1] == pytest.approx(10.0, rel=1e-2)
     assert free[1] / free[2] == pytest.approx(10.0, rel=1e-2)

@@ -8,9 +8,9 @@ from pathlib import Path
 
 import pytest
 
-from suspkit.design.chain import design
 from suspkit.errors import SuspkitInputError
 from suspkit.vehicle import load_vehicle
+from suspkit.vehicle_design import design
 
 HARDPOINTS = Path(__file__).resolve().parents[1] / "hardpoints"
 # Seed 002's own kinematic values (section 3.4, 4.3): the 0.771 m track of
@@ -272,3 +272,26 @@ def test_infeasible_targets_do_not_stop_an_analysis_without_sizing():
     result = design(vehicle, impossible, size=False)
     assert result.sizing is None
     assert result.vehicle["roll_gradient_deg_per_g"].value > 1.0
+
+
+def test_the_understeer_step_takes_the_compliance_steer_as_an_input():
+    """The chain no longer computes the compliance steer (it imported the loads package
+    for it): the understeer step takes it as an input, which ``suspkit.vehicle_design``
+    computes in ``loads/steer.py`` and hands over; the result carries it."""
+    from suspkit.design.chain import design as chain
+    from suspkit.loads.steer import ComplianceSteer, compliance_steer
+
+    car = load_vehicle(HARDPOINTS / "ecoprt.toml")
+    rigid = chain(car, size=False, compliance=(None, None))
+    steer = ComplianceSteer(-0.5, 0.0, "file")
+    given = chain(car, size=False, compliance=(steer, None))
+    term = given.vehicle["understeer_lateral_force_compliance_deg_per_g"].value
+    # E_f W_f: 0.5e-3 deg/N / 2 x 2750 N (the front axle's static load)
+    assert term == pytest.approx(0.5e-3 / 2.0 * 2750.0, rel=1e-3)
+    assert given.vehicle["understeer_gradient_deg_per_g"].value - \
+        rigid.vehicle["understeer_gradient_deg_per_g"].value == pytest.approx(term, rel=1e-12)
+    assert given.vehicle.understeer.compliance_steer == (steer, None)
+    assert compliance_steer(car) == (None, None)      # the shipped file: rigid corners
+    assert design(car, size=False).vehicle.understeer.compliance_steer == (None, None)
+    with pytest.raises(TypeError, match="compliance"):
+        chain(car, size=False)                          # no silent second road

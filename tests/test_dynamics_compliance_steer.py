@@ -7,7 +7,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from suspkit.design.chain import design
 from suspkit.design.understeer import understeer_terms
 from suspkit.dynamics.integrate import simulate
 from suspkit.dynamics.maneuvers import build_maneuver
@@ -15,6 +14,7 @@ from suspkit.dynamics.params import pack
 from suspkit.dynamics.vehicle_params import params_from_vehicle
 from suspkit.errors import SuspkitInputError
 from suspkit.vehicle import load_vehicle
+from suspkit.vehicle_design import design
 
 ECOPRT = load_vehicle("hardpoints/ecoprt.toml")
 PARAMS = params_from_vehicle(ECOPRT)

@@ -6,7 +6,6 @@ import math
 import numpy as np
 import pytest
 
-from suspkit.design.chain import design
 from suspkit.dynamics.integrate import simulate
 from suspkit.dynamics.maneuvers import build_maneuver, iso8608_profile
 from suspkit.dynamics.model import ModelOptions
@@ -14,6 +13,7 @@ from suspkit.dynamics.params import ghike_shim_appendix, pack
 from suspkit.dynamics.vehicle_params import kinematics_tables, params_from_vehicle
 from suspkit.errors import SuspkitInputError
 from suspkit.vehicle import load_vehicle
+from suspkit.vehicle_design import design
 
 GHIKE = load_vehicle("hardpoints/ghike_shim.toml")
 ECOPRT = load_vehicle("hardpoints/ecoprt.toml")

@@ -59,13 +59,9 @@ def test_design_json_is_the_dataclass_view(path):
 
 
 def test_dynamics_namespace_exports_the_road_from_a_vehicle():
-    from suspkit.dynamics import (
-        Simulation,
-        kinematics_tables,
-        params_from_design,
-        params_from_vehicle,
-    )
+    from suspkit.dynamics import kinematics_tables, params_from_design, params_from_vehicle
+    from suspkit.simulation import Simulation
 
-    assert Simulation is sk.Simulation
+    assert Simulation is sk.Simulation          # the one simulation over every model
     assert callable(params_from_vehicle) and callable(params_from_design)
     assert callable(kinematics_tables)

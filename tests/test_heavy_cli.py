@@ -53,8 +53,8 @@ def test_bad_input_is_one_line_and_exit_2(capsys, tmp_path, args, match):
 def test_registry_resolves_file_model_and_names_a_bad_one(tmp_path):
     truck = load_vehicle(TRUCK)
     assert models.resolve(truck).name == "heavy-6dof-m1"
-    assert models.resolve(truck, "heavy-6dof-m2-literal").fixed == {"form": "M2",
-                                                                     "m2_reading": "literal"}
+    literal = models.resolve(truck, "heavy-6dof-m2-literal")
+    assert (literal.form, literal.m2_reading) == ("M2", "literal")
     bad = tmp_path / "bad.toml"
     bad.write_text(open(TRUCK).read().replace('model = "heavy-6dof-m1"', 'model = "m3"'))
     with pytest.raises(SuspkitInputError, match=r"bad.toml: model: unknown model 'm3'"):
@@ -88,34 +88,21 @@ def test_unsprung_cg_height_sets_the_whole_vehicle_cg(tmp_path):
     assert load_vehicle(low).mass.cg_height_m == pytest.approx((8000 * 1.35 + 1500 * 0.4) / 9500)
 
 
-def _own_loader(path):
-    return {"read": str(path)}
-
-
-def _echo_runner(vehicle, maneuver, inputs, *, mu, options):
-    return vehicle, maneuver, inputs, mu, options
-
-
-def test_a_model_with_its_own_file_layout_registers_a_loader(tmp_path):
-    """A model whose file is not a vehicle file (its own layout) names its loader; the
-    file's model key is read before the file is loaded; fixed options win."""
-    path = tmp_path / "own.toml"
-    path.write_text('model = "own-layout-test"\n[geometry]\nx = 1.0\n')
-    models.register("own-layout-test", "tests.test_heavy_cli:_echo_runner", "test model",
-                    options={"k": 1}, fixed={"form": "X"},
-                    loader="tests.test_heavy_cli:_own_loader")
-    try:
-        entry = models.resolve_file(path)
-        assert entry.name == "own-layout-test"
-        vehicle = entry.read(path)
-        assert entry.run(vehicle, "straight", {"speed_kmh": 50.0}, mu=0.5, options={"k": 2}) \
-            == ({"read": str(path)}, "straight", {"speed_kmh": 50.0}, 0.5, {"k": 2, "form": "X"})
-        with pytest.raises(SuspkitInputError, match="does not apply"):
-            entry.run(vehicle, "straight", {}, options={"variant": "1a"})
-    finally:
-        del models.REGISTRY["own-layout-test"]
+def test_the_registry_holds_model_objects_with_what_applies_to_them():
+    """``--model`` / ``model = "..."`` pick a registered object (no "module:function"
+    strings): every one implements the protocol, says its options and manoeuvres, and
+    the file's model key is read before the file is loaded."""
+    assert all(isinstance(m, models.VehicleModel) for m in models.REGISTRY.values())
+    heavy = models.get("heavy-6dof-m1")
+    assert "sine_slalom" in heavy.maneuvers and "rough_road" not in heavy.maneuvers
+    assert "crosswind" not in models.get(models.DEFAULT_MODEL).maneuvers
+    assert models.get(heavy) is heavy
+    with pytest.raises(TypeError, match="does not implement"):
+        models.register(object())
     assert models.resolve_file("hardpoints/ghike_shim.toml").name == models.DEFAULT_MODEL
-    assert models.resolve_file(TRUCK).name == "heavy-6dof-m1"
+    assert models.resolve_file(TRUCK) is heavy
+    assert models.resolve_file("hardpoints/hydropneumatic_truck.toml").name == \
+        "hydropneumatic-14dof"
 
 
 def test_a_truck_file_needs_only_its_tracks(tmp_path):
@@ -131,3 +118,28 @@ def test_a_truck_file_needs_only_its_tracks(tmp_path):
     short.write_text(text)
     full, bare = (heavy_params_from_vehicle(load_vehicle(p)) for p in (TRUCK, short))
     assert bare.front == full.front and bare.rear == full.rear
+
+
+def test_one_simulation_runs_the_file_model_with_the_library_slalom():
+    """``sk.Simulation`` runs the vehicle file's model (before: always the 14-DOF one),
+    the seed-003 slalom is a manoeuvre of the one library, and the run is the heavy
+    model's own (the same signals as ``simulate_heavy`` on its parameters)."""
+    import numpy as np
+
+    import suspkit as sk
+    from suspkit.dynamics.maneuvers import Steering, sine_slalom
+    from suspkit.heavy.params import heavy_params_from_vehicle
+    from suspkit.heavy.simulate import HeavyOptions, simulate_heavy
+
+    truck = load_vehicle(TRUCK)
+    sim = sk.Simulation(truck, sk.maneuvers.sine_slalom(speed_kmh=60, steer_deg=2,
+                                                        settle_s=0.5))
+    assert sim.model.name == "heavy-6dof-m1"
+    result = sim.run()
+    assert result.meta["description"].endswith(", M1")
+    params = heavy_params_from_vehicle(truck)
+    direct = simulate_heavy(params, sine_slalom(Steering(params.steering_ratio), speed_kmh=60,
+                                                steer_deg=2, settle_s=0.5), HeavyOptions())
+    np.testing.assert_array_equal(result["roll_deg"], direct["roll_deg"])
+    m2 = sk.Simulation(truck, sim.spec, model="heavy-6dof-m2").run()
+    assert m2.meta["description"].endswith(", M2 rigid")

@@ -9,7 +9,6 @@ import pytest
 
 from suspkit.design import load_transfer as lt
 from suspkit.design import rates, understeer
-from suspkit.design.chain import design
 from suspkit.dynamics.maneuvers import Maneuver, Steering, _table, at_rest, step_steer, straight
 from suspkit.dynamics.tire import magic_formula_vector, tire_forces_array
 from suspkit.heavy import model as hm
@@ -17,6 +16,7 @@ from suspkit.heavy import params as hp
 from suspkit.heavy.params import heavy_params_from_vehicle, inertia
 from suspkit.heavy.simulate import HeavyOptions, _inputs, rhs_single, simulate_heavy
 from suspkit.vehicle import load_vehicle
+from suspkit.vehicle_design import design
 
 TRUCK = "hardpoints/heavy_truck.toml"
 G = 9.81
@@ -219,7 +219,7 @@ def test_crosswind_pushes_and_rolls_the_truck_downwind(truck):
     fixed: the side force is k_ay w^2 = 0.5 rho S_y c_y w^2 = 5000 N to the left at the
     start (vehicle not yet moving sideways), the truck drifts left and rolls to the left
     (ISO roll < 0) with the moment of that force at the 1.9 m center of pressure."""
-    from suspkit.heavy.maneuvers import crosswind
+    from suspkit.dynamics.maneuvers import crosswind
     man = crosswind(Steering(20.0), speed_kmh=80.0, wind_m_s=20.0, duration_s=4.0)
     result = simulate_heavy(truck, man, FORMS["M1"])
     k = np.searchsorted(result["time_s"], 1.5)        # wind fully up at 1.5 s
@@ -234,7 +234,7 @@ def test_batch_fixed_step_matches_the_single_run(truck):
     paper's slalom at 60 km/h, two parameter sets, within 1e-4 deg of roll and 0.1 N."""
     from dataclasses import replace
 
-    from suspkit.heavy.maneuvers import sine_slalom
+    from suspkit.dynamics.maneuvers import sine_slalom
     from suspkit.heavy.simulate import simulate_heavy_batch
     man = sine_slalom(Steering(20.0), speed_kmh=60.0, steer_deg=2.0)
     heavier = replace(truck, sprung_mass_kg=9000.0)

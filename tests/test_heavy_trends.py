@@ -12,8 +12,7 @@ the fixture's tire grip at 60 and 90 km/h (M2 spins out at 60 km/h, both forms a
 import numpy as np
 import pytest
 
-from suspkit.dynamics.maneuvers import Steering
-from suspkit.heavy.maneuvers import sine_slalom
+from suspkit.dynamics.maneuvers import Steering, sine_slalom
 from suspkit.heavy.params import heavy_params_from_vehicle
 from suspkit.heavy.simulate import HeavyOptions, simulate_heavy
 from suspkit.vehicle import load_vehicle

@@ -154,21 +154,29 @@ def test_bad_vehicle_file_names_the_key():
         truck_from_dict(data, "t.toml")
 
 
-def test_runner_named_maneuvers_and_errors():
-    from suspkit.hydropneumatic.run import run
-    r = run(FILE, "split-mu", {"speed_kmh": 90.0, "duration_s": 1.0},
-            options={"configuration": "U1"})
+def test_the_model_object_runs_named_maneuvers_and_refuses_the_rest():
+    """The registry's hydropneumatic-14dof object in the one Simulation: seed 004's
+    manoeuvres by name (km/h converted, rough-road is the ride), its options checked."""
+    from suspkit import models
+    from suspkit.simulation import Simulation
+
+    model = models.get("hydropneumatic-14dof")
+    truck = model.read(FILE)
+    spec = model.spec("split-mu", {"speed_kmh": 90.0, "duration_s": 1.0})
+    r = Simulation(truck, spec, model=model, configuration="U1").run()
     assert r.meta["model"]["configuration"] == "U1"
     assert r["u_m_s"][0] == pytest.approx(25.0)
     assert "notes" in r.meta and "tire_source" in r.meta
-    ride = run(TRUCK, "rough-road", {"speed_kmh": 50.0, "road_class": "B", "duration_s": 3.0})
+    ride = Simulation(TRUCK, model.spec(
+        "rough-road", {"speed_kmh": 50.0, "road_class": "B", "duration_s": 3.0}),
+        model=model).run()
     assert ride.summary()["ride"]["rms_travel_mm"]["fl"] > 0.0
     with pytest.raises(SuspkitInputError, match="not offered"):
-        run(TRUCK, "fishhook")
-    with pytest.raises(SuspkitInputError, match="unknown option"):
-        run(TRUCK, "ride", options={"variant": "1a"})
+        model.spec("fishhook", {})
+    with pytest.raises(SuspkitInputError, match="does not apply to model"):
+        Simulation(truck, spec, model=model, variant="1a")
     with pytest.raises(SuspkitInputError, match="configuration"):
-        run(TRUCK, "ride", options={"configuration": "C7"})
+        Simulation(truck, spec, model=model, configuration="C7")
 
 
 def test_simulate_command_runs_the_registered_model(capsys, tmp_path):

@@ -11,7 +11,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from suspkit.design.chain import design
 from suspkit.dynamics.integrate import rhs_single, simulate
 from suspkit.dynamics.maneuvers import build_maneuver
 from suspkit.dynamics.model import ModelOptions, static_state
@@ -19,6 +18,7 @@ from suspkit.dynamics.params import pack
 from suspkit.dynamics.vehicle_params import params_from_vehicle
 from suspkit.errors import SuspkitInputError
 from suspkit.vehicle import load_vehicle, vehicle_from_dict
+from suspkit.vehicle_design import design
 from tests.cli_run import run_cli
 
 ROOT = Path(__file__).parents[1] / "hardpoints"

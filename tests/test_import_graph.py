@@ -19,7 +19,7 @@ FOLDERS = {"suspkit": "suspkit", "cli": "suspkit.cli", "web": "suspkit.web"}
 
 #: (importing node, imported node) edges that close the remaining cycles, as listed in
 #: docs/architecture.md ("Import graph").
-REMAINING = {("suspkit.hardpoints", "suspkit.loads"), ("suspkit.loads", "suspkit.design")}
+REMAINING = {("suspkit.hardpoints", "suspkit.loads")}
 
 
 def modules() -> dict[str, Path]:

@@ -21,19 +21,26 @@ from suspkit.loads.cases import (
     lateral_forces,
     load_cases,
     loads_at,
+    vehicle_case_loads,
 )
 from suspkit.loads.load import upright_wrench
 from suspkit.loads.statics import Statics
 from suspkit.vehicle import load_vehicle, vehicle_from_dict
+from suspkit.vehicle_design import design
 from tests.cli_run import run_cli
 
 G = 9.81             # suspkit.design.rates.G, as seed 002 (W = 5000 N)
 
 
+def _loading(vehicle, axle):
+    """The load cases' AxleLoading of ``axle`` from the vehicle's design."""
+    return AxleLoading.of(vehicle, axle, design(vehicle, size=False).axle(axle))
+
+
 @pytest.fixture(scope="module")
 def ecoprt():
     vehicle = load_vehicle("hardpoints/ecoprt.toml")
-    return vehicle, AxleLoading.of(vehicle, "front")
+    return vehicle, _loading(vehicle, "front")
 
 
 def test_case_magnitudes_from_the_vehicle(ecoprt):
@@ -100,7 +107,7 @@ def test_bar_carries_its_share_by_virtual_work(tmp_path):
     del data["front"]["arb"]["motion_ratio"]
     data["front"]["tire"]["radius_mm"] = load_corner("hardpoints/pushrod_fsae.toml").wheel_radius_mm
     vehicle = vehicle_from_dict(data, source="veh", base_dir=tmp_path)
-    front = AxleLoading.of(vehicle, "front")
+    front = _loading(vehicle, "front")
     linkage = Linkage(vehicle.front.corner)
     motion = linkage.solve_path(np.array([-10.0, 0.0, 10.0]))
     cl = case_load(LoadCase("turn", lateral_g=-0.3), front)
@@ -130,7 +137,7 @@ def test_envelope_is_the_extreme_of_the_tables(ecoprt):
     vehicle, _ = ecoprt
     cases = [BUILTIN[k] for k in ("static", "bump", "braking", "cornering_outer")]
     analysis = analyze(vehicle.front.corner, cases, np.linspace(-30.0, 30.0, 5),
-                       vehicle=vehicle, axle="front")
+                       design=design(vehicle, size=False), axle="front")
     for env in analysis.envelope:
         column = f"{env.member}_N"
         values = [(v, r.case.name, t) for r in analysis.cases
@@ -226,7 +233,8 @@ def test_readme_envelope_is_what_the_analysis_gives(ecoprt):
     """The README's seed-002 front envelope rows, recomputed."""
     vehicle, _ = ecoprt
     analysis = analyze(vehicle.front.corner, list(BUILTIN.values()),
-                       np.linspace(-50.0, 50.0, 11), vehicle=vehicle, axle="front")
+                       np.linspace(-50.0, 50.0, 11), design=design(vehicle, size=False),
+                       axle="front")
     readme = open("README.md").read()
     env = {e.member: e for e in analysis.envelope}
     tie, spring = env["tie_rod"], env["spring"]
@@ -358,7 +366,7 @@ def test_aligning_moment_is_mz(ecoprt, tmp_path):
 def test_g_case_torque_keys_act(ecoprt, tmp_path):
     """Seed 002 brakes on both axles and drives the rear."""
     vehicle, front = ecoprt
-    rear = AxleLoading.of(vehicle, "rear")
+    rear = _loading(vehicle, "rear")
     cases = load_cases(_cases_file(
         tmp_path, '[cases.braking]\nbrake_torque_on = "chassis"\n'
                   '[cases.acceleration]\ndrive_torque_on = "upright"\n'))
@@ -505,8 +513,8 @@ def test_corner_that_is_not_the_named_axles_is_refused(command, capsys, tmp_path
         assert ok.code == 0, ok.output
         rows = json.loads((tmp_path / "r" / "static.json").read_text())["rows"]
         assert rows[0]["fz_N"] == pytest.approx(
-            case_load(BUILTIN["static"], AxleLoading.of(load_vehicle("hardpoints/ecoprt.toml"),
-                                                        "rear")).load.fz_N)
+            case_load(BUILTIN["static"],
+                      _loading(load_vehicle("hardpoints/ecoprt.toml"), "rear")).load.fz_N)
 
 
 def test_loads_figures_draw_every_state(ecoprt, capsys, tmp_path):
@@ -526,7 +534,8 @@ def test_loads_figures_draw_every_state(ecoprt, capsys, tmp_path):
     assert "Member forces over travel" in page and "braking_cornering at +50 mm" in page
     vehicle, _ = ecoprt
     analysis = analyze(vehicle.front.corner, [BUILTIN["static"], BUILTIN["braking_cornering"]],
-                       np.linspace(-50.0, 50.0, 11), vehicle=vehicle, axle="front")
+                       np.linspace(-50.0, 50.0, 11), design=design(vehicle, size=False),
+                       axle="front")
     fig = envelope_figure(analysis)
     assert fig.get_layout_engine() is None
     panels = [ax for ax in fig.axes if ax.get_visible()]
@@ -544,3 +553,22 @@ def test_loads_figures_draw_every_state(ecoprt, capsys, tmp_path):
     assert max(abs(v) for v in result.states[i].members_N.values()) == biggest
     state = analysis.motion[i]
     assert corner_figure(result.states[i], state.points_mm, "t").get_layout_engine() is None
+
+
+def test_the_cases_take_the_design_result_as_input(ecoprt, monkeypatch):
+    """``AxleLoading.of`` and ``vehicle_case_loads`` read the design result they are
+    given; neither runs the design chain again (they did: ``design()`` per call)."""
+    import suspkit.design.chain as chain
+
+    vehicle, front = ecoprt
+    result = design(vehicle, size=False)
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("the load cases ran the design chain")
+
+    monkeypatch.setattr(chain, "design", refuse)
+    assert AxleLoading.of(vehicle, "front", result.axle("front")) == front
+    cases = vehicle_case_loads(result)
+    assert set(cases["static"]) == {"front", "rear"}
+    with pytest.raises(TypeError):
+        AxleLoading.of(vehicle, "front")

@@ -12,6 +12,7 @@ from suspkit.loads.cases import vehicle_case_loads
 from suspkit.loads.load import WheelLoad
 from suspkit.loads.statics import Statics
 from suspkit.vehicle import load_vehicle
+from suspkit.vehicle_design import design
 
 
 def test_force_arrows_are_the_forces_to_scale():
@@ -38,7 +39,8 @@ def viewer():
 
     title, axles = axles_from_file("hardpoints/ecoprt.toml")
     app = Viewer(axles, title, port=free_port(),
-                 load_cases=vehicle_case_loads(load_vehicle("hardpoints/ecoprt.toml")))
+                 load_cases=vehicle_case_loads(design(load_vehicle("hardpoints/ecoprt.toml"),
+                                                      size=False)))
     yield app
     app.stop()
 
@@ -65,7 +67,7 @@ def test_viewer_selector_follows_case_and_state(viewer):
 
 
 def test_a_case_that_lifts_an_axle_leaves_it_out():
-    cases = vehicle_case_loads(load_vehicle("hardpoints/ecoprt.toml"))
+    cases = vehicle_case_loads(design(load_vehicle("hardpoints/ecoprt.toml"), size=False))
     assert set(cases["static"]) == {"front", "rear"}
     assert set(cases["braking"]) == {"front"}     # 1.5 g braking lifts the EcoPRT's rear axle
 
@@ -83,7 +85,7 @@ def test_viewer_draws_the_compliant_equilibrium_of_a_bushed_corner(tmp_path):
     path = tmp_path / "front.toml"
     path.write_text(open("hardpoints/ecoprt_front.toml").read() + BUSHED)
     corner = load_corner(path)
-    cases = vehicle_case_loads(load_vehicle("hardpoints/ecoprt.toml"))
+    cases = vehicle_case_loads(design(load_vehicle("hardpoints/ecoprt.toml"), size=False))
     app = Viewer([AxleModel(corner, "front")], "bushed", port=free_port(), load_cases=cases)
     try:
         assert not app.bushed_checkbox.disabled

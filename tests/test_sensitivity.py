@@ -127,10 +127,10 @@ def test_random_hardpoint_perturbations(moves):
 
 
 def test_anti_dive_with_a_vehicle_file():
-    from suspkit.design.chain import design as design_of
     from suspkit.hardpoints import read_toml
     from suspkit.study.sensitivity import AntiGeometry
     from suspkit.vehicle import vehicle_from_dict
+    from suspkit.vehicle_design import design as design_of
 
     path = HP / "ecoprt.toml"
     vehicle = vehicle_from_dict(read_toml(path), source=str(path), base_dir=HP)

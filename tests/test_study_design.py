@@ -11,11 +11,11 @@ import pytest
 from cli_run import run_cli
 from study_files import HP, VEHICLE_HEAD, vehicle_study
 
-from suspkit.design.chain import design
 from suspkit.study.evaluate import candidate, evaluate
 from suspkit.study.spec import load_study
 from suspkit.sweep import bump_sweep
 from suspkit.vehicle import load_vehicle
+from suspkit.vehicle_design import design
 
 
 def study_file(folder: Path, targets: str) -> Path:
@@ -125,7 +125,9 @@ def test_load_target_against_the_independent_free_body_solve(tmp_path):
     corner = candidate(study, x)
     linkage = Linkage(corner)
     motion = linkage.solve_path(study.travel_mm)
-    loading = AxleLoading.of(with_corner(study.vehicle, "front", corner), "front")
+    loading = AxleLoading.of(with_corner(study.vehicle, "front", corner), "front",
+                             design(with_corner(study.vehicle, "front", corner),
+                                    size=False).axle("front"))
     load = case_load(BUILTIN["cornering_outer"], loading)
     forces = [reference_loads(corner, s, loads_at(load, motion, i, linkage)).members_N["tie_rod"]
               for i, s in enumerate(motion)]

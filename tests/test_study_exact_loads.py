@@ -26,6 +26,7 @@ from suspkit.study.load_targets import LoadOutput
 from suspkit.study.spec import load_study
 from suspkit.study.statics_jet import force_columns
 from suspkit.vehicle import load_vehicle
+from suspkit.vehicle_design import design
 
 
 def differences(out: LoadOutput, vehicle, corner, index, h=1e-3):
@@ -78,8 +79,8 @@ def test_every_force_column_equals_the_pinocchio_statics(corner_file):
     axle = Axle(corner)
     travel = (-15.0, 0.0, 15.0)
     case = BUILTIN["braking_cornering"]
-    table = analyze(corner, [case], np.array(travel), vehicle=vehicle, axle="front"
-                    ).cases[0].table
+    table = analyze(corner, [case], np.array(travel), design=design(vehicle, size=False),
+                    axle="front").cases[0].table
     out = LoadOutput(case, "x", "abs", travel)
     linkage, left = axle.left, axle.left_corner
     seeds = np.eye(len(Parameters.of(left)))[:, :1]

@@ -1,11 +1,11 @@
 """``simulate --vary`` and ``Simulation.run_batch`` check the varied field in one place
-(:func:`suspkit.dynamics.simulation.vary_params`): their lists of excluded fields had
+(:func:`suspkit.dynamics.vehicle_model.vary_params`): their lists of excluded fields had
 drifted apart (the API took ``magic_formula_source``, neither refused ``struts``)."""
 
 import pytest
 
 import suspkit as sk
-from suspkit.dynamics.simulation import vary_params
+from suspkit.dynamics.vehicle_model import vary_params
 from suspkit.errors import SuspkitInputError
 from tests.cli_run import run_cli
 

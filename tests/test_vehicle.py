@@ -185,7 +185,7 @@ def _fs_car(tmp_path: Path, front_arb: dict) -> Path:
 
 
 def test_arb_lever_and_motion_ratio_come_from_the_corners_arb_points(tmp_path):
-    from suspkit.design.chain import design
+    from suspkit.vehicle_design import design
 
     vehicle = load_vehicle(_fs_car(tmp_path, {"twist_rate_Nm_per_rad": 400.0}))
     bar = vehicle.front.arb

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
+from typing import TYPE_CHECKING
 
 from suspkit.anti import anti_geometry_pct
 from suspkit.design import arb, rates, ride, sizing
@@ -53,6 +54,9 @@ from suspkit.struts.suspension import StrutSetup, strut_setup
 from suspkit.units import G_M_S2, M_PER_MM, MM_PER_M
 from suspkit.vehicle import AXLES, KINEMATIC_KEYS, Axle, Kinematics, Vehicle
 
+if TYPE_CHECKING:
+    from suspkit.loads.steer import ComplianceSteer
+
 DEFAULT_LATERAL_G = 1.0
 
 # name -> (description, rolling weight, overturning term)
@@ -78,14 +82,19 @@ class StaticLoads:
 
 
 def design(vehicle: Vehicle, targets: dict | None = None, *, size: bool = True,
-           points: dict[str, DesignPoint | None] | None = None) -> VehicleDesign:
+           points: dict[str, DesignPoint | None] | None = None,
+           compliance: tuple[ComplianceSteer | None, ComplianceSteer | None]
+           ) -> VehicleDesign:
     """Run the design chain. ``targets`` (file units, the ``[targets]`` keys)
     are merged over the vehicle's own; with any (and ``size``), the result has
     ``sizing``. ``size=False`` analyses the vehicle as it is, so that an
     infeasible target does not stop a caller that needs no sizing.
     ``points``: the corners' solved design points
     (:func:`~suspkit.design.kinematics.design_points`) when the caller has them
-    already; solved here otherwise."""
+    already; solved here otherwise. ``compliance``: the (front, rear) lateral-force
+    compliance steer the understeer step takes (None: a rigid axle), computed where
+    compliance lives (:func:`suspkit.loads.steer.compliance_steer`); the public road
+    that hands it over is :func:`suspkit.vehicle_design.design`."""
     kin = vehicle_kinematics(vehicle, points)
     loads = static_loads(vehicle)
     layout = strut_layout(vehicle, kin)
@@ -95,7 +104,8 @@ def design(vehicle: Vehicle, targets: dict | None = None, *, size: bool = True,
     turn, transfers = cornering(vehicle, springs, rolled, loads)
     section = VehicleSection(
         roll=rolled, cornering=turn, rollover=rollover(vehicle, springs, rolled, loads),
-        understeer=understeer(vehicle, springs, rolled), anti=anti_geometry(vehicle, kin),
+        understeer=understeer(vehicle, springs, rolled, compliance),
+        anti=anti_geometry(vehicle, kin),
         modes=modes(springs, struts, layout))
     merged = {**vehicle.targets, **(targets or {})}
     sized = size_for(vehicle, merged, springs, rolled, loads) if merged and size else None
@@ -473,13 +483,15 @@ def rollover(vehicle: Vehicle, springs: dict[str, AxleSprings], rolled: Roll,
         tilt_table_angle_deg=Quantity(ro.tilt_table_angle_deg(ttr)))
 
 
-def understeer(vehicle: Vehicle, springs: dict[str, AxleSprings], rolled: Roll) -> Understeer:
-    """The understeer gradient and its terms, characteristic and critical speed."""
-    from suspkit.loads.steer import axle_compliance_steer
-
+def understeer(vehicle: Vehicle, springs: dict[str, AxleSprings], rolled: Roll,
+               compliance_steer: tuple[ComplianceSteer | None, ComplianceSteer | None]
+               ) -> Understeer:
+    """The understeer gradient and its terms, characteristic and critical speed;
+    ``compliance_steer`` the (front, rear) lateral-force compliance steer (an input,
+    carried on in the result)."""
     tires = {a: vehicle.axle(a).tire for a in AXLES}
-    compliance = {a: axle_compliance_steer(vehicle.axle(a)) for a in AXLES}
-    carried = (compliance["front"], compliance["rear"])
+    compliance = dict(zip(AXLES, compliance_steer, strict=True))
+    carried = tuple(compliance_steer)
     if any(t.cornering_stiffness_N_per_rad is None for t in tires.values()):
         return Understeer(
             understeer_gradient_deg_per_g=Quantity(None),

@@ -1,14 +1,14 @@
-"""The 14-DOF vehicle model (seed 000): :class:`Simulation` of a vehicle and a
-manoeuvre in physical inputs (:mod:`suspkit.maneuvers`), its parameters from
-the vehicle's design (:func:`params_from_vehicle`, :func:`params_from_design`,
-:func:`kinematics_tables`). Imported on first use (numba loads with it)."""
+"""The 14-DOF vehicle model (seed 000) and the harness every model runs in
+(:mod:`suspkit.dynamics.harness`): its parameters from the vehicle's design
+(:func:`params_from_vehicle`, :func:`params_from_design`, :func:`kinematics_tables`);
+the one simulation over every model is :class:`suspkit.Simulation`
+(:mod:`suspkit.simulation`). Imported on first use (numba loads with it)."""
 
 from __future__ import annotations
 
 import importlib
 
 _EXPORTS = {
-    "Simulation": "suspkit.dynamics.simulation",
     "SimulationResult": "suspkit.dynamics.results",
     "ModelOptions": "suspkit.dynamics.model",
     "ManeuverSpec": "suspkit.dynamics.maneuvers",

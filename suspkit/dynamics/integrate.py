@@ -22,10 +22,10 @@ from dataclasses import dataclass
 
 import numpy as np
 from numba import njit, prange
-from scipy.integrate import solve_ivp
 
 from suspkit.dynamics import model as mdl
 from suspkit.dynamics import params as P
+from suspkit.dynamics.harness import Events, FixedGrid, run_single
 from suspkit.dynamics.maneuvers import Maneuver
 from suspkit.dynamics.model import ModelOptions, static_state
 from suspkit.dynamics.params import VehicleParams, pack
@@ -136,6 +136,15 @@ def event_margins(t, x, p, sched_t, sched, ctrl, path, road):
     return _margins(x, p, zroad, ctrl, road.shape[0] <= 1)
 
 
+def _event_margins(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
+    """:func:`event_margins` in the harness's shape (the model's whole argument tuple)."""
+    return event_margins(t, x, p, sched_t, sched, ctrl, path, road)
+
+
+#: the margins of :func:`_margins`: lowest tire compression (its wheel next), rollover, stop
+EVENTS = Events(lift=0, rollover=(2,), stop=(3,))
+
+
 @dataclass(frozen=True)
 class _Arrays:
     """The maneuver and model options as the arrays the compiled code reads."""
@@ -164,48 +173,12 @@ def _arrays(maneuver: Maneuver, options: ModelOptions, kin: np.ndarray | None) -
                    maneuver.path, maneuver.road, kin)
 
 
-IMPLICIT_METHODS = ("LSODA", "BDF", "Radau")   # given the compiled Jacobian
-
-
-def solve_with_events(fun, x0: np.ndarray, maneuver: Maneuver, margins, events, *,
-                      method: str, rtol: float, atol: float, output_dt_s: float, jac=None):
-    """``solve_ivp`` over the manoeuvre with event functions read from one compiled
-    ``margins(t, x)`` tuple (evaluated once per (t, x): solve_ivp asks each event at the
-    same point); ``events`` = ((index into the margins, terminal), ...), each firing when
-    its margin crosses zero from above. Returns (sol, times, states) sampled every
-    ``output_dt_s``, a terminal event's own (t, x) appended (the run ends exactly there)."""
-    last = [None, None, None]
-
-    def cached(t, x):
-        if x is not last[1] or t != last[0]:
-            last[:] = t, x, margins(t, x)
-        return last[2]
-
-    functions = []
-    for index, terminal in events:
-        def event(t, x, index=index):
-            return cached(t, x)[index]
-        event.direction = -1.0
-        event.terminal = terminal
-        functions.append(event)
-    t_eval = np.minimum(np.arange(0.0, maneuver.duration_s + 0.5 * output_dt_s, output_dt_s),
-                        maneuver.duration_s)
-    sol = solve_ivp(fun, (0.0, maneuver.duration_s), x0, method=method, t_eval=t_eval,
-                    events=functions, rtol=rtol, atol=atol, max_step=maneuver.max_step_s,
-                    **({"jac": jac} if jac is not None else {}))
-    if sol.status < 0:
-        raise RuntimeError(f"integration failed: {sol.message}")
-    ends = [k for k, (_, terminal) in enumerate(events) if terminal and sol.t_events[k].size]
-    times = np.append(sol.t, [sol.t_events[k][0] for k in ends])
-    states = np.vstack([sol.y.T, *[sol.y_events[k][0][None, :] for k in ends]])
-    return sol, times, states
-
-
 def simulate(params: VehicleParams, maneuver: Maneuver, options: ModelOptions | None = None,
              *, kin: np.ndarray | None = None, output_dt_s: float = 0.01,
              method: str = "LSODA", rtol: float = 1e-6, atol: float = 1e-8) -> SimulationResult:
-    """One run with ``solve_ivp`` and events; signals sampled every ``output_dt_s``.
-    The implicit methods get the compiled finite-difference Jacobian."""
+    """One run with ``solve_ivp`` and events (:func:`suspkit.dynamics.harness.run_single`);
+    signals sampled every ``output_dt_s``. The implicit methods get the compiled
+    finite-difference Jacobian."""
     options = options or ModelOptions()
     p = pack(params)
     if p.shape[0] != 1:
@@ -213,27 +186,11 @@ def simulate(params: VehicleParams, maneuver: Maneuver, options: ModelOptions | 
     p = p[0]
     arr = _arrays(maneuver, options, kin)
     x0 = static_state(p, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s, maneuver.road)
-
-    def fun(t, x):
-        return rhs_single(t, x, p, *arr.args())
-
-    def jac(t, x):
-        return jacobian_single(t, x, p, *arr.args())
-
-    sol, times, states = solve_with_events(
-        fun, x0, maneuver, lambda t, x: event_margins(t, x, p, *arr.inputs()),
-        ((0, False), (2, True), (3, True)), method=method, rtol=rtol, atol=atol,
-        output_dt_s=output_dt_s, jac=jac if method in IMPLICIT_METHODS else None)
-    signals = signals_at(times, np.ascontiguousarray(states), p, *arr.args())
-    lift_t = float(sol.t_events[0][0]) if sol.t_events[0].size else None
-    lift_wheel = None
-    if lift_t is not None:       # the wheel of least compression, the road under it included
-        wheel = event_margins(lift_t, sol.y_events[0][0], p, *arr.inputs())[1]
-        lift_wheel = mdl.CORNERS[wheel]
-    rollover_t = float(sol.t_events[1][0]) if sol.t_events[1].size else None
-    return SimulationResult.from_signals(
-        times, signals, params=params, maneuver=maneuver, options=options,
-        first_lift_off_s=lift_t, first_lift_off_wheel=lift_wheel, rollover_s=rollover_t,
+    run = run_single(rhs_single, signals_at, _event_margins, (p, *arr.args()), x0, maneuver,
+                     EVENTS, mdl.CORNERS, method=method, rtol=rtol, atol=atol,
+                     output_dt_s=output_dt_s, jacobian=jacobian_single)
+    return SimulationResult.from_run(
+        run, params=params, maneuver=maneuver, options=options,
         solver=f"solve_ivp {method} rtol={rtol} atol={atol}")
 
 
@@ -421,17 +378,15 @@ def simulate_batch(params: VehicleParams, maneuver: Maneuver,
     options = options or ModelOptions()
     p = pack(params)
     arr = _arrays(maneuver, options, kin)
-    n_steps = int(round(maneuver.duration_s / dt_s))
-    record_every = max(1, int(round(output_dt_s / dt_s)))
-    n_rec = n_steps // record_every + 1
+    grid = FixedGrid.of(maneuver.duration_s, dt_s, output_dt_s)
     x0 = np.array([static_state(row, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s,
                                 maneuver.road) for row in p])
-    out = np.empty((p.shape[0], n_rec, mdl.N_SIG))
+    out = np.empty((p.shape[0], grid.n_records, mdl.N_SIG))
     events = np.empty((p.shape[0], 4))
     _etdrk4_batch(x0, p, arr.opt, arr.sched_t, arr.sched, arr.ctrl, arr.path, arr.road,
-                  arr.kin, dt_s, n_steps, record_every, out, events)
+                  arr.kin, dt_s, grid.n_steps, grid.record_every, out, events)
     wheel = np.nan_to_num(events[:, 1], nan=-1).astype(int)
-    return BatchResult(time_s=np.arange(n_rec) * record_every * dt_s, signals=out,
+    return BatchResult(time_s=grid.times(), signals=out,
                        first_lift_off_s=events[:, 0], first_lift_off_wheel=wheel,
                        rollover_s=events[:, 2], stop_s=events[:, 3],
                        solver=f"ETDRK4 fixed step {dt_s * 1e3:g} ms")

@@ -1,4 +1,5 @@
-"""Standard manoeuvres as input schedules for the 14-DOF model.
+"""The one manoeuvre library: input schedules for the vehicle models
+(:mod:`suspkit.models`; each model says which of them it runs).
 
 A :class:`Maneuver` is a piecewise-linear time table of the inputs (road-wheel
 steer, drive and brake torque per wheel, road friction scale per wheel, target
@@ -7,6 +8,11 @@ reference path or circle, a proportional speed hold on the wheel torques) and an
 optional road profile. Steering is given either at the road wheel
 (``steer_deg``) or at the hand wheel (``hand_wheel_deg``, divided by the
 steering ratio). ISO signs: positive steer = left.
+
+Seed 003's two (the heavy-vehicle paper's): :func:`sine_slalom`, the open-loop
+sinusoidal road-wheel steer through four cones, and :func:`crosswind`, straight
+running into a lateral wind (a :class:`WindManeuver`: a model without a wind input
+does not offer it). ISO signs: wind + = blowing towards the left (from the right).
 
 Profiles where the seeds leave a gap are documented in each builder and in
 docs/dynamics.md.
@@ -435,6 +441,70 @@ def at_rest(duration_s: float = 2.0) -> Maneuver:
                     description="at rest")
 
 
+WIND_LIMIT_M_S = 60.0
+SAMPLES_PER_GAP = 80        # sine slalom: steer table rows per cone gap
+
+
+@dataclass(frozen=True)
+class WindManeuver(Maneuver):
+    """A manoeuvre with a lateral wind ``wind`` (K, 2) [t s, w m/s] (ISO: + blowing
+    towards the vehicle's left); empty: still air."""
+
+    wind: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+
+
+def sine_slalom(steering: Steering, *, speed_kmh=60.0, steer_deg=None, hand_wheel_deg=None,
+                cone_spacing_m=40.0, cones=4, t_start_s=0.5, settle_s=3.0,
+                hold_speed=True) -> WindManeuver:
+    """Seed 003's slalom: ``cones`` cones ``cone_spacing_m`` apart passed by an open-loop
+    sine of the road-wheel steer, half a period per gap at the held speed, first to the
+    left; default 8 deg at the road wheel (the paper's front steer angle)."""
+    if steer_deg is None and hand_wheel_deg is None:
+        steer_deg = 8.0
+    delta = steering.road_wheel_rad(steer_deg, hand_wheel_deg, 0.0)
+    if not (math.isfinite(cone_spacing_m) and 5.0 <= cone_spacing_m <= 500.0):
+        raise SuspkitInputError(f"cone spacing {cone_spacing_m} m is outside 5..500 m",
+                                key="cone_spacing_m")
+    if not (isinstance(cones, int) and 2 <= cones <= 50):
+        raise SuspkitInputError(f"cones {cones!r} must be a whole number 2..50", key="cones")
+    v = _speed(speed_kmh)
+    gaps = cones - 1
+    run_s = gaps * cone_spacing_m / v
+    tau = np.linspace(0.0, run_s, gaps * SAMPLES_PER_GAP + 1)
+    end = _duration(t_start_s + run_s + settle_s)
+    times = np.concatenate([[0.0], t_start_s + tau, [end]])
+    steer = np.concatenate([[0.0], delta * np.sin(np.pi * v * tau / cone_spacing_m), [0.0]])
+    t, s = _table(times, steer=steer, speed=_held(v, hold_speed))
+    return WindManeuver("sine_slalom", end, v, t, s,
+                        description=f"slalom {cones} cones {cone_spacing_m:g} m, "
+                                    f"{math.degrees(delta):.1f} deg sine steer at "
+                                    f"{speed_kmh:g} km/h", settings=_settings(locals()))
+
+
+def crosswind(steering: Steering, *, speed_kmh=80.0, wind_m_s=20.0, t_start_s=1.0,
+              rise_s=0.5, gust_s=3.0, duration_s=8.0, hold_speed=True) -> WindManeuver:
+    """Straight running with the steer fixed at zero into a crosswind of ``wind_m_s``
+    (+ from the right, blowing to the left), rising and falling as 1 - cos over
+    ``rise_s``, held for ``gust_s``."""
+    if not (math.isfinite(wind_m_s) and abs(wind_m_s) <= WIND_LIMIT_M_S):
+        raise SuspkitInputError(f"wind {wind_m_s} m/s is outside +-{WIND_LIMIT_M_S:g} m/s",
+                                key="wind_m_s")
+    if not (math.isfinite(rise_s) and rise_s > 0.0 and math.isfinite(gust_s) and gust_s >= 0.0):
+        raise SuspkitInputError("rise_s must be > 0 and gust_s >= 0", key="rise_s")
+    v = _speed(speed_kmh)
+    end = _duration(duration_s)
+    ramp = np.linspace(0.0, 1.0, 21)
+    shape = 0.5 * (1.0 - np.cos(np.pi * ramp))
+    t1 = t_start_s + rise_s + gust_s
+    wt = np.concatenate([[0.0], t_start_s + rise_s * ramp, t1 + rise_s * ramp, [max(end, t1
+                                                                                    + rise_s)]])
+    wv = np.concatenate([[0.0], wind_m_s * shape, wind_m_s * shape[::-1], [0.0]])
+    t, s = _table([0.0, end], speed=_held(v, hold_speed))
+    return WindManeuver("crosswind", end, v, t, s, wind=np.column_stack([wt, wv]),
+                        description=f"crosswind {wind_m_s:g} m/s at {speed_kmh:g} km/h",
+                        settings=_settings(locals()))
+
+
 def _settings(local_vars: dict, drop=()) -> dict:
     return {k: v for k, v in local_vars.items()
             if k not in ("steering", "t", "s", *drop) and isinstance(v, int | float | str | bool)}
@@ -446,6 +516,7 @@ BUILDERS = {
     "double_lane_change": double_lane_change, "slalom": slalom,
     "constant_radius": constant_radius, "braking_in_turn": braking_in_turn,
     "split_mu": split_mu_braking, "rough_road": rough_road, "straight": straight,
+    "sine_slalom": sine_slalom, "crosswind": crosswind,
 }
 NEEDS_PARAMS = ("braking_in_turn", "split_mu", "rough_road")
 
@@ -497,9 +568,17 @@ class ManeuverSpec:
         return replace(self, friction_scale=float(scale))
 
     def build(self, params: P.VehicleParams) -> Maneuver:
-        """The input schedule of this manoeuvre for the vehicle ``params``."""
+        """The input schedule of this manoeuvre for the 14-DOF vehicle ``params``."""
         row = P.pack(params)[0] if self.name in NEEDS_PARAMS else None
-        man = build_maneuver(self.name, params.steering_ratio, row, **dict(self.options))
+        return self.build_for(params.steering_ratio, row)
+
+    def build_for(self, steering_ratio: float | None,
+                  params_row: np.ndarray | None = None) -> Maneuver:
+        """The input schedule for a vehicle of ``steering_ratio`` (hand-wheel / road-wheel
+        angle; None: none) whose masses, shares and rolling radii a packed 14-DOF row
+        ``params_row`` gives (the braking manoeuvres and the rough road need it)."""
+        row = params_row if self.name in NEEDS_PARAMS else None
+        man = build_maneuver(self.name, steering_ratio, row, **dict(self.options))
         return man if self.friction_scale == 1.0 else with_friction(man, self.friction_scale)
 
 

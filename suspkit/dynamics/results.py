@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from suspkit.dynamics import model as mdl
+from suspkit.dynamics.harness import SingleRun
 from suspkit.table import SweepTable
 from suspkit.units import G_M_S2
 
@@ -40,9 +41,11 @@ class SimulationResult:
     @classmethod
     def from_signals(cls, time_s, signals, *, params, maneuver, options, first_lift_off_s,
                      first_lift_off_wheel, rollover_s, solver, signal_names=mdl.SIGNAL_NAMES,
-                     frame="ISO 8855 body frame at the sprung CG") -> SimulationResult:
+                     frame="ISO 8855 body frame at the sprung CG",
+                     model: dict | None = None) -> SimulationResult:
         """``signals`` (K, len(signal_names)); ``frame`` says where the body signals are
-        taken (the heavy-vehicle model's: at the ground point below the vehicle's CG)."""
+        taken (the heavy-vehicle model's: at the ground point below the vehicle's CG);
+        ``model`` the run's model entry of ``meta`` (default: the options' fields)."""
         columns = {"time_s": np.asarray(time_s)}
         columns.update({name: signals[:, k] for k, name in enumerate(signal_names)})
         if getattr(params, "steering_ratio", None) is None:
@@ -51,10 +54,19 @@ class SimulationResult:
             columns.pop("hand_wheel_deg", None)
         meta = {"vehicle": params.name, "maneuver": maneuver.name,
                 "description": maneuver.description, "settings": maneuver.settings,
-                "model": dict(options.__dict__), "solver": solver,
+                "model": dict(options.__dict__) if model is None else model,
+                "solver": solver,
                 "frame": f"{frame}; angles deg; accelerations g"}
         return cls(SweepTable("simulate", columns, meta), first_lift_off_s,
                    first_lift_off_wheel, rollover_s, meta)
+
+    @classmethod
+    def from_run(cls, run: SingleRun, **fields) -> SimulationResult:
+        """The result of a harness run (:func:`suspkit.dynamics.harness.run_single`);
+        ``fields`` as :meth:`from_signals` takes them."""
+        return cls.from_signals(run.time_s, run.signals, first_lift_off_s=run.first_lift_off_s,
+                                first_lift_off_wheel=run.first_lift_off_wheel,
+                                rollover_s=run.rollover_s, **fields)
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.table[name]

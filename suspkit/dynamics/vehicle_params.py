@@ -48,7 +48,7 @@ def require_inertias(vehicle, model: str = "the dynamics model") -> None:
 def params_from_vehicle(vehicle) -> VehicleParams:
     """:class:`VehicleParams` of a :class:`suspkit.vehicle.Vehicle`: its design
     as built (sizing targets do not apply), then :func:`params_from_design`."""
-    from suspkit.design.chain import design
+    from suspkit.vehicle_design import design
 
     require_inertias(vehicle)          # before the design: the first thing missing
     return params_from_design(design(vehicle, size=False))

@@ -293,8 +293,8 @@ def heavy_params_from_vehicle(vehicle) -> HeavyParams:
     centers), per-axle rates, damping and bars from the design chain, the tire set
     from ``[axle.tire.magic_formula]`` over :data:`TRUCK_MAGIC_FORMULA`, aero from
     ``[aero]``."""
-    from suspkit.design.chain import design
     from suspkit.dynamics.vehicle_params import require_inertias
+    from suspkit.vehicle_design import design
 
     require_inertias(vehicle, "the heavy-vehicle model")
     vehicle = solid_axle_defaults(vehicle)

@@ -20,7 +20,8 @@ import numpy as np
 from numba import njit, prange
 
 from suspkit.dynamics import model as dm
-from suspkit.dynamics.integrate import BatchSignals, record_events, solve_with_events
+from suspkit.dynamics.harness import Events, FixedGrid, run_single
+from suspkit.dynamics.integrate import BatchSignals, record_events
 from suspkit.dynamics.maneuvers import Maneuver
 from suspkit.dynamics.results import SimulationResult
 from suspkit.dynamics.tire import JIT
@@ -132,6 +133,11 @@ def event_margins(t, x, p, p14, opt, sched_t, sched, ctrl, path, wind):
     return _margins(x, work, ctrl)
 
 
+#: the margins of :func:`_margins`: lowest load (its wheel next), tip-up and roll limit
+#: (rollover), stop
+EVENTS = Events(lift=0, rollover=(2, 3), stop=(4,))
+
+
 def _inputs(maneuver: Maneuver):
     wind = getattr(maneuver, "wind", np.zeros((0, 2)))
     return (maneuver.schedule_t, maneuver.schedule, maneuver.controller(), maneuver.path,
@@ -148,21 +154,10 @@ def simulate_heavy(params: HeavyParams, maneuver: Maneuver, options: HeavyOption
     opt = options.vector()
     args = (p, p14, opt, *_inputs(maneuver))
     x0 = hm.static_state(p, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s)
-    # margins: lowest load (lift-off, recorded), tip-up, roll limit, stop (terminal)
-    sol, times, states = solve_with_events(
-        lambda t, x: rhs_single(t, x, *args), x0, maneuver,
-        lambda t, x: event_margins(t, x, *args), ((0, False), (2, True), (3, True), (4, True)),
-        method=method, rtol=rtol, atol=atol, output_dt_s=output_dt_s)
-    signals = signals_at(times, np.ascontiguousarray(states), *args)
-    lift_t = float(sol.t_events[0][0]) if sol.t_events[0].size else None
-    lift_wheel = None
-    if lift_t is not None:
-        lift_wheel = hm.CORNERS[event_margins(lift_t, sol.y_events[0][0], *args)[1]]
-    tipped = [sol.t_events[k][0] for k in (1, 2) if sol.t_events[k].size]
-    result = SimulationResult.from_signals(
-        times, signals, params=params, maneuver=maneuver, options=options,
-        first_lift_off_s=lift_t, first_lift_off_wheel=lift_wheel,
-        rollover_s=float(min(tipped)) if tipped else None,
+    run = run_single(rhs_single, signals_at, event_margins, args, x0, maneuver, EVENTS,
+                     hm.CORNERS, method=method, rtol=rtol, atol=atol, output_dt_s=output_dt_s)
+    result = SimulationResult.from_run(
+        run, params=params, maneuver=maneuver, options=options,
         solver=f"solve_ivp {method} rtol={rtol} atol={atol}",
         signal_names=hm.SIGNAL_NAMES, frame=FRAME)
     result.meta["plots"] = PLOTS
@@ -226,15 +221,13 @@ def simulate_heavy_batch(params: Sequence[HeavyParams], maneuver: Maneuver,
     options = options or HeavyOptions()
     p = np.array([options.packed(q) for q in params])
     p14 = np.array([hm.proxy_row(row) for row in p])
-    n_steps = int(round(maneuver.duration_s / dt_s))
-    record_every = max(1, int(round(output_dt_s / dt_s)))
-    n_rec = n_steps // record_every + 1
+    grid = FixedGrid.of(maneuver.duration_s, dt_s, output_dt_s)
     x0 = np.array([hm.static_state(row, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s)
                    for row in p])
-    out = np.empty((p.shape[0], n_rec, hm.N_SIG))
+    out = np.empty((p.shape[0], grid.n_records, hm.N_SIG))
     events = np.empty((p.shape[0], 4))
-    _rk4_batch(x0, p, p14, options.vector(), *_inputs(maneuver), dt_s, n_steps, record_every,
-               out, events)
+    _rk4_batch(x0, p, p14, options.vector(), *_inputs(maneuver), dt_s, grid.n_steps,
+               grid.record_every, out, events)
     wheel = np.nan_to_num(events[:, 1], nan=-1).astype(int)
-    return BatchSignals(np.arange(n_rec) * record_every * dt_s, out, events[:, 0], wheel,
+    return BatchSignals(grid.times(), out, events[:, 0], wheel,
                         events[:, 2], events[:, 3], signal_names=hm.SIGNAL_NAMES)

@@ -10,8 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from numba import njit, prange
-from scipy.integrate import solve_ivp
 
+from suspkit.dynamics.harness import Events, FixedGrid, SingleRun, run_single
 from suspkit.dynamics.maneuvers import Maneuver
 from suspkit.dynamics.results import SimulationResult
 from suspkit.dynamics.tire import JIT
@@ -20,7 +20,6 @@ from suspkit.hydropneumatic import MODEL_NAME
 from suspkit.hydropneumatic import model as mdl
 from suspkit.hydropneumatic.truck import TruckParams
 from suspkit.struts.circuit import CORNERS
-from suspkit.table import SweepTable
 
 
 @dataclass(frozen=True)
@@ -101,47 +100,40 @@ def simulate(truck: TruckParams, maneuver: Maneuver, options: HydroOptions | Non
              ) -> SimulationResult:
     """One run of ``maneuver`` (a :class:`suspkit.dynamics.maneuvers.Maneuver`: steer ISO +
     left, brake / drive torques, friction per tire, held speed or NaN, road) from
-    straight running at its speed; signals every ``output_dt_s``."""
+    straight running at its speed, through the one harness
+    (:func:`suspkit.dynamics.harness.run_single`, LSODA); signals every ``output_dt_s``."""
     options = options or HydroOptions()
     circuit, p, args = _args(truck, maneuver, options)
     x0 = mdl.static_state(p, circuit, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s)
     road = args[-1]
     stop_speed = maneuver.stop_speed_m_s
+    n_sig = len(mdl.signal_names(circuit.n_circuits))
 
-    def lift(t, x):
-        return mdl.margins(t, x, p, road, stop_speed)[0]
+    def margins(t, x, *_):
+        return mdl.margins(t, x, p, road, stop_speed)
 
-    def stop(t, x):
-        return mdl.margins(t, x, p, road, stop_speed)[2]
+    def signals(times, states, *a):
+        return _signals(times, states, n_sig, *a)
 
-    lift.direction = -1.0
-    stop.direction = -1.0
-    stop.terminal = True
-    t_eval = np.arange(0.0, maneuver.duration_s + 0.5 * output_dt_s, output_dt_s)
-    sol = solve_ivp(lambda t, x: _rhs(t, x, *args), (0.0, maneuver.duration_s), x0,
-                    method="LSODA", t_eval=t_eval, events=(lift, stop), rtol=rtol, atol=atol,
-                    max_step=maneuver.max_step_s)
-    if sol.status < 0:
-        raise RuntimeError(f"integration failed: {sol.message}")
-    times, states = sol.t, sol.y.T
-    if sol.t_events[1].size:
-        times = np.append(times, sol.t_events[1][0])
-        states = np.vstack([states, sol.y_events[1][0]])
-    names = mdl.signal_names(circuit.n_circuits)
-    signals = _signals(times, np.ascontiguousarray(states), len(names), *args)
-    lift_t = float(sol.t_events[0][0]) if sol.t_events[0].size else None
-    lift_wheel = None
-    if lift_t is not None:
-        lift_wheel = CORNERS[mdl.margins(lift_t, sol.y_events[0][0], p, road, stop_speed)[1]]
-    columns = {"time_s": times, **{n: signals[:, k] for k, n in enumerate(names)}}
-    meta = {"vehicle": truck.name, "maneuver": maneuver.name,
-            "description": maneuver.description, "settings": maneuver.settings,
-            "model": {"model": MODEL_NAME, "configuration": circuit.name,
-                      **options.__dict__},
-            "solver": f"solve_ivp LSODA rtol={rtol} atol={atol}",
-            "frame": "ISO 8855 body frame at the sprung CG; angles deg; accelerations g"}
-    return SimulationResult(SweepTable("simulate", columns, meta), lift_t, lift_wheel, None,
-                            meta)
+    run = run_single(_rhs, signals, margins, args, x0, maneuver, EVENTS, CORNERS,
+                     method="LSODA", rtol=rtol, atol=atol, output_dt_s=output_dt_s)
+    return _result(run, truck, maneuver, circuit, options,
+                   f"solve_ivp LSODA rtol={rtol} atol={atol}")
+
+
+#: the margins of :func:`suspkit.hydropneumatic.model.margins`: lowest tire compression
+#: (its wheel next), stop
+EVENTS = Events(lift=0, stop=(2,))
+
+
+def _result(run: SingleRun, truck: TruckParams, maneuver: Maneuver, circuit,
+            options: HydroOptions, solver: str) -> SimulationResult:
+    """The :class:`SimulationResult` of a run (its model entry: the model name, the circuit
+    configuration and the options)."""
+    return SimulationResult.from_run(
+        run, params=truck, maneuver=maneuver, options=options, solver=solver,
+        signal_names=mdl.signal_names(circuit.n_circuits),
+        model={"model": MODEL_NAME, "configuration": circuit.name, **options.__dict__})
 
 
 @njit(parallel=True, **JIT)
@@ -217,26 +209,18 @@ def simulate_fixed(trucks: TruckParams | list[TruckParams], maneuver: Maneuver,
     p = np.array([s[1] for s in setups])
     x0 = np.array([mdl.static_state(s[1], s[0], maneuver.speed_m_s,
                                    maneuver.initial_roll_rate_rad_s) for s in setups])
-    n_steps = int(round(maneuver.duration_s / dt_s))
-    every = max(1, int(round(output_dt_s / dt_s)))
-    n_rec = n_steps // every + 1
-    names = mdl.signal_names(circuit.n_circuits)
-    out = np.empty((len(trucks), n_rec, len(names)))
+    grid = FixedGrid.of(maneuver.duration_s, dt_s, output_dt_s)
+    n_sig = len(mdl.signal_names(circuit.n_circuits))
+    out = np.empty((len(trucks), grid.n_records, n_sig))
     stacked = [np.ascontiguousarray(np.array([s[2][j] for s in setups])) for j in (2, 3, 4)]
     rows = [np.ascontiguousarray(np.array([s[2][j] for s in setups])) for j in (7, 8)]
-    _rk4_batch(x0, p, args[1], *stacked, args[5], args[6], *rows, *args[9:], dt_s, n_steps,
-               every, len(names), maneuver.stop_speed_m_s, out)
-    times = np.arange(n_rec) * every * dt_s
+    _rk4_batch(x0, p, args[1], *stacked, args[5], args[6], *rows, *args[9:], dt_s,
+               grid.n_steps, grid.record_every, n_sig, maneuver.stop_speed_m_s, out)
+    times = grid.times()
+    solver = f"RK4 fixed step {dt_s * 1e3:g} ms"
     results = []
     for k, truck in enumerate(trucks):
         keep = ~np.isnan(out[k, :, 0])
-        columns = {"time_s": times[keep], **{n: out[k, keep, j] for j, n in enumerate(names)}}
-        meta = {"vehicle": truck.name, "maneuver": maneuver.name,
-                "description": maneuver.description, "settings": maneuver.settings,
-                "model": {"model": MODEL_NAME, "configuration": circuit.name,
-                          **options.__dict__},
-                "solver": f"RK4 fixed step {dt_s * 1e3:g} ms",
-                "frame": "ISO 8855 body frame at the sprung CG; angles deg; accelerations g"}
-        results.append(SimulationResult(SweepTable("simulate", columns, meta), None, None,
-                                        None, meta))
+        run = SingleRun(times[keep], out[k, keep], None, None, None)
+        results.append(_result(run, truck, maneuver, circuit, options, solver))
     return results

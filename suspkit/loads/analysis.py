@@ -22,6 +22,7 @@ axial force of an arm), and ``bushed_toe_deg`` / ``bushed_camber_deg``
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -43,6 +44,9 @@ from suspkit.loads.results import CornerLoads
 from suspkit.loads.statics import Statics
 from suspkit.table import SweepTable
 from suspkit.vehicle import Vehicle
+
+if TYPE_CHECKING:
+    from suspkit.design.results import VehicleDesign
 
 # the member-force columns' words and units (suspkit.fields)
 for _member, _label in (("tie_rod", "tie-rod force"), ("rod", "push/pull-rod force"),
@@ -159,19 +163,22 @@ def case_table(case: LoadCase, results: list[CornerLoads], mr: np.ndarray,
 
 
 def analyze(corner: Corner, cases: list[LoadCase], travel_mm: np.ndarray, *,
-            vehicle: Vehicle | None = None, axle: str | None = None,
+            design: VehicleDesign | None = None, axle: str | None = None,
             axial_split: str | float = "equal") -> LoadsAnalysis:
     """Solve the corner over ``travel_mm`` (rack centered) and each case's
-    statics at every state."""
+    statics at every state; ``design``: the design of the vehicle whose ``axle``
+    the corner is (:func:`suspkit.vehicle_design.design`), for the cases in g."""
+    vehicle = None if design is None else design.inputs
     linkage = Linkage(corner)
     statics = Statics(linkage, axial_split)
     comp = compliances_of(corner)
     motion = linkage.solve_path(travel_mm)
     states = list(motion)
     mr = _spring_mr(motion)
-    design = linkage.solve_path(0.0)
-    loading = AxleLoading.of(vehicle, axle) if vehicle is not None and axle else None
-    rate = spring_rate_N_per_m(vehicle, axle, float(_spring_mr(design)[0]))
+    at_design = linkage.solve_path(0.0)
+    loading = AxleLoading.of(vehicle, axle, design.axle(axle)) \
+        if vehicle is not None and axle else None
+    rate = spring_rate_N_per_m(vehicle, axle, float(_spring_mr(at_design)[0]))
     meta = {"file": corner.source, "corner": corner.name, "type": corner.type,
             "axle": axle, "frame": "ISO 8855 (x forward, y left, z up), body fixed; left corner",
             "units": "N, N m, mm", "signs": "member + = tension; upright_* force on the "
@@ -192,22 +199,25 @@ def analyze(corner: Corner, cases: list[LoadCase], travel_mm: np.ndarray, *,
                                              first)))
     jacking = {}
     if vehicle is not None:
-        jacking = jacking_forces(vehicle, [c for c in cases if c.lateral_g and not c.explicit],
-                                 {axle: design} if axle else {})
+        jacking = jacking_forces(design, [c for c in cases if c.lateral_g and not c.explicit],
+                                 {axle: at_design} if axle else {})
     return LoadsAnalysis(corner, axle, motion, tuple(results), envelope(results),
                          pickup_extremes(results), jacking)
 
 
-def jacking_forces(vehicle: Vehicle, cases: list[LoadCase], motions: dict) -> dict:
-    """Jacking force of each axle with a corner file, per cornering case."""
+def jacking_forces(design: VehicleDesign, cases: list[LoadCase], motions: dict) -> dict:
+    """Jacking force of each axle with a corner file of the designed vehicle, per
+    cornering case (``motions``: axle -> its corner solved at design, where the caller
+    has it)."""
+    vehicle = design.inputs
     out = {}
     for name in ("front", "rear"):
         corner = vehicle.axle(name).corner
         if corner is None or not cases:
             continue
-        design = motions.get(name) or Linkage(corner).solve_path(0.0)
-        loading = AxleLoading.of(vehicle, name)
-        out[name] = {c.name: jacking_force_N(design, 0, *lateral_forces(c, loading))
+        at_design = motions.get(name) or Linkage(corner).solve_path(0.0)
+        loading = AxleLoading.of(vehicle, name, design.axle(name))
+        out[name] = {c.name: jacking_force_N(at_design, 0, *lateral_forces(c, loading))
                      for c in cases}
     return out
 

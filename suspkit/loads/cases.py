@@ -7,8 +7,8 @@ For the corner's wheel (files describe the LEFT corner, so a right turn,
 ``lateral_g < 0``, makes it the outside wheel):
 
 - Fz = vertical_g x W_axle / 2 - longitudinal_g x W h / (2 L) (front; + at the
-  rear) + lateral transfer: the axle's transfer per g from the design chain
-  (:func:`suspkit.design.chain.design`: sprung mass about each axle's roll
+  rear) + lateral transfer: the axle's transfer per g from the vehicle's design,
+  an input (:func:`suspkit.vehicle_design.design`: sprung mass about each axle's roll
   center, the elastic part shared by roll stiffness) times ``lateral_g``;
 - Fx = longitudinal_g x W x share / 2, the axle's ``brake_share`` when braking,
   its ``drive_share`` when accelerating;
@@ -48,6 +48,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -58,6 +59,9 @@ from suspkit.loads.load import WheelLoad
 from suspkit.units import G_M_S2 as G
 from suspkit.validation import Reader, show
 from suspkit.vehicle import Vehicle
+
+if TYPE_CHECKING:
+    from suspkit.design.results import AxleDesign, VehicleDesign
 
 TORQUE_ON = ("upright", "chassis")
 FORCE_AT = ("contact", "center")
@@ -241,14 +245,11 @@ class AxleLoading:
     arb_share: float
 
     @classmethod
-    def of(cls, vehicle: Vehicle, axle: str, result=None) -> AxleLoading:
+    def of(cls, vehicle: Vehicle, axle: str, result: AxleDesign) -> AxleLoading:
         """The axle's loading; ``result``: the axle's section of the vehicle's
-        design (:class:`~suspkit.design.results.AxleDesign`) when the caller
-        has it (its numbers may be Jets, :mod:`suspkit.jet`), run here
-        otherwise."""
-        from suspkit.design.chain import design
-
-        result = design(vehicle, size=False).axle(axle) if result is None else result
+        design (:class:`~suspkit.design.results.AxleDesign`, its numbers may be
+        Jets, :mod:`suspkit.jet`), which the caller has (the load cases take the
+        design result as an input: :func:`suspkit.vehicle_design.design`)."""
         a = vehicle.mass.cg_to_front_axle_m
         weight = vehicle.mass.total_kg * G
         share = (vehicle.wheelbase_m - a) / vehicle.wheelbase_m if axle == "front" \
@@ -362,13 +363,15 @@ def lateral_forces(case: LoadCase, axle: AxleLoading) -> tuple[float, float]:
 
 
 
-def vehicle_case_loads(vehicle: Vehicle, cases: dict[str, LoadCase] | None = None
+def vehicle_case_loads(design: VehicleDesign, cases: dict[str, LoadCase] | None = None
                        ) -> dict[str, dict[str, CaseLoad]]:
     """Case name -> axle name -> the case's load on that axle's left wheel, for
-    every axle with a corner file (the built-in cases by default); an axle the
-    case lifts off the ground is left out of that case."""
-    axles = {name: AxleLoading.of(vehicle, name) for name in ("front", "rear")
-             if vehicle.axle(name).corner is not None}
+    every axle with a corner file of the designed vehicle (``design.inputs``; the
+    built-in cases by default); an axle the case lifts off the ground is left out of
+    that case."""
+    vehicle = design.inputs
+    axles = {name: AxleLoading.of(vehicle, name, design.axle(name))
+             for name in ("front", "rear") if vehicle.axle(name).corner is not None}
     out: dict[str, dict[str, CaseLoad]] = {}
     for case in (cases or BUILTIN).values():
         for name, loading in axles.items():

@@ -1,5 +1,6 @@
 """An axle's lateral-force compliance steer at design: the one value the design chain's
-understeer step and the 14-DOF model both take (:func:`axle_compliance_steer`).
+understeer step takes as an input (:func:`compliance_steer`, handed to it by
+:func:`suspkit.vehicle_design.design`) and the design result carries to the 14-DOF model.
 
 ISO 8855 signs: steer + = left, lateral force Fy + = left, aligning moment Mz + =
 left (counter-clockwise seen from above); per wheel (both wheels of an axle alike by
@@ -12,7 +13,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from suspkit.vehicle import Axle
+    from suspkit.vehicle import Axle, Vehicle
 
 
 @dataclass(frozen=True)
@@ -57,3 +58,9 @@ def axle_compliance_steer(axle: Axle) -> ComplianceSteer | None:
     kc = kc_at(corner, state, compliances_of(corner))
     return ComplianceSteer(kc.steer_per_lateral_deg_per_kN, kc.steer_per_aligning_deg_per_kNm,
                            "bushings")
+
+
+def compliance_steer(vehicle: Vehicle) -> tuple[ComplianceSteer | None, ComplianceSteer | None]:
+    """(front, rear) :func:`axle_compliance_steer` of a vehicle: the design chain's
+    ``compliance`` input."""
+    return axle_compliance_steer(vehicle.front), axle_compliance_steer(vehicle.rear)

@@ -25,7 +25,6 @@ from dataclasses import replace
 import numpy as np
 
 from suspkit import sweep
-from suspkit.design.chain import design
 from suspkit.design.kinematics import design_points
 from suspkit.design.results import VehicleDesign
 from suspkit.hardpoints import Corner
@@ -36,6 +35,7 @@ from suspkit.point import DesignPoint
 from suspkit.study.implicit import jet_corner, jet_motion
 from suspkit.study.sensitivity import roll_sensitivity
 from suspkit.vehicle import AXLES, Vehicle
+from suspkit.vehicle_design import design
 
 SECTIONS = ("front", "rear", "vehicle")
 DESIGN_TRAVEL_MM = (-0.5, 0.0, 0.5)     # sweep.design_point's states (bump, roll deg)

@@ -56,7 +56,10 @@ class LoadOutput:
                 and not c.startswith("bushed_") and np.isfinite(table[c][0])]
 
     def _table(self, corner, vehicle, axle, travel):
-        return analyze(corner, [self.case], travel, vehicle=vehicle,
+        from suspkit.vehicle_design import design
+
+        return analyze(corner, [self.case], travel,
+                       design=None if vehicle is None else design(vehicle, size=False),
                        axle=axle if vehicle is not None else None).cases[0].table
 
     def __call__(self, corner: Corner, vehicle: Vehicle | None, axle: str) -> float:
