@@ -7,7 +7,7 @@ A model object says what it is and what applies to it (``name``, ``description``
 whether its ``setup`` takes a vehicle's design)
 and does the model's part of a simulation; the harness around it is one for all
 (:class:`suspkit.simulation.Simulation`, :mod:`suspkit.dynamics.harness`). Importing the
-registry loads no numba: a model's compiled code loads on its first run.
+registry loads no compiled code: a model's kernels load on its first run.
 
 Adding a model: one module implementing :class:`VehicleModel` (its compiled kernels
 beside it) and one line in :data:`MODELS`; docs/architecture.md says how.

@@ -11,10 +11,10 @@ model's own argument tuple ``args`` (its packed parameters and input tables):
 :func:`run_single` is the single run (``solve_ivp`` with the events, the signals
 sampled on one grid, the first lift-off wheel found again at its event);
 :class:`FixedGrid` the step and record counts of every fixed-step batch, whose
-compiled loop each model keeps (numba cannot cache a loop that takes the model's
+compiled loop each model keeps (the JIT cannot cache a loop that takes the model's
 kernel as an argument: it would compile again in every process).
 
-No numba here: the kernels are the models'.
+Nothing compiled here: the kernels are the models'.
 """
 
 from __future__ import annotations

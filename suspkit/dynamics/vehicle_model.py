@@ -1,7 +1,7 @@
 """The Ghike & Shim 14-DOF roll model (seed 000) as a :class:`suspkit.models.VehicleModel`:
 parameters from the vehicle's design (:func:`~suspkit.dynamics.vehicle_params.params_from_design`),
 the library's manoeuvres but the crosswind, ``solve_ivp`` single runs and the compiled
-ETDRK4 batch. Importing this module loads no numba (the model's code loads on the first
+ETDRK4 batch. Importing this module loads no compiled code (the model's code loads on the first
 run)."""
 
 from __future__ import annotations
@@ -104,8 +104,6 @@ class GhikeShim14Dof(LibraryModel):
         from suspkit.dynamics.model import ModelOptions
 
         given = dict(given or {})
-        if isinstance(given.get("options"), ModelOptions):
-            return given["options"]
         check_options(self, given, [f.name for f in fields(ModelOptions)])
         return ModelOptions(**given)
 

@@ -2,7 +2,7 @@
 :class:`suspkit.models.VehicleModel` objects: M1, M2 (spec reading R2, one rigid body on
 the springs) and M2 as eq 9 prints it (R1). Parameters from the vehicle file's design
 (:func:`~suspkit.heavy.params.heavy_params_from_vehicle`), the library's manoeuvres but
-the rough road, ``solve_ivp`` RK45 single runs. Importing this module loads no numba."""
+the rough road, ``solve_ivp`` RK45 single runs. Importing this module loads no compiled code."""
 
 from __future__ import annotations
 

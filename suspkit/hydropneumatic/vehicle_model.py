@@ -3,7 +3,7 @@ a :class:`suspkit.models.VehicleModel`: its parameters from its own file
 (:func:`~suspkit.hydropneumatic.truck.load_truck`), seed 004's four manoeuvres
 (:mod:`suspkit.hydropneumatic.maneuvers`: braking-in-turn, split-mu, steady-turn, ride;
 rough-road is the ride), ``solve_ivp`` LSODA single runs and the compiled RK4 for the
-ride. Importing this module loads no numba."""
+ride. Importing this module loads no compiled code."""
 
 from __future__ import annotations
 
