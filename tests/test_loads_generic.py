@@ -67,7 +67,10 @@ def test_spring_on_the_upright_conforms():
 
 
 @pytest.mark.parametrize(("name", "link", "column"), [
-    ("ecoprt_front", "tie_rod", "toe_deg"), ("pushrod_fsae", "rod", "spring_length_mm")])
+    ("ecoprt_front", "tie_rod", "toe_deg"), ("pushrod_fsae", "rod", "spring_length_mm"),
+    ("multilink_5link_rear", "tie_rod", "toe_deg"),
+    ("multilink_5link_rear", "upper_front_link", "camber_deg"),
+    ("multilink_virtual_kingpin_front", "lower_front_link", "camber_deg")])
 @pytest.mark.parametrize("end", ["outer", "inner"])
 def test_link_length_adjusters_recover_a_perturbed_length(name, link, column, end):
     check_link_adjuster(load_corner(f"hardpoints/{name}.toml"), link, column=column, end=end)
