@@ -231,12 +231,16 @@ def test_exported_html_renders_without_a_server(browser, tmp_path):
         wait_for_canvas(page)
 
         def drawn():
-            shot = page.locator("canvas").first.screenshot()
+            # the page's screenshot of the canvas's box: a locator screenshot first
+            # waits for the element to be "stable", which a loaded machine's
+            # software WebGL redrawing it did not give within the timeout
+            box = page.locator("canvas").first.bounding_box()
+            shot = page.screenshot(clip=box, timeout=30_000)
             image = _decode_png(shot)
             image[:170, :330] = image[-1, -1]   # the software-WebGL notice
             stats = picture_stats(image)
             return image if stats["dark"] > 0.002 else None
-        assert_shows_linkage(wait_for(drawn, 30.0, "the exported scene to render", poll_s=0.5))
+        assert_shows_linkage(wait_for(drawn, 60.0, "the exported scene to render", poll_s=0.5))
     finally:
         page.close()
 
