@@ -319,3 +319,40 @@ def _bind(axle: AxleFile, model: NaturalModel, X, side: str) -> float:
     c0, c1 = model.X0[idx].mean(axis=0), X[idx].mean(axis=0)
     now = c1 + rot @ (local - c0)
     return float(np.linalg.norm(now - body) - np.linalg.norm(local - body))
+
+
+@dataclass(frozen=True)
+class AxleStatics:
+    """Quasi-static equilibrium of a solid axle (Lagrange multipliers of its
+    natural-coordinate rows), vehicle frame, N. ``links_N``: the force in each
+    two-force link of the description, + tension (pulls the axle toward the
+    body); ``wheel_support_N``: (left, right) vertical forces (+ up, on the
+    axle at the wheel centers) that hold the driven wheel heights (the spring
+    and tire load paths); ``multipliers``: every row's multiplier."""
+
+    links_N: dict
+    wheel_support_N: tuple[float, float]
+    multipliers: np.ndarray
+
+
+def axle_statics(axle: AxleFile, travel_left_mm: float, travel_right_mm: float,
+                 forces_N: dict) -> AxleStatics:
+    """The axle at the given wheel-center travels (mm) under external forces
+    ``forces_N`` (point name -> (3,) N, applied at that axle point, e.g.
+    ``wc_left``): F + J^T lambda = 0 over the unknown coordinates, so row i
+    puts lambda_i grad(r_i) on the points (a link's row grows with its length:
+    lambda > 0 pushes its ends apart, a compression)."""
+    model = check_mobility(axle)
+    values = np.array([travel_left_mm, travel_right_mm], dtype=float)
+    q = next(model.walk(values[None]))
+    X = model.positions(q, values)
+    _, J = model.residual_jacobian(X, values)
+    F = np.zeros((len(model.names), 3))
+    for name, force in forces_N.items():
+        F[model.index[name]] += force
+    lam = np.linalg.solve(J[:, model.columns].T, -F.ravel()[model.columns])
+    links = {k.name: float(-lam[model.owner.index(k.name)]) for k in model.mech.links}
+    start = model.n_dot + 3 * model.n_comb
+    # the driver row's gradient is +z at its wheel center: the force it puts on the axle
+    support = tuple(float(lam[start + k]) for k in range(2))
+    return AxleStatics(links_N=links, wheel_support_N=support, multipliers=lam)

@@ -10,6 +10,9 @@ against textbook constructions (closed forms).
   and through the lower links' crossing.
 - Parallel 4-link + Panhard: the equivalent upper link gives the Panhard
   crossing too, and the real upper links' bind is antisymmetric in roll.
+- Statics (Lagrange multipliers): virtual work of load and supports vanishes
+  (1e-9) and the axle's free body with each link a two-force member along
+  its line balances (1e-9).
 - Bad input: one line naming the file and the problem (free or locked axle,
   a zero-length link, a leaf spring without a shackle).
 """
@@ -25,6 +28,7 @@ from suspkit.errors import SuspkitInputError
 from suspkit.natural import NaturalModel, twist, zero_pitch_axes
 from suspkit.reference_axle import (
     axle_motion,
+    axle_statics,
     check_mobility,
     describe_axle,
     front_view_center,
@@ -277,3 +281,39 @@ def test_description_is_square_for_every_solid_example():
     for name in ("heavy_truck_rear_panhard", "watt_sedan_rear", "pickup_rear_4link"):
         model = NaturalModel(describe_axle(load_axle(HARDPOINTS / f"{name}.toml")))
         assert model.n_rows == len(model.columns)
+
+
+# -- statics: Lagrange multipliers against virtual work and the axle's free body ------------
+LOADS = {"wc_left": np.array([-1500.0, 2500.0, 18000.0]),
+         "wc_right": np.array([-1200.0, 2200.0, -15000.0])}
+
+
+@pytest.mark.parametrize("name", ["heavy_truck_rear_panhard", "pickup_rear_4link"])
+@pytest.mark.parametrize("travel", [(0.0, 0.0), (35.0, -25.0)])
+def test_statics_virtual_work_and_free_body(name, travel):
+    axle = load_axle(HARDPOINTS / f"{name}.toml")
+    result = axle_statics(axle, *travel, LOADS)
+    model = check_mobility(axle)
+    values = np.array(travel)
+    q = next(model.walk(values[None]))
+    X = model.positions(q, values)
+    T = model.tangent(q, values)
+    # virtual work: load work + support work = 0 along every admissible motion
+    scale = max(np.linalg.norm(f) for f in LOADS.values())
+    for ds in (np.array([1.0, 0.0]), np.array([0.0, 1.0]), np.array([0.7, -0.3])):
+        vel = np.zeros((len(model.names), 3))
+        vel[model.unknown] = (T @ ds).reshape(-1, 3)
+        work = sum(f @ vel[model.index[p]] for p, f in LOADS.items())
+        work += sum(s * d for s, d in zip(result.wheel_support_N, ds, strict=True))
+        assert abs(work) < 1e-9 * scale
+    # free body of the axle: two-force links along their lines, supports vertical
+    total, moment = np.zeros(3), np.zeros(3)
+    for link in model.mech.links:
+        body, end = X[model.index[link.a]], X[model.index[link.b]]
+        f = result.links_N[link.name] * (body - end) / np.linalg.norm(body - end)
+        total, moment = total + f, moment + np.cross(end, f)
+    for k, wc in enumerate(("wc_left", "wc_right")):
+        f = np.array([0.0, 0.0, result.wheel_support_N[k]]) + LOADS[wc]
+        total, moment = total + f, moment + np.cross(X[model.index[wc]], f)
+    assert np.linalg.norm(total) < 1e-9 * scale
+    assert np.linalg.norm(moment) < 1e-9 * scale * 1000.0
