@@ -35,7 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from suspkit.axle_file import AxleFile
+from suspkit.axle_file import AxleFile, load_axle
 from suspkit.errors import SuspkitInputError
 from suspkit.natural import Body, Driver, Link, Mechanism, NaturalModel, _fit_rotation, twist
 
@@ -144,8 +144,9 @@ def check_mobility(axle: AxleFile) -> NaturalModel:
         owner = max((i for i, o in enumerate(model.owner[:len(C)]) if o in links),
                     key=lambda i: redundant[i])
         owner = model.owner[owner]
-        raise SuspkitInputError(f"the links lock the axle: the {owner} row is redundant "
-                                f"({dof} freedoms left, 2 needed for the two wheels)",
+        raise SuspkitInputError(f"the links lock the axle twice: the {owner} repeats a "
+                                f"constraint of the others ({dof} freedoms left, 2 set by the "
+                                "wheels)",
                                 source=axle.source, key="type")
     if dof != 2:
         raise SuspkitInputError(f"the links {'lock' if dof < 2 else 'do not locate'} the axle "
@@ -164,6 +165,15 @@ def check_mobility(axle: AxleFile) -> NaturalModel:
                                 "both wheel heights held (the links do not locate it)",
                                 source=axle.source, key="type")
     return model
+
+
+def load_checked_axle(path) -> AxleFile:
+    """:func:`~suspkit.axle_file.load_axle` followed by :func:`check_mobility`:
+    a file whose links leave the axle free or lock it fails here, at load time,
+    with its one-line error."""
+    axle = load_axle(path)
+    check_mobility(axle)
+    return axle
 
 
 def heavy_axle_values(axle: AxleFile) -> dict:

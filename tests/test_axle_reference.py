@@ -33,6 +33,7 @@ from suspkit.reference_axle import (
     describe_axle,
     front_view_center,
     heavy_axle_values,
+    load_checked_axle,
 )
 
 HARDPOINTS = Path(__file__).resolve().parent.parent / "hardpoints"
@@ -243,7 +244,18 @@ def test_an_upper_link_on_a_lower_link_line_locks_the_axle():
     body, end = (np.array(raw["left"][k]) for k in ("lower_link_body", "lower_link_axle"))
     raw["center"]["upper_link_axle"] = list(end + 0.25 * (body - end))
     raw["center"]["upper_link_body"] = list(end + 0.75 * (body - end))
-    assert "the links lock the axle: the upper_link row is redundant" in error(raw)
+    assert "the links lock the axle twice: the upper_link repeats" in error(raw)
+
+
+def test_load_checked_axle_fails_at_load_time(tmp_path):
+    text = (HARDPOINTS / "heavy_truck_rear_panhard.toml").read_text().replace(
+        "panhard_rod_body = [-150.0, -600.0, 560.0]", "panhard_rod_body = [750.0, 600.0, 520.0]")
+    path = tmp_path / "free.toml"
+    path.write_text(text)
+    with pytest.raises(SuspkitInputError) as err:
+        load_checked_axle(path)
+    assert str(err.value).startswith(f"{path}: type: the axle is free to move laterally")
+    assert load_checked_axle(HARDPOINTS / "heavy_truck_rear_panhard.toml").type == "panhard_3link"
 
 
 def test_zero_length_link_is_named():
