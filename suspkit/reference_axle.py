@@ -85,7 +85,7 @@ REPLACED_LINKS = {"parallel_4link": ("upper_link_left", "upper_link_right")}
 def describe_axle(axle: AxleFile) -> Mechanism:
     """The mechanism of a solid axle file (module docstring). Point names are
     the file's (``lower_link_body_left`` ...) plus ``wc_left``/``wc_right``."""
-    if axle.type not in SOLID_TYPES:
+    if axle.type not in SOLID_TYPES:   # the twist beam: describe_twist_beam
         raise SuspkitInputError(f"the reference describes the solid-axle types "
                                 f"{', '.join(SOLID_TYPES)}; {axle.type!r} is not one of them yet",
                                 source=axle.source, key="type")
@@ -366,3 +366,105 @@ def axle_statics(axle: AxleFile, travel_left_mm: float, travel_right_mm: float,
     # the driver row's gradient is +z at its wheel center: the force it puts on the axle
     support = tuple(float(lam[start + k]) for k in range(2))
     return AxleStatics(links_N=links, wheel_support_N=support, multipliers=lam)
+
+
+# -- the twist beam ------------------------------------------------------------------------
+def _rotate(points: np.ndarray, origin: np.ndarray, axis: np.ndarray, angle: float) -> np.ndarray:
+    """``points`` (k, 3) turned by ``angle`` (rad, right-handed) about the line
+    through ``origin`` along the unit ``axis`` (Rodrigues)."""
+    r = points - origin
+    c, s = np.cos(angle), np.sin(angle)
+    return (origin + r * c + np.cross(axis, r) * s
+            + np.outer(r @ axis, axis) * (1.0 - c))
+
+
+def describe_twist_beam(axle: AxleFile) -> Mechanism:
+    """The twist beam as a mechanism (docs/axles.md). The beam's center section
+    (body ``beam``) turns about the line through the two arm bushings
+    ``arm_pivot_left/right`` and carries the shear center; each arm (bodies
+    ``arm_left``, ``arm_right``: wheel center, spring and damper seats) is held
+    by a ball joint at its bushing and one at the shear center, so it turns
+    about its bushing-to-shear-center line relative to the beam (the beam's
+    twist). Drivers: 0 / 1 the left / right wheel-center z, 2 the shear center's
+    z (set by :func:`twist_beam_drivers`), mm, + up, relative to the body."""
+    design = {k: np.asarray(v, dtype=float) for k, v in axle.points_mm.items()}
+    design["wc_left"], design["wc_right"] = axle.wheel_center_left_mm, axle.wheel_center_right_mm
+    pivots = ("arm_pivot_left", "arm_pivot_right")
+    arms = []
+    for side in SIDES_:
+        seats = [n for n in design if n.endswith(f"_axle_{side}")]
+        arms.append(Body(f"arm_{side}", (f"arm_pivot_{side}", "shear_center", f"wc_{side}",
+                                          *seats)))
+    ground = set(pivots) | {n for n in design if "_body_" in n}
+    return Mechanism(design=design, ground=frozenset(ground),
+                     bodies=(Body("beam", (*pivots, "shear_center"), pivot=pivots), *arms),
+                     drivers=(Driver("left", "wc_left", Z, 0), Driver("right", "wc_right", Z, 1),
+                              Driver("shear_center", "shear_center", Z, 2)), n_drivers=3)
+
+
+SIDES_ = ("left", "right")
+
+
+def twist_beam_drivers(axle: AxleFile, travel_left_mm, travel_right_mm) -> np.ndarray:
+    """Driver values (S, 3) of :func:`describe_twist_beam`: the wheel travels
+    and the shear center's z change when the whole beam turns rigidly about
+    the bushing line by the angle that gives the mean wheel travel (the
+    shear-center model: the mean travel is the beam's rotation, the difference
+    its twist)."""
+    left, right = (np.atleast_1d(np.asarray(t, dtype=float)) for t in (travel_left_mm,
+                                                                        travel_right_mm))
+    b = axle.side_point("arm_pivot", "left")
+    axis = axle.side_point("arm_pivot", "right") - b
+    axis /= np.linalg.norm(axis)
+    wheels = np.array([axle.wheel_center_left_mm, axle.wheel_center_right_mm])
+    s0 = np.asarray(axle.points_mm["shear_center"], dtype=float)
+    out = []
+    for mean in 0.5 * (left + right):
+        angle = 0.0
+        for _ in range(50):                      # Newton on the mean wheel-center height
+            now = _rotate(wheels, b, axis, angle)
+            rate = np.cross(axis, now - b)[:, 2].mean()
+            gap = now[:, 2].mean() - wheels[:, 2].mean() - mean
+            if abs(gap) < 1e-13:
+                break
+            angle -= gap / rate
+        out.append(_rotate(s0[None], b, axis, angle)[0, 2] - s0[2])
+    return np.column_stack([left, right, out])
+
+
+@dataclass(frozen=True)
+class TwistBeamRoll:
+    """The twist beam in roll at design, from the mechanism's motion under
+    opposite wheel travel (shear center held). Vehicle frame, mm, deg.
+    ``roll_camber_deg_per_deg``: left-wheel camber change relative to the
+    body (+ top out) per degree of body roll (ISO, + left side up: left
+    wheel travel - right wheel travel = -track x roll); ``fvsa_mm``: front-view swing-arm length of
+    the left wheel (wheel center to its front-view instant center, lateral);
+    ``ic_left_mm``: (y, z) of that instant center; ``roll_center_z_mm``:
+    where the line from the left contact patch through it crosses y = 0."""
+
+    roll_camber_deg_per_deg: float
+    fvsa_mm: float
+    ic_left_mm: tuple[float, float]
+    roll_center_z_mm: float
+    arm_twist: tuple[np.ndarray, np.ndarray]
+
+
+def twist_beam_roll(axle: AxleFile) -> TwistBeamRoll:
+    """:class:`TwistBeamRoll` of a twist-beam file."""
+    model = NaturalModel(describe_twist_beam(axle))
+    q0 = model.X0[model.unknown].ravel()
+    T = model.tangent(q0, np.zeros(3)).reshape(-1, 3, 3) @ np.array([1.0, -1.0, 0.0])
+    names = [n for n in model.mech.body("arm_left").points if n in model.unknown_names]
+    ui = [model.unknown_names.index(n) for n in names]
+    omega, v0 = twist(model.X0[model.unknown][ui], T[ui])
+    wc = axle.wheel_center_left_mm
+    y, z = front_view_center(omega, v0, wc[0])
+    roll_rate = -2.0 / axle.track_mm    # body roll (ISO, + left side up) per unit driver
+    camber = -omega[0] / roll_rate      # the left arm's turn about +x tilts its wheel top in
+    ground = wc[2] - axle.wheel_radius_mm
+    contact = np.array([wc[1], ground])
+    rc = contact[1] + (z - contact[1]) * (0.0 - contact[0]) / (y - contact[0])
+    return TwistBeamRoll(roll_camber_deg_per_deg=float(camber), fvsa_mm=float(wc[1] - y),
+                         ic_left_mm=(float(y), float(z)), roll_center_z_mm=float(rc),
+                         arm_twist=(omega, v0))

@@ -13,6 +13,9 @@ against textbook constructions (closed forms).
 - Statics (Lagrange multipliers): virtual work of load and supports vanishes
   (1e-9) and the axle's free body with each link a two-force member along
   its line balances (1e-9).
+- Twist beam: in roll each arm turns about its bushing-to-shear-center line
+  (roll camber, front-view swing arm and roll center of that construction,
+  1e-9); in bump the beam turns rigidly about the bushing line (arcs, 1e-9).
 - Bad input: one line naming the file and the problem (free or locked axle,
   a zero-length link, a leaf spring without a shackle).
 """
@@ -31,9 +34,12 @@ from suspkit.reference_axle import (
     axle_statics,
     check_mobility,
     describe_axle,
+    describe_twist_beam,
     front_view_center,
     heavy_axle_values,
     load_checked_axle,
+    twist_beam_drivers,
+    twist_beam_roll,
 )
 
 HARDPOINTS = Path(__file__).resolve().parent.parent / "hardpoints"
@@ -329,3 +335,46 @@ def test_statics_virtual_work_and_free_body(name, travel):
         total, moment = total + f, moment + np.cross(X[model.index[wc]], f)
     assert np.linalg.norm(total) < 1e-9 * scale
     assert np.linalg.norm(moment) < 1e-9 * scale * 1000.0
+
+
+# -- twist beam: the pivot-axis construction ---------------------------------------------
+def test_twist_beam_roll_is_the_turn_about_the_bushing_to_shear_center_line():
+    axle = load_axle(HARDPOINTS / "hatchback_rear_twist_beam.toml")
+    roll = twist_beam_roll(axle)
+    b, s = axle.side_point("arm_pivot", "left"), np.asarray(axle.points_mm["shear_center"])
+    wc = axle.wheel_center_left_mm
+    u = (s - b) / np.linalg.norm(s - b)
+    k = 1.0 / np.cross(u, wc - b)[2]            # turn rate that lifts the wheel center 1 mm
+    omega, v0 = roll.arm_twist
+    np.testing.assert_allclose(omega, k * u, rtol=0, atol=1e-12)
+    for point in (b, s):                        # pure rotation about the line b -> s
+        np.testing.assert_allclose(v0 + np.cross(omega, point), 0.0, rtol=0, atol=1e-9)
+    assert roll.roll_camber_deg_per_deg == pytest.approx(k * u[0] * axle.track_mm / 2.0,
+                                                         abs=1e-9)
+    t = (wc[0] - b[0]) / u[0]                   # the axis pierces the wheel's x plane
+    ic = b + t * u
+    assert roll.ic_left_mm == pytest.approx((ic[1], ic[2]), abs=1e-9)
+    ground = wc[2] - axle.wheel_radius_mm
+    rc = ground + (ic[2] - ground) * (0.0 - wc[1]) / (ic[1] - wc[1])
+    assert roll.roll_center_z_mm == pytest.approx(rc, abs=1e-9)
+    assert roll.fvsa_mm == pytest.approx(wc[1] - ic[1], abs=1e-9)
+
+
+def test_twist_beam_bump_is_the_rigid_turn_about_the_bushing_line():
+    axle = load_axle(HARDPOINTS / "hatchback_rear_twist_beam.toml")
+    model = NaturalModel(describe_twist_beam(axle))
+    targets = twist_beam_drivers(axle, [30.0, -45.0, 20.0], [30.0, -45.0, -10.0])
+    b = axle.side_point("arm_pivot", "left")
+    axis = axle.side_point("arm_pivot", "right") - b
+    axis /= np.linalg.norm(axis)
+    for q, values in zip(model.walk(targets), targets, strict=True):
+        X = model.positions(q, values)
+        assert np.max(np.abs(model.residual_jacobian(X, values)[0])) < TOL_MM
+        if values[0] != values[1]:
+            continue
+        # equal travel: every point of both arms on its arc about the bushing line
+        for name in ("wc_left", "wc_right", "spring_axle_left", "shear_center"):
+            p0, p = model.X0[model.index[name]], X[model.index[name]]
+            assert (p - p0) @ axis == pytest.approx(0.0, abs=1e-9)
+            r0, r = p0 - b - ((p0 - b) @ axis) * axis, p - b - ((p - b) @ axis) * axis
+            assert np.linalg.norm(r) == pytest.approx(np.linalg.norm(r0), abs=1e-9)
