@@ -8,6 +8,7 @@ against textbook constructions (closed forms).
   axle or on the body).
 - Triangulated 4-link: the roll axis passes through the upper links' apex
   and through the lower links' crossing.
+- A-arm: the roll axis passes through the apex and the lower links' crossing.
 - Parallel 4-link + Panhard: the equivalent upper link gives the Panhard
   crossing too, and the real upper links' bind is antisymmetric in roll.
 - Statics (Lagrange multipliers): virtual work of load and supports vanishes
@@ -42,7 +43,7 @@ from suspkit.reference_axle import (
     twist_beam_roll,
 )
 
-HARDPOINTS = Path(__file__).resolve().parent.parent / "hardpoints"
+HARDPOINTS = Path(__file__).resolve().parent.parent / "hardpoints" / "axles"
 TOL_MM = 1e-9
 STATES = ([0.0, 40.0, -40.0, 60.0, -30.0], [0.0, -40.0, 40.0, 60.0, 50.0])
 
@@ -378,3 +379,37 @@ def test_twist_beam_bump_is_the_rigid_turn_about_the_bushing_line():
             assert (p - p0) @ axis == pytest.approx(0.0, abs=1e-9)
             r0, r = p0 - b - ((p0 - b) @ axis) * axis, p - b - ((p - b) @ axis) * axis
             assert np.linalg.norm(r) == pytest.approx(np.linalg.norm(r0), abs=1e-9)
+
+
+def a_arm_axle() -> dict:
+    """The pickup's lower links with an A-arm above the axle, its apex on the
+    axle's center plane."""
+    raw = data("pickup_rear_4link")
+    raw["type"] = "a_arm"
+    del raw["left"]["upper_link_body"], raw["left"]["upper_link_axle"]
+    raw["left"]["a_arm_body"] = [480.0, 420.0, 560.0]
+    raw["center"] = {"a_arm_apex": [-30.0, 0.0, 540.0]}
+    return raw
+
+
+def test_a_arm_roll_axis_through_the_apex_and_lower_crossing():
+    axle = axle_from_dict(a_arm_axle())
+    model, X, roll, bump = next(roll_twists(axle))
+    on_axis, direction = roll_axis(roll, bump)
+    ends = [(axle_point(model, X, f"lower_link_body_{s}"),
+             axle_point(model, X, f"lower_link_axle_{s}")) for s in ("left", "right")]
+    lower = _crossing(ends[0][1], ends[0][0] - ends[0][1], ends[1][1], ends[1][0] - ends[1][1])
+    for point in (axle_point(model, X, "a_arm_apex"), lower):
+        off = (point - on_axis) - ((point - on_axis) @ direction) * direction
+        assert np.linalg.norm(off) < 1e-6
+    motion = axle_motion(axle, [0.0, 50.0, -50.0], [0.0, -50.0, 50.0])
+    assert motion.roll_center_z_mm[0] == pytest.approx(
+        front_view_center(*roll, axle.wheel_center_left_mm[0])[1], abs=1e-9)
+
+
+def test_de_dion_is_guided_as_the_panhard_3link():
+    raw = data("heavy_truck_rear_panhard")
+    panhard = axle_motion(axle_from_dict(raw), [30.0, -20.0], [-30.0, 40.0])
+    raw["type"] = "de_dion"
+    de_dion = axle_motion(axle_from_dict(raw), [30.0, -20.0], [-30.0, 40.0])
+    np.testing.assert_array_equal(de_dion.roll_center_z_mm, panhard.roll_center_z_mm)
