@@ -262,9 +262,10 @@ def _batch_spec(sim, vary: str, max_batch: float, source: Path) -> BatchSpec:
     return BatchSpec(field, axle, name, values, variants)
 
 
-COMPILE_S = 30
-"""About how long a model's first compile takes on 2 cores (the 14-DOF model's
-single run measured 27 s of compile in 30 s; the numba cache keeps it)."""
+COMPILE_S = 15
+"""About how long a model's first compile takes on a quiet 2-core machine (the 14-DOF
+model's single run measured 14 s; a loaded machine takes two to three times that;
+the numba cache keeps it)."""
 
 
 def compile_note(model: str):

@@ -34,8 +34,9 @@ INTERPRETED_BELOW = 300
 """States of work below which the interpreted kernel is cheaper than importing
 numba and loading the compiled one (about 0.5 s, or 2 ms a state interpreted)."""
 
-COMPILE_SECONDS = 35
-"""About how long the first compile takes on a 2-core machine (measured)."""
+COMPILE_SECONDS = 10
+"""About how long the first compile takes on a quiet 2-core machine (measured 9 s; a
+loaded one took 35 s: the note's second line says how long it took)."""
 
 _expected: int | None = None
 _compiled: types.SimpleNamespace | None = None
