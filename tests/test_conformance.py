@@ -18,11 +18,11 @@ Per corner, along bump, roll and steer states of the main path
 The default run takes three states per sweep; ``-m slow`` runs the long form.
 """
 
-import tomllib
 from pathlib import Path
 
 import numpy as np
 import pytest
+from shipped import corner_files
 
 from suspkit.hardpoints import load_corner
 from suspkit.linkage import Axle
@@ -38,7 +38,6 @@ from suspkit.reference_solver import (
 )
 from suspkit.sweep import bump_sweep, roll_sweep, steer_sweep
 
-HARDPOINTS = Path(__file__).resolve().parent.parent / "hardpoints"
 ANGLE_TOL_DEG = 1e-6
 LENGTH_TOL_MM = 1e-6
 CLOSURE_TOL_MM = 1e-9
@@ -46,16 +45,6 @@ STATICS_REL = 1e-9
 LOAD = WheelLoad(fx_N=-1900.0, fy_N=2700.0, fz_N=3800.0, mz_Nm=-45.0,
                  spin_torque_to_chassis=0.3, spin_torque_to_upright=0.6, arb_torque_Nm=25.0)
 SCALE_N = 3800.0
-
-
-def corner_files() -> list[Path]:
-    """Every corner file shipped in hardpoints/ (vehicle files have no [points])."""
-    found = []
-    for path in sorted(HARDPOINTS.glob("*.toml")):
-        data = tomllib.loads(path.read_text())
-        if "type" in data and isinstance(data.get("points"), dict):
-            found.append(path)
-    return found
 
 
 FILES = corner_files()

@@ -18,14 +18,14 @@ from pathlib import Path
 import pytest
 from cli_run import run_cli
 from golden_compare import csv_differences
+from shipped import corner_files
 
 from suspkit.hardpoints import read_toml
 
 ROOT = Path(__file__).resolve().parent.parent
 GOLDEN = Path(__file__).resolve().parent / "golden"
 # corner files name a suspension type and hardpoints (vehicle files do not)
-CORNERS = sorted(p for p in (ROOT / "hardpoints").glob("*.toml")
-                 if {"type", "points"} <= read_toml(p).keys())
+CORNERS = corner_files()
 
 # (output stem, CLI options); steer and grid only for steered corners
 SWEEPS = (

@@ -16,7 +16,7 @@ from conformance_loads import (
     check_sensitivities,
     check_statics,
 )
-from test_conformance import corner_files
+from shipped import corner_files
 
 from suspkit.hardpoints import corner_from_dict, load_corner
 from suspkit.linkage import topology as topology_module

@@ -4,7 +4,7 @@ statics' forces to scale."""
 
 import numpy as np
 import pytest
-from test_conformance import corner_files
+from shipped import corner_files
 
 from suspkit.hardpoints import load_corner
 from suspkit.linkage import Linkage

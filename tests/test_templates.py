@@ -12,9 +12,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from shipped import corner_files
 
 from suspkit import metrics
-from suspkit.hardpoints import corner_from_dict, corner_to_dict, load_corner, read_toml
+from suspkit.hardpoints import corner_from_dict, corner_to_dict, load_corner
 from suspkit.linkage import build_linkage
 from suspkit.linkage.topology import build_topology
 from suspkit.suspension_types import SUSPENSION_TYPES
@@ -22,8 +23,7 @@ from suspkit.sweep import bump_sweep, grid_sweep, roll_sweep, steer_sweep
 
 TOL = 1e-9
 ROOT = Path(__file__).resolve().parent.parent
-CORNERS = sorted(p for p in (ROOT / "hardpoints").glob("*.toml")
-                 if {"type", "points"} <= read_toml(p).keys())
+CORNERS = corner_files()
 KINGPIN = [p for p in CORNERS if load_corner(p).kind.kingpin is not None]
 NEW = [p for p in CORNERS if load_corner(p).type in ("multilink", "trailing_arm")]
 STEERING = ("caster_deg", "kpi_deg", "scrub_radius_mm", "mechanical_trail_mm",
