@@ -98,7 +98,7 @@ def test_the_inner_end_slides_the_pickup_and_keeps_the_length():
                                                           rel=0.05)
 
 
-# -- a five-link upright, built by hand through the linkage's topology types ---------------
+# -- a five-link upright built by hand (not the template's topology) ---------------------
 LINKS = {   # link: (inner on the chassis, outer on the upright), mm, left corner
     "upper_front_link": ([-1580.0, 300.0, 330.0], [-1600.0, 560.0, 360.0]),
     "upper_rear_link": ([-1760.0, 320.0, 320.0], [-1640.0, 565.0, 355.0]),
@@ -166,7 +166,10 @@ def five_link(monkeypatch):
 
 
 class _FiveLinkKind:
-    """The hand-built corner's point order (the type table has no five-link yet)."""
+    """The hand-built corner's point order. The topology is built by hand on
+    purpose: its upright hangs on the lower rear link, where the multilink
+    template's hangs on the lower front one, so the loads are shown to read
+    whatever topology they are given."""
 
     required_points = tuple(f"{k}_{e}" for k in LINKS for e in ("inner", "outer"))
     optional_points = ()
