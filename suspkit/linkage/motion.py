@@ -366,8 +366,8 @@ def evaluate_motion(linkage, travel: np.ndarray, rack: np.ndarray, q: np.ndarray
     omega_t = dict(zip(linkage.bodies, omega[0], strict=True))
     omega_r = dict(zip(linkage.bodies, omega[1], strict=True))
     wheel = linkage.topology.wheel_body
-    omega_t.setdefault("upright", omega_t[wheel])     # the wheel carrier's common name
-    omega_r.setdefault("upright", omega_r[wheel])
+    upright_alias(omega_t, wheel)
+    upright_alias(omega_r, wheel)
     has_link = layout.steering_loop >= 0
     steering = SteeringSystem(
         twists=twists[:, up], has_steering_link=has_link, has_rack=layout.has_rack,
@@ -385,6 +385,14 @@ def evaluate_motion(linkage, travel: np.ndarray, rack: np.ndarray, q: np.ndarray
         residual_mm=residual, iterations=iterations, y_sign=corner.y_sign, q=q,
         tangent=tangent, continuation=continuation, stacked=(position, velocity, omega),
         steering=steering)
+
+
+def upright_alias(omega: dict[str, np.ndarray], wheel_body: str) -> dict[str, np.ndarray]:
+    """``omega`` (body -> angular velocity) with the wheel carrier also under its
+    common name ``"upright"`` (a trailing arm's carrier is the body ``arm``),
+    which the metrics read; in place, returned."""
+    omega.setdefault("upright", omega[wheel_body])
+    return omega
 
 
 def wheel_contact_point(center: np.ndarray, spin_axis: np.ndarray,

@@ -30,7 +30,7 @@ import numpy as np
 
 from suspkit.hardpoints import Corner
 from suspkit.jet import Jet
-from suspkit.linkage.motion import Motion, wheel_contact_point
+from suspkit.linkage.motion import Motion, upright_alias, wheel_contact_point
 from suspkit.linkage.solver import Linkage
 from suspkit.linkage.topology import CHASSIS, build_topology
 
@@ -333,8 +333,7 @@ def jet_motion(linkage: Linkage, motion: Motion, corner: JetCorner) -> Motion:
         if spec.kind == "revolute":
             jid = linkage.pin.joint_id[spec.body]
             angles[spec.body] = motion.q[:, model.idx_qs[jid]] + dv[:, model.idx_vs[jid]]
-    omega = {b: bodies[b].omega for b in linkage.bodies}
-    omega.setdefault("upright", omega[topology.wheel_body])   # the wheel carrier's common name
+    omega = upright_alias({b: bodies[b].omega for b in linkage.bodies}, topology.wheel_body)
     return Motion(
         travel_mm=motion.travel_mm, rack_mm=motion.rack_mm, points_mm=points,
         velocity_per_travel=velocity, velocity_per_rack={},
