@@ -56,7 +56,9 @@ def sandbox():
 
 def _simulate(sandbox: Path, *, home_writable: bool, out: str = "run"):
     """``suspkit simulate`` (2 s of a step steer) as an unprivileged user from the
-    read-only install, its HOME writable or not; (process, home, work folder)."""
+    read-only install, its HOME writable or not; (process, home, work folder).
+    A second call in the same sandbox reuses its install, HOME and work folder
+    (``home_writable`` is the first call's), so it sees the first run's cache."""
     prefix, as_nobody = unprivileged(sandbox)
     site = sandbox / "site"
     if not site.exists():
