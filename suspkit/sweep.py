@@ -73,10 +73,11 @@ def wheel_columns(motion: Motion, corner: Corner) -> dict[str, np.ndarray]:
 def steering_axis_line(motion: Motion, corner: Corner) -> tuple[np.ndarray, np.ndarray]:
     """Two points (N, 3) mm, lower then upper, on the steering axis of each state:
     the solved motion's (:func:`suspkit.linkage.motion.steering_axes`, the
-    twist definition, one point 1 m above the other along the axis); for a
-    motion without one (of Jets) the template's physical kingpin points, which
-    it equals (tests/test_steering_axis.py); NaN where there is none (a
-    trailing arm without toe link)."""
+    twist definition, one point 1 m above the other along the axis; Jets for a
+    motion of Jets); for a motion without one (of Jets, where the template
+    names a physical kingpin) the kingpin's points, which it equals
+    (tests/test_templates.py, tests/test_steering_axis_jet.py); NaN where there
+    is none (a trailing arm without toe link)."""
     axis = motion.steering_axis_mm
     if axis is not None:
         point, direction = axis

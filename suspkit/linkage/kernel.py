@@ -576,6 +576,9 @@ def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local
 TWIST_SCALE_MM = 1000.0   # a twist's linear part (mm/mm) over this is the angular's size
 PENCIL = 1e-9             # a pitch form below this share of its size: every member zero pitch
 ROTATES = 1e-12           # |w|^2 of a unit scaled twist below this: a translation
+#: how zero_pitch_axis chose a state's member: a root of the pitch form, the
+#: pencil's member nearest z, a pencil's rotating basis twist, or none
+ROOT, PENCIL_MEMBER, PARALLEL, NO_AXIS = 0, 1, 2, -1
 
 
 def _up(a, b, g11, g12, g22, w1z, w2z):
@@ -598,12 +601,16 @@ def _unit_scaled(t, out):
         out[i] /= s
 
 
-def zero_pitch_axis(first, second, flip, point, direction):
+def zero_pitch_axis(first, second, flip, point, direction, member, branch):
     """The zero-pitch axis nearest z of the 2-system spanned by two twists per
     state (``first``, ``second`` (N, 6): linear part first, the velocity of the
     point at the world origin, mm/mm; then the angular velocity): ``point``
     (N, 3) its point nearest the origin (mm), ``direction`` (N, 3) its unit
     direction with +z, both times ``flip`` (3,); NaN where there is none.
+    ``member`` (N, 2): the axis' twist a b1 + b b2 as (a, b) in the basis of
+    the two twists scaled by :func:`_unit_scaled`; ``branch`` (N,): how it was
+    chosen (ROOT, PENCIL_MEMBER, PARALLEL or NO_AXIS), for its derivative
+    (:func:`suspkit.linkage.motion.steering_axes` on Jets).
 
     The pitch w.v / w.w of a cos(t) t1 + sin(t) t2 vanishes where
     q11 c^2 + 2 q12 c s + q22 s^2 = 0 (two roots, or none); of the two axes the
@@ -627,11 +634,14 @@ def zero_pitch_axis(first, second, flip, point, direction):
         mean, half = 0.5 * (q11 + q22), 0.5 * (q11 - q22)
         radius = math.hypot(half, q12)
         found = True
+        chosen = ROOT
         if radius <= PENCIL * (abs(q11) + abs(q22) + 2.0 * abs(q12) + 1e-300):
             if g11 * g22 - g12 * g12 <= PENCIL * g11 * g22 + 1e-300:
                 a, b = (1.0, 0.0) if g11 >= g22 else (0.0, 1.0)
+                chosen = PARALLEL
             else:
                 a, b = g22 * b1[5] - g12 * b2[5], g11 * b2[5] - g12 * b1[5]
+                chosen = PENCIL_MEMBER
             found = _up(a, b, g11, g12, g22, b1[5], b2[5]) >= 0.0
         elif abs(mean) > radius * (1.0 + 1e-12):
             found = False
@@ -649,7 +659,11 @@ def zero_pitch_axis(first, second, flip, point, direction):
             for i in range(3):
                 point[k, i] = math.nan
                 direction[k, i] = math.nan
+            member[k, 0] = member[k, 1] = math.nan
+            branch[k] = NO_AXIS
             continue
+        member[k, 0], member[k, 1] = a, b
+        branch[k] = chosen
         wx, wy, wz = a * b1[3] + b * b2[3], a * b1[4] + b * b2[4], a * b1[5] + b * b2[5]
         vx = (a * b1[0] + b * b2[0]) * TWIST_SCALE_MM
         vy = (a * b1[1] + b * b2[1]) * TWIST_SCALE_MM

@@ -23,7 +23,8 @@ from functools import cached_property
 
 import numpy as np
 
-from suspkit.linkage import backend
+from suspkit.jet import Jet, value_of
+from suspkit.linkage import backend, kernel
 from suspkit.linkage.topology import CHASSIS
 from suspkit.vector import norm
 
@@ -31,6 +32,8 @@ from suspkit.vector import norm
 _MIRROR = np.array([1.0, -1.0, 1.0])
 #: the same reflection applied to an angular velocity (an axial vector).
 _MIRROR_AXIAL = np.array([-1.0, 1.0, -1.0])
+#: a twist (linear part first) scaled as the kernel's zero_pitch_axis does
+_TWIST_SCALE = np.array([*(3 * [1.0 / kernel.TWIST_SCALE_MM]), 1.0, 1.0, 1.0])
 
 
 @dataclass(frozen=True, eq=False)
@@ -53,26 +56,29 @@ class SteeringSystem:
     """What the steering axis of N states is computed from. ``twists`` (2, N, 6):
     the wheel carrier's twist per mm of travel and per mm of rack (linear part
     first: the velocity of the point at the world origin, mm/mm; then the
-    angular velocity, rad/mm). A corner without a rack instead needs one linear
-    solve per state (:func:`suspkit.linkage.kernel.steering_link_twist`):
-    ``jacobian`` (N, 6, nv) the world joint Jacobian, every
-    loop closure as ``loop_masks`` (L, nv: +1 on the joints moving the loop's
-    first body, -1 on those moving its second) and ``loop_points`` (L, N, 3)
-    mm, ``steering_loop`` the steering link's loop index, ``steering_inner``
-    (N, 3) its inner end, ``wheel_mask`` (nv,) the joints moving the wheel
-    carrier, ``wheel_center`` (N, 3) mm. ``has_steering_link`` False: no
-    steering axis (NaN). ``flip`` (3,) mirrors the result (a mirrored motion)."""
+    angular velocity, rad/mm); numbers, or Jets (:mod:`suspkit.jet`, the
+    studies' derivatives: the axis is then a Jet too). ``has_rack``: the second
+    twist is given (a rack's, or a Jet motion's); else it is one linear solve
+    per state (:func:`suspkit.linkage.kernel.steering_link_twist`, its twist per
+    mm of steering-link length): ``jacobian`` (N, 6, nv) the world joint
+    Jacobian, every loop closure as ``loop_masks`` (L, nv: +1 on the joints
+    moving the loop's first body, -1 on those moving its second) and
+    ``loop_points`` (L, N, 3) mm, ``steering_loop`` the steering link's loop
+    index, ``steering_inner`` (N, 3) its inner end, ``wheel_mask`` (nv,) the
+    joints moving the wheel carrier, ``wheel_center`` (N, 3) mm.
+    ``has_steering_link`` False: no steering axis (NaN). ``flip`` (3,) mirrors
+    the result (a mirrored motion)."""
 
     twists: np.ndarray
     has_steering_link: bool
     has_rack: bool
-    jacobian: np.ndarray
-    loop_masks: np.ndarray
-    loop_points: np.ndarray
-    steering_loop: int
-    steering_inner: np.ndarray
-    wheel_mask: np.ndarray
-    wheel_center: np.ndarray
+    jacobian: np.ndarray | None = None
+    loop_masks: np.ndarray | None = None
+    loop_points: np.ndarray | None = None
+    steering_loop: int = -1
+    steering_inner: np.ndarray | None = None
+    wheel_mask: np.ndarray | None = None
+    wheel_center: np.ndarray | None = None
     flip: np.ndarray = field(default_factory=lambda: np.ones(3))
 
     @staticmethod
@@ -90,7 +96,8 @@ class SteeringSystem:
 def steering_axes(system: SteeringSystem) -> tuple[np.ndarray, np.ndarray]:
     """The steering axis of each state: (point, unit direction) (N, 3) each, ISO
     frame, mm; the point is the axis' point nearest the world origin, the
-    direction points up (+z). NaN where there is none.
+    direction points up (+z). NaN where there is none. Jets (with their exact
+    derivatives) when the system's twists are Jets.
 
     Definition (docs/architecture.md, "The steering axis"): with the steering
     link (tie rod / toe link) removed, the upright may move relative to the
@@ -112,17 +119,60 @@ def steering_axes(system: SteeringSystem) -> tuple[np.ndarray, np.ndarray]:
         nan = np.full((n, 3), np.nan)
         return nan, nan.copy()
     code = backend.kernel()
+    twists = value_of(system.twists)
     if system.has_rack:
-        second = system.twists[1]
+        second = twists[1]
     else:
         second = np.empty((n, 6))
         code.steering_link_twist(system.jacobian, system.loop_masks, system.loop_points,
                                  system.steering_loop, system.steering_inner,
                                  system.wheel_mask, system.wheel_center, second)
     point, direction = np.empty((n, 3)), np.empty((n, 3))
-    code.zero_pitch_axis(np.ascontiguousarray(system.twists[0]), second, system.flip, point,
-                         direction)
+    member, branch = np.empty((n, 2)), np.empty(n, dtype=np.int64)
+    code.zero_pitch_axis(np.ascontiguousarray(twists[0]), second, system.flip, point,
+                         direction, member, branch)
+    if isinstance(system.twists, Jet):
+        return _member_axis(system.twists[0], system.twists[1], member, branch, system.flip)
     return point, direction
+
+
+def _unit_scaled(twist: Jet) -> Jet:
+    """:func:`suspkit.linkage.kernel._unit_scaled` of (N, 6) twists, on Jets."""
+    scaled = twist * _TWIST_SCALE
+    return scaled / np.linalg.norm(scaled, axis=1, keepdims=True)
+
+
+def _member_axis(first: Jet, second: Jet, member: np.ndarray, branch: np.ndarray,
+                 flip: np.ndarray) -> tuple[Jet, Jet]:
+    """The steering axis (point, direction) (N, 3) as Jets: the member
+    a b1 + b b2 of the unit scaled twists that
+    :func:`~suspkit.linkage.kernel.zero_pitch_axis` chose (``member`` (a, b),
+    ``branch``), with the derivative of that choice. A root of the pitch form
+    moves to stay a root: its angle s off (a, b) has ds = -dQ / (dQ/ds), Q the
+    pitch form w.v of the member (the implicit function theorem); a pencil's
+    member nearest z is G^-1 (w1z, w2z), differentiated as it stands; a
+    pencil's rotating basis twist is that twist."""
+    b1, b2 = _unit_scaled(first), _unit_scaled(second)
+    w1, v1, w2, v2 = b1[:, 3:], b1[:, :3], b2[:, 3:], b2[:, :3]
+    a0, c0 = member[:, :1], member[:, 1:]
+    w, v = a0 * w1 + c0 * w2, a0 * v1 + c0 * v2
+    turn_w, turn_v = a0 * w2.v - c0 * w1.v, a0 * v2.v - c0 * v1.v    # d/ds of (w, v)
+    q = np.sum(w * v, axis=1)
+    q_s = np.sum(turn_w * v.v + w.v * turn_v, axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = Jet(np.zeros(len(q_s)), -q.d / q_s[:, None])
+    g11, g22, g12 = (np.sum(x * y, axis=1) for x, y in ((w1, w1), (w2, w2), (w1, w2)))
+    pencil_a, pencil_b = g22 * w1[:, 2] - g12 * w2[:, 2], g11 * w2[:, 2] - g12 * w1[:, 2]
+    root, pencil = branch == kernel.ROOT, branch == kernel.PENCIL_MEMBER
+    a = np.where(root, a0[:, 0] - s * c0[:, 0], np.where(pencil, pencil_a, a0[:, 0]))
+    b = np.where(root, c0[:, 0] + s * a0[:, 0], np.where(pencil, pencil_b, c0[:, 0]))
+    w = a[:, None] * w1 + b[:, None] * w2
+    v = (a[:, None] * v1 + b[:, None] * v2) * kernel.TWIST_SCALE_MM
+    ww = np.sum(w * w, axis=1)
+    up = np.where(w.v[:, 2] >= 0.0, 1.0, -1.0)
+    direction = w * (up / np.sqrt(ww))[:, None]
+    point = np.cross(w, v) / ww[:, None]
+    return point * flip, direction * flip
 
 
 @dataclass(frozen=True, eq=False)
@@ -159,8 +209,9 @@ class Motion:
     """Arrays over N solved states of one corner (ISO frame, mm, rad); see the
     module docstring. ``q`` (N, nq) and ``tangent`` (N, nv, 2) are None and
     ``continuation`` is None for a mirrored motion (:meth:`mirrored`).
-    ``steering``: what :attr:`steering_axis_mm` is computed from (None for a
-    motion built elsewhere, e.g. of Jets: no steering axis)."""
+    ``steering``: what :attr:`steering_axis_mm` is computed from (Jets for a
+    motion of Jets; None where no steering axis is computed: a Jet motion
+    whose template names a physical kingpin)."""
 
     travel_mm: np.ndarray
     rack_mm: np.ndarray

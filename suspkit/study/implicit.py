@@ -30,7 +30,12 @@ import numpy as np
 
 from suspkit.hardpoints import Corner
 from suspkit.jet import Jet
-from suspkit.linkage.motion import Motion, upright_alias, wheel_contact_point
+from suspkit.linkage.motion import (
+    Motion,
+    SteeringSystem,
+    upright_alias,
+    wheel_contact_point,
+)
 from suspkit.linkage.solver import Linkage
 from suspkit.linkage.topology import CHASSIS, build_topology
 
@@ -271,21 +276,44 @@ class ConfigurationDerivative:
 def configuration_derivative(linkage: Linkage, motion: Motion,
                              corner: JetCorner) -> ConfigurationDerivative:
     """The implicit-function-theorem step: dq/dp and dt/dp at every state."""
+    n_params = corner.wheel_radius_mm.n_params
+    seeded = _seeded(linkage, motion, corner)
+    res, rate = residual_rows(linkage, *seeded, motion.tangent[:, :, 0])
+    a = res.d[:, :, n_params:]
+    dq = -np.linalg.solve(a, res.d[:, :, :n_params])
+    rate_total = rate.d[:, :, :n_params] + np.einsum("nij,njp->nip", rate.d[:, :, n_params:], dq)
+    return ConfigurationDerivative(dq=dq, dtangent=-np.linalg.solve(a, rate_total), jacobian=a)
+
+
+def _seeded(linkage: Linkage, motion: Motion, corner: JetCorner) -> tuple:
+    """(corner, motion, dv) for :func:`residual_rows` with the derivatives by
+    the parameters (the corner's Jets, a Jet travel's) and then by the
+    tangent-space increment dv (nv more columns)."""
     n, nv = len(motion), linkage.nv
     n_params = corner.wheel_radius_mm.n_params
-    # seeds: the parameters (carried by the corner's Jets) and the increment dv
     grow = _grow(corner, nv)
     if isinstance(motion.travel_mm, Jet):      # a travel that depends on the parameters
         motion = replace(motion, travel_mm=Jet(motion.travel_mm.v, np.concatenate(
             [motion.travel_mm.d, np.zeros((n, nv))], axis=1)))
     dv = Jet(np.zeros((n, nv)), np.concatenate(
         [np.zeros((n, nv, n_params)), np.broadcast_to(np.eye(nv), (n, nv, nv))], axis=2))
-    tangent = motion.tangent[:, :, 0]
-    res, rate = residual_rows(linkage, grow, motion, dv, tangent)
-    a = res.d[:, :, n_params:]
-    dq = -np.linalg.solve(a, res.d[:, :, :n_params])
-    rate_total = rate.d[:, :, :n_params] + np.einsum("nij,njp->nip", rate.d[:, :, n_params:], dq)
-    return ConfigurationDerivative(dq=dq, dtangent=-np.linalg.solve(a, rate_total), jacobian=a)
+    return grow, motion, dv
+
+
+def tangent_derivative(linkage: Linkage, motion: Motion, corner: JetCorner,
+                       cd: ConfigurationDerivative, tangent: np.ndarray,
+                       rhs: Jet | None = None) -> Jet:
+    """The tangent t (N, nv) that solves A t = ``rhs`` (default: a constant
+    right-hand side, as the rack's unit driver row) at every state, as a Jet
+    of its exact total derivative by the parameters (q moving with them):
+    dt/dp = A^-1 (d rhs/dp - d(A t)/dp at fixed t)."""
+    n_params = cd.dq.shape[2]
+    _, rate = residual_rows(linkage, *_seeded(linkage, motion, corner), tangent)
+    change = -(rate.d[:, :, :n_params]
+               + np.einsum("nij,njp->nip", rate.d[:, :, n_params:], cd.dq))
+    if rhs is not None:
+        change = change + rhs.d
+    return Jet(tangent, np.linalg.solve(cd.jacobian, change))
 
 
 def _grow(corner: JetCorner, extra: int) -> JetCorner:
@@ -300,11 +328,16 @@ def _grow(corner: JetCorner, extra: int) -> JetCorner:
                    static_toe_deg=grow(corner.static_toe_deg))
 
 
-def jet_motion(linkage: Linkage, motion: Motion, corner: JetCorner) -> Motion:
+def jet_motion(linkage: Linkage, motion: Motion, corner: JetCorner,
+               physical_kingpin: bool = True) -> Motion:
     """``motion`` (solved by ``linkage`` on the real corner) with every
     kinematic array a Jet of its exact derivative with respect to the
     parameters of ``corner``. The travel-rate fields are filled; the rack-rate
-    fields are left empty."""
+    fields are left empty. The steering axis (:attr:`Motion.steering_axis_mm`)
+    is the zero-pitch axis of the Jet twists (:func:`_steering_system`) where
+    the template names no physical kingpin (or ``physical_kingpin`` is False);
+    else the sweep takes the line through the kingpin's points (the same line,
+    tests/test_steering_axis_jet.py)."""
     cd = configuration_derivative(linkage, motion, corner)
     n_params = corner.wheel_radius_mm.n_params
     dv = Jet(np.zeros(cd.dq.shape[:2]), cd.dq)
@@ -334,9 +367,47 @@ def jet_motion(linkage: Linkage, motion: Motion, corner: JetCorner) -> Motion:
             jid = linkage.pin.joint_id[spec.body]
             angles[spec.body] = motion.q[:, model.idx_qs[jid]] + dv[:, model.idx_vs[jid]]
     omega = upright_alias({b: bodies[b].omega for b in linkage.bodies}, topology.wheel_body)
+    steering = (_steering_system(linkage, motion, corner, cd, dv, upright, points, topology)
+                if topology.steering_loop is not None
+                and not (physical_kingpin and corner.kind.kingpin is not None)
+                else None)
     return Motion(
         travel_mm=motion.travel_mm, rack_mm=motion.rack_mm, points_mm=points,
         velocity_per_travel=velocity, velocity_per_rack={},
         omega_per_travel=omega,
         omega_per_rack={}, spin_axis=spin, joint_angle_rad=angles,
-        residual_mm=motion.residual_mm, iterations=motion.iterations, y_sign=motion.y_sign)
+        residual_mm=motion.residual_mm, iterations=motion.iterations, y_sign=motion.y_sign,
+        steering=steering)
+
+
+def _twist(body: _Body) -> Jet:
+    """A body's twist (N, 6): the velocity of its point at the world origin,
+    then its angular velocity (the kernel's layout)."""
+    return np.concatenate([body.v0, body.omega], axis=1)
+
+
+def _steering_system(linkage: Linkage, motion: Motion, corner: JetCorner,
+                     cd: ConfigurationDerivative, dv: Jet, wheel: _Body, points: dict,
+                     topology) -> SteeringSystem:
+    """The steering 2-system of the Jet motion (:class:`SteeringSystem` of
+    Jets): the wheel carrier's twist per mm of travel (``wheel``, moved by the
+    travel tangent) and per mm of rack, or without a rack per mm of steering
+    link length at fixed travel (A t = the link's unit direction on its loop's
+    rows, as :func:`suspkit.linkage.kernel.steering_link_twist` solves it);
+    each tangent with its exact derivative (:func:`tangent_derivative`)."""
+    if topology.rack_body is not None:
+        second = tangent_derivative(linkage, motion, corner, cd, motion.tangent[:, :, 1])
+    else:
+        k = next(i for i, lp in enumerate(topology.loops) if lp.point == topology.steering_loop)
+        inner = next(link.inner for link in topology.links
+                     if link.outer == topology.steering_loop)
+        along = points[topology.steering_loop] - points[inner]
+        along = along / np.linalg.norm(along, axis=1, keepdims=True)
+        n, nv = cd.dq.shape[:2]
+        rhs = Jet(np.zeros((n, nv)), np.zeros((n, nv, cd.dq.shape[2])))
+        rhs[:, 3 * k:3 * k + 3] = along
+        second = tangent_derivative(linkage, motion, corner, cd,
+                                    np.linalg.solve(cd.jacobian, rhs.v[..., None])[..., 0], rhs)
+    turned = forward(linkage, corner, motion.q, dv, second)[topology.wheel_body]
+    return SteeringSystem(twists=np.stack([_twist(wheel), _twist(turned)]),
+                          has_steering_link=True, has_rack=True)
