@@ -13,6 +13,8 @@ with a toe link).
   difference quotients' truncation and the re-solves' round-off).
 - On physical kingpins the twist Jets give the kingpin line's derivatives
   (1e-9 relative).
+- A pencil (a toe hinge meeting the arm's pivot axis: every member zero
+  pitch) gives its line nearest z, and its Jets along moves that keep it.
 - A study and an adjuster with KPI / caster targets on the virtual-kingpin
   front converge.
 
@@ -126,6 +128,54 @@ def test_steer_and_roll_steering_derivatives_on_the_virtual_kingpin():
     rolls = np.array([-2.0, 1.5])
     fd = _central_differences(corner, lambda c: sweep.roll_sweep(c, rolls), SIDED)
     _assert_derivatives(roll_sensitivity(corner, rolls), fd, SIDED)
+
+
+def pencil_trailing_arm():
+    """A toe-link trailing arm whose toe hinge meets the arm's pivot axis (at
+    ``X``): without the toe link the upright turns about lines through X in
+    the plane of the two axes (a pencil, every member zero pitch)."""
+    corner = toe_link_trailing_arm(False)
+    p = corner.points
+    x = p["arm_pivot_inner"] + 1.6 * (p["arm_pivot_outer"] - p["arm_pivot_inner"])
+    upper = p["toe_hinge_lower"] + 0.6 * (x - p["toe_hinge_lower"])
+    return corner.with_points(toe_hinge_upper=upper), x
+
+
+def test_a_pencil_gives_its_line_nearest_z_and_its_derivatives():
+    """The pencil's member nearest z: the line through X whose direction is z
+    projected on the plane of the pivot and hinge axes (1e-9); its Jets along
+    moves that keep the pencil (the wheel center and radius, the hinge's upper
+    point along the hinge) equal central differences (1e-7 relative)."""
+    corner, x = pencil_trailing_arm()
+    motion = Axle(corner).left.solve_path(TRAVEL)
+    point, direction = motion.steering_axis_mm
+    p = motion.points_mm
+    pivot = p["arm_pivot_outer"] - p["arm_pivot_inner"]
+    normal = np.cross(pivot, p["toe_hinge_upper"] - p["toe_hinge_lower"])
+    normal /= np.linalg.norm(normal, axis=1, keepdims=True)
+    z = np.array([0.0, 0.0, 1.0])
+    want = z - normal[:, 2:] * normal
+    np.testing.assert_allclose(direction, want / np.linalg.norm(want, axis=1, keepdims=True),
+                               atol=1e-9)
+    off = (x - point) - np.sum((x - point) * direction, axis=1, keepdims=True) * direction
+    np.testing.assert_allclose(off, 0.0, atol=1e-9)            # the line passes through X
+    names = Parameters.of(corner).names
+    along = corner.points["toe_hinge_upper"] - corner.points["toe_hinge_lower"]
+    seeds = np.zeros((len(names), 5))
+    for k, axis in enumerate("xyz"):
+        seeds[names.index(f"wheel.center.{axis}"), k] = 1.0
+        seeds[names.index(f"points.toe_hinge_upper.{axis}"), 4] = along[k] / np.linalg.norm(along)
+    seeds[names.index("wheel.radius"), 3] = 1.0
+    sens = bump_sensitivity(corner, TRAVEL, seeds=seeds)
+    params = Parameters.of(corner)
+
+    def table(k: int, step: float) -> np.ndarray:
+        t = sweep.bump_sweep(params.corner(corner, params.values + step * seeds[:, k]), TRAVEL)
+        return np.stack([t[c] for c in STEERING], axis=1)
+
+    fd = np.stack([(table(k, FD_STEP_MM) - table(k, -FD_STEP_MM)) / (2 * FD_STEP_MM)
+                   for k in range(seeds.shape[1])], axis=2)
+    _assert_derivatives(sens, fd, STEERING)
 
 
 KINGPIN = [p for p in CORNERS if load_corner(p).kind.kingpin is not None

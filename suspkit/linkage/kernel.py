@@ -574,7 +574,10 @@ def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local
 
 
 TWIST_SCALE_MM = 1000.0   # a twist's linear part (mm/mm) over this is the angular's size
-PENCIL = 1e-9             # a pitch form below this share of its size: every member zero pitch
+#: a pitch form whose entries are all below this (the twists unit scaled, so the
+#: entries are at most 1; a 1e-9 entry is a pitch of about 1e-6 mm): every member
+#: zero pitch (two intersecting lines: a pencil)
+PENCIL = 1e-9
 ROTATES = 1e-12           # |w|^2 of a unit scaled twist below this: a translation
 #: how zero_pitch_axis chose a state's member: a root of the pitch form, the
 #: pencil's member nearest z, a pencil's rotating basis twist, or none
@@ -635,7 +638,7 @@ def zero_pitch_axis(first, second, flip, point, direction, member, branch):
         radius = math.hypot(half, q12)
         found = True
         chosen = ROOT
-        if radius <= PENCIL * (abs(q11) + abs(q22) + 2.0 * abs(q12) + 1e-300):
+        if max(abs(q11), abs(q22), abs(q12)) <= PENCIL:
             if g11 * g22 - g12 * g12 <= PENCIL * g11 * g22 + 1e-300:
                 a, b = (1.0, 0.0) if g11 >= g22 else (0.0, 1.0)
                 chosen = PARALLEL
