@@ -71,20 +71,20 @@ def wheel_columns(motion: Motion, corner: Corner) -> dict[str, np.ndarray]:
 
 
 def steering_axis_line(motion: Motion, corner: Corner) -> tuple[np.ndarray, np.ndarray]:
-    """Two points (N, 3) mm, lower then upper, on the steering axis of each state:
-    the solved motion's (:func:`suspkit.linkage.motion.steering_axes`, the
-    twist definition, one point 1 m above the other along the axis; Jets for a
-    motion of Jets); for a motion without one (of Jets, where the template
-    names a physical kingpin) the kingpin's points, which it equals
-    (tests/test_templates.py, tests/test_steering_axis_jet.py); NaN where there
-    is none (a trailing arm without toe link)."""
+    """Two points (N, 3) mm, lower then upper, on the steering axis of each state.
+    Where the template names a physical kingpin (ball joints, a strut top) its
+    two points: the line the twist definition gives there (within 1e-12 deg / mm
+    on every shipped corner, tests/test_templates.py), without computing it.
+    Else the motion's zero-pitch axis (:func:`suspkit.linkage.motion.steering_axes`,
+    one point 1 m above the other along it; Jets for a motion of Jets); NaN where
+    there is none (a trailing arm without toe link)."""
+    if corner.kind.kingpin is not None:
+        bottom, top = corner.kind.kingpin
+        return motion.points_mm[bottom], motion.points_mm[top]
     axis = motion.steering_axis_mm
     if axis is not None:
         point, direction = axis
         return point, point + _AXIS_SPAN_MM * direction
-    if corner.kind.kingpin is not None:
-        bottom, top = corner.kind.kingpin
-        return motion.points_mm[bottom], motion.points_mm[top]
     nan = np.full((len(motion.travel_mm), 3), np.nan)
     return nan, nan
 

@@ -29,7 +29,7 @@ import numpy as np
 import pytest
 from shipped import corner_files
 
-from suspkit import sweep
+from suspkit import metrics, sweep
 from suspkit.hardpoints import corner_from_dict, load_corner, write_corner
 from suspkit.linkage.axle import Axle
 from suspkit.study.implicit import Parameters, jet_corner, jet_motion
@@ -191,8 +191,11 @@ def test_twist_jets_give_the_kingpin_line_derivatives(path):
     motion = axle.left.solve_path(np.repeat([-15.0, 0.0, 15.0], 2), np.tile([-8.0, 8.0], 3))
     jc = jet_corner(axle.left_corner)
     by_kingpin = sweep.wheel_columns(jet_motion(axle.left, motion, jc), jc)
-    by_twists = sweep.wheel_columns(jet_motion(axle.left, motion, jc, physical_kingpin=False),
-                                    jc)
+    jm = jet_motion(axle.left, motion, jc, physical_kingpin=False)
+    point, direction = jm.steering_axis_mm
+    p = jm.points_mm
+    by_twists = metrics.steering_axis_metrics(point, point + 1000.0 * direction, p["contact"],
+                                              p["wheel_center"], jm.y_sign)
     for name in STEERING:
         want, got = by_kingpin[name], by_twists[name]
         np.testing.assert_allclose(got.v, want.v, rtol=0, atol=1e-9, err_msg=name)

@@ -48,8 +48,9 @@ def _twist_metrics(motion, corner) -> dict:
 def test_twist_steering_axis_is_the_physical_kingpin(path):
     """Ball joints / strut top: the zero-pitch twist nearest z of the 2-system
     without the tie rod is the line through the kingpin points, so KPI, caster,
-    scrub, trail and kingpin offset are today's to 1e-9 (bump, and a steer
-    grid where steered; both sides)."""
+    scrub, trail and kingpin offset are today's to 1e-12 (bump, and a steer
+    grid where steered; both sides; measured 7e-13): the sweeps take the
+    kingpin points there (suspkit.sweep.steering_axis_line)."""
     corner = load_corner(path)
     linkage = build_linkage(corner)
     travel = np.linspace(-30.0, 30.0, 7)
@@ -60,7 +61,7 @@ def test_twist_steering_axis_is_the_physical_kingpin(path):
     for motion in motions + [motions[0].mirrored()]:
         ref, got = _kingpin_metrics(motion, corner), _twist_metrics(motion, corner)
         for key in STEERING:
-            np.testing.assert_allclose(got[key], ref[key], rtol=0, atol=TOL, err_msg=key)
+            np.testing.assert_allclose(got[key], ref[key], rtol=0, atol=1e-12, err_msg=key)
 
 
 def _as_multilink(dw) -> dict:

@@ -60,7 +60,8 @@ class SteeringSystem:
     studies' derivatives: the axis is then a Jet too). ``has_rack``: the second
     twist is given (a rack's, or a Jet motion's); else it is one linear solve
     per state (:func:`suspkit.linkage.kernel.steering_link_twist`, its twist per
-    mm of steering-link length): ``jacobian`` (N, 6, nv) the world joint
+    mm of steering-link length), from (None where not needed): ``jacobian``
+    (N, 6, nv) the world joint
     Jacobian, every loop closure as ``loop_masks`` (L, nv: +1 on the joints
     moving the loop's first body, -1 on those moving its second) and
     ``loop_points`` (L, N, 3) mm, ``steering_loop`` the steering link's loop
@@ -85,9 +86,11 @@ class SteeringSystem:
     def joined(systems: list[SteeringSystem]) -> SteeringSystem:
         """The systems of consecutive states of one linkage, as one."""
         first = systems[0]
+        joined = replace(first, twists=np.concatenate([s.twists for s in systems], axis=1))
+        if first.jacobian is None:
+            return joined
         return replace(
-            first, twists=np.concatenate([s.twists for s in systems], axis=1),
-            jacobian=np.concatenate([s.jacobian for s in systems]),
+            joined, jacobian=np.concatenate([s.jacobian for s in systems]),
             loop_points=np.concatenate([s.loop_points for s in systems], axis=1),
             steering_inner=np.concatenate([s.steering_inner for s in systems]),
             wheel_center=np.concatenate([s.wheel_center for s in systems]))
@@ -420,14 +423,14 @@ def evaluate_motion(linkage, travel: np.ndarray, rack: np.ndarray, q: np.ndarray
     upright_alias(omega_t, wheel)
     upright_alias(omega_r, wheel)
     has_link = layout.steering_loop >= 0
-    steering = SteeringSystem(
-        twists=twists[:, up], has_steering_link=has_link, has_rack=layout.has_rack,
-        jacobian=jacobian, loop_masks=layout.loop_masks,
-        loop_points=np.array([points[name] for name in layout.loops]).reshape(
-            len(layout.loops), n, 3),
-        steering_loop=layout.steering_loop,
-        steering_inner=points[layout.steering_inner] if has_link else np.zeros((n, 3)),
-        wheel_mask=layout.wheel_mask, wheel_center=points["wheel_center"])
+    steering = SteeringSystem(twists=twists[:, up], has_steering_link=has_link,
+                              has_rack=layout.has_rack)
+    if has_link and not layout.has_rack:     # what the steering-link twist is solved from
+        steering = replace(
+            steering, jacobian=jacobian, loop_masks=layout.loop_masks,
+            loop_points=np.array([points[name] for name in layout.loops]),
+            steering_loop=layout.steering_loop, steering_inner=points[layout.steering_inner],
+            wheel_mask=layout.wheel_mask, wheel_center=points["wheel_center"])
     return Motion(
         travel_mm=travel, rack_mm=rack, points_mm=points,
         velocity_per_travel=vel_t, velocity_per_rack=vel_r,

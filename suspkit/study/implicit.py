@@ -336,8 +336,9 @@ def jet_motion(linkage: Linkage, motion: Motion, corner: JetCorner,
     fields are left empty. The steering axis (:attr:`Motion.steering_axis_mm`)
     is the zero-pitch axis of the Jet twists (:func:`_steering_system`) where
     the template names no physical kingpin (or ``physical_kingpin`` is False);
-    else the sweep takes the line through the kingpin's points (the same line,
-    tests/test_steering_axis_jet.py)."""
+    where it names one the sweep's columns take the line through the kingpin's
+    points, the same line with the same derivatives
+    (tests/test_steering_axis_jet.py), and none is computed."""
     cd = configuration_derivative(linkage, motion, corner)
     n_params = corner.wheel_radius_mm.n_params
     dv = Jet(np.zeros(cd.dq.shape[:2]), cd.dq)
