@@ -18,12 +18,9 @@ from suspkit.validation import Reader
 if TYPE_CHECKING:
     from suspkit.hardpoints import Corner
 
-KINDS = {
-    "shim": ("uca_outer", "lca_outer", "uca", "lca"),
-    "length": ("tie_rod", "rod"),
-    "mount": ("strut_top",),
-    "ride_height": ("spring",),
-}
+#: the adjuster kinds; where each acts on a corner is its template's
+#: (:func:`places`)
+KINDS = ("shim", "length", "mount", "ride_height")
 DEFAULT_RANGE_MM = (-30.0, 30.0)
 ADJUSTER_KEYS = ("kind", "at", "direction", "pitch_mm", "range_mm", "end")
 #: the end of a two-force link a ``length`` adjuster moves along the link
@@ -64,6 +61,18 @@ class Adjuster:
         return None if self.pitch_mm is None else value_mm / self.pitch_mm
 
 
+def places(corner: Corner, kind: str) -> tuple[str, ...]:
+    """Where an adjuster of ``kind`` may act on ``corner``: its template's
+    (:meth:`~suspkit.suspension_types.SuspensionType.adjuster_places`): the
+    ball joints and arms a shim moves, the two-force links, the chassis ball
+    mounts, the spring."""
+    return corner.kind.adjuster_places(corner.points, corner.steered)[kind]
+
+
+def _no_place(corner: Corner, kind: str) -> str:
+    return f"a {corner.type} corner has no place for a {kind} adjuster"
+
+
 def check_adjuster(corner: Corner, adjuster: Adjuster, source: str | None = None,
                    key: str | None = None) -> Adjuster:
     """Raise an input error when the adjuster does not fit the corner."""
@@ -71,30 +80,20 @@ def check_adjuster(corner: Corner, adjuster: Adjuster, source: str | None = None
     if adjuster.kind not in KINDS:
         raise SuspkitInputError(f"unknown adjuster kind {adjuster.kind!r} "
                                 f"(one of {', '.join(KINDS)})", **where)
-    if adjuster.kind == "length" and is_link_name(corner, adjuster.at):
-        pass
-    elif adjuster.at not in KINDS[adjuster.kind]:
+    allowed = places(corner, adjuster.kind)
+    if not allowed:
+        raise SuspkitInputError(_no_place(corner, adjuster.kind), **where)
+    if adjuster.at not in allowed:
         raise SuspkitInputError(f"a {adjuster.kind} adjuster acts at one of "
-                                f"{', '.join(KINDS[adjuster.kind])}, got {adjuster.at!r}", **where)
-    needs = {"uca_outer": "uca_outer" in corner.points, "uca": "uca_outer" in corner.points,
-             "rod": corner.has_rocker, "strut_top": "strut_top" in corner.points}
+                                f"{', '.join(allowed)}, got {adjuster.at!r}", **where)
     if adjuster.end not in LINK_ENDS or (adjuster.end != "outer" and adjuster.kind != "length"):
         raise SuspkitInputError(f"end must be one of {', '.join(LINK_ENDS)} (length adjusters "
                                 f"only), got {adjuster.end!r}", **where)
-    if not needs.get(adjuster.at, True):
-        raise SuspkitInputError(f"a {corner.type} corner has no {adjuster.at}", **where)
     low, high = adjuster.range_mm
     if not low < high:
         raise SuspkitInputError(f"range_mm must be [min, max] with min < max, got "
                                 f"[{low:g}, {high:g}]", **where)
     return adjuster
-
-
-def is_link_name(corner: Corner, at: str) -> bool:
-    """Whether ``at`` names a two-force link by the templates' point naming
-    (``<link>_inner`` and ``<link>_outer`` both points of the corner); the
-    adjust solve checks it against the corner's topology."""
-    return f"{at}_inner" in corner.points and f"{at}_outer" in corner.points
 
 
 def adjuster_tables(adjusters) -> dict[str, dict]:
@@ -118,11 +117,11 @@ def read_adjuster_tables(corner: Corner, tables: dict) -> tuple[Adjuster, ...]:
         table = read.table(tables, name)
         read.keys(table, ADJUSTER_KEYS, prefix, required=("kind", "at"))
         kind = read.choice(table, "kind", KINDS, prefix, what="adjuster kind")
-        if kind == "length" and is_link_name(corner, str(table["at"])):
-            at = str(table["at"])
-        else:
-            at = read.choice(table, "at", KINDS[kind], prefix, what="place",
-                             detail=f" for a {kind} adjuster")
+        allowed = places(corner, kind)
+        if not allowed:
+            read.fail(f"{prefix}.kind", _no_place(corner, kind))
+        at = read.choice(table, "at", allowed, prefix, what="place",
+                         detail=f" for a {kind} adjuster")
         end = read.choice(table, "end", LINK_ENDS, prefix, default="outer", what="link end")
         direction = (0.0, 1.0, 0.0)
         if "direction" in table:

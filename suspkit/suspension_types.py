@@ -134,8 +134,8 @@ class SuspensionType:
     ``kingpin``: the two points a physical kingpin runs through (ball joints,
     strut top), None for a virtual one: the steering axis itself is always the
     twist definition (:func:`suspkit.linkage.motion.steering_axes`), equal to
-    this line where it exists; ``kingpin`` serves only where no solved Jacobian
-    is at hand (a motion of Jets). ``chassis_points`` / ``upright_points``: kept
+    this line where it exists (to 1e-12), so the sweeps and the studies take
+    this line there instead of computing it. ``chassis_points`` / ``upright_points``: kept
     for the independent reference solver. ``import_rule``: (point, "above" |
     "below", point, word, note): among types of the same points an importer
     picks this one where the SHARK TYPE text holds ``word``, else where the
@@ -213,6 +213,33 @@ class SuspensionType:
         """The body that carries the wheel on such a corner."""
         built = self.built_bodies(points, steered)
         return next(b for b in self.wheel_bodies if b in built)
+
+    def adjuster_places(self, points, steered: bool) -> dict[str, tuple[str, ...]]:
+        """Where each setup-adjuster kind (:mod:`suspkit.adjusters`) acts on such
+        a corner, read from its active elements: ``shim`` at a ball joint
+        between an arm (a body on a revolute joint to the chassis) and the wheel
+        carrier (a loop closure's point, or the carrier's spherical joint), then
+        at those arms (the arm and its pivots moved); ``length`` at the two-force
+        links; ``mount`` at a ball mount on the chassis (a spherical joint: a
+        strut top); ``ride_height`` at the spring."""
+        active = self.active(points, steered)
+        wheel = self.wheel_body(points, steered)
+        arms = {e.body for e in active
+                if isinstance(e, Joint) and e.kind == "revolute" and e.parent == CHASSIS}
+        balls, held = [], []
+        for e in active:
+            if isinstance(e, Loop) and e.body_a in arms and e.body_b == wheel:
+                balls.append(e.point)
+                held.append(e.body_a)
+            elif (isinstance(e, Joint) and e.body == wheel and e.kind == "spherical"
+                  and e.parent in arms):
+                balls.append(e.at)
+                held.append(e.parent)
+        return {"shim": (*balls, *dict.fromkeys(held)),
+                "length": tuple(e.body for e in active if isinstance(e, Link)),
+                "mount": tuple(e.at for e in active if isinstance(e, Joint)
+                               and e.kind == "spherical" and e.parent == CHASSIS),
+                "ride_height": ("spring",)}
 
 
 #: the rack end: on the rack of a steered corner, else fixed to the body

@@ -176,3 +176,45 @@ def test_a_bad_adjuster_in_the_file_fails_validation(table, message, capsys, tmp
         assert f"{path}: {message}" in result.stderr
         assert len(result.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize("corner, table, message", [
+    ("multilink_virtual_kingpin_front.toml", 'kind = "shim"\nat = "lca_outer"',
+     "adjusters.bad.kind: a multilink corner has no place for a shim adjuster"),
+    ("macpherson_hatchback.toml", 'kind = "shim"\nat = "uca_outer"',
+     "adjusters.bad.at: unknown place 'uca_outer' for a shim adjuster (one of lca_outer, lca)"),
+    ("ecoprt_front.toml", 'kind = "mount"\nat = "strut_top"',
+     "adjusters.bad.kind: a double_wishbone corner has no place for a mount adjuster"),
+    ("ecoprt_front.toml", 'kind = "length"\nat = "spring"',
+     "adjusters.bad.at: unknown place 'spring' for a length adjuster (one of tie_rod)"),
+])
+def test_adjuster_places_are_the_templates(corner, table, message, capsys, tmp_path):
+    """Where a shim, mount or length adjuster acts is read from the corner's
+    template (suspension_types.SuspensionType.adjuster_places): a place the
+    type does not have fails at load, one line (a multilink's shim, a
+    McPherson's upper ball joint, a wishbone's strut mount, a spring's length)."""
+    path = tmp_path / "bad_place.toml"
+    path.write_text((HP / corner).read_text() + f"\n[adjusters.bad]\n{table}\n")
+    result = run_cli(capsys, "validate", path)
+    assert result.code == 2, result.output
+    assert f"{path}: {message}" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+
+
+def test_template_places_of_each_type():
+    """Shims at the ball joints between an arm and the upright and at those
+    arms, mounts at chassis ball mounts, lengths at the two-force links."""
+    from suspkit.adjusters import places
+
+    expect = {"ecoprt_front.toml": {"shim": ("lca_outer", "uca_outer", "lca", "uca"),
+                                    "mount": (), "length": ("tie_rod",)},
+              "macpherson_hatchback.toml": {"shim": ("lca_outer", "lca"),
+                                            "mount": ("strut_top",), "length": ("tie_rod",)},
+              "pushrod_fsae.toml": {"shim": ("lca_outer", "uca_outer", "lca", "uca"),
+                                    "mount": (), "length": ("tie_rod", "rod", "arb_link")},
+              "trailing_arm_e30.toml": {"shim": (), "mount": (), "length": ()}}
+    for name, kinds in expect.items():
+        corner = load_corner(HP / name)
+        for kind, want in kinds.items():
+            assert places(corner, kind) == want, (name, kind)
+        assert places(corner, "ride_height") == ("spring",)
