@@ -11,6 +11,7 @@ from suspkit.linkage import Linkage
 from suspkit.loads.arrows import force_arrows
 from suspkit.loads.cases import vehicle_case_loads
 from suspkit.loads.load import WheelLoad
+from suspkit.loads.mechanism import Mechanism
 from suspkit.loads.results import member_ends
 from suspkit.loads.statics import Statics
 from suspkit.vehicle import load_vehicle
@@ -48,6 +49,19 @@ def test_every_member_of_every_shipped_corner_is_drawn_between_its_ends(path):
         a, b = member_ends(name)
         segment = arrows.segments_mm[arrows.names.index(f"{name}.0")]
         np.testing.assert_allclose(segment, [state.points_mm[a], state.points_mm[b]])
+
+
+@pytest.mark.parametrize("path", corner_files(), ids=lambda p: p.stem)
+def test_member_end_points_are_every_members_two_ends(path):
+    """``Mechanism.member_end_points`` (the set of points that end a force
+    member) is the union of each member's two ends, and a drawing's
+    ``member_ends(name)`` finds the mechanism's own two ends of each member."""
+    mech = Mechanism.of(load_corner(path))
+    assert mech.members
+    for name, ends in mech.members.items():
+        assert tuple(member_ends(name)) == tuple(ends), name
+    assert mech.member_end_points == {p for ends in mech.members.values() for p in ends}
+    assert not hasattr(Mechanism, "member_ends")     # one name per meaning
 
 
 @pytest.fixture

@@ -184,7 +184,10 @@ class Mechanism:
                 for name, ends in self.members.items()}
 
     @cached_property
-    def member_ends(self) -> set[str]:
+    def member_end_points(self) -> set[str]:
+        """Every hardpoint that ends a force member (the two ends of each of
+        :attr:`members`, all members together; one member's two ends are
+        :func:`suspkit.loads.results.member_ends`)."""
         return {p for ends in self.members.values() for p in ends}
 
     # -- joints -------------------------------------------------------------
@@ -199,7 +202,7 @@ class Mechanism:
         if not found:
             return None
         found.sort(key=lambda n: (prefer is None or not n.startswith(prefer + "_"),
-                                  ends_last and n in self.member_ends))
+                                  ends_last and n in self.member_end_points))
         return found[0]
 
     def joint_point(self, spec) -> str | None:
@@ -235,7 +238,7 @@ class Mechanism:
     def _hinge_points(self, spec, bodies: tuple[str, ...]) -> tuple[str, ...]:
         axis = spec.axes[0]
         found = [name for name, p in self.points.items()
-                 if self.body_of.get(name) in bodies and name not in self.member_ends
+                 if self.body_of.get(name) in bodies and name not in self.member_end_points
                  and _on_line(p, spec.origin_mm, axis)]
         found.sort(key=lambda n: self._rank.get(n, len(self._rank)))
         return tuple(found[:2])
