@@ -281,8 +281,16 @@ def configuration_derivative(linkage: Linkage, motion: Motion,
     res, rate = residual_rows(linkage, *seeded, motion.tangent[:, :, 0])
     a = res.d[:, :, n_params:]
     dq = -np.linalg.solve(a, res.d[:, :, :n_params])
-    rate_total = rate.d[:, :, :n_params] + np.einsum("nij,njp->nip", rate.d[:, :, n_params:], dq)
-    return ConfigurationDerivative(dq=dq, dtangent=-np.linalg.solve(a, rate_total), jacobian=a)
+    return ConfigurationDerivative(dq=dq, dtangent=-np.linalg.solve(a, _total(rate, dq)),
+                                   jacobian=a)
+
+
+def _total(rate: Jet, dq: np.ndarray) -> np.ndarray:
+    """d(A t)/dp (N, nv, P) at fixed t with q moving with the parameters, from
+    the rate A t of :func:`residual_rows` (derivatives by the P parameters,
+    then by dv) and dq/dp (N, nv, P)."""
+    n_params = dq.shape[2]
+    return rate.d[:, :, :n_params] + np.einsum("nij,njp->nip", rate.d[:, :, n_params:], dq)
 
 
 def _seeded(linkage: Linkage, motion: Motion, corner: JetCorner) -> tuple:
@@ -307,10 +315,8 @@ def tangent_derivative(linkage: Linkage, motion: Motion, corner: JetCorner,
     right-hand side, as the rack's unit driver row) at every state, as a Jet
     of its exact total derivative by the parameters (q moving with them):
     dt/dp = A^-1 (d rhs/dp - d(A t)/dp at fixed t)."""
-    n_params = cd.dq.shape[2]
     _, rate = residual_rows(linkage, *_seeded(linkage, motion, corner), tangent)
-    change = -(rate.d[:, :, :n_params]
-               + np.einsum("nij,njp->nip", rate.d[:, :, n_params:], cd.dq))
+    change = -_total(rate, cd.dq)
     if rhs is not None:
         change = change + rhs.d
     return Jet(tangent, np.linalg.solve(cd.jacobian, change))
