@@ -9,7 +9,7 @@ with a toe link).
   steering columns measured within 4e-13).
 - Derivatives: KPI, caster, scrub, trail and kingpin offset against central
   differences of re-solved sweeps (step 1e-3 mm, every parameter): within
-  1e-7 of the column's largest derivative (measured at most 3e-10: the
+  1e-7 of the column's largest derivative (measured at most 5.4e-10: the
   difference quotients' truncation and the re-solves' round-off).
 - On physical kingpins the twist Jets give the kingpin line's derivatives
   (1e-9 relative).
