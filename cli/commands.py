@@ -28,8 +28,11 @@ COMMANDS: dict[str, tuple[str, str]] = {
            "Compliance steer and camber, wheel-center compliance over a bump sweep."),
 }
 
-SMALL_JOBS = frozenset({"validate", "design", "view", "loads", "kc", "compare", "adjust"})
+SMALL_JOBS = frozenset({"validate", "design", "view", "loads", "kc", "compare", "adjust",
+                        "simulate"})
 """Commands that solve a handful of kinematic states (a design point, a few
-sweeps, one state per slider move): they run the kinematics kernel
-interpreted (:mod:`suspkit.linkage.backend`), so nothing waits for numba to
-compile or load. ``sweep`` announces its own state count."""
+sweeps, one state per slider move; ``simulate``: each corner's design point and,
+with ``--kinematics-table``, a 33-state bump sweep of each, about 100 states):
+they run the kinematics kernel interpreted (:mod:`suspkit.linkage.backend`), so
+nothing waits for numba to compile or load it (a first ``simulate`` compiles
+only its vehicle model). ``sweep`` announces its own state count."""

@@ -262,10 +262,11 @@ def _batch_spec(sim, vary: str, max_batch: float, source: Path) -> BatchSpec:
     return BatchSpec(field, axle, name, values, variants)
 
 
-COMPILE_S = 15
+COMPILE_S = 10
 """About how long a model's first compile takes on a quiet 2-core machine (the 14-DOF
-model's single run measured 14 s; a loaded machine takes two to three times that;
-the numba cache keeps it)."""
+model's single run measured 10 s: one compiled entry for the right-hand side,
+Jacobian and signals, and the event margins; a loaded machine takes up to three
+times that; the numba cache keeps it)."""
 
 
 def compile_note(model: str):

@@ -15,13 +15,17 @@ import stat
 import subprocess
 import sys
 import tempfile
+from collections import Counter
 from pathlib import Path
 
 import pytest
 from unprivileged import unprivileged
 
 ROOT = Path(__file__).resolve().parents[1]
-VEHICLE = ROOT / "hardpoints" / "ghike_shim.toml"
+VEHICLE = ROOT / "hardpoints" / "ecoprt.toml"      # a vehicle on two corner files
+FILES = (VEHICLE, *(ROOT / "hardpoints" / f"ecoprt_{end}.toml" for end in ("front", "rear")))
+
+
 def _read_only_install(base: Path) -> Path:
     """suspkit/, suspkit/cli/, suspkit/web/ copied under ``base``/site, read-only."""
     site = base / "site"
@@ -67,7 +71,8 @@ def _simulate(sandbox: Path, *, home_writable: bool, out: str = "run"):
     if not home.exists():
         _world_dir(home, writable=home_writable, owner=as_nobody)
         _world_dir(work, writable=True, owner=as_nobody)
-    shutil.copy(VEHICLE, work / VEHICLE.name)
+    for path in FILES:
+        shutil.copy(path, work / path.name)
     env = {k: v for k, v in os.environ.items()
            if not k.startswith(("NUMBA_", "XDG_", "PYTHON"))}
     env.update(HOME=str(home), PYTHONPATH=str(site), PYTHONDONTWRITEBYTECODE="1")
@@ -93,11 +98,21 @@ def test_simulate_caches_in_the_user_cache_folder_and_the_cache_gives_the_same_n
     """HOME writable: the compiled code lands in ~/.cache/suspkit/numba/<key>, and a
     second run, which loads it, gives the first run's time series to the last digit
     (LLVM's reassociation flag made freshly compiled and cached code round
-    differently; the adaptive integrator carried that to 1e-3 of a tire force)."""
+    differently; the adaptive integrator carried that to 1e-3 of a tire force).
+    The first run compiles only what it runs, once: its vehicle model, one
+    specialisation of each function (an argument typed two ways compiles the
+    function and its callees twice), and not the kinematics kernel (the design's
+    corners need a few dozen states: interpreted)."""
     first, home, work = _simulate(sandbox, home_writable=True, out="first")
     assert first.returncode == 0, first.stderr
     cached = list((home / ".cache" / "suspkit" / "numba").rglob("*.nbi"))
     assert cached, sorted(str(p) for p in home.rglob("*"))
+    # an entry's code: <module>.<function>-<line>.py<version>.<specialisation>.nbc
+    compiled = Counter(p.name.rsplit(".", 3)[0]
+                       for p in (home / ".cache" / "suspkit" / "numba").rglob("*.nbc"))
+    assert {name: n for name, n in compiled.items() if n > 1} == {}
+    assert not [name for name in compiled if name.startswith("kernel.")], sorted(compiled)
+    assert "kinematics" not in first.stderr, first.stderr
     again, _, _ = _simulate(sandbox, home_writable=True, out="again")
     assert again.returncode == 0, again.stderr
     assert "compiling" in first.stderr and "compiling" not in again.stderr

@@ -56,26 +56,35 @@ def _scratch():
             np.zeros(2, dtype=np.bool_))
 
 
-@njit(**JIT)
-def rhs_single(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
-    """dx/dt of one vehicle (for solve_ivp)."""
-    dx = np.empty(mdl.NX)
-    sig, inp, zroad, work, mass6, rhs6, flags = _scratch()
-    _derivative(t, x, p, opt, sched_t, sched, ctrl, path, road, kin, dx, sig, False, False,
-                inp, zroad, work, mass6, rhs6, flags)
-    return dx
+RHS, JACOBIAN, SIGNALS = 0, 1, 2
+"""What :func:`_evaluate` computes."""
 
 
 @njit(**JIT)
-def jacobian_single(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
-    """d(dx/dt)/dx (NX, NX) of one vehicle by forward differences, all in compiled code
-    (one call from solve_ivp's implicit methods instead of NX + 1)."""
+def _evaluate(what, t, x, times, states, p, opt, sched_t, sched, ctrl, path, road, kin):
+    """The one compiled entry of a single run, as a 2-D array: ``RHS`` dx/dt at
+    (``t``, ``x``) as (1, NX); ``JACOBIAN`` d(dx/dt)/dx (NX, NX) at (``t``, ``x``) by
+    forward differences; ``SIGNALS`` the output signals (K, N_SIG) at the K rows of
+    (``times``, ``states``). One function rather than three: each compiled caller of
+    the model links and optimises the whole model again (about 0.8 s each on a cold
+    cache), and the three would compile in every first run."""
     n = mdl.NX
     sig, inp, zroad, work, mass6, rhs6, flags = _scratch()
+    if what == SIGNALS:
+        out = np.empty((times.shape[0], mdl.N_SIG))
+        dx = np.empty(n)
+        for k in range(times.shape[0]):
+            _derivative(times[k], states[k], p, opt, sched_t, sched, ctrl, path, road, kin,
+                        dx, sig, True, False, inp, zroad, work, mass6, rhs6, flags)
+            for j in range(mdl.N_SIG):     # element-wise: a row assignment ``out[k] = sig``
+                out[k, j] = sig[j]         # compiles numba's shape-mismatch error (3 s)
+        return out
     f0 = np.empty(n)
-    f1 = np.empty(n)
     _derivative(t, x, p, opt, sched_t, sched, ctrl, path, road, kin, f0, sig, False, False,
                 inp, zroad, work, mass6, rhs6, flags)
+    if what == RHS:
+        return f0.reshape((1, n))
+    f1 = np.empty(n)
     jac = np.empty((n, n))
     xp = x.copy()
     for j in range(n):
@@ -89,17 +98,29 @@ def jacobian_single(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
     return jac
 
 
-@njit(**JIT)
+# the arguments _evaluate does not read for a call (its types fixed: one specialisation)
+_NO_X = np.zeros(mdl.NX)
+_NO_TIMES = np.zeros(0)
+_NO_STATES = np.zeros((0, mdl.NX))
+
+
+def rhs_single(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
+    """dx/dt (NX,) of one vehicle at time ``t`` (s), state ``x`` (for solve_ivp)."""
+    return _evaluate(RHS, float(t), x, _NO_TIMES, _NO_STATES, p, opt, sched_t, sched, ctrl,
+                     path, road, kin)[0]
+
+
+def jacobian_single(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
+    """d(dx/dt)/dx (NX, NX) of one vehicle by forward differences, all in compiled code
+    (one call from solve_ivp's implicit methods instead of NX + 1)."""
+    return _evaluate(JACOBIAN, float(t), x, _NO_TIMES, _NO_STATES, p, opt, sched_t, sched,
+                     ctrl, path, road, kin)
+
+
 def signals_at(times, states, p, opt, sched_t, sched, ctrl, path, road, kin):
     """The output signals (K, N_SIG) of one vehicle at the K (time, state) rows."""
-    out = np.empty((times.shape[0], mdl.N_SIG))
-    dx = np.empty(mdl.NX)
-    sig, inp, zroad, work, mass6, rhs6, flags = _scratch()
-    for k in range(times.shape[0]):
-        _derivative(times[k], states[k], p, opt, sched_t, sched, ctrl, path, road, kin, dx,
-                    sig, True, False, inp, zroad, work, mass6, rhs6, flags)
-        out[k] = sig
-    return out
+    return _evaluate(SIGNALS, 0.0, _NO_X, times, states, p, opt, sched_t, sched, ctrl, path,
+                     road, kin)
 
 
 @njit(**JIT)
@@ -292,7 +313,8 @@ def _etdrk4_batch(x0, p, opt, grid, table, ctrl, path, road, kin, dt, n_steps, r
             _derivative(t, x, pk, opt, grid, table, ctrl, path, road, kin, k1, sig, record, True,
                         inp, zroad, work, mass6, rhs6, flags)
             if record:
-                out[k, rec, :] = sig
+                for j in range(mdl.N_SIG):     # element-wise, as signals_at
+                    out[k, rec, j] = sig[j]
                 rec += 1
             lowest, wheel, roll_margin, speed_margin = _margins(x, pk, zroad, ctrl, flat)
             if record_events(events, k, t, lowest, wheel, roll_margin, speed_margin) \

@@ -149,7 +149,13 @@ def _interp_row(t, grid, table, out):
         for j in range(out.shape[0]):            # element-wise: a row view costs a refcount
             out[j] = table[end, j]
         return
-    k = np.searchsorted(grid, t) - 1
+    k, hi = 0, n - 1            # k: the last row with grid[k] < t (np.searchsorted's
+    while hi - k > 1:           # left side less one, without compiling its generic code)
+        mid = (k + hi) // 2
+        if grid[mid] < t:
+            k = mid
+        else:
+            hi = mid
     f = (t - grid[k]) / (grid[k + 1] - grid[k])
     for j in range(out.shape[0]):
         out[j] = table[k, j] + f * (table[k + 1, j] - table[k, j])
@@ -208,7 +214,9 @@ def evaluate_inputs(t, x, p, sched_t, sched, ctrl, path, road, inp, zroad):
             target_y = radius * (1.0 - math.cos(angle))
         else:
             target_x = x[XPOS] + lookahead * math.cos(x[PSI])
-            target_y = _interp_table(target_x, path, 1)
+            # the column as a run-time int64, as road_under_wheels passes it: a literal 1
+            # would compile a second copy of _interp_table
+            target_y = _interp_table(target_x, path, np.int64(1))
         heading_error = math.atan2(target_y - x[YPOS], target_x - x[XPOS]) - x[PSI]
         dist = math.hypot(target_x - x[XPOS], target_y - x[YPOS])
         wheelbase = p[P.A] + p[P.B]
