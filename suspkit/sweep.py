@@ -13,7 +13,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pinocchio as pin
 
 from suspkit import metrics
 from suspkit.errors import SuspkitInputError
@@ -101,13 +100,28 @@ def _mirror_rows(points: np.ndarray) -> np.ndarray:
     return points * np.array([1.0, -1.0, 1.0])
 
 
+def _pinocchio_version() -> str:
+    """Pinocchio's version from its distribution's metadata (importing it takes
+    about 0.25 s and the solve does not need it), else from the module."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    for name in ("pin", "pinocchio"):
+        try:
+            return version(name)
+        except PackageNotFoundError:
+            pass
+    import pinocchio
+
+    return pinocchio.__version__
+
+
 def _meta(corner: Corner, sweep: str, **inputs) -> dict:
     return {
         "sweep": sweep, "file": corner.source, "name": corner.name, "type": corner.type,
         "frame": "ISO 8855 vehicle frame (x forward, y left, z up), body fixed",
         "units": "mm, deg", "travel": "wheel-center z relative to design, + = bump",
         "instant_centers": "kinematic (upright instantaneous motion, spec section 3)",
-        "solver": f"Pinocchio {pin.__version__} closed loop, Newton to "
+        "solver": f"Pinocchio {_pinocchio_version()} closed loop, Newton to "
                   f"{TOLERANCE_MM:g} mm, exact tangents",
         **inputs,
     }

@@ -25,3 +25,28 @@ def test_simulate_help_lists_the_model_variants():
     from suspkit.dynamics.model import VARIANTS
 
     assert VARIANT_HELP == ", ".join(VARIANTS)
+
+
+@pytest.mark.parametrize("args", [["validate", "ecoprt_front.toml"],
+                                  ["validate", "ecoprt.toml"],
+                                  ["sweep", "ecoprt_front.toml", "--format", "csv"]])
+def test_small_kinematics_job_loads_no_pinocchio_or_numba(args, tmp_path):
+    """validate (a corner or a vehicle on corners) and a CSV sweep solve on the
+    interpreted kernel from the topology's own joint numbering: Pinocchio (about
+    0.25 s to import), numba and matplotlib stay unloaded."""
+    from pathlib import Path
+
+    hardpoints = Path(__file__).resolve().parents[1] / "hardpoints"
+    argv = [args[0], str(hardpoints / args[1]), *args[2:]]
+    if args[0] == "sweep":
+        argv += ["--out", str(tmp_path / "out")]
+    code = ("import sys, io, contextlib\n"
+            "from suspkit.cli.main import main\n"
+            f"sys.argv = ['suspkit', *{argv!r}]\n"
+            "with contextlib.redirect_stdout(io.StringIO()):\n"
+            "    try:\n        main()\n    except SystemExit as exit:\n"
+            "        assert not exit.code, exit.code\n"
+            "print(sorted({'numba', 'matplotlib', 'pinocchio', 'dask'} & set(sys.modules)))")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=True, cwd=tmp_path)
+    assert done.stdout.strip() == "[]", done.stdout

@@ -1,20 +1,84 @@
 """Assemble a Pinocchio model and its loop-closure constraints from a
-:class:`~suspkit.linkage.topology.Topology`.
+:class:`~suspkit.linkage.topology.Topology`, and the model's numbering of the
+joint coordinates (:func:`numbering`) without Pinocchio.
 
 The chassis is Pinocchio's universe (fixed). Every joint frame has the identity
 rotation at its design position, so ``pin.neutral(model)`` is the design pose.
 Loop closures are 3-D point constraints (``RigidConstraintModel`` CONTACT_3D,
 LOCAL_WORLD_ALIGNED). Lengths in mm.
+
+Pinocchio (about 0.25 s to import) is imported when a model is assembled: the
+solve itself runs the kinematics kernel (:mod:`suspkit.linkage.kernel`) on the
+numbering alone, so a small job (``suspkit validate``) never loads it.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pinocchio as pin
 
 from suspkit.linkage.topology import CHASSIS, Topology
+
+if TYPE_CHECKING:
+    import pinocchio as pin
+
+# per joint kind: (nq, nv) and the neutral configuration (the design pose: a unit
+# quaternion x, y, z, w for the ball joint), as Pinocchio's joint models have them
+JOINT_COORDINATES = {
+    "revolute": (1, 1, (0.0,)),       # JointModelRevoluteUnaligned
+    "prismatic": (1, 1, (0.0,)),      # JointModelPrismaticUnaligned
+    "spherical": (4, 3, (0.0, 0.0, 0.0, 1.0)),
+    "universal": (2, 2, (0.0, 0.0)),
+}
+
+
+@dataclass(frozen=True)
+class Numbering:
+    """The coordinates of a topology's joints as its Pinocchio model numbers them
+    (joints added in topology order, ids 1..J, the chassis 0): per joint (topology
+    order) its configuration and velocity offsets and sizes; ``joint_id``, body
+    name -> joint id; ``origin_mm``, body name -> joint origin at design (world, mm;
+    the chassis at 0); ``support_mask``, body name -> bool (nv,) of the joints
+    moving it; ``q_design`` the design pose (``pin.neutral``). :func:`assemble`
+    checks it against the model it builds."""
+
+    idx_q: tuple[int, ...]
+    idx_v: tuple[int, ...]
+    nv_joint: tuple[int, ...]
+    nq: int
+    nv: int
+    joint_id: dict[str, int]
+    origin_mm: dict[str, np.ndarray]
+    support_mask: dict[str, np.ndarray]
+    q_design: np.ndarray
+
+
+def numbering(topology: Topology) -> Numbering:
+    """The :class:`Numbering` of ``topology``'s joints (no Pinocchio)."""
+    joint_id = {CHASSIS: 0}
+    idx_q, idx_v, nv_joint, neutral = [], [], [], []
+    for k, spec in enumerate(topology.joints):
+        nq, nv, q0 = JOINT_COORDINATES[spec.kind]
+        idx_q.append(len(neutral))
+        idx_v.append(sum(nv_joint))
+        nv_joint.append(nv)
+        neutral.extend(q0)
+        joint_id[spec.body] = k + 1
+    n_v = sum(nv_joint)
+    parent = {spec.body: spec.parent for spec in topology.joints}
+    support_mask = {CHASSIS: np.zeros(n_v, dtype=bool)}
+    for spec in topology.joints:
+        mask = np.zeros(n_v, dtype=bool)
+        body = spec.body
+        while body != CHASSIS:
+            k = joint_id[body] - 1
+            mask[idx_v[k]:idx_v[k] + nv_joint[k]] = True
+            body = parent[body]
+        support_mask[spec.body] = mask
+    return Numbering(tuple(idx_q), tuple(idx_v), tuple(nv_joint), len(neutral), n_v,
+                     joint_id, _origins(topology), support_mask, np.array(neutral))
 
 
 @dataclass
@@ -36,6 +100,8 @@ _IDENTITY = np.eye(3)   # every joint and loop frame's rotation (pin.SE3 copies 
 
 
 def _joint_model(kind: str, axes: tuple[np.ndarray, ...]):
+    import pinocchio as pin
+
     if kind == "revolute":
         return pin.JointModelRevoluteUnaligned(axes[0])
     if kind == "prismatic":
@@ -67,10 +133,14 @@ def _joint_key(offset: np.ndarray, axes: tuple[np.ndarray, ...]) -> tuple[bytes,
 
 
 def assemble(topology: Topology) -> PinocchioLinkage:
-    """Build the Pinocchio model, data and constraints of a topology."""
+    """Build the Pinocchio model, data and constraints of a topology (its
+    numbering checked against :func:`numbering`'s)."""
+    import pinocchio as pin
+
     model = pin.Model()
     joint_id = {CHASSIS: 0}
-    origin = _origins(topology)
+    numbers = numbering(topology)
+    origin = numbers.origin_mm
     written = {}
     for spec in topology.joints:
         parent = spec.parent
@@ -78,6 +148,13 @@ def assemble(topology: Topology) -> PinocchioLinkage:
         joint_id[spec.body] = model.addJoint(joint_id[parent], _joint_model(spec.kind, spec.axes),
                                              pin.SE3(_IDENTITY, offset), spec.body)
         written[spec.body] = _joint_key(offset, spec.axes)
+    ids = [joint_id[spec.body] for spec in topology.joints]
+    if (joint_id != numbers.joint_id or (model.nq, model.nv) != (numbers.nq, numbers.nv)
+            or [model.idx_qs[j] for j in ids] != list(numbers.idx_q)
+            or [model.idx_vs[j] for j in ids] != list(numbers.idx_v)
+            or [model.nvs[j] for j in ids] != list(numbers.nv_joint)
+            or not np.array_equal(pin.neutral(model), numbers.q_design)):
+        raise RuntimeError("the Pinocchio model numbers its joints unlike numbering()")
 
     constraint_models = pin.StdVec_RigidConstraintModel()
     for loop in topology.loops:
@@ -91,20 +168,10 @@ def assemble(topology: Topology) -> PinocchioLinkage:
     for cm in constraint_models:
         constraint_datas.append(cm.createData())
 
-    support_mask = {CHASSIS: np.zeros(model.nv, dtype=bool)}
-    for body, jid in joint_id.items():
-        if jid == 0:
-            continue
-        mask = np.zeros(model.nv, dtype=bool)
-        j = jid
-        while j != 0:
-            mask[model.idx_vs[j]:model.idx_vs[j] + model.nvs[j]] = True
-            j = model.parents[j]
-        support_mask[body] = mask
     return PinocchioLinkage(
         model=model, data=model.createData(), constraint_models=constraint_models,
-        constraint_datas=constraint_datas, joint_id=joint_id, origin_mm=origin,
-        support_mask=support_mask, q_design=pin.neutral(model), written=written)
+        constraint_datas=constraint_datas, joint_id=joint_id, origin_mm=dict(origin),
+        support_mask=numbers.support_mask, q_design=pin.neutral(model), written=written)
 
 
 def same_structure(a: Topology, b: Topology) -> bool:
@@ -130,6 +197,8 @@ def update_geometry(linkage: PinocchioLinkage, topology: Topology) -> None:
     kept (references into them stay valid): every evaluation overwrites them,
     except the per-joint data of jointed axes, which is remade when the axes
     change."""
+    import pinocchio as pin
+
     model, written = linkage.model, linkage.written
     origin = _origins(topology)
     for spec in topology.joints:

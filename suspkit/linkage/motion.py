@@ -295,7 +295,7 @@ def point_layout(linkage, previous: PointLayout | None = None) -> PointLayout:
     """The :class:`PointLayout` of ``linkage`` (a
     :class:`~suspkit.linkage.solver.Linkage`) for its current corner; with the
     ``previous`` layout of the same structure only the local offsets are new."""
-    corner, pl, bodies = linkage.corner, linkage.pin, linkage.bodies
+    corner, pl, bodies = linkage.corner, linkage.numbers, linkage.bodies
     if previous is None:
         topology = linkage.topology
         wheel = topology.wheel_body
@@ -303,11 +303,10 @@ def point_layout(linkage, previous: PointLayout | None = None) -> PointLayout:
         carriers = [linkage.point_body(name) for name in corner.points] + [wheel]
         index = {body: k for k, body in enumerate(bodies)}
         index[CHASSIS] = len(bodies)
-        model = pl.model
         loops = topology.loops
         masks = np.array([pl.support_mask[lp.body_a].astype(float)
                           - pl.support_mask[lp.body_b] for lp in loops]).reshape(
-            len(loops), model.nv)
+            len(loops), pl.nv)
         steering = [k for k, lp in enumerate(loops) if lp.point == topology.steering_loop]
         inner = next((link.inner for link in topology.links
                       if link.outer == topology.steering_loop), None)
@@ -315,7 +314,7 @@ def point_layout(linkage, previous: PointLayout | None = None) -> PointLayout:
             names=names, body=np.array([index[body] for body in carriers]), local_mm=None,
             support=np.array([pl.support_mask[body] for body in bodies], dtype=float),
             upright=index[wheel],
-            revolute=tuple((spec.body, model.idx_qs[pl.joint_id[spec.body]])
+            revolute=tuple((spec.body, pl.idx_q[pl.joint_id[spec.body] - 1])
                            for spec in topology.joints if spec.kind == "revolute"),
             loops=tuple(lp.point for lp in loops), loop_masks=masks,
             wheel_mask=pl.support_mask[wheel].astype(float),

@@ -25,7 +25,14 @@ import numpy as np
 from suspkit.errors import LinkageLockupError, SuspkitInputError
 from suspkit.hardpoints import Corner
 from suspkit.linkage import backend, kernel
-from suspkit.linkage.model import PinocchioLinkage, assemble, same_structure, update_geometry
+from suspkit.linkage.model import (
+    Numbering,
+    PinocchioLinkage,
+    assemble,
+    numbering,
+    same_structure,
+    update_geometry,
+)
 from suspkit.linkage.motion import (
     Continuation,
     Motion,
@@ -63,10 +70,10 @@ class Linkage:
     def __init__(self, corner: Corner):
         self.corner = corner
         self.topology: Topology = build_topology(corner)
-        self.pin: PinocchioLinkage = assemble(self.topology)
-        model = self.pin.model
-        self._model = model
-        self.nv = model.nv
+        self._pin: PinocchioLinkage | None = None     # built on first use (.pin)
+        self.numbers: Numbering = numbering(self.topology)
+        numbers = self.numbers
+        self.nv = numbers.nv
         carriers = set(self.topology.point_body.values()) | {self.topology.wheel_body}
         # moving bodies that carry a hardpoint (two-force links carry none of their own)
         self.bodies = [spec.body for spec in self.topology.joints if spec.body in carriers]
@@ -74,27 +81,23 @@ class Linkage:
         self._rack_v = self._rack_q = None
         n_rows = self._n_loop_rows + 1
         if self.topology.rack_body is not None:
-            jid = self.pin.joint_id[self.topology.rack_body]
-            self._rack_v = model.idx_vs[jid]
-            self._rack_q = model.idx_qs[jid]
+            k = numbers.joint_id[self.topology.rack_body] - 1
+            self._rack_v = numbers.idx_v[k]
+            self._rack_q = numbers.idx_q[k]
             n_rows += 1
         if n_rows != self.nv:
             raise SuspkitInputError(
                 f"linkage has {self.nv} joint freedoms but {n_rows} equations "
                 f"(internal topology error for type {corner.type})", source=corner.source)
-        # the kernel's view of the model: joints in model order (ids 1..J), index -1
-        # for the chassis; the geometry arrays follow in _set_design
+        # the kernel's view of the model: joints in model order (ids 1..J, the
+        # topology's), index -1 for the chassis; the geometry arrays follow in _set_design
         joints, loops = self.topology.joints, self.topology.loops
         index = {spec.body: k for k, spec in enumerate(joints)} | {CHASSIS: -1}
-        ids = [self.pin.joint_id[spec.body] for spec in joints]
-        if ids != list(range(1, len(joints) + 1)):
-            raise RuntimeError("joint ids out of topology order")
         as_int = lambda values: np.array(values, dtype=np.int64)  # noqa: E731
         self._structure = (
             as_int([kernel.KINDS[spec.kind] for spec in joints]),
             as_int([index[spec.parent] for spec in joints]),
-            as_int([model.idx_qs[j] for j in ids]), as_int([model.idx_vs[j] for j in ids]),
-            as_int([model.nvs[j] for j in ids]))
+            as_int(numbers.idx_q), as_int(numbers.idx_v), as_int(numbers.nv_joint))
         self._loop_bodies = (as_int([index[lp.body_a] for lp in loops]),
                              as_int([index[lp.body_b] for lp in loops]))
         self._upright = index[self.topology.wheel_body]
@@ -120,7 +123,7 @@ class Linkage:
     def _set_design(self) -> None:
         """The geometry-dependent state of ``self.corner``: the kernel's
         geometry arrays, det J_design (checked) and the design continuation."""
-        corner, origin = self.corner, self.pin.origin_mm
+        corner, origin = self.corner, self.numbers.origin_mm
         joints, loops = self.topology.joints, self.topology.loops
         axes = np.zeros((len(joints), 2, 3))
         for k, spec in enumerate(joints):
@@ -137,7 +140,16 @@ class Linkage:
         self.layout: PointLayout = point_layout(self, getattr(self, "layout", None))
         tangent = self._check_design_assembles()
         self._settings[2] = self._det0
-        self._design = Continuation(self.pin.q_design.copy(), 0.0, 0.0, tangent)
+        self._design = Continuation(self.numbers.q_design.copy(), 0.0, 0.0, tangent)
+
+    @property
+    def pin(self) -> PinocchioLinkage:
+        """The Pinocchio model of the current geometry, built on first use (the
+        solve runs the kernel on :attr:`numbers` alone; the statics, the studies'
+        Jets and the kernel's tests use the model)."""
+        if self._pin is None:
+            self._pin = assemble(self.topology)
+        return self._pin
 
     def update_geometry(self, corner: Corner) -> None:
         """Take ``corner``'s geometry in place: a corner of this linkage's type,
@@ -152,8 +164,10 @@ class Linkage:
         if corner.side != self.corner.side or not same_structure(self.topology, topology):
             raise ValueError(f"{corner.source}: not the same linkage structure as "
                              f"{self.corner.source}; build a new Linkage")
-        update_geometry(self.pin, topology)
+        if self._pin is not None:
+            update_geometry(self._pin, topology)
         self.corner, self.topology = corner, topology
+        self.numbers = numbering(topology)
         self._set_design()
 
     def _check_design_assembles(self) -> np.ndarray:
@@ -161,7 +175,7 @@ class Linkage:
         and returns the design tangent."""
         code = backend.kernel()
         with code.first_use:                 # the compile note, where one is due
-            res = self._evaluate(self.pin.q_design, 0.0, 0.0, code)
+            res = self._evaluate(self.numbers.q_design, 0.0, 0.0, code)
             lu, piv = self._A.copy(), np.zeros(self.nv, dtype=np.int64)
             tangent = self._rhs.copy()
             self._det0 = code.lu_in_place(lu, piv)    # the walk's own LU and det
@@ -303,7 +317,7 @@ class Linkage:
         turn = 0      # the state nearest design, by the step measure max(|travel|, |rack|)
         if outward and start is None and n > 1:
             turn = int(np.argmin(np.maximum(np.abs(travel), np.abs(rack))))
-        q_out = np.empty((n, self._model.nq))
+        q_out = np.empty((n, self.numbers.nq))
         tangents = np.empty((n, self.nv, 2))
         jac = np.empty((n, 6, self.nv))
         rotations = np.empty((n, len(self.bodies) + 1, 3, 3))   # the chassis last
