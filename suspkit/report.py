@@ -136,14 +136,13 @@ def sweep_figure(table: SweepTable) -> Figure:
         raise ValueError(f"sweep table {table.name!r} has no plottable metric columns")
     ncols = max(len(found) for _, found in groups)
     fig, cells = fixed_grid(len(groups), ncols, _figure_title(table),
-                            [title for title, _ in groups])
+                            [title for title, _ in groups],
+                            panels=[len(found) for _, found in groups])
     curves = _curves(table)
     legend: dict[str, object] = {}
     for row, (_, found) in zip(cells, groups, strict=True):
-        for ax, (quantity, columns) in zip(row, found, strict=False):
+        for ax, (quantity, columns) in zip(row, found, strict=True):
             legend.update(_draw_quantity(ax, table, x, quantity, columns, curves))
-        for ax in row[len(found):]:
-            ax.set_visible(False)
     bottom_only_x_labels(cells)
     if any(legend):
         fig.legend(list(legend.values()), list(legend), loc="lower center",
@@ -155,12 +154,16 @@ PANEL_W_IN, PANEL_H_IN = 3.6, 3.1       # one panel with its labels, inches
 TITLE_IN, LEGEND_IN = 0.6, 0.45         # figure title band, legend band
 
 
-def fixed_grid(rows: int, cols: int, title: str, row_titles: Sequence[str] = ()):
+def fixed_grid(rows: int, cols: int, title: str, row_titles: Sequence[str] = (),
+               panels: Sequence[int] | None = None):
     """A figure of ``rows`` x ``cols`` panels at fixed positions (no constrained
     layout: the layout engine cost seconds per figure and re-ran per panel), its
     title on top, each row's title at its top left, room for a legend below.
-    Returns (figure with an Agg canvas, rows of axes). The style every report's
-    figures share: 100 dpi, 8-point axis labels, 7-point ticks, a light grid."""
+    ``panels``: how many panels each row has, from the left (default ``cols``);
+    the empty cells get no axes (each costs about 20 ms to make and draw, its
+    ticks most of it). Returns (figure with an Agg canvas, rows of axes). The
+    style every report's figures share: 100 dpi, 8-point axis labels, 7-point
+    ticks, a light grid."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -173,7 +176,8 @@ def fixed_grid(rows: int, cols: int, title: str, row_titles: Sequence[str] = ())
                         top=1.0 - (TITLE_IN + 0.3) / height, bottom=(LEGEND_IN + 0.45) / height,
                         wspace=0.85 / PANEL_W_IN * 1.6, hspace=0.85 / PANEL_H_IN * 1.4)
     grid = fig.add_gridspec(rows, cols)
-    cells = [[fig.add_subplot(grid[r, c]) for c in range(cols)] for r in range(rows)]
+    counts = [cols] * rows if panels is None else list(panels)
+    cells = [[fig.add_subplot(grid[r, c]) for c in range(n)] for r, n in enumerate(counts)]
     for r, text in enumerate(row_titles):
         top = 1.0 - (TITLE_IN + 0.05) / height - r * row_h
         fig.text(0.01, top, text, fontsize=11, ha="left", va="top")
@@ -249,9 +253,10 @@ def _draw_quantity(ax, table, x, quantity, columns, curves) -> dict[str, object]
 def bottom_only_x_labels(cells: Sequence[Sequence]) -> None:
     """Keep the x label and tick labels on the lowest visible panel of each
     column only (every panel of a sweep figure shares the sweep's x axis, and
-    the repeated labels were most of the figure's text to draw)."""
-    for column in zip(*cells, strict=True):
-        visible = [ax for ax in column if ax.get_visible()]
+    the repeated labels were most of the figure's text to draw); rows may have
+    fewer panels than others (:func:`fixed_grid`'s ``panels``)."""
+    for c in range(max((len(row) for row in cells), default=0)):
+        visible = [row[c] for row in cells if c < len(row) and row[c].get_visible()]
         for ax in visible[:-1]:
             ax.set_xlabel("")
             ax.tick_params(labelbottom=False)

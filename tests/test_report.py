@@ -118,6 +118,17 @@ def test_one_panel_per_metric_group_and_no_column_dropped():
     np.testing.assert_allclose(line.get_ydata(), table["camber_deg"])
 
 
+def test_sweep_figure_makes_axes_only_for_its_panels():
+    """A row with fewer quantities than the widest leaves its cells empty, without
+    axes (a hidden axes still cost about 20 ms to make and lay out its ticks)."""
+    fig = report.sweep_figure(bump_table())
+    assert len(fig.axes) == len(_axes(fig))
+    per_row = {}
+    for ax in fig.axes:
+        per_row.setdefault(ax.get_subplotspec().rowspan.start, []).append(ax)
+    assert len({len(row) for row in per_row.values()}) > 1     # rows of different widths
+
+
 def test_quantity_with_no_finite_value_keeps_a_labelled_panel():
     fig = report.sweep_figure(bump_table())
     svsa = _axis(fig, "SVSA")

@@ -9,6 +9,7 @@ from matplotlib.figure import Figure
 
 from suspkit.dynamics.model import CORNERS
 from suspkit.dynamics.results import SimulationResult
+from suspkit.report import PNG_COMPRESS_LEVEL
 
 #: The summary entries the report's table shows, in order (``summary()`` keys).
 REPORT_KEYS = ("duration_s", "max_roll_deg", "steady_roll_deg", "steady_lateral_accel_g",
@@ -49,7 +50,7 @@ def write_plots(result: SimulationResult, out_dir: Path) -> list[Path]:
             ax.legend(fontsize=7)
         fig.tight_layout()
         path = out_dir / filename
-        fig.savefig(path)
+        fig.savefig(path, pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
         written.append(path)
     return written
 
