@@ -8,8 +8,10 @@ the tree at ``--baseline`` (default: a5967c8, main before the first-contact
 issue), checked out into a temporary folder and run from its sources. Python's
 own start (``python -c "import numpy"``) is measured in the same run as the
 floor; the targets are relative to it. The numba cache is warm for both trees
-(each is run once first); the cold first run is measured separately with an
-empty ``NUMBA_CACHE_DIR``.
+(each is run once first); the cold first runs, a sweep and a simulate of a
+vehicle on two corner files, are measured separately, each on a fresh empty
+``NUMBA_CACHE_DIR`` (minimum of ``--cold-runs``; a command the baseline cannot
+run shows as failed).
 """
 
 from __future__ import annotations
@@ -28,6 +30,12 @@ ROOT = Path(__file__).resolve().parents[1]
 FRONT = ROOT / "hardpoints" / "ecoprt_front.toml"
 MAIN = "import sys; from suspkit.cli.main import main; sys.argv[0] = 'suspkit'; main()"
 
+VEHICLE = ROOT / "hardpoints" / "ecoprt.toml"
+COLD = [  # (label, suspkit arguments, target s)
+    ("first sweep, empty NUMBA_CACHE_DIR", ["sweep", str(FRONT)], 15.0),
+    ("first simulate, empty NUMBA_CACHE_DIR",
+     ["simulate", str(VEHICLE), "-m", "step-steer"], 15.0),
+]
 CASES = [  # (label, suspkit arguments or None for a plain python command, target over floor s)
     ("python -c 'import numpy' (floor)", None, None),
     ("suspkit --help", ["--help"], 0.3),
@@ -37,13 +45,17 @@ CASES = [  # (label, suspkit arguments or None for a plain python command, targe
 ]
 
 
-def _timed(command: list[str], env: dict, cwd: Path) -> tuple[float, float]:
+def _timed(command: list[str], env: dict, cwd: Path, check: bool = True
+           ) -> tuple[float, float] | None:
+    """(wall s, CPU s) of one run; a failed run exits, or is None without ``check``."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     done = subprocess.run(command, env=env, cwd=cwd, capture_output=True, text=True)
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if done.returncode != 0:
+        if not check:
+            return None
         raise SystemExit(f"{' '.join(command)} failed:\n{done.stderr}")
     return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
@@ -74,6 +86,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--baseline", default="a5967c8")
+    parser.add_argument("--cold-runs", type=int, default=1,
+                        help="first runs on a fresh empty numba cache, per command and tree")
     options = parser.parse_args()
     folder = Path(tempfile.mkdtemp(prefix="suspkit-bench-cli-"))
     try:
@@ -102,16 +116,25 @@ def main() -> None:
             print(f"{label:<44} {before[0]:6.2f} ({before[1]:5.2f}) {after[0]:6.2f} "
                   f"({after[1]:5.2f}) {over[0]:6.2f} ({over[1]:5.2f}) {verdict:>10} "
                   f"{before[0] / after[0]:6.1f}")
-        cold = {}
-        for name, tree in trees.items():
-            cache = folder / f"numba-cold-{name}"
-            env = _env(tree, cache, folder)
-            cwd = folder / f"cold-{name}"
-            cwd.mkdir()
-            cold[name] = _timed(_command(["sweep", str(FRONT)]), env, cwd)
-        print(f"{'first sweep, empty NUMBA_CACHE_DIR':<44} {cold['before'][0]:6.2f} "
-              f"({cold['before'][1]:5.2f}) {cold['after'][0]:6.2f} ({cold['after'][1]:5.2f})"
-              f" {'':>14} {'<15':>10} {cold['before'][0] / cold['after'][0]:6.1f}")
+        for case, (label, args, target) in enumerate(COLD):
+            cold = {}
+            for name, tree in trees.items():
+                runs = []
+                for k in range(options.cold_runs):
+                    env = _env(tree, folder / f"numba-cold-{name}-{case}-{k}", folder)
+                    cwd = folder / f"cold-{name}-{case}-{k}"
+                    cwd.mkdir()
+                    runs.append(_timed(_command(args), env, cwd, check=False))
+                ok = [r for r in runs if r is not None]
+                cold[name] = (min(w for w, _ in ok), min(c for _, c in ok)) if ok else None
+            text = {n: "failed" if v is None else f"{v[0]:6.2f} ({v[1]:5.2f})"
+                    for n, v in cold.items()}
+            ratio = ("" if None in cold.values()
+                     else f"{cold['before'][0] / cold['after'][0]:6.1f}")
+            verdict = f"<{target:.0f} " + ("ok" if cold["after"] and cold["after"][0] < target
+                                          else "MISSED")
+            print(f"{label:<44} {text['before']:>14} {text['after']:>14} {'':>14} "
+                  f"{verdict:>10} {ratio:>6}")
     finally:
         subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force",
                         str(folder / "baseline")], capture_output=True)
