@@ -56,7 +56,7 @@ def _scratch():
             np.zeros(2, dtype=np.bool_))
 
 
-RHS, JACOBIAN, SIGNALS = 0, 1, 2
+RHS, JACOBIAN, SIGNALS, MARGINS = 0, 1, 2, 3
 """What :func:`_evaluate` computes."""
 
 
@@ -65,11 +65,20 @@ def _evaluate(what, t, x, times, states, p, opt, sched_t, sched, ctrl, path, roa
     """The one compiled entry of a single run, as a 2-D array: ``RHS`` dx/dt at
     (``t``, ``x``) as (1, NX); ``JACOBIAN`` d(dx/dt)/dx (NX, NX) at (``t``, ``x``) by
     forward differences; ``SIGNALS`` the output signals (K, N_SIG) at the K rows of
-    (``times``, ``states``). One function rather than three: each compiled caller of
-    the model links and optimises the whole model again (about 0.8 s each on a cold
-    cache), and the three would compile in every first run."""
+    (``times``, ``states``); ``MARGINS`` the event margins of :func:`_margins` at
+    (``t``, ``x``), the road heights evaluated there, as (1, 4) (the wheel index a
+    float). One function rather than four: each compiled caller of the model links
+    and optimises the whole model (or its inputs) again (about 0.8 s each on a cold
+    cache), and the four would compile in every first run."""
     n = mdl.NX
     sig, inp, zroad, work, mass6, rhs6, flags = _scratch()
+    if what == MARGINS:
+        mdl.evaluate_inputs(t, x, p, sched_t, sched, ctrl, path, road, inp, zroad)
+        lowest, wheel, roll_margin, speed_margin = _margins(x, p, zroad, ctrl,
+                                                            road.shape[0] <= 1)
+        out = np.empty((1, 4))
+        out[0, 0], out[0, 1], out[0, 2], out[0, 3] = lowest, wheel, roll_margin, speed_margin
+        return out
     if what == SIGNALS:
         out = np.empty((times.shape[0], mdl.N_SIG))
         dx = np.empty(n)
@@ -148,18 +157,11 @@ def _margins(x, p, zroad, ctrl, flat):
     return lowest, wheel, roll_margin, x[mdl.U] - ctrl[mdl.STOP_SPEED]
 
 
-@njit(**JIT)
-def event_margins(t, x, p, sched_t, sched, ctrl, path, road):
-    """:func:`_margins` at (t, x), the road heights evaluated there."""
-    inp = np.empty(mdl.N_INPUT)
-    zroad = np.empty(4)
-    mdl.evaluate_inputs(t, x, p, sched_t, sched, ctrl, path, road, inp, zroad)
-    return _margins(x, p, zroad, ctrl, road.shape[0] <= 1)
-
-
-def _event_margins(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
-    """:func:`event_margins` in the harness's shape (the model's whole argument tuple)."""
-    return event_margins(t, x, p, sched_t, sched, ctrl, path, road)
+def event_margins(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
+    """The event margins (4,) of :func:`_margins` at (t, x), the road heights evaluated
+    there, in the harness's shape (the model's whole argument tuple)."""
+    return _evaluate(MARGINS, float(t), x, _NO_TIMES, _NO_STATES, p, opt, sched_t, sched,
+                     ctrl, path, road, kin)[0]
 
 
 #: the margins of :func:`_margins`: lowest tire compression (its wheel next), rollover, stop
@@ -207,7 +209,7 @@ def simulate(params: VehicleParams, maneuver: Maneuver, options: ModelOptions | 
     p = p[0]
     arr = _arrays(maneuver, options, kin)
     x0 = static_state(p, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s, maneuver.road)
-    run = run_single(rhs_single, signals_at, _event_margins, (p, *arr.args()), x0, maneuver,
+    run = run_single(rhs_single, signals_at, event_margins, (p, *arr.args()), x0, maneuver,
                      EVENTS, mdl.CORNERS, method=method, rtol=rtol, atol=atol,
                      output_dt_s=output_dt_s, jacobian=jacobian_single)
     return SimulationResult.from_run(
