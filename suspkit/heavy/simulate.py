@@ -105,7 +105,8 @@ def signals_at(times, states, p, p14, opt, sched_t, sched, ctrl, path, wind):
     for k in range(times.shape[0]):
         _derivative(times[k], states[k], p, p14, opt, sched_t, sched, ctrl, path, wind, dx, True,
                     inp, iso, zroad, no_road, work, mm, rhs, sig)
-        out[k] = sig
+        for j in range(hm.N_SIG):      # element-wise: a row assignment compiles numba's
+            out[k, j] = sig[j]         # shape-mismatch error (about 3 s on a cold cache)
     return out
 
 
@@ -189,7 +190,8 @@ def _rk4_batch(x0, p, p14, opt, grid, table, ctrl, path, wind, dt, n_steps, reco
             _derivative(t, x, pk, p14k, opt, grid, table, ctrl, path, wind, k1, record, inp,
                         iso, zroad, no_road, work, mm, rhs, sig)
             if record:
-                out[k, rec, :] = sig
+                for j in range(hm.N_SIG):     # element-wise, as signals_at
+                    out[k, rec, j] = sig[j]
                 rec += 1
             lowest, wheel, tip, roll_margin, speed_margin = _margins(x, work, ctrl)
             stop = -1.0 if tip < 0.0 or roll_margin < 0.0 else 1.0

@@ -68,7 +68,8 @@ def _signals(times, states, n_sig, p, opt, bmat, vg0, pg0, n_poly, p_amb, vrows,
     for k in range(times.shape[0]):
         mdl.rhs(times[k], states[k], p, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws,
                 sched_t, sched, road, dx, sig, True)
-        out[k] = sig
+        for j in range(n_sig):         # element-wise: a row assignment compiles numba's
+            out[k, j] = sig[j]         # shape-mismatch error (about 3 s on a cold cache)
     return out
 
 
@@ -165,7 +166,8 @@ def _rk4_batch(x0, p, opt, bmats, vg0s, pg0s, n_poly, p_amb, vrowss, vlawss, gri
             mdl.rhs(t, x, pk, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws, grid, table,
                     road, k1, sig, record)
             if record:
-                out[k, rec, :] = sig
+                for j in range(sig.shape[0]):     # element-wise, as _signals
+                    out[k, rec, j] = sig[j]
                 rec += 1
             if step == n_steps or x[mdl.U] < stop_speed:
                 break
