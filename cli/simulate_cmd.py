@@ -262,11 +262,12 @@ def _batch_spec(sim, vary: str, max_batch: float, source: Path) -> BatchSpec:
     return BatchSpec(field, axle, name, values, variants)
 
 
-COMPILE_S = 10
-"""About how long a model's first compile takes on a quiet 2-core machine (the 14-DOF
-model's single run measured 10 s: one compiled entry for the right-hand side,
-Jacobian and signals, and the event margins; a loaded machine takes up to three
-times that; the numba cache keeps it)."""
+COMPILE_S = 11
+"""About how long a model's first compile takes on the shared 2-core machine with one
+other job running (measured: the 14-DOF model's single run 11 s, one compiled entry
+for the right-hand side, Jacobian, signals and event margins; the heavy 6-DOF M2
+10 s, the hydro-pneumatic truck 11 s; a loaded machine takes up to twice that; the
+numba cache keeps it)."""
 
 
 def compile_note(model: str):
