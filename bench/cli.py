@@ -5,7 +5,8 @@
 Each row is the minimum over ``--runs`` runs of a whole process (wall clock,
 and the CPU time of the child: user + system), for the current tree and for
 the tree at ``--baseline`` (default: a5967c8, main before the first-contact
-issue), checked out into a temporary folder and run from its sources. Python's
+issue), checked out into a temporary folder and run from its sources; the two
+trees' runs alternate, so that a load that changes during the run hits both. Python's
 own start (``python -c "import numpy"``) is measured in the same run as the
 floor; the targets are relative to it. The numba cache is warm for both trees
 (each is run once first); the cold first runs, a sweep and a simulate of a
@@ -92,17 +93,22 @@ def main() -> None:
     folder = Path(tempfile.mkdtemp(prefix="suspkit-bench-cli-"))
     try:
         trees = {"before": _baseline_tree(options.baseline, folder), "after": None}
-        results: dict[str, list[tuple[float, float]]] = {}
+        results: dict[str, list[tuple[float, float]]] = {name: [] for name in trees}
+        places = {}
         for name, tree in trees.items():
             env = _env(tree, folder / f"numba-{name}", folder)
             cwd = folder / f"run-{name}"
             cwd.mkdir()
+            places[name] = env, cwd
             for _, args, _ in CASES:          # warm the caches (numba, pyc, fonts)
                 subprocess.run(_command(args), env=env, cwd=cwd, capture_output=True)
-            results[name] = []
-            for _, args, _ in CASES:
-                runs = [_timed(_command(args), env, cwd) for _ in range(options.runs)]
-                results[name].append((min(w for w, _ in runs), min(c for _, c in runs)))
+        for _, args, _ in CASES:    # the trees' runs alternate: a load that drifts hits both
+            runs = {name: [] for name in trees}
+            for _ in range(options.runs):
+                for name, (env, cwd) in places.items():
+                    runs[name].append(_timed(_command(args), env, cwd))
+            for name, timed in runs.items():
+                results[name].append((min(w for w, _ in timed), min(c for _, c in timed)))
         floor = results["after"][0]
         print(f"min of {options.runs} runs; wall s (CPU s); baseline {options.baseline}; "
               "over floor: after minus python -c 'import numpy', wall (CPU)")
@@ -117,15 +123,16 @@ def main() -> None:
                   f"({after[1]:5.2f}) {over[0]:6.2f} ({over[1]:5.2f}) {verdict:>10} "
                   f"{before[0] / after[0]:6.1f}")
         for case, (label, args, target) in enumerate(COLD):
-            cold = {}
-            for name, tree in trees.items():
-                runs = []
-                for k in range(options.cold_runs):
+            cold_runs: dict[str, list] = {name: [] for name in trees}
+            for k in range(options.cold_runs):
+                for name, tree in trees.items():
                     env = _env(tree, folder / f"numba-cold-{name}-{case}-{k}", folder)
                     cwd = folder / f"cold-{name}-{case}-{k}"
                     cwd.mkdir()
-                    runs.append(_timed(_command(args), env, cwd, check=False))
-                ok = [r for r in runs if r is not None]
+                    cold_runs[name].append(_timed(_command(args), env, cwd, check=False))
+            cold = {}
+            for name, timed in cold_runs.items():
+                ok = [r for r in timed if r is not None]
                 cold[name] = (min(w for w, _ in ok), min(c for _, c in ok)) if ok else None
             text = {n: "failed" if v is None else f"{v[0]:6.2f} ({v[1]:5.2f})"
                     for n, v in cold.items()}
