@@ -56,26 +56,44 @@ def _scratch():
             np.zeros(2, dtype=np.bool_))
 
 
-@njit(**JIT)
-def rhs_single(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
-    """dx/dt of one vehicle (for solve_ivp)."""
-    dx = np.empty(mdl.NX)
-    sig, inp, zroad, work, mass6, rhs6, flags = _scratch()
-    _derivative(t, x, p, opt, sched_t, sched, ctrl, path, road, kin, dx, sig, False, False,
-                inp, zroad, work, mass6, rhs6, flags)
-    return dx
+RHS, JACOBIAN, SIGNALS, MARGINS = 0, 1, 2, 3
+"""What :func:`_evaluate` computes."""
 
 
 @njit(**JIT)
-def jacobian_single(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
-    """d(dx/dt)/dx (NX, NX) of one vehicle by forward differences, all in compiled code
-    (one call from solve_ivp's implicit methods instead of NX + 1)."""
+def _evaluate(what, t, x, times, states, p, opt, sched_t, sched, ctrl, path, road, kin):
+    """The one compiled entry of a single run, as a 2-D array: ``RHS`` dx/dt at
+    (``t``, ``x``) as (1, NX); ``JACOBIAN`` d(dx/dt)/dx (NX, NX) at (``t``, ``x``) by
+    forward differences; ``SIGNALS`` the output signals (K, N_SIG) at the K rows of
+    (``times``, ``states``); ``MARGINS`` the event margins of :func:`_margins` at
+    (``t``, ``x``), the road heights evaluated there, as (1, 4) (the wheel index a
+    float). One function rather than four: each compiled caller of the model links
+    and optimises the whole model (or its inputs) again (about 0.8 s each on a cold
+    cache), and the four would compile in every first run."""
     n = mdl.NX
     sig, inp, zroad, work, mass6, rhs6, flags = _scratch()
+    if what == MARGINS:
+        mdl.evaluate_inputs(t, x, p, sched_t, sched, ctrl, path, road, inp, zroad)
+        lowest, wheel, roll_margin, speed_margin = _margins(x, p, zroad, ctrl,
+                                                            road.shape[0] <= 1)
+        out = np.empty((1, 4))
+        out[0, 0], out[0, 1], out[0, 2], out[0, 3] = lowest, wheel, roll_margin, speed_margin
+        return out
+    if what == SIGNALS:
+        out = np.empty((times.shape[0], mdl.N_SIG))
+        dx = np.empty(n)
+        for k in range(times.shape[0]):
+            _derivative(times[k], states[k], p, opt, sched_t, sched, ctrl, path, road, kin,
+                        dx, sig, True, False, inp, zroad, work, mass6, rhs6, flags)
+            for j in range(mdl.N_SIG):     # element-wise: a row assignment ``out[k] = sig``
+                out[k, j] = sig[j]         # compiles numba's shape-mismatch error (3 s)
+        return out
     f0 = np.empty(n)
-    f1 = np.empty(n)
     _derivative(t, x, p, opt, sched_t, sched, ctrl, path, road, kin, f0, sig, False, False,
                 inp, zroad, work, mass6, rhs6, flags)
+    if what == RHS:
+        return f0.reshape((1, n))
+    f1 = np.empty(n)
     jac = np.empty((n, n))
     xp = x.copy()
     for j in range(n):
@@ -89,17 +107,29 @@ def jacobian_single(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
     return jac
 
 
-@njit(**JIT)
+# the arguments _evaluate does not read for a call (its types fixed: one specialisation)
+_NO_X = np.zeros(mdl.NX)
+_NO_TIMES = np.zeros(0)
+_NO_STATES = np.zeros((0, mdl.NX))
+
+
+def rhs_single(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
+    """dx/dt (NX,) of one vehicle at time ``t`` (s), state ``x`` (for solve_ivp)."""
+    return _evaluate(RHS, float(t), x, _NO_TIMES, _NO_STATES, p, opt, sched_t, sched, ctrl,
+                     path, road, kin)[0]
+
+
+def jacobian_single(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
+    """d(dx/dt)/dx (NX, NX) of one vehicle by forward differences, all in compiled code
+    (one call from solve_ivp's implicit methods instead of NX + 1)."""
+    return _evaluate(JACOBIAN, float(t), x, _NO_TIMES, _NO_STATES, p, opt, sched_t, sched,
+                     ctrl, path, road, kin)
+
+
 def signals_at(times, states, p, opt, sched_t, sched, ctrl, path, road, kin):
     """The output signals (K, N_SIG) of one vehicle at the K (time, state) rows."""
-    out = np.empty((times.shape[0], mdl.N_SIG))
-    dx = np.empty(mdl.NX)
-    sig, inp, zroad, work, mass6, rhs6, flags = _scratch()
-    for k in range(times.shape[0]):
-        _derivative(times[k], states[k], p, opt, sched_t, sched, ctrl, path, road, kin, dx,
-                    sig, True, False, inp, zroad, work, mass6, rhs6, flags)
-        out[k] = sig
-    return out
+    return _evaluate(SIGNALS, 0.0, _NO_X, times, states, p, opt, sched_t, sched, ctrl, path,
+                     road, kin)
 
 
 @njit(**JIT)
@@ -127,18 +157,11 @@ def _margins(x, p, zroad, ctrl, flat):
     return lowest, wheel, roll_margin, x[mdl.U] - ctrl[mdl.STOP_SPEED]
 
 
-@njit(**JIT)
-def event_margins(t, x, p, sched_t, sched, ctrl, path, road):
-    """:func:`_margins` at (t, x), the road heights evaluated there."""
-    inp = np.empty(mdl.N_INPUT)
-    zroad = np.empty(4)
-    mdl.evaluate_inputs(t, x, p, sched_t, sched, ctrl, path, road, inp, zroad)
-    return _margins(x, p, zroad, ctrl, road.shape[0] <= 1)
-
-
-def _event_margins(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
-    """:func:`event_margins` in the harness's shape (the model's whole argument tuple)."""
-    return event_margins(t, x, p, sched_t, sched, ctrl, path, road)
+def event_margins(t, x, p, opt, sched_t, sched, ctrl, path, road, kin):
+    """The event margins (4,) of :func:`_margins` at (t, x), the road heights evaluated
+    there, in the harness's shape (the model's whole argument tuple)."""
+    return _evaluate(MARGINS, float(t), x, _NO_TIMES, _NO_STATES, p, opt, sched_t, sched,
+                     ctrl, path, road, kin)[0]
 
 
 #: the margins of :func:`_margins`: lowest tire compression (its wheel next), rollover, stop
@@ -186,7 +209,7 @@ def simulate(params: VehicleParams, maneuver: Maneuver, options: ModelOptions | 
     p = p[0]
     arr = _arrays(maneuver, options, kin)
     x0 = static_state(p, maneuver.speed_m_s, maneuver.initial_roll_rate_rad_s, maneuver.road)
-    run = run_single(rhs_single, signals_at, _event_margins, (p, *arr.args()), x0, maneuver,
+    run = run_single(rhs_single, signals_at, event_margins, (p, *arr.args()), x0, maneuver,
                      EVENTS, mdl.CORNERS, method=method, rtol=rtol, atol=atol,
                      output_dt_s=output_dt_s, jacobian=jacobian_single)
     return SimulationResult.from_run(
@@ -292,7 +315,8 @@ def _etdrk4_batch(x0, p, opt, grid, table, ctrl, path, road, kin, dt, n_steps, r
             _derivative(t, x, pk, opt, grid, table, ctrl, path, road, kin, k1, sig, record, True,
                         inp, zroad, work, mass6, rhs6, flags)
             if record:
-                out[k, rec, :] = sig
+                for j in range(mdl.N_SIG):     # element-wise, as signals_at
+                    out[k, rec, j] = sig[j]
                 rec += 1
             lowest, wheel, roll_margin, speed_margin = _margins(x, pk, zroad, ctrl, flat)
             if record_events(events, k, t, lowest, wheel, roll_margin, speed_margin) \
