@@ -1,6 +1,7 @@
 """Loop-closure kinematics of a :class:`~suspkit.linkage.solver.Linkage`, written for numba:
 forward kinematics, Pinocchio's world joint Jacobian, the square system's
-residual and Jacobian (loop points, travel driver, rack driver), Pinocchio's
+residual and Jacobian (loop points, K wheel-center z drivers: a corner's travel,
+an axle's left and right travels; the rack driver), Pinocchio's
 integrate, and one converged state (Newton, then the exact tangent and
 det J). The hot loop of a solve, written once for the joint kinds of
 :mod:`suspkit.linkage.topology`; tests/test_kernel.py checks it against
@@ -179,12 +180,17 @@ def _add_point_rows(body, x, sign, parent, iv, nvj, jac, out, row0, rows):
 
 
 def evaluate(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
-             upright, wheel_center, wc_z0, rack_iq, rack_iv, q, travel, rack,
+             driver_body, driver_local, driver_z0, rack_iq, rack_iv, q, inputs,
              rotation, translation, jac, system, minus_r, scratch):
     """Fill the square system's Jacobian ``system`` and minus its residual
-    ``minus_r`` at q (loop points of body a minus body b, wheel-center z minus
-    its design value minus travel, rack joint minus rack); return |r|^2.
-    Leaves the placements and the joint Jacobian of q in their buffers."""
+    ``minus_r`` at q; return |r|^2. Rows: the loop points (of body a minus
+    body b), then one row per driver d (the z of the point ``driver_local[d]``
+    of body ``driver_body[d]`` minus its design z ``driver_z0[d]`` minus
+    ``inputs[d]``: a corner's wheel-center travel, an axle's left and right
+    ones), then (``rack_iq >= 0``) the rack row (that joint coordinate minus
+    the last input). ``inputs`` (K + 1,): the K driver travels (mm) and the
+    rack (mm; ignored without a rack row). Leaves the placements and the joint
+    Jacobian of q in their buffers."""
     forward(kind, parent, iq, offset, axes, q, rotation, translation, scratch)
     jac[:] = 0.0
     joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac, scratch)
@@ -200,12 +206,14 @@ def evaluate(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
         _add_point_rows(loop_a[k], xa, 1.0, parent, iv, nvj, jac, system, 3 * k, 3)
         _add_point_rows(loop_b[k], xb, -1.0, parent, iv, nvj, jac, system, 3 * k, 3)
     row = 3 * n_loops
-    _point(upright, wheel_center, rotation, translation, xa)
-    minus_r[row] = wc_z0 + travel - xa[2]
-    _add_point_rows(upright, xa, 1.0, parent, iv, nvj, jac, system, row, 1)
+    n_drivers = driver_body.shape[0]
+    for d in range(n_drivers):
+        _point(driver_body[d], driver_local[d], rotation, translation, xa)
+        minus_r[row + d] = driver_z0[d] + inputs[d] - xa[2]
+        _add_point_rows(driver_body[d], xa, 1.0, parent, iv, nvj, jac, system, row + d, 1)
     if rack_iq >= 0:
-        minus_r[row + 1] = rack - q[rack_iq]
-        system[row + 1, rack_iv] = 1.0
+        minus_r[row + n_drivers] = inputs[n_drivers] - q[rack_iq]
+        system[row + n_drivers, rack_iv] = 1.0
     res2 = 0.0
     for r in range(minus_r.shape[0]):
         res2 += minus_r[r] * minus_r[r]
@@ -287,24 +295,25 @@ def lu_solve_in_place(lu, piv, b):
 
 
 def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
-             upright, wheel_center, wc_z0, rack_iq, rack_iv, q, travel, rack,
+             driver_body, driver_local, driver_z0, rack_iq, rack_iv, q, inputs,
              max_iterations, tolerance2, rotation, translation, jac, system, minus_r,
              tangent, work, scratch):
     """Newton from the predicted q (overwritten with the converged one) to
-    (travel, rack), then the exact tangent [dq/dtravel, dq/drack] (nv, 2) by
-    the converged Jacobian. Returns (status, iterations, |r|^2, det J):
+    ``inputs`` (the K driver travels and the rack, :func:`evaluate`), then the
+    exact tangent dq/d(inputs) (nv, K + 1; the rack column zero without a rack
+    row) by the converged Jacobian. Returns (status, iterations, |r|^2, det J):
     OK, DIVERGED (no convergence: non-finite, a singular step, or a residual
     not falling), SINGULAR (det J == 0 at the converged state; the caller
     compares det J with the design's). Buffers: placements, joint Jacobian,
-    system Jacobian and residual of the last evaluation; ``work`` (nv, nv + 2),
+    system Jacobian and residual of the last evaluation; ``work`` (nv, >= nv),
     ``scratch`` (SCRATCH,)."""
     nv = minus_r.shape[0]
     piv = np.empty(nv, dtype=np.int64)
     step = np.empty((nv, 1))
     q_next = np.empty_like(q)
     args = (kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
-            upright, wheel_center, wc_z0, rack_iq, rack_iv)
-    res = evaluate(*args, q, travel, rack, rotation, translation, jac, system, minus_r, scratch)
+            driver_body, driver_local, driver_z0, rack_iq, rack_iv)
+    res = evaluate(*args, q, inputs, rotation, translation, jac, system, minus_r, scratch)
     iterations = -1
     for it in range(max_iterations):
         if res < tolerance2:
@@ -318,7 +327,7 @@ def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
         lu_solve_in_place(lu, piv, step)
         integrate(kind, iq, iv, q, step[:, 0], q_next)
         q[:] = q_next
-        new_res = evaluate(*args, q, travel, rack, rotation, translation, jac, system, minus_r,
+        new_res = evaluate(*args, q, inputs, rotation, translation, jac, system, minus_r,
                            scratch)
         if not math.isfinite(new_res) or (it > 2 and new_res > 0.25 * res):
             return DIVERGED, it + 1, new_res, 0.0
@@ -331,9 +340,11 @@ def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
     if det == 0.0:
         return SINGULAR, iterations, res, 0.0
     tangent[:] = 0.0
-    tangent[3 * loop_a.shape[0], 0] = 1.0
+    n_drivers = driver_body.shape[0]
+    for d in range(n_drivers):
+        tangent[3 * loop_a.shape[0] + d, d] = 1.0
     if rack_iq >= 0:
-        tangent[nv - 1, 1] = 1.0
+        tangent[nv - 1, n_drivers] = 1.0
     lu_solve_in_place(lu, piv, tangent)
     return OK, iterations, res, det
 
@@ -393,16 +404,28 @@ def point_velocity(twists, b, point, out):
             out[k, n, 2] = t[2] + t[3] * py - t[4] * px
 
 
-def _collinear(ax, ay, bx, by):
+def _length(v):
+    """Euclidean length of an input step (K + 1,); math.hypot pairwise, so for
+    two inputs it is math.hypot(v[0], v[1]) exactly."""
+    s = 0.0
+    for i in range(v.shape[0]):
+        s = math.hypot(s, v[i])
+    return s
+
+
+def _collinear(a, b):
     """Two input steps point the same way (within about 2.5 deg)."""
-    return ax * bx + ay * by > 0.999 * math.hypot(ax, ay) * math.hypot(bx, by)
+    dot = 0.0
+    for i in range(a.shape[0]):
+        dot += a[i] * b[i]
+    return dot > 0.999 * _length(a) * _length(b)
 
 
 def predictor_weights(step, reaches, n_reaches, min_step, weights):
     """Weights of the predictor q(h) = w_0 q + sum_i w_i q_i + w_last h dq/dsigma
-    for an input step (2,) of length h from the held state q, the previous
+    for an input step (K + 1,) of length h from the held state q, the previous
     states q_i (newest first) reached by the input steps ``reaches`` (the held
-    state's first; (n, 2)). Along a straight path through two or three previous
+    state's first; (n, K + 1)). Along a straight path through two or three previous
     states at comparable spacings this is the polynomial in configuration
     coordinates through them with the held state's exact tangent (cubic or
     quartic: error O(h^4) or O(h^5)). Returns the number m of previous states
@@ -414,23 +437,22 @@ def predictor_weights(step, reaches, n_reaches, min_step, weights):
     (q_i - q - sigma_i dq/dsigma) / sigma_i^2 at them, so q(h) = q (1 - sum c_i)
     + sum c_i q_i + (1 - sum c_i sigma_i / h) h dq/dsigma with
     c_i = h^2 L_i(h) / sigma_i^2 (L_i: the Lagrange basis on the sigma_i)."""
-    h = math.hypot(step[0], step[1])
+    h = _length(step)
     if h == 0.0:
         return 0
     sigmas = np.empty(n_reaches)
     m = 0
-    sigma, lx, ly, previous = 0.0, step[0], step[1], -1.0
+    sigma, last, previous = 0.0, step, -1.0
     for i in range(n_reaches):
-        rx, ry = reaches[i, 0], reaches[i, 1]
-        n = math.hypot(rx, ry)
+        n = _length(reaches[i])
         # only trusted across comparable spacings on one straight line
         comparable = h < 4.0 * n if previous < 0.0 else 0.25 * n < previous < 4.0 * n
-        if not (n > min_step and comparable and _collinear(lx, ly, rx, ry)):
+        if not (n > min_step and comparable and _collinear(last, reaches[i])):
             break
         sigma -= n
         sigmas[m] = sigma
         m += 1
-        lx, ly, previous = rx, ry, n
+        last, previous = reaches[i], n
     if m < 2:
         return 0
     weights[0] = 1.0
@@ -451,10 +473,13 @@ def predictor_weights(step, reaches, n_reaches, min_step, weights):
 def _predict(kind, iq, iv, q, tangent, step, history, reaches, n_history, min_step, out):
     """Predicted configuration for an input step from the held (q, tangent):
     :func:`predictor_weights` of the held history, or the tangent step alone."""
-    nv = tangent.shape[0]
+    nv, n_inputs = tangent.shape
     delta = np.empty(nv)
     for r in range(nv):
-        delta[r] = tangent[r, 0] * step[0] + tangent[r, 1] * step[1]
+        s = 0.0
+        for c in range(n_inputs):
+            s += tangent[r, c] * step[c]
+        delta[r] = s
     weights = np.empty(n_history + 2)
     used = 0
     if n_history >= 2:
@@ -489,39 +514,44 @@ def _predict(kind, iq, iv, q, tangent, step, history, reaches, n_history, min_st
 
 
 def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
-         upright, wheel_center, wc_z0, rack_iq, rack_iv,
+         driver_body, driver_local, driver_z0, rack_iq, rack_iv,
          q, tangent, history, reaches, held, targets, order, settings, rows,
          q_out, tangent_out, jac_out, rotation_out, translation_out, residual_out,
          iterations_out, rotation, translation, jac, system, minus_r, work):
     """Walk from the held state to targets[order[0]], targets[order[1]], ...
-    ((travel, rack) mm), each reached in steps of at most ``max_step`` by
-    predictor (:func:`_predict`) and corrector (:func:`converge`), a failing
-    step halved down to ``min_step``; state i's configuration, tangent, joint
-    Jacobian, placements of the joints ``rows`` (the chassis last: not
-    written), |r|^2 and Newton iterations of its last step go to row i of the
-    outputs.
+    (each row the inputs of :func:`evaluate`: the K driver travels and the
+    rack, mm), each reached in steps of at most ``max_step`` (in every input)
+    by predictor (:func:`_predict`) and corrector (:func:`converge`), a
+    failing step halved down to ``min_step``; state i's configuration,
+    tangent, joint Jacobian, placements of the joints ``rows`` (the chassis
+    last: not written), |r|^2 and Newton iterations of its last step go to
+    row i of the outputs.
 
-    The held state is updated in place: ``q`` (nq), ``tangent`` (nv, 2), the
-    previous states ``history`` (H, nq) newest first, ``reaches`` (H + 1, 2):
-    the input step that reached the held state, then the one that reached
-    each previous state, and ``held`` = [travel, rack, number of previous
-    states]. ``settings`` = [max_step, min_step, det J_design, singular ratio,
-    max iterations, tolerance^2]. Returns -1 when every target is reached,
-    else the position in ``order`` of the one that locks up (the held state
-    is then the last one reached) and 1 / 0 for no assembly / a singular or
-    sign-flipped Jacobian."""
+    The held state is updated in place: ``q`` (nq), ``tangent`` (nv, K + 1),
+    the previous states ``history`` (H, nq) newest first, ``reaches``
+    (H + 1, K + 1): the input step that reached the held state, then the one
+    that reached each previous state, and ``held`` = [inputs (K + 1), number
+    of previous states]. ``settings`` = [max_step, min_step, det J_design,
+    singular ratio, max iterations, tolerance^2]. Returns -1 when every target
+    is reached, else the position in ``order`` of the one that locks up (the
+    held state is then the last one reached) and 1 / 0 for no assembly / a
+    singular or sign-flipped Jacobian."""
     max_step, min_step, det0, singular = settings[0], settings[1], settings[2], settings[3]
     max_iterations, tolerance2 = int(settings[4]), settings[5]
     n_keep = history.shape[0]
+    n_inputs = targets.shape[1]
     candidate = np.empty_like(q)
     new_tangent = np.empty_like(tangent)
     scratch = np.empty(SCRATCH)
-    step = np.empty(2)
+    step = np.empty(n_inputs)
+    start = np.empty(n_inputs)
+    target = np.empty(n_inputs)
     for position in range(order.shape[0]):
         i = order[position]
-        travel, rack = targets[i, 0], targets[i, 1]
-        start_travel, start_rack = held[0], held[1]
-        total = max(abs(travel - start_travel), abs(rack - start_rack))
+        total = 0.0
+        for c in range(n_inputs):
+            start[c] = held[c]
+            total = max(total, abs(targets[i, c] - start[c]))
         n_steps = max(1, int(math.ceil(total / max_step)))
         # fractions still to reach, the next one last (halving pushes a nearer one)
         pending = np.empty(n_steps + 64)
@@ -533,18 +563,20 @@ def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local
         res2 = 0.0
         while top > 0:
             f = pending[top - 1]
-            target_travel = start_travel + f * (travel - start_travel)
-            target_rack = start_rack + f * (rack - start_rack)
-            step[0], step[1] = target_travel - held[0], target_rack - held[1]
-            _predict(kind, iq, iv, q, tangent, step, history, reaches, int(held[2]), min_step,
-                     candidate)
+            longest = 0.0
+            for c in range(n_inputs):
+                target[c] = start[c] + f * (targets[i, c] - start[c])
+                step[c] = target[c] - held[c]
+                longest = max(longest, abs(step[c]))
+            _predict(kind, iq, iv, q, tangent, step, history, reaches, int(held[n_inputs]),
+                     min_step, candidate)
             status, its, res, det = converge(
                 kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
-                upright, wheel_center, wc_z0, rack_iq, rack_iv, candidate, target_travel,
-                target_rack, max_iterations, tolerance2, rotation, translation, jac, system,
+                driver_body, driver_local, driver_z0, rack_iq, rack_iv, candidate, target,
+                max_iterations, tolerance2, rotation, translation, jac, system,
                 minus_r, new_tangent, work, scratch)
             if status != OK or not det / det0 > singular:
-                if max(abs(step[0]), abs(step[1])) < min_step or top >= pending.shape[0]:
+                if longest < min_step or top >= pending.shape[0]:
                     return position, 1 if status == DIVERGED else 0
                 pending[top] = 0.5 * (done + f)
                 top += 1
@@ -555,10 +587,11 @@ def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local
             history[0] = q
             reaches[1] = reaches[0]
             reaches[0] = step
-            held[2] = min(held[2] + 1.0, n_keep)
+            held[n_inputs] = min(held[n_inputs] + 1.0, n_keep)
             q[:] = candidate
             tangent[:] = new_tangent
-            held[0], held[1] = target_travel, target_rack
+            for c in range(n_inputs):
+                held[c] = target[c]
             iterations, res2 = its, res
             done = f
             top -= 1

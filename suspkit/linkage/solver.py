@@ -47,6 +47,44 @@ _DEPENDENT = 1e-10            # singular values below this fraction of the large
 _NULL_SHARE = 1e-6            # a null vector's entries below this share of its largest: zero
 
 
+def kernel_structure(topology: Topology, linkage: PinocchioLinkage
+                     ) -> tuple[tuple, tuple, dict[str, int]]:
+    """The kernel's view of a Pinocchio model (:mod:`suspkit.linkage.kernel`):
+    the joint arrays (kind, parent, q index, v index, freedoms; joints in model
+    order, ids 1..J), the loop closures' two bodies, and body name -> kernel
+    index (-1 the chassis)."""
+    model, joints, loops = linkage.model, topology.joints, topology.loops
+    index = {spec.body: k for k, spec in enumerate(joints)} | {CHASSIS: -1}
+    ids = [linkage.joint_id[spec.body] for spec in joints]
+    if ids != list(range(1, len(joints) + 1)):
+        raise RuntimeError("joint ids out of topology order")
+    as_int = lambda values: np.array(values, dtype=np.int64)  # noqa: E731
+    structure = (
+        as_int([kernel.KINDS[spec.kind] for spec in joints]),
+        as_int([index[spec.parent] for spec in joints]),
+        as_int([model.idx_qs[j] for j in ids]), as_int([model.idx_vs[j] for j in ids]),
+        as_int([model.nvs[j] for j in ids]))
+    loop_bodies = (as_int([index[lp.body_a] for lp in loops]),
+                   as_int([index[lp.body_b] for lp in loops]))
+    return structure, loop_bodies, index
+
+
+def kernel_geometry(topology: Topology, linkage: PinocchioLinkage, loop_bodies: tuple
+                    ) -> tuple:
+    """The kernel's geometry arrays of a topology at its design (mm): each joint's
+    offset from its parent's frame, its axes (J, 2, 3), the loop bodies and the
+    loop points in each body's joint frame."""
+    origin, joints, loops = linkage.origin_mm, topology.joints, topology.loops
+    axes = np.zeros((len(joints), 2, 3))
+    for k, spec in enumerate(joints):
+        if spec.axes:
+            axes[k, :len(spec.axes)] = spec.axes
+    return (np.array([spec.origin_mm - origin[spec.parent] for spec in joints]), axes,
+            *loop_bodies,
+            np.array([lp.position_mm - origin[lp.body_a] for lp in loops]).reshape(-1, 3),
+            np.array([lp.position_mm - origin[lp.body_b] for lp in loops]).reshape(-1, 3))
+
+
 class Linkage:
     """One corner solved as a closed loop: the Pinocchio model of its
     topology, solved by Newton on the loop-closure system with the compiled
@@ -82,26 +120,13 @@ class Linkage:
             raise SuspkitInputError(
                 f"linkage has {self.nv} joint freedoms but {n_rows} equations "
                 f"(internal topology error for type {corner.type})", source=corner.source)
-        # the kernel's view of the model: joints in model order (ids 1..J), index -1
-        # for the chassis; the geometry arrays follow in _set_design
-        joints, loops = self.topology.joints, self.topology.loops
-        index = {spec.body: k for k, spec in enumerate(joints)} | {CHASSIS: -1}
-        ids = [self.pin.joint_id[spec.body] for spec in joints]
-        if ids != list(range(1, len(joints) + 1)):
-            raise RuntimeError("joint ids out of topology order")
+        self._structure, self._loop_bodies, index = kernel_structure(self.topology, self.pin)
         as_int = lambda values: np.array(values, dtype=np.int64)  # noqa: E731
-        self._structure = (
-            as_int([kernel.KINDS[spec.kind] for spec in joints]),
-            as_int([index[spec.parent] for spec in joints]),
-            as_int([model.idx_qs[j] for j in ids]), as_int([model.idx_vs[j] for j in ids]),
-            as_int([model.nvs[j] for j in ids]))
-        self._loop_bodies = (as_int([index[lp.body_a] for lp in loops]),
-                             as_int([index[lp.body_b] for lp in loops]))
-        self._upright = index[self.topology.wheel_body]
+        self._drivers = as_int([index[self.topology.wheel_body]])   # one travel driver
         self._racks = (-1 if self._rack_q is None else self._rack_q,
                        -1 if self._rack_v is None else self._rack_v)
         self._body_rows = as_int([index[body] for body in self.bodies])
-        n_joints = len(joints)
+        n_joints = len(self.topology.joints)
         self._rotation = np.zeros((n_joints, 3, 3))
         self._translation = np.zeros((n_joints, 3))
         self._jac = np.zeros((6, self.nv))
@@ -121,18 +146,10 @@ class Linkage:
         """The geometry-dependent state of ``self.corner``: the kernel's
         geometry arrays, det J_design (checked) and the design continuation."""
         corner, origin = self.corner, self.pin.origin_mm
-        joints, loops = self.topology.joints, self.topology.loops
-        axes = np.zeros((len(joints), 2, 3))
-        for k, spec in enumerate(joints):
-            if spec.axes:
-                axes[k, :len(spec.axes)] = spec.axes
         geometry = (
-            np.array([spec.origin_mm - origin[spec.parent] for spec in joints]), axes,
-            *self._loop_bodies,
-            np.array([lp.position_mm - origin[lp.body_a] for lp in loops]).reshape(-1, 3),
-            np.array([lp.position_mm - origin[lp.body_b] for lp in loops]).reshape(-1, 3),
-            self._upright, corner.wheel_center_mm - origin[self.topology.wheel_body],
-            float(corner.wheel_center_mm[2]), *self._racks)
+            *kernel_geometry(self.topology, self.pin, self._loop_bodies),
+            self._drivers, (corner.wheel_center_mm - origin[self.topology.wheel_body])[None],
+            np.array([corner.wheel_center_mm[2]]), *self._racks)
         self._kernel = (*self._structure, *geometry)
         self.layout: PointLayout = point_layout(self, getattr(self, "layout", None))
         tangent = self._check_design_assembles()
@@ -209,8 +226,8 @@ class Linkage:
         kernel ``code`` (default :func:`backend.kernel`); return the squared
         residual norm (mm^2)."""
         return (code or backend.kernel()).evaluate(
-            *self._kernel, q, travel_mm, rack_mm, self._rotation, self._translation, self._jac,
-            self._A, self._minus_r, self._scratch)
+            *self._kernel, q, np.array([travel_mm, rack_mm]), self._rotation, self._translation,
+            self._jac, self._A, self._minus_r, self._scratch)
 
     def _raise_lockup(self, held: tuple[float, float], requested: tuple[float, float],
                       diverged: bool) -> None:
