@@ -32,7 +32,7 @@ FAST_MODULES = {
     "test_hardpoints", "test_heavy_tire", "test_kernel", "test_kinematics_seed002",
     "test_plausibility", "test_validation", "test_vehicle", "test_cli_commands",
     "test_packaging", "test_solver", "test_axle", "test_templates", "test_conformance",
-    "test_reference_natural", "test_axle_reference",
+    "test_reference_natural", "test_axle_reference", "test_axle_main",
 }
 
 

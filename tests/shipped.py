@@ -18,3 +18,49 @@ def corner_files() -> list[Path]:
         if "type" in data and isinstance(data.get("points"), dict):
             found.append(path)
     return found
+
+
+AXLES = HARDPOINTS / "axles"
+
+
+def axle_files() -> list[Path]:
+    """Every axle file shipped in hardpoints/axles/ (``kind = "axle"``), sorted."""
+    return [p for p in sorted(AXLES.glob("*.toml")) if read_toml(p).get("kind") == "axle"]
+
+
+def axle_data(stem: str) -> dict:
+    """The parsed table of the shipped axle file ``stem`` (a fresh copy to edit)."""
+    return read_toml(AXLES / f"{stem}.toml")
+
+
+def a_arm_axle() -> dict:
+    """The pickup's lower links with an A-arm above the axle, its apex on the
+    axle's center plane."""
+    raw = axle_data("pickup_rear_4link")
+    raw["type"] = "a_arm"
+    del raw["left"]["upper_link_body"], raw["left"]["upper_link_axle"]
+    raw["left"]["a_arm_body"] = [480.0, 420.0, 560.0]
+    raw["center"] = {"a_arm_apex": [-30.0, 0.0, 540.0]}
+    return raw
+
+
+def parallel_4link_axle() -> dict:
+    """The pickup with parallel upper links and a Panhard rod."""
+    raw = axle_data("pickup_rear_4link")
+    raw["type"] = "parallel_4link"
+    raw["left"]["upper_link_body"] = [560.0, 520.0, 560.0]
+    raw["left"]["upper_link_axle"] = [-40.0, 520.0, 520.0]
+    raw["center"] = {"panhard_rod_body": [-120.0, -600.0, 430.0],
+                     "panhard_rod_axle": [-120.0, 600.0, 430.0]}
+    return raw
+
+
+def axle_variants() -> dict[str, dict]:
+    """Axle tables of the types no shipped file has (an A-arm, a parallel 4-link,
+    a De Dion tube, the Watt pivot on the body), built from shipped files."""
+    de_dion = axle_data("heavy_truck_rear_panhard")
+    de_dion["type"] = "de_dion"
+    watt_body = axle_data("watt_sedan_rear")
+    watt_body["watt"]["pivot_on"] = "body"
+    return {"a_arm": a_arm_axle(), "parallel_4link": parallel_4link_axle(), "de_dion": de_dion,
+            "watt_pivot_on_body": watt_body}

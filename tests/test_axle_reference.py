@@ -26,6 +26,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from shipped import a_arm_axle, parallel_4link_axle
+from shipped import axle_data as data
 
 from suspkit.axle_file import axle_from_dict, is_axle_file, load_axle
 from suspkit.errors import SuspkitInputError
@@ -48,8 +50,6 @@ TOL_MM = 1e-9
 STATES = ([0.0, 40.0, -40.0, 60.0, -30.0], [0.0, -40.0, 40.0, 60.0, 50.0])
 
 
-def data(name: str) -> dict:
-    return tomllib.loads((HARDPOINTS / f"{name}.toml").read_text())
 
 
 def roll_twists(axle):
@@ -181,13 +181,7 @@ def test_triangulated_4link_roll_axis_through_the_upper_apex_and_lower_crossing(
 
 
 def test_parallel_4link_equivalent_and_bind():
-    raw = data("pickup_rear_4link")
-    raw["type"] = "parallel_4link"
-    raw["left"]["upper_link_body"] = [560.0, 520.0, 560.0]
-    raw["left"]["upper_link_axle"] = [-40.0, 520.0, 520.0]
-    raw["center"] = {"panhard_rod_body": [-120.0, -600.0, 430.0],
-                     "panhard_rod_axle": [-120.0, 600.0, 430.0]}
-    axle = axle_from_dict(raw)
+    axle = axle_from_dict(parallel_4link_axle())
     model, X, (omega, v0), _ = next(roll_twists(axle))
     assert front_view_center(omega, v0, -120.0)[1] == pytest.approx(430.0, abs=TOL_MM)
     motion = axle_motion(axle, [30.0, -30.0, 30.0], [-30.0, 30.0, 30.0])
@@ -379,17 +373,6 @@ def test_twist_beam_bump_is_the_rigid_turn_about_the_bushing_line():
             assert (p - p0) @ axis == pytest.approx(0.0, abs=1e-9)
             r0, r = p0 - b - ((p0 - b) @ axis) * axis, p - b - ((p - b) @ axis) * axis
             assert np.linalg.norm(r) == pytest.approx(np.linalg.norm(r0), abs=1e-9)
-
-
-def a_arm_axle() -> dict:
-    """The pickup's lower links with an A-arm above the axle, its apex on the
-    axle's center plane."""
-    raw = data("pickup_rear_4link")
-    raw["type"] = "a_arm"
-    del raw["left"]["upper_link_body"], raw["left"]["upper_link_axle"]
-    raw["left"]["a_arm_body"] = [480.0, 420.0, 560.0]
-    raw["center"] = {"a_arm_apex": [-30.0, 0.0, 540.0]}
-    return raw
 
 
 def test_a_arm_roll_axis_through_the_apex_and_lower_crossing():
