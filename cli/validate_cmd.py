@@ -12,6 +12,7 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
+from suspkit.axle_file import AXLE_TYPES, axle_from_dict, is_axle_file
 from suspkit.cli.strict import report as report_warnings
 from suspkit.cli.strict import strict_option
 from suspkit.fields import field
@@ -34,12 +35,21 @@ def register(app: typer.Typer) -> None:
 
 
 def validate(file: Path = typer.Argument(..., metavar="FILE",
-                                        help="Hardpoint (corner) or vehicle TOML file."),
+                                        help="Hardpoint (corner), axle or vehicle TOML file."),
              strict: bool = strict_option()) -> None:
-    """Check a hardpoint or vehicle file and print a summary."""
+    """Check a hardpoint, axle or vehicle file and print a summary."""
     data = read_toml(file)
     console = Console()
-    if data.get("model") == TRUCK_MODEL:          # seed 004's truck: its own file layout
+    if is_axle_file(data):                        # a dependent axle (docs/axles.md)
+        from suspkit.linkage import backend
+        from suspkit.linkage.dependent import DependentAxle, axle_roll_values
+
+        axle = axle_from_dict(data, source=str(file))
+        backend.expect_states(1)                  # one design state: no compile
+        DependentAxle(axle)                       # the load-time lock / free check
+        for table in axle_tables(axle, axle_roll_values(axle)):
+            console.print(table)
+    elif data.get("model") == TRUCK_MODEL:        # seed 004's truck: its own file layout
         from suspkit.hydropneumatic.truck import truck_from_dict  # loads numba
 
         console.print(truck_table(truck_from_dict(data, source=str(file))))
@@ -67,6 +77,33 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
         console.print(points_table(corner))
         console.print(design_table(design))
     console.print(f"[green]ok[/green]: {file}", highlight=False)
+
+
+# AxleRollValues fields shown, in order (labels, units and digits: suspkit.fields)
+AXLE_ROWS = ("roll_center_height_mm", "roll_steer_deg_per_deg", "roll_camber_deg_per_deg",
+             "spring_motion_ratio", "track_mm")
+
+
+def axle_tables(axle, values) -> tuple[Table, Table]:
+    """An axle file's type, links and wheels; its solved design values
+    (:class:`suspkit.linkage.dependent.AxleRollValues`)."""
+    about = Table(title=escape(axle.name), show_header=False)
+    about.add_column("key", style="bold")
+    about.add_column("value")
+    for key, value in (
+            ("file", axle.source), ("type", f"{axle.type}: {AXLE_TYPES[axle.type].about}"),
+            ("links", ", ".join(link.name for link in axle.links) or "-"),
+            ("wheel center (left) [mm]", _xyz(axle.wheel_center_left_mm)),
+            ("wheel radius / width [mm]",
+             f"{axle.wheel_radius_mm:.2f} / {axle.wheel_width_mm:.1f}")):
+        about.add_row(escape(key), escape(value))
+    solved = Table(title="design point (solved axle)")
+    for column in ("quantity", "value", "unit"):
+        solved.add_column(column, justify="right" if column == "value" else "left")
+    for key in AXLE_ROWS:
+        value, spec = getattr(values, key), field(key)
+        solved.add_row(escape(spec.caption), f"{value:.{spec.digits}f}", spec.unit or "-")
+    return about, solved
 
 
 def truck_table(truck) -> Table:

@@ -58,3 +58,38 @@ def test_a_vehicle_without_inertias_validates_with_a_note(capsys, tmp_path):
     assert "`suspkit simulate` needs them" in flat
     assert "simulate` needs" not in run_cli(capsys, "validate",
                                            ROOT / "hardpoints" / "ecoprt.toml").stdout
+
+
+def test_axle_files_validate_with_their_solved_roll_values(capsys):
+    """An axle file: type, links and the main path's design values; a type not
+    solved yet (the leaf spring) and a free axle are one line, exit 2."""
+    from shipped import axle_files
+
+    from suspkit.axle_file import load_axle
+    from suspkit.linkage.dependent import axle_roll_values
+
+    for path in axle_files():
+        result = run_cli(capsys, "validate", path)
+        if load_axle(path).type == "leaf_spring":
+            assert result.code == 2 and result.stdout == ""
+            assert result.stderr.count("\n") == 1 and "not solved yet" in result.stderr
+            continue
+        assert result.code == 0, result.output
+        values = axle_roll_values(load_axle(path))
+        rc_line = next(line for line in result.stdout.splitlines()
+                       if "roll-center height" in line)
+        assert f"{values.roll_center_height_mm:.2f}" in rc_line
+        steer_line = next(line for line in result.stdout.splitlines() if "roll steer" in line)
+        assert f"{values.roll_steer_deg_per_deg:.4f}" in steer_line
+        assert load_axle(path).type in result.stdout
+
+
+def test_a_free_axle_fails_validate_in_one_line(capsys, tmp_path):
+    text = (ROOT / "hardpoints" / "axles" / "heavy_truck_rear_panhard.toml").read_text()
+    bad = tmp_path / "free.toml"
+    bad.write_text(text.replace("panhard_rod_body = [-150.0, -600.0, 560.0]",
+                                "panhard_rod_body = [750.0, 600.0, 520.0]"))
+    result = run_cli(capsys, "validate", bad)
+    assert result.code == 2 and result.stdout == ""
+    assert result.stderr == (f"error: {bad}: type: the axle is free to move laterally with "
+                             "both wheel heights held (the links do not locate it)\n")

@@ -405,8 +405,10 @@ def point_velocity(twists, b, point, out):
 
 
 def _length(v):
-    """Euclidean length of an input step (K + 1,); math.hypot pairwise, so for
-    two inputs it is math.hypot(v[0], v[1]) exactly."""
+    """Euclidean length of an input step (K + 1,) by math.hypot (pairwise
+    beyond two inputs)."""
+    if v.shape[0] == 2:
+        return math.hypot(v[0], v[1])
     s = 0.0
     for i in range(v.shape[0]):
         s = math.hypot(s, v[i])
