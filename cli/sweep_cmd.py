@@ -17,6 +17,7 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
 from suspkit import report
+from suspkit.axle_file import is_axle_file
 from suspkit.cli.options import DEFAULT_BUMP, DEFAULT_STEPS, parse_number, parse_range, parse_steps
 from suspkit.cli.strict import report as report_warnings
 from suspkit.cli.strict import strict_option
@@ -166,9 +167,13 @@ def _range_text(table: SweepTable, quantity: report.Quantity, digits: int = 3) -
     return f"{values.min():+.{digits}f}..{values.max():+.{digits}f}"
 
 
-def summary_lines(tables: list[SweepTable]) -> list[str]:
-    """Per sweep, one line: states, input range, camber / toe / roll-center height
-    ranges (both wheels where two-sided) and the worst closure residual."""
+CORNER_SUMMARY = ((report.CAMBER, 3), (report.TOE, 3), (report.RC_HEIGHT, 1))
+
+
+def summary_lines(tables: list[SweepTable], quantities=CORNER_SUMMARY) -> list[str]:
+    """Per sweep, one line: states, input range, the ranges of ``quantities``
+    ((field, digits): a corner's camber / toe / roll-center height; both wheels
+    where two-sided) and the worst closure residual."""
     lines = []
     for table in tables:
         inputs = [report.SWEEP_AXES[table.name]]
@@ -178,7 +183,7 @@ def summary_lines(tables: list[SweepTable]) -> list[str]:
         words += [f"{q.label} {table[q.column].min():+g}..{table[q.column].max():+g} {q.unit}"
                   for q in inputs]
         words += [f"{q.label} {_range_text(table, q, digits)} {q.unit}"
-                  for q, digits in ((report.CAMBER, 3), (report.TOE, 3), (report.RC_HEIGHT, 1))]
+                  for q, digits in quantities]
         if "closure_residual_mm" in table:
             words.append(f"closure <= {np.max(table['closure_residual_mm']):.1e} mm")
         lines.append("  ".join(words))
@@ -187,11 +192,24 @@ def summary_lines(tables: list[SweepTable]) -> list[str]:
 
 def write_outputs(corner: Corner, tables: list[SweepTable], out: Path,
                   formats: list[str]) -> list[Path]:
-    """Write each table in the requested formats, and report.html, into the folder
-    ``out`` (a run's staging folder, :class:`suspkit.files.OutputFolder`); returns
-    the files."""
+    """Write each table of a corner's sweeps in the requested formats, and
+    report.html, into the folder ``out`` (a run's staging folder,
+    :class:`suspkit.files.OutputFolder`); returns the files."""
     from suspkit.sweep import design_point
 
+    meta = {"file": corner.source, "corner": corner.name, "type": corner.type,
+            "frame": "ISO 8855 (x forward, y left, z up), body fixed; left corner",
+            "units": "mm, deg"}
+    return write_report(tables, out, formats, title=f"{corner.name}: suspension kinematics",
+                        meta=meta, summary=lambda: report.design_summary(design_point(corner),
+                                                                         tables))
+
+
+def write_report(tables: list[SweepTable], out: Path, formats: list[str], *, title: str,
+                 meta: dict, summary, groups=report.PANEL_GROUPS) -> list[Path]:
+    """Write each table in the requested formats (CSV, JSON, PNG with the panel
+    ``groups``) and report.html (``title``, ``meta``, the summary rows
+    ``summary()`` returns) into ``out``; returns the files."""
     written: list[Path] = []
     figures = []
     data_writers = {"csv": SweepTable.write_csv, "json": SweepTable.write_json}
@@ -201,19 +219,15 @@ def write_outputs(corner: Corner, tables: list[SweepTable], out: Path,
                 write(table, out / f"{table.name}.{suffix}")
                 written.append(out / f"{table.name}.{suffix}")
         if "png" in formats or "html" in formats:
-            png = report.sweep_png(table)
+            png = report.sweep_png(table, groups)
             figures.append((table, png))
             if "png" in formats:
                 (out / f"{table.name}.png").write_bytes(png)
                 written.append(out / f"{table.name}.png")
     if "html" in formats:
-        summary = report.design_summary(design_point(corner), tables)
         links = [p.name for p in written if p.suffix in (".csv", ".json")]
-        meta = {"file": corner.source, "corner": corner.name, "type": corner.type,
-                "frame": "ISO 8855 (x forward, y left, z up), body fixed; left corner",
-                "units": "mm, deg"}
-        page = report.report_html(title=f"{corner.name}: suspension kinematics", meta=meta,
-                                  summary=summary, figures=figures, links=links)
+        page = report.report_html(title=title, meta=meta, summary=summary(), figures=figures,
+                                  links=links)
         (out / "report.html").write_text(page, encoding="utf-8")
         written.append(out / "report.html")
     return written
@@ -221,7 +235,8 @@ def write_outputs(corner: Corner, tables: list[SweepTable], out: Path,
 
 def sweep(
     file: Path = typer.Argument(..., metavar="FILE",
-                                help="Hardpoint (corner) TOML file, or a vehicle file."),
+                                help="Hardpoint (corner) TOML file, an axle file or a "
+                                     "vehicle file."),
     bump: str | None = typer.Option(None, "--bump", metavar="MIN:MAX",
                                     help="Bump sweep, wheel travel in mm (default -50:50)."),
     roll: str | None = typer.Option(None, "--roll", metavar="MIN:MAX",
@@ -248,8 +263,22 @@ def sweep(
                                           help="Cap on the states of all sweeps "
                                                f"(default {MAX_STATES})."),
 ) -> None:
-    """Run kinematic sweeps of a corner and write tables, plots and report.html."""
+    """Run kinematic sweeps of a corner or an axle file and write tables, plots
+    and report.html."""
     cap = parse_cap(max_states, MAX_STATES, "--max-states")
+    if is_axle_file(read_toml(file)):
+        given = {"--steer": steer is not None, "--grid": grid, "--travel": travel is not None,
+                 "--wheelbase": wheelbase is not None, "--axle": axle != "front"}
+        if any(given.values()):
+            option = next(k for k, v in given.items() if v)
+            raise SuspkitInputError("an axle file takes --bump and --roll sweeps only (no "
+                                    "shipped axle type is steered)", source=str(file),
+                                    key=option)
+        requests = plan_sweeps(bump=bump, roll=roll, steer=None, steps=steps, travel=None,
+                               wheelbase=None, grid=False, default_wheelbase_mm=None,
+                               max_states=cap)
+        sweep_axle(file, requests, parse_formats(formats), out, force)
+        return
     corner, wheelbase_mm = load_sweep_corner(file, axle)
     requests = plan_sweeps(bump=bump, roll=roll, steer=steer, steps=steps, travel=travel,
                            wheelbase=wheelbase, grid=grid, default_wheelbase_mm=wheelbase_mm,
@@ -267,6 +296,51 @@ def sweep(
         written = write_outputs(corner, tables, stage, chosen)
     print(f"{corner.name} ({corner.type}, {file})")
     for line in summary_lines(tables):
+        print(line)
+    print("wrote:")
+    for path in written:
+        print(f"  {folder.path / path.name}")
+
+
+def sweep_axle(file: Path, requests: list[SweepRequest], formats: list[str], out: Path | None,
+               force: bool) -> None:
+    """The bump / roll sweeps of an axle file (suspkit.axle_sweep), written as a
+    corner's are; the summary table holds the solved design values."""
+    from suspkit.axle_file import AXLE_TYPES, axle_from_dict
+    from suspkit.axle_sweep import axle_bump_sweep, axle_roll_sweep
+    from suspkit.fields import field
+    from suspkit.linkage import backend
+    from suspkit.linkage.dependent import DependentAxle, axle_roll_values
+
+    axle_file = axle_from_dict(read_toml(file), source=str(file))
+    DependentAxle(axle_file)          # the load-time lock / free check, before any output
+    backend.expect_states(sum(r.states for r in requests))
+    run = {"bump": axle_bump_sweep, "roll": axle_roll_sweep}
+    folder = OutputFolder(out or Path("out") / file.stem, run="sweep", force=force)
+
+    def summary() -> list[report.SummaryRow]:
+        values = axle_roll_values(axle_file)
+        rows = []
+        for key in ("roll_center_height_mm", "roll_steer_deg_per_deg",
+                    "roll_camber_deg_per_deg", "spring_motion_ratio", "track_mm"):
+            spec = field(key)
+            rows.append(report.SummaryRow(spec.label, f"{getattr(values, key):.{spec.digits}f}",
+                                          spec.unit or "-", spec.note))
+        return rows
+
+    with folder as stage:
+        tables = [run[r.kind](axle_file, r.values) for r in requests]
+        meta = {"file": str(file), "axle": axle_file.name,
+                "type": f"{axle_file.type}: {AXLE_TYPES[axle_file.type].about}",
+                "frame": "ISO 8855 (x forward, y left, z up), body fixed; both wheels",
+                "units": "mm, deg"}
+        written = write_report(tables, stage, formats, title=f"{axle_file.name}: axle "
+                               "kinematics", meta=meta, summary=summary,
+                               groups=report.AXLE_PANEL_GROUPS)
+    print(f"{axle_file.name} ({axle_file.type}, {file})")
+    quantities = ((report.RC_HEIGHT, 1), (field("roll_steer_deg_per_deg"), 4),
+                  (field("lateral_shift_mm"), 3), (report.CAMBER, 3))
+    for line in summary_lines(tables, quantities):
         print(line)
     print("wrote:")
     for path in written:

@@ -190,5 +190,16 @@ for _args in (
      "seed 002 eq 3.5; 100 = true Ackermann"),
     ("roll_deg", "body roll", "deg", "ISO: + = left side up"),
     ("rack_mm", "rack displacement", "mm", "+ = toward +y (left)"),
+    # a dependent axle's sweep columns (suspkit.axle_sweep; docs/axles.md)
+    ("lateral_shift_mm", "axle lateral shift", "mm", "+ = left", "wheel centers' midpoint y", 3),
+    ("axle_yaw_deg", "axle yaw", "deg", "+ = nose left", "relative to the body", 4),
+    ("axle_pitch_deg", "axle pitch", "deg", "+ = about +y", "pinion angle change", 4),
+    ("axle_roll_deg", "axle roll", "deg", "+ = left side up", "relative to the body", 4),
+    ("wheel_center_x_change_mm", "wheel-center x change", "mm", "+ = forward", "", 3),
+    ("side_ic_x_mm", "side-view IC x", "mm", "+ = forward",
+     "equal travel (anti-squat / anti-lift geometry)", 1),
+    ("side_ic_z_mm", "side-view IC z", "mm", "+ = up", "equal travel", 1),
+    ("upper_bind_mm", "upper-link bind", "mm", "+ = longer",
+     "real upper link's length change taken by its bushings", 3),
 ):
     register(*_args)

@@ -58,6 +58,17 @@ PANEL_GROUPS: tuple[tuple[str, tuple[Field, ...]], ...] = (
     ("Steering", (ROAD_WHEEL, ACKERMANN, ACKERMANN_MEAN)),
 )
 
+AXLE_PANEL_GROUPS: tuple[tuple[str, tuple[Field, ...]], ...] = (
+    ("Roll center, roll steer and roll camber",
+     (RC_HEIGHT, RC_LATERAL, field("roll_steer_deg_per_deg"), field("roll_camber_deg_per_deg"))),
+    ("Axle position", (field("lateral_shift_mm"), field("axle_yaw_deg"), field("axle_pitch_deg"),
+                       field("axle_roll_deg"))),
+    ("Wheels", (CAMBER, field("wheel_center_x_change_mm"), SPRING_MR, DAMPER_MR)),
+    ("Side view and bind", (field("side_ic_x_mm"), field("side_ic_z_mm"), FVSA,
+                            field("upper_bind_mm"))),
+)
+"""The panels of a dependent axle's sweep (suspkit.axle_sweep), as PANEL_GROUPS a corner's."""
+
 SWEEP_AXES = {
     "bump": replace(TRAVEL, sign="+ = bump, both wheels"),
     "roll": field("roll_deg"),
@@ -121,16 +132,17 @@ def _panel_quantities(table: SweepTable, quantities: Sequence[Field], x: Field):
     return out
 
 
-def sweep_figure(table: SweepTable) -> Figure:
+def sweep_figure(table: SweepTable, groups: Sequence = PANEL_GROUPS) -> Figure:
     """One figure for one sweep: a row (sub-figure) per metric group present in
     the table, one axes per quantity. Two-sided sweeps (roll, steer) draw the
     left and right wheels; a grid draws the left wheel, one curve per rack
     value (at most MAX_GRID_CURVES). One legend for the figure. A quantity with
     no finite value (an instant center at infinity throughout) keeps its panel
-    with a note."""
+    with a note. ``groups``: (title, quantities) rows (a dependent axle's:
+    AXLE_PANEL_GROUPS)."""
 
     x = _x_axis(table)
-    groups = [(title, found) for title, quantities in PANEL_GROUPS
+    groups = [(title, found) for title, quantities in groups
               if (found := _panel_quantities(table, quantities, x))]
     if not groups:
         raise ValueError(f"sweep table {table.name!r} has no plottable metric columns")
@@ -306,9 +318,9 @@ def figure_png(fig: Figure) -> bytes:
     return buffer.getvalue()
 
 
-def sweep_png(table: SweepTable) -> bytes:
-    """The sweep's figure as PNG bytes."""
-    return figure_png(sweep_figure(table))
+def sweep_png(table: SweepTable, groups: Sequence = PANEL_GROUPS) -> bytes:
+    """The sweep's figure as PNG bytes (``groups``: :func:`sweep_figure`)."""
+    return figure_png(sweep_figure(table, groups))
 
 
 # -- design-point summary ----------------------------------------------------

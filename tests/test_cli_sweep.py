@@ -148,3 +148,90 @@ def test_vehicle_file_sweeps_an_axle_corner_with_the_vehicle_wheelbase(capsys, t
     wrong = run_cli(capsys, "sweep", vehicle, "--axle=middle")
     assert wrong.code == 2 and wrong.stderr == "error: --axle: expected front or rear, " \
                                                "got 'middle'\n"
+
+
+# -- axle files (a dependent axle: suspkit.axle_sweep on the main path) ----------------------
+def _csv_columns(path: Path) -> dict[str, np.ndarray]:
+    with path.open() as fh:
+        rows = list(csv.reader(fh))
+    return {name: np.array([float(r[k]) if r[k] else np.nan for r in rows[1:]])
+            for k, name in enumerate(rows[0])}
+
+
+def test_axle_file_bump_and_roll_sweeps(capsys, tmp_path):
+    """Every column registered; the bump table's values are the reference's
+    (lateral shift, pitch, camber, spring MR) and the design roll-center height
+    the one vehicle models take; the roll sweep's roll is the requested one."""
+    from shipped import AXLES
+
+    from suspkit import fields
+    from suspkit.axle_file import load_axle
+    from suspkit.linkage.dependent import axle_roll_values
+    from suspkit.reference_axle import axle_motion
+
+    path = AXLES / "watt_sedan_rear.toml"
+    result = run_cli(capsys, "sweep", path, "--out", tmp_path, "--bump=-80:80", "--roll=-3:3",
+                     "--steps=9")
+    assert result.code == 0, result.output
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name != MANIFEST) == [
+        "bump.csv", "bump.json", "bump.png", "report.html", "roll.csv", "roll.json",
+        "roll.png"]
+    assert re.search(r"^bump +9 states +wheel travel -80\.\.\+80 mm +roll-center height",
+                     result.stdout, re.M)
+    bump, roll = _csv_columns(tmp_path / "bump.csv"), _csv_columns(tmp_path / "roll.csv")
+    sided = ("_left", "_right")
+    for name in [*bump, *roll]:
+        base = name.removesuffix("_left").removesuffix("_right") if name.endswith(sided) \
+            else name
+        assert base in fields.REGISTRY or base == "closure_residual_mm", name
+    axle = load_axle(path)
+    travel = np.linspace(-80.0, 80.0, 9)
+    reference = axle_motion(axle, travel, travel)
+    np.testing.assert_allclose(bump["travel_mm"], travel, rtol=0, atol=0)
+    for column, field_name in (("lateral_shift_mm", "lateral_shift_mm"),
+                               ("axle_pitch_deg", "axle_pitch_deg"),
+                               ("camber_deg_left", "camber_left_deg"),
+                               ("spring_motion_ratio_right", "spring_mr_right")):
+        np.testing.assert_allclose(bump[column], getattr(reference, field_name), rtol=0,
+                                   atol=1e-6, err_msg=column)
+    assert bump["roll_center_height_mm"][4] == pytest.approx(
+        axle_roll_values(axle).roll_center_height_mm, abs=1e-9)
+    assert np.max(bump["closure_residual_mm"]) < 1e-9
+    np.testing.assert_allclose(roll["roll_deg"], np.linspace(-3.0, 3.0, 9), rtol=0, atol=1e-9)
+    np.testing.assert_allclose(roll["travel_mm_left"], -roll["travel_mm_right"], atol=1e-12)
+    assert np.all(np.sign(roll["travel_mm_left"][roll["roll_deg"] != 0])
+                  == -np.sign(roll["roll_deg"][roll["roll_deg"] != 0]))   # left up: left rebound
+    page = (tmp_path / "report.html").read_text()
+    height = f"{axle_roll_values(axle).roll_center_height_mm:.2f}"
+    assert f'<td>roll-center height</td><td class="num">{height}</td>' in page
+    assert "data:image/png;base64," in page
+
+
+@pytest.mark.parametrize(("args", "words"), [
+    (("--steer=-10:10",), "--steer: an axle file takes --bump and --roll sweeps only"),
+    (("--grid",), "--grid: an axle file takes --bump and --roll sweeps only"),
+])
+def test_axle_file_refuses_corner_options_in_one_line(capsys, tmp_path, args, words):
+    from shipped import AXLES
+
+    path = AXLES / "pickup_rear_4link.toml"
+    result = run_cli(capsys, "sweep", path, "--out", tmp_path / "out", *args)
+    assert result.code == 2 and result.stdout == ""
+    assert result.stderr == f"error: {path}: {words} (no shipped axle type is steered)\n"
+    assert not (tmp_path / "out").exists()
+
+
+def test_an_unsolved_or_free_axle_fails_sweep_in_one_line(capsys, tmp_path):
+    from shipped import AXLES
+
+    result = run_cli(capsys, "sweep", AXLES / "heavy_truck_front_leaf.toml", "--out",
+                     tmp_path / "leaf")
+    assert result.code == 2 and "not solved yet" in result.stderr
+    assert result.stderr.count("\n") == 1 and not (tmp_path / "leaf").exists()
+    bad = tmp_path / "free.toml"
+    bad.write_text((AXLES / "heavy_truck_rear_panhard.toml").read_text().replace(
+        "panhard_rod_body = [-150.0, -600.0, 560.0]", "panhard_rod_body = [750.0, 600.0, 520.0]"))
+    result = run_cli(capsys, "sweep", bad, "--out", tmp_path / "free")
+    assert result.code == 2 and result.stdout == ""
+    assert "the axle is free to move laterally" in result.stderr
+    assert result.stderr.count("\n") == 1 and not (tmp_path / "free").exists()

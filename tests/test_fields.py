@@ -25,13 +25,19 @@ def test_every_shown_field_is_registered_with_its_suffix_unit(section):
 
 
 def test_the_views_name_only_registered_fields():
-    from suspkit.cli.validate_cmd import DESIGN_ROWS
-    from suspkit.report import DESIGN_POINT_ROWS, PANEL_GROUPS, STATIC_QUANTITIES
+    from suspkit.cli.validate_cmd import AXLE_ROWS, DESIGN_ROWS
+    from suspkit.report import (
+        AXLE_PANEL_GROUPS,
+        DESIGN_POINT_ROWS,
+        PANEL_GROUPS,
+        STATIC_QUANTITIES,
+    )
     from suspkit.web.app import PLOT_COLUMNS, READOUT_ROWS
 
-    names = [*DESIGN_ROWS, *DESIGN_POINT_ROWS, *PLOT_COLUMNS, *(k for k, _ in READOUT_ROWS),
-             *(q.name for q in STATIC_QUANTITIES),
-             *(q.name for _, group in PANEL_GROUPS for q in group)]
+    names = [*DESIGN_ROWS, *AXLE_ROWS, *DESIGN_POINT_ROWS, *PLOT_COLUMNS,
+             *(k for k, _ in READOUT_ROWS), *(q.name for q in STATIC_QUANTITIES),
+             *(q.name for groups in (PANEL_GROUPS, AXLE_PANEL_GROUPS) for _, group in groups
+               for q in group)]
     assert [n for n in names if n not in fields.REGISTRY] == []
 
 
