@@ -208,7 +208,11 @@ def evaluate(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
     row = 3 * n_loops
     n_drivers = driver_body.shape[0]
     for d in range(n_drivers):
-        _point(driver_body[d], driver_local[d], rotation, translation, xa)
+        b = driver_body[d]
+        for r in range(3):          # the driver point (no array view: the hot loop)
+            xa[r] = (translation[b, r] + rotation[b, r, 0] * driver_local[d, 0]
+                     + rotation[b, r, 1] * driver_local[d, 1]
+                     + rotation[b, r, 2] * driver_local[d, 2])
         minus_r[row + d] = driver_z0[d] + inputs[d] - xa[2]
         _add_point_rows(driver_body[d], xa, 1.0, parent, iv, nvj, jac, system, row + d, 1)
     if rack_iq >= 0:
@@ -297,7 +301,7 @@ def lu_solve_in_place(lu, piv, b):
 def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
              driver_body, driver_local, driver_z0, rack_iq, rack_iv, q, inputs,
              max_iterations, tolerance2, rotation, translation, jac, system, minus_r,
-             tangent, work, scratch):
+             tangent, work, scratch, piv, step, q_next):
     """Newton from the predicted q (overwritten with the converged one) to
     ``inputs`` (the K driver travels and the rack, :func:`evaluate`), then the
     exact tangent dq/d(inputs) (nv, K + 1; the rack column zero without a rack
@@ -306,11 +310,9 @@ def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
     not falling), SINGULAR (det J == 0 at the converged state; the caller
     compares det J with the design's). Buffers: placements, joint Jacobian,
     system Jacobian and residual of the last evaluation; ``work`` (nv, >= nv),
-    ``scratch`` (SCRATCH,)."""
+    ``scratch`` (SCRATCH,), ``piv`` (nv,) int, ``step`` (nv, 1), ``q_next`` (nq,)
+    (the caller's, so that a state allocates nothing)."""
     nv = minus_r.shape[0]
-    piv = np.empty(nv, dtype=np.int64)
-    step = np.empty((nv, 1))
-    q_next = np.empty_like(q)
     args = (kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
             driver_body, driver_local, driver_z0, rack_iq, rack_iv)
     res = evaluate(*args, q, inputs, rotation, translation, jac, system, minus_r, scratch)
@@ -415,15 +417,17 @@ def _length(v):
     return s
 
 
-def _collinear(a, b):
-    """Two input steps point the same way (within about 2.5 deg)."""
-    dot = 0.0
-    for i in range(a.shape[0]):
-        dot += a[i] * b[i]
-    return dot > 0.999 * _length(a) * _length(b)
+def _row_length(a, i):
+    """:func:`_length` of row i of ``a`` (no array view: the hot loop)."""
+    if a.shape[1] == 2:
+        return math.hypot(a[i, 0], a[i, 1])
+    s = 0.0
+    for c in range(a.shape[1]):
+        s = math.hypot(s, a[i, c])
+    return s
 
 
-def predictor_weights(step, reaches, n_reaches, min_step, weights):
+def predictor_weights(step, reaches, n_reaches, min_step, weights, sigmas):
     """Weights of the predictor q(h) = w_0 q + sum_i w_i q_i + w_last h dq/dsigma
     for an input step (K + 1,) of length h from the held state q, the previous
     states q_i (newest first) reached by the input steps ``reaches`` (the held
@@ -431,8 +435,8 @@ def predictor_weights(step, reaches, n_reaches, min_step, weights):
     states at comparable spacings this is the polynomial in configuration
     coordinates through them with the held state's exact tangent (cubic or
     quartic: error O(h^4) or O(h^5)). Returns the number m of previous states
-    used (weights[:m + 2] filled), 0 when fewer than two qualify (the caller
-    then takes the tangent step alone).
+    used (weights[:m + 2] filled; ``sigmas`` (>= n,) scratch), 0 when fewer than
+    two qualify (the caller then takes the tangent step alone).
 
     With sigma_i < 0 the previous states' positions along the step,
     q(sigma) = q + sigma dq/dsigma + sigma^2 r(sigma), r interpolating
@@ -442,19 +446,23 @@ def predictor_weights(step, reaches, n_reaches, min_step, weights):
     h = _length(step)
     if h == 0.0:
         return 0
-    sigmas = np.empty(n_reaches)
     m = 0
-    sigma, last, previous = 0.0, step, -1.0
+    sigma, previous = 0.0, -1.0
     for i in range(n_reaches):
-        n = _length(reaches[i])
-        # only trusted across comparable spacings on one straight line
+        n = _row_length(reaches, i)
+        # only trusted across comparable spacings on one straight line (the
+        # step before this one pointing the same way, within about 2.5 deg)
         comparable = h < 4.0 * n if previous < 0.0 else 0.25 * n < previous < 4.0 * n
-        if not (n > min_step and comparable and _collinear(last, reaches[i])):
+        dot = 0.0
+        for c in range(step.shape[0]):
+            dot += (step[c] if i == 0 else reaches[i - 1, c]) * reaches[i, c]
+        collinear = dot > 0.999 * (h if i == 0 else previous) * n
+        if not (n > min_step and comparable and collinear):
             break
         sigma -= n
         sigmas[m] = sigma
         m += 1
-        last, previous = reaches[i], n
+        previous = n
     if m < 2:
         return 0
     weights[0] = 1.0
@@ -472,20 +480,20 @@ def predictor_weights(step, reaches, n_reaches, min_step, weights):
     return m
 
 
-def _predict(kind, iq, iv, q, tangent, step, history, reaches, n_history, min_step, out):
+def _predict(kind, iq, iv, q, tangent, step, history, reaches, n_history, min_step, out,
+             delta, weights, sigmas):
     """Predicted configuration for an input step from the held (q, tangent):
-    :func:`predictor_weights` of the held history, or the tangent step alone."""
+    :func:`predictor_weights` of the held history, or the tangent step alone.
+    ``delta`` (nv,), ``weights`` (H + 2,), ``sigmas`` (H,): the caller's scratch."""
     nv, n_inputs = tangent.shape
-    delta = np.empty(nv)
     for r in range(nv):
         s = 0.0
         for c in range(n_inputs):
             s += tangent[r, c] * step[c]
         delta[r] = s
-    weights = np.empty(n_history + 2)
     used = 0
     if n_history >= 2:
-        used = predictor_weights(step, reaches, n_history, min_step, weights)
+        used = predictor_weights(step, reaches, n_history, min_step, weights, sigmas)
     if used == 0:
         integrate(kind, iq, iv, q, delta, out)
         return
@@ -548,6 +556,14 @@ def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local
     step = np.empty(n_inputs)
     start = np.empty(n_inputs)
     target = np.empty(n_inputs)
+    nv = tangent.shape[0]        # per-state scratch, allocated once a walk
+    piv = np.empty(nv, dtype=np.int64)
+    newton_step = np.empty((nv, 1))
+    q_next = np.empty_like(q)
+    delta = np.empty(nv)
+    weights = np.empty(n_keep + 2)
+    sigmas = np.empty(n_keep)
+    pending = np.empty(64)
     for position in range(order.shape[0]):
         i = order[position]
         total = 0.0
@@ -556,7 +572,9 @@ def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local
             total = max(total, abs(targets[i, c] - start[c]))
         n_steps = max(1, int(math.ceil(total / max_step)))
         # fractions still to reach, the next one last (halving pushes a nearer one)
-        pending = np.empty(n_steps + 64)
+        limit = n_steps + 64           # at most 64 halvings pending
+        if pending.shape[0] < limit:
+            pending = np.empty(limit)
         for k in range(n_steps):
             pending[k] = (n_steps - k) / n_steps
         top = n_steps
@@ -571,14 +589,14 @@ def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local
                 step[c] = target[c] - held[c]
                 longest = max(longest, abs(step[c]))
             _predict(kind, iq, iv, q, tangent, step, history, reaches, int(held[n_inputs]),
-                     min_step, candidate)
+                     min_step, candidate, delta, weights, sigmas)
             status, its, res, det = converge(
                 kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
                 driver_body, driver_local, driver_z0, rack_iq, rack_iv, candidate, target,
                 max_iterations, tolerance2, rotation, translation, jac, system,
-                minus_r, new_tangent, work, scratch)
+                minus_r, new_tangent, work, scratch, piv, newton_step, q_next)
             if status != OK or not det / det0 > singular:
-                if longest < min_step or top >= pending.shape[0]:
+                if longest < min_step or top >= limit:
                     return position, 1 if status == DIVERGED else 0
                 pending[top] = 0.5 * (done + f)
                 top += 1
