@@ -5,6 +5,8 @@ such test by being there."""
 
 from pathlib import Path
 
+import numpy as np
+
 from suspkit.hardpoints import read_toml
 
 HARDPOINTS = Path(__file__).resolve().parent.parent / "hardpoints"
@@ -64,3 +66,57 @@ def axle_variants() -> dict[str, dict]:
     watt_body["watt"]["pivot_on"] = "body"
     return {"a_arm": a_arm_axle(), "parallel_4link": parallel_4link_axle(), "de_dion": de_dion,
             "watt_pivot_on_body": watt_body}
+
+
+def _rod_along_the_links() -> dict:
+    raw = axle_data("heavy_truck_rear_panhard")
+    raw["center"]["panhard_rod_body"] = [750.0, 600.0, 520.0]     # along x: no lateral hold
+    return raw
+
+
+def _parallel_triangulated_links() -> dict:
+    raw = axle_data("pickup_rear_4link")
+    raw["left"]["lower_link_body"] = [600.0, 520.0, 330.0]
+    raw["left"]["upper_link_axle"] = [-40.0, 500.0, 520.0]
+    return raw
+
+
+def _vertical_lower_links() -> dict:
+    raw = axle_data("heavy_truck_rear_panhard")
+    raw["left"]["lower_link_body"] = [0.0, 600.0, 900.0]
+    return raw
+
+
+def _upper_link_on_a_lower_link_line() -> dict:
+    raw = axle_data("heavy_truck_rear_panhard")
+    body, end = (np.array(raw["left"][k]) for k in ("lower_link_body", "lower_link_axle"))
+    raw["center"]["upper_link_axle"] = list(end + 0.25 * (body - end))
+    raw["center"]["upper_link_body"] = list(end + 0.75 * (body - end))
+    return raw
+
+
+BAD_AXLES = {
+    "rod_along_the_links": (_rod_along_the_links, "the axle is free to move laterally"),
+    "parallel_triangulated_links": (_parallel_triangulated_links,
+                                    "the axle is free to move laterally"),
+    "vertical_lower_links": (_vertical_lower_links, "the axle is free to"),
+    "upper_link_on_a_lower_link_line": (_upper_link_on_a_lower_link_line,
+                                        "the links lock the axle twice: the upper_link repeats"),
+}
+"""Axle tables whose links leave the axle free or lock it, and the words each
+solver's load-time check must say (the reference's and the main path's)."""
+
+
+def load_error(check, raw: dict, source: str = "axle.toml") -> str:
+    """The one-line error ``check(axle)`` raises for the axle table ``raw``
+    (a solver's load-time check), checked to name the file first."""
+    import pytest
+
+    from suspkit.axle_file import axle_from_dict
+    from suspkit.errors import SuspkitInputError
+
+    with pytest.raises(SuspkitInputError) as err:
+        check(axle_from_dict(raw, source=source))
+    text = str(err.value)
+    assert "\n" not in text and text.startswith(f"{source}: ")
+    return text

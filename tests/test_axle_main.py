@@ -25,7 +25,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 from scipy.optimize import fsolve
-from shipped import axle_data, axle_files, axle_variants
+from shipped import BAD_AXLES, axle_data, axle_files, axle_variants, load_error
 
 from suspkit.axle_file import axle_from_dict, load_axle
 from suspkit.errors import SuspkitInputError
@@ -290,35 +290,15 @@ def test_twist_beam_roll_from_the_bushing_to_shear_center_axis():
 
 # -- bad input -----------------------------------------------------------------------------
 def error(raw, source="axle.toml") -> str:
-    with pytest.raises(SuspkitInputError) as err:
-        DependentAxle(axle_from_dict(raw, source=source))
-    text = str(err.value)
-    assert "\n" not in text and text.startswith(f"{source}: type: ")
+    text = load_error(DependentAxle, raw, source)
+    assert text.startswith(f"{source}: type: ")
     return text
 
 
-def test_a_rod_along_the_links_leaves_the_axle_free_laterally():
-    raw = axle_data("heavy_truck_rear_panhard")
-    raw["center"]["panhard_rod_body"] = [750.0, 600.0, 520.0]
-    assert "the axle is free to move laterally" in error(raw)
-    raw = axle_data("pickup_rear_4link")
-    raw["left"]["lower_link_body"] = [600.0, 520.0, 330.0]
-    raw["left"]["upper_link_axle"] = [-40.0, 500.0, 520.0]
-    assert "the axle is free to move laterally" in error(raw)
-
-
-def test_vertical_lower_links_leave_the_axle_free():
-    raw = axle_data("heavy_truck_rear_panhard")
-    raw["left"]["lower_link_body"] = [0.0, 600.0, 900.0]
-    assert "the axle is free to" in error(raw)
-
-
-def test_an_upper_link_on_a_lower_link_line_locks_the_axle():
-    raw = axle_data("heavy_truck_rear_panhard")
-    body, end = (np.array(raw["left"][k]) for k in ("lower_link_body", "lower_link_axle"))
-    raw["center"]["upper_link_axle"] = list(end + 0.25 * (body - end))
-    raw["center"]["upper_link_body"] = list(end + 0.75 * (body - end))
-    assert "the links lock the axle twice: the upper_link repeats" in error(raw)
+@pytest.mark.parametrize("case", sorted(BAD_AXLES))
+def test_a_free_or_locked_axle_is_named_at_load(case):
+    build, words = BAD_AXLES[case]
+    assert words in error(build())
 
 
 def test_leaf_spring_is_refused_in_one_line():

@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from shipped import a_arm_axle, parallel_4link_axle
+from shipped import BAD_AXLES, a_arm_axle, load_error, parallel_4link_axle
 from shipped import axle_data as data
 
 from suspkit.axle_file import axle_from_dict, is_axle_file, load_axle
@@ -214,38 +214,13 @@ def test_heavy_values_of_the_seed_003_truck_axle():
 
 # -- bad input: one line naming the file and the problem -----------------------------------
 def error(raw, source="axle.toml") -> str:
-    with pytest.raises(SuspkitInputError) as err:
-        check_mobility(axle_from_dict(raw, source=source))
-    text = str(err.value)
-    assert "\n" not in text and text.startswith(f"{source}: ")
-    return text
+    return load_error(check_mobility, raw, source)
 
 
-def test_panhard_rod_along_the_links_leaves_the_axle_free_laterally():
-    raw = data("heavy_truck_rear_panhard")
-    raw["center"]["panhard_rod_body"] = [750.0, 600.0, 520.0]     # along x: no lateral hold
-    assert "the axle is free to move laterally" in error(raw)
-
-
-def test_parallel_links_leave_a_triangulated_axle_free_laterally():
-    raw = data("pickup_rear_4link")
-    raw["left"]["lower_link_body"] = [600.0, 520.0, 330.0]
-    raw["left"]["upper_link_axle"] = [-40.0, 500.0, 520.0]
-    assert "the axle is free to move laterally" in error(raw)
-
-
-def test_vertical_lower_links_leave_the_axle_free_fore_and_aft():
-    raw = data("heavy_truck_rear_panhard")
-    raw["left"]["lower_link_body"] = [0.0, 600.0, 900.0]
-    assert "the axle is free to" in error(raw)
-
-
-def test_an_upper_link_on_a_lower_link_line_locks_the_axle():
-    raw = data("heavy_truck_rear_panhard")
-    body, end = (np.array(raw["left"][k]) for k in ("lower_link_body", "lower_link_axle"))
-    raw["center"]["upper_link_axle"] = list(end + 0.25 * (body - end))
-    raw["center"]["upper_link_body"] = list(end + 0.75 * (body - end))
-    assert "the links lock the axle twice: the upper_link repeats" in error(raw)
+@pytest.mark.parametrize("case", sorted(BAD_AXLES))
+def test_a_free_or_locked_axle_is_named(case):
+    build, words = BAD_AXLES[case]
+    assert words in error(build())
 
 
 def test_load_checked_axle_fails_at_load_time(tmp_path):
