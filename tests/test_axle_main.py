@@ -346,3 +346,19 @@ def test_kernel_system_equals_pinocchio_with_two_drivers(case):
                 jid = pl.joint_id[d.template.turned]
                 want[-1] = q[model.idx_qs[jid]] - inputs[2]
             np.testing.assert_allclose(-minus_r, want, atol=1e-10)
+
+
+def test_interpreted_and_compiled_axle_paths_agree(monkeypatch):
+    """The same walk run both ways: every reported quantity and point within 1e-9."""
+    axle = axle_of("watt_sedan_rear")
+    motions = {}
+    for mode in ("interpreted", "compiled"):
+        monkeypatch.setenv("SUSPKIT_KERNEL", mode)
+        motions[mode] = DependentAxle(axle).solve(LEFT, RIGHT)
+    a, b = motions["interpreted"], motions["compiled"]
+    for name in REFERENCE_FIELDS + ["roll_camber_deg_per_deg", "fvsa_mm"]:
+        np.testing.assert_allclose(getattr(a, name), getattr(b, name), rtol=FAR_RTOL, atol=1e-9,
+                                   err_msg=name)
+    for point in a.points_mm:
+        np.testing.assert_allclose(a.points_mm[point], b.points_mm[point], rtol=0, atol=1e-9,
+                                   err_msg=point)
