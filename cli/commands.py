@@ -9,9 +9,10 @@ of the command function's docstring (``tests/test_cli_commands.py`` checks it).
 from __future__ import annotations
 
 COMMANDS: dict[str, tuple[str, str]] = {
-    "validate": ("validate_cmd", "Check a hardpoint or vehicle file and print a summary."),
+    "validate": ("validate_cmd", "Check a hardpoint, axle or vehicle file and print a summary."),
     "sweep": ("sweep_cmd",
-              "Run kinematic sweeps of a corner and write tables, plots and report.html."),
+              "Run kinematic sweeps of a corner or an axle file and write tables, plots and "
+              "report.html."),
     "design": ("design_cmd",
                "Ride, roll, load transfer, rollover and understeer of a vehicle file."),
     "simulate": ("simulate_cmd", "Simulate a manoeuvre with the vehicle file's model."),

@@ -401,10 +401,9 @@ class DependentAxle:
         w_bump = twist(template.axle_body, "bump")
         track = wc["left"][:, 1] - wc["right"][:, 1]
         for i in range(n):
-            yaw, pitch, roll = _zyx(axle_rot[i])
-            out["axle_yaw_deg"][i], out["axle_pitch_deg"][i] = math.degrees(yaw), \
-                math.degrees(pitch)
-            out["axle_roll_deg"][i] = math.degrees(roll)
+            for key, angle in zip(("axle_yaw_deg", "axle_pitch_deg", "axle_roll_deg"),
+                                  _zyx(axle_rot[i]), strict=True):
+                out[key][i] = math.degrees(angle)
             rot_l, rot_r = placement(wheel_l)[0][i], placement(wheel_r)[0][i]
             out["camber_left_deg"][i] = axle.static_camber_deg - math.degrees(_zyx(rot_l)[2])
             out["camber_right_deg"][i] = axle.static_camber_deg + math.degrees(_zyx(rot_r)[2])
