@@ -362,3 +362,17 @@ def test_interpreted_and_compiled_axle_paths_agree(monkeypatch):
     for point in a.points_mm:
         np.testing.assert_allclose(a.points_mm[point], b.points_mm[point], rtol=0, atol=1e-9,
                                    err_msg=point)
+
+
+def test_a_state_out_of_reach_is_a_one_line_lockup():
+    """Past full stretch of a link the walk stops at the last state it reached and
+    names it (one line, the file first)."""
+    from suspkit.errors import LinkageLockupError
+
+    axle = axle_of("watt_sedan_rear")
+    with pytest.raises(LinkageLockupError) as err:
+        DependentAxle(axle).solve([0.0, -300.0], [0.0, -300.0])
+    text = str(err.value)
+    assert "\n" not in text and text.startswith(f"{axle.source}: axle locks up at travel left ")
+    assert "(requested -300.00 / -300.00 mm)" in text
+    assert -300.0 < err.value.travel_mm < -80.0       # it got past the sweeps' range
