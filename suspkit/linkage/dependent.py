@@ -200,9 +200,11 @@ class DependentAxle:
         if self.template.turned is not None:
             jid = self.pin.joint_id[self.template.turned]
             self._turn_q, self._turn_v = int(model.idx_qs[jid]), int(model.idx_vs[jid])
+        # each wheel center in its body's frame, and its design z (kernel.evaluate)
         drivers = (np.array([self._index[b] for b in wheels], dtype=np.int64),
-                   np.array([c - origin[b] for c, b in zip(centers, wheels, strict=True)]),
-                   np.array([c[2] for c in centers]), self._turn_q, self._turn_v)
+                   np.array([[*(c - origin[b]), c[2]] for c, b in zip(centers, wheels,
+                                                                    strict=True)]),
+                   self._turn_q, self._turn_v)
         self._kernel = (*structure, *kernel_geometry(self.topology, self.pin, loop_bodies),
                         *drivers)
         self._n_loop_rows = 3 * len(self.topology.loops)

@@ -180,19 +180,20 @@ def _add_point_rows(body, x, sign, parent, iv, nvj, jac, out, row0, rows):
 
 
 def evaluate(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
-             driver_body, driver_local, driver_z0, rack_iq, rack_iv, q, inputs,
+             driver_body, driver_local, rack_iq, rack_iv, q, inputs,
              rotation, translation, jac, system, minus_r, scratch):
     """Fill the square system's Jacobian ``system`` and minus its residual
     ``minus_r`` at q; return |r|^2. Rows: the loop points (of body a minus
-    body b), then one row per driver d (the z of the point ``driver_local[d]``
-    of body ``driver_body[d]`` minus its design z ``driver_z0[d]`` minus
-    ``inputs[d]``: a corner's wheel-center travel, an axle's left and right
-    ones), then (``rack_iq >= 0``) the rack row (that joint coordinate minus
-    the last input). ``inputs`` (K + 1,): the K driver travels (mm) and the
+    body b), then one row per driver d (the z of the point
+    ``driver_local[d, :3]`` of the moving body ``driver_body[d]``, in its joint
+    frame, minus its design z ``driver_local[d, 3]`` minus ``inputs[d]``: a
+    corner's wheel-center travel, an axle's left and right ones), then
+    (``rack_iq >= 0``) the rack row (that joint coordinate minus the last
+    input). ``inputs`` (K + 1,): the K driver travels (mm) and the
     rack (mm; ignored without a rack row). Leaves the placements and the joint
     Jacobian of q in their buffers."""
     forward(kind, parent, iq, offset, axes, q, rotation, translation, scratch)
-    jac[:] = 0.0
+    # (no zeroing of jac: joint_jacobian writes every column of every joint)
     joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac, scratch)
     system[:] = 0.0
     xa = scratch[36:39]
@@ -213,7 +214,7 @@ def evaluate(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
             xa[r] = (translation[b, r] + rotation[b, r, 0] * driver_local[d, 0]
                      + rotation[b, r, 1] * driver_local[d, 1]
                      + rotation[b, r, 2] * driver_local[d, 2])
-        minus_r[row + d] = driver_z0[d] + inputs[d] - xa[2]
+        minus_r[row + d] = driver_local[d, 3] + inputs[d] - xa[2]
         _add_point_rows(driver_body[d], xa, 1.0, parent, iv, nvj, jac, system, row + d, 1)
     if rack_iq >= 0:
         minus_r[row + n_drivers] = inputs[n_drivers] - q[rack_iq]
@@ -299,7 +300,7 @@ def lu_solve_in_place(lu, piv, b):
 
 
 def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
-             driver_body, driver_local, driver_z0, rack_iq, rack_iv, q, inputs,
+             driver_body, driver_local, rack_iq, rack_iv, q, inputs,
              max_iterations, tolerance2, rotation, translation, jac, system, minus_r,
              tangent, work, scratch, piv, step, q_next):
     """Newton from the predicted q (overwritten with the converged one) to
@@ -314,7 +315,7 @@ def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
     (the caller's, so that a state allocates nothing)."""
     nv = minus_r.shape[0]
     args = (kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
-            driver_body, driver_local, driver_z0, rack_iq, rack_iv)
+            driver_body, driver_local, rack_iq, rack_iv)
     res = evaluate(*args, q, inputs, rotation, translation, jac, system, minus_r, scratch)
     iterations = -1
     for it in range(max_iterations):
@@ -524,7 +525,7 @@ def _predict(kind, iq, iv, q, tangent, step, history, reaches, n_history, min_st
 
 
 def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
-         driver_body, driver_local, driver_z0, rack_iq, rack_iv,
+         driver_body, driver_local, rack_iq, rack_iv,
          q, tangent, history, reaches, held, targets, order, settings, rows,
          q_out, tangent_out, jac_out, rotation_out, translation_out, residual_out,
          iterations_out, rotation, translation, jac, system, minus_r, work):
@@ -592,7 +593,7 @@ def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local
                      min_step, candidate, delta, weights, sigmas)
             status, its, res, det = converge(
                 kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
-                driver_body, driver_local, driver_z0, rack_iq, rack_iv, candidate, target,
+                driver_body, driver_local, rack_iq, rack_iv, candidate, target,
                 max_iterations, tolerance2, rotation, translation, jac, system,
                 minus_r, new_tangent, work, scratch, piv, newton_step, q_next)
             if status != OK or not det / det0 > singular:

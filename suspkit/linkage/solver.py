@@ -148,8 +148,9 @@ class Linkage:
         corner, origin = self.corner, self.pin.origin_mm
         geometry = (
             *kernel_geometry(self.topology, self.pin, self._loop_bodies),
-            self._drivers, (corner.wheel_center_mm - origin[self.topology.wheel_body])[None],
-            np.array([corner.wheel_center_mm[2]]), *self._racks)
+            self._drivers,    # the wheel center in its body's frame, and its design z
+            np.array([[*(corner.wheel_center_mm - origin[self.topology.wheel_body]),
+                       corner.wheel_center_mm[2]]]), *self._racks)
         self._kernel = (*self._structure, *geometry)
         self.layout: PointLayout = point_layout(self, getattr(self, "layout", None))
         tangent = self._check_design_assembles()
