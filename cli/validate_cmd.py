@@ -164,7 +164,11 @@ def vehicle_tables(vehicle, kinematics: dict) -> tuple[Table, Table]:
         table.add_row(label, *values, unit)
 
     row("corner file", [Path(a.corner.source).name if a.corner else "-" for a in axles], "")
-    row("type", [a.corner.type if a.corner else "-" for a in axles], "")
+    if any(a.axle_file is not None for a in axles):
+        row("axle file", [Path(a.axle_file.source).name if a.axle_file else "-" for a in axles],
+            "")
+    row("type", [a.corner.type if a.corner else a.axle_file.type if a.axle_file else "-"
+                 for a in axles], "")
     row("unsprung mass per wheel", [f"{mass.unsprung_front_kg:.1f}",
                                     f"{mass.unsprung_rear_kg:.1f}"], "kg")
     row("spring rate (at spring)", [_opt(a.spring_rate_N_per_m, 0) for a in axles], "N/m")

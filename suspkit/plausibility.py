@@ -162,8 +162,10 @@ def _within(a: float, b: float, tolerance: tuple[float, float]) -> tuple[bool, f
 
 def check_vehicle_corners(*, source: str, wheelbase_mm: float,
                           corners: dict[str, Corner | None],
-                          tire_radius_mm: dict[str, float]) -> None:
-    """Cross-check a vehicle file against its corner files (module doc): errors name
+                          tire_radius_mm: dict[str, float],
+                          axle_files: dict | None = None) -> None:
+    """Cross-check a vehicle file against its corner files and axle files (module doc;
+    ``axle_files``: :class:`suspkit.axle_file.AxleFile` or None by axle): errors name
     the vehicle file's key and both values."""
 
     def fail(key: str, message: str):
@@ -173,13 +175,15 @@ def check_vehicle_corners(*, source: str, wheelbase_mm: float,
     if front is not None and not front.steered:
         fail("front.corner", f"{front.source} is not steered (steered = false): the front "
              "corner must be (the rear corner given as the front?)")
-    for axle, corner in corners.items():
+    for axle in corners:
+        corner = corners[axle] or (axle_files or {}).get(axle)
         if corner is None:
             continue
         ok, allowed = _within(tire_radius_mm[axle], corner.wheel_radius_mm,
                               TIRE_RADIUS_TOLERANCE)
         if not ok:
-            fail(f"{axle}.tire.radius_mm", f"{tire_radius_mm[axle]:g} mm, but the corner "
+            what = "corner" if corners[axle] is not None else "axle file"
+            fail(f"{axle}.tire.radius_mm", f"{tire_radius_mm[axle]:g} mm, but the {what} "
                  f"{corner.source} has wheel.radius = {corner.wheel_radius_mm:g} mm "
                  f"(more than {allowed:g} mm apart)")
     if front is None or rear is None:

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from suspkit.axle_file import AxleFile, is_axle_file
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import PLAUSIBLE_RADIUS_MM, Corner, load_corner, read_toml
 from suspkit.plausibility import check_vehicle_corners
@@ -52,7 +53,11 @@ _MASS_KEYS = {"total_kg", "sprung_kg", "cg_height_mm", "sprung_cg_height_mm",
 # travel stops (docs/dynamics.md; absent: the 14-DOF model's documented defaults)
 STOP_KEYS = ("bump_stop_travel_mm", "droop_stop_travel_mm", "bump_stop_rate_N_per_m",
              "droop_stop_rate_N_per_m")
-_AXLE_KEYS = {"corner", "spring_rate_N_per_m", "wheel_rate_N_per_m", "damping_N_s_per_m",
+# the kinematic keys an axle file gives (suspkit.linkage.dependent.AxleRollValues): beside
+# ``axle = "..."`` they are an error (damper_motion_ratio is not among them: the file's)
+AXLE_FILE_KEYS = ("track_mm", "roll_center_height_mm", "motion_ratio",
+                  "roll_camber_deg_per_deg", "roll_steer_deg_per_deg")
+_AXLE_KEYS = {"corner", "axle", "spring_rate_N_per_m", "wheel_rate_N_per_m", "damping_N_s_per_m",
               "wheel_damping_N_s_per_m", "brake_share", "drive_share", "arb", "tire",
               "compliance_steer_deg_per_kN", "compliance_steer_deg_per_kNm", *KINEMATIC_KEYS,
               *STOP_KEYS}
@@ -180,7 +185,9 @@ class AntiRollBar:
 class Axle:
     """One axle's springs, dampers, bar, tire and split shares. Spring and
     damper values are per wheel; exactly one of ``spring_rate_N_per_m`` (at the
-    spring) and ``wheel_rate_N_per_m`` is set, likewise for damping."""
+    spring) and ``wheel_rate_N_per_m`` is set, likewise for damping. ``corner``: the
+    corner file of an independent axle; ``axle_file``: the axle file of a dependent one
+    (at most one of the two; with neither the file gives the kinematic values)."""
 
     name: str
     corner: Corner | None
@@ -198,10 +205,12 @@ class Axle:
     #                                                     per kN of Fy (None: not given)
     compliance_steer_deg_per_kNm: float | None = None  # ... per kN m of Mz (ISO, + = left)
     source: str = "<vehicle>"
+    axle_file: AxleFile | None = None   # ``axle = "..."``: a dependent axle (docs/axles.md)
 
     def overrides_with_defaults(self) -> dict[str, float]:
         """The file's kinematic overrides (file units); without a corner file
-        the damper acts where the spring does."""
+        the damper acts where the spring does (with an axle file: at the spring's
+        motion ratio the axle file gives, unless the file sets damper_motion_ratio)."""
         overrides = dict(self.overrides)
         if self.corner is None and "motion_ratio" in overrides:
             overrides.setdefault("damper_motion_ratio", overrides["motion_ratio"])
@@ -348,13 +357,17 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
     wheelbase_m = reader.positive(data, "wheelbase_mm", "") * 1e-3
     axle_tables = {axle: reader.table(data, axle, "") for axle in AXLES}
     corners = {axle: _corner(axle_tables[axle], axle, reader, base_dir) for axle in AXLES}
+    axle_files = {axle: _axle_file(axle_tables[axle], axle, reader, base_dir) for axle in AXLES}
     suspension = read_suspension(reader, data)
-    tires = {axle: _tire(axle_tables[axle], axle, reader, corners[axle]) for axle in AXLES}
+    tires = {axle: _tire(axle_tables[axle], axle, reader, corners[axle] or axle_files[axle])
+             for axle in AXLES}
     check_vehicle_corners(source=source, wheelbase_mm=wheelbase_m * 1e3, corners=corners,
-                          tire_radius_mm={a: tires[a].radius_m * 1e3 for a in AXLES})
+                          tire_radius_mm={a: tires[a].radius_m * 1e3 for a in AXLES},
+                          axle_files=axle_files)
     mass = _mass(reader.table(data, "mass", ""), wheelbase_m, tires, reader)
     axles = {axle: _axle(axle_tables[axle], axle, corners[axle], tires[axle], reader,
-                         struts=suspension is not None) for axle in AXLES}
+                         struts=suspension is not None, axle_file=axle_files[axle])
+             for axle in AXLES}
     for share in ("brake_share", "drive_share"):
         total = getattr(axles["front"], share) + getattr(axles["rear"], share)
         given = any(share in axle_tables[a] for a in AXLES)
@@ -378,8 +391,11 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
     )
 
 
-def _corner(table: dict, axle: str, reader: Reader, base_dir: Path | None) -> Corner | None:
-    ref = reader.string(table, "corner", axle)
+def _named_file(table: dict, key: str, axle: str, reader: Reader, base_dir: Path | None,
+                what: str) -> tuple[Path, dict] | None:
+    """The file ``[axle].key`` names (relative to the vehicle file) and its parsed
+    TOML; None when the key is absent; a one-line error when it cannot be read."""
+    ref = reader.string(table, key, axle)
     if ref is None:
         return None
     path = Path(ref)
@@ -389,16 +405,55 @@ def _corner(table: dict, axle: str, reader: Reader, base_dir: Path | None) -> Co
     try:
         found = path.is_file()
     except (OSError, ValueError) as err:        # a name too long, a NUL byte
-        reader.fail(f"{axle}.corner", f"corner file {shown} cannot be read "
+        reader.fail(f"{axle}.{key}", f"{what} {shown} cannot be read "
                     f"({getattr(err, 'strerror', None) or err})")
     if not found:
-        reader.fail(f"{axle}.corner", f"corner file {shown} not found")
+        reader.fail(f"{axle}.{key}", f"{what} {shown} not found")
+    return path, read_toml(path)
+
+
+def _corner(table: dict, axle: str, reader: Reader, base_dir: Path | None) -> Corner | None:
+    named = _named_file(table, "corner", axle, reader, base_dir, "corner file")
+    if named is None:
+        return None
+    path, data = named
+    if is_axle_file(data):
+        reader.fail(f"{axle}.corner", f"{path} is an axle file (kind = \"axle\"), not a "
+                    f"corner file: name it with axle = \"{table['corner']}\"")
     return load_corner(path)
 
 
-def _tire(axle_table: dict, axle: str, reader: Reader, corner: Corner | None) -> Tire:
+def _axle_file(table: dict, axle: str, reader: Reader, base_dir: Path | None
+               ) -> AxleFile | None:
+    """The axle file ``[axle] axle = "..."`` names, read and checked (its links must
+    locate the axle: :func:`suspkit.reference_axle.load_checked_axle`); errors in
+    it name it. With it the axle takes the kinematic keys of :data:`AXLE_FILE_KEYS`
+    from it: a corner file or any of those keys beside it is an error."""
+    named = _named_file(table, "axle", axle, reader, base_dir, "axle file")
+    if named is None:
+        return None
+    path, data = named
+    if "corner" in table:
+        reader.fail(f"{axle}.axle", "give corner (an independent corner) or axle (a "
+                    "dependent axle), not both")
+    if not is_axle_file(data):
+        what = "a corner file" if "points" in data else "not an axle file"
+        reader.fail(f"{axle}.axle", f"{path} is {what} (an axle file has kind = \"axle\", "
+                    f"docs/axles.md)" + (f": name it with corner = \"{table['axle']}\""
+                                         if "points" in data else ""))
+    for key in AXLE_FILE_KEYS:
+        if key in table:
+            reader.fail(f"{axle}.{key}", f"given beside axle = \"{table['axle']}\", which "
+                        f"gives it: leave one out")
+    from suspkit.reference_axle import load_checked_axle  # scipy: only for an axle file
+
+    return load_checked_axle(path)
+
+
+def _tire(axle_table: dict, axle: str, reader: Reader, corner: Corner | AxleFile | None
+          ) -> Tire:
     """The axle's tire; its radius within PLAUSIBLE_RADIUS_MM, or, with a corner
-    file, checked against the corner's by :func:`check_vehicle_corners`."""
+    or axle file, checked against its wheel's by :func:`check_vehicle_corners`."""
     prefix = f"{axle}.tire"
     table = reader.table(axle_table, "tire", axle)
     reader.keys(table, _TIRE_KEYS, prefix)
@@ -474,7 +529,7 @@ def _mass(table: dict, wheelbase_m: float, tires: dict[str, Tire],
 
 
 def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Reader, *,
-          struts: bool = False) -> Axle:
+          struts: bool = False, axle_file: AxleFile | None = None) -> Axle:
     """One axle; with hydro-pneumatic ``struts`` the [circuit] replaces its spring,
     damper and bar keys."""
     reader.keys(table, _AXLE_KEYS, axle)
@@ -509,6 +564,7 @@ def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Rea
                                                   required=False),
         compliance_steer_deg_per_kNm=reader.number(table, "compliance_steer_deg_per_kNm", axle,
                                                    required=False),
+        axle_file=axle_file,
     )
 
 

@@ -147,13 +147,27 @@ def kinematics_tables(result: VehicleDesign, travel_mm: np.ndarray = SWEEP_TRAVE
     RC height m] from :func:`suspkit.sweep.bump_sweep` of each axle's corner (left
     wheel, interface.md signs), for ``ModelOptions(kinematics_table=True)``. Where
     the vehicle file sets the roll-center height, the swept curve is moved to
-    pass through it at design (its shape stays the corner's)."""
+    pass through it at design (its shape stays the corner's).
+
+    An axle that names an axle file (a dependent axle) has no corner sweep here:
+    until a bump sweep of dependent axles is available, its table is the one its
+    design values give (:func:`suspkit.linkage.dependent.axle_roll_values`, through
+    the design): no camber and no toe change in bump (a symmetric rigid beam in
+    equal travel neither cambers nor yaws) and the roll center flat at its design
+    height (its migration over travel is not known from design values). A beam's
+    roll steer and its camber to the body in roll are motions of both wheels
+    together, which these per-wheel tables cannot hold."""
     from suspkit.sweep import bump_sweep
 
     vehicle = result.inputs
     tables = np.empty((2, 4, travel_mm.size))
     for k, name in enumerate(("front", "rear")):
         corner = vehicle.axle(name).corner
+        if corner is None and vehicle.axle(name).axle_file is not None:
+            tables[k, 0] = travel_mm * M_PER_MM
+            tables[k, 1:3] = 0.0
+            tables[k, 3] = result.axle(name).kinematics.roll_center_height_m
+            continue
         if corner is None:
             raise SuspkitInputError("the kinematics-table option needs a corner file",
                                     source=vehicle.source, key=f"{name}.corner")

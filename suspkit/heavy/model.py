@@ -98,7 +98,8 @@ def _loads_and_forces(x, p, inp, a_y, zdot, work):
     (eq 3), prescribed F_x and Magic Formula F_y per wheel into ``work`` (SAE)."""
     th, ph = x[TH], x[PH]
     vx, vy, vz, vth, vph, vps = x[VX], x[VY], x[VZ], x[VTH], x[VPH], x[VPS]
-    delta_f = -inp[dm.STEER_COL]
+    delta_f = -inp[dm.STEER_COL] + p[P.FRONT + P.ROLL_STEER] * th
+    delta_r = p[P.REAR + P.ROLL_STEER] * th
     for i in range(4):
         base = P.FRONT if i < 2 else P.REAR
         xi = p[P.A] if i < 2 else -p[P.B]
@@ -116,7 +117,7 @@ def _loads_and_forces(x, p, inp, a_y, zdot, work):
         work[R_FZ, i] = fz
         lever = p[P.A] - p[P.XREF] if i < 2 else -(p[P.B] + p[P.XREF])
         denom = max(vx + vz * ph - yi * vps, V_LOW_M_S)
-        delta = delta_f if i < 2 else 0.0
+        delta = delta_f if i < 2 else delta_r
         alpha = delta - (vy - vz * th + lever * vps) / denom            # (3), SAE
         work[R_ALPHA, i] = alpha
         mu_scale = inp[dm.MU_COL + i]
@@ -141,15 +142,21 @@ def assemble(x, p, opt, inp, wind, zdot, work, mm, rhs):
     a, b = p[P.A], p[P.B]
     th, ph = x[TH], x[PH]
     vx, vy, vth, vph, vps = x[VX], x[VY], x[VTH], x[VPH], x[VPS]
-    delta_f = -inp[dm.STEER_COL]
+    delta_f = -inp[dm.STEER_COL] + p[P.FRONT + P.ROLL_STEER] * th
     cf, sf = math.cos(delta_f), math.sin(delta_f)
     fxf = work[R_FX, 0] + work[R_FX, 1]
-    fxr = work[R_FX, 2] + work[R_FX, 3]
     fyf = work[R_FY, 0] + work[R_FY, 1]
-    fyr = work[R_FY, 2] + work[R_FY, 3]
     dfxf = work[R_FX, 1] - work[R_FX, 0]
-    dfxr = work[R_FX, 3] - work[R_FX, 2]
-    dfyf = work[R_FY, 1] - work[R_FY, 0]       # rear steer 0: its delta_r terms vanish
+    dfyf = work[R_FY, 1] - work[R_FY, 0]
+    # the rear axle's forces in body axes: it steers only in roll (roll steer, 0 for
+    # the seed's axle: then these are its wheel forces as they are, bit for bit)
+    delta_r = p[P.REAR + P.ROLL_STEER] * th
+    cr, sr = math.cos(delta_r), math.sin(delta_r)
+    fxr_w = work[R_FX, 2] + work[R_FX, 3]
+    fyr_w = work[R_FY, 2] + work[R_FY, 3]
+    fxr = fxr_w * cr - fyr_w * sr
+    fyr = fxr_w * sr + fyr_w * cr
+    dfxr = (work[R_FX, 3] - work[R_FX, 2]) * cr - (work[R_FY, 3] - work[R_FY, 2]) * sr
     rel_y = vy + wind                                   # SAE wind = -ISO wind
     f_ax = -p[P.KAX] * vx * abs(vx)
     f_ay = -p[P.KAY] * rel_y * abs(rel_y)
@@ -182,7 +189,7 @@ def assemble(x, p, opt, inp, wind, zdot, work, mm, rhs):
     mm[3, 5] = -p[P.IXZ]
     rhs[3] = (-roll_mh * vps * vx + p[P.AYZ] * vph * vps
               - (lf * lf * kf + lr * lr * kr + p[P.FRONT + P.KARB] + p[P.REAR + P.KARB]) * th
-              - (lf * lf * bf + lr * lr * br) * vth + roll_mh * g * th + p[P.CP_H] * f_ay)
+              - (lf * lf * bf + lr * lr * br) * vth + roll_mh * g * th + p[P.CP_ROLL_H] * f_ay)
     # (4e), with the static moment of the sprung weight at G_s (spec 3.3)
     mm[4, 0] = -p[P.AH]
     mm[4, 2] = -partner * p[P.MSXS]

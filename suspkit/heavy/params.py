@@ -12,6 +12,12 @@ x offsets, + forward of G. Heights are above the ground.
   ``M_s x_s + M_u x_u = 0`` and ``M_s h_p + M_u h_u = M h`` (A_c = 0, A_h = M h).
 - Suspension constants are per axle (spec 3.4): K = 2 x wheel rate, B = 2 x wheel
   damping (the design chain's values), B_a = the axle's anti-roll-bar roll stiffness.
+- Roll axis: seed 003's model rolls about the ground. An axle that names an axle file
+  (docs/axles.md) puts its kinematic roll center at that file's height and steers in
+  roll by its roll steer (:func:`suspkit.linkage.dependent.axle_roll_values` through
+  the design chain); the sprung body then rolls about the line through the two roll
+  centers (module :func:`inertia`). Every other axle keeps the seed's roll center at
+  the ground and no roll steer, whatever its file's overrides say (as before).
 """
 
 from __future__ import annotations
@@ -35,7 +41,10 @@ M2_READINGS = ("rigid", "literal")      # the spec's R2 (default) and R1
 class HeavyAxle:
     """One axle: per-axle suspension constants (N/m, N s/m, N m/rad), half gauge l (m),
     unsprung mass of the axle (kg: two wheels plus spindle/beam), tire loaded radius (m),
-    Magic Formula coefficients, drive and brake shares."""
+    Magic Formula coefficients, drive and brake shares; the kinematic roll center's
+    height above the ground (m; 0: seed 003's roll axis at the ground) and the roll
+    steer (road-wheel steer + left, ISO, per degree of ISO body roll, + = right side
+    down; the axle's yaw relative to the body)."""
 
     stiffness_N_per_m: float
     damping_N_s_per_m: float
@@ -47,6 +56,8 @@ class HeavyAxle:
     magic_formula_source: str = TRUCK_SOURCE
     drive_share: float = 0.5
     brake_share: float = 0.5
+    roll_center_height_m: float = 0.0
+    roll_steer_deg_per_deg: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -108,9 +119,14 @@ class Inertia:
     """The model's inertia coefficients (spec eqs 5 and 8, section 4's table): roll,
     pitch, yaw inertias about the ground point below G / about G (kg m^2), A_h and A_c
     (kg m), the Euler coefficients A_yz, A_zx, A_xy (kg m^2), the product of inertia,
-    the bounce-pitch coupling M_s x_s (kg m), the rolling mass and height of the roll
-    coupling and roll gravity, the bounce mass, the pitch-gravity moment per g (kg m)
-    and the non-rolling (directly transferring) mass x height per axle (kg m)."""
+    the bounce-pitch coupling M_s x_s (kg m), the rolling mass and its height above
+    the roll axis of the roll coupling and roll gravity, the bounce mass, the
+    pitch-gravity moment per g (kg m) and the directly transferring mass x height per
+    axle (kg m: the non-rolling mass at its height, plus the rolling mass's share on
+    the axle at the axle's roll center); ``roll_axis_height_m``: the roll axis's
+    height below the rolling mass's CG (0: the seed's, at the ground). ``ix_kgm2`` is
+    the roll inertia about the roll axis (the Euler coefficients keep the seed's,
+    about the ground point)."""
 
     ix_kgm2: float
     iy_kgm2: float
@@ -129,6 +145,7 @@ class Inertia:
     direct_front_kgm: float
     direct_rear_kgm: float
     sprung_x_m: float
+    roll_axis_height_m: float = 0.0
 
 
 def inertia(params: HeavyParams, form: str = "M1", m2_reading: str = "rigid",
@@ -136,7 +153,17 @@ def inertia(params: HeavyParams, form: str = "M1", m2_reading: str = "rigid",
     """The coefficients of ``form`` M1 (eq 5) or M2 (eqs 7-8, ``m2_reading`` "rigid" =
     the spec's R2, the whole mass rolls on the springs, or "literal" = R1, eq 9 as
     printed). ``pitch_gravity`` "printed" uses M_s g h (M2 rigid: M g h), "a_h" the
-    consistent A_h g (spec 4e ambiguity)."""
+    consistent A_h g (spec 4e ambiguity).
+
+    Roll centers above the ground (axle files): the roll axis is the line through the
+    front and rear roll centers, h_ra its height below the rolling mass's CG (the
+    sprung CG for M1 and the M2 literal reading's rolling mass, G for M2 rigid); the
+    rolling mass's height over it is its height less h_ra (roll coupling, roll gravity,
+    the roll inertia), and each axle's share of the rolling mass (the CG's split by
+    the axles) transfers its load at the axle's roll-center height directly, the
+    geometric load transfer (Milliken eq 18.x, the design chain's
+    :mod:`suspkit.design.load_transfer`). With both heights 0 every coefficient is the
+    seed's, bit for bit."""
     if form not in FORMS:
         raise SuspkitInputError(f"unknown form {form!r} (one of {', '.join(FORMS)})", key="form")
     if m2_reading not in M2_READINGS:
@@ -173,17 +200,29 @@ def inertia(params: HeavyParams, form: str = "M1", m2_reading: str = "rigid",
             hu_front = hu_rear = h
     if pitch_gravity == "a_h":
         pitch_g = a_h
+    # the roll axis below the rolling mass's CG (behind the front axle by a_roll)
+    length = p.cg_to_front_axle_m + p.cg_to_rear_axle_m
+    a_roll = p.cg_to_front_axle_m - (xs if form == "M1" or m2_reading == "literal" else 0.0)
+    share_front, share_rear = (length - a_roll) / length, a_roll / length
+    h_rf, h_rr = p.front.roll_center_height_m, p.rear.roll_center_height_m
+    h_ra = h_rf * share_front + h_rr * share_rear
+    ix_mass, ix_h = (ms, hp) if form == "M1" else (m, h)
+    ix = ixs + ix_mass * (ix_h - h_ra)**2          # the roll inertia about the roll axis
     return Inertia(ix, iy, iz, a_h, a_c, a_yz, a_zx, a_xy, p.product_xz_kgm2, ms * x_s,
-                   roll_mass, roll_h, bounce_mass, pitch_g,
-                   p.front.unsprung_mass_kg * hu_front, p.rear.unsprung_mass_kg * hu_rear, x_s)
+                   roll_mass, roll_h - h_ra, bounce_mass, pitch_g,
+                   p.front.unsprung_mass_kg * hu_front + roll_mass * share_front * h_rf,
+                   p.rear.unsprung_mass_kg * hu_rear + roll_mass * share_rear * h_rr, x_s,
+                   h_ra)
 
 
 # ---- packed layout (read by the compiled model) ----------------------------------------
 (G, M, MS, A, B, H, IX, IY, IZ, AH, AC, AYZ, AZX, AXY, IXZ, MSXS, ROLL_M, ROLL_H, BOUNCE_M,
- PITCH_G, XREF, KAX, KAY, CP_H, CP_X, STEER_RATIO, SPEED_HOLD_MASS, Z_ST, PHI_ST) = range(29)
-_BODY_SIZE = 29
-(K, C, KARB, L, MU_AXLE, DIRECT, R, DRIVE, BRAKE, FZ0_WHEEL) = range(10)
-MF = 10
+ PITCH_G, XREF, KAX, KAY, CP_H, CP_X, STEER_RATIO, SPEED_HOLD_MASS, Z_ST, PHI_ST,
+ CP_ROLL_H) = range(30)
+_BODY_SIZE = 30
+# ROLL_STEER: SAE road-wheel steer (+ right) per rad of SAE roll (+ right side down)
+(K, C, KARB, L, MU_AXLE, DIRECT, R, DRIVE, BRAKE, FZ0_WHEEL, ROLL_STEER) = range(11)
+MF = 11
 AXLE_SIZE = MF + N_MF
 FRONT = _BODY_SIZE
 REAR = FRONT + AXLE_SIZE
@@ -229,6 +268,7 @@ def pack(params: HeavyParams, form: str = "M1", m2_reading: str = "rigid",
                if slip_reference == "printed" and form == "M1" else 0.0)
     p[KAX], p[KAY] = q.drag_k_kg_per_m, q.side_force_k_kg_per_m
     p[CP_H] = q.cg_height_m if q.pressure_center_height_m is None else q.pressure_center_height_m
+    p[CP_ROLL_H] = p[CP_H] - inert.roll_axis_height_m       # the aero roll arm, roll axis
     p[CP_X] = q.pressure_center_ahead_m
     p[STEER_RATIO] = np.nan if q.steering_ratio is None else q.steering_ratio
     p[SPEED_HOLD_MASS] = q.total_mass_kg
@@ -244,6 +284,7 @@ def pack(params: HeavyParams, form: str = "M1", m2_reading: str = "rigid",
         p[base + R] = axle.tire_radius_m
         p[base + DRIVE] = axle.drive_share
         p[base + BRAKE] = axle.brake_share
+        p[base + ROLL_STEER] = -axle.roll_steer_deg_per_deg     # ISO deg/deg -> SAE
         p[base + FZ0_WHEEL] = q.total_mass_kg * q.gravity_m_s2 * arm / (2.0 * length)
         p[base + MF:base + MF + N_MF] = magic_formula_vector(
             axle.magic_formula, source=q.name, key="magic_formula")
@@ -277,11 +318,13 @@ SOLID_AXLE = {"roll_center_height_mm": 0.0, "roll_camber_deg_per_deg": 0.0,
 
 def solid_axle_defaults(vehicle):
     """``vehicle`` with :data:`SOLID_AXLE` for the kinematic values an axle without a
-    corner file leaves out (a truck file needs only its tracks); the file's win."""
+    corner file or an axle file leaves out (a truck file needs only its tracks); the
+    file's win. An axle that names an axle file takes them from it (the design chain's
+    :func:`suspkit.design.kinematics.axle_kinematics`)."""
     extra = {}
     for name in ("front", "rear"):
         axle = vehicle.axle(name)
-        if axle.corner is None:
+        if axle.corner is None and axle.axle_file is None:
             extra[name] = {k: v for k, v in SOLID_AXLE.items() if k not in axle.overrides
                            and not (k == "motion_ratio" and axle.spring_rate_N_per_m)}
     return vehicle.with_overrides(**extra) if extra else vehicle
@@ -313,6 +356,12 @@ def heavy_params_from_vehicle(vehicle) -> HeavyParams:
         if damping is None:
             notes.append(f"{name}: no damping in the file, the model runs undamped")
         unsprung = mass.unsprung_front_kg if name == "front" else mass.unsprung_rear_kg
+        # an axle file's roll center and roll steer (the design's, from
+        # suspkit.linkage.dependent.axle_roll_values); else the seed's ground roll axis
+        kin = result.axle(name).kinematics
+        rolls = ({"roll_center_height_m": kin.roll_center_height_m,
+                  "roll_steer_deg_per_deg": kin.roll_steer_deg_per_deg}
+                 if ax.axle_file is not None else {})
         return HeavyAxle(
             stiffness_N_per_m=2.0 * springs.wheel_rate_N_per_m.value,
             damping_N_s_per_m=2.0 * (damping or 0.0),
@@ -322,7 +371,7 @@ def heavy_params_from_vehicle(vehicle) -> HeavyParams:
             magic_formula={**TRUCK_MAGIC_FORMULA, **table},
             magic_formula_source=(f"vehicle file [{name}.tire.magic_formula] over "
                                   if table else "") + TRUCK_SOURCE,
-            drive_share=ax.drive_share, brake_share=ax.brake_share)
+            drive_share=ax.drive_share, brake_share=ax.brake_share, **rolls)
 
     front, rear = axle("front"), axle("rear")
     mu = front.unsprung_mass_kg + rear.unsprung_mass_kg
