@@ -230,3 +230,29 @@ def test_the_shipped_file_designs_and_validates(capsys):
         assert res.code == 0, res.output
     res = run_cli(capsys, "design", WITH_AXLE, "--json")
     assert "546.67" in res.stdout
+
+
+def test_the_14dof_kinematics_table_of_an_axle_file_is_its_design_values(tmp_path):
+    """The EcoPRT with its rear corner replaced by the Watt-linkage axle file (tire radius
+    300 mm, the axle's): the 14-DOF kinematics table of the rear is the axle's design
+    values (no camber or toe change in bump, the roll center flat at axle_roll_values'
+    330 mm: the Watt pivot's height), the front's the corner's sweep as before."""
+    from suspkit.dynamics.vehicle_params import kinematics_tables
+
+    shutil.copytree("hardpoints", tmp_path / "hp")
+    text = (tmp_path / "hp" / "ecoprt.toml").read_text()
+    rear = text.index("\n[rear]\n")
+    text = text[:rear] + text[rear:].replace('corner = "ecoprt_rear.toml"',
+                                             'axle = "axles/watt_sedan_rear.toml"', 1
+                                             ).replace("radius_mm = 207.01", "radius_mm = 300.0", 1)
+    path = tmp_path / "hp" / "ecoprt_watt.toml"
+    path.write_text(text)
+    vehicle = load_vehicle(path)
+    chain = design(vehicle, size=False)
+    tables = kinematics_tables(chain)
+    rc = axle_roll_values(vehicle.rear.axle_file).roll_center_height_mm
+    assert rc == pytest.approx(330.0, abs=1e-9)
+    assert np.all(tables[1, 1:3] == 0.0)
+    assert np.allclose(tables[1, 3], rc * 1e-3, rtol=0.0, atol=1e-15)
+    original = kinematics_tables(design(load_vehicle("hardpoints/ecoprt.toml"), size=False))
+    assert np.array_equal(tables[0], original[0])
