@@ -28,7 +28,7 @@ from suspkit.dynamics.plots import write_plots
 from suspkit.hydropneumatic import maneuvers as hm
 from suspkit.hydropneumatic.ride import TABLE2, ride_measures
 from suspkit.hydropneumatic.simulate import simulate, simulate_fixed
-from suspkit.hydropneumatic.truck import load_truck
+from suspkit.struts.truck import load_truck
 
 ROOT = Path(__file__).parents[1]
 TRUCK = load_truck(ROOT / "hardpoints" / "hydropneumatic_truck.toml")

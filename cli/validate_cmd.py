@@ -19,7 +19,7 @@ from suspkit.hardpoints import Corner, corner_from_dict, read_toml
 from suspkit.hydropneumatic import MODEL_NAME as TRUCK_MODEL
 from suspkit.plausibility import corner_warnings, vehicle_warnings
 from suspkit.point import DesignPoint
-from suspkit.vehicle import KINEMATIC_KEYS, is_vehicle_table, vehicle_from_dict
+from suspkit.vehicle import KINEMATIC_KEYS, is_truck_table, is_vehicle_table, vehicle_from_dict
 
 # DesignPoint fields shown, in order (labels, units and digits: suspkit.fields)
 DESIGN_ROWS = ("camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_radius_mm",
@@ -39,10 +39,9 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
     """Check a hardpoint or vehicle file and print a summary."""
     data = read_toml(file)
     console = Console()
-    if data.get("model") == TRUCK_MODEL:          # seed 004's truck: its own file layout
-        from suspkit.hydropneumatic.truck import truck_from_dict  # loads numba
-
-        console.print(truck_table(truck_from_dict(data, source=str(file))))
+    if is_truck_table(data):          # seed 004's truck: its own layout, the one reader
+        vehicle = vehicle_from_dict(data, source=str(file), base_dir=file.parent)
+        console.print(truck_table(vehicle.model_params))
     elif is_vehicle_table(data):
         from suspkit.design.kinematics import design_points, vehicle_kinematics
 
@@ -71,7 +70,7 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
 
 def truck_table(truck) -> Table:
     """Masses, circuit, static pressures and mode rates of a hydro-pneumatic truck
-    (:class:`suspkit.hydropneumatic.truck.TruckParams`)."""
+    (:class:`suspkit.struts.truck.TruckParams`)."""
     from suspkit.struts.modes import circuit_mode_rates
 
     circuit = truck.build_circuit()

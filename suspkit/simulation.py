@@ -21,7 +21,7 @@ class Simulation:
     """One vehicle and one manoeuvre. ``vehicle``: what the model reads (a
     :class:`~suspkit.vehicle.Vehicle`, designed here as built, or its
     :class:`~suspkit.design.results.VehicleDesign`; the seed-004 truck's
-    :class:`~suspkit.hydropneumatic.truck.TruckParams`); ``maneuver``: a manoeuvre
+    :class:`~suspkit.struts.truck.TruckParams`); ``maneuver``: a manoeuvre
     spec (``sk.maneuvers.step_steer(...)``); ``model`` a registered name or model
     object; ``options`` the model's typed options (for the 14-DOF model a
     :class:`~suspkit.dynamics.model.ModelOptions`), or their fields as keywords

@@ -60,7 +60,7 @@ AXLE_FILE_KEYS = ("track_mm", "roll_center_height_mm", "motion_ratio",
 _AXLE_KEYS = {"corner", "axle", "spring_rate_N_per_m", "wheel_rate_N_per_m", "damping_N_s_per_m",
               "wheel_damping_N_s_per_m", "brake_share", "drive_share", "arb", "tire",
               "compliance_steer_deg_per_kN", "compliance_steer_deg_per_kNm", *KINEMATIC_KEYS,
-              *STOP_KEYS}
+              *STOP_KEYS, "strut_spacing_mm"}
 _SPRING_KEYS = ("spring_rate_N_per_m", "wheel_rate_N_per_m", "damping_N_s_per_m",
                 "wheel_damping_N_s_per_m")
 _TIRE_KEYS = {"radius_mm", "vertical_rate_N_per_m", "cornering_stiffness_N_per_deg",
@@ -87,6 +87,7 @@ RANGES = {
     "spring_rate_N_per_m": (1.0, 1e8), "wheel_rate_N_per_m": (1.0, 1e8),
     "damping_N_s_per_m": (0.0, 1e7), "wheel_damping_N_s_per_m": (0.0, 1e7),
     "track_mm": (100.0, 6000.0), "roll_center_height_mm": (-2000.0, 2000.0),
+    "strut_spacing_mm": (10.0, 6000.0),
     "motion_ratio": (0.0, 10.0), "damper_motion_ratio": (0.0, 10.0),
     "roll_camber_deg_per_deg": (-10.0, 10.0), "roll_steer_deg_per_deg": (-10.0, 10.0),
     "roll_stiffness_Nm_per_rad": (0.0, 1e8), "twist_rate_Nm_per_rad": (0.0, 1e8),
@@ -206,6 +207,8 @@ class Axle:
     compliance_steer_deg_per_kNm: float | None = None  # ... per kN m of Mz (ISO, + = left)
     source: str = "<vehicle>"
     axle_file: AxleFile | None = None   # ``axle = "..."``: a dependent axle (docs/axles.md)
+    strut_spacing_m: float | None = None   # a solid axle's two struts apart (None: at the
+    #                                        wheels, the track; struts only)
 
     def overrides_with_defaults(self) -> dict[str, float]:
         """The file's kinematic overrides (file units); without a corner file
@@ -291,7 +294,10 @@ class Vehicle:
     ``targets`` the ``[targets]`` table (file units, keys in TARGET_KEYS;
     ``roll_gradient_method`` is a name, checked by :mod:`suspkit.design.chain`);
     ``model``: the file's ``model = "..."`` (a :mod:`suspkit.models` name, None:
-    the default); ``aero``: the ``[aero]`` table, None without one."""
+    the default); ``aero``: the ``[aero]`` table, None without one;
+    ``model_params``: a file in a model's own layout read as what that model runs on
+    (the seed-004 truck's :class:`suspkit.struts.truck.TruckParams`), None for a
+    vehicle-layout file."""
 
     name: str
     source: str
@@ -306,6 +312,7 @@ class Vehicle:
     model: str | None = None
     aero: Aero | None = None
     suspension: StrutSuspension | None = None    # None: springs, dampers and bars per axle
+    model_params: object | None = None
 
     def axle(self, name: str) -> Axle:
         """The axle named ``"front"`` or ``"rear"`` (one of AXLES)."""
@@ -326,22 +333,55 @@ def is_vehicle_table(data: dict) -> bool:
         "wheelbase_mm" in data or isinstance(data.get("front"), dict) or "model" in data)
 
 
-def own_layout_note(data: dict) -> str | None:
-    """For a parsed file that names a dynamics ``model`` but has none of a vehicle
-    file's layout (no ``wheelbase_mm``, no ``[front]`` table: a model file of its own
-    layout, e.g. the seed-004 truck's), the one line saying that the vehicle reader does
-    not read it and which commands do; None otherwise."""
-    model = data.get("model")
-    if not isinstance(model, str) or "wheelbase_mm" in data \
-            or isinstance(data.get("front"), dict):
-        return None
-    return (f"a {model} file has the model's own layout, not a vehicle file's "
-            f"(design, loads and the viewer read vehicle files): `suspkit validate` "
-            f"checks it, `suspkit simulate` runs it")
+def is_truck_table(data: dict) -> bool:
+    """True for a parsed file in the seed-004 truck's own layout (``model =
+    "hydropneumatic-14dof"`` with ``[geometry]`` and none of a vehicle file's layout:
+    no ``wheelbase_mm``, no ``[front]`` table; :mod:`suspkit.struts.truck`)."""
+    from suspkit.struts.truck import MODEL_NAME
+
+    return (data.get("model") == MODEL_NAME and "wheelbase_mm" not in data
+            and not isinstance(data.get("front"), dict))
+
+
+def truck_vehicle_table(truck, data: dict) -> dict:
+    """The vehicle-file table of a seed-004 truck (:class:`suspkit.struts.truck.TruckParams`
+    read from the parsed ``data``): wheelbase l_f + l_r; the sprung mass at its CG
+    (height h, l_f behind the front axle) and inertias as the truck gives them (its yaw
+    inertia is the whole vehicle's); each solid axle's mass as two unsprung halves at the
+    wheel centers; per axle the track 2 l_t, the roll center h - h_1 above the ground
+    (the truck's one roll axis), motion ratio 1 (a strut on a solid axle moves with the
+    axle in bounce), no roll camber (a rigid beam) or roll steer, the struts
+    ``strut_spacing_mm`` = 2 l_s apart; the tire at the rolling radius with the truck's
+    tire rate and Magic Formula set; the truck's ``[circuit]`` on hydro-pneumatic struts."""
+    mm = 1e3
+
+    def axle(name: str) -> dict:
+        return {"track_mm": 2.0 * getattr(truck, f"{name}_half_track_m") * mm,
+                "roll_center_height_mm": (truck.cg_height_m - truck.cg_above_roll_axis_m) * mm,
+                "motion_ratio": 1.0, "roll_camber_deg_per_deg": 0.0,
+                "roll_steer_deg_per_deg": 0.0,
+                "strut_spacing_mm": 2.0 * getattr(truck, f"{name}_strut_half_spacing_m") * mm,
+                "tire": {"radius_mm": truck.rolling_radius_m * mm,
+                         "vertical_rate_N_per_m": getattr(truck, f"{name}_tire_rate_N_per_m"),
+                         "magic_formula": dict(truck.magic_formula)}}
+
+    return {"name": truck.name, "model": data["model"],
+            "wheelbase_mm": truck.wheelbase_m * mm,
+            "mass": {"sprung_kg": truck.sprung_mass_kg,
+                     "unsprung_front_kg": 0.5 * truck.front_axle_mass_kg,
+                     "unsprung_rear_kg": 0.5 * truck.rear_axle_mass_kg,
+                     "sprung_cg_height_mm": truck.cg_height_m * mm,
+                     "sprung_cg_to_front_axle_mm": truck.cg_to_front_axle_m * mm,
+                     "roll_inertia_kgm2": truck.roll_inertia_kgm2,
+                     "pitch_inertia_kgm2": truck.pitch_inertia_kgm2,
+                     "yaw_inertia_kgm2": truck.yaw_inertia_kgm2},
+            "front": axle("front"), "rear": axle("rear"),
+            "suspension": {"kind": "hydropneumatic"}, "circuit": data["circuit"]}
 
 
 def load_vehicle(path: str | Path) -> Vehicle:
-    """Read and validate a vehicle TOML file (corner paths relative to it)."""
+    """Read and validate a vehicle TOML file (corner and axle paths relative to it), or
+    a seed-004 truck file (:func:`is_truck_table`)."""
     path = Path(path)
     return vehicle_from_dict(read_toml(path), source=str(path), base_dir=path.parent)
 
@@ -350,9 +390,12 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
                       base_dir: Path | None = None) -> Vehicle:
     """Validate a parsed vehicle table and build a :class:`Vehicle`."""
     reader = Reader(source, RANGES)
-    own = own_layout_note(data)
-    if own is not None:
-        reader.fail("model", own)
+    if is_truck_table(data):            # the seed-004 truck's layout: its reader, then this
+        from suspkit.struts.truck import truck_from_dict
+
+        truck = truck_from_dict(data, source=source)
+        return replace(vehicle_from_dict(truck_vehicle_table(truck, data), source=source),
+                       model_params=truck)
     reader.keys(data, _TOP_KEYS, "")
     wheelbase_m = reader.positive(data, "wheelbase_mm", "") * 1e-3
     axle_tables = {axle: reader.table(data, axle, "") for axle in AXLES}
@@ -538,6 +581,10 @@ def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Rea
             if key in table:
                 reader.fail(f"{axle}.{key}", 'replaced by [circuit] with [suspension] kind = '
                             '"hydropneumatic"')
+    elif "strut_spacing_mm" in table:
+        reader.fail(f"{axle}.strut_spacing_mm", 'the struts\' spacing needs [suspension] kind = '
+                    '"hydropneumatic"')
+    spacing = reader.positive(table, "strut_spacing_mm", axle, required=False)
     rate_key, rate = reader.one_of(table, ("spring_rate_N_per_m", "wheel_rate_N_per_m"), axle,
                                    required=not struts)
     damping_key, damping = reader.one_of(
@@ -564,7 +611,7 @@ def _axle(table: dict, axle: str, corner: Corner | None, tire: Tire, reader: Rea
                                                   required=False),
         compliance_steer_deg_per_kNm=reader.number(table, "compliance_steer_deg_per_kNm", axle,
                                                    required=False),
-        axle_file=axle_file,
+        axle_file=axle_file, strut_spacing_m=None if spacing is None else spacing * M_PER_MM,
     )
 
 

@@ -420,8 +420,9 @@ def test_fuzz_thousand(capsys, case, corner, vehicle, mutations, corner_mutation
 # ---- the hydro-pneumatic file keys ------------------------------------------------------
 # The [circuit] table of the seed-004 truck and of a vehicle file on struts: its keys set
 # to hostile values (odd types, zero, negative, tiny, huge), including keys the shipped
-# files leave at their defaults; validate, design (the vehicle file) and a short
-# simulate (the truck) must each exit 0 or 2 with one line, never a traceback.
+# files leave at their defaults; validate, design (both files: the vehicle reader reads
+# the truck's layout) and a short simulate (the truck) must each exit 0 or 2 with one
+# line, never a traceback.
 HYDRO_FILES = ("hydropneumatic_truck", "ghike_shim_hydro")
 HYDRO_KEYS = tuple(("circuit", key) for key in (
     "configuration", "gas_volume_m3", "polytropic_index", "ambient_pressure_Pa",
@@ -451,7 +452,7 @@ def fuzz_hydro(capsys, name: str, edits, command: str):
                 table = table.setdefault(part, {})
             table[key] = value
         path = _write(folder / "vehicle.toml", tomli_w.dumps(tree))
-        if command == "validate" or (command == "design" and name != "ghike_shim_hydro"):
+        if command == "validate":
             _run(capsys, "validate", path)
         elif command == "design":
             result = _run(capsys, "design", path, "--json")

@@ -13,7 +13,6 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from suspkit.errors import SuspkitInputError
-from suspkit.hydropneumatic.truck import load_truck
 from suspkit.struts.circuit import (
     CONFIGURATIONS,
     Strut,
@@ -21,6 +20,7 @@ from suspkit.struts.circuit import (
     static_pressures_Pa,
 )
 from suspkit.struts.modes import circuit_mode_rates, spring_mode_rates, u1bar_bars
+from suspkit.struts.truck import load_truck
 
 TRUCK = load_truck(Path(__file__).parents[1] / "hardpoints" / "hydropneumatic_truck.toml")
 LOADS = TRUCK.static_strut_loads_N()

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from suspkit.errors import SuspkitInputError
-from suspkit.hydropneumatic.truck import load_truck
 from suspkit.struts.circuit import CIRCUIT_RANGES, MIN_GAS_STROKE_M, build_circuit
+from suspkit.struts.truck import load_truck
 from suspkit.vehicle import load_vehicle
 from tests.cli_run import run_cli
 

@@ -20,8 +20,8 @@ from suspkit.hydropneumatic.simulate import (
     simulate,
     simulate_fixed,
 )
-from suspkit.hydropneumatic.truck import load_truck, truck_from_dict
 from suspkit.struts.circuit import CONFIGURATIONS
+from suspkit.struts.truck import load_truck, truck_from_dict
 
 FILE = Path(__file__).parents[1] / "hardpoints" / "hydropneumatic_truck.toml"
 TRUCK = load_truck(FILE)

@@ -15,7 +15,7 @@ from suspkit.dynamics.maneuvers import Maneuver, _table
 from suspkit.hydropneumatic import maneuvers as hm
 from suspkit.hydropneumatic.ride import TABLE2, ride_measures
 from suspkit.hydropneumatic.simulate import simulate, simulate_fixed
-from suspkit.hydropneumatic.truck import load_truck
+from suspkit.struts.truck import load_truck
 
 TRUCK = load_truck(Path(__file__).parents[1] / "hardpoints" / "hydropneumatic_truck.toml")
 COUPLED = ("C1", "C2", "C3")

@@ -1,6 +1,7 @@
 """``suspkit simulate`` as a user meets it: the default output folder, report.html, the
 shipped EcoPRT's steering ratio, a readable --help, a heavy model on a car file (tire
-data range, no empty cells) and ``design`` on the seed-004 truck file."""
+data range, no empty cells); ``design`` on the seed-004 truck file:
+tests/test_truck_vehicle_file.py."""
 
 import csv
 import json
@@ -91,14 +92,3 @@ def test_heavy_truck_inside_its_tire_data_has_no_warning():
     params = heavy_params_from_vehicle(load_vehicle("hardpoints/heavy_truck.toml"))
     assert tire_data_warning(params, "x") is None
     assert "warnings" not in params.meta
-
-
-def test_design_on_the_truck_file_says_which_command_reads_it(capsys):
-    # it said "geometry: unknown key", as if the shipped file were broken
-    truck = "hardpoints/hydropneumatic_truck.toml"
-    res = run_cli(capsys, "design", truck)
-    assert res.code == 2
-    assert res.stderr.strip().splitlines() == [res.stderr.strip()]
-    assert res.stderr.startswith(f"error: {truck}: model: ")
-    assert "unknown key" not in res.stderr
-    assert "suspkit validate" in res.stderr and "suspkit simulate" in res.stderr

@@ -128,10 +128,15 @@ def static_loads(vehicle: Vehicle) -> StaticLoads:
 
 
 def strut_layout(vehicle: Vehicle, kin: dict[str, Kinematics]) -> StrutLayout:
-    """The wheels' positions: sprung CG to the axles and half tracks (m)."""
+    """The struts' positions: sprung CG to the axles and half their spacing (m): the
+    half tracks (struts at the wheels), or a solid axle's ``strut_spacing_mm`` / 2."""
     a = vehicle.mass.sprung_cg_to_front_axle_m
-    return StrutLayout(a, vehicle.wheelbase_m - a, kin["front"].track_m / 2,
-                       kin["rear"].track_m / 2)
+
+    def half(name: str) -> float:
+        spacing = vehicle.axle(name).strut_spacing_m
+        return kin[name].track_m / 2 if spacing is None else spacing / 2
+
+    return StrutLayout(a, vehicle.wheelbase_m - a, half("front"), half("rear"))
 
 
 def struts_at_rest(vehicle: Vehicle, kin: dict[str, Kinematics], loads: StaticLoads,

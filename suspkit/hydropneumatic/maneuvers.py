@@ -27,7 +27,7 @@ from suspkit.dynamics.maneuvers import (
     iso8608_profile,
 )
 from suspkit.errors import SuspkitInputError
-from suspkit.hydropneumatic.truck import TruckParams
+from suspkit.struts.truck import TruckParams
 from suspkit.validation import check_number
 
 HIGH_PASS_HZ = 0.3            # seed 004 3.3: road profiles high-passed at 0.3 Hz

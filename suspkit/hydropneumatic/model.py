@@ -32,8 +32,8 @@ from suspkit.dynamics.model import (
     bracket,
 )
 from suspkit.dynamics.tire import JIT, N_MF, magic_formula_vector, tire_forces
-from suspkit.hydropneumatic.truck import TruckParams
 from suspkit.struts.circuit import CORNERS, Circuit
+from suspkit.struts.truck import TruckParams
 
 # ---- state layout --------------------------------------------------------------------
 U, V, W, P, Q, R, TH, PH, PS, Z, XP, YP = range(12)

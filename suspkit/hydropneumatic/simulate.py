@@ -18,8 +18,8 @@ from suspkit.dynamics.tire import JIT
 from suspkit.errors import SuspkitInputError
 from suspkit.hydropneumatic import MODEL_NAME
 from suspkit.hydropneumatic import model as mdl
-from suspkit.hydropneumatic.truck import TruckParams
 from suspkit.struts.circuit import CORNERS
+from suspkit.struts.truck import TruckParams
 
 
 @dataclass(frozen=True)

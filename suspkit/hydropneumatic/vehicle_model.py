@@ -1,6 +1,8 @@
 """The Cao, Rakheja & Su 14-DOF truck on hydro-pneumatic struts and circuits (seed 004) as
-a :class:`suspkit.models.VehicleModel`: its parameters from its own file
-(:func:`~suspkit.hydropneumatic.truck.load_truck`), seed 004's four manoeuvres
+a :class:`suspkit.models.VehicleModel`: its parameters from its file, read by the one
+vehicle reader (:func:`suspkit.vehicle.load_vehicle`: the truck's own layout through
+:func:`~suspkit.struts.truck.truck_from_dict`, kept as the vehicle's ``model_params``),
+seed 004's four manoeuvres
 (:mod:`suspkit.hydropneumatic.maneuvers`: braking-in-turn, split-mu, steady-turn, ride;
 rough-road is the ride), ``solve_ivp`` LSODA single runs and the compiled RK4 for the
 ride. Importing this module loads no compiled code."""
@@ -9,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, fields, replace
+from os import PathLike
 
 from suspkit.dynamics.harness import ModelSetup
 from suspkit.dynamics.vehicle_model import NoBatch, check_options
@@ -64,9 +67,25 @@ class Hydropneumatic14Dof(NoBatch):
         return tuple(BUILDERS)
 
     def read(self, path):
-        from suspkit.hydropneumatic.truck import load_truck
+        from suspkit.vehicle import load_vehicle
 
-        return load_truck(path)
+        vehicle = load_vehicle(path)
+        self._truck(vehicle)            # a vehicle-layout file: the one-line error here
+        return vehicle
+
+    def _truck(self, source):
+        """The :class:`~suspkit.struts.truck.TruckParams` of ``source`` (itself, or a
+        vehicle read from a truck file); a vehicle-layout vehicle is an error."""
+        from suspkit.struts.truck import TruckParams
+
+        if isinstance(source, TruckParams):
+            return source
+        if getattr(source, "model_params", None) is None:
+            raise SuspkitInputError(
+                f"the {self.name} model runs a file in the seed-004 truck's layout ([mass], "
+                "[geometry], [tires], [circuit]: hardpoints/hydropneumatic_truck.toml), not a "
+                "vehicle file's", source=getattr(source, "source", None), key="model")
+        return source.model_params
 
     def model_options(self, given: Mapping | None = None) -> HydroModelOptions:
         from suspkit.hydropneumatic.simulate import HydroOptions
@@ -83,10 +102,11 @@ class Hydropneumatic14Dof(NoBatch):
                                                          if k in names}))
 
     def setup(self, source, options: HydroModelOptions) -> ModelSetup:
-        """``source``: a :class:`~suspkit.hydropneumatic.truck.TruckParams`, or its file."""
-        from suspkit.hydropneumatic.truck import TruckParams, load_truck
-
-        truck = source if isinstance(source, TruckParams) else load_truck(source)
+        """``source``: a :class:`~suspkit.struts.truck.TruckParams`, a vehicle read
+        from a truck file (its ``model_params``), or the file."""
+        if isinstance(source, str | PathLike):
+            source = self.read(source)
+        truck = self._truck(source)
         if options.configuration is not None:
             truck = truck.with_configuration(options.configuration)
             truck.build_circuit()

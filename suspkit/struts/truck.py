@@ -1,5 +1,7 @@
 """The two-axle solid-axle truck of seed 004 (Cao, Rakheja & Su, Part 2) as typed
-parameters, and its vehicle file (``hardpoints/hydropneumatic_truck.toml``).
+parameters, and its file layout (``hardpoints/hydropneumatic_truck.toml``), which the
+one vehicle reader (:func:`suspkit.vehicle.load_vehicle`) reads through
+:func:`truck_from_dict` (a component below the vehicle reader and both models).
 
 Geometry in the seed's terms (spec 1.3), SI: l_f, l_r from the sprung CG to the
 axles; strut half spacings l_sf, l_sr; half tracks l_tf, l_tr; h the sprung CG
@@ -14,15 +16,16 @@ from pathlib import Path
 
 import numpy as np
 
-from suspkit.dynamics.tire import DEFAULT_MAGIC_FORMULA, magic_formula_vector
 from suspkit.errors import SuspkitInputError
 from suspkit.hardpoints import read_toml
-from suspkit.hydropneumatic import MODEL_NAME
 from suspkit.struts.circuit import Circuit, Strut
 from suspkit.struts.modes import StrutLayout, circuit_mode_rates, u1bar_bars
 from suspkit.struts.suspension import CircuitSettings, read_circuit
+from suspkit.tire_coefficients import DEFAULT_MAGIC_FORMULA, magic_formula_vector
 from suspkit.units import G_M_S2
 from suspkit.validation import Reader
+
+MODEL_NAME = "hydropneumatic-14dof"     # ``model = "..."`` of the truck's file
 
 # the fixture's tires (spec 6.3): C_s = 10 Fz, C_alpha = 6 Fz per rad, peak = mu Fz;
 # the MF shape factors of suspkit's default set, the friction scaled per tire by mu
