@@ -184,6 +184,28 @@ def load_corner(path: str | Path) -> Corner:
     return corner_from_dict(data, source=str(path))
 
 
+def named_file(reader: Reader, table: dict, key: str, prefix: str, base_dir: Path | None,
+               what: str) -> tuple[Path, dict] | None:
+    """The file ``table[key]`` names (``prefix.key`` in messages; relative to
+    ``base_dir``, the naming file's folder) and its parsed TOML; None when the key is
+    absent; a one-line error when it cannot be read (``what``: "corner file" ...)."""
+    ref = reader.string(table, key, prefix)
+    if ref is None:
+        return None
+    path = Path(ref)
+    if not path.is_absolute() and base_dir is not None:
+        path = base_dir / path
+    shown = str(path) if len(str(path)) <= 200 else f"{str(path)[:200]}..."
+    try:
+        found = path.is_file()
+    except (OSError, ValueError) as err:        # a name too long, a NUL byte
+        reader.fail(f"{prefix}.{key}", f"{what} {shown} cannot be read "
+                    f"({getattr(err, 'strerror', None) or err})")
+    if not found:
+        reader.fail(f"{prefix}.{key}", f"{what} {shown} not found")
+    return path, read_toml(path)
+
+
 def read_toml(path: Path) -> dict:
     """Parse a TOML file, turning I/O and syntax errors into one-line input errors."""
     text = read_text(path, expected="a TOML file")

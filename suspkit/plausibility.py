@@ -160,6 +160,13 @@ def _within(a: float, b: float, tolerance: tuple[float, float]) -> tuple[bool, f
     return abs(a - b) <= allowed, allowed
 
 
+def tire_radius_mismatch(tire_mm: float, wheel_mm: float) -> float | None:
+    """None when a tire radius and a corner's or axle file's wheel radius (mm) agree
+    within TIRE_RADIUS_TOLERANCE, else the allowed difference (mm)."""
+    ok, allowed = _within(tire_mm, wheel_mm, TIRE_RADIUS_TOLERANCE)
+    return None if ok else allowed
+
+
 def check_vehicle_corners(*, source: str, wheelbase_mm: float,
                           corners: dict[str, Corner | None],
                           tire_radius_mm: dict[str, float],
@@ -179,9 +186,8 @@ def check_vehicle_corners(*, source: str, wheelbase_mm: float,
         corner = corners[axle] or (axle_files or {}).get(axle)
         if corner is None:
             continue
-        ok, allowed = _within(tire_radius_mm[axle], corner.wheel_radius_mm,
-                              TIRE_RADIUS_TOLERANCE)
-        if not ok:
+        allowed = tire_radius_mismatch(tire_radius_mm[axle], corner.wheel_radius_mm)
+        if allowed is not None:
             what = "corner" if corners[axle] is not None else "axle file"
             fail(f"{axle}.tire.radius_mm", f"{tire_radius_mm[axle]:g} mm, but the {what} "
                  f"{corner.source} has wheel.radius = {corner.wheel_radius_mm:g} mm "

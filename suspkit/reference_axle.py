@@ -35,7 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from suspkit.axle_file import AxleFile, load_axle
+from suspkit.axle_file import AxleFile, is_axle_file, load_axle
 from suspkit.errors import SuspkitInputError
 from suspkit.natural import Body, Driver, Link, Mechanism, NaturalModel, _fit_rotation, twist
 
@@ -174,6 +174,24 @@ def load_checked_axle(path) -> AxleFile:
     axle = load_axle(path)
     check_mobility(axle)
     return axle
+
+
+def named_axle_file(reader, table: dict, key: str, prefix: str, base_dir) -> AxleFile | None:
+    """The axle file ``table[key]`` names (a vehicle file's ``[rear] axle``, a truck
+    file's ``[geometry] rear_axle``; relative to ``base_dir``), read and checked by
+    :func:`load_checked_axle`; None when the key is absent. A missing file, or one that
+    is not an axle file (a corner file), is one line naming ``prefix.key``."""
+    from suspkit.hardpoints import named_file
+
+    named = named_file(reader, table, key, prefix, base_dir, "axle file")
+    if named is None:
+        return None
+    path, data = named
+    if not is_axle_file(data):
+        what = "a corner file" if "points" in data else "not an axle file"
+        reader.fail(f"{prefix}.{key}", f"{path} is {what} (an axle file has kind = "
+                    "\"axle\", docs/axles.md)")
+    return load_checked_axle(path)
 
 
 def heavy_axle_values(axle: AxleFile) -> dict:

@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING
 
 from suspkit.axle_file import AxleFile, is_axle_file
 from suspkit.errors import SuspkitInputError
-from suspkit.hardpoints import PLAUSIBLE_RADIUS_MM, Corner, load_corner, read_toml
+from suspkit.hardpoints import PLAUSIBLE_RADIUS_MM, Corner, load_corner, named_file, read_toml
 from suspkit.plausibility import check_vehicle_corners
 from suspkit.struts.suspension import StrutSuspension, read_suspension
 from suspkit.tire_coefficients import check_magic_formula
@@ -348,18 +348,19 @@ def truck_vehicle_table(truck, data: dict) -> dict:
     read from the parsed ``data``): wheelbase l_f + l_r; the sprung mass at its CG
     (height h, l_f behind the front axle) and inertias as the truck gives them (its yaw
     inertia is the whole vehicle's); each solid axle's mass as two unsprung halves at the
-    wheel centers; per axle the track 2 l_t, the roll center h - h_1 above the ground
-    (the truck's one roll axis), motion ratio 1 (a strut on a solid axle moves with the
-    axle in bounce), no roll camber (a rigid beam) or roll steer, the struts
-    ``strut_spacing_mm`` = 2 l_s apart; the tire at the rolling radius with the truck's
+    wheel centers; per axle the track 2 l_t, the roll center above the ground (h - h_1,
+    the truck's one roll axis, or the axle file's) and the roll steer (0, or the axle
+    file's), motion ratio 1 (a strut on a solid axle moves with the axle in bounce, the
+    axle file's spring seats are not the truck's struts), no roll camber (a rigid beam),
+    the struts ``strut_spacing_mm`` = 2 l_s apart; the tire at the rolling radius with the truck's
     tire rate and Magic Formula set; the truck's ``[circuit]`` on hydro-pneumatic struts."""
     mm = 1e3
 
     def axle(name: str) -> dict:
         return {"track_mm": 2.0 * getattr(truck, f"{name}_half_track_m") * mm,
-                "roll_center_height_mm": (truck.cg_height_m - truck.cg_above_roll_axis_m) * mm,
+                "roll_center_height_mm": truck.roll_center_height_m(name) * mm,
                 "motion_ratio": 1.0, "roll_camber_deg_per_deg": 0.0,
-                "roll_steer_deg_per_deg": 0.0,
+                "roll_steer_deg_per_deg": getattr(truck, f"{name}_roll_steer_deg_per_deg"),
                 "strut_spacing_mm": 2.0 * getattr(truck, f"{name}_strut_half_spacing_m") * mm,
                 "tire": {"radius_mm": truck.rolling_radius_m * mm,
                          "vertical_rate_N_per_m": getattr(truck, f"{name}_tire_rate_N_per_m"),
@@ -393,7 +394,7 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
     if is_truck_table(data):            # the seed-004 truck's layout: its reader, then this
         from suspkit.struts.truck import truck_from_dict
 
-        truck = truck_from_dict(data, source=source)
+        truck = truck_from_dict(data, source=source, base_dir=base_dir)
         return replace(vehicle_from_dict(truck_vehicle_table(truck, data), source=source),
                        model_params=truck)
     reader.keys(data, _TOP_KEYS, "")
@@ -434,29 +435,8 @@ def vehicle_from_dict(data: dict, *, source: str = "<dict>",
     )
 
 
-def _named_file(table: dict, key: str, axle: str, reader: Reader, base_dir: Path | None,
-                what: str) -> tuple[Path, dict] | None:
-    """The file ``[axle].key`` names (relative to the vehicle file) and its parsed
-    TOML; None when the key is absent; a one-line error when it cannot be read."""
-    ref = reader.string(table, key, axle)
-    if ref is None:
-        return None
-    path = Path(ref)
-    if not path.is_absolute() and base_dir is not None:
-        path = base_dir / path
-    shown = str(path) if len(str(path)) <= 200 else f"{str(path)[:200]}..."
-    try:
-        found = path.is_file()
-    except (OSError, ValueError) as err:        # a name too long, a NUL byte
-        reader.fail(f"{axle}.{key}", f"{what} {shown} cannot be read "
-                    f"({getattr(err, 'strerror', None) or err})")
-    if not found:
-        reader.fail(f"{axle}.{key}", f"{what} {shown} not found")
-    return path, read_toml(path)
-
-
 def _corner(table: dict, axle: str, reader: Reader, base_dir: Path | None) -> Corner | None:
-    named = _named_file(table, "corner", axle, reader, base_dir, "corner file")
+    named = named_file(reader, table, "corner", axle, base_dir, "corner file")
     if named is None:
         return None
     path, data = named
@@ -472,25 +452,18 @@ def _axle_file(table: dict, axle: str, reader: Reader, base_dir: Path | None
     locate the axle: :func:`suspkit.reference_axle.load_checked_axle`); errors in
     it name it. With it the axle takes the kinematic keys of :data:`AXLE_FILE_KEYS`
     from it: a corner file or any of those keys beside it is an error."""
-    named = _named_file(table, "axle", axle, reader, base_dir, "axle file")
-    if named is None:
+    if "axle" not in table:
         return None
-    path, data = named
     if "corner" in table:
         reader.fail(f"{axle}.axle", "give corner (an independent corner) or axle (a "
                     "dependent axle), not both")
-    if not is_axle_file(data):
-        what = "a corner file" if "points" in data else "not an axle file"
-        reader.fail(f"{axle}.axle", f"{path} is {what} (an axle file has kind = \"axle\", "
-                    f"docs/axles.md)" + (f": name it with corner = \"{table['axle']}\""
-                                         if "points" in data else ""))
     for key in AXLE_FILE_KEYS:
         if key in table:
             reader.fail(f"{axle}.{key}", f"given beside axle = \"{table['axle']}\", which "
                         f"gives it: leave one out")
-    from suspkit.reference_axle import load_checked_axle  # scipy: only for an axle file
+    from suspkit.reference_axle import named_axle_file  # scipy: only for an axle file
 
-    return load_checked_axle(path)
+    return named_axle_file(reader, table, "axle", axle, base_dir)
 
 
 def _tire(axle_table: dict, axle: str, reader: Reader, corner: Corner | AxleFile | None

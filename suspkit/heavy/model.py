@@ -93,13 +93,25 @@ def evaluate_inputs(t, x, p14, sched_t, sched, ctrl, path, no_road, wind, inp, i
 
 
 @njit(**JIT)
+def _steer(p, inp, th):
+    """(front, rear) road-wheel steer, SAE rad (+ right): the schedule's at the front and
+    each axle's roll steer times the body roll ``th`` (axle files only; without, the
+    schedule's steer as it is)."""
+    delta_f = -inp[dm.STEER_COL]
+    delta_r = 0.0
+    if p[P.FRONT + P.ROLL_STEER] != 0.0 or p[P.REAR + P.ROLL_STEER] != 0.0:
+        delta_f += p[P.FRONT + P.ROLL_STEER] * th
+        delta_r = p[P.REAR + P.ROLL_STEER] * th
+    return delta_f, delta_r
+
+
+@njit(**JIT)
 def _loads_and_forces(x, p, inp, a_y, zdot, work):
     """Normal loads (spec section 6, lateral acceleration ``a_y`` SAE m/s^2), slip angles
     (eq 3), prescribed F_x and Magic Formula F_y per wheel into ``work`` (SAE)."""
     th, ph = x[TH], x[PH]
     vx, vy, vz, vth, vph, vps = x[VX], x[VY], x[VZ], x[VTH], x[VPH], x[VPS]
-    delta_f = -inp[dm.STEER_COL] + p[P.FRONT + P.ROLL_STEER] * th
-    delta_r = p[P.REAR + P.ROLL_STEER] * th
+    delta_f, delta_r = _steer(p, inp, th)
     for i in range(4):
         base = P.FRONT if i < 2 else P.REAR
         xi = p[P.A] if i < 2 else -p[P.B]
@@ -142,7 +154,7 @@ def assemble(x, p, opt, inp, wind, zdot, work, mm, rhs):
     a, b = p[P.A], p[P.B]
     th, ph = x[TH], x[PH]
     vx, vy, vth, vph, vps = x[VX], x[VY], x[VTH], x[VPH], x[VPS]
-    delta_f = -inp[dm.STEER_COL] + p[P.FRONT + P.ROLL_STEER] * th
+    delta_f, delta_r = _steer(p, inp, th)
     cf, sf = math.cos(delta_f), math.sin(delta_f)
     fxf = work[R_FX, 0] + work[R_FX, 1]
     fyf = work[R_FY, 0] + work[R_FY, 1]
@@ -150,7 +162,6 @@ def assemble(x, p, opt, inp, wind, zdot, work, mm, rhs):
     dfyf = work[R_FY, 1] - work[R_FY, 0]
     # the rear axle's forces in body axes: it steers only in roll (roll steer, 0 for
     # the seed's axle: then these are its wheel forces as they are, bit for bit)
-    delta_r = p[P.REAR + P.ROLL_STEER] * th
     cr, sr = math.cos(delta_r), math.sin(delta_r)
     fxr_w = work[R_FX, 2] + work[R_FX, 3]
     fyr_w = work[R_FY, 2] + work[R_FY, 3]

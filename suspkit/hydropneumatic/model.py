@@ -44,9 +44,14 @@ NX_BASE = 24
 # ---- parameter vector ------------------------------------------------------------------
 _NAMES = ("G", "MS", "MUF", "MUR", "IX", "IY", "IZ", "IXZ", "IUF", "IUR", "LF", "LR", "LSF",
           "LSR", "LTF", "LTR", "H", "H1", "KTF", "KTR", "CTF", "CTR", "IWF", "IWR", "RW",
-          "KBF", "KBR", "FSTF", "FSTR", "ZUSTF", "ZUSTR", "TAU")
+          "KBF", "KBR", "FSTF", "FSTR", "ZUSTF", "ZUSTR", "TAU", "ARMF", "ARMR", "RCHF", "RCHR",
+          "RSF", "RSR")
+# ARMF / ARMR: the sprung CG's height over each axle's roll center, RCHF / RCHR the roll
+# centers' heights above the ground (m), RSF / RSR the roll steer (SAE road-wheel steer,
+# + right, per rad of body roll relative to the axle, + right side down)
 (G, MS, MUF, MUR, IX, IY, IZ, IXZ, IUF, IUR, LF, LR, LSF, LSR, LTF, LTR, H, H1, KTF, KTR, CTF,
- CTR, IWF, IWR, RW, KBF, KBR, FSTF, FSTR, ZUSTF, ZUSTR, TAU) = range(len(_NAMES))
+ CTR, IWF, IWR, RW, KBF, KBR, FSTF, FSTR, ZUSTF, ZUSTR, TAU, ARMF, ARMR, RCHF, RCHR, RSF,
+ RSR) = range(len(_NAMES))
 MFC = len(_NAMES)                    # the Magic Formula block
 N_PARAMS = MFC + N_MF
 SPEED_TAU_S = 0.5                    # speed hold: drive force m (u* - u) / tau on the rear
@@ -99,6 +104,12 @@ def pack(truck: TruckParams) -> np.ndarray:
     p[ZUSTF] = (p[MUF] * p[G] + 2.0 * p[FSTF]) / (2.0 * p[KTF])
     p[ZUSTR] = (p[MUR] * p[G] + 2.0 * p[FSTR]) / (2.0 * p[KTR])
     p[TAU] = SPEED_TAU_S
+    # each axle's roll center: the truck's one roll axis (h - h_1), or its axle file's
+    for arm, height, steer, axle in ((ARMF, RCHF, RSF, "front"), (ARMR, RCHR, RSR, "rear")):
+        given = getattr(t, f"{axle}_roll_center_height_m")
+        p[arm] = p[H1] if given is None else p[H] - given
+        p[height] = p[H] - p[H1] if given is None else given
+        p[steer] = -getattr(t, f"{axle}_roll_steer_deg_per_deg")       # ISO -> SAE
     p[MFC:] = magic_formula_vector(t.magic_formula, source=t.name, key="tire.magic_formula")
     return p
 
@@ -168,6 +179,10 @@ def rhs(t, x, p, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws, sched_t, sche
     big_v = v - w * th
     dz = w - u * ph + v * th
     delta_f = -inp[STEER_COL]                    # SAE: + right
+    delta_r = 0.0
+    if p[RSF] != 0.0 or p[RSR] != 0.0:           # roll steer of an axle file's axle
+        delta_f += p[RSF] * (th - x[TU])
+        delta_r = p[RSR] * (th - x[TU + 1])
     # ---- struts (3.5): compressions, rates, forces
     xs = np.empty(4)
     xd = np.empty(4)
@@ -225,10 +240,10 @@ def rhs(t, x, p, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws, sched_t, sche
         ft[i] = max(0.0, kt * (zu - z0) + ct * (dzu - dz0))
         lat = big_v + lx * dps
         if opt[ROLL_AXIS_SLIP] == 1:
-            lat -= p[H1] * pr
+            lat -= (p[ARMF] if front else p[ARMR]) * pr
         lon = big_u - side * lt * dps
         den = max(abs(lon), V_LOW_M_S)
-        delta = delta_f if front else 0.0
+        delta = delta_f if front else delta_r
         alp[i] = delta - math.atan(lat / den)
         kap[i] = p[RW] * x[OM + i] / den - 1.0
         fx_iso, fy_iso = tire_forces(kap[i], alp[i], 0.0, ft[i], inp[MU_COL + i], p, MFC)
@@ -241,11 +256,12 @@ def rhs(t, x, p, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws, sched_t, sche
         iw = p[IWF] if front else p[IWR]
         dx[OM + i] = (fxs[i] * p[RW] + torque[i]) / iw         # (2), T_b = -torque
     cf, sf = math.cos(delta_f), math.sin(delta_f)
+    cr, sr = math.cos(delta_r), math.sin(delta_r)
     xt = 0.0
     yt_f = 0.0
     yt_r = 0.0
     for i in range(4):
-        c, s = (cf, sf) if i < 2 else (1.0, 0.0)
+        c, s = (cf, sf) if i < 2 else (cr, sr)
         xt -= fys[i] * s + fxs[i] * c
         if i < 2:
             yt_f += fys[i] * c - fxs[i] * s
@@ -271,17 +287,19 @@ def rhs(t, x, p, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws, sched_t, sche
     roll_m = (p[LSF] * (force[0] - force[1]) + p[LSR] * (force[2] - force[3])
               - kbf * (th - x[TU]) - kbr * (th - x[TU + 1]))
     pitch_m = lf * f_f - lr * f_r
-    yaw_m = (lf * ((fys[0] + fys[1]) * cf - (fxs[0] + fxs[1]) * sf) - lr * (fys[2] + fys[3])
-             - p[LTF] * (fxs[0] - fxs[1]) * cf - p[LTR] * (fxs[2] - fxs[3]))
+    yaw_m = (lf * ((fys[0] + fys[1]) * cf - (fxs[0] + fxs[1]) * sf)
+             - lr * ((fys[2] + fys[3]) * cr - (fxs[2] + fxs[3]) * sr)
+             - p[LTF] * (fxs[0] - fxs[1]) * cf - p[LTR] * ((fxs[2] - fxs[3]) * cr))
     if opt[DIFF_LATERAL] == 1:
         yaw_m -= p[LTF] * (fys[0] - fys[1]) * sf
+        yaw_m -= p[LTR] * ((fys[2] - fys[3]) * sr)
     m3[0, 0], m3[0, 1], m3[0, 2] = ix, 0.0, -ixz
     m3[1, 0], m3[1, 1], m3[1, 2] = groups * ixz * th, iy, -groups * iz * th
     m3[2, 0], m3[2, 1], m3[2, 2] = (-groups * ix * ph - ixz, groups * iy * th,
                                     iz + groups * ixz * ph)
     b3[0] = ((iy - iz) * qr * rr + roll_m + ixz * pr * qr
              + groups * (iy * qr * qr + iz * rr * rr - ixz * pr * rr) * th
-             + p[H1] * ms * g * th - p[H1] * yt)
+             + p[H1] * ms * g * th - p[ARMF] * yt - (p[ARMR] - p[ARMF]) * yt_r)
     b3[1] = ((iz - ix) * pr * rr + pitch_m + ixz * (rr * rr - pr * pr)
              + groups * (iz * rr * rr * ph + ixz * (rr * qr * th - rr * pr * ph)
                          - ix * pr * qr * th) + p[H] * xt)
@@ -306,7 +324,7 @@ def rhs(t, x, p, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws, sched_t, sche
         dx[TU + a] = x[DTU + a]
         dx[DZU + a] = (mu_ * g + force[i] + force[j] - ft[i] - ft[j]) / mu_
         dx[DTU + a] = (-ls * force[i] + ls * force[j] + kb * (th - x[TU + a])
-                       + lt * (ft[i] - ft[j]) - rc * (p[H] - p[H1]) * ya) / iu
+                       + lt * (ft[i] - ft[j]) - rc * p[RCHF + a] * ya) / iu
     if want_sig:
         speed = math.hypot(big_u, big_v)
         body = (u, -v, -w, pr * DEG, -qr * DEG, -rr * DEG, th * DEG, -ph * DEG, -ps * DEG,

@@ -38,7 +38,16 @@ class TruckParams:
     """Seed 004's 14-DOF truck (spec 6.2): masses kg, inertias kg m^2 (sprung about its
     CG, axles in roll, wheels in spin), lengths m, tire rates N/m and dampings N s/m
     per tire position, bars N m/rad (body against axle; None: U1bar sizes them, others
-    none), struts and circuit."""
+    none), struts and circuit.
+
+    An axle whose file names an axle file (``[geometry] front_axle`` / ``rear_axle``,
+    docs/axles.md) takes its half track, its kinematic roll center's height above the
+    ground (``*_roll_center_height_m``) and its roll steer (road-wheel steer + left per
+    degree of body roll relative to the axle, ISO) from
+    :func:`suspkit.linkage.dependent.axle_roll_values` (``*_axle_file``: its path);
+    without, the roll center is the truck's one roll axis, h - h_1, and there is no roll
+    steer. ``cg_above_roll_axis_m`` (h_1) is the sprung CG over the roll axis (the line
+    through the two roll centers) at the CG."""
 
     name: str
     sprung_mass_kg: float
@@ -73,6 +82,17 @@ class TruckParams:
     magic_formula: dict = field(default_factory=lambda: dict(FIXTURE_MAGIC_FORMULA))
     gravity_m_s2: float = G_M_S2
     source: str = "<truck>"          # the file it was read from (errors name it)
+    front_roll_center_height_m: float | None = None     # None (no axle file): h - h_1
+    rear_roll_center_height_m: float | None = None
+    front_roll_steer_deg_per_deg: float = 0.0
+    rear_roll_steer_deg_per_deg: float = 0.0
+    front_axle_file: str | None = None
+    rear_axle_file: str | None = None
+
+    def roll_center_height_m(self, axle: str) -> float:
+        """The kinematic roll center of ``axle`` above the ground (m)."""
+        given = getattr(self, f"{axle}_roll_center_height_m")
+        return self.cg_height_m - self.cg_above_roll_axis_m if given is None else given
 
     @property
     def wheelbase_m(self) -> float:
@@ -126,26 +146,34 @@ _SECTIONS = {
 # keys that may be zero (or absent, with the default)
 _NON_NEGATIVE = {"mass": ("roll_yaw_product_kgm2",), "geometry": ("cg_above_roll_axis_m",),
                  "tires": ("front_tire_damping_N_s_per_m", "rear_tire_damping_N_s_per_m")}
+AXLE_FILE_KEYS = ("front_axle", "rear_axle")      # [geometry]: an axle file per axle
 
 
-def truck_from_dict(data: dict, source: str = "<truck>") -> TruckParams:
+def truck_from_dict(data: dict, source: str = "<truck>",
+                    base_dir: Path | None = None) -> TruckParams:
     """:class:`TruckParams` from a parsed vehicle file of ``model =
-    "hydropneumatic-14dof"`` (layout: ``hardpoints/hydropneumatic_truck.toml``); every
-    problem is one :class:`SuspkitInputError` naming the file and key."""
+    "hydropneumatic-14dof"`` (layout: ``hardpoints/hydropneumatic_truck.toml``; axle
+    files relative to ``base_dir``); every problem is one :class:`SuspkitInputError`
+    naming the file and key."""
     read = Reader(source)
     read.keys(data, ("model", "name", *_SECTIONS, "tire", "circuit"), required=(*_SECTIONS,
                                                                                 "circuit"))
     values: dict = {}
+    axles = _axle_files(read, read.table(data, "geometry"), base_dir)
     for section, keys in _SECTIONS.items():
         table = read.table(data, section)
-        read.keys(table, keys + _NON_NEGATIVE[section], section)
-        for key in keys:
+        given = [k for k in keys if not (k.endswith("_half_track_m")
+                                         and axles[k.split("_")[0]] is not None)]
+        read.keys(table, given + list(_NON_NEGATIVE[section])
+                  + (list(AXLE_FILE_KEYS) if section == "geometry" else []), section)
+        for key in given:
             values[key] = read.positive(table, key, section)
         for key in _NON_NEGATIVE[section]:
             values[key] = read.number(table, key, section, required=False, default=0.0,
                                       bounds=(0.0, 1e9))
     if not values["cg_above_roll_axis_m"] < values["cg_height_m"]:
         read.fail("geometry.cg_above_roll_axis_m", "must be below cg_height_m")
+    values.update(_axle_values(read, data["geometry"], axles, values))
     settings, struts, bars = read_circuit(read, data)
     tire = read.table(data, "tire", required=False)
     read.keys(tire, ("magic_formula",), "tire")
@@ -159,6 +187,62 @@ def truck_from_dict(data: dict, source: str = "<truck>") -> TruckParams:
     return truck
 
 
+def _axle_files(read: Reader, geometry: dict, base_dir: Path | None) -> dict:
+    """{axle: AxleFile or None} of ``[geometry] front_axle`` / ``rear_axle``; beside one,
+    that axle's ``*_half_track_m`` is an error (the axle file gives it)."""
+    if not any(k in geometry for k in AXLE_FILE_KEYS):
+        return {"front": None, "rear": None}
+    from suspkit.reference_axle import named_axle_file  # scipy: only for an axle file
+
+    out = {}
+    for key in AXLE_FILE_KEYS:
+        axle = key.split("_")[0]
+        if key in geometry and f"{axle}_half_track_m" in geometry:
+            read.fail(f"geometry.{axle}_half_track_m", f"given beside {key} = "
+                      f"\"{geometry[key]}\", which gives it: leave one out")
+        out[axle] = named_axle_file(read, geometry, key, "geometry", base_dir)
+    if all(out.values()) and "cg_above_roll_axis_m" in geometry:
+        read.fail("geometry.cg_above_roll_axis_m", "both axles name axle files, whose roll "
+                  "centers give the roll axis: leave it out")
+    return out
+
+
+def _axle_values(read: Reader, geometry: dict, axles: dict, values: dict) -> dict:
+    """The TruckParams fields of the axle files (half tracks, roll centers, roll steer,
+    their paths) and, with both, h_1 from the roll axis through their roll centers."""
+    out: dict = {}
+    if not any(axles.values()):
+        return out
+    from suspkit.linkage.dependent import axle_roll_values
+    from suspkit.plausibility import tire_radius_mismatch
+
+    heights = {}
+    for axle, file in axles.items():
+        if file is None:       # the file's one roll axis at this axle
+            heights[axle] = out[f"{axle}_roll_center_height_m"] = (
+                values["cg_height_m"] - values["cg_above_roll_axis_m"])
+            continue
+        allowed = tire_radius_mismatch(values["rolling_radius_m"] * 1e3, file.wheel_radius_mm)
+        if allowed is not None:
+            read.fail("tires.rolling_radius_m", f"{values['rolling_radius_m']:g} m, but the "
+                      f"axle file {file.source} has wheel.radius = {file.wheel_radius_mm:g} "
+                      f"mm (more than {allowed:g} mm apart)")
+        kin = axle_roll_values(file)
+        out[f"{axle}_half_track_m"] = 0.5 * kin.track_mm * 1e-3
+        heights[axle] = out[f"{axle}_roll_center_height_m"] = kin.roll_center_height_mm * 1e-3
+        out[f"{axle}_roll_steer_deg_per_deg"] = kin.roll_steer_deg_per_deg
+        out[f"{axle}_axle_file"] = file.source
+    lf, lr = values["cg_to_front_axle_m"], values["cg_to_rear_axle_m"]
+    axis = (heights["front"] * lr + heights["rear"] * lf) / (lf + lr)
+    h1 = values["cg_height_m"] - axis
+    if not 0.0 <= h1 < values["cg_height_m"]:
+        read.fail("geometry.cg_height_m", f"the roll axis through the axle files' roll "
+                  f"centers is {axis * 1e3:.1f} mm high at the sprung CG, not below the CG "
+                  f"and above the ground")
+    out["cg_above_roll_axis_m"] = h1
+    return out
+
+
 def load_truck(path: str | Path) -> TruckParams:
     """Read a ``hydropneumatic-14dof`` vehicle file; bad input raises
     :class:`SuspkitInputError` naming the file and key."""
@@ -167,4 +251,4 @@ def load_truck(path: str | Path) -> TruckParams:
     if data.get("model") != MODEL_NAME:
         raise SuspkitInputError(f"model must be {MODEL_NAME!r}, got {data.get('model')!r}",
                                 source=str(path), key="model")
-    return truck_from_dict(data, source=str(path))
+    return truck_from_dict(data, source=str(path), base_dir=path.parent)
