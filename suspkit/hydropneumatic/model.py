@@ -320,11 +320,12 @@ def rhs(t, x, p, opt, bmat, vg0, pg0, n_poly, p_amb, vrows, vlaws, sched_t, sche
         lt = p[LTF] if a == 0 else p[LTR]
         kb = kbf if a == 0 else kbr
         ya = yt_f if a == 0 else yt_r
+        rch = p[RCHF] if a == 0 else p[RCHR]
         dx[ZU + a] = x[DZU + a]
         dx[TU + a] = x[DTU + a]
         dx[DZU + a] = (mu_ * g + force[i] + force[j] - ft[i] - ft[j]) / mu_
         dx[DTU + a] = (-ls * force[i] + ls * force[j] + kb * (th - x[TU + a])
-                       + lt * (ft[i] - ft[j]) - rc * p[RCHF + a] * ya) / iu
+                       + lt * (ft[i] - ft[j]) - rc * rch * ya) / iu
     if want_sig:
         speed = math.hypot(big_u, big_v)
         body = (u, -v, -w, pr * DEG, -qr * DEG, -rr * DEG, th * DEG, -ph * DEG, -ps * DEG,
