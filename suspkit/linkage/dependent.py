@@ -36,7 +36,14 @@ class AxleRollValues:
 
 
 def axle_roll_values(axle: AxleFile) -> AxleRollValues:
-    """The design values of ``axle`` (see :class:`AxleRollValues`)."""
+    """TEMPORARY stand-in: replaced by the main-path solve at merge.
+
+    The design values of ``axle`` (see :class:`AxleRollValues`) from the independent
+    reference: roll center and roll steer of :func:`~suspkit.reference_axle.heavy_axle_values`,
+    the spring motion ratio of :func:`~suspkit.reference_axle.axle_motion` at design (mean
+    of the sides), roll camber 0 (the reference's solid types are rigid beams; a twist
+    beam or leaf spring is refused by the reference with its one-line error), the track
+    between the wheel centers."""
     from suspkit.reference_axle import axle_motion, heavy_axle_values
 
     motion = axle_motion(axle, [0.0], [0.0])
