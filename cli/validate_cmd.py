@@ -1,4 +1,4 @@
-"""``suspkit validate FILE``: check a hardpoint (corner) or vehicle file and print
+"""``suspkit validate FILE``: check a hardpoint (corner), axle or vehicle file and print
 a summary (rich tables). A corner is also solved at its design point, so a
 linkage that cannot assemble or is singular at design fails here."""
 
@@ -20,7 +20,7 @@ from suspkit.hardpoints import Corner, corner_from_dict, read_toml
 from suspkit.hydropneumatic import MODEL_NAME as TRUCK_MODEL
 from suspkit.plausibility import corner_warnings, vehicle_warnings
 from suspkit.point import DesignPoint
-from suspkit.vehicle import KINEMATIC_KEYS, is_vehicle_table, vehicle_from_dict
+from suspkit.vehicle import KINEMATIC_KEYS, is_truck_table, is_vehicle_table, vehicle_from_dict
 
 # DesignPoint fields shown, in order (labels, units and digits: suspkit.fields)
 DESIGN_ROWS = ("camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_radius_mm",
@@ -49,10 +49,9 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
         DependentAxle(axle)                       # the load-time lock / free check
         for table in axle_tables(axle, axle_roll_values(axle)):
             console.print(table)
-    elif data.get("model") == TRUCK_MODEL:        # seed 004's truck: its own file layout
-        from suspkit.hydropneumatic.truck import truck_from_dict  # loads numba
-
-        console.print(truck_table(truck_from_dict(data, source=str(file))))
+    elif is_truck_table(data):          # seed 004's truck: its own layout, the one reader
+        vehicle = vehicle_from_dict(data, source=str(file), base_dir=file.parent)
+        console.print(truck_table(vehicle.model_params))
     elif is_vehicle_table(data):
         from suspkit.design.kinematics import design_points, vehicle_kinematics
 
@@ -108,7 +107,7 @@ def axle_tables(axle, values) -> tuple[Table, Table]:
 
 def truck_table(truck) -> Table:
     """Masses, circuit, static pressures and mode rates of a hydro-pneumatic truck
-    (:class:`suspkit.hydropneumatic.truck.TruckParams`)."""
+    (:class:`suspkit.struts.truck.TruckParams`)."""
     from suspkit.struts.modes import circuit_mode_rates
 
     circuit = truck.build_circuit()
@@ -201,7 +200,11 @@ def vehicle_tables(vehicle, kinematics: dict) -> tuple[Table, Table]:
         table.add_row(label, *values, unit)
 
     row("corner file", [Path(a.corner.source).name if a.corner else "-" for a in axles], "")
-    row("type", [a.corner.type if a.corner else "-" for a in axles], "")
+    if any(a.axle_file is not None for a in axles):
+        row("axle file", [Path(a.axle_file.source).name if a.axle_file else "-" for a in axles],
+            "")
+    row("type", [a.corner.type if a.corner else a.axle_file.type if a.axle_file else "-"
+                 for a in axles], "")
     row("unsprung mass per wheel", [f"{mass.unsprung_front_kg:.1f}",
                                     f"{mass.unsprung_rear_kg:.1f}"], "kg")
     row("spring rate (at spring)", [_opt(a.spring_rate_N_per_m, 0) for a in axles], "N/m")

@@ -35,7 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from suspkit.axle_file import AxleFile, load_axle
+from suspkit.axle_file import AxleFile
 from suspkit.errors import SuspkitInputError
 from suspkit.natural import Body, Driver, Link, Mechanism, NaturalModel, _fit_rotation, twist
 
@@ -165,15 +165,6 @@ def check_mobility(axle: AxleFile) -> NaturalModel:
                                 "both wheel heights held (the links do not locate it)",
                                 source=axle.source, key="type")
     return model
-
-
-def load_checked_axle(path) -> AxleFile:
-    """:func:`~suspkit.axle_file.load_axle` followed by :func:`check_mobility`:
-    a file whose links leave the axle free or lock it fails here, at load time,
-    with its one-line error."""
-    axle = load_axle(path)
-    check_mobility(axle)
-    return axle
 
 
 def heavy_axle_values(axle: AxleFile) -> dict:

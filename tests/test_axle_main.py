@@ -25,12 +25,17 @@ import numpy as np
 import pinocchio as pin
 import pytest
 from scipy.optimize import fsolve
-from shipped import BAD_AXLES, axle_data, axle_files, axle_variants, load_error
+from shipped import AXLES, BAD_AXLES, axle_data, axle_files, axle_variants, load_error
 
 from suspkit.axle_file import axle_from_dict, load_axle
 from suspkit.errors import SuspkitInputError
 from suspkit.linkage import backend, kernel
-from suspkit.linkage.dependent import DependentAxle, DependentMotion, axle_roll_values
+from suspkit.linkage.dependent import (
+    DependentAxle,
+    DependentMotion,
+    axle_roll_values,
+    load_checked_axle,
+)
 from suspkit.reference_axle import axle_motion, describe_axle, twist_beam_roll
 
 TOL = 1e-6                # agreement and closed forms (mm, deg, ratio)
@@ -131,7 +136,8 @@ def test_heavy_values_and_roll_values_agree():
         assert values.roll_center_height_mm == pytest.approx(
             motion.roll_center_z_mm[0] - ground, abs=1e-12)
         assert values.track_mm == axle.track_mm
-        assert values.spring_motion_ratio == pytest.approx(motion.spring_mr_left[0], abs=1e-12)
+        mean = 0.5 * (motion.spring_mr_left[0] + motion.spring_mr_right[0])
+        assert values.spring_motion_ratio == pytest.approx(mean, abs=1e-12)
         if axle.type == "twist_beam":
             assert values.roll_camber_deg_per_deg == pytest.approx(
                 twist_beam_roll(axle).roll_camber_deg_per_deg - 1.0, abs=TOL)
@@ -376,3 +382,14 @@ def test_a_state_out_of_reach_is_a_one_line_lockup():
     assert "\n" not in text and text.startswith(f"{axle.source}: axle locks up at travel left ")
     assert "(requested -300.00 / -300.00 mm)" in text
     assert -300.0 < err.value.travel_mm < -80.0       # it got past the sweeps' range
+
+
+def test_load_checked_axle_fails_at_load_time(tmp_path):
+    text = (AXLES / "heavy_truck_rear_panhard.toml").read_text().replace(
+        "panhard_rod_body = [-150.0, -600.0, 560.0]", "panhard_rod_body = [750.0, 600.0, 520.0]")
+    path = tmp_path / "free.toml"
+    path.write_text(text)
+    with pytest.raises(SuspkitInputError) as err:
+        load_checked_axle(path)
+    assert str(err.value).startswith(f"{path}: type: the axle is free to move laterally")
+    assert load_checked_axle(AXLES / "heavy_truck_rear_panhard.toml").type == "panhard_3link"

@@ -40,7 +40,6 @@ from suspkit.reference_axle import (
     describe_twist_beam,
     front_view_center,
     heavy_axle_values,
-    load_checked_axle,
     twist_beam_drivers,
     twist_beam_roll,
 )
@@ -221,17 +220,6 @@ def error(raw, source="axle.toml") -> str:
 def test_a_free_or_locked_axle_is_named(case):
     build, words = BAD_AXLES[case]
     assert words in error(build())
-
-
-def test_load_checked_axle_fails_at_load_time(tmp_path):
-    text = (HARDPOINTS / "heavy_truck_rear_panhard.toml").read_text().replace(
-        "panhard_rod_body = [-150.0, -600.0, 560.0]", "panhard_rod_body = [750.0, 600.0, 520.0]")
-    path = tmp_path / "free.toml"
-    path.write_text(text)
-    with pytest.raises(SuspkitInputError) as err:
-        load_checked_axle(path)
-    assert str(err.value).startswith(f"{path}: type: the axle is free to move laterally")
-    assert load_checked_axle(HARDPOINTS / "heavy_truck_rear_panhard.toml").type == "panhard_3link"
 
 
 def test_zero_length_link_is_named():

@@ -38,7 +38,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from suspkit.axle_file import AxleFile
+from suspkit.axle_file import AxleFile, is_axle_file, load_axle
 from suspkit.errors import LinkageLockupError, SuspkitInputError
 from suspkit.linkage import backend, kernel
 from suspkit.linkage.axle_templates import AxleTemplate, axle_template, build_axle_topology
@@ -113,7 +113,8 @@ class AxleRollValues:
     axle yaw (+ nose left) per degree of body roll (ISO, + left side up);
     ``roll_camber_deg_per_deg`` the wheels' camber change relative to the
     road per degree of body roll (0 for a rigid axle); ``spring_motion_ratio``
-    spring compression per mm of its wheel's travel, the other wheel held;
+    spring compression per mm of its wheel's travel, the other wheel held (the
+    mean of the two sides: one value per axle, as the vehicle models take it);
     ``track_mm`` the wheel centers' lateral distance."""
 
     roll_center_height_mm: float
@@ -473,5 +474,33 @@ def axle_roll_values(axle: AxleFile) -> AxleRollValues:
         roll_center_height_mm=float(motion.roll_center_z_mm[0]) - ground,
         roll_steer_deg_per_deg=float(motion.roll_steer_deg_per_deg[0]),
         roll_camber_deg_per_deg=float(motion.roll_camber_deg_per_deg[0]) - 1.0,
-        spring_motion_ratio=float(motion.spring_mr_left[0]),
+        spring_motion_ratio=float(0.5 * (motion.spring_mr_left[0] + motion.spring_mr_right[0])),
         track_mm=axle.track_mm)
+
+
+def load_checked_axle(path) -> AxleFile:
+    """:func:`~suspkit.axle_file.load_axle` followed by the main path's load-time
+    lock / free check (building the :class:`DependentAxle`): a file whose links
+    leave the axle free or lock it, or a type the main path refuses (a leaf
+    spring), fails here, at load time, with its one-line error."""
+    axle = load_axle(path)
+    DependentAxle(axle)
+    return axle
+
+
+def named_axle_file(reader, table: dict, key: str, prefix: str, base_dir) -> AxleFile | None:
+    """The axle file ``table[key]`` names (a vehicle file's ``[rear] axle``, a truck
+    file's ``[geometry] rear_axle``; relative to ``base_dir``), read and checked by
+    :func:`load_checked_axle`; None when the key is absent. A missing file, or one that
+    is not an axle file (a corner file), is one line naming ``prefix.key``."""
+    from suspkit.hardpoints import named_file
+
+    named = named_file(reader, table, key, prefix, base_dir, "axle file")
+    if named is None:
+        return None
+    path, data = named
+    if not is_axle_file(data):
+        what = "a corner file" if "points" in data else "not an axle file"
+        reader.fail(f"{prefix}.{key}", f"{path} is {what} (an axle file has kind = "
+                    "\"axle\", docs/axles.md)")
+    return load_checked_axle(path)
