@@ -49,6 +49,21 @@ WHEEL_KEYS = ("center", "radius", "width", "static_camber_deg", "static_toe_deg"
 PLAUSIBLE_RADIUS_MM = (50.0, 1000.0)   # loaded radius of any road wheel, kart to truck
 
 
+def design_spin_axis(static_camber_deg: float, static_toe_deg: float, y_sign: float
+                     ) -> np.ndarray:
+    """Unit outboard spin axis (ISO frame) of a wheel with the given static
+    camber and toe (deg) on the side ``y_sign`` (+1 left, -1 right): negative
+    camber tips the outboard end of the axle up; toe-in turns it forward (left
+    wheel) so the front of the wheel points inboard."""
+    gamma = math.radians(static_camber_deg)
+    delta = math.radians(static_toe_deg)
+    axis = np.array([math.sin(delta) * math.cos(gamma),
+                     math.cos(delta) * math.cos(gamma),
+                     -math.sin(gamma)])
+    axis[1] *= y_sign
+    return axis
+
+
 @dataclass(frozen=True)
 class Corner:
     """One suspension corner in the ISO vehicle frame, lengths in mm.
@@ -114,13 +129,7 @@ class Corner:
         Negative camber tips the outboard end of the axle up; toe-in turns it
         forward (left corner) so the front of the wheel points inboard.
         """
-        gamma = math.radians(self.static_camber_deg)
-        delta = math.radians(self.static_toe_deg)
-        axis = np.array([math.sin(delta) * math.cos(gamma),
-                         math.cos(delta) * math.cos(gamma),
-                         -math.sin(gamma)])
-        axis[1] *= self.y_sign
-        return axis
+        return design_spin_axis(self.static_camber_deg, self.static_toe_deg, self.y_sign)
 
     def mirrored(self) -> Corner:
         """The corner on the other side of the vehicle (y -> -y)."""

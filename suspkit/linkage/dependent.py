@@ -326,6 +326,13 @@ class DependentAxle:
         """Solve the states (travel_left_mm[i], travel_right_mm[i]) in order,
         walking from the design pose; scalars broadcast. Raises
         :class:`LinkageLockupError` where a state cannot be reached."""
+        return self.configurations(travel_left_mm, travel_right_mm)[0]
+
+    def configurations(self, travel_left_mm, travel_right_mm
+                       ) -> tuple[DependentMotion, np.ndarray]:
+        """:meth:`solve`, and the solved joint coordinates (S, nq): the
+        Pinocchio configuration of each state (:attr:`pin`; the loads'
+        statics, :mod:`suspkit.loads.axle`)."""
         left, right = np.broadcast_arrays(np.atleast_1d(np.asarray(travel_left_mm, float)),
                                           np.atleast_1d(np.asarray(travel_right_mm, float)))
         if not (np.all(np.isfinite(left)) and np.all(np.isfinite(right))):
@@ -367,7 +374,7 @@ class DependentAxle:
         tangents[:, :, 0] += 0.5 * turn_rate[:, None] * tangents[:, :, 2]
         tangents[:, :, 1] += 0.5 * turn_rate[:, None] * tangents[:, :, 2]
         return self._report(left, right, rotations, translations, jac, tangents[:, :, :2],
-                            np.sqrt(residual))
+                            np.sqrt(residual)), q_out
 
     # -- what is reported ------------------------------------------------------------
     def _report(self, left, right, rotations, translations, jac, tangents, residual

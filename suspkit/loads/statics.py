@@ -147,23 +147,8 @@ class Statics:
             apply(loop.body_b, -lam[k], pts[loop.point])
         apply(spring_body, -tension * u_spring, spring_out)
 
-        fext = pin.StdVec_Force()
-        for _ in range(model.njoints):
-            fext.append(pin.Force.Zero())
-        for body, (f, m) in wrench.items():
-            jid = self.jid[body]
-            if jid:
-                fext[jid] = data.oMi[jid].actInv(pin.Force(f, m))
-        zero = np.zeros(self.nv)
-        tau_rnea = pin.rnea(model, data, q, zero, zero, fext)
+        joints, tau_rnea = self._joint_wrenches(q, wrench)
         residual = float(np.abs(tau_rnea - tau_act).max()) / 1000.0  # N m (N for the rack)
-
-        joints = {}
-        for spec in top.joints:
-            jid = self.jid[spec.body]
-            fw = data.oMi[jid].act(data.f[jid])
-            p = data.oMi[jid].translation.copy()
-            joints[spec.body] = (fw.linear.copy(), fw.angular - cross(p, fw.linear), p)
         loads = self._collect(state, lam, tension, joints)
         return CornerLoads(
             travel_mm=state.travel_mm, rack_mm=state.rack_mm, load=load,
@@ -173,6 +158,30 @@ class Statics:
             rack_force_N=None if self.rack_v is None else float(x[n_loop + 1]),
             spin_torque_to_chassis_Nm=to_chassis / 1000.0,
             residual_N=residual)
+
+    def _joint_wrenches(self, q: np.ndarray, wrench: dict) -> tuple[dict, np.ndarray]:
+        """The tree joints' wrenches under the applied forces ``wrench`` (body ->
+        [world force N, world moment N mm about the origin]) at rest, by
+        ``pin.rnea``: body -> (force of the parent on the body, its moment about
+        the joint origin, the origin), world, N / N mm / mm; and the generalized
+        torque rnea returns (what the actuated joints must supply)."""
+        model, data = self.model, self.data
+        fext = pin.StdVec_Force()
+        for _ in range(model.njoints):
+            fext.append(pin.Force.Zero())
+        for body, (f, m) in wrench.items():
+            jid = self.jid[body]
+            if jid:
+                fext[jid] = data.oMi[jid].actInv(pin.Force(f, m))
+        zero = np.zeros(self.nv)
+        tau_rnea = pin.rnea(model, data, q, zero, zero, fext)
+        joints = {}
+        for spec in self.topology.joints:
+            jid = self.jid[spec.body]
+            fw = data.oMi[jid].act(data.f[jid])
+            p = data.oMi[jid].translation.copy()
+            joints[spec.body] = (fw.linear.copy(), fw.angular - cross(p, fw.linear), p)
+        return joints, tau_rnea
 
     def _collect(self, state: State, lam, tension, joints):
         """Member, upright-joint and chassis-pickup forces from the closure
