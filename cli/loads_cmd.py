@@ -2,8 +2,11 @@
 range: a table per case (CSV/JSON), the member envelope (CSV/JSON), a picture
 per case (PNG) and report.html.
 
-FILE is a corner file (with ``--vehicle`` for the cases given in g) or a
-vehicle file (its ``--axle`` corner).
+FILE is a corner file (with ``--vehicle`` for the cases given in g), a
+vehicle file (its ``--axle`` corner) or an axle file (a solid dependent axle,
+docs/axles.md: a table per case of its link, spring and chassis-pickup forces,
+:mod:`suspkit.loads.axle_cases`; ``--vehicle`` names the vehicle whose axle
+file it is).
 """
 
 from __future__ import annotations
@@ -14,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import typer
 
+from suspkit.axle_file import is_axle_file
 from suspkit.cli.options import DEFAULT_BUMP, parse_range, parse_steps
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, OutputFolder
@@ -207,6 +211,9 @@ def loads(
     force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Static loads of a corner: member and pickup forces per load case."""
+    if is_axle_file(read_toml(file)):
+        return axle_loads(file, vehicle, case, cases_file, bump, steps, axle, axial_split, out,
+                          force)
     corner, veh, axle_name = resolve(file, vehicle, axle)
     all_cases = load_cases(cases_file)
     names = case or [k for k, c in all_cases.items() if veh is not None or c.explicit]
@@ -247,3 +254,89 @@ def loads(
     print("wrote:")
     for path in written:
         print(f"  {folder.path / path.name}")
+
+
+def _vehicle_axle_of(vehicle: Vehicle, file: Path, axle: str | None) -> str:
+    """The axle of ``vehicle`` whose axle file is ``file`` (``--axle`` when given)."""
+    names = [axle] if axle is not None else ["front", "rear"]
+    for name in names:
+        named = vehicle.axle(name).axle_file
+        if named is not None and _same_file(named.source, file):
+            return name
+    raise SuspkitInputError(f"names {file} for neither axle (its [front] / [rear] axle = "
+                            "\"...\")" if axle is None else
+                            f"its {axle} axle is not {file}", source=vehicle.source,
+                            key="--vehicle" if axle is None else "--axle")
+
+
+def axle_loads(file: Path, vehicle: Path | None, case: list[str], cases_file: Path | None,
+               bump: str, steps: str | None, axle: str | None, axial_split: str,
+               out: Path | None, force: bool) -> None:
+    """``suspkit loads AXLEFILE``: one table per case (CSV/JSON) of a solid axle's
+    forces over equal wheel travel; every input checked before any output."""
+    from suspkit.linkage.dependent import DependentAxle, load_checked_axle
+    from suspkit.loads.axle import AxleStatics
+    from suspkit.loads.axle_cases import case_table, wheel_loads
+
+    if axle is not None and axle not in ("front", "rear"):
+        raise SuspkitInputError(f"expected front or rear, got {axle!r}", key="--axle")
+    if axle is not None and vehicle is None:
+        raise SuspkitInputError("--axle picks the axle of a --vehicle: give --vehicle",
+                                key="--axle")
+    solved = DependentAxle(load_checked_axle(file))
+    statics = AxleStatics(solved, parse_split(axial_split))
+    all_cases = load_cases(cases_file)
+    names = case or [k for k, c in all_cases.items() if vehicle is not None or c.explicit]
+    if not names:
+        raise SuspkitInputError("the built-in cases are in g of a vehicle: give --vehicle, "
+                                "or --cases with explicit loads (fz_N ...)", key="--vehicle")
+    unknown = [n for n in names if n not in all_cases]
+    if unknown:
+        raise SuspkitInputError(f"unknown case {unknown[0]!r} (one of {', '.join(all_cases)})",
+                                key="--case")
+    loading = None
+    if vehicle is not None:
+        from suspkit.vehicle_design import design as vehicle_design
+
+        veh = load_vehicle(vehicle)
+        axle_name = _vehicle_axle_of(veh, file, axle)
+        loading = AxleLoading.of(veh, axle_name, vehicle_design(veh, size=False).axle(axle_name))
+    loads, lifted = {}, []
+    for name in names:
+        try:
+            loads[name] = wheel_loads(all_cases[name], loading, str(file))
+        except SuspkitInputError:
+            if case:                       # a case asked for by name: its error stands
+                raise
+            lifted.append(name)
+    n = DEFAULT_LOAD_STEPS if steps is None else parse_steps(steps)
+    travel = np.linspace(*parse_range(bump, "--bump", "mm"), n)
+    solved.solve(travel, travel)           # every state reachable before any output
+    axle_file = solved.axle
+    meta = {"file": str(file), "name": axle_file.name, "type": axle_file.type,
+            "frame": "ISO 8855 vehicle frame, body fixed", "units": "N, N m, mm",
+            "signs": "member forces + = tension; chassis_* = force on the chassis",
+            "axial_split": statics.share}
+    folder = OutputFolder(out or Path("out") / f"{file.stem}_loads", run="loads", force=force)
+    tables = []
+    with folder as stage:
+        for name, pair in loads.items():
+            table = case_table(statics, all_cases[name], pair, travel, meta)
+            tables.append(table)
+            for suffix, write in (("csv", table.write_csv), ("json", table.write_json)):
+                write(stage / f"{table.name}.{suffix}")
+    print(f"{axle_file.name} ({axle_file.type}, {file}): {len(tables)} cases x {n} states")
+    if lifted:
+        print(f"left out (they lift a wheel off the ground): {', '.join(lifted)}")
+    members = [c for c in tables[0].column_names if c.endswith(("_N", "_N_left", "_N_right"))
+               and not c.startswith(("chassis_", "f", "equilibrium"))] if tables else []
+    print(f"{'member':<22} {'max tension N':>14} {'case':<18} {'max compression N':>18} case")
+    for column in members:
+        peaks = [(float(np.max(t[column])), float(np.min(t[column])), t.name) for t in tables]
+        top, bottom = max(peaks), min(peaks, key=lambda p: p[1])
+        print(f"{column:<22} {max(top[0], 0.0):>14.0f} {top[2]:<18} "
+              f"{min(bottom[1], 0.0):>18.0f} {bottom[2]}")
+    print("wrote:")
+    for table in tables:
+        for suffix in ("csv", "json"):
+            print(f"  {folder.path / f'{table.name}.{suffix}'}")

@@ -201,5 +201,17 @@ for _args in (
     ("side_ic_z_mm", "side-view IC z", "mm", "+ = up", "equal travel", 1),
     ("upper_bind_mm", "upper-link bind", "mm", "+ = longer",
      "real upper link's length change taken by its bushings", 3),
+    # a dependent axle's loads columns (suspkit.loads.axle_cases; per wheel _left / _right)
+    ("lower_link_N", "lower-link force", "N", "+ = tension", "axial", 1),
+    ("upper_link_N", "upper-link force", "N", "+ = tension",
+     "axial (parallel 4-link: the equivalent link of the two)", 1),
+    ("panhard_rod_N", "Panhard-rod force", "N", "+ = tension", "axial", 1),
+    ("watt_upper_rod_N", "Watt upper-rod force", "N", "+ = tension", "axial", 1),
+    ("watt_lower_rod_N", "Watt lower-rod force", "N", "+ = tension", "axial", 1),
+    ("fx_N", "longitudinal tire force", "N", "+ = forward", "road on tire, contact patch", 1),
+    ("fy_N", "lateral tire force", "N", "+ = left", "road on tire, contact patch", 1),
+    ("fz_N", "vertical tire force", "N", "+ = up", "road on tire, contact patch", 1),
+    ("mz_Nm", "aligning moment", "N m", "+ = about +z", "", 2),
+    ("equilibrium_residual_N", "equilibrium residual", "N", "", "largest, N m for torques"),
 ):
     register(*_args)

@@ -186,3 +186,115 @@ def test_unsolved_types_are_one_line_errors(stem, words):
         AxleStatics(DependentAxle(load_axle(SHIPPED[stem])))
     text = str(err.value)
     assert "\n" not in text and words in text and text.startswith(str(SHIPPED[stem]))
+
+
+# -- suspkit loads AXLEFILE ---------------------------------------------------------------
+HARDPOINTS = SHIPPED["heavy_truck_rear_panhard"].parent.parent
+TRUCK = HARDPOINTS / "heavy_truck_axles.toml"       # names heavy_truck_rear_panhard as its rear
+
+
+def _table(path):
+    import json
+
+    return {k: np.array([row[k] for row in json.loads(path.read_text())["rows"]], dtype=float)
+            for k in json.loads(path.read_text())["rows"][0]}
+
+
+def test_loads_command_writes_each_case_of_the_axle(capsys, tmp_path):
+    from cli_run import run_cli
+
+    from suspkit import fields
+    from suspkit.loads.axle_cases import wheel_loads
+    from suspkit.loads.cases import BUILTIN, AxleLoading, LoadCase
+    from suspkit.vehicle import load_vehicle
+    from suspkit.vehicle_design import design
+
+    axle_path = SHIPPED["heavy_truck_rear_panhard"]
+    cases = tmp_path / "cases.toml"        # a turn below the truck's rollover threshold
+    cases.write_text("[cases.turn]\nlateral_g = -0.3\n")
+    result = run_cli(capsys, "loads", axle_path, "--vehicle", TRUCK, "--cases", cases,
+                     "--case", "braking", "--case", "turn", "--steps", "3", "--bump", "-30:30",
+                     "--out", tmp_path / "out")
+    assert result.code == 0, result.stderr
+    assert "panhard_rod_N" in result.stdout
+    vehicle = load_vehicle(TRUCK)
+    loading = AxleLoading.of(vehicle, "rear", design(vehicle, size=False).axle("rear"))
+    statics = AxleStatics(DependentAxle(load_axle(axle_path)))
+    braking = _table(tmp_path / "out" / "braking.json")
+    # the vehicle's braking: the rear unloads by the longitudinal transfer, each wheel brakes
+    transfer = -1.5 * loading.weight_N * loading.cg_height_m / loading.wheelbase_m
+    assert braking["fz_N_left"][0] + braking["fz_N_right"][0] == pytest.approx(
+        loading.axle_load_N + transfer, rel=1e-12)
+    np.testing.assert_allclose(braking["fx_N_left"], -1.5 * loading.weight_N
+                               * loading.brake_share / 2.0, rtol=1e-12)
+    corner = _table(tmp_path / "out" / "turn.json")
+    assert corner["fz_N_right"][0] > 0.0
+    assert corner["fz_N_left"][0] - corner["fz_N_right"][0] == pytest.approx(
+        2 * 0.3 * loading.transfer_per_g_N, rel=1e-12)
+    for side in ("left", "right"):          # both tires push the axle to the right
+        np.testing.assert_allclose(corner[f"fy_N_{side}"], -0.3 * corner[f"fz_N_{side}"],
+                                   rtol=1e-12)
+    # each row is the statics of its state under the case's two wheel loads
+    for case, table in ((BUILTIN["braking"], braking),
+                        (LoadCase("turn", lateral_g=-0.3), corner)):
+        pair = wheel_loads(case, loading)
+        for i, travel in enumerate(table["travel_mm"]):
+            direct = statics.solve(travel, travel, *pair)
+            for link, value in direct.links_N.items():
+                column = link.replace("_left", "_N_left").replace("_right", "_N_right")
+                column = column if column != link else f"{link}_N"
+                assert table[column][i] == pytest.approx(value, rel=1e-12, abs=1e-9)
+            assert table["spring_N_left"][i] == pytest.approx(direct.spring_force_left_N,
+                                                              rel=1e-12)
+            pickup = direct.chassis_pickups["panhard_rod_body"].force_N
+            assert table["chassis_panhard_rod_body_y_N"][i] == pytest.approx(pickup[1],
+                                                                             rel=1e-12)
+    for column in braking:                  # every column's words and unit are registered
+        base = column.removesuffix("_left").removesuffix("_right")
+        if not column.startswith("chassis_"):
+            assert base in fields.REGISTRY, column
+    assert (tmp_path / "out" / "braking.csv").read_text().startswith("travel_mm,fx_N_left,")
+
+
+def test_loads_command_explicit_cases_mirror_the_right_wheel(capsys, tmp_path):
+    from cli_run import run_cli
+
+    cases = tmp_path / "cases.toml"
+    cases.write_text("[cases.kerb]\nfz_N = 20000.0\nfy_N = 3000.0\nmz_Nm = 50.0\n")
+    result = run_cli(capsys, "loads", SHIPPED["watt_sedan_rear"], "--cases", cases,
+                     "--case", "kerb", "--steps", "2", "--out", tmp_path / "out")
+    assert result.code == 0, result.stderr
+    table = _table(tmp_path / "out" / "kerb.json")
+    np.testing.assert_allclose(table["fy_N_left"], 3000.0)
+    np.testing.assert_allclose(table["fy_N_right"], -3000.0)
+    np.testing.assert_allclose(table["mz_Nm_right"], -50.0)
+    # the chassis takes the road's forces: the two Fy cancel, the Fz add up
+    for axis, total in (("x", 0.0), ("y", 0.0), ("z", 40000.0)):
+        column = sum(v for k, v in table.items()
+                     if k.startswith("chassis_") and k.endswith(f"_{axis}_N"))
+        np.testing.assert_allclose(column, total, rtol=0, atol=1e-6)
+
+
+@pytest.mark.parametrize("args, words", [
+    (("axles/hatchback_rear_twist_beam.toml", "--vehicle", "heavy_truck_axles.toml"),
+     "type: statics of a twist_beam need its beam's torsional rate"),
+    (("axles/heavy_truck_front_leaf.toml",), "type: the 'leaf_spring' mechanism is not solved"),
+    (("axles/watt_sedan_rear.toml", "--vehicle", "heavy_truck_axles.toml"),
+     "--vehicle: names"),
+    (("axles/watt_sedan_rear.toml", "--axle", "rear"), "--axle: --axle picks the axle of"),
+    (("axles/watt_sedan_rear.toml",), "--vehicle: the built-in cases are in g"),
+    (("axles/heavy_truck_rear_panhard.toml", "--vehicle", "heavy_truck_axles.toml",
+      "--axle", "front"), "--axle: its front axle is not"),
+    (("axles/heavy_truck_rear_panhard.toml", "--vehicle", "heavy_truck_axles.toml",
+      "--bump", "-900:50"), "axle locks up at travel"),
+])
+def test_loads_command_bad_input_one_line_exit_2(args, words, capsys, tmp_path):
+    from cli_run import run_cli
+
+    args = [HARDPOINTS / a if a.endswith(".toml") else a for a in args]
+    result = run_cli(capsys, "loads", *args, "--out", tmp_path / "out")
+    assert result.code == 2
+    assert result.stdout == ""
+    assert result.stderr.startswith("error: ") and result.stderr.count("\n") == 1
+    assert words in result.stderr
+    assert not (tmp_path / "out").exists()

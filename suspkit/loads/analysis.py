@@ -120,7 +120,7 @@ def _spring_mr(motion) -> np.ndarray:
     return -np.einsum("ni,ni->n", u, v["spring_outer"] - v["spring_inner"])
 
 
-def _force_columns(cols: dict, prefix: str, points, states: list, attr: str) -> None:
+def force_columns(cols: dict, prefix: str, points, states: list, attr: str) -> None:
     """``<prefix>_<point>_{x,y,z}_N`` and ``<prefix>_<point>_N`` of each of
     ``points`` from each state's joint forces ``attr`` (NaN for a None state)."""
     for point in points:
@@ -144,7 +144,7 @@ def case_table(case: LoadCase, results: list[CornerLoads], mr: np.ndarray,
     for name in results[0].members_N:
         cols[f"{name}_N"] = [r.members_N[name] for r in results]
     for prefix, attr in (("upright", "upright_joints"), ("chassis", "chassis_pickups")):
-        _force_columns(cols, prefix, getattr(results[0], attr), results, attr)
+        force_columns(cols, prefix, getattr(results[0], attr), results, attr)
     if results[0].rack_force_N is not None:
         cols["rack_force_N"] = [r.rack_force_N for r in results]
     cols["arb_torque_Nm"] = [r.load.arb_torque_Nm for r in results]
@@ -154,7 +154,7 @@ def case_table(case: LoadCase, results: list[CornerLoads], mr: np.ndarray,
         cols["wheel_rate_N_per_m"] = spring_rate * mr**2
     cols["equilibrium_residual_N"] = [r.residual_N for r in results]
     if bushed:
-        _force_columns(cols, "bushed", first.chassis_pickups, bushed, "chassis_pickups")
+        force_columns(cols, "bushed", first.chassis_pickups, bushed, "chassis_pickups")
         cols["bushed_camber_deg"] = column(bushed, lambda b: b.camber_deg)
         cols["bushed_toe_deg"] = column(bushed, lambda b: b.toe_deg)
     return SweepTable(case.name, cols, meta={**meta, "case": case.name,
