@@ -298,3 +298,72 @@ def test_loads_command_bad_input_one_line_exit_2(args, words, capsys, tmp_path):
     assert result.stderr.startswith("error: ") and result.stderr.count("\n") == 1
     assert words in result.stderr
     assert not (tmp_path / "out").exists()
+
+
+# -- compliance of the bushed links (K&C rig: wheel heights held) --------------------------
+def _bushed(name):
+    """The axle ``name`` with every link of its type bushed (distinct rates)."""
+    from shipped import axle_data
+
+    from suspkit.axle_file import AXLE_TYPES
+
+    raw = axle_data(name) if name in SHIPPED else axle_variants()[name]
+    kind = AXLE_TYPES[raw["type"]]
+    raw["bushings"] = {link: {"radial_N_per_mm": 9000.0 + 2500.0 * k, "axial_N_per_mm": 2000.0}
+                       for k, link in enumerate(kind.side_links + kind.center_links)}
+    return axle_from_dict(raw, source=f"{name}.toml")
+
+
+@pytest.mark.parametrize("name", CASES)
+@pytest.mark.parametrize("state", [(0.0, 0.0), (35.0, -25.0)])
+def test_compliance_is_symmetric_and_matches_the_reference_stiffness(name, state):
+    """The unit-load compliance against the reference's natural coordinates:
+    the bushed links' rows become springs of their rate along the link,
+    every other row (rigid bodies, rigid links, the wheel-height drivers) held,
+    solved as one stiffness problem (KKT) for unit forces at the wheel centers."""
+    from suspkit.loads.axle_compliance import RESPONSES, axle_compliance
+
+    axle = _bushed(name)
+    result = axle_compliance(DependentAxle(axle), *state)
+    g = result.matrix
+    assert np.abs(g - g.T).max() <= 1e-9 * np.abs(g).max()        # Maxwell-Betti
+    model, X, _ = _reference_state(axle, state)
+    _, jac = model.residual_jacobian(X, np.array(state))
+    c = jac[:, model.columns]
+    n = c.shape[1]
+    springs = {k.name: k for k in model.mech.links if k.name in result.link_rates_N_per_mm}
+    assert springs                                  # every case has bushed links
+    rows = [model.owner.index(k) for k in springs]
+    stiffness = np.zeros((n, n))
+    for link in springs.values():
+        a, b = X[model.index[link.a]], X[model.index[link.b]]
+        e = np.zeros((len(model.names), 3))         # elongation per motion of the axle end
+        e[model.index[link.b]] = (b - a) / np.linalg.norm(b - a)
+        e = e.ravel()[model.columns]
+        stiffness += result.link_rates_N_per_mm[link.name] * np.outer(e, e)
+    held = np.delete(c, rows, axis=0)
+    kkt = np.block([[stiffness, held.T], [held, np.zeros((len(held), len(held)))]])
+    axle_points = [p for p in model.mech.body("axle").points if p in model.unknown_names]
+    ui = [model.unknown_names.index(p) for p in axle_points]
+    for column, (side, axis) in enumerate((("left", 0), ("left", 1), ("right", 0),
+                                           ("right", 1))):
+        load = np.zeros((len(model.names), 3))
+        load[model.index[f"wc_{side}"], axis] = 1.0
+        rhs = np.concatenate([load.ravel()[model.columns], np.zeros(len(held))])
+        dx = np.linalg.lstsq(kkt, rhs, rcond=None)[0][:n].reshape(-1, 3)
+        moved = np.zeros((len(model.names), 3))
+        moved[model.unknown] = dx
+        expected = [moved[model.index["wc_left"], 0], moved[model.index["wc_left"], 1],
+                    moved[model.index["wc_right"], 0], moved[model.index["wc_right"], 1],
+                    twist(X[model.unknown][ui], dx[ui])[0][2]]
+        scale = np.abs(g).max()
+        for row, value in enumerate(expected):
+            assert abs(g[row, column] - value) <= 1e-9 * scale, (RESPONSES[row], column)
+    assert result.lateral_mm_per_kN > 0.0
+
+
+def test_compliance_needs_a_bushed_link():
+    from suspkit.loads.axle_compliance import axle_compliance
+
+    with pytest.raises(SuspkitInputError, match="bushings: no bushed link"):
+        axle_compliance(DependentAxle(load_axle(SHIPPED["watt_sedan_rear"])))

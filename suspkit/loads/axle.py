@@ -129,28 +129,54 @@ class AxleStatics(Statics):
         self.spin_design = {side: design_spin_axis(file.static_camber_deg, file.static_toe_deg,
                                                    Y_SIGN[side]) for side in SIDES}
 
-    def solve(self, travel_left_mm: float, travel_right_mm: float, load_left: WheelLoad,
-              load_right: WheelLoad) -> AxleLoads:
-        """The static equilibrium of the axle at the wheel-center travels (mm)
-        under the two wheel loads."""
+    def _state(self, travel_left_mm: float, travel_right_mm: float):
+        """(q, points, loop Jacobian) of the solved state; the joint Jacobians
+        set in :attr:`data`."""
         motion, q_all = self.axle.configurations(float(travel_left_mm), float(travel_right_mm))
         q = q_all[0]
         pts = {name: p[0].copy() for name, p in motion.points_mm.items()}
-        model, data, top, wheel = self.model, self.data, self.topology, self.wheel
+        model, data = self.model, self.data
         pin.computeJointJacobians(model, data, q)
         for cm, cd in zip(self.cms, self.cds, strict=True):
             cm.calc(model, data, cd)
-        jc = pin.getConstraintsJacobian(model, data, self.cms, self.cds)
+        return q, pts, pin.getConstraintsJacobian(model, data, self.cms, self.cds)
+
+    def _system(self, pts: dict, jc: np.ndarray, held: str) -> tuple[np.ndarray, dict]:
+        """The square matrix [J_c^T g_left g_right]: ``held`` "springs" (g a
+        spring's generalized force per newton of tension; the seats' unit
+        vectors body -> axle seat returned) or "wheels" (g the generalized force
+        of 1 N up at that wheel center: a rig holding the wheel heights)."""
         n_loop = jc.shape[0]
         a = np.zeros((self.nv, self.nv))
         a[:, :n_loop] = jc.T
         seats = {}
         for k, side in enumerate(SIDES):
+            if held == "wheels":
+                a[:, n_loop + k] = self._point_jacobian(self.wheel, pts[f"wc_{side}"])[2]
+                continue
             body, seat = pts[f"spring_body_{side}"], pts[f"spring_axle_{side}"]
             u = (seat - body) / np.linalg.norm(seat - body)
             seats[side] = (f"spring_body_{side}", f"spring_axle_{side}", u)
-            a[:, n_loop + k] = -self._point_jacobian(wheel, seat).T @ u
-        rotation = data.oMi[self.jid[wheel]].rotation
+            a[:, n_loop + k] = -self._point_jacobian(self.wheel, seat).T @ u
+        return a, seats
+
+    def _wrench_force(self, force_N: np.ndarray, moment_Nmm: np.ndarray) -> np.ndarray:
+        """Generalized force of a wrench on the axle (force, moment about the origin)."""
+        return (self._point_jacobian(self.wheel, np.zeros(3)).T @ force_N
+                + self._angular_jacobian(self.wheel).T @ moment_Nmm)
+
+    def _equilibrium(self, q: np.ndarray, pts: dict, jc: np.ndarray, held: str,
+                     applied: list[np.ndarray]) -> tuple:
+        """Solve the state (q, points, loop Jacobian) under the wrench ``applied``
+        on the axle ([force N, moment N mm about the origin]) held per ``held``
+        (:meth:`_system`): (the two holding forces: spring tensions or wheel
+        supports, N; the loop forces (loops, 3); the links' axial forces; the
+        joint wrenches; the rnea residual, N; the seats)."""
+        wheel, n_loop = self.wheel, jc.shape[0]
+        a, seats = self._system(pts, jc, held)
+        x = np.linalg.solve(a, -self._wrench_force(*applied))
+        lam = x[:n_loop].reshape(-1, 3)
+        hold = (float(x[n_loop]), float(x[n_loop + 1]))
         wrench = {body: [np.zeros(3), np.zeros(3)] for body in self.jid}
 
         def apply(body: str, f: np.ndarray, p: np.ndarray) -> None:
@@ -158,7 +184,42 @@ class AxleStatics(Statics):
                 wrench[body][0] += f
                 wrench[body][1] += cross(p, f)
 
-        tau = np.zeros(self.nv)
+        wrench[wheel][0] += applied[0]
+        wrench[wheel][1] += applied[1]
+        for k, loop in enumerate(self.topology.loops):
+            apply(loop.body_a, lam[k], pts[loop.point])
+            apply(loop.body_b, -lam[k], pts[loop.point])
+        for k, side in enumerate(SIDES):
+            if held == "wheels":
+                apply(wheel, np.array([0.0, 0.0, hold[k]]), pts[f"wc_{side}"])
+            else:
+                apply(wheel, -hold[k] * seats[side][2], pts[seats[side][1]])
+        joints, tau_rnea = self._joint_wrenches(q, wrench)
+        mech = self.mechanism
+        links = {link.body: float(mech.link_force(link, pts, lam, joints))
+                 for link in mech.links}
+        return hold, lam, links, joints, float(np.abs(tau_rnea).max()) / 1000.0, seats
+
+    def link_forces(self, travel_left_mm: float, travel_right_mm: float,
+                    wrenches: np.ndarray, held: str = "springs") -> tuple[list[str], np.ndarray]:
+        """(link names, forces (W, links)): the axial force (N, + tension) of
+        each two-force link under each of the wrenches (W, 6) on the axle
+        (force N, moment N mm about the origin), the state held by the springs
+        (``held = "springs"``) or by the wheel heights (``"wheels"``: a K&C rig)."""
+        q, pts, jc = self._state(travel_left_mm, travel_right_mm)
+        rows = [self._equilibrium(q, pts, jc, held, [w[:3], w[3:]])[2]
+                for w in np.atleast_2d(np.asarray(wrenches, dtype=float))]
+        names = list(rows[0])
+        return names, np.array([[row[n] for n in names] for row in rows])
+
+    def solve(self, travel_left_mm: float, travel_right_mm: float, load_left: WheelLoad,
+              load_right: WheelLoad) -> AxleLoads:
+        """The static equilibrium of the axle at the wheel-center travels (mm)
+        under the two wheel loads."""
+        q, pts, jc = self._state(travel_left_mm, travel_right_mm)
+        data, top, wheel = self.data, self.topology, self.wheel
+        rotation = data.oMi[self.jid[wheel]].rotation
+        applied = [np.zeros(3), np.zeros(3)]
         contacts, to_chassis = {}, []
         for side, load in zip(SIDES, (load_left, load_right), strict=True):
             center = pts[f"wc_{side}"]
@@ -166,25 +227,14 @@ class AxleStatics(Statics):
             contact = wheel_contact_point(center[None], spin[None],
                                           self.axle.axle.wheel_radius_mm)[0]
             force, moment, chassis_torque = upright_wrench(load, contact, center, spin)
-            tau += (self._point_jacobian(wheel, contact).T @ force
-                    + self._angular_jacobian(wheel).T @ moment)
-            apply(wheel, force, contact)
-            wrench[wheel][1] += moment
+            applied[0] = applied[0] + force
+            applied[1] = applied[1] + cross(contact, force) + moment
             contacts[side] = contact
             to_chassis.append(chassis_torque / 1000.0)
-        x = np.linalg.solve(a, -tau)
-        lam = x[:n_loop].reshape(-1, 3)
-        tension = {side: float(x[n_loop + k]) for k, side in enumerate(SIDES)}
-        for k, loop in enumerate(top.loops):
-            apply(loop.body_a, lam[k], pts[loop.point])
-            apply(loop.body_b, -lam[k], pts[loop.point])
-        for side, (_, seat, u) in seats.items():
-            apply(wheel, -tension[side] * u, pts[seat])
-        joints, tau_rnea = self._joint_wrenches(q, wrench)
-        residual = float(np.abs(tau_rnea).max()) / 1000.0
+        hold, lam, links, joints, residual, seats = self._equilibrium(q, pts, jc, "springs",
+                                                                      applied)
+        tension = dict(zip(SIDES, hold, strict=True))
         mech = self.mechanism
-        links = {link.body: float(mech.link_force(link, pts, lam, joints))
-                 for link in mech.links}
         on_axle, on_chassis = pickup_forces(mech, pts, links, list(lam), joints, self.share)
         zero = np.zeros(3)
         for side, (body, seat, u) in seats.items():
