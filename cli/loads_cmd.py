@@ -187,6 +187,22 @@ def _lifting_cases(names: list[str], cases: dict, design, axle: str | None) -> l
     return out
 
 
+def chosen_cases(cases_file: Path | None, case: list[str], has_vehicle: bool
+                 ) -> tuple[dict, list[str]]:
+    """(every case, the names to run): ``--case`` names, else every case the
+    inputs can load (those in g need a vehicle); unknown names refused."""
+    all_cases = load_cases(cases_file)
+    names = case or [k for k, c in all_cases.items() if has_vehicle or c.explicit]
+    if not names:
+        raise SuspkitInputError("the built-in cases are in g of a vehicle: give --vehicle, "
+                                "or --cases with explicit loads (fz_N ...)", key="--vehicle")
+    unknown = [n for n in names if n not in all_cases]
+    if unknown:
+        raise SuspkitInputError(f"unknown case {unknown[0]!r} (one of {', '.join(all_cases)})",
+                                key="--case")
+    return all_cases, names
+
+
 def loads(
     file: Path = typer.Argument(..., metavar="FILE",
                                 help="Corner (hardpoint) TOML file, or a vehicle file."),
@@ -215,15 +231,7 @@ def loads(
         return axle_loads(file, vehicle, case, cases_file, bump, steps, axle, axial_split, out,
                           force)
     corner, veh, axle_name = resolve(file, vehicle, axle)
-    all_cases = load_cases(cases_file)
-    names = case or [k for k, c in all_cases.items() if veh is not None or c.explicit]
-    if not names:
-        raise SuspkitInputError("the built-in cases are in g of a vehicle: give --vehicle, "
-                                "or --cases with explicit loads (fz_N ...)", key="--vehicle")
-    unknown = [n for n in names if n not in all_cases]
-    if unknown:
-        raise SuspkitInputError(f"unknown case {unknown[0]!r} (one of {', '.join(all_cases)})",
-                                key="--case")
+    all_cases, names = chosen_cases(cases_file, case, veh is not None)
     from suspkit.vehicle_design import design as vehicle_design
 
     design = None if veh is None else vehicle_design(veh, size=False)   # once, for every case
@@ -285,15 +293,7 @@ def axle_loads(file: Path, vehicle: Path | None, case: list[str], cases_file: Pa
                                 key="--axle")
     solved = DependentAxle(load_checked_axle(file))
     statics = AxleStatics(solved, parse_split(axial_split))
-    all_cases = load_cases(cases_file)
-    names = case or [k for k, c in all_cases.items() if vehicle is not None or c.explicit]
-    if not names:
-        raise SuspkitInputError("the built-in cases are in g of a vehicle: give --vehicle, "
-                                "or --cases with explicit loads (fz_N ...)", key="--vehicle")
-    unknown = [n for n in names if n not in all_cases]
-    if unknown:
-        raise SuspkitInputError(f"unknown case {unknown[0]!r} (one of {', '.join(all_cases)})",
-                                key="--case")
+    all_cases, names = chosen_cases(cases_file, case, vehicle is not None)
     loading = None
     if vehicle is not None:
         from suspkit.vehicle_design import design as vehicle_design

@@ -202,12 +202,6 @@ for _args in (
     ("upper_bind_mm", "upper-link bind", "mm", "+ = longer",
      "real upper link's length change taken by its bushings", 3),
     # a dependent axle's loads columns (suspkit.loads.axle_cases; per wheel _left / _right)
-    ("lower_link_N", "lower-link force", "N", "+ = tension", "axial", 1),
-    ("upper_link_N", "upper-link force", "N", "+ = tension",
-     "axial (parallel 4-link: the equivalent link of the two)", 1),
-    ("panhard_rod_N", "Panhard-rod force", "N", "+ = tension", "axial", 1),
-    ("watt_upper_rod_N", "Watt upper-rod force", "N", "+ = tension", "axial", 1),
-    ("watt_lower_rod_N", "Watt lower-rod force", "N", "+ = tension", "axial", 1),
     ("fx_N", "longitudinal tire force", "N", "+ = forward", "road on tire, contact patch", 1),
     ("fy_N", "lateral tire force", "N", "+ = left", "road on tire, contact patch", 1),
     ("fz_N", "vertical tire force", "N", "+ = up", "road on tire, contact patch", 1),
@@ -215,3 +209,10 @@ for _args in (
     ("equilibrium_residual_N", "equilibrium residual", "N", "", "largest, N m for torques"),
 ):
     register(*_args)
+# a dependent axle's link forces (suspkit.loads.axle_cases), + = tension
+for _link, _label in (("lower_link", "lower-link"), ("upper_link", "upper-link"),
+                      ("panhard_rod", "Panhard-rod"), ("watt_upper_rod", "Watt upper-rod"),
+                      ("watt_lower_rod", "Watt lower-rod")):
+    register(f"{_link}_N", f"{_label} force", "N", "+ = tension",
+             "axial (parallel 4-link upper: the equivalent link of the two)"
+             if _link == "upper_link" else "axial", 1)
