@@ -1,8 +1,9 @@
 """Test-wide settings.
 
 Hypothesis: no per-example deadline (a loaded 2-core machine makes timing
-meaningless), and under CI (``CI`` set) a fixed seed, so that a submission's
-run is reproducible; locally the examples stay random.
+meaningless), and under CI (``CI`` set) a fixed seed and no example database, so
+that a submission's run is reproducible (the same examples every run, none
+replayed from an earlier run's failures); locally the examples stay random.
 
 The user's own configuration cannot reach a test: matplotlib reads its
 configuration from a fresh folder of this session (no ``matplotlibrc`` or style
@@ -23,7 +24,7 @@ from hypothesis import settings
 os.environ["MPLCONFIGDIR"] = tempfile.mkdtemp(prefix="suspkit-tests-matplotlib-")
 
 settings.register_profile("local", deadline=None)
-settings.register_profile("ci", deadline=None, derandomize=True)
+settings.register_profile("ci", deadline=None, derandomize=True, database=None)
 settings.load_profile("ci" if os.environ.get("CI") else "local")
 
 FAST_MODULES = {

@@ -10,7 +10,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.optimize import brentq, minimize
 from scipy.spatial.transform import Rotation
@@ -339,16 +339,67 @@ def test_bushings_too_soft_for_a_case_leave_its_states_empty(capsys, tmp_path):
     assert result.code == 0 and "note: case bump: 3 state(s)" in result.stdout
 
 
+#: the deflection (mm) over which a rubber bushing is linear: past a few mm
+#: it meets its snubber and stiffens, which the model's linear rates do not
+#: have, so a load that needs more has no equilibrium the model can stand for
+LINEAR_RANGE_MM = 3.0
+#: the margin the load keeps below the first-order buckling load (the spring's
+#: thrust and the joint forces soften the upright's fore-aft and wind-up mode,
+#: which only the axial rates hold; the nonlinear path buckles at about 2/3 of
+#: the first-order estimate)
+BUCKLING_MARGIN = 3.0
+
+
+def within_reach(model: ElasticModel) -> float:
+    """The factor (<= 1) that brings the model's loads and preloads within
+    reach of its linear bushings: the first-order deflection of every bushed
+    pivot at most :data:`LINEAR_RANGE_MM`, and the first-order buckling load
+    at least :data:`BUCKLING_MARGIN` times the load (the tangent K0 + s dK on
+    the constraints' tangent space stays positive definite for s up to the
+    margin; dK: the geometric stiffness of the loads, the preloads and the
+    first-order constraint forces). Both scale with the load, so scaling
+    the load keeps every example instead of rejecting some."""
+    from scipy.linalg import eigh, null_space
+
+    grad0, grad1, K0, C = model._at_reference()
+    n, m = model.n, len(C)
+    solution = model._kkt_solve(K0, C, np.concatenate([-(grad1 - grad0), np.zeros(m)]))
+    step, forces = solution[:n], solution[n:]
+    deflection = max(np.linalg.norm(model.point_map(e.measure.handles[0]) @ step)
+                     for e in model.elements if e.name.startswith("pivot:")
+                     and e.name.rpartition(":")[2] in ("radial", "axial"))
+    X, lever, _ = model._reference()
+    dK = model._linearize(X, lever, 1.0, forces)[1] - K0
+    null = null_space(C)
+    softening = eigh(-null.T @ dK @ null, null.T @ K0 @ null, eigvals_only=True).max()
+    buckling = 1.0 / softening if softening > 0.0 else np.inf
+    reach = LINEAR_RANGE_MM / deflection if deflection > 0.0 else np.inf
+    return min(1.0, reach, buckling / BUCKLING_MARGIN)
+
+
+def _soft_rear(rate, axial, travel):
+    """ecoprt_rear with every pivot bushed at ``rate`` N/mm radial (axial
+    ``axial`` times it) and a 40 kN/mm toe link, solved at ``travel`` mm."""
+    corner, comp = with_bushings("ecoprt_rear", scale=rate / 4000.0)
+    comp = Compliances({p: replace(b, axial_N_per_mm=b.radial_N_per_mm * axial)
+                        for p, b in comp.bushings.items()}, tie_rod_N_per_mm=40000.0)
+    return corner, comp, Linkage(corner).solve_path(travel)[0]
+
+
 @settings(max_examples=12, deadline=None)
 @given(name=st.sampled_from(SHIPPED), rate=st.floats(800.0, 30000.0),
        axial=st.floats(0.1, 1.0), fx=st.floats(-4000.0, 4000.0),
        fy=st.floats(-5000.0, 5000.0), fz=st.floats(0.0, 8000.0),
        travel=st.floats(-30.0, 30.0))
+@example(name="ecoprt_rear", rate=800.0, axial=0.25, fx=1574.0, fy=0.0, fz=1.0, travel=0.0)
+@example(name="ecoprt_rear", rate=800.0, axial=0.1, fx=0.0, fy=-5000.0, fz=8000.0, travel=30.0)
 def test_the_compliant_equilibrium_balances_its_forces(name, rate, axial, fx, fy, fz, travel):
-    """Any realistic bushing rates and tire load: the solve converges, and the
-    tire force, the rig's force and the reactions at every chassis pickup sum
-    to zero (the whole suspension's force balance, which no single element
-    enforces)."""
+    """Any realistic bushing rates and tire load within the bushings' reach
+    (:func:`within_reach`: the load scaled down where linear bushings would
+    deflect past their linear range or the corner would buckle): the solve
+    converges, and the tire force, the rig's force and the reactions at
+    every chassis pickup sum to zero (the whole suspension's force balance,
+    which no single element enforces)."""
     corner, comp = with_bushings(name, scale=rate / 4000.0)
     comp = Compliances({p: replace(b, axial_N_per_mm=b.radial_N_per_mm * axial)
                         for p, b in comp.bushings.items()}, tie_rod_N_per_mm=40000.0)
@@ -356,12 +407,48 @@ def test_the_compliant_equilibrium_balances_its_forces(name, rate, axial, fx, fy
     state = linkage.solve_path(travel)[0]
     load = WheelLoad(fx_N=fx, fy_N=fy, fz_N=fz)
     _, pre = preloads(linkage, state, load)
+    reach = within_reach(corner_model(corner, state, comp, load, pre)[0])
+    load, pre = load.scaled(reach), Preloads(pre.spring_N * reach, pre.arb_link_N * reach)
     result = compliant_loads(corner, state, comp, load, pre)
     total = load.force_N + np.array([0.0, 0.0, result.rig_force_N]) - sum(
         jf.force_N for jf in result.chassis_pickups.values())
     scale = max(np.abs(load.force_N).max(), abs(pre.spring_N), 1.0)
     assert np.abs(total).max() < 1e-7 * scale
     assert result.residual < 1e-6 * scale * 1000.0
+
+
+@pytest.mark.parametrize("fx, fy, fz, axial, travel, reached", [
+    (1574.0, 0.0, 1.0, 0.25, 0.0, "99.6"),     # a limit load: the upright winds up 20 deg
+    (0.0, -5000.0, 8000.0, 0.1, 30.0, "27.3"),  # the spring's thrust buckles the corner
+])
+def test_a_load_beyond_the_bushings_reach_names_where_it_gives_way(fx, fy, fz, axial, travel,
+                                                                     reached):
+    """800 N/mm bushings with 200 or 80 N/mm axial rates: the tangent
+    stiffness of the upright's fore-aft / wind-up mode falls to zero on the
+    way to the load (a limit point: the smallest eigenvalue of the exact
+    tangent on the constraints' tangent space goes as the square root of the
+    distance to it), so no equilibrium lies on the path from the unloaded
+    state. The solve says so in one line, with the share of the load it
+    reached (never rounded up to 100 %) and the body that gives way; the same
+    case scaled within reach converges (the property test's examples)."""
+    corner, comp, state = _soft_rear(800.0, axial, travel)
+    load = WheelLoad(fx_N=fx, fy_N=fy, fz_N=fz)
+    _, pre = preloads(Linkage(corner), state, load)
+    with pytest.raises(SuspkitInputError) as err:
+        compliant_loads(corner, state, comp, load, pre)
+    message = str(err.value)
+    assert "\n" not in message
+    assert message.startswith(f"no compliant equilibrium past {reached}% of the load: the "
+                              "upright gives way there")
+    assert "too soft to hold it" in message
+    assert within_reach(corner_model(corner, state, comp, load, pre)[0]) < 0.6
+
+
+def test_the_property_tests_are_reproducible_under_ci():
+    """The CI profile (tests/conftest.py): a fixed seed and no example
+    database, so two CI runs draw the same examples."""
+    ci = settings.get_profile("ci")
+    assert ci.derandomize and ci.database is None and ci.deadline is None
 
 
 DOC_BUSHINGS = {       # the [bushings] example of docs/loads.md

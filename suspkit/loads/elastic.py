@@ -30,6 +30,7 @@ Units: mm, N, N mm, rad. Frame: the world frame of the handles.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -442,10 +443,14 @@ class ElasticModel:
             raise self._failure()
         return solution
 
-    def _failure(self, reached: float = 0.0) -> SuspkitInputError:
+    def _failure(self, reached: float = 0.0, at: tuple | None = None) -> SuspkitInputError:
         """Why a solve failed: a body the model does not hold (a null
-        direction of the tangent problem), or loads beyond its reach (no
-        equilibrium found past the load factor ``reached``)."""
+        direction of the tangent problem), or loads beyond its reach: no
+        equilibrium past the load factor ``reached`` (floored to 0.1 %, so
+        that a path stopped short of the load never reads 100 %), where the
+        tangent stiffness of the last equilibrium ``at`` (origins,
+        rotations, multipliers) runs out: the body that moves most in its
+        softest mode is named."""
         _, _, K, C = self._at_reference()
         m = len(C)
         A = np.block([[K, C.T], [C, np.zeros((m, m))]])
@@ -454,8 +459,26 @@ class ElasticModel:
             return SuspkitInputError(f"the compliant model is not held: {self._free_body(A)} "
                                      "can move freely (give its bushings a rate, or make a "
                                      "pivot rigid)")
-        return SuspkitInputError(f"no compliant equilibrium past {reached:.0%} of the load: "
-                                 "the bushings are too soft to hold it (check their rates)")
+        if at is not None:
+            X, lever = self._pose_handles(at[0], at[1])
+            _, K, C, _ = self._linearize(X, lever, reached, at[2])
+        percent = math.floor(1000.0 * reached) / 10.0
+        return SuspkitInputError(f"no compliant equilibrium past {percent:g}% of the load: "
+                                 f"the {self._softest_body(K, C)} gives way there (its "
+                                 "stiffness runs out: the bushings are too soft to hold it; "
+                                 "check their rates)")
+
+    def _softest_body(self, K: np.ndarray, C: np.ndarray) -> str:
+        """The body that moves most (mm, rotations as mm at 1 m) in the
+        softest mode of the stiffness K on the constraints' tangent space
+        (C's null space)."""
+        _, s, vt = np.linalg.svd(C) if len(C) else (None, np.zeros(0), np.eye(self.n))
+        rank = int(np.sum(s > 1e-12 * s.max())) if len(s) else 0
+        null = vt[rank:].T
+        reduced = null.T @ K @ null
+        mode = (null @ np.linalg.eigh(0.5 * (reduced + reduced.T))[1][:, 0]).reshape(-1, 6)
+        size = np.maximum(np.abs(mode[:, :3]).max(axis=1), 1000.0 * np.abs(mode[:, 3:]).max(axis=1))
+        return self.bodies[int(np.argmax(size))]
 
     def solve(self, max_iterations: int = 30, step_tol_mm: float = 1e-9,
               first_increment: float = 1.0, min_increment: float = 1.0 / 256) -> Equilibrium:
@@ -477,7 +500,7 @@ class ElasticModel:
             if trial is None:
                 increment /= 4.0
                 if increment < min_increment:
-                    raise self._failure(done)
+                    raise self._failure(done, (origins, rotations, lam))
                 continue
             origins, rotations, lam, its, history = trial
             iterations += its
