@@ -38,7 +38,7 @@ CONFIGS = ("U1", "U1bar", "C1", "C2", "C3", "C1r")
 
 def rtf(n_batch: int) -> dict:
     """Real-time factors (x real time) of the hydro-pneumatic truck's three paths."""
-    brake = hm.braking_in_turn(TRUCK)
+    brake = hm.braking("braking_in_turn", TRUCK)
     ride = hm.ride(TRUCK, road="smooth", speed_kmh=70.0, duration_s=10.0)
     simulate(TRUCK, brake)
     simulate_fixed(TRUCK, ride)
@@ -79,9 +79,10 @@ def figures() -> list[Path]:
     rolling = (("roll_deg", "roll (deg, + left up)"), ("roll_rate_deg_s", "roll rate (deg/s)"),
                ("pitch_deg", "pitch (deg, + nose down)"),
                ("pitch_rate_deg_s", "pitch rate (deg/s)"))
-    cases = {"braking_in_turn_dry": lambda t: hm.braking_in_turn(t, mu=0.9),
-             "braking_in_turn_wet": lambda t: hm.braking_in_turn(t, mu=0.5, decel_g=0.15),
-             "split_mu": hm.split_mu_braking,
+    cases = {"braking_in_turn_dry": lambda t: hm.braking("braking_in_turn", t, mu=0.9),
+             "braking_in_turn_wet": lambda t: hm.braking("braking_in_turn", t, mu=0.5,
+                                                         decel_g=0.15),
+             "split_mu": lambda t: hm.braking("split_mu", t),
              "steady_turn": lambda t: hm.steady_turn(t, speed_m_s=12.0, steer_deg=-4.0)}
     for name, build in cases.items():
         runs = {c: simulate(TRUCK.with_configuration(c), build(TRUCK)) for c in CONFIGS}

@@ -99,7 +99,8 @@ def test_every_range_is_checked_for_a_circuit_built_in_python():
     (["-m", "steady-turn", "--duration-s", "1e5"], "--duration-s"),
     (["-m", "split-mu", "--duration-s", "1e5"], "--duration-s"),
     (["-m", "steady-turn", "--steer-deg", "1000"], "--steer-deg"),
-    (["-m", "braking-in-turn", "--steer-deg", "-1000"], "--steer-deg"),
+    (["-m", "braking-in-turn", "--steer-deg", "-1000"],    # the library's manoeuvre
+     "--steer-deg / --hand-wheel-deg"),
     (["-m", "steady-turn", "--circuit", ""], "--circuit"),
     (["-m", "steady-turn", "--circuit", "C9"], "--circuit"),
 ])
@@ -115,9 +116,11 @@ def test_truck_api_speed_in_m_s_is_range_checked():
     from suspkit.hydropneumatic import maneuvers as hm
 
     truck = load_truck(TRUCK)
-    for builder in (hm.braking_in_turn, hm.steady_turn):
-        with pytest.raises(SuspkitInputError, match="speed_m_s: must be between"):
-            builder(truck, speed_m_s=0.0)
+    with pytest.raises(SuspkitInputError, match="speed_m_s: must be between"):
+        hm.steady_turn(truck, speed_m_s=0.0)
+    for name in ("braking_in_turn", "split_mu"):      # the library's, in km/h
+        with pytest.raises(SuspkitInputError, match="speed_kmh: must be between"):
+            hm.braking(name, truck, speed_kmh=0.0)
 
 
 @pytest.mark.parametrize("key", ["orifice_area_m2", "check_area_m2"])

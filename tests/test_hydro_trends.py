@@ -32,9 +32,9 @@ def _peak(result, name):
 def handling(maneuver: str, config: str, mu: float = 0.9):
     truck = TRUCK.with_configuration(config)
     if maneuver == "braking_in_turn":        # wet: a milder brake, the dry one spins it
-        m = hm.braking_in_turn(truck, mu=mu, decel_g=0.3 if mu > 0.6 else 0.15)
+        m = hm.braking("braking_in_turn", truck, mu=mu, decel_g=0.3 if mu > 0.6 else 0.15)
     else:
-        m = hm.split_mu_braking(truck)
+        m = hm.braking("split_mu", truck)
     return simulate(truck, m)
 
 

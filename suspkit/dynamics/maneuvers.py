@@ -23,6 +23,7 @@ from __future__ import annotations
 import inspect
 import math
 from dataclasses import dataclass, field, replace
+from functools import partial
 
 import numpy as np
 
@@ -318,37 +319,124 @@ def _brake_torques(params_row: np.ndarray, decel_g: float) -> np.ndarray:
     return out
 
 
-def braking_in_turn(steering: Steering, params_row: np.ndarray, *, speed_kmh=80.0,
-                    steer_deg=None, hand_wheel_deg=None, decel_g=0.4, t_brake_s=2.0,
-                    brake_rise_s=0.2, duration_s=5.0) -> Maneuver:
-    """Steady turn (steer ramped in over 0.5 s, speed held), then brakes applied at
-    ``t_brake_s`` over ``brake_rise_s`` for ``decel_g``, speed free (seed 004).
-    Default 40 deg hand wheel."""
+#: the brake application of the braking manoeuvres: ``ramp`` (a linear rise over
+#: ``brake_rise_s``, then held) or ``seed004`` (seed 004's eq. (5) flat-topped pulse
+#: over ``brake_s``, sampled at :data:`PULSE_SAMPLES` times)
+BRAKE_PULSES = ("ramp", "seed004")
+PULSE_SAMPLES = 161
+PULSE_EDGE_EXPONENT = 20.0    # b3 of eq. (5): flat-topped pulse, 0.3 s edges at b7 = 4 s
+STEER_RAMP_S = 0.5            # braking in a turn: the steer's ramp, from 0.2 s
+
+
+def brake_pulse(t_s, b1, b2=0.0, b3=PULSE_EDGE_EXPONENT, b4=2.0, b5=None, b6=1.0, b7=4.0,
+                b8=0.0):
+    """Seed 004's eq. (5): b1 {exp(-|b5 (t - b7/2)|^b3) - b2 exp(-|b6 (t - b8/2)|^b4)}, a
+    flat-topped pulse of height b1 (N m) from 0 to b7 s (b5 = 2 / b7 by default) with a
+    fade dip of relative depth b2 centred at b8 / 2 (absolute bases: spec 5,
+    reconstructed)."""
+    t = np.asarray(t_s, dtype=float)
+    b5 = 2.0 / b7 if b5 is None else b5
+    return b1 * (np.exp(-np.abs(b5 * (t - b7 / 2.0)) ** b3)
+                 - b2 * np.exp(-np.abs(b6 * (t - b8 / 2.0)) ** b4))
+
+
+def _pulse(brake_pulse: str) -> str:
+    if brake_pulse not in BRAKE_PULSES:
+        raise SuspkitInputError(f"brake pulse {brake_pulse!r} is not one of "
+                                f"{', '.join(BRAKE_PULSES)}", key="brake_pulse")
+    return brake_pulse
+
+
+def _mu_column(mu) -> np.ndarray:
+    """Road friction per wheel [fl, fr, rl, rr] (a scalar: every wheel), checked."""
+    mu = np.broadcast_to(np.asarray(mu, dtype=float), (4,))
+    for value in mu:
+        check_number(float(value), key="mu", low=0.05, high=2.0)
+    return mu
+
+
+def _pulse_table(times_before, steer_knots, t_brake_s, brake_s, duration_s, torque, mu,
+                 speed_m_s, hold_speed):
+    """The ``seed004`` pulse's table: the knots ``times_before`` with the pulse's
+    samples from ``t_brake_s`` and the end; steer interpolated on ``steer_knots``
+    (values at ``times_before``), the eq. (5) pulse times ``torque`` (4,), friction
+    ``mu`` (4,), the speed held to the brakes or free."""
+    check_number(brake_s, key="brake_s", low=0.0, high=MAX_DURATION_S, unit=" s")
+    times = np.unique(np.concatenate([times_before, t_brake_s + np.linspace(
+        0.0, brake_s, PULSE_SAMPLES), [duration_s]]))
+    level = brake_pulse(times - t_brake_s, 1.0, b7=brake_s) * (times >= t_brake_s)
+    speed = np.where(times < t_brake_s, speed_m_s, np.nan) if hold_speed else np.nan
+    return _table(times, steer=np.interp(times, times_before, steer_knots),
+                  brake=np.outer(level, torque), mu=np.broadcast_to(mu, (times.size, 4)),
+                  speed=speed)
+
+
+#: the options added for seed 004's truck, left out of a run's settings at their defaults
+#: (the 14-DOF runs' settings as before)
+_PULSE_OPTIONS = {"brake_pulse": "ramp", "brake_s": 4.0, "hold_speed": True}
+
+
+def _brake_settings(local_vars: dict) -> dict:
+    drop = ["brakes", "params_row", "mu", "dur", "description", "name", "value",
+            *(k for k, v in _PULSE_OPTIONS.items() if local_vars.get(k) == v)]
+    out = _settings(local_vars, drop=tuple(drop))
+    if np.ndim(local_vars.get("mu")) == 0 and local_vars.get("mu") is not None:
+        out["mu"] = float(local_vars["mu"])
+    return out
+
+
+def braking_in_turn(steering: Steering, brakes, *, speed_kmh=80.0, steer_deg=None,
+                    hand_wheel_deg=None, decel_g=0.4, t_brake_s=2.0, brake_rise_s=0.2,
+                    duration_s=5.0, brake_pulse="ramp", brake_s=4.0, hold_speed=True,
+                    mu=None) -> Maneuver:
+    """Steady turn (steer ramped in over 0.5 s from 0.2 s, speed held), then brakes
+    applied at ``t_brake_s`` for ``decel_g``, speed free (seed 004). Default 40 deg
+    hand wheel. ``brakes`` (the vehicle's): per-wheel torque (N m, [fl, fr, rl, rr])
+    for a deceleration in g (its torque split). ``brake_pulse`` ``ramp``: a linear rise
+    over ``brake_rise_s``, held; ``seed004``: eq. (5)'s flat-topped pulse over
+    ``brake_s`` (:func:`brake_pulse`), with the speed held to the brakes
+    (``hold_speed``) or free from the start. ``mu``: the road friction of every tire
+    (None: the tires' own)."""
     delta = steering.road_wheel_rad(steer_deg, hand_wheel_deg, 40.0)
     v = _speed(speed_kmh)
-    torque = _brake_torques(params_row, _decel(decel_g))
-    t, s = _table([0.0, 0.2, 0.7, t_brake_s, t_brake_s + brake_rise_s, _duration(duration_s)],
-                  steer=[0.0, 0.0, delta, delta, delta, delta],
-                  speed=[v, v, v, v, np.nan, np.nan],
-                  brake=np.outer([0, 0, 0, 0, 1, 1], torque))
-    return Maneuver("braking_in_turn", duration_s, v, t, s, description="braking in a turn",
-                    settings=_settings(locals(), drop=("params_row",)))
+    torque = brakes(_decel(decel_g))
+    dur = _duration(duration_s)
+    check_number(t_brake_s, key="t_brake_s", low=0.0, high=MAX_DURATION_S, unit=" s")
+    friction = {} if mu is None else {"mu": _mu_column(mu)}
+    description = "braking in a turn" + ("" if mu is None else f", mu {mu:g}")
+    if _pulse(brake_pulse) == "seed004":
+        t, s = _pulse_table([0.0, 0.2, 0.2 + STEER_RAMP_S], [0.0, 0.0, delta], t_brake_s,
+                            brake_s, dur, torque, friction.get("mu", 1.0), v, hold_speed)
+    else:
+        t, s = _table([0.0, 0.2, 0.2 + STEER_RAMP_S, t_brake_s, t_brake_s + brake_rise_s, dur],
+                      steer=[0.0, 0.0, delta, delta, delta, delta],
+                      speed=[v, v, v, v, np.nan, np.nan] if hold_speed else np.nan,
+                      brake=np.outer([0, 0, 0, 0, 1, 1], torque), **friction)
+    return Maneuver("braking_in_turn", duration_s, v, t, s, description=description,
+                    settings=_brake_settings(locals()))
 
 
-def split_mu_braking(steering: Steering, params_row: np.ndarray, *, speed_kmh=100.0,
-                     decel_g=0.5, mu_left=0.9, mu_right=0.5, t_brake_s=0.5, brake_rise_s=0.2,
-                     duration_s=4.0) -> Maneuver:
+def split_mu_braking(steering: Steering, brakes, *, speed_kmh=100.0, decel_g=0.5,
+                     mu_left=0.9, mu_right=0.5, t_brake_s=0.5, brake_rise_s=0.2,
+                     duration_s=4.0, brake_pulse="ramp", brake_s=4.0) -> Maneuver:
     """Straight-line braking with the left tires on ``mu_left`` and the right on
-    ``mu_right`` (seed 004: 0.9 / 0.5), steering fixed straight, speed free."""
-    for name, mu in (("mu_left", mu_left), ("mu_right", mu_right)):
-        check_number(mu, key=name, low=0.05, high=2.0)
+    ``mu_right`` (seed 004: 0.9 / 0.5), steering fixed straight, speed free;
+    ``brakes``, ``brake_pulse`` and ``brake_s`` as :func:`braking_in_turn` takes them."""
+    mu = np.array([mu_left, mu_right, mu_left, mu_right])
+    for name, value in (("mu_left", mu_left), ("mu_right", mu_right)):
+        check_number(value, key=name, low=0.05, high=2.0)
     v = _speed(speed_kmh)
-    torque = _brake_torques(params_row, _decel(decel_g))
-    t, s = _table([0.0, t_brake_s, t_brake_s + brake_rise_s, _duration(duration_s)],
-                  brake=np.outer([0, 0, 1, 1], torque),
-                  mu=np.tile([mu_left, mu_right, mu_left, mu_right], (4, 1)))
+    torque = brakes(_decel(decel_g))
+    dur = _duration(duration_s)
+    check_number(t_brake_s, key="t_brake_s", low=0.0, high=MAX_DURATION_S, unit=" s")
+    if _pulse(brake_pulse) == "seed004":
+        t, s = _pulse_table([0.0, 0.2, 0.2 + STEER_RAMP_S], [0.0, 0.0, 0.0], t_brake_s,
+                            brake_s, dur, torque, mu, v, False)   # braking in a turn's knots
+    else:
+        t, s = _table([0.0, t_brake_s, t_brake_s + brake_rise_s, dur],
+                      brake=np.outer([0, 0, 1, 1], torque), mu=np.tile(mu, (4, 1)))
     return Maneuver("split_mu", duration_s, v, t, s, description="split-mu braking",
-                    settings=_settings(locals(), drop=("params_row",)))
+                    settings=_brake_settings(locals()))
 
 
 def _hand_wheel_rate(rate_deg_s: float) -> float:
@@ -519,6 +607,7 @@ BUILDERS = {
     "sine_slalom": sine_slalom, "crosswind": crosswind,
 }
 NEEDS_PARAMS = ("braking_in_turn", "split_mu", "rough_road")
+NEEDS_BRAKES = ("braking_in_turn", "split_mu")     # their vehicle argument: its brakes
 
 
 def _key(name: str) -> str:
@@ -583,14 +672,18 @@ class ManeuverSpec:
 
 
 def build_maneuver(name: str, steering_ratio: float | None, params_row: np.ndarray | None = None,
-                   **options) -> Maneuver:
+                   brakes=None, **options) -> Maneuver:
     """The manoeuvre ``name`` (``-`` or ``_``) with keyword options for a vehicle of
-    ``steering_ratio`` (the braking manoeuvres need its packed ``params_row``; the
-    public road is :class:`ManeuverSpec`); unknown names or options raise
-    :class:`SuspkitInputError`."""
+    ``steering_ratio`` (the braking manoeuvres need its packed ``params_row`` or its
+    ``brakes``: per-wheel torque N m for a deceleration in g, as seed 004's truck
+    splits it; the public road is :class:`ManeuverSpec`); unknown names or options
+    raise :class:`SuspkitInputError`."""
     key = _key(name)
     builder = BUILDERS[key]
-    args = (Steering(steering_ratio),) + ((params_row,) if key in NEEDS_PARAMS else ())
+    vehicle = params_row
+    if key in NEEDS_BRAKES:
+        vehicle = brakes if brakes is not None else partial(_brake_torques, params_row)
+    args = (Steering(steering_ratio),) + ((vehicle,) if key in NEEDS_PARAMS else ())
     try:
         return builder(*args, **options)
     except TypeError as err:

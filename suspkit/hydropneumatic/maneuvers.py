@@ -1,5 +1,9 @@
 """Seed 004's manoeuvres for the hydro-pneumatic truck, as the
-:class:`suspkit.dynamics.maneuvers.Maneuver` schedules the 14-DOF models share.
+:class:`suspkit.dynamics.maneuvers.Maneuver` schedules the 14-DOF models share:
+braking in a turn and split-mu braking are the library's
+(:func:`suspkit.dynamics.maneuvers.braking_in_turn`, ``split_mu_braking``) with
+seed 004's values and the truck's brake torque split (:func:`braking`); the steady
+turn and the ride (its high-passed roads) are the truck's own.
 
 The seed prints only the conditions (spec 7): 28 m/s initial speed, dry mu 0.9, wet
 0.5, split mu 0.9 left / 0.5 right, 0.3 Hz high-passed roads at 30-110 km/h. The
@@ -12,14 +16,17 @@ eq. (5), split front / rear by the static axle loads, left = right. Steer ISO
 from __future__ import annotations
 
 import math
+from dataclasses import replace
+from functools import partial
 
 import numpy as np
 from scipy.signal import butter, sosfiltfilt
 
 from suspkit.dynamics.maneuvers import (
-    MAX_DURATION_S,
+    STEER_RAMP_S,
     Maneuver,
     _table,
+    build_maneuver,
     check_duration_s,
     check_road_wheel_deg,
     check_speed_kmh,
@@ -28,23 +35,9 @@ from suspkit.dynamics.maneuvers import (
 )
 from suspkit.errors import SuspkitInputError
 from suspkit.struts.truck import TruckParams
-from suspkit.validation import check_number
 
 HIGH_PASS_HZ = 0.3            # seed 004 3.3: road profiles high-passed at 0.3 Hz
 ROAD_CLASSES = {"smooth": "A", "medium-rough": "B", "rough": "C"}   # assumption (spec 7.5)
-STEER_RAMP_S = 0.5
-BRAKE_EDGE_EXPONENT = 20.0    # b3 of eq. (5): flat-topped pulse, 0.3 s edges at b7 = 4 s
-
-
-def brake_pulse(t_s, b1, b2=0.0, b3=BRAKE_EDGE_EXPONENT, b4=2.0, b5=None, b6=1.0, b7=4.0,
-                b8=0.0):
-    """Eq. (5): b1 {exp(-|b5 (t - b7/2)|^b3) - b2 exp(-|b6 (t - b8/2)|^b4)}, a flat-topped
-    pulse of height b1 (N m) from 0 to b7 s (b5 = 2 / b7 by default) with a fade dip of
-    relative depth b2 centred at b8 / 2 (absolute bases: spec 5, reconstructed)."""
-    t = np.asarray(t_s, dtype=float)
-    b5 = 2.0 / b7 if b5 is None else b5
-    return b1 * (np.exp(-np.abs(b5 * (t - b7 / 2.0)) ** b3)
-                 - b2 * np.exp(-np.abs(b6 * (t - b8 / 2.0)) ** b4))
 
 
 def _axle_torques(truck: TruckParams, decel_g: float) -> np.ndarray:
@@ -60,47 +53,35 @@ def _axle_torques(truck: TruckParams, decel_g: float) -> np.ndarray:
     return total * share
 
 
-def _braking(name, truck, *, speed_m_s, steer_deg, decel_g, mu, t_brake_s, brake_s,
-             duration_s, description) -> Maneuver:
-    check_speed_m_s(speed_m_s)
-    check_road_wheel_deg(steer_deg, "steer_deg")
-    check_duration_s(duration_s)
-    for key, value in (("t_brake_s", t_brake_s), ("brake_s", brake_s)):
-        check_number(value, key=key, low=0.0, high=MAX_DURATION_S, unit=" s")
-    for value in np.atleast_1d(mu):
-        check_number(float(value), key="mu", low=0.05, high=2.0)
-    times = np.unique(np.concatenate([
-        [0.0, 0.2, 0.2 + STEER_RAMP_S], t_brake_s + np.linspace(0.0, brake_s, 161),
-        [duration_s]]))
-    steer = np.interp(times, [0.0, 0.2, 0.2 + STEER_RAMP_S], [0.0, 0.0, math.radians(steer_deg)])
-    level = brake_pulse(times - t_brake_s, 1.0, b7=brake_s) * (times >= t_brake_s)
-    torque = np.outer(level, _axle_torques(truck, decel_g))
-    t, s = _table(times, steer=steer, brake=torque, mu=np.broadcast_to(mu, (times.size, 4)))
-    return Maneuver(name, duration_s, speed_m_s, t, s, stop_speed_m_s=0.5,
-                    max_step_s=0.005, description=description,
-                    settings={"speed_m_s": speed_m_s, "steer_deg": steer_deg,
-                              "decel_g": decel_g, "t_brake_s": t_brake_s})
+#: seed 004's values of the library's braking manoeuvres (spec 7.3, 7.4): 28 m/s
+#: (100.8 km/h), a -1 deg road-wheel ramp-step (a right turn of 0.27 g) then 0.3 g on
+#: dry road (mu 0.9), or 0.5 g on split mu 0.9 left / 0.5 right; eq. (5)'s
+#: flat-topped brake pulse over 4 s, no speed hold, no drive torque
+SEED004_OPTIONS = {
+    "braking_in_turn": {"speed_kmh": 100.8, "steer_deg": -1.0, "decel_g": 0.3,
+                        "t_brake_s": 2.0, "brake_s": 4.0, "duration_s": 5.0, "mu": 0.9,
+                        "brake_pulse": "seed004", "hold_speed": False},
+    "split_mu": {"speed_kmh": 100.8, "decel_g": 0.5, "mu_left": 0.9, "mu_right": 0.5,
+                 "t_brake_s": 0.5, "brake_s": 4.0, "duration_s": 4.0,
+                 "brake_pulse": "seed004"},
+}
+#: the truck's runs of them: 5 ms steps at most, stopped at 0.5 m/s
+BRAKING_RUN = {"stop_speed_m_s": 0.5, "max_step_s": 0.005}
 
 
-def braking_in_turn(truck: TruckParams, *, mu=0.9, speed_m_s=28.0, steer_deg=-1.0,
-                    decel_g=0.3, t_brake_s=2.0, brake_s=4.0, duration_s=5.0) -> Maneuver:
-    """Seed 004 7.3 (Figs 3, 8-10, 17): a steer ramp-step to ``steer_deg`` (road wheel,
-    0.5 s from 0.2 s; -1 deg: a right turn of 0.27 g at 28 m/s) then an eq. (5)
-    brake pulse from ``t_brake_s`` for ``decel_g`` on road friction ``mu`` (dry 0.9,
-    wet 0.5), no drive torque."""
-    return _braking("braking_in_turn", truck, speed_m_s=speed_m_s, steer_deg=steer_deg,
-                    decel_g=decel_g, mu=np.full(4, mu), t_brake_s=t_brake_s, brake_s=brake_s,
-                    duration_s=duration_s, description=f"braking in a turn, mu {mu:g}")
-
-
-def split_mu_braking(truck: TruckParams, *, mu_left=0.9, mu_right=0.5, speed_m_s=28.0,
-                     decel_g=0.5, t_brake_s=0.5, brake_s=4.0, duration_s=4.0) -> Maneuver:
-    """Seed 004 7.4 (Figs 4, 11, 12, 18): straight-line braking with the left tires on
-    ``mu_left`` and the right on ``mu_right``, steering fixed, open loop."""
-    return _braking("split_mu", truck, speed_m_s=speed_m_s, steer_deg=0.0, decel_g=decel_g,
-                    mu=np.array([mu_left, mu_right, mu_left, mu_right]), t_brake_s=t_brake_s,
-                    brake_s=brake_s, duration_s=duration_s,
-                    description=f"split-mu braking {mu_left:g}/{mu_right:g}")
+def braking(name: str, truck: TruckParams, **options) -> Maneuver:
+    """The library's braking manoeuvre ``name`` (``braking_in_turn`` or ``split_mu``,
+    :mod:`suspkit.dynamics.maneuvers`) for ``truck``: seed 004's values
+    (:data:`SEED004_OPTIONS`) under the given ``options`` (speed in km/h, steer at the
+    road wheel in deg, + = left), the brake torque split by the static axle loads
+    (:func:`_axle_torques`)."""
+    key = name.replace("-", "_")
+    options = {**SEED004_OPTIONS[key], **options}
+    man = build_maneuver(key, None, brakes=partial(_axle_torques, truck), **options)
+    if key == "split_mu":                 # the truck's runs name their friction pair
+        pair = f" {options['mu_left']:g}/{options['mu_right']:g}"
+        man = replace(man, description=man.description + pair)
+    return replace(man, **BRAKING_RUN)
 
 
 def steady_turn(truck: TruckParams, *, speed_m_s=12.0, steer_deg=-4.0, duration_s=6.0,
@@ -148,5 +129,6 @@ def ride(truck: TruckParams, *, road="smooth", speed_kmh=50.0, duration_s=10.0,
                     settings={"road": road, "speed_kmh": speed_kmh, "seed": seed})
 
 
-BUILDERS = {"braking-in-turn": braking_in_turn, "split-mu": split_mu_braking,
+BUILDERS = {"braking-in-turn": partial(braking, "braking_in_turn"),
+            "split-mu": partial(braking, "split_mu"),
             "steady-turn": steady_turn, "ride": ride}

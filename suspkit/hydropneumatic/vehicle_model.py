@@ -3,9 +3,10 @@ a :class:`suspkit.models.VehicleModel`: its parameters from its file, read by th
 vehicle reader (:func:`suspkit.vehicle.load_vehicle`: the truck's own layout through
 :func:`~suspkit.struts.truck.truck_from_dict`, kept as the vehicle's ``model_params``),
 seed 004's four manoeuvres
-(:mod:`suspkit.hydropneumatic.maneuvers`: braking-in-turn, split-mu, steady-turn, ride;
-rough-road is the ride), ``solve_ivp`` LSODA single runs and the compiled RK4 for the
-ride. Importing this module loads no compiled code."""
+(:mod:`suspkit.hydropneumatic.maneuvers`: the library's braking-in-turn and split-mu
+with seed 004's values, the truck's steady-turn and ride; rough-road is the ride),
+``solve_ivp`` LSODA single runs and the compiled RK4 for the ride. Importing this
+module loads no compiled code."""
 
 from __future__ import annotations
 
@@ -114,14 +115,15 @@ class Hydropneumatic14Dof(NoBatch):
 
     def spec(self, name: str, inputs: Mapping) -> HydroManeuverSpec:
         """Seed 004's manoeuvre ``name`` (``-`` or ``_``) with the command's options
-        (``speed_kmh`` in km/h for the m/s builders, ``road_class`` for the ride's road)."""
+        (``speed_kmh`` in km/h, in m/s for the steady turn's builder, ``road_class``
+        for the ride's road)."""
         key = name.replace("_", "-").lower()
         key = ALIASES.get(key, key)
         if key not in self.maneuvers:
             raise SuspkitInputError(f"manoeuvre {name!r} is not offered by {self.name} "
                                     f"(known: {', '.join(self.maneuvers)})", key="maneuver")
         given = {k: v for k, v in inputs.items() if v is not None}
-        if key != "ride" and "speed_kmh" in given:
+        if key == "steady-turn" and "speed_kmh" in given:
             from suspkit.dynamics.maneuvers import check_speed_kmh
 
             given["speed_m_s"] = check_speed_kmh(given.pop("speed_kmh"))
