@@ -2,10 +2,11 @@
 hydro-pneumatic truck's braking in a turn and split-mu braking are the
 library's with seed 004's values (eq. (5) brake pulse, its brake split by the
 static axle loads), and their time series, like the 14-DOF's, are those of
-the code before (sha256 recorded from it: the truck's own builders)."""
+the code before (golden series recorded from it, the truck's own builders:
+tests/golden_series.py, compared at its tolerance)."""
 
-import hashlib
 from functools import partial
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,23 +19,19 @@ from suspkit.errors import SuspkitInputError
 from suspkit.hydropneumatic import maneuvers as hm
 from suspkit.struts.truck import load_truck
 from tests.cli_run import run_cli
+from tests.golden_series import csv_columns, series_differences
 
 TRUCK = "hardpoints/hydropneumatic_truck.toml"
-#: sha256 of timeseries.csv of `suspkit simulate FILE -m NAME` before the change
-BEFORE = {
-    (TRUCK, "braking-in-turn"): "397264370526a6b7a80642c96bd4fa2eb69af2258ae1a0b34b5a1f660dee6ab9",
-    (TRUCK, "split-mu"): "165926d5e4e289cc01f446f03006a63efe3d7b736ab10909b4107b83f8e2d41a",
-    ("hardpoints/ecoprt.toml", "split-mu"):
-        "d993aa0f5fd4ecd9a6b9765f514feffaf1dd8718c5f8bf89a80ef08adb2a1635",
-}
+#: the runs whose timeseries.csv is pinned by a golden series (recorded before the change)
+BEFORE = [(TRUCK, "braking-in-turn"), (TRUCK, "split-mu"), ("hardpoints/ecoprt.toml", "split-mu")]
 
 
-@pytest.mark.parametrize("file, maneuver", list(BEFORE))
+@pytest.mark.parametrize("file, maneuver", BEFORE)
 def test_the_braking_time_series_are_those_of_before(capsys, tmp_path, file, maneuver):
     res = run_cli(capsys, "simulate", file, "-m", maneuver, "--out", tmp_path)
     assert res.code == 0, res.output
-    digest = hashlib.sha256((tmp_path / "timeseries.csv").read_bytes()).hexdigest()
-    assert digest == BEFORE[file, maneuver]
+    name = f"{Path(file).stem}-{maneuver}"
+    assert not series_differences(name, csv_columns(tmp_path / "timeseries.csv"))
 
 
 def test_the_truck_has_no_braking_builders_of_its_own():

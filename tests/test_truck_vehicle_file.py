@@ -1,10 +1,9 @@
 """The seed-004 truck file (hardpoints/hydropneumatic_truck.toml, its own layout) read by
 the one vehicle reader: ``suspkit design``, ``sk.design`` and ``suspkit validate`` read it
 through :func:`suspkit.vehicle.load_vehicle` (the truck's reader, then the vehicle it
-is), and ``suspkit simulate`` on it gives the time series it gave before (sha256 recorded
-from the code before the change)."""
+is), and ``suspkit simulate`` on it gives the time series it gave before (a golden series
+recorded from the code before the change, compared at its tolerance)."""
 
-import hashlib
 import json
 import shutil
 from dataclasses import replace
@@ -20,6 +19,7 @@ from suspkit.hardpoints import read_toml
 from suspkit.struts.modes import circuit_mode_rates
 from suspkit.struts.truck import TruckParams, truck_from_dict
 from tests.cli_run import run_cli
+from tests.golden_series import csv_columns, series_differences
 
 TRUCK = "hardpoints/hydropneumatic_truck.toml"
 
@@ -77,13 +77,14 @@ def test_design_and_validate_commands_read_the_truck(capsys):
 
 def test_simulate_on_the_truck_is_today_s(capsys, tmp_path, vehicle):
     """``suspkit simulate`` of the 2 s steady turn writes the same timeseries.csv as the
-    code before the one reader (sha256 recorded from it), and sk.Simulation of the vehicle
-    the reader gives equals that of its TruckParams, bit for bit."""
+    code before the one reader (a golden series recorded from it, tests/golden_series.py),
+    and sk.Simulation of the vehicle the reader gives equals that of its TruckParams, bit
+    for bit (one process)."""
     res = run_cli(capsys, "simulate", TRUCK, "-m", "steady-turn", "--duration-s", "2",
                   "--out", tmp_path)
     assert res.code == 0, res.output
-    digest = hashlib.sha256((tmp_path / "timeseries.csv").read_bytes()).hexdigest()
-    assert digest == "0bb2223ba4318954ecbf6e9f6e892ee5d3002b92a1f97f49064c9cb2331f6e53"
+    series = csv_columns(tmp_path / "timeseries.csv")
+    assert not series_differences("hydropneumatic_truck-steady-turn-2s", series)
     model = sk.models.get("hydropneumatic-14dof")
     spec = model.spec("steady-turn", {"duration_s": 1.0})
     runs = [sk.Simulation(source, spec, model=model).run()

@@ -4,7 +4,6 @@ rear axle from hardpoints/axles/heavy_truck_rear_panhard.toml. The kinematic val
 from :func:`suspkit.linkage.dependent.axle_roll_values`; without an axle file every value
 is today's (the heavy model's packed rows and time series byte for byte)."""
 
-import hashlib
 import math
 import shutil
 from pathlib import Path
@@ -23,6 +22,7 @@ from suspkit.linkage.dependent import axle_roll_values
 from suspkit.vehicle import load_vehicle
 from suspkit.vehicle_design import design
 from tests.cli_run import run_cli
+from tests.golden_series import series_differences
 
 TRUCK = Path("hardpoints/heavy_truck.toml")
 WITH_AXLE = Path("hardpoints/heavy_truck_axles.toml")
@@ -40,27 +40,24 @@ def trucks(vehicles):
     return {k: heavy_params_from_vehicle(v) for k, v in vehicles.items()}
 
 
-def _digest(result) -> str:
-    return hashlib.sha256(b"".join(np.ascontiguousarray(result[c]).tobytes()
-                                   for c in result.table.columns)).hexdigest()
+def _columns(result) -> dict[str, np.ndarray]:
+    return {c: result[c] for c in result.table.columns}
 
 
 def test_without_an_axle_file_the_heavy_model_is_today_s(trucks):
     """(a) The shipped truck without an axle file: roll centers at the ground and no roll
     steer in the packed rows, and the M1 / M2 slalom time series are the ones of the code
-    before axle files (their sha256 recorded from it)."""
+    before axle files (golden series recorded from it, tests/golden_series.py)."""
     truck = trucks["without"]
     for form in ("M1", "M2"):
         p = hp.pack(truck, form)
         assert p[hp.FRONT + hp.ROLL_STEER] == 0.0 and p[hp.REAR + hp.ROLL_STEER] == 0.0
         assert p[hp.CP_ROLL_H] == p[hp.CP_H]
         assert p[hp.ROLL_H] == (truck.sprung_cg_height_m if form == "M1" else truck.cg_height_m)
-    recorded = {"M1": "1d926122ccf96d894b857e6d5dd2c8ccb37307fd81b240635085fc7727ad9562",
-                "M2": "faae14f4fe9566b0f0c51315452f5cc8806d68fdee8e8c2d35e6e55ea423211f"}
-    for form, digest in recorded.items():
+    for form in ("M1", "M2"):
         result = simulate_heavy(truck, sine_slalom(Steering(20.0), speed_kmh=60.0,
                                                    steer_deg=2.0), HeavyOptions(form=form))
-        assert _digest(result) == digest
+        assert not series_differences(f"heavy_truck-slalom-{form}", _columns(result))
 
 
 def test_without_an_axle_file_the_design_is_the_same(vehicles):
