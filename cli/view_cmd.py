@@ -1,5 +1,6 @@
 """``suspkit view FILE``: the browser 3-D viewer (viser) of a corner file (shown
-as a mirrored axle) or a vehicle file (both axles), or ``--export`` of the bump
+as a mirrored axle), an axle file (a dependent axle, bump and roll sliders) or
+a vehicle file (both axles), or ``--export`` of the bump
 sweep as a self-contained HTML playback / of one pose as GLB."""
 
 from __future__ import annotations
@@ -96,7 +97,7 @@ def _vehicle_cases(file: Path) -> dict:
 
 def view(
     file: Path = typer.Argument(..., metavar="FILE",
-                                help="Hardpoint (corner) or vehicle TOML file."),
+                                help="Hardpoint (corner), axle or vehicle TOML file."),
     host: str = typer.Option("127.0.0.1", "--host", metavar="ADDRESS",
                              help="Address to serve on (0.0.0.0 exposes it to the network)."),
     port: str = typer.Option("8080", "--port", metavar="PORT", help="TCP port."),
@@ -113,8 +114,9 @@ def view(
 ) -> None:
     """Open the 3-D viewer in the browser, or export it."""
     from suspkit.web.app import Ranges, Viewer
+    from suspkit.web.axle_app import AxleFileViewer
     from suspkit.web.export import check_export, write_export
-    from suspkit.web.model import axles_from_file
+    from suspkit.web.model import DependentAxleModel, axles_from_file
 
     low, high = parse_range(bump, "--bump", "mm")
     ranges = Ranges(travel_mm=(low, high), steps=parse_steps(steps))
@@ -125,6 +127,7 @@ def view(
         port_number = parse_port(port)
         host = check_host(host)
     title, axles = axles_from_file(file)
+    dependent = isinstance(axles[0], DependentAxleModel)
     if export is not None:
         path = write_export(export, axles, np.linspace(low, high, ranges.steps), pose,
                             force=force)
@@ -133,8 +136,11 @@ def view(
     if not is_loopback(host):
         print(f"warning: serving on {host}: anyone who can reach this address can use the "
               "viewer and write files through its 'save as'", file=sys.stderr)
-    viewer = Viewer(axles, title, host=host, port=port_number, ranges=ranges,
-                    load_cases=_vehicle_cases(file))
+    if dependent:
+        viewer = AxleFileViewer(axles[0], title, host=host, port=port_number, ranges=ranges)
+    else:
+        viewer = Viewer(axles, title, host=host, port=port_number, ranges=ranges,
+                        load_cases=_vehicle_cases(file))
     shown = "127.0.0.1" if host in ("0.0.0.0", "::") else host
     print(f"suspkit viewer of {title}: http://{shown}:{viewer.server.get_port()}  "
           "(Ctrl-C to stop)", flush=True)

@@ -106,20 +106,31 @@ def axle_roll_sweep(axle: AxleFile, roll_deg) -> SweepTable:
         raise SuspkitInputError("body roll must be within +-45 deg", source=axle.source,
                                 key="roll_deg")
     solver = DependentAxle(axle)
-    slope = np.tan(np.radians(rolls))
+    motion, track = solve_rolled(solver, rolls)
+    cols = {"roll_deg": np.degrees(np.arctan2(-(motion.travel_left_mm - motion.travel_right_mm),
+                                              track)),
+            **axle_columns(axle, solver, motion)}
+    return SweepTable("roll", cols, _meta(axle, "roll"))
+
+
+def solve_rolled(solver: DependentAxle, rolls_deg: np.ndarray, bump_mm: float = 0.0
+                 ) -> tuple[DependentMotion, np.ndarray]:
+    """The states of body roll ``rolls_deg`` (ISO, + left side up, relative to the
+    line through the wheel centers) on top of the equal travel ``bump_mm``: left
+    ``bump - s``, right ``bump + s`` with ``2 s = track tan(roll)``, the track that
+    of the solved state (a fixed point reached to ROLL_TOLERANCE_MM). Returns the
+    motion and its track (S,) mm."""
+    axle = solver.axle
+    slope = np.tan(np.radians(rolls_deg))
     travel = -0.5 * axle.track_mm * slope
     for _ in range(ROLL_ITERATIONS):
-        motion = solver.solve(travel, -travel)
+        motion = solver.solve(bump_mm + travel, bump_mm - travel)
         track = motion.points_mm["wc_left"][:, 1] - motion.points_mm["wc_right"][:, 1]
         new = -0.5 * track * slope
         if np.max(np.abs(new - travel)) < ROLL_TOLERANCE_MM:
-            break
+            return motion, track
         travel = new
-    else:
-        raise SuspkitInputError(f"the roll sweep's wheel travel did not settle in "
-                                f"{ROLL_ITERATIONS} solves", source=axle.source, key="roll_deg")
-    cols = {"roll_deg": np.degrees(np.arctan2(-(2.0 * motion.travel_left_mm), track)),
-            **axle_columns(axle, solver, motion)}
-    return SweepTable("roll", cols, _meta(axle, "roll"))
+    raise SuspkitInputError(f"the roll sweep's wheel travel did not settle in "
+                            f"{ROLL_ITERATIONS} solves", source=axle.source, key="roll_deg")
 
 

@@ -49,7 +49,7 @@ RIGHT = np.concatenate([BUMP, -ROLL, GRID[:, 1]])
 CASES = {p.stem: p for p in axle_files()} | axle_variants()
 REFERENCE_FIELDS = [k for k in DependentMotion.__dataclass_fields__
                     if k not in ("roll_camber_deg_per_deg", "fvsa_mm", "residual_mm",
-                                 "points_mm")]
+                                 "points_mm", "spin_axis_left", "spin_axis_right")]
 
 
 def axle_of(case: str):

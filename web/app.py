@@ -33,7 +33,7 @@ from suspkit.sweep import bump_sweep
 from suspkit.units import M_PER_MM
 from suspkit.web.model import AxleModel, AxleState, axles_scene
 from suspkit.web.render import SceneRenderer
-from suspkit.web.stage import set_up_stage
+from suspkit.web.stage import apply_camera, set_up_stage
 
 PLOT_COLUMNS = ("camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_radius_mm",
                 "mechanical_trail_mm", "half_track_change_mm", "roll_center_height_mm",
@@ -180,12 +180,7 @@ class Viewer:
 
     def apply_camera(self, view: str) -> None:
         """Move every connected client's camera to the preset ``view``."""
-        position, look_at = self._presets[view]
-        for client in self.server.get_clients().values():
-            with client.atomic():
-                client.camera.up_direction = (0.0, 0.0, 1.0)
-                client.camera.position = position
-                client.camera.look_at = look_at
+        apply_camera(self.server, self._presets, view)
 
     # -- state -----------------------------------------------------------------
     def set_state(self, travel_mm: float | None = None, roll_deg: float | None = None,

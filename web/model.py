@@ -64,6 +64,11 @@ class AxleState:
         """(travel_mm, roll_deg, rack_mm) of this state."""
         return self.travel_mm, self.roll_deg, self.rack_mm
 
+    @property
+    def wheel_centers_mm(self) -> np.ndarray:
+        """(2, 3) mm: the left and the right wheel center."""
+        return np.array([self.left.points_mm["wheel_center"], self.right.points_mm["wheel_center"]])
+
 
 def front_view_ic_mm(motion: Motion) -> np.ndarray:
     """Front-view instant center (3,) mm of a one-state motion, NaN at infinity
@@ -115,6 +120,71 @@ class AxleModel:
                           ic_right_mm=state.ic_right_mm, rc_mm=state.rc_mm)
 
 
+@dataclass(frozen=True)
+class DependentAxleState:
+    """A dependent axle at one viewer state (bump ``travel_mm``, body roll
+    ``roll_deg`` relative to the line through the wheel centers, ISO + left up):
+    the one-state main-path ``motion`` and its sweep columns as ``readouts``
+    (:func:`suspkit.axle_sweep.axle_columns`, floats). ``rack_mm`` is 0: no
+    axle type is steered."""
+
+    travel_mm: float
+    roll_deg: float
+    motion: object
+    readouts: dict[str, float]
+    rack_mm: float = 0.0
+
+    @property
+    def slider_values(self) -> tuple[float, float, float]:
+        """(travel_mm, roll_deg, rack_mm) of this state."""
+        return self.travel_mm, self.roll_deg, self.rack_mm
+
+    @property
+    def wheel_centers_mm(self) -> np.ndarray:
+        """(2, 3) mm: the left and the right wheel center."""
+        return np.array([self.motion.points_mm["wc_left"][0],
+                         self.motion.points_mm["wc_right"][0]])
+
+
+class DependentAxleModel:
+    """A dependent axle (an axle file) for the viewer: each viewer state is one
+    main-path solve (:class:`suspkit.linkage.dependent.DependentAxle`) of equal
+    travel ``travel_mm`` plus the opposite travel of body roll ``roll_deg``
+    (:func:`suspkit.axle_sweep.solve_rolled`). The solve walks from design, so a
+    state does not depend on the ones before it."""
+
+    def __init__(self, axle, name: str = "axle"):
+        from suspkit.linkage.dependent import DependentAxle
+
+        self.name = name
+        self.axle_file = axle
+        self.solver = DependentAxle(axle)
+        self.half_track_mm = 0.5 * axle.track_mm
+
+    def solve(self, travel_mm: float = 0.0, roll_deg: float = 0.0,
+              rack_mm: float = 0.0) -> DependentAxleState:
+        """Both wheels at ``travel_mm`` (mm, + bump) with the body rolled by
+        ``roll_deg``; ``rack_mm`` is ignored (no axle type is steered). Raises
+        ``LinkageLockupError`` where the axle cannot reach the state."""
+        from suspkit.axle_sweep import axle_columns, solve_rolled
+
+        del rack_mm
+        if roll_deg == 0.0:
+            motion = self.solver.solve(travel_mm, travel_mm)
+        else:
+            motion, _ = solve_rolled(self.solver, np.array([float(roll_deg)]), float(travel_mm))
+        columns = axle_columns(self.axle_file, self.solver, motion)
+        return DependentAxleState(travel_mm=float(travel_mm), roll_deg=float(roll_deg),
+                                  motion=motion,
+                                  readouts={k: float(v[0]) for k, v in columns.items()})
+
+    def scene(self, state: DependentAxleState) -> Scene:
+        """The drawable scene of ``state`` (names under ``self.name``)."""
+        from suspkit.web.axle_scene import dependent_scene
+
+        return dependent_scene(self.solver, state.motion, 0, prefix=self.name)
+
+
 def axles_scene(axles: list[AxleModel], states: list[AxleState]) -> Scene:
     """The joined scene of several axles, each at its state (same order)."""
     return concat([m.scene(s) for m, s in zip(axles, states, strict=True)])
@@ -122,10 +192,18 @@ def axles_scene(axles: list[AxleModel], states: list[AxleState]) -> Scene:
 
 def axles_from_file(path: str | Path) -> tuple[str, list[AxleModel]]:
     """(title, axles) of a corner file (one mirrored axle, "front" or "rear" by
-    its x position being behind the front axle) or a vehicle file (its front
-    and rear axles, named so)."""
+    its x position being behind the front axle), an axle file (one
+    :class:`DependentAxleModel`, read and checked by the main path's
+    :func:`~suspkit.linkage.dependent.load_checked_axle`, named "axle") or a
+    vehicle file (its front and rear axles, named so)."""
+    from suspkit.axle_file import is_axle_file
+    from suspkit.linkage.dependent import load_checked_axle
+
     path = Path(path)
     data = read_toml(path)
+    if is_axle_file(data):
+        axle = load_checked_axle(path)
+        return axle.name, [DependentAxleModel(axle, "axle")]
     if not is_vehicle_table(data):
         corner = corner_from_dict(data, source=str(path))
         name = "rear" if corner.wheel_center_mm[0] < -500.0 else "front"

@@ -45,13 +45,14 @@ PATCH = (88, 88, 96)
 PATCH_THICKNESS_MM = 1.5  # contact patch: a flat disc just under the contact point
 
 TUBE_RADIUS_MM = {"arm": 9.0, "link": 6.0, "upright": 12.0, "damper_body": 16.0,
-                  "damper_shaft": 6.0, "bracket": 5.0}
+                  "damper_shaft": 6.0, "bracket": 5.0, "axle": 30.0}
 JOINT_RADIUS_MM = 13.0
 MARKER_RADIUS_MM = 16.0
 
 # Tube kind and colour of each member role of the type descriptions.
 ROLE_STYLE = {"arm": ("arm", ARM), "steer": ("link", STEER), "rod": ("link", ROD),
-              "rocker": ("arm", ROD), "arb": ("link", ARB), "arb_lever": ("arm", ARB)}
+              "rocker": ("arm", ROD), "arb": ("link", ARB), "arb_lever": ("arm", ARB),
+              "axle": ("axle", UPRIGHT)}
 _ON_MEMBER_MM = 0.5   # a link end this close to its body's drawn members needs no bracket
 _DAMPER_BODY_FRACTION = 0.55  # damper body length / design eye-to-eye length
 
@@ -121,13 +122,38 @@ class DesignState:
 
         axis = corner.spin_axis_design()
         center = np.asarray(corner.wheel_center_mm, dtype=float)
-        down = np.array([0.0, 0.0, -1.0])
-        in_plane = down - axis * (down @ axis)
-        contact = center + corner.wheel_radius_mm * in_plane / np.linalg.norm(in_plane)
+        contact = contact_point(center, axis, corner.wheel_radius_mm)
         points = {k: np.asarray(v, dtype=float) for k, v in corner.points.items()}
         points.update(wheel_center=center, contact=contact)
         steering = build_linkage(corner).solve_path(0.0)[0].steering_axis_mm
         return cls(points_mm=points, spin_axis=axis, steering_axis_mm=steering)
+
+
+def contact_point(center_mm: np.ndarray, spin_axis: np.ndarray, radius_mm: float
+                  ) -> np.ndarray:
+    """The lowest point (3,) mm of the rim circle of radius ``radius_mm`` about
+    ``center_mm`` in the plane normal to the unit ``spin_axis`` (the drawn contact)."""
+    down = np.array([0.0, 0.0, -1.0])
+    in_plane = down - spin_axis * (down @ spin_axis)
+    return center_mm + radius_mm * in_plane / np.linalg.norm(in_plane)
+
+
+def damper_tubes(name: str, base: np.ndarray, tip: np.ndarray, design_length_mm: float
+                 ) -> list[tuple]:
+    """A damper as a body of fixed length hanging from ``base`` (a fraction of
+    its design eye-to-eye length) and a shaft from ``tip`` sliding in it: two
+    tube rows ``name + "_body"`` / ``"_shaft"`` (mm)."""
+    body_len = _DAMPER_BODY_FRACTION * design_length_mm
+    direction = (tip - base) / np.linalg.norm(tip - base)
+    return [(f"{name}_body", base, base + body_len * direction, TUBE_RADIUS_MM["damper_body"],
+             DAMPER),
+            (f"{name}_shaft", tip, base + 0.5 * body_len * direction,
+             TUBE_RADIUS_MM["damper_shaft"], DAMPER)]
+
+
+def coil_radius_mm(design_length_mm: float) -> float:
+    """The drawn coil radius of a spring of this design length (mm)."""
+    return float(np.clip(0.1 * design_length_mm, 22.0, 45.0))
 
 
 def _segments(rows) -> Segments:
@@ -223,16 +249,9 @@ def corner_scene(corner, state, prefix: str, ic_mm: np.ndarray | None = None,
     # whose body is clamped to the upright and whose shaft runs up to the top mount).
     body_end = kind.damper_body_end
     shaft_end = "damper_outer" if body_end == "damper_inner" else "damper_inner"
-    base, tip = pts[body_end], pts[shaft_end]
-    body_len = _DAMPER_BODY_FRACTION * np.linalg.norm(design["damper_outer"]
-                                                      - design["damper_inner"])
-    direction = (tip - base) / np.linalg.norm(tip - base)
-    tubes.append(("damper_body", base, base + body_len * direction,
-                  TUBE_RADIUS_MM["damper_body"], DAMPER))
-    tubes.append(("damper_shaft", tip, base + 0.5 * body_len * direction,
-                  TUBE_RADIUS_MM["damper_shaft"], DAMPER))
-    spring_design_len = np.linalg.norm(design["spring_outer"] - design["spring_inner"])
-    coil_radius = float(np.clip(0.1 * spring_design_len, 22.0, 45.0))
+    tubes += damper_tubes("damper", pts[body_end], pts[shaft_end],
+                          np.linalg.norm(design["damper_outer"] - design["damper_inner"]))
+    coil_radius = coil_radius_mm(np.linalg.norm(design["spring_outer"] - design["spring_inner"]))
     coils = [("spring", pts["spring_inner"], pts["spring_outer"], coil_radius, SPRING)]
 
     body_fixed = set(kind.chassis_points + RACK_POINTS)  # the rack end moves only with the rack

@@ -15,8 +15,7 @@ VIEWS = ("front", "side", "top", "iso")
 def extent_m(states: list[AxleState]) -> tuple[np.ndarray, float]:
     """(center, span) in metres of the wheel centers of ``states``; the center
     sits at half the wheel-center height, the span adds a margin of 0.6 m."""
-    centers = np.concatenate([[s.left.points_mm["wheel_center"],
-                               s.right.points_mm["wheel_center"]] for s in states])
+    centers = np.concatenate([s.wheel_centers_mm for s in states])
     lo, hi = centers.min(0), centers.max(0)
     target = 0.5 * (lo + hi) * M_PER_MM
     target[2] = 0.5 * float(hi[2]) * M_PER_MM
@@ -50,3 +49,13 @@ def set_up_stage(server: viser.ViserServer, states: list[AxleState]) -> dict:
     server.initial_camera.position, server.initial_camera.look_at = presets["iso"]
     server.initial_camera.up = (0.0, 0.0, 1.0)
     return presets
+
+
+def apply_camera(server: viser.ViserServer, presets: dict, view: str) -> None:
+    """Move every connected client's camera to the preset ``view`` of ``presets``."""
+    position, look_at = presets[view]
+    for client in server.get_clients().values():
+        with client.atomic():
+            client.camera.up_direction = (0.0, 0.0, 1.0)
+            client.camera.position = position
+            client.camera.look_at = look_at

@@ -27,7 +27,12 @@ mechanism carrying both wheels, with the element kinds of the corner templates
   ``rigid``: both wheels on one body (the roll center is that body's
   front-view instant center) or not (the twist beam: each wheel's instant
   center, the contact-patch lines); ``turned``: a body whose joint
-  coordinate is driven (the twist beam's rigid turn for the mean travel).
+  coordinate is driven (the twist beam's rigid turn for the mean travel);
+  ``members``: what the viewer draws besides the file's links and the
+  template's own links (``web/scene.py``): (name, body, point a, point b,
+  role) tubes of the bodies that are not two-force links (the axle tube
+  between the wheel centers, the Watt rocker's arms, the A-arm's legs, the
+  twist beam's arms and its cross beam through the shear center).
 
 Frame ISO 8855 vehicle frame, body fixed, mm. The wheel centers are the points
 ``wc_left`` / ``wc_right``; virtual points start with ``~``.
@@ -71,21 +76,28 @@ class AxleTemplate:
                                             ("damper_axle_*", "axle"))
     elements: MappingProxyType = field(default_factory=lambda: MappingProxyType({None: ()}))
     turned: str | None = None
+    members: tuple[tuple[str, str, str, str, str], ...] = (
+        ("axle_tube", "axle", "wc_left", "wc_right", "axle"),)
 
 
 _SOLID = dict(wheel_bodies=("axle", "axle"), axle_body="axle")
+_SOLID_CARRIED = AxleTemplate.carried
 AXLE_TEMPLATES = MappingProxyType({
     "panhard_3link": AxleTemplate(**_SOLID),
     "de_dion": AxleTemplate(**_SOLID),
     "triangulated_4link": AxleTemplate(**_SOLID),
     "parallel_4link": AxleTemplate(
         **_SOLID, replaced=("upper_link_left", "upper_link_right"),
+        carried=(*_SOLID_CARRIED, ("upper_link_axle_*", "axle")),   # the real links' axle ends
         virtual=(("~upper_link_body", "upper_link_body_left", "upper_link_body_right"),
                  ("~upper_link_axle", "upper_link_axle_left", "upper_link_axle_right")),
         elements=MappingProxyType({None: (
             Link("upper_link", CHASSIS, "~upper_link_body", "~upper_link_axle", "axle"),)})),
     "watt_3link": AxleTemplate(
         **_SOLID,
+        members=(*AxleTemplate.members,
+                 ("watt_rocker_upper", "watt_rocker", "watt_pivot", "watt_upper", "rocker"),
+                 ("watt_rocker_lower", "watt_rocker", "watt_pivot", "watt_lower", "rocker")),
         elements=MappingProxyType({
             "axle": (Joint("watt_rocker", "axle", "revolute", "watt_pivot", (X_AXIS_TOKEN,)),
                      Link("watt_upper_rod", CHASSIS, "watt_upper_end", "watt_upper",
@@ -99,6 +111,9 @@ AXLE_TEMPLATES = MappingProxyType({
                           "axle"))})),
     "a_arm": AxleTemplate(
         **_SOLID,
+        members=(*AxleTemplate.members,
+                 ("a_arm_left", "a_arm", "a_arm_body_left", "a_arm_apex", "arm"),
+                 ("a_arm_right", "a_arm", "a_arm_body_right", "a_arm_apex", "arm")),
         elements=MappingProxyType({None: (
             Joint("a_arm", CHASSIS, "revolute", "a_arm_body_left",
                   ("a_arm_body_left", "a_arm_body_right")),
@@ -107,7 +122,16 @@ AXLE_TEMPLATES = MappingProxyType({
         wheel_bodies=("arm_left", "arm_right"), axle_body="beam", rigid=False, hung_on=None,
         turned="beam",
         carried=(("wc_left", "arm_left"), ("wc_right", "arm_right"),
-                 ("*_axle_left", "arm_left"), ("*_axle_right", "arm_right")),
+                 ("*_axle_left", "arm_left"), ("*_axle_right", "arm_right"),
+                 ("~beam_left", "arm_left"), ("~beam_right", "arm_right"),
+                 ("shear_center", "beam")),
+        # where the drawn cross beam meets each arm: halfway from its bushing to the wheel
+        virtual=(("~beam_left", "arm_pivot_left", "wc_left"),
+                 ("~beam_right", "arm_pivot_right", "wc_right")),
+        members=(("arm_left", "arm_left", "arm_pivot_left", "wc_left", "arm"),
+                 ("arm_right", "arm_right", "arm_pivot_right", "wc_right", "arm"),
+                 ("beam_left", "beam", "~beam_left", "shear_center", "axle"),
+                 ("beam_right", "beam", "shear_center", "~beam_right", "axle")),
         elements=MappingProxyType({None: (
             Joint("beam", CHASSIS, "revolute", "arm_pivot_left",
                   ("arm_pivot_left", "arm_pivot_right")),
@@ -153,8 +177,13 @@ def _elements(axle: AxleFile, template: AxleTemplate) -> list:
     for k in links:
         if k.name != template.hung_on:
             out.append(Link(k.name, CHASSIS, k.body_point, k.axle_point, "axle"))
-    return out + list(template.elements[axle.watt_pivot_on if axle.watt_pivot_on
-                                        in template.elements else None])
+    return out + list(variant_elements(axle, template))
+
+
+def variant_elements(axle: AxleFile, template: AxleTemplate) -> tuple:
+    """The template's own elements for ``axle``'s variant (the Watt pivot's body)."""
+    return template.elements[axle.watt_pivot_on if axle.watt_pivot_on in template.elements
+                             else None]
 
 
 def build_axle_topology(axle: AxleFile) -> Topology:

@@ -76,7 +76,10 @@ class DependentMotion:
     - ``upper_bind_left_mm`` / ``_right_mm``: the length change of each link
       the mechanism replaced by an equivalent (parallel 4-link), else 0;
     - ``residual_mm``: the closure residual of each state;
-    - ``points_mm``: every point of the mechanism, name -> (S, 3)."""
+    - ``points_mm``: every point of the mechanism, name -> (S, 3);
+    - ``spin_axis_left`` / ``_right``: each wheel's unit outboard spin axis
+      (S, 3), its design axis (static camber and toe, :func:`design_spin_axis`)
+      turned with the body carrying the wheel."""
 
     travel_left_mm: np.ndarray
     travel_right_mm: np.ndarray
@@ -103,6 +106,19 @@ class DependentMotion:
     fvsa_mm: np.ndarray
     residual_mm: np.ndarray
     points_mm: MappingProxyType
+    spin_axis_left: np.ndarray
+    spin_axis_right: np.ndarray
+
+
+def design_spin_axis(axle: AxleFile, side: str) -> np.ndarray:
+    """Unit outboard spin axis (3,) of ``side``'s wheel at design from the
+    file's static camber (- = top in: the outboard end tips up) and toe (+ =
+    toe-in: the front of the wheel points inboard), the right the mirror of
+    the left (vehicle frame)."""
+    gamma, delta = math.radians(axle.static_camber_deg), math.radians(axle.static_toe_deg)
+    sign = 1.0 if side == "left" else -1.0
+    return np.array([math.sin(delta) * math.cos(gamma), sign * math.cos(delta) * math.cos(gamma),
+                     -math.sin(gamma)])
 
 
 @dataclass(frozen=True)
@@ -407,7 +423,8 @@ class DependentAxle:
         wc = {side: points[f"wc_{side}"] for side in SIDES}
         x_axle = 0.5 * (self.points["wc_left"][0] + self.points["wc_right"][0])
         out = {k: np.full(n, np.nan) for k in DependentMotion.__dataclass_fields__
-               if k not in ("travel_left_mm", "travel_right_mm", "residual_mm", "points_mm")}
+               if k not in ("travel_left_mm", "travel_right_mm", "residual_mm", "points_mm",
+                            "spin_axis_left", "spin_axis_right")}
         axle_rot = placement(template.axle_body)[0]
         w_roll = {side: twist(body, "roll") for side, body in zip(SIDES, template.wheel_bodies,
                                                                   strict=True)}
@@ -459,8 +476,11 @@ class DependentAxle:
                 out[f"upper_bind_{side}_mm"] = (np.linalg.norm(trans + rot @ local - body, axis=1)
                                                - np.linalg.norm(local + origin[
                                                    template.axle_body] - body))
+        spin = {f"spin_axis_{side}": placement(body)[0] @ design_spin_axis(axle, side)
+                for side, body in zip(SIDES, template.wheel_bodies, strict=True)}
         return DependentMotion(travel_left_mm=left.copy(), travel_right_mm=right.copy(),
-                               residual_mm=residual, points_mm=MappingProxyType(points), **out)
+                               residual_mm=residual, points_mm=MappingProxyType(points),
+                               **spin, **out)
 
 
 def axle_roll_values(axle: AxleFile) -> AxleRollValues:
