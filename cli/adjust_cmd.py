@@ -11,10 +11,11 @@ import tomli_w
 import typer
 
 from suspkit.adjusters import adjuster_tables
+from suspkit.axle_file import is_axle_file
 from suspkit.cli.options import parse_number
 from suspkit.errors import SuspkitInputError
 from suspkit.files import FORCE_HELP, check_output_file, write_output_file
-from suspkit.hardpoints import corner_to_dict, load_corner
+from suspkit.hardpoints import corner_to_dict, load_corner, read_toml
 from suspkit.study.adjust import (
     KINDS,
     Adjuster,
@@ -67,6 +68,9 @@ def adjust(
     force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Solve setup adjusters exactly to meet target values."""
+    if is_axle_file(read_toml(file)):
+        _adjust_axle(file, target, travel, adjuster, out, force)
+        return
     corner = load_corner(file)
     if out is not None:
         check_output_file(out, option="--out", force=force, inputs=(file,))
@@ -114,5 +118,54 @@ def adjust(
         text = format_hardpoint_toml(data, header)
         if corner.adjusters:
             text += "\n" + tomli_w.dumps({"adjusters": adjuster_tables(corner.adjusters)})
+        write_output_file(out, text, option="--out", force=force, inputs=(file,))
+        print(f"wrote: {out}")
+
+
+def _adjust_axle(file: Path, target: list[str], travel: str, adjuster: list[str],
+                 out: Path | None, force: bool) -> None:
+    """``suspkit adjust AXLEFILE``: ``mount`` adjusters (a chassis pickup moved,
+    ``NAME=mount:POINT``, +z) meeting axle bump-sweep targets
+    (:mod:`suspkit.axle_adjust`); ``--out`` writes the adjusted axle file."""
+    from suspkit.axle_adjust import (
+        AxleAdjuster,
+        AxleTarget,
+        adjusted_table,
+        check_axle_targets,
+        solve_axle_adjusters,
+    )
+    from suspkit.linkage.dependent import load_checked_axle
+
+    axle = load_checked_axle(file)
+    if out is not None:
+        check_output_file(out, option="--out", force=force, inputs=(file,))
+    travel_mm = parse_number(travel, "--travel", "mm")
+    targets = [AxleTarget(t.column, t.value, t.travel_mm)
+               for t in (parse_target(text, travel_mm) for text in target)]
+    check_axle_targets(axle, targets)
+    adjusters = []
+    for text in adjuster:
+        parsed = parse_adjuster(text)
+        if parsed.kind != "mount" or parsed.pitch_mm is not None:
+            raise SuspkitInputError(f"an axle adjuster is NAME=mount:POINT (a chassis pickup "
+                                    f"moved up), got {text!r}", key="--adjuster")
+        adjusters.append(AxleAdjuster(parsed.name, parsed.at))
+    if not adjusters:
+        raise SuspkitInputError("an axle file needs its adjusters named: --adjuster "
+                                "NAME=mount:POINT (e.g. panhard=mount:panhard_rod_body)",
+                                source=str(file), key="--adjuster")
+    result = solve_axle_adjusters(axle, adjusters, targets)
+    print(f"{axle.name} ({axle.type}, {file}): {len(adjusters)} adjuster(s), "
+          f"{len(targets)} target(s), Newton on the full solve ({result.iterations} iterations)")
+    for adj, value in zip(result.adjusters, result.values_mm, strict=True):
+        print(f"  {adj.name:<24} mount at {adj.at} along {list(adj.direction)}: "
+              f"{value:+.6f} mm")
+    for t, achieved in zip(result.targets, result.achieved, strict=True):
+        print(f"  {t.column} at travel {t.travel_mm:+g} mm: {achieved:.9g} (target {t.value:g})")
+    if out is not None:
+        header = [f"{axle.name}: adjusted by suspkit adjust from {file}"] + [
+            f"{a.name} (mount at {a.at}) {v:+.6f} mm"
+            for a, v in zip(result.adjusters, result.values_mm, strict=True)]
+        text = format_hardpoint_toml(adjusted_table(read_toml(file), result), header)
         write_output_file(out, text, option="--out", force=force, inputs=(file,))
         print(f"wrote: {out}")

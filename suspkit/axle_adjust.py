@@ -203,3 +203,23 @@ def solve_axle_adjusters(axle: AxleFile, adjusters, targets, start_mm=None
     final = adjusted_axle(axle, adjusters, values)
     return AxleAdjustResult(adjusters=adjusters, values_mm=values, axle=final, targets=targets,
                             achieved=r + wanted, iterations=iteration)
+
+
+def adjusted_table(data: dict, result: AxleAdjustResult) -> dict:
+    """The parsed axle file ``data`` with the points the result moved replaced
+    by their adjusted positions, in the file's ``units``: a center point in
+    ``[center]``, a left point in ``[left]``, a right point in ``[right]``
+    (written there even where the file mirrors it). Every other key is kept."""
+    from suspkit.hardpoints import UNIT_TO_MM
+
+    scale = UNIT_TO_MM[data.get("units", "mm")]
+    out = {k: dict(v) if isinstance(v, dict) else v for k, v in data.items()}
+    for adjuster in result.adjusters:
+        for name, _ in _moved_points(result.axle, adjuster):
+            value = [float(c) / scale for c in result.axle.points_mm[name]]
+            base, _, side = name.rpartition("_")
+            if side in ("left", "right") and base:
+                out.setdefault(side, {})[base] = value
+            else:
+                out.setdefault("center", {})[name] = value
+    return out

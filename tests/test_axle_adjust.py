@@ -101,3 +101,28 @@ def test_bad_adjusters_and_targets_are_one_line_errors():
     err = pytest.raises(SuspkitInputError, check_axle_adjuster, axle,
                         AxleAdjuster("a", "nowhere")).value
     assert len(str(err).splitlines()) == 1 and str(err).startswith(str(PANHARD))
+
+
+def test_adjust_command_on_an_axle_file_writes_the_adjusted_file(tmp_path, capsys):
+    from cli_run import run_cli
+
+    out = tmp_path / "adjusted.toml"
+    done = run_cli(capsys, "adjust", PANHARD, "--target", "roll_center_height_mm=560",
+                   "--adjuster", "p=mount:panhard_rod_body", "--out", out)
+    assert done.code == 0, done.output
+    adjusted = load_axle(out)
+    # the file holds the points to 1e-6 mm (suspkit/toml_writer.py)
+    assert target_values(adjusted, [AxleTarget("roll_center_height_mm", 0.0)])[0] == \
+        pytest.approx(560.0, abs=1e-6)
+    original = load_axle(PANHARD)
+    assert {k for k in original.points_mm if not np.allclose(
+        original.points_mm[k], adjusted.points_mm[k], rtol=0, atol=1e-6)} == {"panhard_rod_body"}
+    assert original.links == adjusted.links          # the bushings kept
+    for bad, message in ((["--adjuster", "w=mount:panhard_rod_axle"], "is not a chassis point"),
+                         (["--adjuster", "w=length:panhard_rod"], "NAME=mount:POINT"),
+                         ([], "needs its adjusters named")):
+        failed = run_cli(capsys, "adjust", PANHARD, "--target", "roll_center_height_mm=560",
+                         *bad, "--out", tmp_path / "no.toml")
+        assert failed.code == 2 and message in failed.stderr, failed.output
+        assert len(failed.stderr.strip().splitlines()) == 1
+        assert not (tmp_path / "no.toml").exists()
