@@ -228,30 +228,9 @@ def test_view_command_on_an_axle_file(tmp_path, capsys):
 
 
 def test_view_command_serves_an_axle_file():
-    import signal
-    import subprocess
-    import urllib.request
+    from cli_run import serve_and_stop
 
-    from suspkit.web.export import free_port
-
-    port = free_port()
-    proc = subprocess.Popen(["suspkit", "view", str(AXLES / "heavy_truck_rear_panhard.toml"),
-                             "--port", str(port)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        url = f"http://127.0.0.1:{port}"
-        for line in proc.stdout:
-            if "Ctrl-C" in line:
-                assert url in line
-                break
-        with urllib.request.urlopen(url, timeout=10) as page:
-            assert page.status == 200 and b"<html" in page.read().lower()
-        proc.send_signal(signal.SIGINT)
-        out, err = proc.communicate(timeout=20)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-    assert proc.returncode == 0, err
+    out, err = serve_and_stop(AXLES / "heavy_truck_rear_panhard.toml")
     assert "viewer stopped" in out and "Traceback" not in err
 
 

@@ -33,7 +33,7 @@ from suspkit.sweep import bump_sweep
 from suspkit.units import M_PER_MM
 from suspkit.web.model import AxleModel, AxleState, axles_scene
 from suspkit.web.render import SceneRenderer
-from suspkit.web.stage import apply_camera, set_up_stage
+from suspkit.web.stage import add_status_readouts_view, apply_camera, set_up_stage
 
 PLOT_COLUMNS = ("camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_radius_mm",
                 "mechanical_trail_mm", "half_track_change_mm", "roll_center_height_mm",
@@ -121,13 +121,7 @@ class Viewer:
             self.rack_slider = gui.add_slider("Rack (mm)", min=-r.rack_mm, max=r.rack_mm,
                                               step=0.5, initial_value=0.0, disabled=not steered)
             self.play_checkbox = gui.add_checkbox("Play bump sweep (loop)", initial_value=False)
-        self.status = gui.add_markdown("")
-        with gui.add_folder("Readouts"):
-            self.readouts = gui.add_markdown("")
-        with gui.add_folder("View"):
-            self.lines_checkbox = gui.add_checkbox("Construction lines", initial_value=True)
-            self.labels_checkbox = gui.add_checkbox("Labels", initial_value=False)
-            self.camera_buttons = gui.add_button_group("Camera", ("Front", "Side", "Top", "Iso"))
+        add_status_readouts_view(gui, self, self.apply_camera)
         with gui.add_folder("Sweep plot"):
             self.plot_column = gui.add_dropdown("Quantity", PLOT_COLUMNS,
                                                 initial_value="camber_deg")
@@ -163,11 +157,6 @@ class Viewer:
         for slider in (self.travel_slider, self.roll_slider, self.rack_slider):
             slider.on_update(lambda _e: self.set_state())
         self.play_checkbox.on_update(lambda _e: self._toggle_play())
-        self.lines_checkbox.on_update(
-            lambda _e: self.renderer.set_construction_visible(self.lines_checkbox.value))
-        self.labels_checkbox.on_update(
-            lambda _e: self.renderer.set_labels_visible(self.labels_checkbox.value))
-        self.camera_buttons.on_click(lambda e: self.apply_camera(e.target.value.lower()))
         self.plot_column.on_update(lambda _e: self._refresh_plot(rescale=True))
         self.point_dropdown.on_update(lambda _e: self._select_point())
         self.point_input.on_update(lambda _e: self._point_typed())

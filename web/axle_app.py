@@ -21,7 +21,7 @@ from suspkit.fields import field
 from suspkit.web.app import Ranges, update_text
 from suspkit.web.model import DependentAxleModel, DependentAxleState
 from suspkit.web.render import SceneRenderer
-from suspkit.web.stage import apply_camera, set_up_stage
+from suspkit.web.stage import add_status_readouts_view, apply_camera, set_up_stage
 
 # readouts: (column of axle_columns, its number format); a per-wheel column shows its
 # _left and _right values; words and units from suspkit.fields
@@ -73,21 +73,10 @@ class AxleFileViewer:
                                                 initial_value=0.0)
             self.roll_slider = gui.add_slider("Roll (deg)", min=-ranges.roll_deg,
                                               max=ranges.roll_deg, step=0.05, initial_value=0.0)
-        self.status = gui.add_markdown("")
-        with gui.add_folder("Readouts"):
-            self.readouts = gui.add_markdown("")
-        with gui.add_folder("View"):
-            self.lines_checkbox = gui.add_checkbox("Construction lines", initial_value=True)
-            self.labels_checkbox = gui.add_checkbox("Labels", initial_value=False)
-            self.camera_buttons = gui.add_button_group("Camera", ("Front", "Side", "Top", "Iso"))
+        add_status_readouts_view(gui, self,
+                                 lambda view: apply_camera(self.server, self._presets, view))
         for slider in (self.travel_slider, self.roll_slider):
             slider.on_update(lambda _e: self.set_state())
-        self.lines_checkbox.on_update(
-            lambda _e: self.renderer.set_construction_visible(self.lines_checkbox.value))
-        self.labels_checkbox.on_update(
-            lambda _e: self.renderer.set_labels_visible(self.labels_checkbox.value))
-        self.camera_buttons.on_click(
-            lambda e: apply_camera(self.server, self._presets, e.target.value.lower()))
         self._refresh_gui()
 
     def set_state(self, travel_mm: float | None = None, roll_deg: float | None = None) -> bool:

@@ -59,3 +59,24 @@ def apply_camera(server: viser.ViserServer, presets: dict, view: str) -> None:
             client.camera.up_direction = (0.0, 0.0, 1.0)
             client.camera.position = position
             client.camera.look_at = look_at
+
+
+def add_status_readouts_view(gui, owner, on_camera) -> None:
+    """The GUI rows both viewers share, in order: a status line, the
+    "Readouts" folder and the "View" folder (construction lines and labels
+    on/off, camera presets), set on ``owner`` as ``status``, ``readouts``,
+    ``lines_checkbox``, ``labels_checkbox``, ``camera_buttons``; the
+    checkboxes act on ``owner.renderer``, a camera button calls
+    ``on_camera(view)`` with the view's lower-case name."""
+    owner.status = gui.add_markdown("")
+    with gui.add_folder("Readouts"):
+        owner.readouts = gui.add_markdown("")
+    with gui.add_folder("View"):
+        owner.lines_checkbox = gui.add_checkbox("Construction lines", initial_value=True)
+        owner.labels_checkbox = gui.add_checkbox("Labels", initial_value=False)
+        owner.camera_buttons = gui.add_button_group("Camera", ("Front", "Side", "Top", "Iso"))
+    owner.lines_checkbox.on_update(
+        lambda _e: owner.renderer.set_construction_visible(owner.lines_checkbox.value))
+    owner.labels_checkbox.on_update(
+        lambda _e: owner.renderer.set_labels_visible(owner.labels_checkbox.value))
+    owner.camera_buttons.on_click(lambda e: on_camera(e.target.value.lower()))
