@@ -127,7 +127,11 @@ def view(
         port_number = parse_port(port)
         host = check_host(host)
     title, axles = axles_from_file(file)
-    dependent = isinstance(axles[0], DependentAxleModel)
+    dependent = [isinstance(m, DependentAxleModel) for m in axles]
+    if export is None and any(dependent) and len(axles) > 1:
+        raise SuspkitInputError("the live viewer shows one dependent axle at a time, this "
+                                "vehicle has two axles (view its axle file, or --export)",
+                                source=str(file), key="rear" if dependent[1] else "front")
     if export is not None:
         path = write_export(export, axles, np.linspace(low, high, ranges.steps), pose,
                             force=force)
@@ -136,7 +140,7 @@ def view(
     if not is_loopback(host):
         print(f"warning: serving on {host}: anyone who can reach this address can use the "
               "viewer and write files through its 'save as'", file=sys.stderr)
-    if dependent:
+    if any(dependent):
         viewer = AxleFileViewer(axles[0], title, host=host, port=port_number, ranges=ranges)
     else:
         viewer = Viewer(axles, title, host=host, port=port_number, ranges=ranges,

@@ -268,3 +268,39 @@ def test_the_twist_beams_shear_center_turns_with_the_beam():
         assert np.linalg.norm(p["shear_center"] - design["shear_center"]) > 1.0
         np.testing.assert_allclose(_tube(model.scene(state), "beam_left")[1], p["shear_center"],
                                    rtol=0, atol=TOL_MM)
+
+
+def _mixed_vehicle(tmp_path):
+    """The seed-003 truck with the ecoprt front corner (its tire radius) and the
+    Panhard rear axle file: one independent and one dependent axle."""
+    root = AXLES.parent
+    text = (root / "heavy_truck_axles.toml").read_text()
+    text = text.replace('axle = "axles/', f'axle = "{AXLES}/', 1)
+    text = text.replace("[front]\n", f'[front]\ncorner = "{root / "ecoprt_front.toml"}"\n', 1)
+    text = text.replace("radius_mm = 500.0                      #", "radius_mm = 207.0 #", 1)
+    text = text.replace("track_mm = 1900.0                      # l = 0.95 m", "", 1)
+    path = tmp_path / "mixed.toml"
+    path.write_text(text)
+    return path
+
+
+def test_a_vehicle_file_shows_its_axle_files(tmp_path, capsys):
+    from cli_run import run_cli
+
+    from suspkit.web.model import AxleModel
+
+    title, models = axles_from_file(AXLES.parent / "heavy_truck_axles.toml")
+    assert [(type(m), m.name) for m in models] == [(DependentAxleModel, "rear")]
+    mixed = _mixed_vehicle(tmp_path)
+    _, models = axles_from_file(mixed)
+    assert [(type(m), m.name) for m in models] == [(AxleModel, "front"),
+                                                    (DependentAxleModel, "rear")]
+    done = run_cli(capsys, "view", mixed, "--export", tmp_path / "both.glb", "--travel", "10")
+    assert done.code == 0, done.output
+    import trimesh
+
+    nodes = set(trimesh.load(tmp_path / "both.glb").graph.nodes_geometry)
+    assert {"front/left/wheel", "rear/axle_tube", "rear/panhard_rod", "rear/wheel_left"} <= nodes
+    served = run_cli(capsys, "view", mixed, "--port", "8791")
+    assert served.code == 2 and "one dependent axle at a time" in served.stderr
+    assert len(served.stderr.strip().splitlines()) == 1

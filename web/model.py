@@ -195,7 +195,8 @@ def axles_from_file(path: str | Path) -> tuple[str, list[AxleModel]]:
     its x position being behind the front axle), an axle file (one
     :class:`DependentAxleModel`, read and checked by the main path's
     :func:`~suspkit.linkage.dependent.load_checked_axle`, named "axle") or a
-    vehicle file (its front and rear axles, named so)."""
+    vehicle file (its front and rear axles with a corner or an axle file,
+    named so)."""
     from suspkit.axle_file import is_axle_file
     from suspkit.linkage.dependent import load_checked_axle
 
@@ -209,9 +210,13 @@ def axles_from_file(path: str | Path) -> tuple[str, list[AxleModel]]:
         name = "rear" if corner.wheel_center_mm[0] < -500.0 else "front"
         return corner.name, [AxleModel(corner, name)]
     vehicle = vehicle_from_dict(data, source=str(path), base_dir=path.parent)
-    axles = [AxleModel(axle.corner, name) for name, axle in
-             (("front", vehicle.front), ("rear", vehicle.rear)) if axle.corner is not None]
+    axles = []
+    for name, axle in (("front", vehicle.front), ("rear", vehicle.rear)):
+        if axle.corner is not None:
+            axles.append(AxleModel(axle.corner, name))
+        elif axle.axle_file is not None:
+            axles.append(DependentAxleModel(axle.axle_file, name))
     if not axles:
-        raise SuspkitInputError("names no corner files (front / rear): nothing to show",
-                                source=str(path), key="front")
+        raise SuspkitInputError("names no corner or axle files (front / rear): nothing to "
+                                "show", source=str(path), key="front")
     return vehicle.name, axles
