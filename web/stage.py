@@ -15,8 +15,7 @@ VIEWS = ("front", "side", "top", "iso")
 def extent_m(states: list[AxleState]) -> tuple[np.ndarray, float]:
     """(center, span) in metres of the wheel centers of ``states``; the center
     sits at half the wheel-center height, the span adds a margin of 0.6 m."""
-    centers = np.concatenate([[s.left.points_mm["wheel_center"],
-                               s.right.points_mm["wheel_center"]] for s in states])
+    centers = np.concatenate([s.wheel_centers_mm for s in states])
     lo, hi = centers.min(0), centers.max(0)
     target = 0.5 * (lo + hi) * M_PER_MM
     target[2] = 0.5 * float(hi[2]) * M_PER_MM
@@ -50,3 +49,34 @@ def set_up_stage(server: viser.ViserServer, states: list[AxleState]) -> dict:
     server.initial_camera.position, server.initial_camera.look_at = presets["iso"]
     server.initial_camera.up = (0.0, 0.0, 1.0)
     return presets
+
+
+def apply_camera(server: viser.ViserServer, presets: dict, view: str) -> None:
+    """Move every connected client's camera to the preset ``view`` of ``presets``."""
+    position, look_at = presets[view]
+    for client in server.get_clients().values():
+        with client.atomic():
+            client.camera.up_direction = (0.0, 0.0, 1.0)
+            client.camera.position = position
+            client.camera.look_at = look_at
+
+
+def add_status_readouts_view(gui, owner, on_camera) -> None:
+    """The GUI rows both viewers share, in order: a status line, the
+    "Readouts" folder and the "View" folder (construction lines and labels
+    on/off, camera presets), set on ``owner`` as ``status``, ``readouts``,
+    ``lines_checkbox``, ``labels_checkbox``, ``camera_buttons``; the
+    checkboxes act on ``owner.renderer``, a camera button calls
+    ``on_camera(view)`` with the view's lower-case name."""
+    owner.status = gui.add_markdown("")
+    with gui.add_folder("Readouts"):
+        owner.readouts = gui.add_markdown("")
+    with gui.add_folder("View"):
+        owner.lines_checkbox = gui.add_checkbox("Construction lines", initial_value=True)
+        owner.labels_checkbox = gui.add_checkbox("Labels", initial_value=False)
+        owner.camera_buttons = gui.add_button_group("Camera", ("Front", "Side", "Top", "Iso"))
+    owner.lines_checkbox.on_update(
+        lambda _e: owner.renderer.set_construction_visible(owner.lines_checkbox.value))
+    owner.labels_checkbox.on_update(
+        lambda _e: owner.renderer.set_labels_visible(owner.labels_checkbox.value))
+    owner.camera_buttons.on_click(lambda e: on_camera(e.target.value.lower()))
