@@ -9,6 +9,7 @@ capabilities that bypass file permissions (CAP_DAC_OVERRIDE, CAP_DAC_READ_SEARCH
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import stat
@@ -199,3 +200,46 @@ def test_first_large_sweep_on_an_empty_cache_says_what_it_compiles(tmp_path):
     assert any((tmp_path / "numba").rglob("*.nbi"))
     again = _sweep_fresh(tmp_path, "--steps", "401", "--force")
     assert again.returncode == 0 and again.stderr == "", again.stderr
+
+
+_SPECIALISATIONS = """
+import json, sys
+from pathlib import Path
+import numpy as np
+from suspkit.axle_file import load_axle
+from suspkit.cli.main import main
+from suspkit.linkage import backend
+from suspkit.linkage.dependent import DependentAxle
+corner, out, axle = sys.argv[1:4]
+sys.argv = ["suspkit", "sweep", corner, "--grid", "--bump", "-40:40", "--steer", "-20:20",
+            "--steps", "5", "--format", "csv", "--out", out]
+try:
+    main()
+except SystemExit as done:
+    assert not done.code, done.code
+travel = np.linspace(-50.0, 50.0, 7)
+DependentAxle(load_axle(Path(axle))).solve(travel, -travel)
+code = backend.compiled()
+print(json.dumps({name: len(getattr(code, name).signatures) for name in backend._functions()}))
+"""
+
+
+def test_first_compile_builds_one_specialisation_of_each_kernel_function(tmp_path):
+    """A grid sweep (corner, rack driver) and a dependent axle's solve (two wheel
+    drivers) on an empty cache compile each kinematics kernel function, callees
+    included, exactly once: an array passed in two layouts (a column view
+    ``a[:, c]``, a slice ``work[:, :n]``) or a literal argument compiles a
+    function twice."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("NUMBA_", "SUSPKIT_"))}
+    env.update(NUMBA_CACHE_DIR=str(tmp_path / "numba"), SUSPKIT_KERNEL="compiled")
+    done = subprocess.run(
+        [sys.executable, "-c", _SPECIALISATIONS, str(ROOT / "hardpoints" / "ecoprt_front.toml"),
+         str(tmp_path / "out"), str(ROOT / "hardpoints" / "axles" / "watt_sedan_rear.toml")],
+        env=env, capture_output=True, text=True, timeout=900)
+    assert done.returncode == 0, done.stderr
+    counts = json.loads(done.stdout.splitlines()[-1])
+    hot = {"walk", "converge", "evaluate", "forward", "joint_jacobian", "integrate",
+           "lu_in_place", "lu_solve_in_place", "_axis_column", "_add_point_rows",
+           "_add_point_z_row", "_predict", "body_twists"}
+    assert {name for name, n in counts.items() if n == 1} >= hot, counts
+    assert {name: n for name, n in counts.items() if n > 1} == {}

@@ -73,19 +73,26 @@ def _matmul3(a, b, out):
 def forward(kind, parent, iq, offset, axes, q, rotation, translation, scratch):
     """World placements (rotation (J, 3, 3), translation (J, 3)) of every joint
     frame at q; joints ordered parents first, parent -1 = the chassis.
-    ``scratch``: at least SCRATCH floats (no allocation per call)."""
+    ``scratch``: at least SCRATCH floats (no allocation per call).
+
+    Every array of this module is written element by element, never a whole row
+    or slice at once (``a[k] = b``, ``a[:] = x``): numba compiles such an
+    assignment with its broadcasting and shape-mismatch error code, seconds of
+    the first compile; and every array argument is C-contiguous at every call
+    (no ``a[:, c]`` views), so each function has one specialisation."""
     local = scratch[0:9].reshape((3, 3))
     tmp = scratch[9:18].reshape((3, 3))
     shift = scratch[18:21]
     for j in range(kind.shape[0]):
         k = kind[j]
-        shift[:] = offset[j]
+        for r in range(3):
+            shift[r] = offset[j, r]
         if k == REVOLUTE:
             _axis_rotation(axes[j, 0], q[iq[j]], local)
         elif k == PRISMATIC:
-            local[:] = 0.0
             for r in range(3):
-                local[r, r] = 1.0
+                for c in range(3):
+                    local[r, c] = 1.0 if r == c else 0.0
                 shift[r] += axes[j, 0, r] * q[iq[j]]
         elif k == SPHERICAL:
             _quaternion_rotation(q, iq[j], local)
@@ -95,8 +102,10 @@ def forward(kind, parent, iq, offset, axes, q, rotation, translation, scratch):
             _matmul3(tmp, rotation[j], local)
         p = parent[j]
         if p < 0:
-            rotation[j] = local
-            translation[j] = shift
+            for r in range(3):
+                for c in range(3):
+                    rotation[j, r, c] = local[r, c]
+                translation[j, r] = shift[r]
         else:
             _matmul3(rotation[p], local, rotation[j])
             for r in range(3):
@@ -105,14 +114,14 @@ def forward(kind, parent, iq, offset, axes, q, rotation, translation, scratch):
                                      + rotation[p, r, 2] * shift[2])
 
 
-def _axis_column(jac, col, p, w):
-    """Column (p x w, w) of a rotation about the world axis w through p."""
-    jac[0, col] = p[1] * w[2] - p[2] * w[1]
-    jac[1, col] = p[2] * w[0] - p[0] * w[2]
-    jac[2, col] = p[0] * w[1] - p[1] * w[0]
-    jac[3, col] = w[0]
-    jac[4, col] = w[1]
-    jac[5, col] = w[2]
+def _axis_column(jac, col, p, w0, w1, w2):
+    """Column (p x w, w) of a rotation about the world axis w = (w0, w1, w2) through p."""
+    jac[0, col] = p[1] * w2 - p[2] * w1
+    jac[1, col] = p[2] * w0 - p[0] * w2
+    jac[2, col] = p[0] * w1 - p[1] * w0
+    jac[3, col] = w0
+    jac[4, col] = w1
+    jac[5, col] = w2
 
 
 def joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac, scratch):
@@ -128,7 +137,8 @@ def joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac, sc
         origin = translation[j]
         if k == SPHERICAL:
             for c in range(3):
-                _axis_column(jac, col + c, origin, rotation[j, :, c])
+                _axis_column(jac, col + c, origin, rotation[j, 0, c], rotation[j, 1, c],
+                             rotation[j, 2, c])
             continue
         a = axes[j, 0]
         for r in range(3):
@@ -139,7 +149,7 @@ def joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac, sc
                 jac[r, col] = w[r]
                 jac[r + 3, col] = 0.0
             continue
-        _axis_column(jac, col, origin, w)
+        _axis_column(jac, col, origin, w[0], w[1], w[2])
         if k == UNIVERSAL:
             _axis_rotation(a, q[iq[j]], turn)
             b = axes[j, 1]
@@ -148,7 +158,7 @@ def joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac, sc
             for r in range(3):
                 w[r] = v[r] if p < 0 else (rotation[p, r, 0] * v[0] + rotation[p, r, 1] * v[1]
                                            + rotation[p, r, 2] * v[2])
-            _axis_column(jac, col + 1, origin, w)
+            _axis_column(jac, col + 1, origin, w[0], w[1], w[2])
 
 
 def _point(body, local, rotation, translation, out):
@@ -161,21 +171,24 @@ def _point(body, local, rotation, translation, out):
                       + rotation[body, r, 1] * local[1] + rotation[body, r, 2] * local[2])
 
 
-def _add_point_rows(body, x, sign, parent, iv, nvj, jac, out, row0, rows):
-    """out[row0:row0 + rows] += sign * (rows of) the world velocity Jacobian of
-    the body point at x: over the joints moving the body, v + w x x."""
+def _add_point_rows(body, x, sign, parent, iv, nvj, jac, out, row0):
+    """out[row0:row0 + 3] += sign * the world velocity Jacobian of the body
+    point at x: over the joints moving the body, v + w x x."""
     j = body
     while j >= 0:
         for col in range(iv[j], iv[j] + nvj[j]):
-            vx = jac[0, col] + jac[4, col] * x[2] - jac[5, col] * x[1]
-            vy = jac[1, col] + jac[5, col] * x[0] - jac[3, col] * x[2]
-            vz = jac[2, col] + jac[3, col] * x[1] - jac[4, col] * x[0]
-            if rows == 3:
-                out[row0, col] += sign * vx
-                out[row0 + 1, col] += sign * vy
-                out[row0 + 2, col] += sign * vz
-            else:
-                out[row0, col] += sign * vz
+            out[row0, col] += sign * (jac[0, col] + jac[4, col] * x[2] - jac[5, col] * x[1])
+            out[row0 + 1, col] += sign * (jac[1, col] + jac[5, col] * x[0] - jac[3, col] * x[2])
+            out[row0 + 2, col] += sign * (jac[2, col] + jac[3, col] * x[1] - jac[4, col] * x[0])
+        j = parent[j]
+
+
+def _add_point_z_row(body, x, parent, iv, nvj, jac, out, row):
+    """out[row] += the z row of :func:`_add_point_rows` (a driver's row)."""
+    j = body
+    while j >= 0:
+        for col in range(iv[j], iv[j] + nvj[j]):
+            out[row, col] += jac[2, col] + jac[3, col] * x[1] - jac[4, col] * x[0]
         j = parent[j]
 
 
@@ -195,7 +208,9 @@ def evaluate(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
     forward(kind, parent, iq, offset, axes, q, rotation, translation, scratch)
     # (no zeroing of jac: joint_jacobian writes every column of every joint)
     joint_jacobian(kind, parent, iq, iv, axes, q, rotation, translation, jac, scratch)
-    system[:] = 0.0
+    for r in range(system.shape[0]):
+        for c in range(system.shape[1]):
+            system[r, c] = 0.0
     xa = scratch[36:39]
     xb = scratch[39:42]
     n_loops = loop_a.shape[0]
@@ -204,8 +219,8 @@ def evaluate(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
         _point(loop_b[k], local_b[k], rotation, translation, xb)
         for r in range(3):
             minus_r[3 * k + r] = xb[r] - xa[r]
-        _add_point_rows(loop_a[k], xa, 1.0, parent, iv, nvj, jac, system, 3 * k, 3)
-        _add_point_rows(loop_b[k], xb, -1.0, parent, iv, nvj, jac, system, 3 * k, 3)
+        _add_point_rows(loop_a[k], xa, 1.0, parent, iv, nvj, jac, system, 3 * k)
+        _add_point_rows(loop_b[k], xb, -1.0, parent, iv, nvj, jac, system, 3 * k)
     row = 3 * n_loops
     n_drivers = driver_body.shape[0]
     for d in range(n_drivers):
@@ -215,7 +230,7 @@ def evaluate(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
                      + rotation[b, r, 1] * driver_local[d, 1]
                      + rotation[b, r, 2] * driver_local[d, 2])
         minus_r[row + d] = driver_local[d, 3] + inputs[d] - xa[2]
-        _add_point_rows(driver_body[d], xa, 1.0, parent, iv, nvj, jac, system, row + d, 1)
+        _add_point_z_row(driver_body[d], xa, parent, iv, nvj, jac, system, row + d)
     if rack_iq >= 0:
         minus_r[row + n_drivers] = inputs[n_drivers] - q[rack_iq]
         system[row + n_drivers, rack_iv] = 1.0
@@ -299,6 +314,13 @@ def lu_solve_in_place(lu, piv, b):
             b[r, k] = s / lu[r, r]
 
 
+def _copy2(a, out):
+    """out[:] = a for (n, m) arrays, element by element."""
+    for r in range(a.shape[0]):
+        for c in range(a.shape[1]):
+            out[r, c] = a[r, c]
+
+
 def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
              driver_body, driver_local, rack_iq, rack_iv, q, inputs,
              max_iterations, tolerance2, rotation, translation, jac, system, minus_r,
@@ -310,10 +332,12 @@ def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
     OK, DIVERGED (no convergence: non-finite, a singular step, or a residual
     not falling), SINGULAR (det J == 0 at the converged state; the caller
     compares det J with the design's). Buffers: placements, joint Jacobian,
-    system Jacobian and residual of the last evaluation; ``work`` (nv, >= nv),
-    ``scratch`` (SCRATCH,), ``piv`` (nv,) int, ``step`` (nv, 1), ``q_next`` (nq,)
+    system Jacobian and residual of the last evaluation; ``work`` (nv, nv),
+    ``scratch`` (SCRATCH,), ``piv`` (nv,) int, ``step`` (nv,), ``q_next`` (nq,)
     (the caller's, so that a state allocates nothing)."""
     nv = minus_r.shape[0]
+    lu = work
+    column = step.reshape((nv, 1))     # the Newton step as lu_solve_in_place's (nv, 1)
     args = (kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local_b,
             driver_body, driver_local, rack_iq, rack_iv)
     res = evaluate(*args, q, inputs, rotation, translation, jac, system, minus_r, scratch)
@@ -322,14 +346,15 @@ def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
         if res < tolerance2:
             iterations = it
             break
-        lu = work[:, :nv]
-        lu[:] = system
+        _copy2(system, lu)
         if lu_in_place(lu, piv) == 0.0:
             return DIVERGED, it, res, 0.0
-        step[:, 0] = minus_r
-        lu_solve_in_place(lu, piv, step)
-        integrate(kind, iq, iv, q, step[:, 0], q_next)
-        q[:] = q_next
+        for r in range(nv):
+            step[r] = minus_r[r]
+        lu_solve_in_place(lu, piv, column)
+        integrate(kind, iq, iv, q, step, q_next)
+        for r in range(q.shape[0]):
+            q[r] = q_next[r]
         new_res = evaluate(*args, q, inputs, rotation, translation, jac, system, minus_r,
                            scratch)
         if not math.isfinite(new_res) or (it > 2 and new_res > 0.25 * res):
@@ -337,12 +362,13 @@ def converge(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, l
         res = new_res
     if iterations < 0:
         return DIVERGED, max_iterations, res, 0.0
-    lu = work[:, :nv]
-    lu[:] = system
+    _copy2(system, lu)
     det = lu_in_place(lu, piv)
     if det == 0.0:
         return SINGULAR, iterations, res, 0.0
-    tangent[:] = 0.0
+    for r in range(nv):
+        for c in range(tangent.shape[1]):
+            tangent[r, c] = 0.0
     n_drivers = driver_body.shape[0]
     for d in range(n_drivers):
         tangent[3 * loop_a.shape[0] + d, d] = 1.0
@@ -388,7 +414,7 @@ def body_points(rotation, translation, twists, body, local, position, velocity):
             position[m, n, 0], position[m, n, 1], position[m, n, 2] = px, py, pz
             for k in range(velocity.shape[0]):
                 if b >= n_moving:
-                    velocity[k, m, n, :] = 0.0
+                    velocity[k, m, n, 0] = velocity[k, m, n, 1] = velocity[k, m, n, 2] = 0.0
                     continue
                 t = twists[k, b, n]
                 velocity[k, m, n, 0] = t[0] + t[4] * pz - t[5] * py
@@ -559,7 +585,7 @@ def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local
     target = np.empty(n_inputs)
     nv = tangent.shape[0]        # per-state scratch, allocated once a walk
     piv = np.empty(nv, dtype=np.int64)
-    newton_step = np.empty((nv, 1))
+    newton_step = np.empty(nv)
     q_next = np.empty_like(q)
     delta = np.empty(nv)
     weights = np.empty(n_keep + 2)
@@ -603,25 +629,37 @@ def walk(kind, parent, iq, iv, nvj, offset, axes, loop_a, loop_b, local_a, local
                 top += 1
                 continue
             for k in range(n_keep - 1, 0, -1):
-                history[k] = history[k - 1]
-                reaches[k + 1] = reaches[k]
-            history[0] = q
-            reaches[1] = reaches[0]
-            reaches[0] = step
+                for c in range(q.shape[0]):
+                    history[k, c] = history[k - 1, c]
+                for c in range(n_inputs):
+                    reaches[k + 1, c] = reaches[k, c]
+            for c in range(q.shape[0]):
+                history[0, c] = q[c]
+                q[c] = candidate[c]
+            for c in range(n_inputs):
+                reaches[1, c] = reaches[0, c]
+                reaches[0, c] = step[c]
             held[n_inputs] = min(held[n_inputs] + 1.0, n_keep)
-            q[:] = candidate
-            tangent[:] = new_tangent
+            _copy2(new_tangent, tangent)
             for c in range(n_inputs):
                 held[c] = target[c]
             iterations, res2 = its, res
             done = f
             top -= 1
-        q_out[i] = q
-        tangent_out[i] = tangent
-        jac_out[i] = jac
+        for c in range(q.shape[0]):
+            q_out[i, c] = q[c]
+        for r in range(nv):
+            for c in range(n_inputs):
+                tangent_out[i, r, c] = tangent[r, c]
+        for r in range(6):
+            for c in range(nv):
+                jac_out[i, r, c] = jac[r, c]
         for k in range(rows.shape[0]):
-            rotation_out[i, k] = rotation[rows[k]]
-            translation_out[i, k] = translation[rows[k]]
+            b = rows[k]
+            for r in range(3):
+                for c in range(3):
+                    rotation_out[i, k, r, c] = rotation[b, r, c]
+                translation_out[i, k, r] = translation[b, r]
         residual_out[i] = res2
         iterations_out[i] = iterations
     return -1, 0

@@ -135,7 +135,7 @@ class Linkage:
         self._jac = np.zeros((6, self.nv))
         self._A = np.zeros((self.nv, self.nv))
         self._minus_r = np.zeros(self.nv)
-        self._work = np.zeros((self.nv, self.nv + 2))
+        self._work = np.zeros((self.nv, self.nv))
         self._scratch = np.zeros(kernel.SCRATCH)
         self._settings = np.array([MAX_STEP_MM, MIN_STEP_MM, np.nan, SINGULAR_RATIO,
                                    MAX_ITERATIONS, _TOLERANCE2])  # det J_design: _set_design
