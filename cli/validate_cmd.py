@@ -16,11 +16,10 @@ from suspkit.axle_file import AXLE_TYPES, axle_from_dict, is_axle_file
 from suspkit.cli.strict import report as report_warnings
 from suspkit.cli.strict import strict_option
 from suspkit.fields import field
+from suspkit.file_kinds import TRUCK_MODEL, is_truck_table, is_vehicle_table
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
-from suspkit.hydropneumatic import MODEL_NAME as TRUCK_MODEL
 from suspkit.plausibility import corner_warnings, vehicle_warnings
 from suspkit.point import DesignPoint
-from suspkit.vehicle import KINEMATIC_KEYS, is_truck_table, is_vehicle_table, vehicle_from_dict
 
 # DesignPoint fields shown, in order (labels, units and digits: suspkit.fields)
 DESIGN_ROWS = ("camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_radius_mm",
@@ -50,10 +49,13 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
         for table in axle_tables(axle, axle_roll_values(axle)):
             console.print(table)
     elif is_truck_table(data):          # seed 004's truck: its own layout, the one reader
+        from suspkit.vehicle import vehicle_from_dict
+
         vehicle = vehicle_from_dict(data, source=str(file), base_dir=file.parent)
         console.print(truck_table(vehicle.model_params))
     elif is_vehicle_table(data):
         from suspkit.design.kinematics import design_points, vehicle_kinematics
+        from suspkit.vehicle import vehicle_from_dict
 
         vehicle = vehicle_from_dict(data, source=str(file), base_dir=file.parent)
         points = design_points(vehicle)          # the linkage solver, once
@@ -211,6 +213,7 @@ def vehicle_tables(vehicle, kinematics: dict) -> tuple[Table, Table]:
     row("wheel rate (given)", [_opt(a.wheel_rate_N_per_m, 0) for a in axles], "N/m")
     row("tire radius", [f"{a.tire.radius_m * 1e3:.1f}" for a in axles], "mm")
     from suspkit.design.chain import anti_geometry
+    from suspkit.vehicle import KINEMATIC_KEYS
 
     for key in ("track_mm", "roll_center_height_mm", "motion_ratio", "roll_camber_deg_per_deg"):
         name, _, to_si = KINEMATIC_KEYS[key]          # shown in the file's units

@@ -23,6 +23,8 @@ from typing import TYPE_CHECKING
 
 from suspkit.axle_file import AxleFile, is_axle_file
 from suspkit.errors import SuspkitInputError
+from suspkit.file_kinds import is_truck_table as is_truck_table
+from suspkit.file_kinds import is_vehicle_table as is_vehicle_table
 from suspkit.hardpoints import PLAUSIBLE_RADIUS_MM, Corner, load_corner, named_file, read_toml
 from suspkit.plausibility import check_vehicle_corners
 from suspkit.struts.suspension import StrutSuspension, read_suspension
@@ -324,23 +326,6 @@ class Vehicle:
         """A copy with kinematic overrides on either axle (file units)."""
         return replace(self, front=self.front.with_overrides(**(front or {})),
                        rear=self.rear.with_overrides(**(rear or {})))
-
-
-def is_vehicle_table(data: dict) -> bool:
-    """True for a parsed vehicle file: it names its axles' tables (or a
-    wheelbase, or a dynamics ``model``) and has no hardpoints, unlike a corner file."""
-    return "points" not in data and "type" not in data and (
-        "wheelbase_mm" in data or isinstance(data.get("front"), dict) or "model" in data)
-
-
-def is_truck_table(data: dict) -> bool:
-    """True for a parsed file in the seed-004 truck's own layout (``model =
-    "hydropneumatic-14dof"`` with ``[geometry]`` and none of a vehicle file's layout:
-    no ``wheelbase_mm``, no ``[front]`` table; :mod:`suspkit.struts.truck`)."""
-    from suspkit.struts.truck import MODEL_NAME
-
-    return (data.get("model") == MODEL_NAME and "wheelbase_mm" not in data
-            and not isinstance(data.get("front"), dict))
 
 
 def truck_vehicle_table(truck, data: dict) -> dict:

@@ -27,13 +27,9 @@ def test_simulate_help_lists_the_model_variants():
     assert VARIANT_HELP == ", ".join(VARIANTS)
 
 
-@pytest.mark.parametrize("args", [["validate", "ecoprt_front.toml"],
-                                  ["validate", "ecoprt.toml"],
-                                  ["sweep", "ecoprt_front.toml", "--format", "csv"]])
-def test_small_kinematics_job_loads_no_pinocchio_or_numba(args, tmp_path):
-    """validate (a corner or a vehicle on corners) and a CSV sweep solve on the
-    interpreted kernel from the topology's own joint numbering: Pinocchio (about
-    0.25 s to import), numba and matplotlib stay unloaded."""
+def _loaded_after(args: list[str], tmp_path, names) -> list[str]:
+    """Which of the modules ``names`` a ``suspkit`` run of ``args`` (file names
+    in hardpoints/) has loaded when it ends."""
     from pathlib import Path
 
     hardpoints = Path(__file__).resolve().parents[1] / "hardpoints"
@@ -46,7 +42,30 @@ def test_small_kinematics_job_loads_no_pinocchio_or_numba(args, tmp_path):
             "with contextlib.redirect_stdout(io.StringIO()):\n"
             "    try:\n        main()\n    except SystemExit as exit:\n"
             "        assert not exit.code, exit.code\n"
-            "print(sorted({'numba', 'matplotlib', 'pinocchio', 'dask'} & set(sys.modules)))")
+            f"print(sorted(m for m in sys.modules if m in {set(names)!r}))")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           check=True, cwd=tmp_path)
-    assert done.stdout.strip() == "[]", done.stdout
+    return eval(done.stdout.strip())
+
+
+@pytest.mark.parametrize("args", [["validate", "ecoprt_front.toml"],
+                                  ["validate", "ecoprt.toml"],
+                                  ["sweep", "ecoprt_front.toml", "--format", "csv"]])
+def test_small_kinematics_job_loads_no_pinocchio_or_numba(args, tmp_path):
+    """validate (a corner or a vehicle on corners) and a CSV sweep solve on the
+    interpreted kernel from the topology's own joint numbering: Pinocchio (about
+    0.25 s to import), numba and matplotlib stay unloaded."""
+    assert _loaded_after(args, tmp_path, ("numba", "matplotlib", "pinocchio", "dask")) == []
+
+
+def test_corner_validate_loads_no_vehicle_or_axle_stack(tmp_path):
+    """``suspkit validate`` of a corner file tells the file's kind from its keys
+    (:mod:`suspkit.file_kinds`) and loads neither the vehicle reader and its
+    strut and truck modules nor the dependent axle's mechanism."""
+    vehicle_stack = ("suspkit.vehicle", "suspkit.struts", "suspkit.struts.truck",
+                     "suspkit.struts.suspension", "suspkit.hydropneumatic",
+                     "suspkit.linkage.dependent", "suspkit.linkage.axle_templates",
+                     "suspkit.design.kinematics")
+    assert _loaded_after(["validate", "ecoprt_front.toml"], tmp_path, vehicle_stack) == []
+    assert "suspkit.vehicle" in _loaded_after(["validate", "ecoprt.toml"], tmp_path,
+                                              vehicle_stack)

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from suspkit.errors import SuspkitInputError
+from suspkit.file_kinds import TRUCK_MODEL as MODEL_NAME  # ``model = "..."`` of the truck's file
 from suspkit.hardpoints import read_toml
 from suspkit.struts.circuit import Circuit, Strut
 from suspkit.struts.modes import StrutLayout, circuit_mode_rates, u1bar_bars
@@ -24,8 +25,6 @@ from suspkit.struts.suspension import CircuitSettings, read_circuit
 from suspkit.tire_coefficients import DEFAULT_MAGIC_FORMULA, magic_formula_vector
 from suspkit.units import G_M_S2
 from suspkit.validation import Reader
-
-MODEL_NAME = "hydropneumatic-14dof"     # ``model = "..."`` of the truck's file
 
 # the fixture's tires (spec 6.3): C_s = 10 Fz, C_alpha = 6 Fz per rad, peak = mu Fz;
 # the MF shape factors of suspkit's default set, the friction scaled per tire by mu
