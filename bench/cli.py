@@ -12,7 +12,9 @@ floor; the targets are relative to it. The numba cache is warm for both trees
 (each is run once first); the cold first runs, a sweep and a simulate of a
 vehicle on two corner files, are measured separately, each on a fresh empty
 ``NUMBA_CACHE_DIR`` (minimum of ``--cold-runs``; a command the baseline cannot
-run shows as failed).
+run shows as failed). Bytecode is written and read as an install has it (in the
+bench's temporary folder, ``PYTHONPYCACHEPREFIX``; ``PYTHONDONTWRITEBYTECODE`` is
+dropped), so that no run compiles suspkit's sources.
 """
 
 from __future__ import annotations
@@ -77,7 +79,11 @@ def _baseline_tree(rev: str, folder: Path) -> Path:
 
 
 def _env(tree: Path | None, cache: Path, out: Path) -> dict:
-    env = dict(os.environ, NUMBA_CACHE_DIR=str(cache), MPLCONFIGDIR=str(out / "mpl"))
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(cache), MPLCONFIGDIR=str(out / "mpl"),
+               PYTHONPYCACHEPREFIX=str(out / "pycache"))
+    # bytecode as an installed package has it (pip compiles at install): written on the
+    # warm-up run into the bench's own folder, whatever the caller's environment says
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
     if tree is not None:
         env["PYTHONPATH"] = str(tree)
     return env

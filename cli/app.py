@@ -12,7 +12,6 @@ that one display method, this process only).
 from __future__ import annotations
 
 import importlib
-from importlib.metadata import PackageNotFoundError, version
 
 import typer
 from typer.core import TyperArgument, TyperCommand, TyperGroup, TyperOption
@@ -97,6 +96,8 @@ class LazyGroup(TyperGroup):
 
 def suspkit_version() -> str:
     """The installed distribution's version (the source tree's when not installed)."""
+    from importlib.metadata import PackageNotFoundError, version  # tens of ms: --version only
+
     try:
         return version("suspkit")
     except PackageNotFoundError:

@@ -69,3 +69,17 @@ def test_corner_validate_loads_no_vehicle_or_axle_stack(tmp_path):
     assert _loaded_after(["validate", "ecoprt_front.toml"], tmp_path, vehicle_stack) == []
     assert "suspkit.vehicle" in _loaded_after(["validate", "ecoprt.toml"], tmp_path,
                                               vehicle_stack)
+
+
+def test_help_reads_no_package_metadata():
+    """``suspkit --help`` does not import importlib.metadata (tens of ms): only
+    ``--version`` reads the installed version."""
+    code = ("import sys, io, contextlib\n"
+            "from suspkit.cli.main import main\n"
+            "sys.argv = ['suspkit', '--help']\n"
+            "with contextlib.redirect_stdout(io.StringIO()):\n"
+            "    try:\n        main()\n    except SystemExit:\n        pass\n"
+            "print('importlib.metadata' in sys.modules)")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=True)
+    assert done.stdout.strip() == "False", done.stderr
