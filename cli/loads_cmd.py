@@ -20,6 +20,7 @@ import typer
 from suspkit.axle_file import is_axle_file
 from suspkit.cli.options import DEFAULT_BUMP, parse_range, parse_steps
 from suspkit.errors import SuspkitInputError
+from suspkit.file_kinds import is_vehicle_table
 from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
 from suspkit.loads import report
@@ -29,7 +30,7 @@ from suspkit.loads.results import AXIAL_SPLITS
 from suspkit.plausibility import WHEELBASE_TOLERANCE
 from suspkit.report import figure_png
 from suspkit.units import MM_PER_M
-from suspkit.vehicle import Vehicle, is_vehicle_table, load_vehicle, vehicle_from_dict
+from suspkit.vehicle import Vehicle, load_vehicle, vehicle_from_dict
 
 DEFAULT_LOAD_STEPS = 11
 
@@ -282,7 +283,8 @@ def axle_loads(file: Path, vehicle: Path | None, case: list[str], cases_file: Pa
                out: Path | None, force: bool) -> None:
     """``suspkit loads AXLEFILE``: one table per case (CSV/JSON) of a solid axle's
     forces over equal wheel travel; every input checked before any output."""
-    from suspkit.linkage.dependent import DependentAxle, load_checked_axle
+    from suspkit.axle_file import load_axle
+    from suspkit.linkage.dependent import DependentAxle
     from suspkit.loads.axle import AxleStatics
     from suspkit.loads.axle_cases import case_table, wheel_loads
 
@@ -291,7 +293,7 @@ def axle_loads(file: Path, vehicle: Path | None, case: list[str], cases_file: Pa
     if axle is not None and vehicle is None:
         raise SuspkitInputError("--axle picks the axle of a --vehicle: give --vehicle",
                                 key="--axle")
-    solved = DependentAxle(load_checked_axle(file))
+    solved = DependentAxle(load_axle(file))         # building it checks lock / free
     statics = AxleStatics(solved, parse_split(axial_split))
     all_cases, names = chosen_cases(cases_file, case, vehicle is not None)
     loading = None

@@ -12,6 +12,7 @@ import typer
 from suspkit.cli.options import DEFAULT_BUMP, parse_number, parse_range, parse_steps
 from suspkit.cli.sweep_cmd import load_sweep_corner
 from suspkit.errors import SuspkitInputError
+from suspkit.file_kinds import is_vehicle_table
 from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.hardpoints import read_toml
 from suspkit.limits import MAX_SENSITIVITY_STATES, check_cap, parse_cap
@@ -22,7 +23,7 @@ from suspkit.study.sensitivity import (
     roll_sensitivity,
     steer_sensitivity,
 )
-from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
+from suspkit.vehicle import vehicle_from_dict
 
 DEFAULT_SENSITIVITY_STEPS = 21
 

@@ -22,12 +22,13 @@ from suspkit.cli.options import DEFAULT_BUMP, DEFAULT_STEPS, parse_number, parse
 from suspkit.cli.strict import report as report_warnings
 from suspkit.cli.strict import strict_option
 from suspkit.errors import SuspkitInputError
+from suspkit.file_kinds import is_vehicle_table
 from suspkit.files import FORCE_HELP, OutputFolder
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
 from suspkit.limits import MAX_STATES, check_cap, parse_cap
 from suspkit.plausibility import corner_warnings
 from suspkit.table import SweepTable
-from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
+from suspkit.vehicle import vehicle_from_dict
 
 FORMATS = ("csv", "json", "png", "html")
 DEFAULT_GRID_STEPS = 21

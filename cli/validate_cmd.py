@@ -41,12 +41,11 @@ def validate(file: Path = typer.Argument(..., metavar="FILE",
     console = Console()
     if is_axle_file(data):                        # a dependent axle (docs/axles.md)
         from suspkit.linkage import backend
-        from suspkit.linkage.dependent import DependentAxle, axle_roll_values
+        from suspkit.linkage.dependent import axle_roll_values
 
         axle = axle_from_dict(data, source=str(file))
         backend.expect_states(1)                  # one design state: no compile
-        DependentAxle(axle)                       # the load-time lock / free check
-        for table in axle_tables(axle, axle_roll_values(axle)):
+        for table in axle_tables(axle, axle_roll_values(axle)):  # solving checks lock / free
             console.print(table)
     elif is_truck_table(data):          # seed 004's truck: its own layout, the one reader
         from suspkit.vehicle import vehicle_from_dict

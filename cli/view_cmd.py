@@ -22,9 +22,10 @@ from suspkit.cli.options import (
     parse_steps,
 )
 from suspkit.errors import SuspkitInputError
+from suspkit.file_kinds import is_vehicle_table
 from suspkit.files import FORCE_HELP
 from suspkit.hardpoints import read_toml
-from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
+from suspkit.vehicle import vehicle_from_dict
 
 
 def register(app: typer.Typer) -> None:

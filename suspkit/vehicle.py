@@ -23,8 +23,7 @@ from typing import TYPE_CHECKING
 
 from suspkit.axle_file import AxleFile, is_axle_file
 from suspkit.errors import SuspkitInputError
-from suspkit.file_kinds import is_truck_table as is_truck_table
-from suspkit.file_kinds import is_vehicle_table as is_vehicle_table
+from suspkit.file_kinds import is_truck_table
 from suspkit.hardpoints import PLAUSIBLE_RADIUS_MM, Corner, load_corner, named_file, read_toml
 from suspkit.plausibility import check_vehicle_corners
 from suspkit.struts.suspension import StrutSuspension, read_suspension

@@ -27,8 +27,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from test_import import DOUBLE_WISHBONE, shark_report
 
+from suspkit.file_kinds import is_vehicle_table
 from suspkit.hardpoints import load_corner
-from suspkit.vehicle import is_vehicle_table
 
 HARDPOINTS = Path(__file__).resolve().parents[1] / "hardpoints"
 CORNERS = ("ecoprt_front", "ecoprt_rear", "macpherson_hatchback", "pushrod_fsae",

@@ -23,10 +23,11 @@ import numpy as np
 
 from suspkit import metrics
 from suspkit.errors import SuspkitInputError
+from suspkit.file_kinds import is_vehicle_table
 from suspkit.hardpoints import Corner, corner_from_dict, read_toml
 from suspkit.linkage import Axle, AxleMotion, Motion, State
 from suspkit.sweep import camber_to_ground_deg, wheel_columns
-from suspkit.vehicle import is_vehicle_table, vehicle_from_dict
+from suspkit.vehicle import vehicle_from_dict
 from suspkit.web.scene import Scene, axle_scene, concat
 
 

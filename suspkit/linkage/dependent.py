@@ -40,6 +40,7 @@ import numpy as np
 
 from suspkit.axle_file import AxleFile, is_axle_file, load_axle
 from suspkit.errors import LinkageLockupError, SuspkitInputError
+from suspkit.hardpoints import named_file
 from suspkit.linkage import backend, kernel
 from suspkit.linkage.axle_templates import AxleTemplate, axle_template, build_axle_topology
 from suspkit.linkage.axle_templates import axle_points as template_points
@@ -520,8 +521,6 @@ def named_axle_file(reader, table: dict, key: str, prefix: str, base_dir) -> Axl
     file's ``[geometry] rear_axle``; relative to ``base_dir``), read and checked by
     :func:`load_checked_axle`; None when the key is absent. A missing file, or one that
     is not an axle file (a corner file), is one line naming ``prefix.key``."""
-    from suspkit.hardpoints import named_file
-
     named = named_file(reader, table, key, prefix, base_dir, "axle file")
     if named is None:
         return None

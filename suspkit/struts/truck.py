@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from suspkit.errors import SuspkitInputError
-from suspkit.file_kinds import TRUCK_MODEL as MODEL_NAME  # ``model = "..."`` of the truck's file
+from suspkit.file_kinds import TRUCK_MODEL
 from suspkit.hardpoints import read_toml
 from suspkit.struts.circuit import Circuit, Strut
 from suspkit.struts.modes import StrutLayout, circuit_mode_rates, u1bar_bars
@@ -247,7 +247,7 @@ def load_truck(path: str | Path) -> TruckParams:
     :class:`SuspkitInputError` naming the file and key."""
     path = Path(path)
     data = read_toml(path)
-    if data.get("model") != MODEL_NAME:
-        raise SuspkitInputError(f"model must be {MODEL_NAME!r}, got {data.get('model')!r}",
+    if data.get("model") != TRUCK_MODEL:
+        raise SuspkitInputError(f"model must be {TRUCK_MODEL!r}, got {data.get('model')!r}",
                                 source=str(path), key="model")
     return truck_from_dict(data, source=str(path), base_dir=path.parent)
